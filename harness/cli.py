@@ -1,0 +1,91 @@
+"""The command line: one subcommand, one keyword-only function (design §1, §8).
+
+Exit codes: 0 passed; 1 graded but below the passing score; 2 bad input (unreadable submission,
+invalid scene); 3 environment error (no GL). Documented in README.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from harness import __version__
+from harness.errors import HarnessError
+
+EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV = 0, 1, 2, 3
+
+
+def grade(*, submission: Path, assignment: str | None = None, json_out: bool = False, out: Path | None = None,
+          software: bool = False, isolate: bool = True, verbose: bool = False) -> int:
+    """Grade one submission folder; print the table (or JSON); write PNGs into `out`."""
+    from harness.assignment import load_assignment
+    from harness.report import json_report, terminal
+    from harness.submission import load_submission
+    from harness.worker import grade_inline, grade_isolated
+
+    spec = load_assignment(assignment)
+    sub = load_submission(submission, spec.spec.files)
+    run = grade_isolated if isolate else grade_inline
+    result, images = run(spec, sub, software=software, images=out is not None)
+    if out is not None:
+        from harness.report.artifacts import write_artifacts
+
+        result = write_artifacts(result, images, out)
+        (out / "result.json").write_text(json_report.dumps(result) + "\n", encoding="utf-8")
+    if not result.environment.get("renderer") and any(c.error_kind == "crash" for c in result.cases):
+        # the worker could not even start GL: an environment problem, not the student's
+        from harness.render import GLContext
+
+        GLContext.get(software=software)  # raises GLEnvironmentError with the reason
+    if json_out:
+        sys.stdout.write(json_report.dumps(result) + "\n")
+    else:
+        terminal.print_result(result, verbose=verbose)
+        if out is not None:
+            sys.stdout.write(f"images and result.json written to {out}/\n")
+    if any(e.kind == "input" for e in result.errors):
+        return EXIT_INPUT
+    return EXIT_PASSED if result.passed else EXIT_BELOW
+
+
+def doctor(*, software: bool = False) -> int:
+    """Say whether GL works here, and what to install when it does not."""
+    from harness import doctor as doc
+
+    return doc.run(software=software)
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="shadergrade", description="Grade GLSL lighting shaders per pixel.")
+    p.add_argument("--version", action="version", version=f"shadergrade {__version__}")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    g = sub.add_parser("grade", help="grade one submission folder")
+    g.add_argument("submission", type=Path, help="folder with the vertex and fragment shader")
+    g.add_argument("--assignment", "-a", default=None,
+                   help="shipped assignment name (phong, phong-diffuse, gouraud, gouraud-diffuse) or a folder; "
+                        "default: phong")
+    g.add_argument("--json", dest="json_out", action="store_true", help="print the JSON result instead of a table")
+    g.add_argument("--out", "-o", type=Path, default=None, help="write PNGs and result.json into this folder")
+    g.add_argument("--software", action="store_true", help="force Mesa llvmpipe (reproducible grades)")
+    g.add_argument("--verbose", "-v", action="store_true", help="show details of passing cases and bindings")
+    g.add_argument("--no-isolation", dest="isolate", action="store_false", help=argparse.SUPPRESS)
+
+    d = sub.add_parser("doctor", help="check that headless OpenGL works here")
+    d.add_argument("--software", action="store_true")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = vars(_parser().parse_args(argv))
+    command = args.pop("command")
+    try:
+        if command == "grade":
+            return grade(**args)
+        return doctor(**args)
+    except HarnessError as exc:
+        sys.stderr.write(f"shadergrade: {exc}\n")
+        return exc.exit_code
+    except KeyboardInterrupt:
+        return 130

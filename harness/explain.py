@@ -1,0 +1,57 @@
+"""Words for students: the one-line reason and the longer messages of a case."""
+
+from __future__ import annotations
+
+from harness.compare import Comparison
+from harness.results import Status, TermResult
+
+MATRIX_ROLES = {"modelMatrix", "viewMatrix", "projMatrix", "modelViewMatrix", "mvpMatrix"}
+
+
+def pct(x: float) -> str:
+    return f"{100 * x:.1f} %"
+
+
+def case_reason(full: Comparison, terms: tuple[TermResult, ...], status: Status, *,
+                bound_roles: set[str], tolerance: float) -> tuple[str, tuple[str, ...]]:
+    """(one-line reason, further messages) for a graded case."""
+    messages: list[str] = []
+    if full.nonfinite:
+        messages.append(
+            f"{full.nonfinite} pixels are NaN or infinite. The usual cause is pow() of a negative number "
+            "(clamp R.V with max(dot(R, V), 0.0) before pow) or normalize() of a zero vector.")
+    if full.coverage_errors > max(20, 0.02 * full.pixels):
+        if not bound_roles & MATRIX_ROLES:
+            messages.append(
+                f"the object covers different pixels than the reference ({full.coverage_errors} pixels). "
+                "Your vertex shader uses none of the matrix uniforms (modelMatrix, viewMatrix, projMatrix); "
+                "this scene places its camera and object with them.")
+        else:
+            messages.append(
+                f"the object covers different pixels than the reference ({full.coverage_errors} pixels): "
+                f"{full.student_only} only in yours, {full.reference_only} only in the reference. Check "
+                "gl_Position = projMatrix * viewMatrix * modelMatrix * vPosition.")
+    wrong = [t for t in terms if t.exercised and t.status is not Status.PASS]
+    for t in wrong:
+        messages.append(
+            f"the {t.term} term alone matches {pct(t.match_fraction)} of the pixels it lights "
+            f"(rendered with the other terms switched off).")
+    if full.worst is not None and full.max_abs_error > tolerance:
+        w = full.worst
+        messages.append(
+            f"largest difference at pixel ({w.x}, {w.y}) from the top left: expected RGB {w.expected}, "
+            f"got {w.actual} (8-bit).")
+
+    if status is Status.PASS:
+        return f"matches the reference ({pct(full.match_fraction)} of pixels)", tuple(messages)
+    if full.nonfinite > 0.01 * max(full.pixels, 1):
+        return f"{full.nonfinite} pixels are NaN/Inf (pow of a negative base?)", tuple(messages)
+    if full.coverage_errors > max(20, 0.05 * full.pixels):
+        return f"object in the wrong place: {full.coverage_errors} pixels differ in coverage", tuple(messages)
+    if wrong:
+        names = " and ".join(t.term for t in wrong)
+        missing = [t for t in wrong if t.match_fraction < 0.05]
+        word = "missing" if len(missing) == len(wrong) else "wrong"
+        return (f"{names} term{'s' if len(wrong) > 1 else ''} {word}; {pct(full.match_fraction)} of pixels match",
+                tuple(messages))
+    return f"{pct(full.match_fraction)} of pixels match (within {tolerance:g}/255)", tuple(messages)

@@ -1,0 +1,142 @@
+"""GLSL source text: decoding untrusted bytes, reading declarations, mapping driver logs back.
+
+No GL here. The renderer hands us the driver's log; we turn it into (file, line, message) as the
+student sees their own file.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+MAX_SOURCE_BYTES = 256 * 1024  # a real lighting shader is a few KB; 256 KB is generous
+
+
+@dataclass(frozen=True)
+class ShaderSource:
+    """One stage of a submission, decoded and checked."""
+
+    stage: str  # "vertex" | "fragment"
+    file: str  # the name the student gave it, for messages
+    text: str
+    notes: tuple[str, ...] = ()  # harmless oddities worth telling the student (encoding)
+
+
+@dataclass(frozen=True)
+class SourceProblem:
+    """A problem located in a student's file (compile, link or contract)."""
+
+    file: str
+    line: int | None
+    message: str
+    kind: str  # "compile" | "link" | "contract" | "input"
+
+
+def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None) -> ShaderSource | SourceProblem:
+    """Turn raw bytes from a submission into source text, or say why we cannot.
+
+    `size` is the file's real size when only its first bytes were read.
+    """
+    size = len(data) if size is None else size
+    if size > MAX_SOURCE_BYTES:
+        return SourceProblem(
+            file, None,
+            f"{file} is {size / 1024 / 1024:.1f} MB; a shader should be a few KB "
+            f"(limit {MAX_SOURCE_BYTES // 1024} KB). Did you submit the wrong file?",
+            "input",
+        )
+    if not data.strip():
+        return SourceProblem(file, None, f"{file} is empty: write your {stage} shader in it.", "input")
+    if b"\x00" in data:
+        return SourceProblem(file, None, f"{file} contains binary data (NUL bytes), not GLSL text.", "input")
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+    notes: tuple[str, ...] = ()
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        # Often a Latin-1 accent in a comment; latin-1 decodes anything, the ASCII check decides.
+        line = data[: exc.start].count(b"\n") + 1
+        text = data.decode("latin-1")
+        notes = (f"{file} is not UTF-8 (byte 0x{data[exc.start]:02x} on line {line}); save it as UTF-8.",)
+    text = text.replace("\r\n", "\n").replace("\r", "\n")
+    if not strip_comments(text).isascii():
+        n = next(i for i, line in enumerate(strip_comments(text).splitlines(), 1) if not line.isascii())
+        return SourceProblem(
+            file, n,
+            f"line {n} of {file} has non-ASCII characters outside comments; GLSL code must be plain ASCII"
+            + (" (and the file is not UTF-8 text)" if notes else "") + ".",
+            "input",
+        )
+    return ShaderSource(stage=stage, file=file, text=text, notes=notes)
+
+
+_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+
+
+def strip_comments(text: str) -> str:
+    """Blank out comments but keep every newline, so line numbers stay true."""
+    return _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), text)
+
+
+def driver_text(source: ShaderSource) -> str:
+    """What we hand the driver: comments blanked (lines kept) when they hold non-ASCII bytes."""
+    return strip_comments(source.text) if not source.text.isascii() else source.text
+
+
+def leading_lines_stripped(text: str) -> int:
+    """moderngl strips leading whitespace before compiling; the driver's line 1 is our line 1+k."""
+    return text[: len(text) - len(text.lstrip())].count("\n")
+
+
+_DECL = re.compile(
+    r"\buniform\s+(?:(?:lowp|mediump|highp)\s+)?(\w+)\s+([^;]+);"
+)
+
+
+def declared_uniforms(text: str) -> dict[str, tuple[str, int]]:
+    """name -> (type, line) for every `uniform T a, b;` outside comments (blocks are not parsed)."""
+    clean = strip_comments(text)
+    out: dict[str, tuple[str, int]] = {}
+    for m in _DECL.finditer(clean):
+        line = clean.count("\n", 0, m.start()) + 1
+        for part in m.group(2).split(","):
+            name = part.split("=")[0].split("[")[0].strip()
+            if re.fullmatch(r"[A-Za-z_]\w*", name):
+                out[name] = (m.group(1), line)
+    return out
+
+
+def glsl_version(text: str) -> str:
+    m = re.search(r"^\s*#\s*version\s+(\d+)(\s+es)?", strip_comments(text), re.M)
+    if not m:
+        return "110"
+    return m.group(1) + (" es" if m.group(2) else "")
+
+
+# Mesa: "0:12(5): error: ..."; other drivers: "ERROR: 0:12: ..." or "0(12) : error ..."
+_LOG_LINE = [
+    re.compile(r"^\s*\d+:(?P<line>\d+)\((?P<col>\d+)\):\s*(?P<msg>.*)$"),
+    re.compile(r"^\s*(?:ERROR|WARNING):\s*\d+:(?P<line>\d+):\s*(?P<msg>.*)$"),
+    re.compile(r"^\s*\d+\((?P<line>\d+)\)\s*:\s*(?P<msg>.*)$"),
+]
+
+
+def parse_compile_log(log: str, source: ShaderSource, *, kind: str = "compile") -> list[SourceProblem]:
+    """Map a driver log back to the student's own file and line numbers."""
+    offset = leading_lines_stripped(driver_text(source))
+    problems: list[SourceProblem] = []
+    for raw in log.splitlines():
+        raw = raw.strip()
+        if not raw or set(raw) <= {"="} or raw in {"vertex_shader", "fragment_shader"}:
+            continue
+        if raw.startswith(("GLSL Compiler failed", "GLSL Linker failed")):
+            continue
+        for pattern in _LOG_LINE:
+            m = pattern.match(raw)
+            if m:
+                problems.append(SourceProblem(source.file, int(m.group("line")) + offset, m.group("msg").strip(), kind))
+                break
+        else:
+            problems.append(SourceProblem(source.file, None, raw, kind))
+    return problems or [SourceProblem(source.file, None, "the driver rejected this shader without a message", kind)]

@@ -1,0 +1,234 @@
+"""Grade one submission against one assignment, in the process that owns the GL context.
+
+`iter_grade` yields events as work finishes, so the isolating parent (worker.py) keeps every case
+already graded even if the driver later hangs or dies. Reference renders are cached per process:
+a batch worker renders each (scene, variant, term) once for the whole class.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from harness import compare as cmp
+from harness import explain, reference, score
+from harness.assignment import Assignment
+from harness.contract import BindingPlan, lossy_int_warning, plan_bindings, zero_terms
+from harness.frame import Frame
+from harness.glsl import ShaderSource, SourceProblem, declared_uniforms
+from harness.mesh import Mesh, build_mesh
+from harness.render import GLContext, Program
+from harness.results import CaseResult, Status, TermResult
+from harness.scene import SceneSpec
+from harness.submission import Submission
+
+
+@dataclass(frozen=True)
+class Header:
+    """Everything known once the student's program is linked (or failed to)."""
+
+    errors: tuple[SourceProblem, ...]
+    warnings: tuple[SourceProblem, ...]
+    bindings: tuple[dict[str, object], ...]
+    environment: dict[str, str]
+
+
+@dataclass(frozen=True)
+class CaseStarted:
+    index: int
+    id: str
+
+
+@dataclass(frozen=True)
+class CaseDone:
+    index: int
+    result: CaseResult
+    images: dict[str, np.ndarray] | None  # student, reference, diff (u8 RGB) when asked for
+
+
+Event = Header | CaseStarted | CaseDone
+
+
+@dataclass
+class _Bound:
+    program: Program
+    plan: BindingPlan
+
+
+@dataclass
+class Renderer:
+    """Per-process cache of meshes, reference programs and reference frames."""
+
+    gl: GLContext
+    meshes: dict[tuple[str, str], Mesh] = field(default_factory=dict)
+    programs: dict[tuple[object, ...], _Bound] = field(default_factory=dict)
+    frames: dict[tuple[object, ...], Frame] = field(default_factory=dict)
+
+    def mesh(self, scene: SceneSpec) -> Mesh:
+        key = (scene.mesh.model_dump_json(), str(scene.base_dir))
+        if key not in self.meshes:
+            self.meshes[key] = build_mesh(scene.mesh, scene.base_dir)
+        return self.meshes[key]
+
+    def reference(self, assignment: Assignment, variant: reference.Variant) -> _Bound:
+        spec = assignment.spec
+        key = (spec.model, spec.diffuse_only, variant)
+        if key not in self.programs:
+            vs, fs = reference.reference_sources(spec.model, variant, diffuse_only=spec.diffuse_only)
+            bound = bind(self.gl, vs, fs, {})
+            if isinstance(bound, list) or not bound.plan.ok:
+                raise RuntimeError(f"the reference shader does not build: {bound}")  # a bug of ours
+            self.programs[key] = bound
+        return self.programs[key]
+
+    def reference_frame(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
+                        term: str | None) -> Frame:
+        spec = assignment.spec
+        key = (spec.model, spec.diffuse_only, variant, scene.model_dump_json(), term)
+        if key not in self.frames:
+            ref = self.reference(assignment, variant)
+            values = scene.uniform_values()
+            if term:
+                values = zero_terms(values, term)
+            self.frames[key] = self.gl.render(ref.program, ref.plan, self.mesh(scene), values, scene.size,
+                                              scene.background)
+        return self.frames[key]
+
+
+def bind(gl: GLContext, vs: ShaderSource, fs: ShaderSource,
+         aliases: dict[str, list[str]]) -> _Bound | list[SourceProblem]:
+    program = gl.compile(vs, fs)
+    if isinstance(program, list):
+        return program
+    declared = {n: (t, vs.file, line) for n, (t, line) in declared_uniforms(vs.text).items()}
+    declared.update({n: (t, fs.file, line) for n, (t, line) in declared_uniforms(fs.text).items()
+                     if n not in declared})
+    plan = plan_bindings(program.active, declared, extra_aliases=aliases, vertex_file=vs.file)
+    return _Bound(program, plan)
+
+
+def _variants_for(assignment: Assignment, scene: SceneSpec) -> list[reference.Variant]:
+    """Accepted variants, without those that cannot differ on this scene."""
+    out = []
+    rigid = scene.normal_matrix_is_rigid()
+    for v in reference.variants(assignment.spec):
+        if rigid:  # model-view and inverse-transpose normals agree after normalising
+            v = reference.Variant(v.clamp_diffuse, v.gate_specular, "inverse_transpose")
+        if assignment.spec.diffuse_only:
+            v = reference.Variant(v.clamp_diffuse, False, v.normal_matrix)
+        if v not in out:
+            out.append(v)
+    return out
+
+
+def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound, *,
+               images: bool) -> tuple[CaseResult, dict[str, np.ndarray] | None]:
+    t0 = time.perf_counter()
+    tol = assignment.tolerance(scene).abs
+    credit_spec = assignment.spec.credit
+    silhouette = assignment.spec.silhouette_allowance
+    values = scene.uniform_values()
+    mesh = r.mesh(scene)
+    frame = r.gl.render(student.program, student.plan, mesh, values, scene.size, scene.background)
+
+    best: tuple[cmp.Comparison, reference.Variant, Frame] | None = None
+    for variant in _variants_for(assignment, scene):
+        ref = r.reference_frame(assignment, scene, variant, None)
+        c = cmp.compare(frame, ref, tolerance=tol, silhouette=silhouette)
+        if best is None or c.matched > best[0].matched:
+            best = (c, variant, ref)
+        if score.curve(c.match_fraction, credit_spec) >= score.FULL:
+            break
+    assert best is not None
+    full, variant, ref_frame = best
+
+    terms: list[TermResult] = []
+    if assignment.term_checks(scene) and len(assignment.spec.terms) > 1:
+        for term in assignment.spec.terms:
+            rt = r.reference_frame(assignment, scene, variant, term)
+            st = r.gl.render(student.program, student.plan, mesh, zero_terms(values, term), scene.size,
+                             scene.background)
+            ct = cmp.compare(st, rt, tolerance=tol, silhouette=silhouette, active_only=True)
+            lit = bool((rt.covered & (rt.to_u8().max(-1) > tol)).any())
+            terms.append(score.term_result(term, ct, lit, credit_spec))
+    credit = score.case_credit(full, tuple(terms), credit_spec)
+    status = score.status_for(credit)
+    reason, messages = explain.case_reason(full, tuple(terms), status, bound_roles=student.plan.roles(),
+                                           tolerance=tol)
+    result = CaseResult(
+        id=scene.id, title=scene.title, status=status, points=round(scene.points * credit, 4),
+        max_points=scene.points, hidden=scene.hidden, match_fraction=full.match_fraction, pixels=full.pixels,
+        coverage_errors=full.coverage_errors, nonfinite_pixels=full.nonfinite,
+        mean_abs_error=full.mean_abs_error, max_abs_error=full.max_abs_error, rmse=full.rmse,
+        worst_pixel=full.worst, variant=variant.name, terms=tuple(terms), reason=reason, messages=messages,
+        elapsed_s=time.perf_counter() - t0,
+    )
+    pictures = None
+    if images:
+        pictures = {"student": frame.to_u8(), "reference": ref_frame.to_u8(),
+                    "diff": cmp.diff_heatmap(frame, ref_frame)}
+    return result, pictures
+
+
+def error_case(scene: SceneSpec, kind: str, reason: str, messages: tuple[str, ...] = ()) -> CaseResult:
+    return CaseResult(id=scene.id, title=scene.title, status=Status.ERROR, points=0.0, max_points=scene.points,
+                      hidden=scene.hidden, reason=reason, messages=messages, error_kind=kind)
+
+
+def _first_problem(problems: tuple[SourceProblem, ...] | list[SourceProblem]) -> str:
+    p = problems[0]
+    where = f"{p.file} line {p.line}" if p.line else p.file
+    more = f" (+{len(problems) - 1} more)" if len(problems) > 1 else ""
+    return f"{where}: {p.message}{more}"
+
+
+def iter_grade(assignment: Assignment, submission: Submission, *, software: bool = False,
+               images: bool = False, renderer: Renderer | None = None) -> Iterator[Event]:
+    r = renderer or Renderer(GLContext.get(software=software))
+    env = r.gl.environment()
+    scenes = assignment.scenes
+    if not submission.complete or submission.problems:
+        problems = tuple(submission.problems)
+        yield Header(problems, (), (), env)
+        for i, scene in enumerate(scenes):
+            yield CaseDone(i, error_case(scene, "input", _first_problem(problems)), None)
+        return
+    assert submission.vertex and submission.fragment
+    bound = bind(r.gl, submission.vertex, submission.fragment, assignment.spec.aliases)
+    if isinstance(bound, list):
+        kind = "link" if all(p.kind == "link" for p in bound) else "compile"
+        yield Header(tuple(bound), (), (), env)
+        word = "does not link" if kind == "link" else "does not compile"
+        for i, scene in enumerate(scenes):
+            yield CaseDone(i, error_case(scene, "compile", f"{word}: {_first_problem(bound)}"), None)
+        return
+    plan = bound.plan
+    warnings = list(plan.warnings)
+    values = scenes[0].uniform_values() if scenes else {}
+    for b in plan.uniforms:
+        lossy = lossy_int_warning(b, values) if values else None
+        if lossy:
+            warnings.append(SourceProblem(submission.fragment.file, None, lossy, "contract"))
+    bindings = tuple({"role": b.role, "name": b.name, "type": b.glsl_type, "alias": b.alias, "adapted": b.adapted}
+                     for b in (*plan.attributes, *plan.uniforms))
+    yield Header(tuple(plan.problems), tuple(warnings), bindings, env)
+    if not plan.ok:
+        for i, scene in enumerate(scenes):
+            yield CaseDone(i, error_case(scene, "contract", f"contract error: {_first_problem(plan.problems)}"),
+                           None)
+        return
+    try:
+        for i, scene in enumerate(scenes):
+            yield CaseStarted(i, scene.id)
+            result, pictures = grade_case(r, assignment, scene, bound, images=images)
+            yield CaseDone(i, result, pictures)
+    finally:
+        r.gl.release(bound.program)
+
+
+def submission_label(path: Path) -> str:
+    return path.name or str(path)

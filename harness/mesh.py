@@ -1,0 +1,229 @@
+"""Meshes as the course framework would build them: vec4 positions and vec3 unit normals per vertex.
+
+Smooth primitives carry their exact surface normals (the limit of averaging the adjacent faces,
+without seam artefacts); flat meshes give each triangle its face normal; OBJ files keep their own
+normals or get the average of the adjacent face normals, as the lecture describes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from harness.errors import SceneError
+from harness.scene import MeshSpec
+
+MAX_OBJ_BYTES = 32 * 1024 * 1024
+
+
+@dataclass(frozen=True)
+class Mesh:
+    positions: np.ndarray  # (n, 4) float32, w = 1, three vertices per triangle
+    normals: np.ndarray  # (n, 3) float32, unit length
+
+    @property
+    def triangles(self) -> int:
+        return len(self.positions) // 3
+
+
+Indexed = tuple[np.ndarray, np.ndarray, np.ndarray | None]  # vertices, faces, normals (or None)
+
+
+def _grid_faces(rows: int, cols: int, wrap: bool) -> np.ndarray:
+    """Two triangles per quad of a (rows+1) x cols(+1) vertex grid."""
+    width = cols if wrap else cols + 1
+    faces = []
+    for i in range(rows):
+        for j in range(cols):
+            a, b = i * width + j, i * width + (j + 1) % width
+            c, d = (i + 1) * width + j, (i + 1) * width + (j + 1) % width
+            faces += [(a, c, b), (b, c, d)]
+    return np.array(faces, dtype=np.int64)
+
+
+def uv_sphere(radius: float, segments: int, rings: int) -> Indexed:
+    theta = np.linspace(0, np.pi, rings + 1)  # from +y (north pole) down
+    phi = np.linspace(0, 2 * np.pi, segments, endpoint=False)
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    n = np.stack([np.sin(t) * np.sin(p), np.cos(t), np.sin(t) * np.cos(p)], axis=-1).reshape(-1, 3)
+    return n * radius, _grid_faces(rings, segments, wrap=True), n
+
+
+def icosphere(radius: float, subdivisions: int) -> Indexed:
+    g = (1 + 5 ** 0.5) / 2
+    v = [(-1, g, 0), (1, g, 0), (-1, -g, 0), (1, -g, 0), (0, -1, g), (0, 1, g), (0, -1, -g), (0, 1, -g),
+         (g, 0, -1), (g, 0, 1), (-g, 0, -1), (-g, 0, 1)]
+    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6),
+         (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10),
+         (8, 6, 7), (9, 8, 1)]
+    verts = [np.array(p, float) / np.linalg.norm(p) for p in v]
+    faces = f
+    for _ in range(subdivisions):
+        cache: dict[tuple[int, int], int] = {}
+
+        def mid(a: int, b: int) -> int:
+            key = (min(a, b), max(a, b))
+            if key not in cache:
+                m = verts[a] + verts[b]
+                verts.append(m / np.linalg.norm(m))
+                cache[key] = len(verts) - 1
+            return cache[key]
+
+        new = []
+        for a, b, c in faces:
+            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
+            new += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        faces = new
+    n = np.array(verts)
+    return n * radius, np.array(faces, dtype=np.int64), n
+
+
+def cube(size: float) -> Indexed:
+    h = size / 2
+    verts, faces = [], []
+    for axis in range(3):
+        for sign in (1, -1):
+            n = np.zeros(3)
+            n[axis] = sign
+            u = np.zeros(3)
+            u[(axis + 1) % 3] = 1
+            w = np.cross(n, u)
+            base = len(verts)
+            for du, dw in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+                verts.append(h * (n + du * u + dw * w))
+            faces += [(base, base + 1, base + 2), (base, base + 2, base + 3)]
+    return np.array(verts), np.array(faces, dtype=np.int64), None
+
+
+def _cap(verts: list, faces: list, normals: list, y: float, radius: float, phi: np.ndarray, up: bool) -> None:
+    centre = len(verts)
+    verts.append((0, y, 0))
+    normals.append((0, 1 if up else -1, 0))
+    for p in phi:
+        verts.append((radius * np.sin(p), y, radius * np.cos(p)))
+        normals.append((0, 1 if up else -1, 0))
+    k = len(phi)
+    for j in range(k):
+        a, b = centre + 1 + j, centre + 1 + (j + 1) % k
+        faces.append((centre, a, b) if up else (centre, b, a))
+
+
+def cylinder(radius: float, height: float, segments: int, cone: bool = False) -> Indexed:
+    phi = np.linspace(0, 2 * np.pi, segments, endpoint=False)
+    y0, y1 = -height / 2, height / 2
+    verts: list = []
+    normals: list = []
+    faces: list = []
+    top_r = 0.0 if cone else radius
+    slope = radius / height if cone else 0.0  # the side normal leans up on a cone
+    for y, r in ((y1, top_r), (y0, radius)):
+        for p in phi:
+            verts.append((r * np.sin(p), y, r * np.cos(p)))
+            n = np.array([np.sin(p), slope, np.cos(p)])
+            normals.append(n / np.linalg.norm(n))
+    for j in range(segments):
+        a, b = j, (j + 1) % segments
+        c, d = segments + j, segments + (j + 1) % segments
+        faces += [(a, c, d)] if cone else [(a, c, b), (b, c, d)]
+    if not cone:
+        _cap(verts, faces, normals, y1, radius, phi, up=True)
+    _cap(verts, faces, normals, y0, radius, phi, up=False)
+    return np.array(verts, float), np.array(faces, dtype=np.int64), np.array(normals, float)
+
+
+def torus(radius: float, minor: float, segments: int, rings: int) -> Indexed:
+    u = np.linspace(0, 2 * np.pi, segments, endpoint=False)  # around the main axis
+    v = np.linspace(0, 2 * np.pi, rings, endpoint=False)  # around the tube
+    uu, vv = np.meshgrid(u, v, indexing="ij")
+    n = np.stack([np.cos(vv) * np.sin(uu), np.sin(vv), np.cos(vv) * np.cos(uu)], -1).reshape(-1, 3)
+    centre = np.stack([np.sin(uu), np.zeros_like(uu), np.cos(uu)], -1).reshape(-1, 3) * radius
+    # rows = segments (wrapping), columns = rings (wrapping)
+    faces = []
+    for i in range(segments):
+        for j in range(rings):
+            a, b = i * rings + j, i * rings + (j + 1) % rings
+            c, d = ((i + 1) % segments) * rings + j, ((i + 1) % segments) * rings + (j + 1) % rings
+            faces += [(a, c, b), (b, c, d)]
+    return centre + minor * n, np.array(faces, dtype=np.int64), n
+
+
+def plane(size: float, subdivisions: int) -> Indexed:
+    """The xy plane facing +z (towards the default camera), split into 2^k x 2^k quads."""
+    k = 2 ** subdivisions
+    s = np.linspace(-size / 2, size / 2, k + 1)
+    x, y = np.meshgrid(s, s[::-1])
+    verts = np.stack([x, y, np.zeros_like(x)], -1).reshape(-1, 3)
+    return verts, _grid_faces(k, k, wrap=False), np.tile([0.0, 0.0, 1.0], (len(verts), 1))
+
+
+def averaged_normals(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Per-vertex average of the adjacent (area-weighted) face normals, over coincident positions."""
+    _, inverse = np.unique(np.round(verts, 6), axis=0, return_inverse=True)
+    inverse = inverse.reshape(-1)
+    tri = verts[faces]
+    fn = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    acc = np.zeros((inverse.max() + 1, 3))
+    for k in range(3):
+        np.add.at(acc, inverse[faces[:, k]], fn)
+    n = acc[inverse]
+    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+
+
+def load_obj(path: Path) -> Indexed:
+    if not path.is_file():
+        raise SceneError(f"mesh file {path} does not exist")
+    if path.stat().st_size > MAX_OBJ_BYTES:
+        raise SceneError(f"mesh file {path} is larger than {MAX_OBJ_BYTES // 2**20} MB")
+    import trimesh  # imported here: only OBJ scenes pay for it
+
+    try:
+        tm = trimesh.load(str(path), file_type=path.suffix.lstrip(".") or "obj", force="mesh", process=False)
+    except Exception as exc:  # trimesh raises many types for malformed files
+        raise SceneError(f"mesh file {path} cannot be read: {exc}") from None
+    if len(tm.faces) == 0:
+        raise SceneError(f"mesh file {path} has no triangles")
+    verts, faces = np.asarray(tm.vertices, float), np.asarray(tm.faces, np.int64)
+    # With process=False trimesh keeps the file's vertex order and its `vn` normals, if it has any.
+    with path.open("rb") as fh:
+        has_normals = any(line.startswith(b"vn ") for line in fh)
+    normals = np.asarray(tm.vertex_normals, float) if has_normals else None
+    return verts, faces, normals
+
+
+def build_mesh(spec: MeshSpec, base_dir: Path = Path(".")) -> Mesh:
+    smooth_default = spec.shape not in ("cube", "plane")
+    if spec.file is not None:
+        verts, faces, normals = load_obj((base_dir / spec.file).resolve())
+    elif spec.shape == "sphere":
+        verts, faces, normals = uv_sphere(spec.radius, spec.segments, spec.rings)
+    elif spec.shape == "icosphere":
+        verts, faces, normals = icosphere(spec.radius, spec.subdivisions)
+    elif spec.shape == "cube":
+        verts, faces, normals = cube(spec.size)
+    elif spec.shape == "cylinder":
+        verts, faces, normals = cylinder(spec.radius, spec.height, spec.segments)
+    elif spec.shape == "cone":
+        verts, faces, normals = cylinder(spec.radius, spec.height, spec.segments, cone=True)
+    elif spec.shape == "torus":
+        verts, faces, normals = torus(spec.radius, spec.minor_radius, spec.segments, spec.rings)
+    else:
+        verts, faces, normals = plane(spec.size, spec.subdivisions)
+    smooth = smooth_default if spec.smooth is None else spec.smooth
+    tri = verts[faces]  # (t, 3, 3)
+    area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    keep = area > 1e-12  # degenerate triangles at the poles add nothing
+    faces, tri = faces[keep], tri[keep]
+    if smooth:
+        if normals is None or (spec.file is None and spec.shape in ("cube", "plane") and spec.smooth):
+            normals = averaged_normals(verts, faces)
+        vn = normals[faces]
+    else:
+        fn = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        fn /= np.linalg.norm(fn, axis=1, keepdims=True)
+        vn = np.repeat(fn[:, None, :], 3, axis=1)
+    pos = np.concatenate([tri.reshape(-1, 3), np.ones((tri.shape[0] * 3, 1))], axis=1)
+    vn = vn.reshape(-1, 3)
+    vn = vn / np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
+    return Mesh(pos.astype("f4"), vn.astype("f4"))

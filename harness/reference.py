@@ -1,0 +1,65 @@
+"""The reference shaders and their policy variants (design §5)."""
+
+from __future__ import annotations
+
+import itertools
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+
+from harness.glsl import ShaderSource
+from harness.resources import data_dir
+from harness.scene import AssignmentSpec
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One accepted reading of the lecture's open choices."""
+
+    clamp_diffuse: bool
+    gate_specular: bool
+    normal_matrix: str  # "inverse_transpose" | "model_view"
+
+    @property
+    def name(self) -> str:
+        return "+".join((
+            "clamped N.L" if self.clamp_diffuse else "unclamped N.L",
+            "gated specular" if self.gate_specular else "ungated specular",
+            "inverse-transpose normals" if self.normal_matrix == "inverse_transpose" else "model-view normals",
+        ))
+
+    def defines(self) -> dict[str, int]:
+        return {"CLAMP_DIFFUSE": int(self.clamp_diffuse), "GATE_SPECULAR": int(self.gate_specular),
+                "NORMAL_MODEL_VIEW": int(self.normal_matrix == "model_view")}
+
+
+def variants(spec: AssignmentSpec) -> tuple[Variant, ...]:
+    """Every accepted combination; the first is the default the student is compared with first."""
+    v = spec.variants
+    combos = itertools.product(v.clamp_diffuse, v.gate_specular, v.normal_matrix)
+    return tuple(Variant(c, g, n) for c, g, n in combos)
+
+
+@lru_cache(maxsize=None)
+def _read(name: str) -> str:
+    text = (data_dir("reference_shaders") / name).read_text(encoding="utf-8")
+
+    def include(m: re.Match[str]) -> str:
+        return _read(m.group(1))
+
+    return re.sub(r'^#include "([\w.]+)"\s*$', include, text, flags=re.M)
+
+
+def with_defines(text: str, defines: dict[str, int]) -> str:
+    lines = text.split("\n")
+    at = 1 if lines and lines[0].startswith("#version") else 0
+    return "\n".join(lines[:at] + [f"#define {k} {v}" for k, v in sorted(defines.items())] + lines[at:])
+
+
+def reference_sources(model: str, variant: Variant, *, diffuse_only: bool,
+                      extra_defines: dict[str, int] | None = None) -> tuple[ShaderSource, ShaderSource]:
+    defines = {**variant.defines(), "DIFFUSE_ONLY": int(diffuse_only), **(extra_defines or {})}
+    vs = with_defines(_read(f"{model}.vert"), defines)
+    fs = with_defines(_read(f"{model}.frag"), defines)
+    return (ShaderSource("vertex", f"reference/{model}.vert", vs),
+            ShaderSource("fragment", f"reference/{model}.frag", fs))

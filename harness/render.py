@@ -1,0 +1,186 @@
+"""All OpenGL lives here: one headless EGL context per process, programs, offscreen draws.
+
+Everything outside this module sees plain data: `ActiveVar`s, `SourceProblem`s and `Frame`s.
+moderngl's quirks are wrapped once: it strips leading whitespace (line numbers shift, see
+glsl.leading_lines_stripped), reports compile errors as one formatted string, and raises
+KeyError for a uniform the linker dropped.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from harness.contract import ActiveVar, BindingPlan, adapt
+from harness.errors import GLEnvironmentError
+from harness.frame import Frame
+from harness.glsl import ShaderSource, SourceProblem, driver_text, glsl_version, parse_compile_log
+from harness.mesh import Mesh
+
+_GL_TYPES = {
+    5126: "float", 35664: "vec2", 35665: "vec3", 35666: "vec4", 5124: "int", 35667: "ivec2", 35668: "ivec3",
+    35669: "ivec4", 5125: "uint", 35670: "bool", 35674: "mat2", 35675: "mat3", 35676: "mat4",
+    35678: "sampler2D", 35680: "samplerCube",
+}
+
+
+@dataclass
+class Program:
+    """A linked program and what it exposes, as the driver reports it."""
+
+    gl: Any  # moderngl.Program
+    active: list[ActiveVar]
+    vaos: dict[int, Any] = field(default_factory=dict)  # id(mesh) -> vertex array, per binding plan
+
+
+class GLContext:
+    """The process's only GL context. Create it once with `GLContext.get()` and reuse it."""
+
+    _instance: GLContext | None = None
+
+    def __init__(self, *, software: bool = False) -> None:
+        if software:
+            os.environ["LIBGL_ALWAYS_SOFTWARE"] = "1"
+            os.environ["GALLIUM_DRIVER"] = "llvmpipe"
+        try:
+            import moderngl
+        except ImportError as exc:
+            raise GLEnvironmentError(f"moderngl cannot be imported: {exc}",
+                                     hint="reinstall shadergrade; then run `shadergrade doctor`") from None
+        self._mgl = moderngl
+        try:
+            self.ctx = moderngl.create_standalone_context(backend="egl")
+        except Exception as exc:  # glcontext raises bare Exceptions with the EGL reason
+            raise GLEnvironmentError(
+                f"cannot create a headless OpenGL context through EGL: {exc}",
+                hint="install Mesa's EGL and llvmpipe (Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 "
+                     "libgl1-mesa-dri), then run `shadergrade doctor`") from None
+        self.software = software
+        self._buffers: dict[int, tuple[Any, Any, Mesh]] = {}
+        self._fbos: dict[tuple[int, int], Any] = {}
+
+    @classmethod
+    def get(cls, *, software: bool = False) -> GLContext:
+        if cls._instance is None:
+            cls._instance = cls(software=software)
+        return cls._instance
+
+    def environment(self) -> dict[str, str]:
+        info = self.ctx.info
+        version = str(info.get("GL_VERSION", ""))
+        mesa = re.search(r"Mesa (\S+)", version)
+        return {
+            "renderer": str(info.get("GL_RENDERER", "")),
+            "vendor": str(info.get("GL_VENDOR", "")),
+            "gl_version": version,
+            "mesa_version": mesa.group(1) if mesa else "",
+            "moderngl_version": self._mgl.__version__,
+        }
+
+    # -- programs ----------------------------------------------------------------------------------
+
+    def _link(self, vs: str, fs: str) -> Any:
+        return self.ctx.program(vertex_shader=vs, fragment_shader=fs)
+
+    def compile(self, vertex: ShaderSource, fragment: ShaderSource) -> Program | list[SourceProblem]:
+        """Link a program, or return every problem located in the student's files."""
+        try:
+            prog = self._link(driver_text(vertex), driver_text(fragment))
+        except self._mgl.Error as exc:
+            return self._problems(str(exc), vertex, fragment)
+        active = []
+        for name in prog:
+            member = prog[name]
+            if isinstance(member, self._mgl.Attribute):
+                active.append(ActiveVar(name, _GL_TYPES.get(member.gl_type, f"type{member.gl_type}"), True))
+            elif isinstance(member, self._mgl.Uniform) and "[" not in name:
+                active.append(ActiveVar(name, _GL_TYPES.get(member.gl_type, f"type{member.gl_type}"), False))
+        return Program(prog, active)
+
+    def _problems(self, message: str, vertex: ShaderSource, fragment: ShaderSource) -> list[SourceProblem]:
+        if message.startswith("GLSL Linker failed"):
+            body = message.split("\n", 1)[1] if "\n" in message else message
+            return parse_compile_log(body, vertex, kind="link")
+        parts = re.split(r"^(vertex_shader|fragment_shader)\n=+\n", message, flags=re.M)
+        problems: list[SourceProblem] = []
+        for stage, log in zip(parts[1::2], parts[2::2]):
+            problems += parse_compile_log(log, vertex if stage == "vertex_shader" else fragment)
+        if not problems:
+            problems = parse_compile_log(message, vertex)
+        if all(p.file == vertex.file for p in problems):
+            # The driver stops at the first failing stage; compile the fragment shader against a
+            # trivial vertex shader so the student sees all their errors at once.
+            problems += [p for p in self._fragment_only_problems(fragment) if p.kind == "compile"]
+        return problems
+
+    def _fragment_only_problems(self, fragment: ShaderSource) -> list[SourceProblem]:
+        version = glsl_version(fragment.text)
+        header = f"#version {version}\n" if version != "110" else ""
+        modern = version not in ("110", "120")
+        vs = header + ("in vec4 p; void main() { gl_Position = p; }" if modern
+                       else "attribute vec4 p; void main() { gl_Position = p; }")
+        try:
+            self._link(vs, driver_text(fragment))
+        except self._mgl.Error as exc:
+            msg = str(exc)
+            if "fragment_shader\n" in msg and msg.startswith("GLSL Compiler failed"):
+                log = msg.split("fragment_shader\n", 1)[1].split("\n", 1)[1]
+                return parse_compile_log(log, fragment)
+        return []
+
+    # -- drawing -----------------------------------------------------------------------------------
+
+    def _mesh_buffers(self, mesh: Mesh) -> tuple[Any, Any]:
+        key = id(mesh)
+        if key not in self._buffers:
+            self._buffers[key] = (self.ctx.buffer(mesh.positions.tobytes()), self.ctx.buffer(mesh.normals.tobytes()),
+                                  mesh)  # the mesh is kept alive so its id stays unique
+        pos, nrm, _ = self._buffers[key]
+        return pos, nrm
+
+    def _vao(self, program: Program, plan: BindingPlan, mesh: Mesh) -> Any:
+        key = id(mesh)
+        if key not in program.vaos:
+            pos, nrm = self._mesh_buffers(mesh)
+            content = []
+            for b in plan.attributes:
+                if b.role == "vPosition":
+                    content.append((pos, "4f" if b.glsl_type == "vec4" else "3f 4x", b.name))
+                else:
+                    content.append((nrm, "3f", b.name))
+            program.vaos[key] = self.ctx.vertex_array(program.gl, content)
+        return program.vaos[key]
+
+    def _fbo(self, size: tuple[int, int]) -> Any:
+        if size not in self._fbos:
+            color = self.ctx.renderbuffer(size, 4, dtype="f4")
+            depth = self.ctx.depth_renderbuffer(size)
+            self._fbos[size] = self.ctx.framebuffer([color], depth)
+        return self._fbos[size]
+
+    def render(self, program: Program, plan: BindingPlan, mesh: Mesh, values: dict[str, np.ndarray],
+               size: tuple[int, int], background: tuple[float, float, float]) -> Frame:
+        for b in plan.uniforms:
+            program.gl[b.name].write(adapt(b, values).tobytes())
+        fbo = self._fbo(size)
+        fbo.use()
+        fbo.clear(*background, 1.0, depth=1.0)
+        self.ctx.enable(self._mgl.DEPTH_TEST)
+        self.ctx.disable(self._mgl.CULL_FACE | self._mgl.BLEND)
+        self._vao(program, plan, mesh).render(self._mgl.TRIANGLES)
+        w, h = size
+        rgba = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype="f4").reshape(h, w, 4)[::-1]
+        depth = np.frombuffer(fbo.read(attachment=-1, components=1, dtype="f4"), dtype="f4").reshape(h, w)[::-1]
+        covered = depth < 1.0
+        rgb = np.ascontiguousarray(rgba[..., :3])
+        nonfinite = covered & ~np.isfinite(rgb).all(axis=-1)
+        return Frame(rgb, covered, nonfinite)
+
+    def release(self, program: Program) -> None:
+        for vao in program.vaos.values():
+            vao.release()
+        program.gl.release()

@@ -1,0 +1,40 @@
+"""The versioned JSON result (schema shadergrade.grade/1, design §8)."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from harness import __version__
+from harness.results import GradeResult, to_jsonable
+
+
+def as_dict(result: GradeResult) -> dict[str, Any]:
+    cases = []
+    for c in result.cases:
+        d = to_jsonable(c)
+        d["terms"] = {t.term: to_jsonable(t) for t in c.terms}
+        d["artifacts"] = to_jsonable(c.artifacts) if c.artifacts else {}
+        cases.append(d)
+    return {
+        "schema": result.schema,
+        "tool": {"name": "shadergrade", "version": __version__},
+        "assignment": result.assignment,
+        "submission": result.submission,
+        "score": round(result.score, 6),
+        "points": result.points,
+        "max_points": result.max_points,
+        "passed": result.passed,
+        "passing_score": result.passing_score,
+        "status": result.status.label,
+        "environment": result.environment,
+        "elapsed_s": round(result.elapsed_s, 3),
+        "errors": [to_jsonable(e) for e in result.errors],
+        "warnings": [to_jsonable(w) for w in result.warnings],
+        "bindings": list(result.bindings),
+        "cases": cases,
+    }
+
+
+def dumps(result: GradeResult) -> str:
+    return json.dumps(as_dict(result), indent=2, allow_nan=False)

@@ -1,0 +1,66 @@
+"""The table a student reads in their terminal (design §8)."""
+
+from __future__ import annotations
+
+import os
+import sys
+from typing import TextIO
+
+from harness.results import GradeResult, Status
+
+_COLOURS = {Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
+
+
+def _colour(text: str, status: Status, enabled: bool) -> str:
+    return f"\x1b[{_COLOURS[status]}m{text}\x1b[0m" if enabled else text
+
+
+def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, width: int = 100) -> str:
+    lines: list[str] = []
+    name_w = max([4] + [len(c.id) for c in result.cases])
+    lines.append(f"shadergrade: {result.submission} against `{result.assignment}`")
+    lines.append("")
+    header = f"{'case':<{name_w}}  {'status':<7}  {'match':>7}  {'points':>11}  reason"
+    lines.append(header)
+    lines.append("-" * min(width, len(header) + 40))
+    for c in result.cases:
+        match = "—" if c.status is Status.ERROR else f"{100 * c.match_fraction:.1f}%"
+        pts = f"{c.points:g}/{c.max_points:g}"
+        reason = c.reason if len(c.reason) < width else c.reason[: width - 1] + "…"
+        lines.append(f"{c.id:<{name_w}}  {_colour(f'{c.status.label:<7}', c.status, colour)}  {match:>7}  "
+                     f"{pts:>11}  {reason}")
+    lines.append("-" * min(width, len(header) + 40))
+    verdict = "PASSED" if result.passed else "NOT PASSED"
+    lines.append(f"total: {result.points:g}/{result.max_points:g} points ({100 * result.score:.1f} %), "
+                 f"{verdict} (passing score {100 * result.passing_score:.0f} %)")
+    if result.errors:
+        lines.append("")
+        lines.append("errors:")
+        for e in result.errors:
+            where = f"{e.file}:{e.line}" if e.line else e.file
+            lines.append(f"  {where}: {e.message}")
+    if result.warnings:
+        lines.append("")
+        lines.append("warnings (likely bugs):")
+        for w in result.warnings:
+            where = f"{w.file}:{w.line}" if w.line else w.file
+            lines.append(f"  {where}: {w.message}")
+    details = [c for c in result.cases if c.messages and (verbose or c.status is not Status.PASS)]
+    if details:
+        lines.append("")
+        lines.append("details:")
+        for c in details:
+            for m in dict.fromkeys(c.messages):
+                lines.append(f"  {c.id}: {m}")
+    if result.bindings and verbose:
+        lines.append("")
+        lines.append("bound: " + ", ".join(
+            f"{b['role']}={b['name']}" + (f" ({b['type']})" if b["adapted"] else "")
+            for b in result.bindings if b["alias"] or b["adapted"]) or "bound: canonical names only")
+    return "\n".join(lines) + "\n"
+
+
+def print_result(result: GradeResult, stream: TextIO | None = None, *, verbose: bool = False) -> None:
+    stream = stream or sys.stdout
+    colour = stream.isatty() and os.environ.get("NO_COLOR") is None
+    stream.write(render(result, colour=colour, verbose=verbose))

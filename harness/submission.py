@@ -1,0 +1,102 @@
+"""Read a student's submission folder: find the two shader files, decode them safely.
+
+A submission is untrusted: anything wrong with it becomes a `SourceProblem` in the result, not an
+exception. Only a path that is not there at all is a tool-level input error.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from harness.errors import SubmissionError
+from harness.glsl import MAX_SOURCE_BYTES, ShaderSource, SourceProblem, decode_source, strip_comments
+from harness.scene import FilesSpec
+
+VERTEX_EXT = (".vert", ".vs", ".vsh", ".vert.glsl", ".vs.glsl")
+FRAGMENT_EXT = (".frag", ".fs", ".fsh", ".frag.glsl", ".fs.glsl")
+MAX_FILES_SCANNED = 200
+
+
+@dataclass(frozen=True)
+class Submission:
+    folder: str
+    vertex: ShaderSource | None
+    fragment: ShaderSource | None
+    problems: tuple[SourceProblem, ...] = ()
+    notes: tuple[str, ...] = ()  # how files were found, encodings fixed up
+
+    @property
+    def complete(self) -> bool:
+        return self.vertex is not None and self.fragment is not None
+
+
+def _read_limited(path: Path) -> bytes:
+    with path.open("rb") as fh:
+        return fh.read(MAX_SOURCE_BYTES + 1)
+
+
+def _looks_like(path: Path) -> str | None:
+    try:
+        text = strip_comments(_read_limited(path).decode("utf-8", "replace"))
+    except OSError:
+        return None
+    if re.search(r"\bgl_Position\b", text):
+        return "vertex"
+    if re.search(r"\bgl_FragColor\b|\bout\s+(?:\w+\s+)?vec4\b", text):
+        return "fragment"
+    return None
+
+
+def _find(files: list[Path], names: list[str], exts: tuple[str, ...], stage: str) -> tuple[Path | None, str | None]:
+    by_name = {f.name.lower(): f for f in files}
+    for name in names:
+        if name.lower() in by_name:
+            return by_name[name.lower()], None
+    by_ext = [f for f in files if f.name.lower().endswith(exts)]
+    if len(by_ext) == 1:
+        return by_ext[0], f"used {by_ext[0].name} as the {stage} shader (expected {' or '.join(names)})"
+    if len(by_ext) > 1:
+        return None, (f"several {stage} shaders ({', '.join(sorted(f.name for f in by_ext))}) and none named "
+                      f"{' or '.join(names)}: rename the one to grade")
+    by_content = [f for f in files if f.suffix.lower() in (".glsl", ".txt", ".shader") and _looks_like(f) == stage]
+    if len(by_content) == 1:
+        return by_content[0], f"used {by_content[0].name} as the {stage} shader (by its content)"
+    return None, None
+
+
+def load_submission(folder: Path, files: FilesSpec) -> Submission:
+    if not folder.exists():
+        raise SubmissionError(f"{folder}: no such folder")
+    if folder.is_file():
+        raise SubmissionError(f"{folder} is a file; give the folder that holds your shaders")
+    try:
+        entries = sorted(p for p in folder.iterdir() if p.is_file() and not p.is_symlink())[:MAX_FILES_SCANNED]
+    except OSError as exc:
+        raise SubmissionError(f"{folder}: cannot list it ({exc})") from None
+    problems: list[SourceProblem] = []
+    notes: list[str] = []
+    found: dict[str, ShaderSource | None] = {}
+    for stage, names, exts in (("vertex", files.vertex, VERTEX_EXT), ("fragment", files.fragment, FRAGMENT_EXT)):
+        path, note = _find(entries, names, exts, stage)
+        found[stage] = None
+        if path is None:
+            problems.append(SourceProblem(
+                names[0], None, note or f"no {stage} shader found: expected a file named {' or '.join(names)} "
+                f"in {folder.name}/", "input"))
+            continue
+        if note:
+            notes.append(note)
+        try:
+            data = _read_limited(path)
+        except OSError as exc:
+            problems.append(SourceProblem(path.name, None, f"cannot read {path.name}: {exc.strerror}", "input"))
+            continue
+        decoded = decode_source(data, file=path.name, stage=stage, size=path.stat().st_size)
+        if isinstance(decoded, SourceProblem):
+            problems.append(decoded)
+        else:
+            found[stage] = decoded
+            notes += decoded.notes
+    return Submission(str(folder), found["vertex"], found["fragment"], tuple(problems), tuple(notes))

@@ -1,0 +1,57 @@
+"""4x4 matrix maths in numpy (row-major here; transposed only when uploaded to GL)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def translate(t: tuple[float, float, float]) -> np.ndarray:
+    m = np.eye(4)
+    m[:3, 3] = t
+    return m
+
+
+def scale(s: tuple[float, float, float]) -> np.ndarray:
+    return np.diag([*s, 1.0])
+
+
+def rotate_xyz_deg(r: tuple[float, float, float]) -> np.ndarray:
+    """Rotate about x, then y, then z (R = Rz @ Ry @ Rx)."""
+    ax, ay, az = (math.radians(a) for a in r)
+    cx, sx, cy, sy, cz, sz = math.cos(ax), math.sin(ax), math.cos(ay), math.sin(ay), math.cos(az), math.sin(az)
+    rx = np.array([[1, 0, 0, 0], [0, cx, -sx, 0], [0, sx, cx, 0], [0, 0, 0, 1]])
+    ry = np.array([[cy, 0, sy, 0], [0, 1, 0, 0], [-sy, 0, cy, 0], [0, 0, 0, 1]])
+    rz = np.array([[cz, -sz, 0, 0], [sz, cz, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    return rz @ ry @ rx
+
+
+def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> np.ndarray:
+    """World -> eye: the eye at the origin looking down -z (gluLookAt)."""
+    f = target - eye
+    f = f / np.linalg.norm(f)
+    s = np.cross(f, up)
+    s = s / np.linalg.norm(s)
+    u = np.cross(s, f)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = s, u, -f
+    m[:3, 3] = -m[:3, :3] @ eye
+    return m
+
+
+def perspective(fov_deg: float, aspect: float, near: float, far: float) -> np.ndarray:
+    f = 1.0 / math.tan(math.radians(fov_deg) / 2)
+    m = np.zeros((4, 4))
+    m[0, 0], m[1, 1] = f / aspect, f
+    m[2, 2], m[2, 3] = (far + near) / (near - far), 2 * far * near / (near - far)
+    m[3, 2] = -1.0
+    return m
+
+
+def normal_matrix(model_view: np.ndarray) -> np.ndarray:
+    return np.linalg.inv(model_view[:3, :3]).T
+
+
+def from_column_major(values: list[float]) -> np.ndarray:
+    return np.asarray(values, dtype=float).reshape(4, 4).T

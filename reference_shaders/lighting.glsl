@@ -1,0 +1,55 @@
+// The lecture's illumination model, shared by the Phong (per fragment) and Gouraud (per vertex)
+// references. All vectors are in eye space; the eye sits at the origin.
+//
+//   I = Ia ka Oa + f_att Id [ kd Od max(N.L, 0) + ks Os max(R.V, 0)^n ]
+//
+// Policy switches (the lecture leaves these open; an assignment lists which it accepts):
+#ifndef CLAMP_DIFFUSE
+#define CLAMP_DIFFUSE 1       // 0: use N.L as it is, like the lecture's code
+#endif
+#ifndef GATE_SPECULAR
+#define GATE_SPECULAR 0       // 1: no highlight where the light is behind the surface (N.L <= 0)
+#endif
+#ifndef DIFFUSE_ONLY
+#define DIFFUSE_ONLY 0        // 1: the in-class stage, I = f_att Id kd Od (N.L)
+#endif
+
+uniform vec4 lightColor;      // Id (also Is)
+uniform vec4 ambientLight;    // Ia
+uniform vec4 ambientColor;    // Oa
+uniform vec4 diffuseColor;    // Od
+uniform vec4 specularColor;   // Os
+uniform float shininess;      // n
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform vec3 attenuation;     // (constant, linear, quadratic)
+
+vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
+{
+    vec3 N = normalize(normalInEye);
+    vec3 L = normalize(lightInEye - pointInEye);   // surface -> light
+    vec3 V = normalize(-pointInEye);               // surface -> eye
+    vec3 R = reflect(-L, N);                       // L mirrored about N
+
+    float d = length(lightInEye - pointInEye);
+    float fatt = 1.0 / (attenuation.x + attenuation.y * d + attenuation.z * d * d);
+
+    float NdotL = dot(N, L);
+#if CLAMP_DIFFUSE
+    NdotL = max(NdotL, 0.0);
+#endif
+    vec3 diffuse = kd * diffuseColor.rgb * NdotL;
+
+#if DIFFUSE_ONLY
+    return fatt * lightColor.rgb * diffuse;
+#else
+    float RdotV = max(dot(R, V), 0.0);             // clamp before pow: pow(negative, n) is undefined
+    vec3 specular = ks * specularColor.rgb * pow(RdotV, shininess);
+#if GATE_SPECULAR
+    if (dot(N, L) <= 0.0) specular = vec3(0.0);
+#endif
+    vec3 ambient = ambientLight.rgb * ka * ambientColor.rgb;
+    return ambient + fatt * lightColor.rgb * (diffuse + specular);
+#endif
+}
