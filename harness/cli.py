@@ -1,43 +1,50 @@
 """The command line: one subcommand, one keyword-only function (design §1, §8).
 
 Exit codes: 0 passed; 1 graded but below the passing score; 2 bad input (unreadable submission,
-invalid scene); 3 environment error (no GL). Documented in README.md.
+invalid scene); 3 environment error (no GL); 4 a bug of ours. Documented in README.md.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
-from harness import __version__
-from harness.errors import HarnessError
+from harness.errors import GLEnvironmentError, HarnessError
 
-EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV = 0, 1, 2, 3
+EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV, EXIT_INTERNAL = 0, 1, 2, 3, 4
 
 
 def grade(*, submission: Path, assignment: str | None = None, json_out: bool = False, out: Path | None = None,
           software: bool = False, isolate: bool = True, verbose: bool = False) -> int:
     """Grade one submission folder; print the table (or JSON); write PNGs into `out`."""
+    from harness.worker import Worker, grade_inline
+
+    # Start the isolated worker first: its GL start-up overlaps with parsing the YAML.
+    worker = Worker(software=software).start() if isolate else None
     from harness.assignment import load_assignment
     from harness.report import json_report, terminal
     from harness.submission import load_submission
-    from harness.worker import grade_inline, grade_isolated
 
-    spec = load_assignment(assignment)
-    sub = load_submission(submission, spec.spec.files)
-    run = grade_isolated if isolate else grade_inline
-    result, images = run(spec, sub, software=software, images=out is not None)
+    try:
+        spec = load_assignment(assignment)
+        sub = load_submission(submission, spec.spec.files)
+        if worker is not None:
+            result, images = worker.grade(spec, sub, images=out is not None)
+        else:
+            result, images = grade_inline(spec, sub, software=software, images=out is not None)
+    finally:
+        if worker is not None:
+            worker.close()
+    if any(c.error_kind == "environment" for c in result.cases):
+        raise GLEnvironmentError(f"cannot render: {result.cases[0].reason}",
+                                 hint="run `shadergrade doctor` to see what is missing")
     if out is not None:
         from harness.report.artifacts import write_artifacts
 
         result = write_artifacts(result, images, out)
         (out / "result.json").write_text(json_report.dumps(result) + "\n", encoding="utf-8")
-    if not result.environment.get("renderer") and any(c.error_kind == "crash" for c in result.cases):
-        # the worker could not even start GL: an environment problem, not the student's
-        from harness.render import GLContext
-
-        GLContext.get(software=software)  # raises GLEnvironmentError with the reason
     if json_out:
         sys.stdout.write(json_report.dumps(result) + "\n")
     else:
@@ -56,9 +63,18 @@ def doctor(*, software: bool = False) -> int:
     return doc.run(software=software)
 
 
+class _Version(argparse.Action):
+    """Reads the version only when asked: importlib.metadata is slow to import."""
+
+    def __call__(self, parser: argparse.ArgumentParser, *_: object) -> None:
+        from harness import __version__
+
+        parser.exit(message=f"shadergrade {__version__}\n")
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="shadergrade", description="Grade GLSL lighting shaders per pixel.")
-    p.add_argument("--version", action="version", version=f"shadergrade {__version__}")
+    p.add_argument("--version", action=_Version, nargs=0, default=argparse.SUPPRESS, help="print the version and exit")
     sub = p.add_subparsers(dest="command", required=True)
 
     g = sub.add_parser("grade", help="grade one submission folder")
@@ -89,3 +105,12 @@ def main(argv: list[str] | None = None) -> int:
         return exc.exit_code
     except KeyboardInterrupt:
         return 130
+    except Exception as exc:  # a bug of ours: say so plainly, without a traceback wall
+        import traceback
+
+        sys.stderr.write(f"shadergrade: internal error ({type(exc).__name__}: {exc}). This is a bug in "
+                         "shadergrade, not in your shader; please report it with the output of "
+                         "`SHADERGRADE_DEBUG=1 shadergrade ...`.\n")
+        if os.environ.get("SHADERGRADE_DEBUG"):
+            traceback.print_exc()
+        return EXIT_INTERNAL

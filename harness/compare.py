@@ -27,7 +27,7 @@ class Comparison:
     student_only: int
     reference_only: int
     nonfinite: int  # student pixels holding NaN/Inf: they never match
-    mean_abs_error: float  # 8-bit units, over pixels both renders cover
+    mean_abs_error: float  # 8-bit units, largest channel per pixel, over pixels both renders cover
     max_abs_error: int
     rmse: float
     worst: WorstPixel | None
@@ -37,18 +37,14 @@ class Comparison:
         return self.matched / self.pixels if self.pixels else 1.0
 
 
-def _shift(a: np.ndarray, dy: int, dx: int, fill: object) -> np.ndarray:
-    """a[y + dy, x + dx] at (y, x), `fill` outside the image."""
-    h, w = a.shape[:2]
-    out = np.full_like(a, fill)
-    ys, yd = (slice(dy, h), slice(0, h - dy)) if dy >= 0 else (slice(0, h + dy), slice(-dy, h))
-    xs, xd = (slice(dx, w), slice(0, w - dx)) if dx >= 0 else (slice(0, w + dx), slice(-dx, w))
-    out[yd, xd] = a[ys, xs]
-    return out
+def _channel_max_abs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Largest per-channel |a - b| of (3, ...) arrays."""
+    d = np.abs(a - b)
+    return np.maximum(np.maximum(d[0], d[1]), d[2])
 
 
 def compare(student: Frame, reference: Frame, *, tolerance: float = 4.0, silhouette: bool = True,
-            active_only: bool = False) -> Comparison:
+            active_only: bool = False, stats: bool = True) -> Comparison:
     """Compare two frames in 8-bit units.
 
     The pixel set is the union of both coverages (or, with `active_only`, the covered pixels where
@@ -57,57 +53,72 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = 4.0, silhoue
     either coverage may match a neighbour one pixel away, which absorbs rasterisation differences
     between two algebraically equal transforms.
     """
-    s, r = student.to_u8().astype(np.int16), reference.to_u8().astype(np.int16)
+    s, r = student.planes, reference.planes
     s_ok = student.covered & ~student.nonfinite
     r_ok = reference.covered & ~reference.nonfinite
     union = student.covered | reference.covered
     if active_only:
-        union = (student.covered & (s.max(-1) > tolerance)) | (reference.covered & (r.max(-1) > tolerance))
+        union = (student.covered & (student.brightest > tolerance)) | (
+            reference.covered & (reference.brightest > tolerance))
     both = s_ok & r_ok
-    diff = np.abs(s - r).max(-1)
+    diff = _channel_max_abs(s, r)
     ok = both & (diff <= tolerance)
 
     if silhouette:
-        edge = np.zeros_like(union)
-        for cov in (student.covered, reference.covered):
-            for dy, dx in _OFFSETS:
-                edge |= cov != _shift(cov, dy, dx, False)
-        todo = union & edge & ~ok
+        todo = union & (student.edge | reference.edge) & ~ok
         if todo.any():
-            for dy, dx in _OFFSETS:
-                r_n, r_n_ok = _shift(r, dy, dx, 0), _shift(r_ok, dy, dx, False)
-                s_n, s_n_ok = _shift(s, dy, dx, 0), _shift(s_ok, dy, dx, False)
-                ok |= todo & s_ok & r_n_ok & (np.abs(s - r_n).max(-1) <= tolerance)
-                ok |= todo & ~student.covered & r_ok & s_n_ok & (np.abs(r - s_n).max(-1) <= tolerance)
+            ok |= _silhouette_matches(student, reference, todo, s_ok, r_ok, tolerance)
 
     ok &= union
     only_s = union & student.covered & ~reference.covered
     only_r = union & reference.covered & ~student.covered
     worst = None
-    if both.any():
+    if stats and both.any():
         d = np.where(both, diff, -1)
         y, x = np.unravel_index(int(np.argmax(d)), d.shape)
-        worst = WorstPixel(int(x), int(y), tuple(int(c) for c in r[y, x]), tuple(int(c) for c in s[y, x]))
-        err = np.abs(s - r)[both].astype(np.float64)
+        worst = WorstPixel(int(x), int(y), tuple(int(c) for c in r[:, y, x]), tuple(int(c) for c in s[:, y, x]))
+        err = diff[both].astype(np.float64)  # per pixel, the largest channel error
         mean, mx, rmse = float(err.mean()), int(err.max()), float(np.sqrt((err ** 2).mean()))
     else:
         mean, mx, rmse = 0.0, 0, 0.0
     return Comparison(
-        pixels=int(union.sum()), matched=int(ok.sum()),
-        coverage_errors=int(((only_s | only_r) & ~ok).sum()),
-        student_only=int(only_s.sum()), reference_only=int(only_r.sum()),
-        nonfinite=int((student.nonfinite & union).sum()),
+        pixels=int(np.count_nonzero(union)), matched=int(np.count_nonzero(ok)),
+        coverage_errors=int(np.count_nonzero((only_s | only_r) & ~ok)),
+        student_only=int(np.count_nonzero(only_s)), reference_only=int(np.count_nonzero(only_r)),
+        nonfinite=int(np.count_nonzero(student.nonfinite & union)),
         mean_abs_error=mean, max_abs_error=mx, rmse=rmse, worst=worst,
     )
+
+
+def _silhouette_matches(student: Frame, reference: Frame, todo: np.ndarray, s_ok: np.ndarray, r_ok: np.ndarray,
+                        tolerance: float) -> np.ndarray:
+    """Edge pixels that match the other render one pixel away (sparse: only the `todo` pixels)."""
+    h, w = todo.shape
+    ys, xs = np.nonzero(todo)
+    hit = np.zeros(len(ys), bool)
+    s_here, r_here = student.planes[:, ys, xs], reference.planes[:, ys, xs]
+    s_cov_here = s_ok[ys, xs]
+    r_cov_here = r_ok[ys, xs] & ~student.covered[ys, xs]
+    for dy, dx in _OFFSETS:
+        ny, nx = np.clip(ys + dy, 0, h - 1), np.clip(xs + dx, 0, w - 1)
+        inside = (ys + dy == ny) & (xs + dx == nx)
+        # the student's pixel against the reference one step away, and the reverse for pixels
+        # only the reference covers
+        hit |= inside & s_cov_here & r_ok[ny, nx] & (
+            _channel_max_abs(s_here, reference.planes[:, ny, nx]) <= tolerance)
+        hit |= inside & r_cov_here & s_ok[ny, nx] & (
+            _channel_max_abs(r_here, student.planes[:, ny, nx]) <= tolerance)
+    out = np.zeros_like(todo)
+    out[ys[hit], xs[hit]] = True
+    return out
 
 
 def diff_heatmap(student: Frame, reference: Frame) -> np.ndarray:
     """An RGB u8 image: black where equal, through red to yellow as the error grows; blue where
     only one render covers the pixel; magenta for NaN/Inf."""
-    s, r = student.to_u8().astype(np.int16), reference.to_u8().astype(np.int16)
-    err = np.abs(s - r).max(-1).astype(np.float32) / 255.0
+    err = _channel_max_abs(student.planes, reference.planes).astype(np.float32) / 255.0
     t = np.clip(err * 4.0, 0.0, 1.0)  # a quarter of the range is already full heat
-    out = np.zeros(s.shape, np.uint8)
+    out = np.zeros((*err.shape, 3), np.uint8)
     out[..., 0] = np.where(err > 0, 64 + 191 * np.clip(t * 2, 0, 1), 0).astype(np.uint8)
     out[..., 1] = (255 * np.clip(t * 2 - 1, 0, 1)).astype(np.uint8)
     out[student.covered != reference.covered] = (40, 90, 255)

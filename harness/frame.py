@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -13,9 +14,39 @@ class Frame:
     covered: np.ndarray  # (h, w) bool: some fragment passed the depth test
     nonfinite: np.ndarray  # (h, w) bool: a covered pixel holding NaN or Inf
 
+    @cached_property
+    def planes(self) -> np.ndarray:
+        """(3, h, w) int16 in 8-bit units, as a UNORM8 window would show it (clamped, rounded).
+
+        Channel-first so that per-channel work runs on contiguous memory.
+        """
+        x = np.moveaxis(self.rgb, -1, 0) * 255.0 + 0.5  # round to nearest, as GL converts to UNORM
+        np.clip(x, 0.0, 255.0, out=x)
+        x[np.isnan(x)] = 0.0
+        return x.astype(np.int16)
+
+    @cached_property
+    def brightest(self) -> np.ndarray:
+        """(h, w) the largest channel, 8-bit units."""
+        p = self.planes
+        return np.maximum(np.maximum(p[0], p[1]), p[2])
+
+    @cached_property
+    def edge(self) -> np.ndarray:
+        """(h, w) bool: pixels whose 3x3 neighbourhood is partly covered and partly not."""
+        c = np.pad(self.covered, 1, mode="constant", constant_values=False)
+        h, w = self.covered.shape
+        any_ = np.zeros((h, w), bool)
+        all_ = np.ones((h, w), bool)
+        for dy in range(3):
+            for dx in range(3):
+                s = c[dy:dy + h, dx:dx + w]
+                any_ |= s
+                all_ &= s
+        return any_ & ~all_
+
     def to_u8(self) -> np.ndarray:
-        """As a UNORM8 window would show it: clamped to [0, 1], rounded; NaN shown as magenta."""
-        clean = np.nan_to_num(self.rgb, nan=0.0, posinf=1.0, neginf=0.0)
-        out = np.rint(np.clip(clean, 0.0, 1.0) * 255.0).astype(np.uint8)
+        """(h, w, 3) uint8 for pictures; NaN/Inf shown as magenta."""
+        out = np.ascontiguousarray(np.moveaxis(self.planes, 0, -1)).astype(np.uint8)
         out[self.nonfinite] = (255, 0, 255)
         return out

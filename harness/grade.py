@@ -85,18 +85,20 @@ class Renderer:
             self.programs[key] = bound
         return self.programs[key]
 
-    def reference_frame(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
-                        term: str | None) -> Frame:
+    def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
+                         terms: tuple[str | None, ...]) -> list[Frame]:
+        """The reference's full render (term None) and term renders, cached per process."""
         spec = assignment.spec
-        key = (spec.model, spec.diffuse_only, variant, scene.model_dump_json(), term)
-        if key not in self.frames:
+        base = (spec.model, spec.diffuse_only, variant, scene.model_dump_json())
+        todo = [t for t in terms if base + (t,) not in self.frames]
+        if todo:
             ref = self.reference(assignment, variant)
             values = scene.uniform_values()
-            if term:
-                values = zero_terms(values, term)
-            self.frames[key] = self.gl.render(ref.program, ref.plan, self.mesh(scene), values, scene.size,
-                                              scene.background)
-        return self.frames[key]
+            passes = [values if t is None else zero_terms(values, t) for t in todo]
+            for t, frame in zip(todo, self.gl.render_passes(ref.program, ref.plan, self.mesh(scene), passes,
+                                                            scene.size, scene.background)):
+                self.frames[base + (t,)] = frame
+        return [self.frames[base + (t,)] for t in terms]
 
 
 def bind(gl: GLContext, vs: ShaderSource, fs: ShaderSource,
@@ -133,11 +135,15 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     silhouette = assignment.spec.silhouette_allowance
     values = scene.uniform_values()
     mesh = r.mesh(scene)
-    frame = r.gl.render(student.program, student.plan, mesh, values, scene.size, scene.background)
+    terms_checked = assignment.spec.terms if assignment.term_checks(scene) and len(assignment.spec.terms) > 1 else ()
+    passes = [values] + [zero_terms(values, t) for t in terms_checked]
+    frame, *term_frames = r.gl.render_passes(student.program, student.plan, mesh, passes, scene.size,
+                                             scene.background)
 
     best: tuple[cmp.Comparison, reference.Variant, Frame] | None = None
-    for variant in _variants_for(assignment, scene):
-        ref = r.reference_frame(assignment, scene, variant, None)
+    for k, variant in enumerate(_variants_for(assignment, scene)):
+        # the default variant comes with its term renders in the same pass; others only if needed
+        (ref, *_) = r.reference_frames(assignment, scene, variant, (None, *terms_checked) if k == 0 else (None,))
         c = cmp.compare(frame, ref, tolerance=tol, silhouette=silhouette)
         if best is None or c.matched > best[0].matched:
             best = (c, variant, ref)
@@ -147,14 +153,11 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     full, variant, ref_frame = best
 
     terms: list[TermResult] = []
-    if assignment.term_checks(scene) and len(assignment.spec.terms) > 1:
-        for term in assignment.spec.terms:
-            rt = r.reference_frame(assignment, scene, variant, term)
-            st = r.gl.render(student.program, student.plan, mesh, zero_terms(values, term), scene.size,
-                             scene.background)
-            ct = cmp.compare(st, rt, tolerance=tol, silhouette=silhouette, active_only=True)
-            lit = bool((rt.covered & (rt.to_u8().max(-1) > tol)).any())
-            terms.append(score.term_result(term, ct, lit, credit_spec))
+    ref_terms = r.reference_frames(assignment, scene, variant, terms_checked)
+    for term, st, rt in zip(terms_checked, term_frames, ref_terms):
+        ct = cmp.compare(st, rt, tolerance=tol, silhouette=silhouette, active_only=True, stats=False)
+        lit = bool((rt.covered & (rt.brightest > tol)).any())
+        terms.append(score.term_result(term, ct, lit, credit_spec))
     credit = score.case_credit(full, tuple(terms), credit_spec)
     status = score.status_for(credit)
     reason, messages = explain.case_reason(full, tuple(terms), status, bound_roles=student.plan.roles(),

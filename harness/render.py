@@ -164,21 +164,38 @@ class GLContext:
 
     def render(self, program: Program, plan: BindingPlan, mesh: Mesh, values: dict[str, np.ndarray],
                size: tuple[int, int], background: tuple[float, float, float]) -> Frame:
-        for b in plan.uniforms:
-            program.gl[b.name].write(adapt(b, values).tobytes())
-        fbo = self._fbo(size)
+        return self.render_passes(program, plan, mesh, [values], size, background)[0]
+
+    def render_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
+                      size: tuple[int, int], background: tuple[float, float, float]) -> list[Frame]:
+        """Draw the mesh once per set of uniform values, side by side in one framebuffer.
+
+        One read-back for all passes: on llvmpipe each read is a full pipeline flush, so a term
+        check (four passes) costs little more than a single render.
+        """
+        w, h = size
+        n = len(passes)
+        fbo = self._fbo((w * n, h))
         fbo.use()
         fbo.clear(*background, 1.0, depth=1.0)
         self.ctx.enable(self._mgl.DEPTH_TEST)
         self.ctx.disable(self._mgl.CULL_FACE | self._mgl.BLEND)
-        self._vao(program, plan, mesh).render(self._mgl.TRIANGLES)
-        w, h = size
-        rgba = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype="f4").reshape(h, w, 4)[::-1]
-        depth = np.frombuffer(fbo.read(attachment=-1, components=1, dtype="f4"), dtype="f4").reshape(h, w)[::-1]
-        covered = depth < 1.0
-        rgb = np.ascontiguousarray(rgba[..., :3])
-        nonfinite = covered & ~np.isfinite(rgb).all(axis=-1)
-        return Frame(rgb, covered, nonfinite)
+        vao = self._vao(program, plan, mesh)
+        for i, values in enumerate(passes):
+            for b in plan.uniforms:
+                program.gl[b.name].write(adapt(b, values).tobytes())
+            self.ctx.viewport = (i * w, 0, w, h)
+            vao.render(self._mgl.TRIANGLES)
+        self.ctx.viewport = (0, 0, w * n, h)
+        rgb = np.frombuffer(fbo.read(components=3, dtype="f4"), dtype="f4").reshape(h, w * n, 3)[::-1]
+        depth = np.frombuffer(fbo.read(attachment=-1, components=1, dtype="f4"), dtype="f4").reshape(h, w * n)[::-1]
+        frames = []
+        for i in range(n):
+            tile = rgb[:, i * w:(i + 1) * w]
+            covered = depth[:, i * w:(i + 1) * w] < 1.0
+            nonfinite = covered & ~np.isfinite(tile[..., 0] + tile[..., 1] + tile[..., 2])  # NaN, Inf propagate
+            frames.append(Frame(tile, covered, nonfinite))
+        return frames
 
     def release(self, program: Program) -> None:
         for vao in program.vaos.values():

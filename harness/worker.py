@@ -1,148 +1,253 @@
-"""Run a grade in a child process with a wall-clock timeout and a memory cap (design §6).
+"""Grade in a child process with a wall-clock timeout and a memory cap (design §6).
 
 The child owns the GL context and streams events back as they happen; the parent assembles the
 result. A shader that loops forever, or a driver that aborts, costs the cases not yet finished,
-never the run. The child is forked (not spawned) so it inherits the parsed assignment and the
-imported modules: isolation costs a fork, not a second Python start-up.
+never the run. The child is forked, not spawned, so it costs no second Python start-up, and it is
+started *before* the parent parses the assignment: creating the EGL context overlaps with YAML
+validation. A worker serves many grades in a row (batch), keeping its reference-render cache.
 """
 
 from __future__ import annotations
 
 import multiprocessing as mp
-import os
 import resource
-import signal
 import time
 import traceback
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
+# Kept light on purpose: the worker is forked before the heavy modules load (see the docstring).
+if TYPE_CHECKING:
+    import numpy as np
 
-from harness.assignment import Assignment
-from harness.grade import CaseDone, CaseStarted, Event, Header, error_case, iter_grade
-from harness.results import GradeResult
-from harness.submission import Submission
+    from harness.assignment import Assignment
+    from harness.grade import CaseStarted, Event
+    from harness.results import GradeResult
+    from harness.submission import Submission
 
 DEFAULT_MEMORY_MB = 2048
+Images = dict[str, dict[str, "np.ndarray"]]
 
 
 @dataclass(frozen=True)
 class Limits:
-    case_timeout_s: float = 20.0  # per case, from its start; compile time counts towards the first
-    memory_mb: int = DEFAULT_MEMORY_MB  # address-space cap of the worker
+    case_timeout_s: float | None = None  # per case, from its start; None: the assignment's value
+    memory_mb: int = DEFAULT_MEMORY_MB  # address-space cap of the worker process
+    start_timeout_s: float = 60.0  # creating the GL context
 
 
 def assemble(assignment: Assignment, submission: Submission, events: list[Event],
-             elapsed_s: float) -> tuple[GradeResult, dict[str, dict[str, np.ndarray]]]:
+             elapsed_s: float) -> tuple[GradeResult, Images]:
+    from harness.grade import CaseDone, Header, error_case
+    from harness.results import GradeResult
+
     header = next((e for e in events if isinstance(e, Header)), None)
     done = {e.index: e for e in events if isinstance(e, CaseDone)}
     cases = []
-    images: dict[str, dict[str, np.ndarray]] = {}
+    images: Images = {}
     for i, scene in enumerate(assignment.scenes):
         if i in done:
             cases.append(done[i].result)
             if done[i].images is not None:
                 images[scene.id] = done[i].images
-        else:  # the worker never finished it; the caller put the reason in a synthetic CaseDone
+        else:
             cases.append(error_case(scene, "crash", "not graded: the grading process stopped early"))
-    notes = tuple(submission.notes)
-    warnings = (header.warnings if header else ())
+    env = dict(header.environment) if header else {}
+    if submission.notes:
+        env["notes"] = "; ".join(submission.notes)
     result = GradeResult(
         assignment=assignment.id, submission=submission.folder, cases=tuple(cases),
-        errors=header.errors if header else (), warnings=warnings,
+        errors=header.errors if header else (), warnings=header.warnings if header else (),
         bindings=header.bindings if header else (), passing_score=assignment.spec.passing_score,
-        environment={**(header.environment if header else {}), **({"notes": "; ".join(notes)} if notes else {})},
-        elapsed_s=elapsed_s,
+        environment=env, elapsed_s=elapsed_s,
     )
     return result, images
 
 
 def grade_inline(assignment: Assignment, submission: Submission, *, software: bool = False,
-                 images: bool = False) -> tuple[GradeResult, dict[str, dict[str, np.ndarray]]]:
-    """No isolation: for trusted input (the reference self-test) and debugging."""
+                 images: bool = False) -> tuple[GradeResult, Images]:
+    """No isolation: for trusted input (the references grading themselves) and debugging."""
+    from harness.grade import iter_grade
+
     t0 = time.perf_counter()
     events = list(iter_grade(assignment, submission, software=software, images=images))
     return assemble(assignment, submission, events, time.perf_counter() - t0)
 
 
-def _child(conn: Any, assignment: Assignment, submission: Submission, software: bool, images: bool,
-           memory_mb: int) -> None:
+def _serve(conn: Any, software: bool, memory_mb: int) -> None:
+    """The child: make the GL context, then grade whatever the parent sends until told to stop."""
     from harness.render import GLContext
 
-    GLContext._instance = None  # a context inherited through fork is unusable; make our own
+    GLContext._instance = None  # a context inherited through fork would be unusable
     try:
         limit = memory_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     except (ValueError, OSError):
         pass
     try:
-        for event in iter_grade(assignment, submission, software=software, images=images):
-            conn.send(event)
-        conn.send("end")
-    except MemoryError:
-        conn.send(("fault", "memory", f"the grader ran out of memory (cap {memory_mb} MB)"))
-    except BaseException as exc:  # anything else is a fault of ours or of the driver; report it
-        conn.send(("fault", "crash", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=4)}"))
-    finally:
-        conn.close()
+        gl = GLContext.get(software=software)
+        conn.send(("ready", gl.environment()))
+        from harness.grade import Renderer, iter_grade  # while the parent is still parsing YAML
+
+        renderer = Renderer(gl)
+    except BaseException as exc:
+        conn.send(("fault", "environment", str(exc)))
+        return
+    while True:
+        try:
+            job = conn.recv()
+        except (EOFError, OSError):
+            return
+        if job is None:
+            return
+        assignment, submission, images = job
+        try:
+            for event in iter_grade(assignment, submission, images=images, renderer=renderer):
+                conn.send(event)
+            conn.send(("end",))
+        except MemoryError:
+            conn.send(("fault", "memory", f"the grader ran out of memory (cap {memory_mb} MB)"))
+            return
+        except BaseException as exc:  # a fault of ours or of the driver: report it, then die
+            conn.send(("fault", "crash", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=4)}"))
+            return
+
+
+class Worker:
+    """One isolated grading process with its own GL context."""
+
+    def __init__(self, *, software: bool = False, limits: Limits | None = None) -> None:
+        self.software = software
+        self.limits = limits or Limits()
+        self._proc: Any = None
+        self._conn: Any = None
+        self.environment: dict[str, str] = {}
+        self.start_error: str | None = None
+        self._ready = False
+
+    def start(self) -> Worker:
+        ctx = mp.get_context("fork")
+        self._conn, child = ctx.Pipe()
+        self._proc = ctx.Process(target=_serve, args=(child, self.software, self.limits.memory_mb), daemon=True)
+        self._proc.start()
+        child.close()
+        self._ready = False
+        return self
+
+    def _await_ready(self) -> bool:
+        if self._ready:
+            return True
+        if self._proc is None:
+            self.start()
+        if not self._conn.poll(self.limits.start_timeout_s):
+            self.start_error = "the GL context took too long to start"
+            self._kill()
+            return False
+        try:
+            msg = self._conn.recv()
+        except (EOFError, OSError):
+            self.start_error = "the grading process died while starting GL"
+            self._kill()
+            return False
+        if msg[0] == "ready":
+            self.environment = msg[1]
+            self._ready = True
+            return True
+        self.start_error = msg[2]
+        self._kill()
+        return False
+
+    def _kill(self) -> None:
+        if self._proc is not None:
+            if self._proc.is_alive():
+                self._proc.kill()
+            self._proc.join(5)
+        if self._conn is not None:
+            self._conn.close()
+        self._proc = self._conn = None
+        self._ready = False
+
+    def close(self) -> None:
+        if self._conn is not None and self._proc is not None and self._proc.is_alive():
+            try:
+                self._conn.send(None)
+                self._proc.join(2)
+            except (OSError, BrokenPipeError):
+                pass
+        self._kill()
+
+    def __enter__(self) -> Worker:
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self.close()
+
+    def grade(self, assignment: Assignment, submission: Submission, *,
+              images: bool = False) -> tuple[GradeResult, Images]:
+        from harness.grade import CaseDone, CaseStarted, error_case
+
+        t0 = time.perf_counter()
+        timeout = self.limits.case_timeout_s or assignment.spec.case_timeout_s
+        if not self._await_ready():
+            events: list[Event] = [CaseDone(i, error_case(s, "environment", f"GL unavailable: {self.start_error}"),
+                                            None) for i, s in enumerate(assignment.scenes)]
+            return assemble(assignment, submission, events, time.perf_counter() - t0)
+        self._conn.send((assignment, submission, images))
+        events = []
+        current: CaseStarted | None = None
+        fault: tuple[str, str] | None = None
+        deadline = time.monotonic() + timeout
+        while True:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0 or not self._conn.poll(remaining):
+                where = f"on case {current.id}" if current else "while compiling"
+                fault = ("timeout", f"stopped after {timeout:g} s {where}: does your shader have a loop that "
+                                    "never ends, or an enormous one?")
+                break
+            try:
+                msg = self._conn.recv()
+            except (EOFError, OSError):
+                self._proc.join(1)
+                code = self._proc.exitcode
+                how = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
+                where = f" on case {current.id}" if current else ""
+                fault = ("crash", f"the GL driver crashed ({how}){where} while running your shader")
+                break
+            if isinstance(msg, tuple) and msg[0] == "end":
+                break
+            if isinstance(msg, tuple) and msg[0] == "fault":
+                fault = (msg[1], msg[2])
+                break
+            events.append(msg)
+            if isinstance(msg, CaseStarted):
+                current = msg
+                deadline = time.monotonic() + timeout
+        if fault:
+            self._kill()  # the next grade starts a fresh process
+            events += _fault_cases(assignment, events, current, *fault)
+        return assemble(assignment, submission, events, time.perf_counter() - t0)
+
+
+def _fault_cases(assignment: Assignment, events: list[Event], current: CaseStarted | None, kind: str,
+                 message: str) -> list[Event]:
+    """Error results for the cases a dead or stuck worker did not finish."""
+    from harness.grade import CaseDone, error_case
+
+    finished = {e.index for e in events if isinstance(e, CaseDone)}
+    pending = [i for i in range(len(assignment.scenes)) if i not in finished]
+    culprit = current.index if current is not None else (pending[0] if pending else -1)
+    first_line = message.splitlines()[0]
+    out: list[Event] = []
+    for i in pending:
+        scene = assignment.scenes[i]
+        if i == culprit:
+            out.append(CaseDone(i, error_case(scene, kind, first_line, (message,)), None))
+        else:
+            out.append(CaseDone(i, error_case(scene, kind, f"not graded: {first_line}"), None))
+    return out
 
 
 def grade_isolated(assignment: Assignment, submission: Submission, *, software: bool = False,
-                   images: bool = False, limits: Limits | None = None
-                   ) -> tuple[GradeResult, dict[str, dict[str, np.ndarray]]]:
-    limits = limits or Limits(case_timeout_s=assignment.spec.case_timeout_s)
-    t0 = time.perf_counter()
-    ctx = mp.get_context("fork")
-    parent, child = ctx.Pipe(duplex=False)
-    proc = ctx.Process(target=_child, args=(child, assignment, submission, software, images, limits.memory_mb),
-                       daemon=True)
-    proc.start()
-    child.close()
-    events: list[Event] = []
-    current: CaseStarted | None = None
-    deadline = time.monotonic() + limits.case_timeout_s
-    fault: tuple[str, str] | None = None
-    while True:
-        remaining = deadline - time.monotonic()
-        if remaining <= 0 or not parent.poll(remaining):
-            fault = ("timeout", f"took longer than {limits.case_timeout_s:g} s"
-                     + (f" on case {current.id}" if current else " to compile") +
-                     ": is there a loop that never ends in your shader?")
-            break
-        try:
-            msg = parent.recv()
-        except (EOFError, OSError):
-            proc.join(1)
-            code = proc.exitcode
-            how = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
-            fault = ("crash", f"the GL driver crashed ({how})" + (f" on case {current.id}" if current else ""))
-            break
-        if msg == "end":
-            break
-        if isinstance(msg, tuple) and msg and msg[0] == "fault":
-            fault = (msg[1], msg[2])
-            break
-        events.append(msg)
-        if isinstance(msg, CaseStarted):
-            current = msg
-            deadline = time.monotonic() + limits.case_timeout_s
-    if fault and proc.is_alive():
-        proc.kill()
-    proc.join(5)
-    if proc.is_alive():
-        os.kill(proc.pid, signal.SIGKILL)
-        proc.join()
-    parent.close()
-    if fault:
-        kind, message = fault
-        finished = {e.index for e in events if isinstance(e, CaseDone)}
-        for i, scene in enumerate(assignment.scenes):
-            if i in finished:
-                continue
-            if current is not None and i == current.index or current is None and i == min(
-                    set(range(len(assignment.scenes))) - finished, default=-1):
-                events.append(CaseDone(i, error_case(scene, kind, message.splitlines()[0], (message,)), None))
-            else:
-                events.append(CaseDone(i, error_case(scene, kind, "not graded: " + message.splitlines()[0]), None))
-    return assemble(assignment, submission, events, time.perf_counter() - t0)
+                   images: bool = False, limits: Limits | None = None) -> tuple[GradeResult, Images]:
+    with Worker(software=software, limits=limits).start() as worker:
+        return worker.grade(assignment, submission, images=images)

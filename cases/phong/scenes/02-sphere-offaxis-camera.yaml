@@ -2,7 +2,7 @@ title: Camera up and to the left, light to the right, object moved
 notes: >-
   view and model matrices far from identity and the light off the eye axis: catches a light
   left in world space, a light moved by the model matrix, and vectors mixed across spaces
-mesh: {shape: sphere, segments: 64, rings: 32}
+mesh: {shape: sphere, segments: 48, rings: 24}
 transform: {translate: [0.4, -0.2, -0.5], rotate_deg: [0, 40, 0]}
 camera: {eye: [-2.2, 1.6, 2.4], target: [0.4, -0.2, -0.5], up: [0, 1, 0], fov_deg: 40}
 light: {position: [3, 1, 0.5, 1], color: [1, 1, 1, 1], ambient: [0.15, 0.15, 0.15, 1]}
