@@ -12,5 +12,5 @@ variants:
 scenes: "scenes/*.yaml"
 tolerance: {abs: 4, unit: u8}
 credit: {full: 0.99, zero: 0.80, term_weight: 0.5}
-passing_score: 0.6
+passing_score: 0.8
 term_checks: true

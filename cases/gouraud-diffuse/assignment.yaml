@@ -1,0 +1,20 @@
+id: gouraud-diffuse
+title: "Gouraud shading, diffuse only (the in-class vertex-shader exercise)"
+model: gouraud
+diffuse_only: true
+files:
+  vertex: [gouraud.vert, vshader.glsl, vertex.glsl, shader.vert, diffuse.vert]
+  fragment: [gouraud.frag, fshader.glsl, fragment.glsl, shader.frag, diffuse.frag]
+variants:
+  clamp_diffuse: [true, false]
+  gate_specular: [false]
+  normal_matrix: [inverse_transpose, model_view]
+# As in the lecture, every matrix is the identity (`camera: identity`, no transform): the
+# geometry lies in clip space and a shader with hard-coded identity matrices is right.
+# With the identity projection the depth test keeps the surface with the smallest z, so the
+# visible side of a solid faces -z: the lights sit at negative z.
+scenes: "scenes/*.yaml"
+tolerance: {abs: 4, unit: u8}
+credit: {full: 0.99, zero: 0.80}
+passing_score: 0.8
+term_checks: false
