@@ -50,7 +50,7 @@ def case_reason(full: Comparison, terms: tuple[TermResult, ...], status: Status,
         return f"object in the wrong place: {full.coverage_errors} pixels differ in coverage", tuple(messages)
     if wrong:
         names = " and ".join(t.term for t in wrong)
-        missing = [t for t in wrong if t.match_fraction < 0.05]
+        missing = [t for t in wrong if not t.present]
         word = "missing" if len(missing) == len(wrong) else "wrong"
         return (f"{names} term{'s' if len(wrong) > 1 else ''} {word}; {pct(full.match_fraction)} of pixels match",
                 tuple(messages))

@@ -157,7 +157,8 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     for term, st, rt in zip(terms_checked, term_frames, ref_terms):
         ct = cmp.compare(st, rt, tolerance=tol, silhouette=silhouette, active_only=True, stats=False)
         lit = bool((rt.covered & (rt.brightest > tol)).any())
-        terms.append(score.term_result(term, ct, lit, credit_spec))
+        present = bool((st.covered & (st.brightest > tol)).any())
+        terms.append(score.term_result(term, ct, exercised=lit, present=present, credit=credit_spec))
     credit = score.case_credit(full, tuple(terms), credit_spec)
     status = score.status_for(credit)
     reason, messages = explain.case_reason(full, tuple(terms), status, bound_roles=student.plan.roles(),

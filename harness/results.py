@@ -33,6 +33,7 @@ class Status(enum.IntEnum):
 class TermResult:
     term: str  # ambient | diffuse | specular
     exercised: bool  # False when the scene gives this term nothing to light
+    present: bool  # the student's render lights anything with only this term on
     match_fraction: float
     credit: float
     status: Status

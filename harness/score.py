@@ -24,9 +24,10 @@ def status_for(credit: float) -> Status:
     return Status.FAIL if credit <= 0 else Status.PARTIAL
 
 
-def term_result(term: str, comparison: Comparison, exercised: bool, credit: CreditSpec) -> TermResult:
+def term_result(term: str, comparison: Comparison, *, exercised: bool, present: bool,
+                credit: CreditSpec) -> TermResult:
     c = curve(comparison.match_fraction, credit) if exercised else 1.0
-    return TermResult(term, exercised, comparison.match_fraction, c, status_for(c))
+    return TermResult(term, exercised, present, comparison.match_fraction, c, status_for(c))
 
 
 def case_credit(full: Comparison, terms: tuple[TermResult, ...], credit: CreditSpec) -> float:

@@ -32,6 +32,7 @@ Images = dict[str, dict[str, "np.ndarray"]]
 @dataclass(frozen=True)
 class Limits:
     case_timeout_s: float | None = None  # per case, from its start; None: the assignment's value
+    total_timeout_s: float = 120.0  # the whole submission, so eight slow cases cannot take minutes
     memory_mb: int = DEFAULT_MEMORY_MB  # address-space cap of the worker process
     start_timeout_s: float = 60.0  # creating the GL context
 
@@ -196,12 +197,14 @@ class Worker:
         events = []
         current: CaseStarted | None = None
         fault: tuple[str, str] | None = None
+        overall = time.monotonic() + self.limits.total_timeout_s
         deadline = time.monotonic() + timeout
         while True:
-            remaining = deadline - time.monotonic()
+            remaining = min(deadline, overall) - time.monotonic()
             if remaining <= 0 or not self._conn.poll(remaining):
                 where = f"on case {current.id}" if current else "while compiling"
-                fault = ("timeout", f"stopped after {timeout:g} s {where}: does your shader have a loop that "
+                limit = timeout if deadline <= overall else self.limits.total_timeout_s
+                fault = ("timeout", f"stopped after {limit:g} s {where}: does your shader have a loop that "
                                     "never ends, or an enormous one?")
                 break
             try:
