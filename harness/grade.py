@@ -147,7 +147,7 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
         c = cmp.compare(frame, ref, tolerance=tol, silhouette=silhouette)
         if best is None or c.matched > best[0].matched:
             best = (c, variant, ref)
-        if score.curve(c.match_fraction, credit_spec) >= score.FULL:
+        if c.matched == c.pixels:  # a perfect match cannot be beaten; anything less, try the rest
             break
     assert best is not None
     full, variant, ref_frame = best

@@ -21,7 +21,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from harness.assignment import Assignment
-    from harness.grade import CaseStarted, Event
+    from harness.grade import CaseStarted, Event, Renderer
     from harness.results import GradeResult
     from harness.submission import Submission
 
@@ -66,12 +66,12 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
 
 
 def grade_inline(assignment: Assignment, submission: Submission, *, software: bool = False,
-                 images: bool = False) -> tuple[GradeResult, Images]:
-    """No isolation: for trusted input (the references grading themselves) and debugging."""
+                 images: bool = False, renderer: Renderer | None = None) -> tuple[GradeResult, Images]:
+    """No isolation: for trusted input (the references grading themselves), tests and debugging."""
     from harness.grade import iter_grade
 
     t0 = time.perf_counter()
-    events = list(iter_grade(assignment, submission, software=software, images=images))
+    events = list(iter_grade(assignment, submission, software=software, images=images, renderer=renderer))
     return assemble(assignment, submission, events, time.perf_counter() - t0)
 
 
@@ -127,7 +127,11 @@ class Worker:
         self._ready = False
 
     def start(self) -> Worker:
-        ctx = mp.get_context("fork")
+        from harness.render import GLContext
+
+        # fork is cheap but only safe before this process has touched GL: a child forked from a
+        # process with a live EGL context hangs in the driver. Then pay for a clean interpreter.
+        ctx = mp.get_context("fork" if GLContext._instance is None else "forkserver")
         self._conn, child = ctx.Pipe()
         self._proc = ctx.Process(target=_serve, args=(child, self.software, self.limits.memory_mb), daemon=True)
         self._proc.start()

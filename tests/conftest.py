@@ -1,0 +1,74 @@
+"""The one place that creates a GL context for the tests (as moderngl's own suite does).
+
+GL tests never skip silently in CI: with CI set and no EGL, they fail loudly.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+
+from harness.assignment import Assignment, load_assignment
+from harness.errors import GLEnvironmentError
+from harness.reference import Variant, reference_sources, variants
+from harness.results import GradeResult
+from harness.submission import load_submission
+
+ROOT = Path(__file__).resolve().parent.parent
+FIXTURES = Path(__file__).resolve().parent / "fixtures"
+SUBMISSIONS = FIXTURES / "submissions"
+ASSIGNMENTS = ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse")
+
+
+@pytest.fixture(scope="session")
+def renderer():
+    from harness.grade import Renderer
+    from harness.render import GLContext
+
+    try:
+        gl = GLContext.get()
+    except GLEnvironmentError as exc:
+        if os.environ.get("CI"):
+            pytest.fail(f"CI is set but headless GL is unavailable: {exc}", pytrace=False)
+        pytest.skip(f"no headless GL here: {exc}")
+    return Renderer(gl)
+
+
+@pytest.fixture(scope="session")
+def assignments() -> dict[str, Assignment]:
+    return {name: load_assignment(name) for name in ASSIGNMENTS}
+
+
+@pytest.fixture(scope="session")
+def grade(renderer, assignments) -> Callable[..., GradeResult]:
+    """Grade a folder in this process, sharing one context and one reference cache."""
+    from harness.worker import grade_inline
+
+    def run(folder: Path | str, assignment: str = "phong") -> GradeResult:
+        a = assignments[assignment]
+        folder = Path(folder)
+        if not folder.is_absolute():
+            folder = SUBMISSIONS / folder
+        result, _ = grade_inline(a, load_submission(folder, a.spec.files), renderer=renderer)
+        return result
+
+    return run
+
+
+def write_reference(folder: Path, assignment: Assignment, variant: Variant | None = None) -> Path:
+    """The reference shaders laid out as a student submission of `assignment`."""
+    variant = variant or variants(assignment.spec)[0]
+    vs, fs = reference_sources(assignment.spec.model, variant, diffuse_only=assignment.spec.diffuse_only)
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / assignment.spec.files.vertex[0]).write_text(vs.text)
+    (folder / assignment.spec.files.fragment[0]).write_text(fs.text)
+    return folder
+
+
+def copy_submission(name: str, dest: Path) -> Path:
+    shutil.copytree(SUBMISSIONS / name, dest)
+    return dest

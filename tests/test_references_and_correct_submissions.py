@@ -1,0 +1,77 @@
+"""The references and correct student solutions get full marks; real renders on llvmpipe."""
+
+from __future__ import annotations
+
+import pytest
+
+from conftest import ASSIGNMENTS, ROOT, write_reference
+from harness.reference import variants
+from harness.results import Status
+
+
+@pytest.mark.parametrize("name", ASSIGNMENTS)
+def test_every_accepted_reference_variant_scores_full_marks(name, assignments, grade, tmp_path):
+    a = assignments[name]
+    for i, variant in enumerate(variants(a.spec)):
+        result = grade(write_reference(tmp_path / f"v{i}", a, variant), name)
+        assert result.errors == ()
+        assert result.score == 1.0, (variant.name, [(c.id, c.match_fraction, c.reason) for c in result.cases])
+        assert all(c.status is Status.PASS for c in result.cases)
+        assert len(result.cases) >= 6
+
+
+@pytest.mark.parametrize("fixture", [
+    "correct_gl120", "correct_gl110_aliases", "correct_gl150_out_vec4", "correct_gl330", "correct_gles300",
+    "correct_double_sign_flip",
+])
+def test_correct_student_solution_scores_full_marks_on_phong(fixture, grade):
+    result = grade(fixture)
+    assert result.errors == ()
+    assert result.score == 1.0, [(c.id, c.match_fraction, c.reason) for c in result.cases]
+    assert result.passed
+    for case in result.cases:
+        assert case.reason.startswith("matches the reference")
+        assert {t.term for t in case.terms} == {"ambient", "diffuse", "specular"}
+        assert all(t.status is Status.PASS for t in case.terms)
+
+
+def test_aliases_and_adapted_types_are_reported_as_bound(grade):
+    result = grade("correct_gl110_aliases")
+    bound = {b["role"]: b for b in result.bindings}
+    assert bound["lightPosition"]["name"] == "lightPos" and bound["lightPosition"]["alias"]
+    assert bound["specularColor"]["name"] == "specColor"
+    assert bound["shininess"]["name"] == "specExp" and bound["shininess"]["type"] == "int"
+    assert bound["shininess"]["adapted"]
+    assert bound["projMatrix"]["name"] == "projectionMatrix"
+
+
+def test_packed_kcoeff_and_vec3_colours_are_adapted(grade):
+    result = grade("correct_gl150_out_vec4")
+    bound = {b["role"]: b for b in result.bindings}
+    assert bound["kCoeff"]["type"] == "vec3"
+    assert bound["lightColor"]["type"] == "vec3" and bound["lightColor"]["adapted"]
+    assert result.score == 1.0
+
+
+def test_lectures_gouraud_diffuse_shader_passes_gouraud_diffuse(grade):
+    result = grade("lecture_gouraud_diffuse", "gouraud-diffuse")
+    assert result.errors == ()
+    assert result.score == 1.0, [(c.id, c.match_fraction) for c in result.cases]
+    # it declares no matrix uniforms: the identity matrices are constants in the shader
+    assert not any(b["role"].endswith("Matrix") for b in result.bindings)
+
+
+def test_template_gets_partial_credit_and_is_told_specular_is_missing(grade):
+    result = grade(ROOT / "student_template")
+    assert 0.3 < result.score < 0.8
+    assert not result.passed
+    with_highlight = [c for c in result.cases if any(t.term == "specular" and t.exercised for t in c.terms)]
+    assert with_highlight
+    for case in with_highlight:
+        assert case.status is Status.PARTIAL
+        assert case.reason.startswith("specular term missing"), case.reason
+        spec = next(t for t in case.terms if t.term == "specular")
+        assert spec.status is Status.FAIL and not spec.present
+        assert all(t.status is Status.PASS for t in case.terms if t.term != "specular")
+    unused = {w.message.split("`")[1] for w in result.warnings if "never used" in w.message}
+    assert unused == {"specularColor", "shininess", "ks"}
