@@ -34,7 +34,7 @@ class Frame:
     @cached_property
     def edge(self) -> np.ndarray:
         """(h, w) bool: pixels whose 3x3 neighbourhood is partly covered and partly not."""
-        c = np.pad(self.covered, 1, mode="constant", constant_values=False)
+        c = np.pad(self.covered, 1, mode="edge")  # the image border is not a silhouette
         h, w = self.covered.shape
         any_ = np.zeros((h, w), bool)
         all_ = np.ones((h, w), bool)

@@ -127,8 +127,8 @@ def parse_compile_log(log: str, source: ShaderSource, *, kind: str = "compile") 
     offset = leading_lines_stripped(driver_text(source))
     problems: list[SourceProblem] = []
     for raw in log.splitlines():
-        raw = raw.strip()
-        if not raw or set(raw) <= {"="} or raw in {"vertex_shader", "fragment_shader"}:
+        raw = raw.strip().lstrip(".").strip()  # Mesa ends link messages with "\n."
+        if not raw or set(raw) <= {"="} or raw in {"vertex_shader", "fragment_shader", "Program"}:
             continue
         if raw.startswith(("GLSL Compiler failed", "GLSL Linker failed")):
             continue
@@ -139,4 +139,5 @@ def parse_compile_log(log: str, source: ShaderSource, *, kind: str = "compile") 
                 break
         else:
             problems.append(SourceProblem(source.file, None, raw, kind))
+    problems = list(dict.fromkeys(problems))  # the linker repeats itself
     return problems or [SourceProblem(source.file, None, "the driver rejected this shader without a message", kind)]

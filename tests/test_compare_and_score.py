@@ -1,0 +1,84 @@
+"""compare and score are pure: synthetic frames, exact numbers."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from harness.compare import compare
+from harness.frame import Frame
+from harness.results import Status
+from harness.scene import CreditSpec
+from harness.score import case_credit, curve, status_for, term_result
+
+
+def frame(value=0.5, size=16, covered=None) -> Frame:
+    size = size if covered is None else covered.shape[0]
+    rgb = np.full((size, size, 3), value, np.float32)
+    cov = np.ones((size, size), bool) if covered is None else covered
+    rgb[~cov] = 0.0
+    return Frame(rgb, cov, cov & ~np.isfinite(rgb.sum(-1)))
+
+
+def test_identical_frames_match_fully():
+    c = compare(frame(), frame())
+    assert (c.pixels, c.matched, c.coverage_errors, c.max_abs_error) == (256, 256, 0, 0)
+
+
+def test_difference_within_tolerance_matches_and_beyond_does_not():
+    assert compare(frame(0.5), frame(0.5 + 4 / 255), tolerance=4).match_fraction == 1.0
+    c = compare(frame(0.5), frame(0.5 + 5 / 255), tolerance=4)
+    assert c.match_fraction == 0.0 and c.max_abs_error == 5
+    assert c.worst is not None and c.worst.expected == (133, 133, 133) and c.worst.actual == (128, 128, 128)
+
+
+def test_nan_pixels_are_counted_and_never_match():
+    s = frame()
+    s.rgb[2, 3] = np.nan
+    s = Frame(s.rgb, s.covered, s.covered & ~np.isfinite(s.rgb.sum(-1)))
+    c = compare(s, frame(), silhouette=False)
+    assert c.nonfinite == 1 and c.matched == 255
+
+
+def test_pixels_covered_by_one_render_only_are_coverage_errors():
+    half = np.zeros((16, 16), bool)
+    half[:, :8] = True
+    c = compare(frame(covered=half), frame(), silhouette=True)
+    assert c.pixels == 256 and c.reference_only == 128
+    assert c.coverage_errors == 128 - 16  # the column next to the edge is excused as silhouette
+    assert c.matched == 128 + 16
+
+
+def test_silhouette_allowance_absorbs_a_one_pixel_shift_only():
+    ref = np.zeros((32, 32), bool)
+    ref[8:24, 8:24] = True
+    shifted = np.roll(ref, 1, axis=1)
+    assert compare(frame(covered=shifted), frame(covered=ref)).match_fraction == 1.0
+    assert compare(frame(covered=shifted), frame(covered=ref), silhouette=False).match_fraction < 0.95
+    far = np.roll(ref, 3, axis=1)
+    assert compare(frame(covered=far), frame(covered=ref)).match_fraction < 0.9
+
+
+def test_active_only_counts_just_the_lit_pixels():
+    ref = frame(0.0)
+    ref.rgb[:4] = 1.0
+    stu = frame(0.0)
+    c = compare(stu, ref, active_only=True)
+    assert c.pixels == 64 and c.matched == 0
+
+
+@pytest.mark.parametrize("fraction, credit", [(1.0, 1.0), (0.99, 1.0), (0.895, 0.5), (0.80, 0.0), (0.5, 0.0)])
+def test_credit_curve_is_linear_between_zero_and_full(fraction, credit):
+    assert curve(fraction, CreditSpec()) == pytest.approx(credit)
+
+
+def test_case_credit_blends_full_render_and_terms():
+    spec = CreditSpec()
+    full = compare(frame(), frame())
+    good = term_result("ambient", full, exercised=True, present=True, credit=spec)
+    bad = term_result("specular", compare(frame(0.0), frame(1.0)), exercised=True, present=False, credit=spec)
+    unused = term_result("diffuse", full, exercised=False, present=False, credit=spec)
+    assert case_credit(full, (good, unused), spec) == 1.0
+    # a perfect image with a wrong term cannot get full marks: 0.5 * 1 + 0.5 * mean(1, 0)
+    assert case_credit(full, (good, bad), spec) == pytest.approx(0.75)
+    assert status_for(0.75) is Status.PARTIAL and status_for(0.0) is Status.FAIL and status_for(1.0) is Status.PASS
