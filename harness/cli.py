@@ -69,7 +69,8 @@ class _Version(argparse.Action):
     def __call__(self, parser: argparse.ArgumentParser, *_: object) -> None:
         from harness import __version__
 
-        parser.exit(message=f"shadergrade {__version__}\n")
+        sys.stdout.write(f"shadergrade {__version__}\n")
+        parser.exit()
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -176,19 +176,29 @@ def load_obj(path: Path) -> Indexed:
         raise SceneError(f"mesh file {path} does not exist")
     if path.stat().st_size > MAX_OBJ_BYTES:
         raise SceneError(f"mesh file {path} is larger than {MAX_OBJ_BYTES // 2**20} MB")
-    import trimesh  # imported here: only OBJ scenes pay for it
+    from trimesh.exchange.obj import load_obj as trimesh_load_obj  # only OBJ scenes pay for the import
 
     try:
-        tm = trimesh.load(str(path), file_type=path.suffix.lstrip(".") or "obj", force="mesh", process=False)
+        with path.open("rb") as fh:
+            parsed = trimesh_load_obj(fh, maintain_order=True)
     except Exception as exc:  # trimesh raises many types for malformed files
-        raise SceneError(f"mesh file {path} cannot be read: {exc}") from None
-    if len(tm.faces) == 0:
+        raise SceneError(f"mesh file {path} cannot be read as OBJ: {exc}") from None
+    parts = list(parsed.get("geometry", {}).values()) if "geometry" in parsed else [parsed]
+    parts = [p for p in parts if len(p.get("faces", ())) > 0]
+    if not parts:
         raise SceneError(f"mesh file {path} has no triangles")
-    verts, faces = np.asarray(tm.vertices, float), np.asarray(tm.faces, np.int64)
-    # With process=False trimesh keeps the file's vertex order and its `vn` normals, if it has any.
-    with path.open("rb") as fh:
-        has_normals = any(line.startswith(b"vn ") for line in fh)
-    normals = np.asarray(tm.vertex_normals, float) if has_normals else None
+    verts_list, faces_list, normals_list = [], [], []
+    offset = 0
+    for part in parts:
+        v = np.asarray(part["vertices"], float)
+        verts_list.append(v)
+        faces_list.append(np.asarray(part["faces"], np.int64) + offset)
+        vn = part.get("vertex_normals")
+        normals_list.append(None if vn is None or np.shape(vn) != v.shape else np.asarray(vn, float))
+        offset += len(v)
+    verts, faces = np.concatenate(verts_list), np.concatenate(faces_list)
+    has_normals = all(n is not None for n in normals_list)
+    normals = np.concatenate(normals_list) if has_normals else None  # type: ignore[arg-type]
     return verts, faces, normals
 
 

@@ -1,0 +1,135 @@
+"""The command line as a user runs it: real processes, real renders, exit codes, no tracebacks."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT, copy_submission
+
+pytestmark = pytest.mark.usefixtures("renderer")  # needs GL: fail loudly in CI without it
+
+
+def run(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "NO_COLOR": "1"}
+    proc = subprocess.run([sys.executable, "-m", "harness", *args], capture_output=True, text=True, cwd=cwd,
+                          env=env, timeout=300)
+    assert "Traceback" not in proc.stderr + proc.stdout, proc.stderr
+    return proc
+
+
+def test_grading_the_template_prints_the_table_and_exits_1(tmp_path):
+    proc = run("grade", str(ROOT / "student_template"))
+    assert proc.returncode == 1
+    out = proc.stdout
+    assert "01-sphere-front" in out and "specular term missing" in out and "total:" in out
+    assert "NOT PASSED" in out
+
+
+def test_json_result_is_versioned_and_complete(tmp_path):
+    proc = run("grade", str(ROOT / "tests/fixtures/submissions/correct_gl120"), "--json")
+    assert proc.returncode == 0
+    r = json.loads(proc.stdout)
+    assert r["schema"] == "shadergrade.grade/1"
+    assert r["score"] == 1.0 and r["passed"] is True and r["points"] == r["max_points"] == 80
+    assert r["environment"]["renderer"] and r["environment"]["mesa_version"]
+    case = r["cases"][0]
+    for key in ("id", "status", "points", "max_points", "match_fraction", "coverage_errors", "nonfinite_pixels",
+                "terms", "diagnosis", "messages", "artifacts", "worst_pixel", "rmse"):
+        assert key in case
+    assert set(case["terms"]) == {"ambient", "diffuse", "specular"} and case["status"] == "pass"
+
+
+def test_out_writes_pngs_with_relative_paths(tmp_path):
+    out = tmp_path / "out"
+    proc = run("grade", str(ROOT / "student_template"), "--out", str(out), "--json")
+    r = json.loads(proc.stdout)
+    from PIL import Image
+
+    for case in r["cases"]:
+        arts = case["artifacts"]
+        assert set(arts) == {"student", "reference", "diff", "strip"}
+        for rel in arts.values():
+            assert not Path(rel).is_absolute()
+            img = Image.open(out / rel)
+            assert img.size[1] == 256
+    assert json.loads((out / "result.json").read_text())["cases"][0]["artifacts"]
+
+
+def test_a_compile_error_is_a_graded_result_with_file_and_line():
+    proc = run("grade", str(ROOT / "tests/fixtures/submissions/compile_error_vec4_to_vec3"), "--json")
+    assert proc.returncode == 1
+    r = json.loads(proc.stdout)
+    assert r["errors"][0]["file"] == "phong.vert" and r["errors"][0]["line"] == 12
+    assert all(c["status"] == "error" and c["points"] == 0 for c in r["cases"])
+
+
+@pytest.mark.parametrize("content, expect", [
+    (b"", "is empty"),
+    (bytes(range(256)) * 40, "binary data"),
+    (b"// \xe9t\xe9\nvoid main() { gl_FragColor = vec4(1.0) }\n", None),  # latin-1 in a comment: graded
+    (b"void main() { float caf\xe9 = 1.0; }\n", "not UTF-8"),
+    (b"// x\n" * (10 * 1024 * 1024 // 5), "10.0 MB"),
+])
+def test_bad_fragment_files_get_a_clear_message(tmp_path, content, expect):
+    folder = copy_submission("correct_gl120", tmp_path / "s")
+    (folder / "phong.frag").write_bytes(content)
+    proc = run("grade", str(folder), "--json")
+    r = json.loads(proc.stdout)
+    if expect is None:  # decoded and handed to the compiler, which reports the missing semicolon
+        assert proc.returncode == 1 and r["errors"][0]["kind"] == "compile"
+        assert "not UTF-8" in r["environment"].get("notes", "")
+        return
+    assert proc.returncode == 2
+    assert r["errors"] and expect in r["errors"][0]["message"], r["errors"]
+    assert all(c["status"] == "error" for c in r["cases"])
+
+
+def test_a_missing_shader_names_the_expected_file(tmp_path):
+    folder = copy_submission("correct_gl120", tmp_path / "s")
+    (folder / "phong.frag").unlink()
+    proc = run("grade", str(folder))
+    assert proc.returncode == 2
+    assert "no fragment shader found: expected a file named phong.frag" in proc.stdout
+
+
+def test_a_nonexistent_folder_exits_2_with_a_message(tmp_path):
+    proc = run("grade", str(tmp_path / "nope"))
+    assert proc.returncode == 2 and "no such folder" in proc.stderr
+
+
+def test_a_scene_typo_exits_2_naming_file_key_and_line(tmp_path):
+    folder = tmp_path / "assignment"
+    shutil.copytree(ROOT / "cases" / "phong", folder)
+    scene = folder / "scenes" / "01-sphere-front.yaml"
+    scene.write_text(scene.read_text().replace("material:", "materail:"))
+    proc = run("grade", str(ROOT / "student_template"), "--assignment", str(folder))
+    assert proc.returncode == 2
+    assert "01-sphere-front.yaml line" in proc.stderr and "`materail`" in proc.stderr
+    assert "did you mean `material`" in proc.stderr
+
+
+def test_a_scene_with_a_wrong_type_exits_2(tmp_path):
+    folder = tmp_path / "assignment"
+    shutil.copytree(ROOT / "cases" / "phong", folder)
+    scene = folder / "scenes" / "02-sphere-offaxis-camera.yaml"
+    scene.write_text(scene.read_text().replace("shininess: 24", "shininess: [24]"))
+    proc = run("grade", str(ROOT / "student_template"), "--assignment", str(folder))
+    assert proc.returncode == 2 and "`material.shininess`" in proc.stderr
+
+
+def test_doctor_reports_the_renderer():
+    proc = run("doctor")
+    assert proc.returncode == 0
+    assert "renderer" in proc.stdout and "ok: shadergrade can render here" in proc.stdout
+
+
+def test_version_and_module_entry_point():
+    proc = run("--version")
+    assert proc.returncode == 0 and proc.stdout.startswith("shadergrade ")
