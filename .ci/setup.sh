@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Set up shadergrade on a fresh Debian/Ubuntu machine: Mesa's EGL + llvmpipe (if missing),
+# a virtual environment in .venv, and shadergrade with its test dependencies in it.
+# Safe to run again: it only installs what is missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+MESA_PACKAGES="libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1"
+
+need_mesa() {
+    command -v dpkg-query >/dev/null 2>&1 || return 1  # not Debian/Ubuntu: leave it to the user
+    for p in $MESA_PACKAGES; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || return 0
+    done
+    return 1
+}
+
+as_root() {
+    if [ "$(id -u)" = 0 ]; then "$@"; elif command -v sudo >/dev/null 2>&1; then sudo "$@"; else
+        echo "setup: need root to run: $*" >&2; exit 3; fi
+}
+
+if need_mesa; then
+    echo "setup: installing Mesa EGL and llvmpipe ($MESA_PACKAGES)"
+    as_root apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $MESA_PACKAGES >/dev/null
+fi
+
+PYTHON=${PYTHON:-python3}
+if ! "$PYTHON" -c 'import sys; assert sys.version_info >= (3, 11)' 2>/dev/null; then
+    echo "setup: shadergrade needs Python 3.11 or newer (found: $("$PYTHON" --version 2>&1))" >&2
+    exit 3
+fi
+if [ ! -x .venv/bin/python ]; then
+    if ! "$PYTHON" -m venv .venv 2>/dev/null; then
+        rm -rf .venv
+        echo "setup: installing python3-venv"
+        as_root apt-get update -qq
+        as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3-venv >/dev/null
+        "$PYTHON" -m venv .venv
+    fi
+fi
+.venv/bin/python -m pip install -q --upgrade pip >/dev/null
+.venv/bin/python -m pip install -q -e ".[test]"
+echo "setup: ready ($(.venv/bin/shadergrade --version))"
