@@ -21,22 +21,20 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
     """Grade one submission folder; print the table (or JSON); write PNGs into `out`."""
     from harness.worker import Worker, grade_inline
 
-    # Start the isolated worker first: its GL start-up overlaps with parsing the YAML.
-    worker = Worker(software=software).start() if isolate else None
-    from harness.assignment import load_assignment
-    from harness.report import json_report, terminal
-    from harness.submission import load_submission
+    # The worker is forked first and reads the YAML itself: this process stays light, and the
+    # imports, the EGL start-up and the parsing all happen once, on the worker's side.
+    if isolate:
+        with Worker(software=software).start() as worker:
+            result, images = worker.grade_paths(assignment, submission, images=out is not None)
+    else:
+        from harness.assignment import load_assignment
+        from harness.submission import load_submission
 
-    try:
         spec = load_assignment(assignment)
-        sub = load_submission(submission, spec.spec.files)
-        if worker is not None:
-            result, images = worker.grade(spec, sub, images=out is not None)
-        else:
-            result, images = grade_inline(spec, sub, software=software, images=out is not None)
-    finally:
-        if worker is not None:
-            worker.close()
+        result, images = grade_inline(spec, load_submission(submission, spec.spec.files), software=software,
+                                      images=out is not None)
+    from harness.report import json_report, terminal
+
     if any(c.error_kind == "environment" for c in result.cases):
         raise GLEnvironmentError(f"cannot render: {result.cases[0].reason}",
                                  hint="run `shadergrade doctor` to see what is missing")

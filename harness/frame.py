@@ -10,7 +10,8 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Frame:
-    rgb: np.ndarray  # (h, w, 3) float32 as the shader wrote it (not clamped); row 0 is the top
+    rgb: np.ndarray | None  # (h, w, 3) float32 as the shader wrote it (not clamped), row 0 at the top;
+    # None for a frame known only in 8-bit units (the reference cache)
     covered: np.ndarray  # (h, w) bool: some fragment passed the depth test
     nonfinite: np.ndarray  # (h, w) bool: a covered pixel holding NaN or Inf
 
@@ -20,6 +21,7 @@ class Frame:
 
         Channel-first so that per-channel work runs on contiguous memory.
         """
+        assert self.rgb is not None  # a frame from 8-bit planes has them cached from the start
         x = np.moveaxis(self.rgb, -1, 0) * 255.0 + 0.5  # round to nearest, as GL converts to UNORM
         np.clip(x, 0.0, 255.0, out=x)
         x[np.isnan(x)] = 0.0
@@ -31,19 +33,12 @@ class Frame:
         p = self.planes
         return np.maximum(np.maximum(p[0], p[1]), p[2])
 
-    @cached_property
-    def edge(self) -> np.ndarray:
-        """(h, w) bool: pixels whose 3x3 neighbourhood is partly covered and partly not."""
-        c = np.pad(self.covered, 1, mode="edge")  # the image border is not a silhouette
-        h, w = self.covered.shape
-        any_ = np.zeros((h, w), bool)
-        all_ = np.ones((h, w), bool)
-        for dy in range(3):
-            for dx in range(3):
-                s = c[dy:dy + h, dx:dx + w]
-                any_ |= s
-                all_ &= s
-        return any_ & ~all_
+    @classmethod
+    def from_planes(cls, planes: np.ndarray, covered: np.ndarray, nonfinite: np.ndarray) -> Frame:
+        """A frame known only in 8-bit units (from the reference cache)."""
+        frame = cls(None, covered, nonfinite)
+        frame.__dict__["planes"] = planes
+        return frame
 
     def to_u8(self) -> np.ndarray:
         """(h, w, 3) uint8 for pictures; NaN/Inf shown as magenta."""

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from harness import compare as cmp
-from harness import explain, reference, score
+from harness import explain, reference, refcache, score
 from harness.assignment import Assignment
 from harness.contract import BindingPlan, lossy_int_warning, plan_bindings, zero_terms
 from harness.frame import Frame
@@ -91,6 +91,12 @@ class Renderer:
         spec = assignment.spec
         base = (spec.model, spec.diffuse_only, variant, scene.model_dump_json())
         todo = [t for t in terms if base + (t,) not in self.frames]
+        disk = {t: self._disk_key(assignment, scene, variant, t) for t in todo}
+        for t in list(todo):
+            cached = refcache.load(disk[t])
+            if cached is not None:
+                self.frames[base + (t,)] = cached
+                todo.remove(t)
         if todo:
             ref = self.reference(assignment, variant)
             values = scene.uniform_values()
@@ -98,7 +104,22 @@ class Renderer:
             for t, frame in zip(todo, self.gl.render_passes(ref.program, ref.plan, self.mesh(scene), passes,
                                                             scene.size, scene.background)):
                 self.frames[base + (t,)] = frame
+                refcache.store(disk[t], frame)
         return [self.frames[base + (t,)] for t in terms]
+
+    def _disk_key(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
+                  term: str | None) -> str:
+        spec = assignment.spec
+        vs, fs = reference.reference_sources(spec.model, variant, diffuse_only=spec.diffuse_only)
+        mesh_file = ""
+        if scene.mesh.file:
+            p = (scene.base_dir / scene.mesh.file).resolve()
+            st = p.stat() if p.exists() else None
+            mesh_file = f"{p}:{st.st_size}:{st.st_mtime_ns}" if st else str(p)
+        env = self.gl.environment()
+        return refcache.key(vs.text, fs.text, scene.model_dump_json(exclude={"base_dir", "title", "notes", "points",
+                                                                             "hidden", "tolerance"}),
+                            mesh_file, str(term), env["renderer"], env["gl_version"])
 
 
 def bind(gl: GLContext, vs: ShaderSource, fs: ShaderSource,

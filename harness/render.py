@@ -60,6 +60,7 @@ class GLContext:
                 hint="install Mesa's EGL and llvmpipe (Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 "
                      "libgl1-mesa-dri), then run `shadergrade doctor`") from None
         self.software = software
+        self._environment: dict[str, str] | None = None
         self._buffers: dict[int, tuple[Any, Any, Mesh]] = {}
         self._fbos: dict[tuple[int, int], Any] = {}
 
@@ -70,6 +71,11 @@ class GLContext:
         return cls._instance
 
     def environment(self) -> dict[str, str]:
+        if self._environment is None:
+            self._environment = self._read_environment()
+        return dict(self._environment)
+
+    def _read_environment(self) -> dict[str, str]:
         info = self.ctx.info
         version = str(info.get("GL_VERSION", ""))
         mesa = re.search(r"Mesa (\S+)", version)

@@ -10,10 +10,13 @@ validation. A worker serves many grades in a row (batch), keeping its reference-
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 import resource
+import sys
 import time
 import traceback
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 # Kept light on purpose: the worker is forked before the heavy modules load (see the docstring).
@@ -98,11 +101,24 @@ def _serve(conn: Any, software: bool, memory_mb: int) -> None:
         try:
             job = conn.recv()
         except (EOFError, OSError):
-            return
+            job = None
         if job is None:
-            return
-        assignment, submission, images = job
+            conn.close()
+            os._exit(0)  # skip interpreter and driver teardown: nothing is left to flush
+        kind, assignment, submission, images = job
         try:
+            if kind == "paths":  # load here, so the parent need not wait for pydantic and YAML
+                from harness.assignment import load_assignment
+                from harness.errors import HarnessError
+                from harness.submission import load_submission
+
+                try:
+                    assignment = load_assignment(assignment)
+                    submission = load_submission(submission, assignment.spec.files)
+                except HarnessError as exc:
+                    conn.send(("input_error", exc))
+                    continue
+                conn.send(("loaded", assignment, submission))
             for event in iter_grade(assignment, submission, images=images, renderer=renderer):
                 conn.send(event)
             conn.send(("end",))
@@ -127,11 +143,12 @@ class Worker:
         self._ready = False
 
     def start(self) -> Worker:
-        from harness.render import GLContext
-
         # fork is cheap but only safe before this process has touched GL: a child forked from a
         # process with a live EGL context hangs in the driver. Then pay for a clean interpreter.
-        ctx = mp.get_context("fork" if GLContext._instance is None else "forkserver")
+        # (Checked through sys.modules: importing the renderer here would delay the fork.)
+        render = sys.modules.get("harness.render")
+        has_gl = render is not None and render.GLContext._instance is not None
+        ctx = mp.get_context("forkserver" if has_gl else "fork")
         self._conn, child = ctx.Pipe()
         self._proc = ctx.Process(target=_serve, args=(child, self.software, self.limits.memory_mb), daemon=True)
         self._proc.start()
@@ -177,7 +194,7 @@ class Worker:
             try:
                 self._conn.send(None)
                 self._proc.join(2)
-            except (OSError, BrokenPipeError):
+            except OSError:
                 pass
         self._kill()
 
@@ -189,15 +206,44 @@ class Worker:
 
     def grade(self, assignment: Assignment, submission: Submission, *,
               images: bool = False) -> tuple[GradeResult, Images]:
+        return self._grade(("objects", assignment, submission, images))
+
+    def grade_paths(self, assignment: str | Path | None, submission: Path, *,
+                    images: bool = False) -> tuple[GradeResult, Images]:
+        """Let the worker read the assignment and the submission too: the quickest single grade.
+
+        Input errors (bad YAML, no such folder) are raised here, as `load_assignment` would.
+        """
+        return self._grade(("paths", assignment, submission, images))
+
+    def _grade(self, job: tuple[Any, ...]) -> tuple[GradeResult, Images]:
         from harness.grade import CaseDone, CaseStarted, error_case
 
         t0 = time.perf_counter()
-        timeout = self.limits.case_timeout_s or assignment.spec.case_timeout_s
         if not self._await_ready():
+            _, assignment, submission, _ = job
+            if job[0] == "paths":
+                from harness.assignment import load_assignment
+                from harness.submission import load_submission
+
+                assignment = load_assignment(assignment)
+                submission = load_submission(submission, assignment.spec.files)
             events: list[Event] = [CaseDone(i, error_case(s, "environment", f"GL unavailable: {self.start_error}"),
                                             None) for i, s in enumerate(assignment.scenes)]
             return assemble(assignment, submission, events, time.perf_counter() - t0)
-        self._conn.send((assignment, submission, images))
+        self._conn.send(job)
+        _, assignment, submission, _ = job
+        if job[0] == "paths":
+            reply = self._conn.recv() if self._conn.poll(self.limits.start_timeout_s) else ("fault",)
+            if reply[0] == "input_error":
+                raise reply[1]
+            if reply[0] != "loaded":
+                self._kill()
+                from harness.errors import GLEnvironmentError
+
+                raise GLEnvironmentError("the grading process stopped while reading the assignment")
+            _, assignment, submission = reply
+        timeout = self.limits.case_timeout_s or assignment.spec.case_timeout_s
         events = []
         current: CaseStarted | None = None
         fault: tuple[str, str] | None = None

@@ -1,0 +1,64 @@
+"""One full grade vs the floor, measured alternately in one run (design §10).
+
+floor: a bare Python process that imports moderngl, creates the EGL context and draws once.
+grade: `python -m harness grade <correct submission> --json` on the default `phong` assignment,
+       term checks included, with the worker isolation the product uses.
+
+Prints the medians and their ratio; the target is a ratio of at most 2.5. Run it as
+    .venv/bin/python benchmarks/grade_one.py [--rounds 10]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SUBMISSION = ROOT / "tests" / "fixtures" / "submissions" / "correct_gl120"
+
+FLOOR = """
+import moderngl, numpy as np
+ctx = moderngl.create_standalone_context(backend="egl")
+prog = ctx.program(vertex_shader="#version 330\\nin vec2 p; void main() { gl_Position = vec4(p, 0.0, 1.0); }",
+                   fragment_shader="#version 330\\nout vec4 c; void main() { c = vec4(1.0); }")
+vbo = ctx.buffer(np.array([-1, -1, 1, -1, 0, 1], dtype="f4").tobytes())
+vao = ctx.vertex_array(prog, [(vbo, "2f", "p")])
+fbo = ctx.simple_framebuffer((256, 256))
+fbo.use()
+vao.render()
+fbo.read()
+"""
+
+
+def timed(cmd: list[str]) -> float:
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, cwd=ROOT)
+    elapsed = time.perf_counter() - t0
+    if proc.returncode not in (0,):
+        sys.exit(f"command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stderr.decode()}")
+    return elapsed
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rounds", type=int, default=10)
+    args = ap.parse_args()
+    floor_cmd = [sys.executable, "-c", FLOOR]
+    grade_cmd = [sys.executable, "-m", "harness", "grade", str(SUBMISSION), "--json"]
+    timed(floor_cmd), timed(grade_cmd)  # warm the OS caches and Mesa's shader cache for both
+    floors, grades = [], []
+    for _ in range(args.rounds):
+        floors.append(timed(floor_cmd))
+        grades.append(timed(grade_cmd))
+    f, g = statistics.median(floors), statistics.median(grades)
+    print(f"floor (python + moderngl + EGL context + one draw): median {f * 1000:.0f} ms over {args.rounds}")
+    print(f"grade (phong, 8 scenes, term checks, isolated):     median {g * 1000:.0f} ms over {args.rounds}")
+    print(f"ratio grade/floor: {g / f:.2f}  (target <= 2.5)")
+
+
+if __name__ == "__main__":
+    main()
