@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from harness import yamlfile
 from harness.errors import SceneError
 from harness.resources import data_dir, shipped_assignments
 from harness.scene import AssignmentSpec, SceneSpec, ToleranceSpec
@@ -51,6 +50,8 @@ def resolve(name_or_path: str | Path | None) -> Path:
 
 
 def load_scene(path: Path) -> SceneSpec:
+    from harness import yamlfile  # YAML and pydantic only when validating (a cache miss)
+
     data, lines = yamlfile.read_yaml(path)
     if isinstance(data, dict):
         data.setdefault("id", path.stem)
@@ -59,7 +60,21 @@ def load_scene(path: Path) -> SceneSpec:
 
 
 def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
+    """Load and validate an assignment, from the cache when none of its files changed."""
     path = resolve(name_or_path)
+    key = _cache_key(path)
+    cached = _cache_load(key) if key else None
+    if cached is not None:
+        return cached
+    assignment = _validate_assignment(path)
+    if key:
+        _cache_store(key, assignment)
+    return assignment
+
+
+def _validate_assignment(path: Path) -> Assignment:
+    from harness import yamlfile
+
     spec = yamlfile.load(AssignmentSpec, path)
     folder = path.parent
     patterns = [spec.scenes] if isinstance(spec.scenes, str) else spec.scenes
@@ -76,3 +91,62 @@ def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
             raise SceneError(f"{p}: `id`: `{scene.id}` is already used by {seen[scene.id]}; scene ids must be unique")
         seen[scene.id] = p
     return Assignment(spec, scenes, folder)
+
+
+# -- the cache of validated assignments ------------------------------------------------------------
+# Validating needs pydantic, whose import costs more than a whole grade's rendering. The cache is
+# keyed by the path, size and modification time of every file the assignment reads (YAML and
+# meshes) and by the shadergrade source, so an edit anywhere means a fresh validation.
+
+
+def _cache_key(path: Path) -> str | None:
+    import hashlib
+    import re
+
+    try:
+        files = [path, *sorted(path.parent.rglob("*.yaml")), *sorted(path.parent.rglob("*.obj"))]
+        text = path.read_text(encoding="utf-8", errors="replace")
+        for pattern in re.findall(r"\.\./[\w./*-]+", text):  # scenes shared from another assignment
+            files += sorted((path.parent / pattern).parent.glob(Path(pattern).name))
+        stamp = [f"{f.resolve()}:{f.stat().st_size}:{f.stat().st_mtime_ns}" for f in files]
+        code = Path(__file__).parent
+        stamp += [f"{m.name}:{m.stat().st_mtime_ns}" for m in sorted(code.glob("*.py"))]
+    except OSError:
+        return None
+    return hashlib.sha256("\n".join(stamp).encode()).hexdigest()[:40]
+
+
+def _cache_load(key: str) -> Assignment | None:
+    import pickle
+
+    from harness.refcache import cache_dir
+
+    d = cache_dir("assignments")
+    if d is None:
+        return None
+    try:
+        with (d / f"{key}.pickle").open("rb") as fh:
+            loaded = pickle.load(fh)
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError):
+        return None
+    return loaded if isinstance(loaded, Assignment) else None
+
+
+def _cache_store(key: str, assignment: Assignment) -> None:
+    import os
+    import pickle
+    import tempfile
+
+    from harness.refcache import cache_dir
+
+    target = cache_dir("assignments")
+    if target is None:
+        return
+    try:
+        target.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=target, suffix=".tmp")
+        with os.fdopen(fd, "wb") as fh:
+            pickle.dump(assignment, fh)
+        os.replace(tmp, target / f"{key}.pickle")
+    except OSError:
+        pass

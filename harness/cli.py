@@ -11,7 +11,7 @@ import os
 import sys
 from pathlib import Path
 
-from harness.errors import GLEnvironmentError, HarnessError
+from harness.errors import HarnessError
 
 EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV, EXIT_INTERNAL = 0, 1, 2, 3, 4
 
@@ -21,23 +21,23 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
     """Grade one submission folder; print the table (or JSON); write PNGs into `out`."""
     from harness.worker import Worker, grade_inline
 
-    # The worker is forked first and reads the YAML itself: this process stays light, and the
-    # imports, the EGL start-up and the parsing all happen once, on the worker's side.
-    if isolate:
-        with Worker(software=software).start() as worker:
-            result, images = worker.grade_paths(assignment, submission, images=out is not None)
-    else:
+    # Fork the render server first: its imports and EGL start-up overlap with parsing the YAML here.
+    worker = Worker(software=software).start() if isolate else None
+    try:
         from harness.assignment import load_assignment
         from harness.submission import load_submission
 
         spec = load_assignment(assignment)
-        result, images = grade_inline(spec, load_submission(submission, spec.spec.files), software=software,
-                                      images=out is not None)
+        sub = load_submission(submission, spec.spec.files)
+        if worker is not None:
+            result, images = worker.grade(spec, sub, images=out is not None)
+        else:
+            result, images = grade_inline(spec, sub, software=software, images=out is not None)
+    finally:
+        if worker is not None:
+            worker.close()
     from harness.report import json_report, terminal
 
-    if any(c.error_kind == "environment" for c in result.cases):
-        raise GLEnvironmentError(f"cannot render: {result.cases[0].reason}",
-                                 hint="run `shadergrade doctor` to see what is missing")
     if out is not None:
         from harness.report.artifacts import write_artifacts
 
@@ -90,6 +90,18 @@ def _parser() -> argparse.ArgumentParser:
     d = sub.add_parser("doctor", help="check that headless OpenGL works here")
     d.add_argument("--software", action="store_true")
     return p
+
+
+def run(argv: list[str] | None = None) -> int:
+    """The console script: main(), then a quick exit.
+
+    Everything is written and flushed by then; skipping the interpreter's teardown of numpy and
+    friends saves a noticeable part of a grade that takes a third of a second.
+    """
+    code = main(argv)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,4 +1,4 @@
-"""What a render produces, as plain arrays (no GL)."""
+"""What goes into a render (a Mesh) and what comes out (a Frame), as plain arrays: no GL."""
 
 from __future__ import annotations
 
@@ -6,6 +6,17 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
+
+
+@dataclass(frozen=True, eq=False)
+class Mesh:
+    positions: np.ndarray  # (n, 4) float32, w = 1, three vertices per triangle
+    normals: np.ndarray  # (n, 3) float32, unit length
+    key: str = ""  # identifies the mesh across processes (GPU buffers are cached by it)
+
+    @property
+    def triangles(self) -> int:
+        return len(self.positions) // 3
 
 
 @dataclass(frozen=True)

@@ -1,8 +1,12 @@
-"""Grade one submission against one assignment, in the process that owns the GL context.
+"""Grade one submission against one assignment.
 
-`iter_grade` yields events as work finishes, so the isolating parent (worker.py) keeps every case
-already graded even if the driver later hangs or dies. Reference renders are cached per process:
-a batch worker renders each (scene, variant, term) once for the whole class.
+`iter_grade` yields events as cases finish, so a caller keeps every case already graded even if
+the driver later hangs or dies. The GL side is either the local context (tests, trusted code) or
+a render server (renderserver.py) that runs the student's shaders in a child process; then all
+renders are queued first and each case is compared while the next one renders.
+
+Reference renders are cached in memory for the life of the Renderer (a batch renders each
+scene, variant and term once for the whole class) and on disk (refcache.py).
 """
 
 from __future__ import annotations
@@ -11,6 +15,7 @@ import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -18,10 +23,11 @@ from harness import compare as cmp
 from harness import explain, reference, refcache, score
 from harness.assignment import Assignment
 from harness.contract import BindingPlan, lossy_int_warning, plan_bindings, zero_terms
-from harness.frame import Frame
+from harness.frame import Frame, Mesh
 from harness.glsl import ShaderSource, SourceProblem, declared_uniforms
-from harness.mesh import Mesh, build_mesh
-from harness.render import GLContext, Program
+from harness.mesh import build_mesh
+from harness.render import Done, GLContext, Program
+from harness.renderserver import RenderFault, Ticket
 from harness.results import CaseResult, Status, TermResult
 from harness.scene import SceneSpec
 from harness.submission import Submission
@@ -61,15 +67,17 @@ class _Bound:
 
 @dataclass
 class Renderer:
-    """Per-process cache of meshes, reference programs and reference frames."""
+    """Meshes, reference programs and reference frames, cached for as long as it lives."""
 
-    gl: GLContext
+    gl: GLContext | Any  # GLContext, or renderserver.RemoteGL with the same calls
     meshes: dict[tuple[str, str], Mesh] = field(default_factory=dict)
     programs: dict[tuple[object, ...], _Bound] = field(default_factory=dict)
     frames: dict[tuple[object, ...], Frame] = field(default_factory=dict)
+    pending: dict[tuple[object, ...], tuple[Ticket | Done, int]] = field(default_factory=dict)
+    _disk_bases: dict[tuple[object, ...], str] = field(default_factory=dict)
 
     def mesh(self, scene: SceneSpec) -> Mesh:
-        key = (scene.mesh.model_dump_json(), str(scene.base_dir))
+        key = (repr(scene.mesh), str(scene.base_dir))
         if key not in self.meshes:
             self.meshes[key] = build_mesh(scene.mesh, scene.base_dir)
         return self.meshes[key]
@@ -77,49 +85,73 @@ class Renderer:
     def reference(self, assignment: Assignment, variant: reference.Variant) -> _Bound:
         spec = assignment.spec
         key = (spec.model, spec.diffuse_only, variant)
-        if key not in self.programs:
+        bound = self.programs.get(key)
+        if bound is None or bound.program.generation != self.gl.generation:  # a restarted server
             vs, fs = reference.reference_sources(spec.model, variant, diffuse_only=spec.diffuse_only)
             bound = bind(self.gl, vs, fs, {})
             if isinstance(bound, list) or not bound.plan.ok:
                 raise RuntimeError(f"the reference shader does not build: {bound}")  # a bug of ours
             self.programs[key] = bound
-        return self.programs[key]
+        return bound
 
-    def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
-                         terms: tuple[str | None, ...]) -> list[Frame]:
-        """The reference's full render (term None) and term renders, cached per process."""
+    def _key(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
+             term: str | None) -> tuple[object, ...]:
         spec = assignment.spec
-        base = (spec.model, spec.diffuse_only, variant, scene.model_dump_json())
-        todo = [t for t in terms if base + (t,) not in self.frames]
-        disk = {t: self._disk_key(assignment, scene, variant, t) for t in todo}
-        for t in list(todo):
-            cached = refcache.load(disk[t])
+        return (spec.model, spec.diffuse_only, variant, scene.render_key, str(scene.base_dir), term)
+
+    def prefetch(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
+                 terms: tuple[str | None, ...]) -> None:
+        """Start the reference renders that neither memory nor disk holds (one request for all)."""
+        todo = []
+        for t in terms:
+            key = self._key(assignment, scene, variant, t)
+            if key in self.frames or key in self.pending:
+                continue
+            cached = refcache.load(self._disk_key(assignment, scene, variant, t))
             if cached is not None:
-                self.frames[base + (t,)] = cached
-                todo.remove(t)
+                self.frames[key] = cached
+            else:
+                todo.append(t)
         if todo:
             ref = self.reference(assignment, variant)
             values = scene.uniform_values()
             passes = [values if t is None else zero_terms(values, t) for t in todo]
-            for t, frame in zip(todo, self.gl.render_passes(ref.program, ref.plan, self.mesh(scene), passes,
-                                                            scene.size, scene.background)):
-                self.frames[base + (t,)] = frame
-                refcache.store(disk[t], frame)
-        return [self.frames[base + (t,)] for t in terms]
+            ticket = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), passes, scene.size,
+                                           scene.background)
+            for i, t in enumerate(todo):
+                self.pending[self._key(assignment, scene, variant, t)] = (ticket, i)
+
+    def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
+                         terms: tuple[str | None, ...]) -> list[Frame]:
+        """The reference's full render (term None) and term renders."""
+        self.prefetch(assignment, scene, variant, terms)
+        out = []
+        for t in terms:
+            key = self._key(assignment, scene, variant, t)
+            if key not in self.frames:
+                ticket, i = self.pending.pop(key)
+                frames = ticket.result()
+                self.frames[key] = frames[i]
+                refcache.store(self._disk_key(assignment, scene, variant, t), frames[i])
+            out.append(self.frames[key])
+        return out
 
     def _disk_key(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
                   term: str | None) -> str:
         spec = assignment.spec
-        vs, fs = reference.reference_sources(spec.model, variant, diffuse_only=spec.diffuse_only)
-        mesh_file = ""
-        if scene.mesh.file:
-            p = (scene.base_dir / scene.mesh.file).resolve()
-            st = p.stat() if p.exists() else None
-            mesh_file = f"{p}:{st.st_size}:{st.st_mtime_ns}" if st else str(p)
-        env = self.gl.environment()
-        return refcache.key(vs.text, fs.text, scene.model_dump_json(exclude={"base_dir", "title", "notes", "points",
-                                                                             "hidden", "tolerance"}),
-                            mesh_file, str(term), env["renderer"], env["gl_version"])
+        base_key = (spec.model, spec.diffuse_only, variant, scene)
+        base = self._disk_bases.get(base_key)
+        if base is None:
+            vs, fs = reference.reference_sources(spec.model, variant, diffuse_only=spec.diffuse_only)
+            mesh_file = ""
+            if scene.mesh.file:
+                p = (scene.base_dir / scene.mesh.file).resolve()
+                st = p.stat() if p.exists() else None
+                mesh_file = f"{p}:{st.st_size}:{st.st_mtime_ns}" if st else str(p)
+            env = self.gl.environment()
+            base = refcache.key(vs.text, fs.text, scene.render_key, mesh_file, env["renderer"], env["gl_version"])
+            self._disk_bases[base_key] = base
+        return f"{base}-{term or 'full'}"
 
 
 def bind(gl: GLContext, vs: ShaderSource, fs: ShaderSource,
@@ -148,18 +180,26 @@ def _variants_for(assignment: Assignment, scene: SceneSpec) -> list[reference.Va
     return out
 
 
-def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound, *,
+def _term_checks(assignment: Assignment, scene: SceneSpec) -> tuple[str, ...]:
+    spec = assignment.spec
+    return spec.terms if assignment.term_checks(scene) and len(spec.terms) > 1 else ()
+
+
+def submit_student(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound) -> Ticket | Done:
+    """Queue the student's full render and its term renders for one scene (one request)."""
+    values = scene.uniform_values()
+    passes = [values] + [zero_terms(values, t) for t in _term_checks(assignment, scene)]
+    return r.gl.submit_passes(student.program, student.plan, r.mesh(scene), passes, scene.size, scene.background)
+
+
+def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound, rendered: Ticket | Done, *,
                images: bool) -> tuple[CaseResult, dict[str, np.ndarray] | None]:
     t0 = time.perf_counter()
     tol = assignment.tolerance(scene).abs
     credit_spec = assignment.spec.credit
     silhouette = assignment.spec.silhouette_allowance
-    values = scene.uniform_values()
-    mesh = r.mesh(scene)
-    terms_checked = assignment.spec.terms if assignment.term_checks(scene) and len(assignment.spec.terms) > 1 else ()
-    passes = [values] + [zero_terms(values, t) for t in terms_checked]
-    frame, *term_frames = r.gl.render_passes(student.program, student.plan, mesh, passes, scene.size,
-                                             scene.background)
+    terms_checked = _term_checks(assignment, scene)
+    frame, *term_frames = rendered.result()
 
     best: tuple[cmp.Comparison, reference.Variant, Frame] | None = None
     for k, variant in enumerate(_variants_for(assignment, scene)):
@@ -223,7 +263,12 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             yield CaseDone(i, error_case(scene, "input", _first_problem(problems)), None)
         return
     assert submission.vertex and submission.fragment
-    bound = bind(r.gl, submission.vertex, submission.fragment, assignment.spec.aliases)
+    try:
+        bound = bind(r.gl, submission.vertex, submission.fragment, assignment.spec.aliases)
+    except RenderFault as fault:
+        yield Header((), (), (), env)
+        yield from _fault_cases(scenes, 0, fault)
+        return
     if isinstance(bound, list):
         kind = "link" if all(p.kind == "link" for p in bound) else "compile"
         yield Header(tuple(bound), (), (), env)
@@ -246,13 +291,39 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             yield CaseDone(i, error_case(scene, "contract", f"contract error: {_first_problem(plan.problems)}"),
                            None)
         return
+    done = 0
     try:
+        # Queue everything first, so a render server renders scene k+1 while we compare scene k.
+        # Each student render is followed by its reference: if the driver dies on scene k, the
+        # scenes before it have everything they need.
+        tickets = []
+        for scene in scenes:
+            tickets.append(submit_student(r, assignment, scene, bound))
+            r.prefetch(assignment, scene, _variants_for(assignment, scene)[0], (None, *_term_checks(assignment, scene)))
         for i, scene in enumerate(scenes):
             yield CaseStarted(i, scene.id)
-            result, pictures = grade_case(r, assignment, scene, bound, images=images)
+            result, pictures = grade_case(r, assignment, scene, bound, tickets[i], images=images)
             yield CaseDone(i, result, pictures)
+            done = i + 1
+    except RenderFault as fault:
+        yield from _fault_cases(scenes, done, fault)
+        return
     finally:
         r.gl.release(bound.program)
+
+
+def _fault_cases(scenes: tuple[SceneSpec, ...], done: int, fault: RenderFault) -> Iterator[Event]:
+    """Error results for the cases a hung or crashed render server did not finish."""
+    where = f" on case {scenes[done].id}" if done < len(scenes) else ""
+    if fault.kind == "timeout":
+        message = f"{fault.message}{where}: does your shader have a loop that never ends, or an enormous one?"
+    else:
+        message = f"{fault.message}{where} while running your shader"
+    for i in range(done, len(scenes)):
+        if i == done:
+            yield CaseDone(i, error_case(scenes[i], fault.kind, message), None)
+        else:
+            yield CaseDone(i, error_case(scenes[i], fault.kind, f"not graded: {message}"), None)
 
 
 def submission_label(path: Path) -> str:

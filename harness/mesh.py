@@ -7,25 +7,16 @@ normals or get the average of the adjacent face normals, as the lecture describe
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import hashlib
 from pathlib import Path
 
 import numpy as np
 
 from harness.errors import SceneError
+from harness.frame import Mesh
 from harness.scene import MeshSpec
 
 MAX_OBJ_BYTES = 32 * 1024 * 1024
-
-
-@dataclass(frozen=True)
-class Mesh:
-    positions: np.ndarray  # (n, 4) float32, w = 1, three vertices per triangle
-    normals: np.ndarray  # (n, 3) float32, unit length
-
-    @property
-    def triangles(self) -> int:
-        return len(self.positions) // 3
 
 
 Indexed = tuple[np.ndarray, np.ndarray, np.ndarray | None]  # vertices, faces, normals (or None)
@@ -236,4 +227,6 @@ def build_mesh(spec: MeshSpec, base_dir: Path = Path(".")) -> Mesh:
     pos = np.concatenate([tri.reshape(-1, 3), np.ones((tri.shape[0] * 3, 1))], axis=1)
     vn = vn.reshape(-1, 3)
     vn = vn / np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
-    return Mesh(pos.astype("f4"), vn.astype("f4"))
+    pos, vn = pos.astype("f4"), vn.astype("f4")
+    key = hashlib.sha1(pos.tobytes() + vn.tobytes()).hexdigest()
+    return Mesh(pos, vn, key)

@@ -17,17 +17,16 @@ import numpy as np
 
 from harness.frame import Frame
 
-_VERSION = "1"
+_VERSION = "2"
 
 
-def cache_dir() -> Path | None:
+def cache_dir(kind: str = "references") -> Path | None:
+    """Where shadergrade keeps `kind` (references, assignments); None when caching is off."""
     where = os.environ.get("SHADERGRADE_CACHE", "")
     if where.lower() in ("off", "0", "no", "false"):
         return None
-    if where:
-        return Path(where)
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "shadergrade" / "references"
+    root = Path(where) if where else Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "shadergrade"
+    return root / kind
 
 
 def key(*parts: str) -> str:
@@ -42,23 +41,32 @@ def load(k: str) -> Frame | None:
     if d is None:
         return None
     try:
-        with np.load(d / f"{k}.npz") as z:
-            planes = z["planes"].astype(np.int16)
-            covered, nonfinite = z["covered"], z["nonfinite"]
-    except (OSError, KeyError, ValueError):
+        raw = np.fromfile(d / f"{k}.frame", dtype=np.uint8)
+        h, w = int(raw[:4].view(np.uint32)[0]), int(raw[4:8].view(np.uint32)[0])
+        body = raw[8:]
+        if body.size != 5 * h * w:
+            return None
+        planes = body[: 3 * h * w].reshape(3, h, w).astype(np.int16)
+        covered = body[3 * h * w: 4 * h * w].reshape(h, w).astype(bool)
+        nonfinite = body[4 * h * w:].reshape(h, w).astype(bool)
+    except (OSError, ValueError, IndexError):
         return None
     return Frame.from_planes(planes, covered, nonfinite)
 
 
 def store(k: str, frame: Frame) -> None:
+    """Raw bytes (a size header, the 8-bit planes, coverage, NaN mask): reading it back is one read."""
     d = cache_dir()
     if d is None:
         return
+    h, w = frame.covered.shape
+    data = b"".join((np.array([h, w], np.uint32).tobytes(), frame.planes.astype(np.uint8).tobytes(),
+                     frame.covered.astype(np.uint8).tobytes(), frame.nonfinite.astype(np.uint8).tobytes()))
     try:
         d.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=d, suffix=".tmp")
         with os.fdopen(fd, "wb") as fh:
-            np.savez(fh, planes=frame.planes.astype(np.uint8), covered=frame.covered, nonfinite=frame.nonfinite)
-        os.replace(tmp, d / f"{k}.npz")  # atomic: parallel workers never read half a file
+            fh.write(data)
+        os.replace(tmp, d / f"{k}.frame")  # atomic: parallel workers never read half a file
     except OSError:
         pass  # a read-only home is no reason to fail a grade

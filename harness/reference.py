@@ -56,9 +56,10 @@ def with_defines(text: str, defines: dict[str, int]) -> str:
     return "\n".join(lines[:at] + [f"#define {k} {v}" for k, v in sorted(defines.items())] + lines[at:])
 
 
+@lru_cache(maxsize=None)
 def reference_sources(model: str, variant: Variant, *, diffuse_only: bool,
-                      extra_defines: dict[str, int] | None = None) -> tuple[ShaderSource, ShaderSource]:
-    defines = {**variant.defines(), "DIFFUSE_ONLY": int(diffuse_only), **(extra_defines or {})}
+                      extra_defines: tuple[tuple[str, int], ...] = ()) -> tuple[ShaderSource, ShaderSource]:
+    defines = {**variant.defines(), "DIFFUSE_ONLY": int(diffuse_only), **dict(extra_defines)}
     vs = with_defines(_read(f"{model}.vert"), defines)
     fs = with_defines(_read(f"{model}.frag"), defines)
     return (ShaderSource("vertex", f"reference/{model}.vert", vs),

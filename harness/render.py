@@ -17,9 +17,8 @@ import numpy as np
 
 from harness.contract import ActiveVar, BindingPlan, adapt
 from harness.errors import GLEnvironmentError
-from harness.frame import Frame
+from harness.frame import Frame, Mesh
 from harness.glsl import ShaderSource, SourceProblem, driver_text, glsl_version, parse_compile_log
-from harness.mesh import Mesh
 
 _GL_TYPES = {
     5126: "float", 35664: "vec2", 35665: "vec3", 35666: "vec4", 5124: "int", 35667: "ivec2", 35668: "ivec3",
@@ -32,9 +31,20 @@ _GL_TYPES = {
 class Program:
     """A linked program and what it exposes, as the driver reports it."""
 
-    gl: Any  # moderngl.Program
+    gl: Any  # moderngl.Program (or, seen from the parent of a render server, its number there)
     active: list[ActiveVar]
-    vaos: dict[int, Any] = field(default_factory=dict)  # id(mesh) -> vertex array, per binding plan
+    vaos: dict[str, Any] = field(default_factory=dict)  # mesh key -> vertex array
+    generation: int = 0  # which GL context it belongs to: a restarted server knows none of the old ones
+
+
+@dataclass(frozen=True)
+class Done:
+    """A render already finished; the remote renderer returns tickets that finish later."""
+
+    frames: list[Frame]
+
+    def result(self) -> list[Frame]:
+        return self.frames
 
 
 class GLContext:
@@ -61,7 +71,8 @@ class GLContext:
                      "libgl1-mesa-dri), then run `shadergrade doctor`") from None
         self.software = software
         self._environment: dict[str, str] | None = None
-        self._buffers: dict[int, tuple[Any, Any, Mesh]] = {}
+        self._buffers: dict[str, tuple[Any, Any]] = {}
+        self.generation = 0
         self._fbos: dict[tuple[int, int], Any] = {}
 
     @classmethod
@@ -141,15 +152,13 @@ class GLContext:
     # -- drawing -----------------------------------------------------------------------------------
 
     def _mesh_buffers(self, mesh: Mesh) -> tuple[Any, Any]:
-        key = id(mesh)
-        if key not in self._buffers:
-            self._buffers[key] = (self.ctx.buffer(mesh.positions.tobytes()), self.ctx.buffer(mesh.normals.tobytes()),
-                                  mesh)  # the mesh is kept alive so its id stays unique
-        pos, nrm, _ = self._buffers[key]
-        return pos, nrm
+        if mesh.key not in self._buffers:
+            self._buffers[mesh.key] = (self.ctx.buffer(mesh.positions.tobytes()),
+                                       self.ctx.buffer(mesh.normals.tobytes()))
+        return self._buffers[mesh.key]
 
     def _vao(self, program: Program, plan: BindingPlan, mesh: Mesh) -> Any:
-        key = id(mesh)
+        key = mesh.key
         if key not in program.vaos:
             pos, nrm = self._mesh_buffers(mesh)
             content = []
@@ -171,6 +180,11 @@ class GLContext:
     def render(self, program: Program, plan: BindingPlan, mesh: Mesh, values: dict[str, np.ndarray],
                size: tuple[int, int], background: tuple[float, float, float]) -> Frame:
         return self.render_passes(program, plan, mesh, [values], size, background)[0]
+
+    def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
+                      size: tuple[int, int], background: tuple[float, float, float]) -> Done:
+        """The interface the render server's client shares: here the render happens at once."""
+        return Done(self.render_passes(program, plan, mesh, passes, size, background))
 
     def render_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float]) -> list[Frame]:

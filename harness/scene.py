@@ -1,81 +1,97 @@
-"""Scene and assignment specs: validated YAML (design §4). No GL here.
+"""Scene and assignment specs (design §4): frozen dataclasses, no GL, no pydantic.
 
-These pydantic models are the YAML boundary and, frozen, the specs the rest of the pipeline
-reads; derived numbers (matrices, uniform values) come from pure functions below.
+The constraints live in the annotations (annotated_types, which pydantic reads). pydantic itself
+is imported only at the YAML boundary (yamlfile.py), which validates these very classes; a
+validated assignment is cached (assignment.py), so an ordinary grade never pays for pydantic.
+Checks that span several fields are in `__post_init__`; their ValueError becomes a
+validation error naming the key.
 """
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass, field, fields, is_dataclass, replace
+from functools import cached_property
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from annotated_types import Ge, Gt, Le, Len, Lt
 
 from harness import transforms
 
-Num = Annotated[float, Field(allow_inf_nan=False)]
-Vec3 = tuple[Num, Num, Num]
-Color = Annotated[list[Num], Field(min_length=3, max_length=4)]
+Vec3 = tuple[float, float, float]
+Color = Annotated[tuple[float, ...], Len(3, 4)]
+Matrix = Annotated[tuple[float, ...], Len(16, 16)]
+Names = Annotated[tuple[str, ...], Len(1)]
+FORBID = {"extra": "forbid"}  # pydantic: an unknown key is an error (a typo), not ignored
 
 
-def _rgba(v: list[float], w: float = 1.0) -> tuple[float, float, float, float]:
+def _rgba(v: tuple[float, ...], w: float = 1.0) -> tuple[float, float, float, float]:
     return (v[0], v[1], v[2], v[3] if len(v) == 4 else w)
 
 
-class Spec(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+def _finite(obj: Any) -> None:
+    """No NaN or Inf anywhere in a spec (YAML spells them .nan and .inf)."""
+    for f in fields(obj):
+        value = getattr(obj, f.name)
+        values = value if isinstance(value, tuple) else (value,)
+        if any(isinstance(v, float) and not math.isfinite(v) for v in values):
+            raise ValueError(f"`{f.name}` must be a finite number")
 
 
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
 
 
-class MeshSpec(Spec):
+@dataclass(frozen=True)
+class MeshSpec:
+    __pydantic_config__ = FORBID
     shape: Literal["sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane"] | None = None
     file: str | None = None
     smooth: bool | None = None  # default: smooth for curved shapes and files, flat for cube and plane
-    segments: Annotated[int, Field(ge=3, le=512)] = 48  # around the axis
-    rings: Annotated[int, Field(ge=2, le=512)] = 24  # pole to pole / along the tube
-    subdivisions: Annotated[int, Field(ge=0, le=6)] = 3  # icosphere, plane
-    radius: Annotated[float, Field(gt=0)] = 1.0
-    height: Annotated[float, Field(gt=0)] = 2.0
-    minor_radius: Annotated[float, Field(gt=0)] = 0.35  # torus tube
-    size: Annotated[float, Field(gt=0)] = 2.0  # cube edge, plane side
+    segments: Annotated[int, Ge(3), Le(512)] = 48  # around the axis
+    rings: Annotated[int, Ge(2), Le(512)] = 24  # pole to pole / around the tube
+    subdivisions: Annotated[int, Ge(0), Le(6)] = 3  # icosphere, plane
+    radius: Annotated[float, Gt(0)] = 1.0
+    height: Annotated[float, Gt(0)] = 2.0
+    minor_radius: Annotated[float, Gt(0)] = 0.35  # torus tube
+    size: Annotated[float, Gt(0)] = 2.0  # cube edge, plane side
 
-    @model_validator(mode="after")
-    def _one_source(self) -> MeshSpec:
+    def __post_init__(self) -> None:
         if (self.shape is None) == (self.file is None):
             raise ValueError(f"give exactly one of `shape` ({' | '.join(SHAPES)}) or `file` (an OBJ path)")
-        return self
+        _finite(self)
 
 
-class TransformSpec(Spec):
+@dataclass(frozen=True)
+class TransformSpec:
+    __pydantic_config__ = FORBID
     translate: Vec3 = (0.0, 0.0, 0.0)
     rotate_deg: Vec3 = (0.0, 0.0, 0.0)
     scale: Vec3 = (1.0, 1.0, 1.0)
 
-    @field_validator("scale")
-    @classmethod
-    def _nonzero(cls, v: Vec3) -> Vec3:
-        if any(abs(c) < 1e-6 for c in v):
-            raise ValueError("scale components must be non-zero")
-        return v
+    def __post_init__(self) -> None:
+        _finite(self)
+        if any(abs(c) < 1e-6 for c in self.scale):
+            raise ValueError("`scale` components must be non-zero")
 
     def matrix(self) -> np.ndarray:
         return (transforms.translate(self.translate) @ transforms.rotate_xyz_deg(self.rotate_deg)
                 @ transforms.scale(self.scale))
 
 
-class CameraSpec(Spec):
+@dataclass(frozen=True)
+class CameraSpec:
+    __pydantic_config__ = FORBID
     eye: Vec3 = (0.0, 0.0, 3.0)
     target: Vec3 = (0.0, 0.0, 0.0)
     up: Vec3 = (0.0, 1.0, 0.0)
-    fov_deg: Annotated[float, Field(gt=1, lt=179)] = 45.0
-    near: Annotated[float, Field(gt=0)] = 0.1
-    far: Annotated[float, Field(gt=0)] = 100.0
+    fov_deg: Annotated[float, Gt(1), Lt(179)] = 45.0
+    near: Annotated[float, Gt(0)] = 0.1
+    far: Annotated[float, Gt(0)] = 100.0
 
-    @model_validator(mode="after")
-    def _sane(self) -> CameraSpec:
+    def __post_init__(self) -> None:
+        _finite(self)
         f = np.subtract(self.target, self.eye)
         if np.linalg.norm(f) < 1e-9:
             raise ValueError("`eye` and `target` must differ")
@@ -83,68 +99,88 @@ class CameraSpec(Spec):
             raise ValueError("`up` must not be parallel to the viewing direction")
         if self.far <= self.near:
             raise ValueError("`far` must be greater than `near`")
-        return self
 
 
-class MatricesSpec(Spec):
-    model: Annotated[list[Num], Field(min_length=16, max_length=16)] | None = None
-    view: Annotated[list[Num], Field(min_length=16, max_length=16)] | None = None
-    proj: Annotated[list[Num], Field(min_length=16, max_length=16)] | None = None
+@dataclass(frozen=True)
+class MatricesSpec:
+    __pydantic_config__ = FORBID
+    model: Matrix | None = None  # 16 floats, column-major (as GL stores them)
+    view: Matrix | None = None
+    proj: Matrix | None = None
+
+    def __post_init__(self) -> None:
+        _finite(self)
 
 
-class LightSpec(Spec):
-    position: Color = [2.0, 2.0, 2.0, 1.0]
-    color: Color = [1.0, 1.0, 1.0, 1.0]
-    ambient: Color = [0.2, 0.2, 0.2, 1.0]
+@dataclass(frozen=True)
+class LightSpec:
+    __pydantic_config__ = FORBID
+    position: Color = (2.0, 2.0, 2.0, 1.0)
+    color: Color = (1.0, 1.0, 1.0, 1.0)
+    ambient: Color = (0.2, 0.2, 0.2, 1.0)
     attenuation: Vec3 = (1.0, 0.0, 0.0)
 
-    @field_validator("attenuation")
-    @classmethod
-    def _positive(cls, v: Vec3) -> Vec3:
-        if min(v) < 0 or v[0] <= 0 and v[1] <= 0 and v[2] <= 0:
-            raise ValueError("attenuation (constant, linear, quadratic) must be >= 0 and not all zero")
-        return v
+    def __post_init__(self) -> None:
+        _finite(self)
+        if min(self.attenuation) < 0 or max(self.attenuation) <= 0:
+            raise ValueError("`attenuation` (constant, linear, quadratic) must be >= 0 and not all zero")
 
 
-class MaterialSpec(Spec):
-    ambient: Color = [1.0, 0.0, 0.0, 1.0]
-    diffuse: Color = [0.89, 0.0, 0.0, 1.0]
-    specular: Color = [1.0, 1.0, 1.0, 1.0]
-    shininess: Annotated[float, Field(gt=0, le=10000)] = 32.0
-    ka: Annotated[float, Field(ge=0)] = 0.5
-    kd: Annotated[float, Field(ge=0)] = 0.7
-    ks: Annotated[float, Field(ge=0)] = 1.0
+@dataclass(frozen=True)
+class MaterialSpec:
+    __pydantic_config__ = FORBID
+    ambient: Color = (1.0, 0.0, 0.0, 1.0)
+    diffuse: Color = (0.89, 0.0, 0.0, 1.0)
+    specular: Color = (1.0, 1.0, 1.0, 1.0)
+    shininess: Annotated[float, Gt(0), Le(10000)] = 32.0
+    ka: Annotated[float, Ge(0)] = 0.5
+    kd: Annotated[float, Ge(0)] = 0.7
+    ks: Annotated[float, Ge(0)] = 1.0
+
+    def __post_init__(self) -> None:
+        _finite(self)
 
 
-class ToleranceSpec(Spec):
-    abs: Annotated[float, Field(ge=0, le=255)] = 4.0
+@dataclass(frozen=True)
+class ToleranceSpec:
+    __pydantic_config__ = FORBID
+    abs: Annotated[float, Ge(0), Le(255)] = 4.0
     unit: Literal["u8"] = "u8"
 
 
-class SceneSpec(Spec):
+Size = Annotated[int, Ge(8), Le(2048)]
+
+
+@dataclass(frozen=True)
+class SceneSpec:
+    __pydantic_config__ = FORBID
     id: str
     title: str = ""
-    size: tuple[Annotated[int, Field(ge=8, le=2048)], Annotated[int, Field(ge=8, le=2048)]] = (256, 256)
-    mesh: MeshSpec = MeshSpec(shape="sphere")
-    transform: TransformSpec = TransformSpec()
-    camera: CameraSpec | Literal["identity"] = CameraSpec()
+    size: tuple[Size, Size] = (256, 256)
+    mesh: MeshSpec = field(default_factory=lambda: MeshSpec(shape="sphere"))
+    transform: TransformSpec = field(default_factory=TransformSpec)
+    camera: CameraSpec | Literal["identity"] = field(default_factory=CameraSpec)
     matrices: MatricesSpec | None = None
-    light: LightSpec = LightSpec()
-    material: MaterialSpec = MaterialSpec()
+    light: LightSpec = field(default_factory=LightSpec)
+    material: MaterialSpec = field(default_factory=MaterialSpec)
     background: Vec3 = (0.0, 0.0, 0.0)
-    points: Annotated[float, Field(gt=0)] = 10.0
+    points: Annotated[float, Gt(0)] = 10.0
     hidden: bool = False
     tolerance: ToleranceSpec | None = None
     term_checks: bool | None = None  # None: as the assignment says
     notes: str = ""  # for instructors: which mistake this scene is meant to catch
     base_dir: Path = Path(".")  # where the file lives, for relative mesh paths (set by the loader)
 
-    @field_validator("id")
-    @classmethod
-    def _id(cls, v: str) -> str:
-        if not v or not all(c.isalnum() or c in "-_." for c in v):
-            raise ValueError("use letters, digits, '-', '_' and '.' only")
-        return v
+    def __post_init__(self) -> None:
+        if not self.id or not all(c.isalnum() or c in "-_." for c in self.id):
+            raise ValueError("`id`: use letters, digits, '-', '_' and '.' only")
+        _finite(self)
+
+    @cached_property
+    def render_key(self) -> str:
+        """Everything that changes the rendered pixels, and nothing else (for caches)."""
+        return repr(replace(self, title="", notes="", points=1.0, hidden=False, tolerance=None, term_checks=None,
+                            base_dir=Path(".")))
 
     def matrices_rowmajor(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(model, view, proj)."""
@@ -191,50 +227,61 @@ class SceneSpec(Spec):
 
 # -- assignments -----------------------------------------------------------------------------------
 
-class FilesSpec(Spec):
-    vertex: Annotated[list[str], Field(min_length=1)]
-    fragment: Annotated[list[str], Field(min_length=1)]
+@dataclass(frozen=True)
+class FilesSpec:
+    __pydantic_config__ = FORBID
+    vertex: Names
+    fragment: Names
 
 
-class VariantsSpec(Spec):
+@dataclass(frozen=True)
+class VariantsSpec:
     """Which of the lecture's open choices count as correct (design §5). First value = default."""
 
-    clamp_diffuse: Annotated[list[bool], Field(min_length=1)] = [True, False]
-    gate_specular: Annotated[list[bool], Field(min_length=1)] = [False, True]
-    normal_matrix: Annotated[list[Literal["inverse_transpose", "model_view"]], Field(min_length=1)] = [
-        "inverse_transpose", "model_view"]
+    __pydantic_config__ = FORBID
+    clamp_diffuse: Annotated[tuple[bool, ...], Len(1)] = (True, False)
+    gate_specular: Annotated[tuple[bool, ...], Len(1)] = (False, True)
+    normal_matrix: Annotated[tuple[Literal["inverse_transpose", "model_view"], ...], Len(1)] = (
+        "inverse_transpose", "model_view")
 
 
-class CreditSpec(Spec):
+@dataclass(frozen=True)
+class CreditSpec:
     """Case credit from the match fraction: 0 at or below `zero`, 1 at or above `full`, linear between."""
 
-    full: Annotated[float, Field(gt=0, le=1)] = 0.99
-    zero: Annotated[float, Field(ge=0, lt=1)] = 0.80
-    term_weight: Annotated[float, Field(ge=0, le=1)] = 0.5  # share of a case's points from term checks
+    __pydantic_config__ = FORBID
+    full: Annotated[float, Gt(0), Le(1)] = 0.99
+    zero: Annotated[float, Ge(0), Lt(1)] = 0.80
+    term_weight: Annotated[float, Ge(0), Le(1)] = 0.5  # share of a case's points from term checks
 
-    @model_validator(mode="after")
-    def _order(self) -> CreditSpec:
+    def __post_init__(self) -> None:
         if self.zero >= self.full:
             raise ValueError("`zero` must be below `full`")
-        return self
 
 
-class AssignmentSpec(Spec):
+@dataclass(frozen=True)
+class AssignmentSpec:
+    __pydantic_config__ = FORBID
     id: str
     title: str
     model: Literal["phong", "gouraud"]
-    diffuse_only: bool = False
     files: FilesSpec
-    variants: VariantsSpec = VariantsSpec()
-    scenes: str | list[str] = "scenes/*.yaml"
-    tolerance: ToleranceSpec = ToleranceSpec()
-    credit: CreditSpec = CreditSpec()
-    passing_score: Annotated[float, Field(ge=0, le=1)] = 0.6
+    diffuse_only: bool = False
+    variants: VariantsSpec = field(default_factory=VariantsSpec)
+    scenes: str | tuple[str, ...] = "scenes/*.yaml"
+    tolerance: ToleranceSpec = field(default_factory=ToleranceSpec)
+    credit: CreditSpec = field(default_factory=CreditSpec)
+    passing_score: Annotated[float, Ge(0), Le(1)] = 0.6
     term_checks: bool = True
-    aliases: dict[str, list[str]] = {}
-    case_timeout_s: Annotated[float, Field(gt=0, le=600)] = 20.0
+    aliases: dict[str, list[str]] = field(default_factory=dict)
+    case_timeout_s: Annotated[float, Gt(0), Le(600)] = 20.0
     silhouette_allowance: bool = True
 
     @property
     def terms(self) -> tuple[str, ...]:
         return ("diffuse",) if self.diffuse_only else ("ambient", "diffuse", "specular")
+
+
+def spec_types() -> dict[str, type]:
+    """Every spec class by name (the YAML boundary uses it for 'did you mean' suggestions)."""
+    return {name: obj for name, obj in globals().items() if isinstance(obj, type) and is_dataclass(obj)}

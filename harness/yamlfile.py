@@ -1,20 +1,24 @@
 """YAML with line numbers, validated by pydantic, and errors a person can act on.
 
-Every error names the file, the key path and the line; no traceback ever reaches the user.
+The only module that imports pydantic: it validates the frozen dataclasses of scene.py against
+the constraints in their annotations. Every error names the file, the key path and the line; no
+traceback ever reaches the user.
 """
 
 from __future__ import annotations
 
 import difflib
 from pathlib import Path
+import dataclasses
+import typing
+from functools import lru_cache
 from typing import Any, TypeVar
 
 import yaml
-from pydantic import BaseModel, ValidationError
 
 from harness.errors import SceneError
 
-M = TypeVar("M", bound=BaseModel)
+M = TypeVar("M")
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 MAX_YAML_BYTES = 1024 * 1024
 
@@ -66,36 +70,73 @@ def _line_for(loc: tuple[Any, ...], lines: dict[tuple[Any, ...], int]) -> int | 
     return None
 
 
-def _field_names(model: type[BaseModel], loc: tuple[Any, ...]) -> list[str]:
+def _dataclass_in(annotation: Any) -> type | None:
+    """The dataclass inside `X`, `X | None`, `Annotated[X, ...]` or `X | Literal[...]`."""
+    if dataclasses.is_dataclass(annotation):
+        return annotation  # type: ignore[return-value]
+    for arg in typing.get_args(annotation):
+        found = _dataclass_in(arg)
+        if found is not None:
+            return found
+    return None
+
+
+def _field_names(model: type, loc: tuple[Any, ...]) -> list[str]:
     """The keys allowed where `loc` points, for 'did you mean' suggestions."""
-    current: Any = model
+    current: type | None = model
     for part in loc[:-1]:
-        fields = getattr(current, "model_fields", None)
-        if not fields or part not in fields:
+        if current is None:
             return []
-        ann = fields[part].annotation
-        current = next((a for a in getattr(ann, "__args__", (ann,)) if hasattr(a, "model_fields")), ann)
-    return list(getattr(current, "model_fields", {}) or {})
+        hints = typing.get_type_hints(current)
+        current = _dataclass_in(hints.get(part)) if isinstance(part, str) else current
+    return [f.name for f in dataclasses.fields(current)] if current is not None else []
 
 
-def validate(model: type[M], data: Any, lines: dict[tuple[Any, ...], int], path: Path, **context: Any) -> M:
+def _data_path(data: Any, loc: tuple[Any, ...]) -> tuple[Any, ...]:
+    """The part of pydantic's error location that names keys in the file.
+
+    pydantic also puts union members (`CameraSpec`, `literal['identity']`) and validator names in
+    a location; they are not in the file and are left out.
+    """
+    path: list[Any] = []
+    node = data
+    for part in loc:
+        if isinstance(node, dict) and part in node or isinstance(node, list) and isinstance(part, int):
+            node = node[part] if isinstance(node, dict) or part < len(node) else None
+            path.append(part)
+        elif isinstance(node, dict) and isinstance(part, str) and part.isidentifier() and part[:1].islower():
+            path.append(part)  # a missing key: name it; it has no line of its own
+            break
+    return tuple(path)
+
+
+@lru_cache(maxsize=None)
+def _adapter(model: type) -> Any:
+    from pydantic import TypeAdapter  # here only: pydantic is slow to import and needed only here
+
+    return TypeAdapter(model)
+
+
+def validate(model: type[M], data: Any, lines: dict[tuple[Any, ...], int], path: Path) -> M:
+    from pydantic import ValidationError
+
     try:
-        return model.model_validate(data, context=context or None)
+        return _adapter(model).validate_python(data)  # type: ignore[no-any-return]
     except ValidationError as exc:
         messages = []
         for err in exc.errors():
-            loc = tuple(p for p in err["loc"] if not (isinstance(p, str) and p.startswith("function-")))
+            loc = _data_path(data, tuple(err["loc"]))
             key = ".".join(str(p) for p in loc) or "(top level)"
             line = _line_for(loc, lines)
             where = f"{path} line {line}" if line else str(path)
-            msg = err["msg"]
-            if err["type"] == "extra_forbidden":
+            msg = err["msg"].removeprefix("Value error, ")
+            if err["type"] in ("extra_forbidden", "unexpected_keyword_argument"):
                 close = difflib.get_close_matches(str(loc[-1]), _field_names(model, loc), n=1)
                 msg = "unknown key" + (f" (did you mean `{close[0]}`?)" if close else "")
             messages.append(f"{where}: `{key}`: {msg}")
-        raise SceneError("\n".join(messages)) from None
+        raise SceneError("\n".join(dict.fromkeys(messages))) from None
 
 
-def load(model: type[M], path: Path, **context: Any) -> M:
+def load(model: type[M], path: Path) -> M:
     data, lines = read_yaml(path)
-    return validate(model, data, lines, path, **context)
+    return validate(model, data, lines, path)

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
@@ -17,6 +18,9 @@ from harness.errors import GLEnvironmentError
 from harness.reference import Variant, reference_sources, variants
 from harness.results import GradeResult
 from harness.submission import load_submission
+
+# Caches live in a fresh folder per test run, so no test depends on what an earlier run left.
+os.environ.setdefault("SHADERGRADE_CACHE", tempfile.mkdtemp(prefix="shadergrade-cache-"))
 
 ROOT = Path(__file__).resolve().parent.parent
 FIXTURES = Path(__file__).resolve().parent / "fixtures"

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from harness.contract import ActiveVar, AliasTable, UNIFORMS, adapt, plan_bindings, zero_terms
-from harness.scene import SceneSpec
+from harness.scene import SceneSpec, TransformSpec
 
 POS = ActiveVar("vPosition", "vec4", True)
 NRM = ActiveVar("vNormal", "vec3", True)
@@ -42,7 +42,7 @@ def test_int_exponent_vec3_colour_and_vec4_coefficient_are_adapted_losslessly():
 
 def test_matrices_are_uploaded_column_major():
     p = plan(("modelMatrix", "mat4"))
-    values = SceneSpec(id="s", transform={"translate": [1, 2, 3]}).uniform_values()
+    values = SceneSpec(id="s", transform=TransformSpec(translate=(1, 2, 3))).uniform_values()
     flat = adapt(p.uniforms[0], values).reshape(-1)
     assert flat[12:15].tolist() == [1, 2, 3]  # the translation is the fourth column
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 import textwrap
@@ -36,18 +37,20 @@ def test_a_shader_that_runs_too_long_times_out_and_the_worker_grades_the_next_on
         assert again.score == 1.0
 
 
-def test_a_driver_crash_keeps_the_cases_already_graded():
-    # A fresh interpreter (no GL in the parent, so the worker is forked) in which grading the
-    # third case aborts the process, as a driver assertion would.
+def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
+    # A fresh interpreter (no GL in it, so the render server is forked and inherits the patch) in
+    # which the render server aborts on its fifth draw call, as a driver assertion would: the
+    # student's and the reference's renders of scenes 1 and 2 come first, then scene 3's.
     script = textwrap.dedent(f"""
         import json, os, pathlib
-        import harness.grade as g
-        real = g.grade_case
-        def crashing(r, assignment, scene, student, **kw):
-            if scene.id.startswith("03"):
+        import harness.render as render
+        real, calls = render.GLContext.render_passes, []
+        def crashing(self, *args, **kw):
+            calls.append(1)
+            if len(calls) == 5:
                 os.abort()
-            return real(r, assignment, scene, student, **kw)
-        g.grade_case = crashing
+            return real(self, *args, **kw)
+        render.GLContext.render_passes = crashing
         from harness.assignment import load_assignment
         from harness.submission import load_submission
         from harness.worker import grade_isolated
@@ -56,7 +59,9 @@ def test_a_driver_crash_keeps_the_cases_already_graded():
         r, _ = grade_isolated(a, s)
         print(json.dumps([[c.id, c.status.label, c.error_kind, c.reason] for c in r.cases]))
     """)
-    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    env = {**os.environ, "SHADERGRADE_CACHE": str(tmp_path / "cache")}  # cold: references are rendered too
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120, cwd=ROOT,
+                          env=env)
     assert proc.returncode == 0, proc.stderr
     cases = json.loads(proc.stdout.strip().splitlines()[-1])
     assert [c[1] for c in cases[:2]] == ["pass", "pass"]

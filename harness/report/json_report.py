@@ -5,8 +5,16 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from harness import __version__
+from functools import lru_cache
+
 from harness.results import GradeResult, to_jsonable
+
+
+@lru_cache(maxsize=1)
+def tool_version() -> str:
+    from harness import __version__  # importlib.metadata: slow to import, so read once and late
+
+    return str(__version__)
 
 
 def as_dict(result: GradeResult) -> dict[str, Any]:
@@ -18,7 +26,7 @@ def as_dict(result: GradeResult) -> dict[str, Any]:
         cases.append(d)
     return {
         "schema": result.schema,
-        "tool": {"name": "shadergrade", "version": __version__},
+        "tool": {"name": "shadergrade", "version": tool_version()},
         "assignment": result.assignment,
         "submission": result.submission,
         "score": round(result.score, 6),

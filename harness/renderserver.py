@@ -1,0 +1,306 @@
+"""Student code runs here: a child process that owns the GL context and only renders (design §6).
+
+The parent sends requests (compile, mesh, render) and reads replies on a background thread, so
+it compares one scene while the child renders the next, and a reply that never comes is a
+timeout rather than a hang. Comparing, scoring and reporting stay in the parent: the child runs
+nothing but the driver and the student's shaders, under a memory cap, and can be killed at
+any moment. A killed or crashed child is replaced on the next request.
+
+The child imports only numpy, moderngl and the GL module; it is forked early, so its start-up
+overlaps with the parent parsing the assignment.
+"""
+
+from __future__ import annotations
+
+import itertools
+import multiprocessing as mp
+import os
+import queue
+import resource
+import sys
+import threading
+import time
+import traceback
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+from harness.errors import GLEnvironmentError
+
+# Nothing heavy at import time: the CLI imports this module before forking the server, and every
+# millisecond spent here delays the fork (numpy and the GL module are imported where used).
+if TYPE_CHECKING:
+    import numpy as np
+
+    from harness.contract import BindingPlan
+    from harness.frame import Frame, Mesh
+    from harness.glsl import ShaderSource, SourceProblem
+    from harness.render import Program
+
+DEFAULT_MEMORY_MB = 2048
+
+
+class RenderFault(Exception):
+    """The student's program hung or took the driver down. A result, not a tool error."""
+
+    def __init__(self, kind: str, message: str) -> None:
+        super().__init__(message)
+        self.kind = kind  # "timeout" | "crash" | "memory"
+        self.message = message
+
+
+def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
+    """The child's loop. Never returns: exits through os._exit, skipping teardown."""
+    parent_end.close()  # else the parent's death never reads as end-of-file here
+    try:
+        limit = memory_mb * 1024 * 1024
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    except (ValueError, OSError):
+        pass
+    import numpy as np
+
+    from harness.frame import Mesh
+    from harness.render import GLContext
+
+    GLContext._instance = None  # a context inherited through fork would be unusable
+    try:
+        gl = GLContext.get(software=software)
+        conn.send(("ready", gl.environment()))
+    except BaseException as exc:
+        conn.send(("no-gl", str(exc)))
+        os._exit(0)
+    programs: dict[int, Program] = {}
+    meshes: dict[str, Mesh] = {}
+    while True:
+        try:
+            request = conn.recv()
+        except (EOFError, OSError):
+            request = None
+        if request is None:
+            os._exit(0)
+        op, rid = request[0], request[1]
+        try:
+            if op == "compile":
+                compiled = gl.compile(request[2], request[3])
+                if isinstance(compiled, list):
+                    conn.send(("problems", rid, compiled))
+                else:
+                    programs[rid] = compiled
+                    conn.send(("compiled", rid, compiled.active))
+            elif op == "mesh":
+                meshes[rid] = Mesh(request[2], request[3], rid)
+            elif op == "render":
+                _, _, pid, plan, mesh_key, passes, size, background = request
+                frames = gl.render_passes(programs[pid], plan, meshes[mesh_key], passes, size, background)
+                conn.send(("frames", rid, [(f.planes.astype(np.uint8), f.covered, f.nonfinite) for f in frames]))
+            elif op == "release":
+                program = programs.pop(request[2], None)
+                if program is not None:
+                    gl.release(program)
+        except MemoryError:
+            conn.send(("fault", rid, "memory", f"the shader ran out of memory (cap {memory_mb} MB)"))
+            os._exit(1)
+        except BaseException as exc:  # a driver error or a bug of ours: report it and stop
+            conn.send(("fault", rid, "crash", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}"))
+            os._exit(1)
+
+
+@dataclass
+class Ticket:
+    """A render in flight; `result()` waits for it (or raises RenderFault)."""
+
+    client: RemoteGL
+    rid: int
+    generation: int
+    sent: float = field(default_factory=time.monotonic)
+    _frames: list[Frame] | None = None
+
+    def result(self) -> list[Frame]:
+        """The frames; the first call waits, later ones return the same frames."""
+        if self._frames is None:
+            import numpy as np
+
+            from harness.frame import Frame
+
+            reply = self.client._wait(self)
+            self._frames = [Frame.from_planes(p.astype(np.int16), c, n) for p, c, n in reply[2]]
+        return self._frames
+
+
+class RemoteGL:
+    """The parent's side of a render server: the same calls as GLContext, answered by the child."""
+
+    def __init__(self, *, software: bool = False, memory_mb: int = DEFAULT_MEMORY_MB,
+                 start_timeout_s: float = 60.0) -> None:
+        self.software = software
+        self.memory_mb = memory_mb
+        self.start_timeout_s = start_timeout_s
+        self.request_timeout_s = 20.0  # for one request, from when the child could start it
+        self.deadline: float | None = None  # monotonic time after which every wait times out
+        self.total_timeout_s = 0.0  # what `deadline` stands for, for the message
+        self.generation = 0
+        self._proc: Any = None
+        self._conn: Any = None
+        self._replies: queue.Queue[tuple[Any, ...]] = queue.Queue()
+        self._outbox: queue.Queue[tuple[Any, ...] | None] = queue.Queue()
+        self._early: dict[int, tuple[Any, ...]] = {}
+        self._ids = itertools.count(1)
+        self._meshes: set[str] = set()
+        self._environment: dict[str, str] | None = None
+        self._progress = 0.0  # when the child last answered: the clock of the request it works on
+        self._outstanding = 0  # requests sent and not answered yet
+
+    # -- process -----------------------------------------------------------------------------------
+
+    def start(self) -> RemoteGL:
+        if self._proc is not None:
+            return self
+        render = sys.modules.get("harness.render")
+        has_gl = render is not None and render.GLContext._instance is not None
+        # fork is cheap, but a child forked from a process with a live EGL context hangs in the
+        # driver: then pay for a clean interpreter.
+        ctx = mp.get_context("forkserver" if has_gl else "fork")
+        self._conn, child = ctx.Pipe()
+        self._proc = ctx.Process(target=serve, args=(child, self._conn, self.software, self.memory_mb), daemon=True)
+        self._proc.start()
+        child.close()
+        self.generation += 1
+        self._replies = queue.Queue()
+        self._early = {}
+        self._meshes = set()
+        self._environment = None
+        self._outstanding = 0
+        self._outbox = queue.Queue()
+        threading.Thread(target=self._read, args=(self._conn, self._replies), daemon=True).start()
+        threading.Thread(target=self._write, args=(self._conn, self._outbox), daemon=True).start()
+        return self
+
+    @staticmethod
+    def _write(conn: Any, outbox: queue.Queue[tuple[Any, ...] | None]) -> None:
+        # Requests carry meshes and uniform values: a busy child stops reading and the socket
+        # fills. Sending from this thread keeps the caller free to time out instead of blocking.
+        while True:
+            message = outbox.get()
+            try:
+                conn.send(message)
+            except (OSError, ValueError):
+                return
+            if message is None:
+                return
+
+    @staticmethod
+    def _read(conn: Any, replies: queue.Queue[tuple[Any, ...]]) -> None:
+        while True:
+            try:
+                replies.put(conn.recv())
+            except (EOFError, OSError):
+                replies.put(("eof",))
+                return
+
+    def _ready(self) -> None:
+        if self._environment is not None:
+            return
+        self.start()
+        try:
+            reply = self._replies.get(timeout=self.start_timeout_s)
+        except queue.Empty:
+            self.kill()
+            raise GLEnvironmentError("the GL context took too long to start",
+                                     hint="run `shadergrade doctor`") from None
+        if reply[0] == "ready":
+            self._environment = reply[1]
+            self._progress = time.monotonic()
+            return
+        self.kill()
+        reason = reply[1] if reply[0] == "no-gl" else "the render process died while starting GL"
+        raise GLEnvironmentError(f"cannot render: {reason}", hint="run `shadergrade doctor` to see what is missing")
+
+    def kill(self) -> None:
+        if self._proc is not None:
+            if self._proc.is_alive():
+                self._proc.kill()
+            self._proc.join(5)
+        if self._conn is not None:
+            self._conn.close()
+        self._proc = self._conn = None
+        self._environment = None
+
+    def close(self) -> None:
+        if self._proc is not None and self._proc.is_alive() and self._conn is not None:
+            self._outbox.put(None)  # after any requests still queued
+            self._proc.join(2)
+        self.kill()
+
+    # -- requests ----------------------------------------------------------------------------------
+
+    def _send(self, message: tuple[Any, ...]) -> None:
+        if self._conn is None:
+            raise RenderFault("crash", "the render process is gone")
+        if message[0] in ("compile", "render"):
+            if self._outstanding == 0:
+                self._progress = time.monotonic()  # an idle child starts on this one now
+            self._outstanding += 1
+        self._outbox.put(message)
+
+    def _wait(self, ticket: Ticket) -> tuple[Any, ...]:
+        if ticket.generation != self.generation:
+            raise RenderFault("crash", "the render process was restarted")
+        while ticket.rid not in self._early:
+            limit, seconds = max(self._progress, ticket.sent) + self.request_timeout_s, self.request_timeout_s
+            if self.deadline is not None and self.deadline < limit:
+                limit, seconds = self.deadline, self.total_timeout_s
+            try:
+                reply = self._replies.get(timeout=max(0.0, limit - time.monotonic()))
+            except queue.Empty:
+                self.kill()
+                raise RenderFault("timeout", f"stopped after {seconds:g} s") from None
+            self._progress = time.monotonic()
+            self._outstanding -= 1
+            if reply[0] == "eof":
+                self._proc.join(1)
+                code = self._proc.exitcode
+                self.kill()
+                how = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
+                raise RenderFault("crash", f"the GL driver crashed ({how})")
+            if reply[0] == "fault":
+                self.kill()
+                raise RenderFault(reply[2], reply[3].splitlines()[0])
+            self._early[reply[1]] = reply
+        return self._early.pop(ticket.rid)
+
+    def environment(self) -> dict[str, str]:
+        self._ready()
+        assert self._environment is not None
+        return dict(self._environment)
+
+    def compile(self, vertex: ShaderSource, fragment: ShaderSource) -> Program | list[SourceProblem]:
+        self._ready()
+        rid = next(self._ids)
+        self._send(("compile", rid, vertex, fragment))
+        reply = self._wait(Ticket(self, rid, self.generation))
+        if reply[0] == "problems":
+            return reply[2]
+        from harness.render import Program
+
+        return Program(rid, reply[2], generation=self.generation)
+
+    def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
+                      size: tuple[int, int], background: tuple[float, float, float]) -> Ticket:
+        if program.generation != self.generation:
+            raise RenderFault("crash", "the render process was restarted")
+        if mesh.key not in self._meshes:
+            self._send(("mesh", mesh.key, mesh.positions, mesh.normals))
+            self._meshes.add(mesh.key)
+        rid = next(self._ids)
+        self._send(("render", rid, program.gl, plan, mesh.key, passes, size, background))
+        return Ticket(self, rid, self.generation)
+
+    def render_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
+                      size: tuple[int, int], background: tuple[float, float, float]) -> list[Frame]:
+        return self.submit_passes(program, plan, mesh, passes, size, background).result()
+
+    def release(self, program: Program) -> None:
+        if program.generation == self.generation and self._conn is not None:
+            try:
+                self._send(("release", 0, program.gl))
+            except RenderFault:
+                pass
