@@ -21,7 +21,10 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
     """Grade one submission folder; print the table (or JSON); write PNGs into `out`."""
     from harness.worker import Worker, grade_inline
 
-    # Fork the render server first: its imports and EGL start-up overlap with parsing the YAML here.
+    # Fork the render server early: its EGL start-up overlaps with parsing the YAML here. numpy
+    # and the GL module (without moderngl) are imported first, since both sides need them.
+    import harness.render  # noqa: F401
+
     worker = Worker(software=software).start() if isolate else None
     try:
         from harness.assignment import load_assignment
