@@ -4,16 +4,21 @@ floor: a bare Python process that imports moderngl, creates the EGL context and 
 grade: `python -m harness grade <correct submission> --json` on the default `phong` assignment,
        term checks included, with the worker isolation the product uses.
 
-Prints the medians and their ratio; the target is a ratio of at most 2.5. Run it as
+Prints the medians and their ratio; the target is a ratio of at most 2.5 for the ordinary case,
+a student re-running the grader (the validated assignment and the reference renders come from
+the cache). A cold run (empty cache: validate the YAML, render the references) is printed too.
+Run it as
     .venv/bin/python benchmarks/grade_one.py [--rounds 10]
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -34,9 +39,9 @@ fbo.read()
 """
 
 
-def timed(cmd: list[str]) -> float:
+def timed(cmd: list[str], env: dict[str, str] | None = None) -> float:
     t0 = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, cwd=ROOT)
+    proc = subprocess.run(cmd, capture_output=True, cwd=ROOT, env=env)
     elapsed = time.perf_counter() - t0
     if proc.returncode not in (0,):
         sys.exit(f"command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stderr.decode()}")
@@ -50,15 +55,18 @@ def main() -> None:
     floor_cmd = [sys.executable, "-c", FLOOR]
     grade_cmd = [sys.executable, "-m", "harness", "grade", str(SUBMISSION), "--json"]
     timed(floor_cmd), timed(grade_cmd)  # warm the OS caches and Mesa's shader cache for both
-    floors, grades = [], []
+    floors, grades, colds = [], [], []
+    warm_env = {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-bench-")}
+    timed(grade_cmd, warm_env)  # fills this run's cache
     for _ in range(args.rounds):
         floors.append(timed(floor_cmd))
-        grades.append(timed(grade_cmd))
-    f, g = statistics.median(floors), statistics.median(grades)
+        grades.append(timed(grade_cmd, warm_env))
+        colds.append(timed(grade_cmd, {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-cold-")}))
+    f, g, c = statistics.median(floors), statistics.median(grades), statistics.median(colds)
     print(f"floor (python + moderngl + EGL context + one draw): median {f * 1000:.0f} ms over {args.rounds}")
     print(f"grade (phong, 8 scenes, term checks, isolated):     median {g * 1000:.0f} ms over {args.rounds}")
-    print(f"ratio grade/floor: {g / f:.2f}  (target <= 2.5)")
-
+    print(f"grade, cold cache (validate YAML, render references): median {c * 1000:.0f} ms")
+    print(f"ratio grade/floor: {g / f:.2f}  (target <= 2.5); cold: {c / f:.2f}")
 
 if __name__ == "__main__":
     main()

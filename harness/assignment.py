@@ -86,7 +86,7 @@ def _validate_assignment(path: Path) -> Assignment:
         scene_paths += [f for f in found if f not in scene_paths]
     scenes = tuple(load_scene(p) for p in scene_paths)
     seen: dict[str, Path] = {}
-    for scene, p in zip(scenes, scene_paths):
+    for scene, p in zip(scenes, scene_paths, strict=True):
         if scene.id in seen:
             raise SceneError(f"{p}: `id`: `{scene.id}` is already used by {seen[scene.id]}; scene ids must be unique")
         seen[scene.id] = p

@@ -19,11 +19,10 @@ EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV, EXIT_INTERNAL = 0, 1, 2, 3, 4
 def grade(*, submission: Path, assignment: str | None = None, json_out: bool = False, out: Path | None = None,
           software: bool = False, isolate: bool = True, verbose: bool = False) -> int:
     """Grade one submission folder; print the table (or JSON); write PNGs into `out`."""
-    from harness.worker import Worker, grade_inline
-
     # Fork the render server early: its EGL start-up overlaps with parsing the YAML here. numpy
     # and the GL module (without moderngl) are imported first, since both sides need them.
     import harness.render  # noqa: F401
+    from harness.worker import Worker, grade_inline
 
     worker = Worker(software=software).start() if isolate else None
     try:

@@ -8,8 +8,7 @@ the renderer describes the linked program as plain `ActiveVar`s and gets a `Bind
 from __future__ import annotations
 
 import difflib
-import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -42,7 +41,8 @@ UNIFORMS: tuple[Role, ...] = (
     _r("viewMatrix", "mat4", "world -> eye (eye at the origin, looking down -z)",
        "view viewMat view_matrix camera cameraMatrix mView vMatrix V lookAt lookAtMatrix"),
     _r("projMatrix", "mat4", "eye -> clip",
-       "projectionMatrix projection proj projMat projection_matrix perspectiveMatrix perspective mProjection pMatrix P"),
+       "projectionMatrix projection proj projMat projection_matrix perspectiveMatrix perspective mProjection "
+       "pMatrix P"),
     _r("modelViewMatrix", "mat4", "viewMatrix * modelMatrix", "modelView mvMatrix MV model_view_matrix mv"),
     _r("mvpMatrix", "mat4", "projMatrix * viewMatrix * modelMatrix",
        "modelViewProjectionMatrix modelViewProjection MVP mvp_matrix"),
@@ -188,7 +188,7 @@ def plan_bindings(
             warnings.append(SourceProblem(
                 file, line,
                 f"{kind} `{var.name}` is not one the harness sets, so it stays 0"
-                + (f"; did you mean `{hint}`?" if hint else f" (see docs/contract.md for the names)"),
+                + (f"; did you mean `{hint}`?" if hint else " (see docs/contract.md for the names)"),
                 "contract"))
             return None
         if var.glsl_type != role.glsl_type and var.glsl_type not in role.accepts:
@@ -227,7 +227,7 @@ def plan_bindings(
             "the surface orientation (is the lighting missing?).", "contract"))
 
     active_names = {v.name for v in active}
-    for name, (gtype, file, line) in sorted(declared.items(), key=lambda kv: (kv[1][1], kv[1][2])):
+    for name, (_, file, line) in sorted(declared.items(), key=lambda kv: (kv[1][1], kv[1][2])):
         role = uni_table.lookup(name)
         if name not in active_names and role is not None:
             warnings.append(SourceProblem(
@@ -276,5 +276,3 @@ def lossy_int_warning(binding: Binding, values: dict[str, np.ndarray]) -> str | 
             return f"`{binding.name}` is an int, so the exponent {v:g} was rounded to {round(v)}"
     return None
 
-
-_TYPE_WORD = re.compile(r"^[A-Za-z_]\w*$")

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from harness import compare as cmp
-from harness import explain, reference, refcache, score
+from harness import explain, refcache, reference, score
 from harness.assignment import Assignment
 from harness.contract import BindingPlan, lossy_int_warning, plan_bindings, zero_terms
 from harness.frame import Frame, Mesh
@@ -215,7 +215,7 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
 
     terms: list[TermResult] = []
     ref_terms = r.reference_frames(assignment, scene, variant, terms_checked)
-    for term, st, rt in zip(terms_checked, term_frames, ref_terms):
+    for term, st, rt in zip(terms_checked, term_frames, ref_terms, strict=True):
         ct = cmp.compare(st, rt, tolerance=tol, silhouette=silhouette, active_only=True, stats=False)
         lit = bool((rt.covered & (rt.brightest > tol)).any())
         present = bool((st.covered & (st.brightest > tol)).any())

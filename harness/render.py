@@ -124,7 +124,7 @@ class GLContext:
             return parse_compile_log(body, vertex, kind="link")
         parts = re.split(r"^(vertex_shader|fragment_shader)\n=+\n", message, flags=re.M)
         problems: list[SourceProblem] = []
-        for stage, log in zip(parts[1::2], parts[2::2]):
+        for stage, log in zip(parts[1::2], parts[2::2], strict=False):
             problems += parse_compile_log(log, vertex if stage == "vertex_shader" else fragment)
         if not problems:
             problems = parse_compile_log(message, vertex)

@@ -7,11 +7,11 @@ traceback ever reaches the user.
 
 from __future__ import annotations
 
-import difflib
-from pathlib import Path
 import dataclasses
+import difflib
 import typing
 from functools import lru_cache
+from pathlib import Path
 from typing import Any, TypeVar
 
 import yaml

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.contract import ActiveVar, AliasTable, UNIFORMS, adapt, plan_bindings, zero_terms
+from harness.contract import UNIFORMS, ActiveVar, AliasTable, adapt, plan_bindings, zero_terms
 from harness.scene import SceneSpec, TransformSpec
 
 POS = ActiveVar("vPosition", "vec4", True)

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import json
-from typing import Any
-
 from functools import lru_cache
+from typing import Any
 
 from harness.results import GradeResult, to_jsonable
 
