@@ -14,7 +14,6 @@ from __future__ import annotations
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -105,6 +104,9 @@ class Renderer:
         todo = []
         for t in terms:
             key = self._key(assignment, scene, variant, t)
+            pending = self.pending.get(key)
+            if pending is not None and getattr(pending[0], "generation", self.gl.generation) != self.gl.generation:
+                del self.pending[key]  # asked of a render server that has since been replaced
             if key in self.frames or key in self.pending:
                 continue
             cached = refcache.load(self._disk_key(assignment, scene, variant, t))
@@ -278,9 +280,8 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         return
     plan = bound.plan
     warnings = list(plan.warnings)
-    values = scenes[0].uniform_values() if scenes else {}
-    for b in plan.uniforms:
-        lossy = lossy_int_warning(b, values) if values else None
+    for b in (b for b in plan.uniforms if b.glsl_type == "int"):  # an int exponent may lose a fraction
+        lossy = next(filter(None, (lossy_int_warning(b, s.uniform_values()) for s in scenes)), None)
         if lossy:
             warnings.append(SourceProblem(submission.fragment.file, None, lossy, "contract"))
     bindings = tuple({"role": b.role, "name": b.name, "type": b.glsl_type, "alias": b.alias, "adapted": b.adapted}
@@ -324,7 +325,3 @@ def _fault_cases(scenes: tuple[SceneSpec, ...], done: int, fault: RenderFault) -
             yield CaseDone(i, error_case(scenes[i], fault.kind, message), None)
         else:
             yield CaseDone(i, error_case(scenes[i], fault.kind, f"not graded: {message}"), None)
-
-
-def submission_label(path: Path) -> str:
-    return path.name or str(path)
