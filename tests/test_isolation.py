@@ -19,7 +19,11 @@ from harness.worker import Limits, Worker
 pytestmark = pytest.mark.usefixtures("renderer")
 
 
-def test_a_shader_that_runs_too_long_times_out_and_the_worker_grades_the_next_one(assignments):
+def test_a_shader_that_runs_too_long_times_out_and_the_worker_grades_the_next_one(assignments, tmp_path,
+                                                                                  monkeypatch):
+    # a cold cache: the references are in flight when the render server is killed, and the next
+    # grade must render them again on the fresh server rather than wait for the dead one
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
     a = assignments["phong"]
     slow = load_submission(SUBMISSIONS / "infinite_loop", a.spec.files)
     good = load_submission(SUBMISSIONS / "correct_gl120", a.spec.files)

@@ -1,0 +1,47 @@
+"""The caches never serve something stale, and a damaged cache file is ignored."""
+
+from __future__ import annotations
+
+import shutil
+
+from conftest import ROOT, SUBMISSIONS
+from harness import refcache
+from harness.assignment import load_assignment
+from harness.grade import Renderer
+from harness.submission import load_submission
+from harness.worker import grade_inline
+
+
+def test_an_edited_scene_is_validated_again(tmp_path, monkeypatch):
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
+    folder = tmp_path / "phong"
+    shutil.copytree(ROOT / "cases" / "phong", folder)
+    assert load_assignment(folder).scenes[0].points == 10
+    assert list((tmp_path / "cache" / "assignments").glob("*.pickle"))
+    scene = folder / "scenes" / "01-sphere-front.yaml"
+    scene.write_text(scene.read_text().replace("points: 10", "points: 12.5"))
+    assert load_assignment(folder).scenes[0].points == 12.5
+
+
+def test_reference_frames_are_reused_and_a_damaged_file_is_rendered_again(renderer, tmp_path, monkeypatch):
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
+    a = load_assignment("phong")
+    sub = load_submission(SUBMISSIONS / "correct_gl120", a.spec.files)
+    first, _ = grade_inline(a, sub, renderer=Renderer(renderer.gl))
+    files = sorted((tmp_path / "cache" / "references").glob("*.frame"))
+    assert len(files) == 4 * len(a.scenes)  # full render + three terms, default variant
+    for f in files[:5]:
+        f.write_bytes(b"garbage")
+    again, _ = grade_inline(a, sub, renderer=Renderer(renderer.gl))
+    assert first.score == again.score == 1.0
+    assert refcache.load(files[0].stem) is not None  # rewritten
+
+
+def test_cache_off_writes_nothing(renderer, tmp_path, monkeypatch):
+    monkeypatch.setenv("SHADERGRADE_CACHE", "off")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    a = load_assignment("gouraud-diffuse")
+    sub = load_submission(SUBMISSIONS / "lecture_gouraud_diffuse", a.spec.files)
+    result, _ = grade_inline(a, sub, renderer=Renderer(renderer.gl))
+    assert result.score == 1.0
+    assert not any(tmp_path.iterdir())
