@@ -9,6 +9,7 @@ KeyError for a uniform the linker dropped.
 from __future__ import annotations
 
 import os
+import platform
 import re
 from dataclasses import dataclass, field
 from typing import Any
@@ -96,6 +97,9 @@ class GLContext:
             "gl_version": version,
             "mesa_version": mesa.group(1) if mesa else "",
             "moderngl_version": self._mgl.__version__,
+            "numpy_version": np.__version__,
+            "python_version": platform.python_version(),
+            "software": str(self.software).lower(),
         }
 
     # -- programs ----------------------------------------------------------------------------------

@@ -33,12 +33,14 @@ def test_grading_the_template_prints_the_table_and_exits_1(tmp_path):
 
 
 def test_json_result_is_versioned_and_complete(tmp_path):
-    proc = run("grade", str(ROOT / "tests/fixtures/submissions/correct_gl120"), "--json")
+    proc = run("grade", str(ROOT / "tests/fixtures/submissions/correct_gl120"), "--json", "--software")
     assert proc.returncode == 0
     r = json.loads(proc.stdout)
     assert r["schema"] == "shadergrade.grade/1"
     assert r["score"] == 1.0 and r["passed"] is True and r["points"] == r["max_points"] == 80
-    assert r["environment"]["renderer"] and r["environment"]["mesa_version"]
+    env = r["environment"]
+    assert "llvmpipe" in env["renderer"] and env["mesa_version"] and env["software"] == "true"
+    assert env["moderngl_version"] and env["numpy_version"] and env["python_version"] and env["shadergrade_version"]
     case = r["cases"][0]
     for key in ("id", "status", "points", "max_points", "match_fraction", "coverage_errors", "nonfinite_pixels",
                 "terms", "diagnosis", "messages", "artifacts", "worst_pixel", "rmse"):

@@ -73,3 +73,12 @@ def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
     assert crashed[1] == "error" and crashed[2] == "crash"
     assert "the GL driver crashed (signal 6) on case 03-ellipsoid-nonuniform-scale" in crashed[3]
     assert all(c[1] == "error" and c[3].startswith("not graded") for c in cases[3:])
+
+
+def test_the_render_server_runs_under_the_memory_cap():
+    with Worker(limits=Limits(memory_mb=1536)).start() as worker:
+        env = worker.gl.environment()  # waits until the server has made its GL context
+        assert env["renderer"]
+        limits = open(f"/proc/{worker.gl._proc.pid}/limits").read()
+        line = next(row for row in limits.splitlines() if row.startswith("Max address space"))
+        assert line.split()[3] == str(1536 * 1024 * 1024), line

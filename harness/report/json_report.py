@@ -34,7 +34,7 @@ def as_dict(result: GradeResult) -> dict[str, Any]:
         "passed": result.passed,
         "passing_score": result.passing_score,
         "status": result.status.label,
-        "environment": result.environment,
+        "environment": {**result.environment, "shadergrade_version": tool_version()},
         "elapsed_s": round(result.elapsed_s, 3),
         "errors": [to_jsonable(e) for e in result.errors],
         "warnings": [to_jsonable(w) for w in result.warnings],
