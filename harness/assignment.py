@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from harness.errors import SceneError
+from harness.mistakes import Mistake
 from harness.resources import data_dir, shipped_assignments
 from harness.scene import AssignmentSpec, SceneSpec, ToleranceSpec
 
@@ -17,6 +18,7 @@ class Assignment:
     spec: AssignmentSpec
     scenes: tuple[SceneSpec, ...]
     folder: Path
+    mistakes: tuple[Mistake, ...] = ()  # the known mistakes it counts (resolved when validated)
 
     @property
     def id(self) -> str:
@@ -90,7 +92,25 @@ def _validate_assignment(path: Path) -> Assignment:
         if scene.id in seen:
             raise SceneError(f"{p}: `id`: `{scene.id}` is already used by {seen[scene.id]}; scene ids must be unique")
         seen[scene.id] = p
-    return Assignment(spec, scenes, folder)
+    return Assignment(spec, scenes, folder, _counted_mistakes(spec, path))
+
+
+def _counted_mistakes(spec: AssignmentSpec, path: Path) -> tuple[Mistake, ...]:
+    from harness.mistakes import catalogue
+
+    known = {m.id: m for m in catalogue()}
+    if spec.mistakes is not None:
+        unknown = [i for i in spec.mistakes if i not in known]
+        if unknown:
+            raise SceneError(f"{path}: `mistakes`: unknown ids {unknown}",
+                             hint="the catalogue's ids: " + ", ".join(known))
+        return tuple(known[i] for i in spec.mistakes)
+    mine = tuple(m for m in known.values() if spec.id in m.assignments)
+    if mine:
+        return mine
+    stage = {("phong", False): "phong", ("gouraud", False): "gouraud", ("phong", True): "phong-diffuse",
+             ("gouraud", True): "gouraud-diffuse"}[(spec.model, spec.diffuse_only)]
+    return tuple(m for m in known.values() if stage in m.assignments)
 
 
 # -- the cache of validated assignments ------------------------------------------------------------
@@ -111,6 +131,8 @@ def _cache_key(path: Path) -> str | None:
         stamp = [f"{f.resolve()}:{f.stat().st_size}:{f.stat().st_mtime_ns}" for f in files]
         code = Path(__file__).parent
         stamp += [f"{m.name}:{m.stat().st_mtime_ns}" for m in sorted(code.glob("*.py"))]
+        catalogue = data_dir("reference_shaders") / "mistakes.yaml"
+        stamp.append(f"{catalogue}:{catalogue.stat().st_size}:{catalogue.stat().st_mtime_ns}")
     except OSError:
         return None
     return hashlib.sha256("\n".join(stamp).encode()).hexdigest()[:40]

@@ -56,6 +56,21 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
     return EXIT_PASSED if result.passed else EXIT_BELOW
 
 
+def validate(*, assignment: str, json_out: bool = False, software: bool = False) -> int:
+    """Show which known mistakes the assignment's scenes catch; exit 0 only if all are caught."""
+    from harness.assignment import load_assignment
+    from harness.grade import Renderer
+    from harness.render import GLContext
+    from harness.report import validation
+    from harness.validate import validate_assignment
+
+    spec = load_assignment(assignment)
+    # Only the shipped reference shaders run here (no student code), so no render server.
+    result = validate_assignment(spec, Renderer(GLContext.get(software=software)))
+    sys.stdout.write(validation.dumps(result) + "\n" if json_out else validation.render(result))
+    return EXIT_PASSED if result.ok else EXIT_BELOW
+
+
 def doctor(*, software: bool = False) -> int:
     """Say whether GL works here, and what to install when it does not."""
     from harness import doctor as doc
@@ -89,6 +104,11 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--verbose", "-v", action="store_true", help="show details of passing cases and bindings")
     g.add_argument("--no-isolation", dest="isolate", action="store_false", help=argparse.SUPPRESS)
 
+    v = sub.add_parser("validate", help="show which known mistakes an assignment's scenes catch")
+    v.add_argument("assignment", help="shipped assignment name or an assignment folder")
+    v.add_argument("--json", dest="json_out", action="store_true", help="print the matrix as JSON")
+    v.add_argument("--software", action="store_true", help="force Mesa llvmpipe")
+
     d = sub.add_parser("doctor", help="check that headless OpenGL works here")
     d.add_argument("--software", action="store_true")
     return p
@@ -112,6 +132,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if command == "grade":
             return grade(**args)
+        if command == "validate":
+            return validate(**args)
         return doctor(**args)
     except HarnessError as exc:
         sys.stderr.write(f"shadergrade: {exc}\n")

@@ -276,6 +276,9 @@ class AssignmentSpec:
     aliases: dict[str, list[str]] = field(default_factory=dict)
     case_timeout_s: Annotated[float, Gt(0), Le(600)] = 20.0
     silhouette_allowance: bool = True
+    # the known mistakes (ids from reference_shaders/mistakes.yaml) this assignment counts; None:
+    # those the catalogue lists for it, or for the shipped assignment of the same model and stage
+    mistakes: tuple[str, ...] | None = None
 
     @property
     def terms(self) -> tuple[str, ...]:

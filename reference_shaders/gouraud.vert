@@ -30,6 +30,17 @@ void main()
     vec3 normalInEye = normalMatrix * vNormal;
 #endif
 
+    // Known mistakes (mistakes.yaml), for diagnosis only
+#if defined(MISTAKE_LIGHT_WORLD)
+    lightInEye = lightPosition.xyz;
+#endif
+#if defined(MISTAKE_LIGHT_MODEL)
+    lightInEye = (modelViewMatrix * lightPosition).xyz;
+#endif
+#if defined(MISTAKE_NORMAL_UNTRANSFORMED)
+    normalInEye = vNormal;
+#endif
+
     color = vec4(illuminate(lightInEye, vertexInEye.xyz, normalInEye), 1.0);
     gl_Position = projMatrix * vertexInEye;
 }

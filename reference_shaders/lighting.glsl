@@ -13,6 +13,9 @@
 #ifndef DIFFUSE_ONLY
 #define DIFFUSE_ONLY 0        // 1: the in-class stage, I = f_att Id kd Od (N.L)
 #endif
+//
+// MISTAKE_* switches reproduce the known student mistakes of reference_shaders/mistakes.yaml,
+// for diagnosis and `shadergrade validate`. With none defined this is the model solution.
 
 uniform vec4 lightColor;      // Id (also Is)
 uniform vec4 ambientLight;    // Ia
@@ -31,6 +34,17 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
     vec3 L = normalize(lightInEye - pointInEye);   // surface -> light
     vec3 V = normalize(-pointInEye);               // surface -> eye
     vec3 R = reflect(-L, N);                       // L mirrored about N
+#if defined(MISTAKE_NO_RENORMALIZE)
+    N = normalInEye;
+    R = reflect(-L, N);
+#endif
+#if defined(MISTAKE_LIGHT_AS_DIRECTION)
+    L = normalize(lightInEye);                     // the point light's position taken as a direction
+    R = reflect(-L, N);
+#endif
+#if defined(MISTAKE_REFLECT_SIGN)
+    R = reflect(L, N);
+#endif
 
     float d = length(lightInEye - pointInEye);
     float fatt = 1.0 / (attenuation.x + attenuation.y * d + attenuation.z * d * d);
@@ -40,16 +54,50 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
     NdotL = max(NdotL, 0.0);
 #endif
     vec3 diffuse = kd * diffuseColor.rgb * NdotL;
+#if defined(MISTAKE_NO_DIFFUSE)
+    diffuse = vec3(0.0);
+#endif
 
 #if DIFFUSE_ONLY
-    return fatt * lightColor.rgb * diffuse;
+    vec3 light = lightColor.rgb;
+#if defined(MISTAKE_LIGHT_COLOR_TWICE)
+    light *= lightColor.rgb;
+#endif
+    return fatt * light * diffuse;
 #else
+    float n = shininess;
+#if defined(MISTAKE_FIXED_SHININESS)
+    n = 32.0;
+#endif
     float RdotV = max(dot(R, V), 0.0);             // clamp before pow: pow(negative, n) is undefined
-    vec3 specular = ks * specularColor.rgb * pow(RdotV, shininess);
+#if defined(MISTAKE_BLINN)
+    RdotV = max(dot(N, normalize(L + V)), 0.0);
+#endif
+#if defined(MISTAKE_NO_CLAMP_POW)
+    RdotV = dot(R, V);
+#endif
+    vec3 specular = ks * specularColor.rgb * pow(RdotV, n);
 #if GATE_SPECULAR
     if (dot(N, L) <= 0.0) specular = vec3(0.0);
 #endif
+#if defined(MISTAKE_NO_SPECULAR)
+    specular = vec3(0.0);
+#endif
     vec3 ambient = ambientLight.rgb * ka * ambientColor.rgb;
-    return ambient + fatt * lightColor.rgb * (diffuse + specular);
+#if defined(MISTAKE_AMBIENT_TIMES_NDOTL)
+    ambient *= max(dot(N, L), 0.0);
+#endif
+#if defined(MISTAKE_NO_AMBIENT)
+    ambient = vec3(0.0);
+#endif
+    vec3 light = lightColor.rgb;
+#if defined(MISTAKE_LIGHT_COLOR_TWICE)
+    light *= lightColor.rgb;
+#endif
+#if defined(MISTAKE_SPEC_NO_LIGHT_COLOR)
+    return ambient + fatt * (light * diffuse + specular);
+#else
+    return ambient + fatt * light * (diffuse + specular);
+#endif
 #endif
 }

@@ -32,5 +32,19 @@ void main()
     vNorm = normalMatrix * vNormal;
 #endif
 
+    // Known mistakes (mistakes.yaml), for diagnosis only
+#if defined(MISTAKE_LIGHT_WORLD)
+    lPos = lightPosition.xyz;
+#endif
+#if defined(MISTAKE_LIGHT_MODEL)
+    lPos = (modelViewMatrix * lightPosition).xyz;
+#endif
+#if defined(MISTAKE_NORMAL_UNTRANSFORMED)
+    vNorm = vNormal;
+#endif
+#if defined(MISTAKE_NO_RENORMALIZE)
+    vNorm = normalize(vNorm);   // unit length at the vertices only, as students then write it
+#endif
+
     gl_Position = projMatrix * vertexInEye;
 }

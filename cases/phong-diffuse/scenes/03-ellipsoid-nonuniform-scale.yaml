@@ -2,7 +2,7 @@ title: Ellipsoid (non-uniform scale), tilted
 notes: >-
   normals need the inverse transpose here: catches normals not transformed and, where an
   assignment does not accept it, the model-view matrix used for normals
-mesh: {shape: sphere, segments: 48, rings: 24}
+mesh: {shape: sphere, segments: 12, rings: 6}
 transform: {rotate_deg: [0, 0, 35], scale: [1.5, 0.55, 0.9]}
 camera: {eye: [0, 0.4, 3.2], target: [0, 0, 0], up: [0, 1, 0], fov_deg: 45}
 light: {position: [-1.5, 2.5, 2.5, 1], color: [0.85, 1.0, 0.6, 1], ambient: [0.2, 0.2, 0.2, 1]}

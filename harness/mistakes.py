@@ -1,0 +1,69 @@
+"""The catalogue of known student mistakes (reference_shaders/mistakes.yaml), as data.
+
+A mistake is rendered by the reference shaders with MISTAKE_* defines, or by the other
+reference model (lighting in the wrong stage). What uses it: diagnosis of a failing case
+(diagnose.py), `shadergrade validate`, and the tests that prove every shipped assignment catches
+every mistake it counts.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Annotated, Literal
+
+from annotated_types import Len
+
+from harness.glsl import ShaderSource
+from harness.reference import Variant, reference_sources
+from harness.resources import data_dir
+from harness.scene import FORBID
+
+
+@dataclass(frozen=True)
+class MistakeRender:
+    __pydantic_config__ = FORBID
+    defines: tuple[str, ...] = ()
+    model: Literal["phong", "gouraud"] | None = None  # None: the assignment's own model
+
+    def __post_init__(self) -> None:
+        bad = [d for d in self.defines if not d.startswith("MISTAKE_") or not d.replace("_", "").isalnum()]
+        if bad:
+            raise ValueError(f"`defines`: {bad} are not MISTAKE_* switches")
+        if not self.defines and self.model is None:
+            raise ValueError("give `defines`, `model` or both")
+
+
+@dataclass(frozen=True)
+class Mistake:
+    __pydantic_config__ = FORBID
+    id: str
+    title: str
+    hint: str
+    terms: Annotated[tuple[Literal["ambient", "diffuse", "specular"], ...], Len(1)]
+    assignments: tuple[str, ...]
+    render: MistakeRender = field(default_factory=lambda: MistakeRender(defines=()))
+
+    def sources(self, model: str, variant: Variant, *, diffuse_only: bool) -> tuple[ShaderSource, ShaderSource]:
+        defines = tuple((d, 1) for d in self.render.defines)
+        return reference_sources(self.render.model or model, variant, diffuse_only=diffuse_only,
+                                 extra_defines=defines)
+
+
+@lru_cache(maxsize=None)
+def catalogue(path: Path | None = None) -> tuple[Mistake, ...]:
+    """The shipped catalogue (or another file of the same form)."""
+    from harness import yamlfile  # pydantic: only when the catalogue is first read
+
+    path = path or data_dir("reference_shaders") / "mistakes.yaml"
+    data, lines = yamlfile.read_yaml(path)
+    mistakes = yamlfile.validate(tuple[Mistake, ...], data, lines, path)
+    ids = [m.id for m in mistakes]
+    if len(set(ids)) != len(ids):
+        from harness.errors import SceneError
+
+        raise SceneError(f"{path}: mistake ids must be unique")
+    return mistakes
+
+

@@ -1,0 +1,167 @@
+# Known mistakes: what real student shaders for this assignment get wrong (shared/student-patterns.md).
+#
+# Each entry is rendered by the reference shaders with the listed MISTAKE_* defines (or by the
+# other reference model, for lighting in the wrong stage). The grader uses the renders to name a
+# mistake when a student's frame matches it much better than the reference, and
+# `shadergrade validate` shows which of an assignment's scenes catch which mistake.
+#
+#   id           stable name (in JSON results)
+#   title        one line for tables
+#   hint         what to tell the student; they read it next to their failing scene
+#   terms        the lighting terms it changes (diagnosis agrees with the term checks)
+#   assignments  the shipped assignments that count it as a mistake
+#   render       defines: [MISTAKE_...] on the assignment's reference; model: phong | gouraud
+
+- id: light-not-in-eye-space
+  title: Light position left in world space
+  hint: >-
+    The light position arrives in world space; move it to eye space with the view matrix
+    (lightInEye = viewMatrix * lightPosition) so that it lives in the same space as the vertex
+    and the normal.
+  terms: [diffuse, specular]
+  assignments: [phong, gouraud, phong-diffuse]
+  render: {defines: [MISTAKE_LIGHT_WORLD]}
+
+- id: light-moved-by-model-matrix
+  title: Light position multiplied by the model matrix
+  hint: >-
+    The light does not move with the object: transform lightPosition by the view matrix only,
+    not by modelViewMatrix.
+  terms: [diffuse, specular]
+  assignments: [phong, gouraud, phong-diffuse]
+  render: {defines: [MISTAKE_LIGHT_MODEL]}
+
+- id: normal-not-transformed
+  title: Normal used in model space
+  hint: >-
+    Transform the normal into eye space too: N = normalMatrix * vNormal (the inverse transpose of
+    the model-view matrix), then normalise it.
+  terms: [diffuse, specular]
+  assignments: [phong, gouraud, phong-diffuse]
+  render: {defines: [MISTAKE_NORMAL_UNTRANSFORMED]}
+
+- id: normal-not-renormalised
+  title: Interpolated normal not renormalised
+  hint: >-
+    Interpolation across a triangle shortens the normal: normalise it again in the fragment
+    shader (N = normalize(vNorm)), even if the vertex shader already did.
+  terms: [diffuse, specular]
+  assignments: [phong, phong-diffuse]
+  render: {defines: [MISTAKE_NO_RENORMALIZE]}
+
+- id: light-position-as-direction
+  title: Light position (w = 1) used as a direction
+  hint: >-
+    lightPosition is a point (w = 1), not a direction: the light vector is
+    L = normalize(lightInEye - positionInEye), from the surface to the light.
+  terms: [diffuse, specular]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse]
+  render: {defines: [MISTAKE_LIGHT_AS_DIRECTION]}
+
+- id: reflect-sign-flipped
+  title: reflect() with the wrong sign
+  hint: >-
+    reflect(I, N) expects I pointing towards the surface: with L pointing from the surface to the
+    light, compute R = reflect(-L, N), and V from the surface to the eye (normalize(-position)).
+  terms: [specular]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_REFLECT_SIGN]}
+
+- id: blinn-half-vector
+  title: Blinn's half vector instead of Phong's R
+  hint: >-
+    The assignment asks for Phong's specular term, max(R . V, 0)^n with R = reflect(-L, N);
+    Blinn's N . H (H = normalize(L + V)) gives a wider highlight in another place.
+  terms: [specular]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_BLINN]}
+
+- id: no-clamp-before-pow
+  title: pow() of a negative base
+  hint: >-
+    Clamp R . V before raising it to the power: pow(max(dot(R, V), 0.0), shininess). pow() of a
+    negative number is undefined and shows as black or NaN speckles.
+  terms: [specular]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_NO_CLAMP_POW]}
+
+- id: specular-without-light-colour
+  title: Specular term missing the light colour
+  hint: >-
+    Multiply the specular term by the light colour too: the lecture's model is
+    Id [kd Od (N . L) + ks Os (R . V)^n]; under a coloured light the highlight takes its colour.
+  terms: [specular]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_SPEC_NO_LIGHT_COLOR]}
+
+- id: light-colour-twice
+  title: Light colour applied twice
+  hint: >-
+    The light colour multiplies the diffuse and specular terms once; check that lightColor does
+    not appear in both a helper and the final sum.
+  terms: [diffuse, specular]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse]
+  render: {defines: [MISTAKE_LIGHT_COLOR_TWICE]}
+
+- id: ambient-times-ndotl
+  title: Ambient term multiplied by N . L
+  hint: >-
+    Ambient light comes from no direction: the ambient term Ia ka Oa is not multiplied by N . L,
+    so the side facing away from the light keeps the ambient colour.
+  terms: [ambient]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_AMBIENT_TIMES_NDOTL]}
+
+- id: shininess-ignored
+  title: Specular exponent hard-coded
+  hint: >-
+    Use the shininess uniform as the exponent (pow(max(dot(R, V), 0.0), shininess)); a fixed
+    number is right only for the scenes that happen to use it.
+  terms: [specular]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_FIXED_SHININESS]}
+
+- id: specular-dropped
+  title: Specular term missing
+  hint: >-
+    The specular highlight is missing: add ks * Os * max(R . V, 0)^n, times the light colour, to
+    the output.
+  terms: [specular]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_NO_SPECULAR]}
+
+- id: diffuse-dropped
+  title: Diffuse term missing
+  hint: >-
+    The diffuse term is computed but not in the output (or not computed): add
+    kd * Od * max(N . L, 0), times the light colour.
+  terms: [diffuse]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_NO_DIFFUSE]}
+
+- id: ambient-dropped
+  title: Ambient term missing
+  hint: >-
+    Add the ambient term Ia * ka * Oa (ambientLight * ka * ambientColor) to the output; without
+    it the side facing away from the light is black.
+  terms: [ambient]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_NO_AMBIENT]}
+
+- id: per-vertex-lighting-in-phong
+  title: Lighting per vertex in a Phong assignment
+  hint: >-
+    Phong shading lights every fragment: pass the eye-space position, normal and light position
+    to the fragment shader and evaluate the model there, not in the vertex shader.
+  terms: [diffuse, specular]
+  assignments: [phong, phong-diffuse]
+  render: {model: gouraud}
+
+- id: per-fragment-lighting-in-gouraud
+  title: Lighting per fragment in a Gouraud assignment
+  hint: >-
+    Gouraud shading computes the colour in the vertex shader and lets the rasteriser interpolate
+    it; the fragment shader only outputs the interpolated colour.
+  terms: [diffuse, specular]
+  assignments: [gouraud, gouraud-diffuse]
+  render: {model: phong}
