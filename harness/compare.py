@@ -44,14 +44,15 @@ def _channel_max_abs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def compare(student: Frame, reference: Frame, *, tolerance: float = 4.0, silhouette: bool = True,
-            active_only: bool = False, stats: bool = True) -> Comparison:
+            active_only: bool = False, stats: bool = True, nan_matches_nan: bool = False) -> Comparison:
     """Compare two frames in 8-bit units.
 
     The pixel set is the union of both coverages (or, with `active_only`, the covered pixels where
     either render is brighter than the tolerance: what a single lighting term lights). A pixel
     matches when every channel is within `tolerance`; with `silhouette`, a pixel on the edge of
     either coverage may match a neighbour one pixel away, which absorbs rasterisation differences
-    between two algebraically equal transforms.
+    between two algebraically equal transforms. `nan_matches_nan` (for comparing with a
+    mistake's render, never for grading) lets NaN in both renders count as the same.
     """
     s, r = student.planes, reference.planes
     s_ok = student.covered & ~student.nonfinite
@@ -69,6 +70,8 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = 4.0, silhoue
         if todo.any():  # usually a few pixels: look at their neighbourhoods only
             ok |= _silhouette_matches(student, reference, todo, s_ok, r_ok, tolerance)
 
+    if nan_matches_nan:
+        ok |= student.nonfinite & reference.nonfinite
     ok &= union
     only_s = union & student.covered & ~reference.covered
     only_r = union & reference.covered & ~student.covered

@@ -3,13 +3,20 @@
 from __future__ import annotations
 
 from harness.compare import Comparison
-from harness.results import Status, TermResult
+from harness.results import Diagnosis, Status, TermResult
 
 MATRIX_ROLES = {"modelMatrix", "viewMatrix", "projMatrix", "modelViewMatrix", "mvpMatrix"}
 
 
 def pct(x: float) -> str:
     return f"{100 * x:.1f} %"
+
+
+def with_diagnosis(reason: str, messages: tuple[str, ...], d: Diagnosis) -> tuple[str, tuple[str, ...]]:
+    """The case's reason and messages, told which known mistake it looks like."""
+    return (f"{reason}; looks like: {d.title[0].lower()}{d.title[1:]}",
+            (f"your render matches the known mistake '{d.title}' on {pct(d.match_fraction)} of the pixels (it "
+             f"explains {pct(d.confidence)} of the difference from the reference): {d.hint}", *messages))
 
 
 def case_reason(full: Comparison, terms: tuple[TermResult, ...], status: Status, *,

@@ -19,15 +19,16 @@ from typing import Any
 import numpy as np
 
 from harness import compare as cmp
-from harness import explain, refcache, reference, score
+from harness import diagnose, explain, refcache, reference, score
 from harness.assignment import Assignment
 from harness.contract import BindingPlan, lossy_int_warning, plan_bindings, zero_terms
 from harness.frame import Frame, Mesh
 from harness.glsl import ShaderSource, SourceProblem, declared_uniforms
 from harness.mesh import build_mesh
+from harness.mistakes import Mistake
 from harness.render import Done, GLContext, Program
 from harness.renderserver import RenderFault, Ticket
-from harness.results import CaseResult, Status, TermResult
+from harness.results import CaseResult, Diagnosis, Status, TermResult
 from harness.scene import SceneSpec
 from harness.submission import Submission
 
@@ -81,70 +82,72 @@ class Renderer:
             self.meshes[key] = build_mesh(scene.mesh, scene.base_dir)
         return self.meshes[key]
 
-    def reference(self, assignment: Assignment, variant: reference.Variant) -> _Bound:
+    def reference(self, assignment: Assignment, variant: reference.Variant, mistake: Mistake | None = None) -> _Bound:
+        """The reference program for a variant, or a known mistake's version of it."""
         spec = assignment.spec
-        key = (spec.model, spec.diffuse_only, variant)
+        key = (spec.model, spec.diffuse_only, variant, mistake.id if mistake else None)
         bound = self.programs.get(key)
         if bound is None or bound.program.generation != self.gl.generation:  # a restarted server
-            vs, fs = reference.reference_sources(spec.model, variant, diffuse_only=spec.diffuse_only)
+            vs, fs = _sources(assignment, variant, mistake)
             bound = bind(self.gl, vs, fs, {})
             if isinstance(bound, list) or not bound.plan.ok:
                 raise RuntimeError(f"the reference shader does not build: {bound}")  # a bug of ours
             self.programs[key] = bound
         return bound
 
-    def _key(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
-             term: str | None) -> tuple[object, ...]:
+    def _key(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant, term: str | None,
+             mistake: Mistake | None = None) -> tuple[object, ...]:
         spec = assignment.spec
-        return (spec.model, spec.diffuse_only, variant, scene.render_key, str(scene.base_dir), term)
+        return (spec.model, spec.diffuse_only, variant, mistake.id if mistake else None, scene.render_key,
+                str(scene.base_dir), term)
 
     def prefetch(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
-                 terms: tuple[str | None, ...]) -> None:
+                 terms: tuple[str | None, ...], mistake: Mistake | None = None) -> None:
         """Start the reference renders that neither memory nor disk holds (one request for all)."""
         todo = []
         for t in terms:
-            key = self._key(assignment, scene, variant, t)
+            key = self._key(assignment, scene, variant, t, mistake)
             pending = self.pending.get(key)
             if pending is not None and getattr(pending[0], "generation", self.gl.generation) != self.gl.generation:
                 del self.pending[key]  # asked of a render server that has since been replaced
             if key in self.frames or key in self.pending:
                 continue
-            cached = refcache.load(self._disk_key(assignment, scene, variant, t))
+            cached = refcache.load(self._disk_key(assignment, scene, variant, t, mistake))
             if cached is not None:
                 self.frames[key] = cached
             else:
                 todo.append(t)
         if todo:
-            ref = self.reference(assignment, variant)
+            ref = self.reference(assignment, variant, mistake)
             values = scene.uniform_values()
             passes = [values if t is None else zero_terms(values, t) for t in todo]
             ticket = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), passes, scene.size,
                                            scene.background)
             for i, t in enumerate(todo):
-                self.pending[self._key(assignment, scene, variant, t)] = (ticket, i)
+                self.pending[self._key(assignment, scene, variant, t, mistake)] = (ticket, i)
 
     def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
-                         terms: tuple[str | None, ...]) -> list[Frame]:
-        """The reference's full render (term None) and term renders."""
-        self.prefetch(assignment, scene, variant, terms)
+                         terms: tuple[str | None, ...], mistake: Mistake | None = None) -> list[Frame]:
+        """The reference's full render (term None) and term renders, or a known mistake's."""
+        self.prefetch(assignment, scene, variant, terms, mistake)
         out = []
         for t in terms:
-            key = self._key(assignment, scene, variant, t)
+            key = self._key(assignment, scene, variant, t, mistake)
             if key not in self.frames:
                 ticket, i = self.pending.pop(key)
                 frames = ticket.result()
                 self.frames[key] = frames[i]
-                refcache.store(self._disk_key(assignment, scene, variant, t), frames[i])
+                refcache.store(self._disk_key(assignment, scene, variant, t, mistake), frames[i])
             out.append(self.frames[key])
         return out
 
     def _disk_key(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
-                  term: str | None) -> str:
+                  term: str | None, mistake: Mistake | None = None) -> str:
         spec = assignment.spec
-        base_key = (spec.model, spec.diffuse_only, variant, scene)
+        base_key = (spec.model, spec.diffuse_only, variant, mistake.id if mistake else None, scene)
         base = self._disk_bases.get(base_key)
         if base is None:
-            vs, fs = reference.reference_sources(spec.model, variant, diffuse_only=spec.diffuse_only)
+            vs, fs = _sources(assignment, variant, mistake)
             mesh_file = ""
             if scene.mesh.file:
                 p = (scene.base_dir / scene.mesh.file).resolve()
@@ -154,6 +157,14 @@ class Renderer:
             base = refcache.key(vs.text, fs.text, scene.render_key, mesh_file, env["renderer"], env["gl_version"])
             self._disk_bases[base_key] = base
         return f"{base}-{term or 'full'}"
+
+
+def _sources(assignment: Assignment, variant: reference.Variant,
+             mistake: Mistake | None) -> tuple[ShaderSource, ShaderSource]:
+    spec = assignment.spec
+    if mistake is None:
+        return reference.reference_sources(spec.model, variant, diffuse_only=spec.diffuse_only)
+    return mistake.sources(spec.model, variant, diffuse_only=spec.diffuse_only)
 
 
 def bind(gl: GLContext, vs: ShaderSource, fs: ShaderSource,
@@ -224,15 +235,25 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
         terms.append(score.term_result(term, ct, exercised=lit, present=present, credit=credit_spec))
     credit = score.case_credit(full, tuple(terms), credit_spec)
     status = score.status_for(credit)
+    diagnosis: tuple[Diagnosis, ...] = ()
+    if status is not Status.PASS and assignment.mistakes:
+        candidates = []
+        for mistake in assignment.mistakes:
+            [mistake_frame] = r.reference_frames(assignment, scene, variant, (None,), mistake)
+            candidates.append((mistake, cmp.compare(frame, mistake_frame, tolerance=tol, silhouette=silhouette,
+                                                    stats=False, nan_matches_nan=True)))
+        diagnosis = diagnose.diagnose_case(full, candidates, tuple(terms))
     reason, messages = explain.case_reason(full, tuple(terms), status, bound_roles=student.plan.roles(),
                                            tolerance=tol)
+    if diagnosis:  # refined by diagnose.reconcile once every case is known
+        reason, messages = explain.with_diagnosis(reason, messages, diagnosis[0])
     result = CaseResult(
         id=scene.id, title=scene.title, status=status, points=round(scene.points * credit, 4),
         max_points=scene.points, hidden=scene.hidden, match_fraction=full.match_fraction, pixels=full.pixels,
         coverage_errors=full.coverage_errors, nonfinite_pixels=full.nonfinite,
         mean_abs_error=full.mean_abs_error, max_abs_error=full.max_abs_error, rmse=full.rmse,
         worst_pixel=full.worst, variant=variant.name, terms=tuple(terms), reason=reason, messages=messages,
-        elapsed_s=time.perf_counter() - t0,
+        diagnosis=diagnosis, elapsed_s=time.perf_counter() - t0,
     )
     pictures = None
     if images:

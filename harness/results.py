@@ -41,9 +41,11 @@ class TermResult:
 
 @dataclass(frozen=True)
 class Diagnosis:
-    mistake: str
+    mistake: str  # id in reference_shaders/mistakes.yaml
+    title: str
     hint: str
-    confidence: float
+    confidence: float  # share of the pixels that differ from the reference which the mistake explains
+    match_fraction: float  # how much of the student's render matches the mistake's render
 
 
 @dataclass(frozen=True)

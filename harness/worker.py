@@ -51,11 +51,13 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
                 images[scene.id] = done[i].images
         else:
             cases.append(error_case(scene, "crash", "not graded: the grading stopped early"))
+    from harness.diagnose import reconcile
+
     env = dict(header.environment) if header else {}
     if submission.notes:
         env["notes"] = "; ".join(submission.notes)
     result = GradeResult(
-        assignment=assignment.id, submission=submission.folder, cases=tuple(cases),
+        assignment=assignment.id, submission=submission.folder, cases=reconcile(tuple(cases)),
         errors=header.errors if header else (), warnings=header.warnings if header else (),
         bindings=header.bindings if header else (), passing_score=assignment.spec.passing_score,
         environment=env, elapsed_s=elapsed_s,

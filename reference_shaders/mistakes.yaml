@@ -81,7 +81,7 @@
   hint: >-
     Clamp R . V before raising it to the power: pow(max(dot(R, V), 0.0), shininess). pow() of a
     negative number is undefined and shows as black or NaN speckles.
-  terms: [specular]
+  terms: [ambient, diffuse, specular]   # the NaN shows in every term's render: 0 * NaN is NaN
   assignments: [phong, gouraud]
   render: {defines: [MISTAKE_NO_CLAMP_POW]}
 

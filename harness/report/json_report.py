@@ -6,6 +6,7 @@ import json
 from functools import lru_cache
 from typing import Any
 
+from harness.diagnose import summarise
 from harness.results import GradeResult, to_jsonable
 
 
@@ -39,6 +40,9 @@ def as_dict(result: GradeResult) -> dict[str, Any]:
         "errors": [to_jsonable(e) for e in result.errors],
         "warnings": [to_jsonable(w) for w in result.warnings],
         "bindings": list(result.bindings),
+        "diagnosis": [{"mistake": f.mistake, "title": f.title, "hint": f.hint, "scenes": list(f.scenes),
+                       "graded": f.graded, "match_fraction": round(f.match_fraction, 4)}
+                      for f in summarise(result.cases)],
         "cases": cases,
     }
 

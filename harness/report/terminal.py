@@ -6,6 +6,7 @@ import os
 import sys
 from typing import TextIO
 
+from harness.diagnose import summarise
 from harness.results import GradeResult, Status
 
 _COLOURS = {Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
@@ -38,6 +39,14 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
     verdict = "PASSED" if result.passed else "NOT PASSED"
     lines.append(f"total: {_num(result.points)}/{_num(result.max_points)} points ({100 * result.score:.1f} %), "
                  f"{verdict} (passing score {100 * result.passing_score:.0f} %)")
+    findings = summarise(result.cases)
+    if findings:
+        lines.append("")
+        lines.append("what it looks like:")
+        for f in findings:
+            lines.append(f"  your render matches the known mistake '{f.title}' on {len(f.scenes)} of {f.graded} "
+                         f"scenes ({100 * f.match_fraction:.0f} % of pixels):")
+            lines.append(f"    {f.hint}")
     if result.errors:
         lines.append("")
         lines.append("errors:")
@@ -56,7 +65,8 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
         lines.append("details:")
         for c in details:
             for m in dict.fromkeys(c.messages):
-                lines.append(f"  {c.id}: {m}")
+                if not m.startswith("your render matches the known mistake"):  # summarised above
+                    lines.append(f"  {c.id}: {m}")
     if result.bindings and verbose:
         lines.append("")
         lines.append("bound: " + ", ".join(

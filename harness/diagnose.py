@@ -1,0 +1,108 @@
+"""Diagnosis: which known mistake explains a failing case? Pure functions over comparisons.
+
+For a case below full credit, the student's frame is compared with the render of every mistake
+the assignment counts. A mistake is named when its render matches the student's clearly better
+than the reference does:
+
+- it matches at least MIN_MATCH of the pixels, and at least MARGIN more than the reference;
+- its confidence, the share of the pixels that differ from the reference which it explains,
+  (m_mistake - m_reference) / (1 - m_reference), is at least MIN_CONFIDENCE;
+- it changes a term that the term checks found wrong (when they found one), so that the
+  diagnosis and the per-term verdicts never contradict each other.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Iterable
+from dataclasses import dataclass, replace
+
+from harness.compare import Comparison
+from harness.mistakes import Mistake
+from harness.results import CaseResult, Diagnosis, Status, TermResult
+
+MIN_MATCH = 0.90
+MARGIN = 0.01
+MIN_CONFIDENCE = 0.5
+MAX_PER_CASE = 2
+
+
+def diagnose_case(reference: Comparison, candidates: Iterable[tuple[Mistake, Comparison]],
+                  terms: tuple[TermResult, ...]) -> tuple[Diagnosis, ...]:
+    m_ref = reference.match_fraction
+    wrong_terms = {t.term for t in terms if t.exercised and t.status is not Status.PASS}
+    found = []
+    for mistake, c in candidates:
+        m = c.match_fraction
+        if m < MIN_MATCH or m - m_ref < MARGIN:
+            continue
+        if wrong_terms and not wrong_terms & set(mistake.terms):
+            continue
+        confidence = (m - m_ref) / (1.0 - m_ref) if m_ref < 1 else 0.0
+        if confidence >= MIN_CONFIDENCE:
+            found.append(Diagnosis(mistake.id, mistake.title, mistake.hint, round(min(confidence, 1.0), 3),
+                                   round(m, 4)))
+    found.sort(key=lambda d: (-d.match_fraction, -d.confidence))
+    return tuple(found[:MAX_PER_CASE])
+
+
+TIE = 0.005  # diagnoses this close to a case's best are equally good explanations
+
+
+def _leaders(case: CaseResult) -> tuple[Diagnosis, ...]:
+    if not case.diagnosis:
+        return ()
+    best = case.diagnosis[0].match_fraction
+    return tuple(d for d in case.diagnosis if d.match_fraction >= best - TIE)
+
+
+def reconcile(cases: tuple[CaseResult, ...]) -> tuple[CaseResult, ...]:
+    """Break ties between equally good diagnoses by what the rest of the submission shows.
+
+    A missing highlight and a highlight mirrored off the visible surface look the same on one
+    scene; the mistake that explains more scenes of the submission is the likelier one.
+    """
+    from harness import explain
+
+    votes = Counter(d.mistake for c in cases for d in _leaders(c))
+    out = []
+    for case in cases:
+        leaders = _leaders(case)
+        if len(leaders) < 2:
+            out.append(case)
+            continue
+        ordered = tuple(sorted(leaders, key=lambda d: -votes[d.mistake])) + case.diagnosis[len(leaders):]
+        if ordered[0] == case.diagnosis[0]:
+            out.append(case)
+            continue
+        base_reason = case.reason.split("; looks like: ")[0]
+        reason, messages = explain.with_diagnosis(base_reason, case.messages[1:], ordered[0])
+        out.append(replace(case, diagnosis=ordered, reason=reason, messages=messages))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One mistake across a whole submission, for the summary a student reads."""
+
+    mistake: str
+    title: str
+    hint: str
+    scenes: tuple[str, ...]  # where it is the case's (first) diagnosis
+    graded: int  # cases graded (not errors)
+    match_fraction: float  # mean over those scenes
+
+
+def summarise(cases: tuple[CaseResult, ...]) -> tuple[Finding, ...]:
+    """Group the cases' first diagnoses by mistake, most scenes first (hidden scenes left out)."""
+    graded = sum(1 for c in cases if c.status is not Status.ERROR)
+    by_id: dict[str, list[tuple[CaseResult, Diagnosis]]] = {}
+    for case in cases:
+        if case.diagnosis and not case.hidden:
+            by_id.setdefault(case.diagnosis[0].mistake, []).append((case, case.diagnosis[0]))
+    findings = [
+        Finding(hits[0][1].mistake, hits[0][1].title, hits[0][1].hint, tuple(c.id for c, _ in hits), graded,
+                sum(d.match_fraction for _, d in hits) / len(hits))
+        for hits in by_id.values()
+    ]
+    return tuple(sorted(findings, key=lambda f: (-len(f.scenes), -f.match_fraction)))

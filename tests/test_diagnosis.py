@@ -1,0 +1,77 @@
+"""Diagnosis names the student's own mistake, and nothing for a correct submission."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+
+from conftest import ROOT
+from harness.diagnose import summarise
+
+# fixture -> the mistake it makes (ids of reference_shaders/mistakes.yaml)
+EXPECTED = {
+    "light_not_in_eye_space": "light-not-in-eye-space",
+    "light_moved_by_model_matrix": "light-moved-by-model-matrix",
+    "normal_not_transformed": "normal-not-transformed",
+    "normal_not_renormalised": "normal-not-renormalised",
+    "reflect_sign_flipped": "reflect-sign-flipped",
+    "blinn_instead_of_phong": "blinn-half-vector",
+    "pow_of_negative_base": "no-clamp-before-pow",
+    "specular_without_light_color": "specular-without-light-colour",
+    "ambient_times_ndotl": "ambient-times-ndotl",
+    "shininess_ignored": "shininess-ignored",
+    "diffuse_term_dropped": "diffuse-dropped",
+    "per_vertex_lighting_in_phong": "per-vertex-lighting-in-phong",
+}
+
+
+def confusion(grade) -> dict[str, Counter]:
+    table = {}
+    for fixture in EXPECTED:
+        result = grade(fixture)
+        table[fixture] = Counter(c.diagnosis[0].mistake if c.diagnosis else "-" for c in result.cases
+                                 if c.status.label != "pass")
+    return table
+
+
+def test_each_buggy_fixture_is_diagnosed_as_its_own_mistake(grade):
+    table = confusion(grade)
+    wrong = {}
+    for fixture, counts in table.items():
+        named = [m for m in counts if m != "-"]
+        top = counts.most_common(1)[0][0] if named else "-"
+        if top != EXPECTED[fixture] or any(m != EXPECTED[fixture] for m in named):
+            wrong[fixture] = dict(counts)
+    lines = [f"{f:32s} expected {EXPECTED[f]:32s} got {dict(table[f])}" for f in table]
+    assert not wrong, "confusion table (failing cases per diagnosis):\n" + "\n".join(lines)
+
+
+def test_the_summary_says_on_how_many_scenes(grade):
+    result = grade("reflect_sign_flipped")
+    [finding] = summarise(result.cases)
+    assert finding.mistake == "reflect-sign-flipped" and len(finding.scenes) >= 4
+    assert finding.match_fraction > 0.95 and "reflect(-L, N)" in finding.hint
+    assert any("known mistake" in m for c in result.cases for m in c.messages)
+
+
+@pytest.mark.parametrize("fixture", ["correct_gl120", "correct_gl110_aliases", "correct_double_sign_flip"])
+def test_correct_submissions_get_no_diagnosis(fixture, grade):
+    assert all(c.diagnosis == () for c in grade(fixture).cases)
+
+
+def test_the_template_is_told_its_specular_term_is_missing(grade):
+    result = grade(ROOT / "student_template")
+    findings = summarise(result.cases)
+    assert findings[0].mistake == "specular-dropped"
+    assert len(findings[0].scenes) == len([c for c in result.cases if c.status.label != "pass"])
+
+
+def test_two_mistakes_at_once_never_get_a_confident_wrong_diagnosis(grade):
+    # light left in world space AND Blinn's half vector: either may be named, nothing else
+    result = grade("two_mistakes_light_world_and_blinn")
+    assert result.score < 0.5
+    allowed = {"light-not-in-eye-space", "blinn-half-vector"}
+    for case in result.cases:
+        for d in case.diagnosis:
+            assert d.mistake in allowed or d.confidence < 0.8, (case.id, d)
