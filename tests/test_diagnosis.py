@@ -72,6 +72,7 @@ def test_two_mistakes_at_once_never_get_a_confident_wrong_diagnosis(grade):
     result = grade("two_mistakes_light_world_and_blinn")
     assert result.score < 0.5
     allowed = {"light-not-in-eye-space", "blinn-half-vector"}
-    for case in result.cases:
-        for d in case.diagnosis:
-            assert d.mistake in allowed or d.confidence < 0.8, (case.id, d)
+    named = [(c.id, d) for c in result.cases for d in c.diagnosis]
+    assert any(d.mistake in allowed for _, d in named), named  # the dominant one is found somewhere
+    for case_id, d in named:
+        assert d.mistake in allowed or d.confidence < 0.8, (case_id, d)
