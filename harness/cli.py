@@ -10,15 +10,24 @@ import argparse
 import os
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from harness.errors import HarnessError
+
+if TYPE_CHECKING:
+    from harness.results import GradeResult
+    from harness.worker import Images
 
 EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV, EXIT_INTERNAL = 0, 1, 2, 3, 4
 
 
-def grade(*, submission: Path, assignment: str | None = None, json_out: bool = False, out: Path | None = None,
+FORMATS = ("table", "json", "gradescope")
+
+
+def grade(*, submission: Path, assignment: str | None = None, json_out: bool = False, fmt: str = "table",
+          output: Path | None = None, junit: Path | None = None, out: Path | None = None, student: bool = False,
           software: bool = False, isolate: bool = True, verbose: bool = False) -> int:
-    """Grade one submission folder; print the table (or JSON); write PNGs into `out`."""
+    """Grade one submission folder and report it: table, JSON or Gradescope, JUnit, PNGs in `out`."""
     # Fork the render server early: its EGL start-up overlaps with parsing the YAML here. numpy
     # and the GL module (without moderngl) are imported first, since both sides need them.
     import harness.render  # noqa: F401
@@ -38,22 +47,73 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
     finally:
         if worker is not None:
             worker.close()
-    from harness.report import json_report, terminal
+    return _report(result, images, folder=submission, fmt="json" if json_out else fmt, output=output, junit=junit,
+                   out=out, student=student, verbose=verbose)
 
+
+def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, output: Path | None,
+            junit: Path | None, out: Path | None, student: bool, verbose: bool) -> int:
+    from harness.report import json_report, terminal
+    from harness.report.redact import for_students
+
+    if student:  # hidden scenes: status and points only, no images, reference or hints
+        result = for_students(result)
+        images = {k: v for k, v in images.items() if any(c.id == k for c in result.cases)}
     if out is not None:
         from harness.report.artifacts import write_artifacts
 
         result = write_artifacts(result, images, out)
         (out / "result.json").write_text(json_report.dumps(result) + "\n", encoding="utf-8")
-    if json_out:
-        sys.stdout.write(json_report.dumps(result) + "\n")
-    else:
+    if junit is not None:
+        from harness.report import junit as junit_report
+
+        junit_report.write(result, junit)
+    if os.environ.get("GITHUB_ACTIONS") == "true":
+        from harness.report import github
+
+        for line in github.write_actions_outputs(result, folder=folder):
+            sys.stdout.write(line + "\n")
+    if fmt == "gradescope":
+        from harness.report import gradescope
+
+        gradescope.write(result, output or Path("results.json"))
+    if fmt == "json":
+        text = json_report.dumps(result) + "\n"
+        if output is not None:
+            output.write_text(text, encoding="utf-8")
+        else:
+            sys.stdout.write(text)
+    if fmt == "table" or (fmt == "gradescope" and output is not None):
         terminal.print_result(result, verbose=verbose)
         if out is not None:
             sys.stdout.write(f"images and result.json written to {out}/\n")
     if any(e.kind == "input" for e in result.errors):
         return EXIT_INPUT
     return EXIT_PASSED if result.passed else EXIT_BELOW
+
+
+def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str = "table", output: Path | None = None,
+          software: bool = False, verbose: bool = False) -> int:
+    """The student repository's check: the assignment named in shadergrade.yaml, student view."""
+    from harness.errors import InputError
+
+    config = folder / "shadergrade.yaml"
+    if not config.is_file():
+        raise InputError(f"{config}: not found", hint="a repository made from the student template has one; it "
+                                                      "names the assignment, e.g. `assignment: phong`")
+    import yaml
+
+    try:
+        data = yaml.safe_load(config.read_text(encoding="utf-8")) or {}
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        raise InputError(f"{config}: not valid YAML ({exc})") from None
+    if not isinstance(data, dict) or not isinstance(data.get("assignment"), str):
+        raise InputError(f"{config}: `assignment`: give the assignment's name (phong, gouraud, ...) or a folder")
+    assignment = data["assignment"]
+    if (folder / assignment).exists():  # a folder inside the repository, relative to the file
+        assignment = str(folder / assignment)
+    return grade(submission=folder, assignment=assignment, fmt=fmt, output=output, junit=junit, student=True,
+                 software=software, verbose=verbose)
 
 
 def validate(*, assignment: str, json_out: bool = False, software: bool = False) -> int:
@@ -99,10 +159,24 @@ def _parser() -> argparse.ArgumentParser:
                    help="shipped assignment name (phong, phong-diffuse, gouraud, gouraud-diffuse) or a folder; "
                         "default: phong")
     g.add_argument("--json", dest="json_out", action="store_true", help="print the JSON result instead of a table")
+    g.add_argument("--format", dest="fmt", choices=FORMATS, default="table",
+                   help="table (default), json, or gradescope (results.json in Gradescope's format)")
+    g.add_argument("--output", type=Path, default=None, help="where --format json|gradescope writes (gradescope: "
+                                                             "default results.json)")
+    g.add_argument("--junit", type=Path, default=None, help="also write JUnit XML (a testcase per scene) here")
+    g.add_argument("--student", action="store_true", help="student view: hidden scenes show status and points only")
     g.add_argument("--out", "-o", type=Path, default=None, help="write PNGs and result.json into this folder")
     g.add_argument("--software", action="store_true", help="force Mesa llvmpipe (reproducible grades)")
     g.add_argument("--verbose", "-v", action="store_true", help="show details of passing cases and bindings")
     g.add_argument("--no-isolation", dest="isolate", action="store_false", help=argparse.SUPPRESS)
+
+    c = sub.add_parser("check", help="grade this repository against the assignment its shadergrade.yaml names")
+    c.add_argument("folder", nargs="?", type=Path, default=Path("."), help="the submission (default: here)")
+    c.add_argument("--junit", type=Path, default=None, help="also write JUnit XML here")
+    c.add_argument("--format", dest="fmt", choices=FORMATS, default="table")
+    c.add_argument("--output", type=Path, default=None)
+    c.add_argument("--software", action="store_true")
+    c.add_argument("--verbose", "-v", action="store_true")
 
     v = sub.add_parser("validate", help="show which known mistakes an assignment's scenes catch")
     v.add_argument("assignment", help="shipped assignment name or an assignment folder")
@@ -134,6 +208,8 @@ def main(argv: list[str] | None = None) -> int:
             return grade(**args)
         if command == "validate":
             return validate(**args)
+        if command == "check":
+            return check(**args)
         return doctor(**args)
     except HarnessError as exc:
         sys.stderr.write(f"shadergrade: {exc}\n")

@@ -14,7 +14,8 @@ def pct(x: float) -> str:
 
 def with_diagnosis(reason: str, messages: tuple[str, ...], d: Diagnosis) -> tuple[str, tuple[str, ...]]:
     """The case's reason and messages, told which known mistake it looks like."""
-    return (f"{reason}; looks like: {d.title[0].lower()}{d.title[1:]}",
+    title = f"{d.title[0].lower()}{d.title[1:]}"
+    return (reason if title in reason else f"{reason}; looks like: {title}",
             (f"your render matches the known mistake '{d.title}' on {pct(d.match_fraction)} of the pixels (it "
              f"explains {pct(d.confidence)} of the difference from the reference): {d.hint}", *messages))
 

@@ -7,14 +7,10 @@ import sys
 from typing import TextIO
 
 from harness.diagnose import summarise
+from harness.report import points
 from harness.results import GradeResult, Status
 
 _COLOURS = {Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
-
-
-def _num(x: float) -> str:
-    """Points as a person writes them: 7.06, 10, 47.86."""
-    return f"{x:.2f}".rstrip("0").rstrip(".")
 
 
 def _colour(text: str, status: Status, enabled: bool) -> str:
@@ -31,13 +27,13 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
     lines.append("-" * min(width, len(header) + 40))
     for c in result.cases:
         match = "—" if c.status is Status.ERROR else f"{100 * c.match_fraction:.1f}%"
-        pts = f"{_num(c.points)}/{_num(c.max_points)}"
+        pts = f"{points(c.points)}/{points(c.max_points)}"
         reason = c.reason if len(c.reason) < width else c.reason[: width - 1] + "…"
         lines.append(f"{c.id:<{name_w}}  {_colour(f'{c.status.label:<7}', c.status, colour)}  {match:>7}  "
                      f"{pts:>11}  {reason}")
     lines.append("-" * min(width, len(header) + 40))
     verdict = "PASSED" if result.passed else "NOT PASSED"
-    lines.append(f"total: {_num(result.points)}/{_num(result.max_points)} points ({100 * result.score:.1f} %), "
+    lines.append(f"total: {points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %), "
                  f"{verdict} (passing score {100 * result.passing_score:.0f} %)")
     findings = summarise(result.cases)
     if findings:

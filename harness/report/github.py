@@ -1,0 +1,112 @@
+"""GitHub Actions: annotations on the student's lines, a Markdown job summary, a Classroom result.
+
+Student-controlled text (file names, compiler messages) is escaped for each channel: the
+workflow-command encoding for annotations, HTML entities and table pipes for the summary.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import json
+import os
+from pathlib import Path
+
+from harness.diagnose import summarise
+from harness.report import points
+from harness.results import GradeResult, Status
+
+
+def _data(text: str) -> str:
+    return text.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+
+
+def _prop(text: str) -> str:
+    return _data(text).replace(":", "%3A").replace(",", "%2C")
+
+
+def annotations(result: GradeResult, *, folder: Path, workspace: Path) -> list[str]:
+    """`::error` for compile and contract problems, `::warning` for likely bugs."""
+    def where(file: str) -> str:
+        path = (folder / file).resolve()
+        try:
+            return str(path.relative_to(workspace.resolve()))
+        except ValueError:
+            return str(path)
+
+    lines = []
+    for level, problems in (("error", result.errors), ("warning", result.warnings)):
+        for p in problems:
+            props = f"file={_prop(where(p.file))}"
+            if p.line:
+                props += f",line={p.line}"
+            props += f",title={_prop('shadergrade: ' + p.kind)}"
+            lines.append(f"::{level} {props}::{_data(p.message)}")
+    if not result.passed:
+        lines.append(f"::error title=shadergrade::{_data(_total(result) + ' is below the passing score')}")
+    return lines
+
+
+def _total(result: GradeResult) -> str:
+    return f"score {points(result.points)}/{points(result.max_points)} ({100 * result.score:.1f} %)"
+
+
+def _md(text: str) -> str:
+    return html.escape(text).replace("|", "\\|").replace("\n", " ")
+
+
+def summary(result: GradeResult) -> str:
+    icon = {Status.PASS: "✅", Status.PARTIAL: "🟡", Status.FAIL: "❌", Status.ERROR: "💥"}
+    verdict = "passed" if result.passed else "not passed"
+    out = [f"## shadergrade: `{_md(result.assignment)}`: {_total(result)}, {verdict}", "",
+           "| scene | status | match | points | reason |", "| --- | --- | --- | --- | --- |"]
+    for c in result.cases:
+        match = "—" if c.status is Status.ERROR or c.hidden else f"{100 * c.match_fraction:.1f} %"
+        score = f"{points(c.points)}/{points(c.max_points)}"
+        out.append(f"| {_md(c.id)} | {icon[c.status]} {c.status.label} | {match} | {score} | {_md(c.reason)} |")
+    findings = summarise(result.cases)
+    if findings:
+        out += ["", "### What it looks like", ""]
+        out += [f"- **{_md(f.title)}** on {len(f.scenes)} of {f.graded} scenes: {_md(f.hint)}" for f in findings]
+    if result.errors:
+        out += ["", "### Errors", ""]
+        out += [f"- `{_md(e.file)}`{f' line {e.line}' if e.line else ''}: {_md(e.message)}" for e in result.errors]
+    if result.warnings:
+        out += ["", "### Likely bugs", ""]
+        out += [f"- `{_md(w.file)}`{f' line {w.line}' if w.line else ''}: {_md(w.message)}" for w in result.warnings]
+    passing = f"passing score {100 * result.passing_score:.0f} %"
+    total = f"{points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %)"
+    out += ["", f"**Total: {total}, {passing}.**", ""]
+    return "\n".join(out)
+
+
+def classroom_result(result: GradeResult) -> dict[str, object]:
+    """The JSON GitHub Classroom's autograding reporter reads (version 1), with fractional scores."""
+    status = "error" if result.errors else ("pass" if result.passed else "fail")
+    return {
+        "version": 1,
+        "status": status,
+        "max_score": result.max_points,
+        "tests": [{
+            "name": c.id,
+            "status": {Status.PASS: "pass", Status.ERROR: "error"}.get(c.status, "fail"),
+            "score": c.points,
+            "message": c.reason,
+            "execution_time": f"{c.elapsed_s:.2f}s",
+        } for c in result.cases],
+    }
+
+
+def write_actions_outputs(result: GradeResult, *, folder: Path) -> list[str]:
+    """On GitHub Actions: append the summary and the Classroom result; return the annotations to print."""
+    summary_path = os.environ.get("GITHUB_STEP_SUMMARY")
+    if summary_path:
+        with open(summary_path, "a", encoding="utf-8") as fh:
+            fh.write(summary(result))
+    output_path = os.environ.get("GITHUB_OUTPUT")
+    if output_path:
+        encoded = base64.b64encode(json.dumps(classroom_result(result)).encode()).decode()
+        with open(output_path, "a", encoding="utf-8") as fh:
+            fh.write(f"result={encoded}\n")
+    workspace = Path(os.environ.get("GITHUB_WORKSPACE") or os.getcwd())
+    return annotations(result, folder=folder, workspace=workspace)

@@ -1,0 +1,71 @@
+"""Gradescope's autograder results.json: a test per scene (and per term), hidden scenes hidden.
+
+Gradescope shows students the top-level `output` and the tests whose visibility allows it;
+instructors see everything. A hidden scene's test is `hidden` (its details are for the
+instructor), and the visible output mentions it only by status and points.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from harness.diagnose import summarise
+from harness.report import points
+from harness.report.redact import for_students
+from harness.results import CaseResult, GradeResult, Status
+
+
+def _case_output(case: CaseResult) -> str:
+    lines = [f"**{case.reason}**", ""]
+    if case.status is not Status.ERROR:
+        lines.append(f"{100 * case.match_fraction:.1f} % of pixels match; mean error {case.mean_abs_error:.1f}/255, "
+                     f"max {case.max_abs_error}/255.")
+    lines += [f"- {m}" for m in case.messages]
+    return "\n".join(lines)
+
+
+def results(result: GradeResult, *, execution_time: float | None = None) -> dict[str, Any]:
+    tests: list[dict[str, Any]] = []
+    for case in result.cases:
+        tests.append({
+            "name": case.id + (f": {case.title}" if case.title and not case.hidden else ""),
+            "score": case.points,
+            "max_score": case.max_points,
+            "status": "passed" if case.status is Status.PASS else "failed",
+            "output": _case_output(case),
+            "output_format": "md",
+            "visibility": "hidden" if case.hidden else "visible",
+        })
+        for t in case.terms:
+            if t.exercised:
+                tests.append({
+                    "name": f"{case.id}: {t.term} term",
+                    "score": 0.0, "max_score": 0.0,  # informational: the points are in the scene's test
+                    "status": "passed" if t.status is Status.PASS else "failed",
+                    "output": f"the {t.term} term alone matches {100 * t.match_fraction:.1f} % of the pixels it lights",
+                    "output_format": "md",
+                    "visibility": "hidden" if case.hidden else "visible",
+                })
+    student = for_students(result)
+    overview = [f"**{points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %)**", ""]
+    overview += [f"- {c.id}: {c.status.label}, {points(c.points)}/{points(c.max_points)}" for c in student.cases]
+    for e in result.errors:
+        overview.append(f"- error in `{e.file}`{f' line {e.line}' if e.line else ''}: {e.message}")
+    for f in summarise(student.cases):
+        overview.append(f"- looks like **{f.title}** on {len(f.scenes)} scenes: {f.hint}")
+    return {
+        "score": result.points,
+        "execution_time": round(execution_time if execution_time is not None else result.elapsed_s, 2),
+        "output": "\n".join(overview),
+        "output_format": "md",
+        "visibility": "visible",
+        "stdout_visibility": "hidden",
+        "tests": tests,
+    }
+
+
+def write(result: GradeResult, path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(results(result), indent=2) + "\n", encoding="utf-8")

@@ -1,0 +1,44 @@
+"""JUnit XML for any CI: a testcase per scene; failures carry the reason, errors file and line."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from harness.report import points
+from harness.results import GradeResult, Status
+
+
+def to_xml(result: GradeResult) -> str:
+    failures = sum(1 for c in result.cases if c.status in (Status.PARTIAL, Status.FAIL))
+    errors = sum(1 for c in result.cases if c.status is Status.ERROR)
+    suite = ET.Element("testsuite", name=f"shadergrade.{result.assignment}", tests=str(len(result.cases)),
+                       failures=str(failures), errors=str(errors), time=f"{result.elapsed_s:.3f}")
+    props = ET.SubElement(suite, "properties")
+    for name, value in (("score", f"{result.score:.4f}"), ("points", f"{points(result.points)}"),
+                        ("max_points", f"{points(result.max_points)}"), ("passed", str(result.passed).lower())):
+        ET.SubElement(props, "property", name=name, value=value)
+    located = next((e for e in result.errors if e.line), result.errors[0] if result.errors else None)
+    for case in result.cases:
+        tc = ET.SubElement(suite, "testcase", classname=f"shadergrade.{result.assignment}", name=case.id,
+                           time=f"{case.elapsed_s:.3f}")
+        if located is not None and case.status is Status.ERROR:
+            tc.set("file", located.file)
+            if located.line:
+                tc.set("line", str(located.line))
+        details = "\n".join(case.messages)
+        if case.status is Status.ERROR:
+            body = "\n".join(f"{e.file}:{e.line or ''}: {e.message}" for e in result.errors) or details
+            ET.SubElement(tc, "error", message=case.reason, type=case.error_kind or "error").text = body
+        elif case.status is not Status.PASS:
+            text = (f"{points(case.points)}/{points(case.max_points)} points, "
+                    f"{100 * case.match_fraction:.1f} % of pixels match")
+            ET.SubElement(tc, "failure", message=case.reason, type=case.status.label).text = (
+                text + ("\n" + details if details else ""))
+        ET.SubElement(tc, "system-out").text = f"{points(case.points)}/{points(case.max_points)} points"
+    ET.indent(suite)
+    return ET.tostring(suite, encoding="unicode", xml_declaration=True) + "\n"
+
+
+def write(result: GradeResult, path: Path) -> None:
+    path.write_text(to_xml(result), encoding="utf-8")
