@@ -131,6 +131,15 @@ def validate(*, assignment: str, json_out: bool = False, software: bool = False)
     return EXIT_PASSED if result.ok else EXIT_BELOW
 
 
+def gradescope_build(*, assignment: str, output: Path, wheel: Path | None = None) -> int:
+    """Write Gradescope's autograder zip for an assignment."""
+    from harness.gradescope_build import build
+
+    path = build(assignment=assignment, output=output, wheel=wheel)
+    sys.stdout.write(f"wrote {path}: upload it as the autograder of a Gradescope programming assignment\n")
+    return EXIT_PASSED
+
+
 def doctor(*, software: bool = False) -> int:
     """Say whether GL works here, and what to install when it does not."""
     from harness import doctor as doc
@@ -183,6 +192,13 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("--json", dest="json_out", action="store_true", help="print the matrix as JSON")
     v.add_argument("--software", action="store_true", help="force Mesa llvmpipe")
 
+    gs = sub.add_parser("gradescope", help="Gradescope: build the autograder zip")
+    gs_sub = gs.add_subparsers(dest="gradescope_command", required=True)
+    gb = gs_sub.add_parser("build", help="write the autograder zip (setup.sh, run_autograder, the wheel)")
+    gb.add_argument("--assignment", "-a", default="phong", help="shipped assignment name or a folder")
+    gb.add_argument("-o", "--output", type=Path, default=Path("autograder.zip"))
+    gb.add_argument("--wheel", type=Path, default=None, help="the shadergrade wheel to ship (default: build it)")
+
     d = sub.add_parser("doctor", help="check that headless OpenGL works here")
     d.add_argument("--software", action="store_true")
     return p
@@ -210,6 +226,9 @@ def main(argv: list[str] | None = None) -> int:
             return validate(**args)
         if command == "check":
             return check(**args)
+        if command == "gradescope":
+            args.pop("gradescope_command")
+            return gradescope_build(**args)
         return doctor(**args)
     except HarnessError as exc:
         sys.stderr.write(f"shadergrade: {exc}\n")

@@ -73,8 +73,14 @@ def load_submission(folder: Path, files: FilesSpec) -> Submission:
         raise SubmissionError(f"{folder} is a file; give the folder that holds your shaders")
     try:
         entries = sorted(p for p in folder.iterdir() if p.is_file() and not p.is_symlink())[:MAX_FILES_SCANNED]
+        subfolders = [p for p in folder.iterdir() if p.is_dir() and not p.is_symlink()
+                      and not p.name.startswith((".", "__MACOSX"))]
     except OSError as exc:
         raise SubmissionError(f"{folder}: cannot list it ({exc})") from None
+    if not any(f.name.lower().endswith(VERTEX_EXT + FRAGMENT_EXT + (".glsl",)) for f in entries) \
+            and len(subfolders) == 1:
+        # an upload of the folder itself (Gradescope, a zip made from the folder): look inside
+        return load_submission(subfolders[0], files)
     problems: list[SourceProblem] = []
     notes: list[str] = []
     found: dict[str, ShaderSource | None] = {}

@@ -1,0 +1,92 @@
+"""`shadergrade gradescope build`: the autograder zip Gradescope asks for.
+
+The zip holds setup.sh (installs Mesa's EGL and a Python 3.11+, then shadergrade from the wheel
+in the zip: nothing else of ours is downloaded), run_autograder (grades /autograder/submission
+and writes /autograder/results/results.json), the wheel, and the assignment folder when it is
+not a shipped one.
+"""
+
+from __future__ import annotations
+
+import shlex
+import subprocess
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+
+from harness.assignment import load_assignment, resolve
+from harness.errors import InputError
+from harness.resources import data_dir
+
+SETUP = """#!/usr/bin/env bash
+# Gradescope runs this once, as root, when the autograder image is built.
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 python3 python3-venv >/dev/null
+PY=""
+for candidate in python3.13 python3.12 python3.11 python3; do
+    if command -v "$candidate" >/dev/null \
+            && "$candidate" -c 'import sys; assert sys.version_info >= (3, 11)' 2>/dev/null; then
+        PY=$(command -v "$candidate"); break
+    fi
+done
+if [ -z "$PY" ]; then
+    apt-get install -y -qq python3.11 python3.11-venv >/dev/null
+    PY=$(command -v python3.11)
+fi
+"$PY" -m venv /autograder/venv
+/autograder/venv/bin/pip install -q /autograder/source/shadergrade-*.whl
+/autograder/venv/bin/shadergrade doctor
+"""
+
+RUN = """#!/usr/bin/env bash
+# Gradescope runs this for every submission. It always leaves a results.json behind.
+ROOT="${{AUTOGRADER_ROOT:-/autograder}}"
+SG="${{SHADERGRADE:-$ROOT/venv/bin/shadergrade}}"
+mkdir -p "$ROOT/results"
+rm -f "$ROOT/results/results.json"
+"$SG" grade "$ROOT/submission" --assignment {assignment} --software \\
+    --format gradescope --output "$ROOT/results/results.json"
+status=$?
+if [ ! -s "$ROOT/results/results.json" ]; then
+    message="The autograder could not grade this submission (exit code $status). Please tell your instructor."
+    printf '{{"score": 0, "output": "%s", "tests": []}}\\n' "$message" > "$ROOT/results/results.json"
+fi
+exit 0
+"""
+
+
+def _wheel(given: Path | None, workdir: Path) -> Path:
+    if given is not None:
+        if not given.is_file() or not given.name.endswith(".whl"):
+            raise InputError(f"{given}: not a wheel file")
+        return given
+    source = Path(__file__).resolve().parent.parent
+    if not (source / "pyproject.toml").is_file():
+        raise InputError("shadergrade is installed without its source tree, so it cannot build its own wheel",
+                         hint="pass --wheel PATH (e.g. from `pip download --no-deps shadergrade`)")
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(workdir), str(source)],
+                   check=True)
+    return next(workdir.glob("shadergrade-*.whl"))
+
+
+def build(*, assignment: str, output: Path, wheel: Path | None = None) -> Path:
+    spec = load_assignment(assignment)  # fails early, with the file and line, if it is invalid
+    path = resolve(assignment)
+    shipped = path.parent.parent == data_dir("cases")
+    with tempfile.TemporaryDirectory() as tmp:
+        whl = _wheel(wheel, Path(tmp))
+        target = shlex.quote(spec.id) if shipped else '"$ROOT/source/assignment"'  # noqa: Q000
+        with zipfile.ZipFile(output, "w", zipfile.ZIP_DEFLATED) as z:
+            for name, text in (("setup.sh", SETUP), ("run_autograder", RUN.format(assignment=target))):
+                info = zipfile.ZipInfo(name)
+                info.external_attr = 0o755 << 16  # executable, as Gradescope expects
+                z.writestr(info, text)
+            z.write(whl, whl.name)
+            if not shipped:
+                for f in sorted(spec.folder.rglob("*")):
+                    if f.is_file():
+                        z.write(f, f"assignment/{f.relative_to(spec.folder)}")
+    return output

@@ -1,0 +1,220 @@
+"""Grading where courses grade: check, GitHub Actions, GitHub Classroom, JUnit, Gradescope.
+
+Each output is produced by running the real command with the platform's variables set, then
+parsed the way the platform would read it.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import os
+import shutil
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import pytest
+import yaml
+
+from conftest import ROOT, SUBMISSIONS
+
+pytestmark = pytest.mark.usefixtures("renderer")
+
+
+def run(*args: str, cwd: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
+    proc = subprocess.run([sys.executable, "-m", "harness", *args], capture_output=True, text=True, cwd=cwd,
+                          env={**os.environ, "NO_COLOR": "1", **(env or {})}, timeout=300)
+    assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
+    return proc
+
+
+def student_repo(tmp_path: Path, fixture: str | None = None, assignment: str = "phong") -> Path:
+    """A repository made from the template, with a fixture's shaders in it."""
+    repo = tmp_path / "repo"
+    shutil.copytree(ROOT / "student_template", repo)
+    if fixture:
+        for f in (SUBMISSIONS / fixture).iterdir():
+            shutil.copy(f, repo / f.name)
+    (repo / "shadergrade.yaml").write_text(f"assignment: {assignment}\n")
+    return repo
+
+
+def actions_env(tmp_path: Path, repo: Path) -> dict[str, str]:
+    return {"GITHUB_ACTIONS": "true", "GITHUB_STEP_SUMMARY": str(tmp_path / "summary.md"),
+            "GITHUB_OUTPUT": str(tmp_path / "output.txt"), "GITHUB_WORKSPACE": str(repo)}
+
+
+def classroom(tmp_path: Path) -> dict:
+    [line] = [x for x in (tmp_path / "output.txt").read_text().splitlines() if x.startswith("result=")]
+    return json.loads(base64.b64decode(line.removeprefix("result=")))
+
+
+def test_check_on_actions_writes_annotations_summary_and_classroom_result(tmp_path):
+    repo = student_repo(tmp_path)
+    proc = run("check", "--junit", str(tmp_path / "junit.xml"), cwd=repo, env=actions_env(tmp_path, repo))
+    assert proc.returncode == 1  # the template is below the passing score: the job fails
+    warnings = [x for x in proc.stdout.splitlines() if x.startswith("::warning ")]
+    assert any(x.startswith("::warning file=phong.frag,line=16,") and "specularColor" in x for x in warnings)
+    assert any(x.startswith("::error title=shadergrade::") for x in proc.stdout.splitlines())
+    summary = (tmp_path / "summary.md").read_text()
+    assert "| 01-sphere-front |" in summary and "specular term missing" in summary
+    assert "Specular term missing" in summary and "**Total:" in summary
+    result = classroom(tmp_path)
+    assert result["version"] == 1 and result["status"] == "fail" and result["max_score"] == 80
+    assert len(result["tests"]) == 8 and all(t["status"] == "fail" for t in result["tests"])
+    scores = [t["score"] for t in result["tests"]]
+    assert any(s != int(s) for s in scores)  # fractional
+    assert 0.3 < sum(scores) / 80 < 0.8
+
+
+def test_a_compile_error_is_annotated_on_its_line_and_carried_into_junit(tmp_path):
+    repo = student_repo(tmp_path, "compile_error_vec4_to_vec3")
+    proc = run("check", "--junit", str(tmp_path / "junit.xml"), cwd=repo, env=actions_env(tmp_path, repo))
+    assert proc.returncode == 1
+    errors = [x for x in proc.stdout.splitlines() if x.startswith("::error file=")]
+    assert errors and errors[0].startswith("::error file=phong.vert,line=12,title=shadergrade%3A compile::")
+    assert "vec4" in errors[0]
+    suite = ET.parse(tmp_path / "junit.xml").getroot()
+    cases = suite.findall("testcase")
+    assert suite.get("errors") == "8" and len(cases) == 8
+    assert cases[0].get("file") == "phong.vert" and cases[0].get("line") == "12"
+    assert "phong.vert:12" in cases[0].find("error").text
+    assert classroom(tmp_path)["status"] == "error"
+
+
+def test_junit_has_a_testcase_per_scene_with_the_reason(tmp_path):
+    repo = student_repo(tmp_path, "reflect_sign_flipped")
+    run("check", "--junit", str(tmp_path / "j.xml"), cwd=repo)
+    suite = ET.parse(tmp_path / "j.xml").getroot()
+    assert suite.get("name") == "shadergrade.phong" and suite.get("tests") == "8"
+    failure = suite.find("testcase/failure")
+    assert failure is not None and "specular term wrong" in failure.get("message")
+    assert "reflect() with the wrong sign" in failure.text
+
+
+def test_gradescope_results_have_a_test_per_scene_and_term(tmp_path):
+    out = tmp_path / "results.json"
+    proc = run("grade", str(SUBMISSIONS / "correct_gl120"), "--format", "gradescope", "--output", str(out),
+               cwd=tmp_path)
+    assert proc.returncode == 0
+    r = json.loads(out.read_text())
+    assert r["score"] == 80 and r["execution_time"] >= 0 and r["output_format"] == "md"
+    scenes = [t for t in r["tests"] if t["max_score"] > 0]
+    terms = [t for t in r["tests"] if t["name"].endswith(" term")]
+    assert len(scenes) == 8 and len(terms) == 24
+    assert all(t["status"] == "passed" and t["score"] == t["max_score"] for t in scenes)
+    assert {"name", "score", "max_score", "status", "output", "visibility"} <= set(scenes[0])
+
+
+def test_gradescope_gives_a_timeout_zero_and_a_message(tmp_path):
+    folder = tmp_path / "assignment"
+    (folder / "scenes").mkdir(parents=True)
+    shutil.copy(ROOT / "cases/phong/scenes/01-sphere-front.yaml", folder / "scenes")
+    shutil.copy(ROOT / "cases/phong/scenes/08-flat-cube.yaml", folder / "scenes")
+    text = (ROOT / "cases/phong/assignment.yaml").read_text()
+    text = text.replace('scenes: "scenes/*.yaml"', 'scenes: "scenes/*.yaml"\ncase_timeout_s: 2')
+    (folder / "assignment.yaml").write_text(text)
+    out = tmp_path / "results.json"
+    run("grade", str(SUBMISSIONS / "infinite_loop"), "--assignment", str(folder), "--format", "gradescope",
+        "--output", str(out), cwd=tmp_path)
+    r = json.loads(out.read_text())
+    assert r["score"] == 0
+    scenes = [t for t in r["tests"] if t["max_score"] > 0]
+    assert all(t["status"] == "failed" and t["score"] == 0 for t in scenes)
+    assert "stopped after 2 s" in scenes[0]["output"]
+
+
+def test_gradescope_build_makes_a_zip_whose_run_autograder_grades_a_submission(tmp_path):
+    zip_path = tmp_path / "autograder.zip"
+    proc = run("gradescope", "build", "--assignment", "gouraud-diffuse", "-o", str(zip_path), cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    root = tmp_path / "autograder"  # laid out like Gradescope's /autograder
+    with zipfile.ZipFile(zip_path) as z:
+        names = set(z.namelist())
+        assert {"setup.sh", "run_autograder"} <= names and any(n.endswith(".whl") for n in names)
+        z.extractall(root / "source")
+    setup = (root / "source" / "setup.sh").read_text()
+    assert "libegl-mesa0" in setup and "pip install -q /autograder/source/shadergrade-" in setup
+    assert "http" not in setup  # nothing of ours is downloaded
+    (root / "submission" / "my-upload").mkdir(parents=True)  # an uploaded folder, as students do
+    for f in (SUBMISSIONS / "lecture_gouraud_diffuse").iterdir():
+        shutil.copy(f, root / "submission" / "my-upload" / f.name)
+    shim = tmp_path / "shadergrade"
+    shim.write_text(f"#!/bin/sh\nexec {sys.executable} -m harness \"$@\"\n")
+    shim.chmod(0o755)
+    script = root / "source" / "run_autograder"
+    script.chmod(0o755)
+    done = subprocess.run([str(script)], env={**os.environ, "AUTOGRADER_ROOT": str(root), "SHADERGRADE": str(shim)},
+                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert done.returncode == 0, done.stderr
+    r = json.loads((root / "results" / "results.json").read_text())
+    scenes = [t for t in r["tests"] if t["max_score"] > 0]
+    assert len(scenes) == 7 and r["score"] == sum(t["max_score"] for t in scenes) == 70
+    assert all(t["visibility"] == "visible" and t["status"] == "passed" for t in scenes)
+    # and when the grader cannot even start, run_autograder still leaves a results.json
+    broken = subprocess.run([str(script)], env={**os.environ, "AUTOGRADER_ROOT": str(root),
+                                                 "SHADERGRADE": str(tmp_path / "missing")},
+                            capture_output=True, text=True, timeout=60)
+    assert broken.returncode == 0
+    fallback = json.loads((root / "results" / "results.json").read_text())
+    assert fallback["score"] == 0 and "could not grade" in fallback["output"]
+
+
+def test_hidden_scenes_show_only_status_and_points_to_students(tmp_path):
+    folder = tmp_path / "assignment"
+    shutil.copytree(ROOT / "cases" / "phong", folder)
+    secret = folder / "scenes" / "02-sphere-offaxis-camera.yaml"
+    secret.write_text(secret.read_text() + "hidden: true\n")
+    repo = student_repo(tmp_path, "reflect_sign_flipped", assignment=str(folder))
+    proc = run("check", cwd=repo, env=actions_env(tmp_path, repo))
+    assert "02-sphere-offaxis-camera" not in proc.stdout
+    assert "hidden-1" in proc.stdout and "hidden scene: not passed" in proc.stdout
+    summary = (tmp_path / "summary.md").read_text()
+    assert "02-sphere" not in summary and "hidden-1" in summary
+    assert "02-sphere" not in json.dumps(classroom(tmp_path))
+
+    out = tmp_path / "student-out"
+    r = json.loads(run("grade", str(repo), "--assignment", str(folder), "--student", "--json", "--out", str(out),
+                       cwd=tmp_path).stdout)
+    hidden = [c for c in r["cases"] if c["hidden"]]
+    assert len(hidden) == 1 and hidden[0]["messages"] == [] and hidden[0]["diagnosis"] == []
+    assert hidden[0]["artifacts"] == {} and not list(out.glob("02-*"))
+
+    gs = tmp_path / "results.json"
+    run("grade", str(repo), "--assignment", str(folder), "--format", "gradescope", "--output", str(gs), cwd=tmp_path)
+    g = json.loads(gs.read_text())
+    [secret_test] = [t for t in g["tests"] if t["name"].startswith("02-sphere-offaxis-camera") and t["max_score"]]
+    assert secret_test["visibility"] == "hidden"  # the instructor sees its details, students do not
+    assert "02-sphere" not in g["output"] and "hidden-1" in g["output"]
+
+    instructor = json.loads(run("grade", str(repo), "--assignment", str(folder), "--json", cwd=tmp_path).stdout)
+    assert any(c["id"] == "02-sphere-offaxis-camera" and c["messages"] for c in instructor["cases"])
+
+
+def test_student_text_is_escaped_in_the_summary_and_annotations():
+    from harness.glsl import SourceProblem
+    from harness.report import github
+    from harness.results import GradeResult
+
+    evil = "<script>alert(1)</script> | x\n::error::injected"
+    result = GradeResult(assignment="phong", submission="s", cases=(), errors=(SourceProblem("a<b>.frag", 3, evil,
+                         "compile"),), warnings=(), bindings=(), passing_score=0.8, environment={})
+    summary = github.summary(result)
+    assert "<script>" not in summary and "&lt;script&gt;" in summary and "\\|" in summary
+    [annotation, _] = github.annotations(result, folder=Path("/r"), workspace=Path("/r"))
+    assert "\n" not in annotation and "%0A::error::injected" in annotation
+
+
+def test_the_template_workflow_runs_the_check_and_reports_to_classroom():
+    wf = yaml.safe_load((ROOT / "student_template/.github/workflows/classroom.yml").read_text())
+    steps = wf["jobs"]["run-autograding-tests"]["steps"]
+    runs = " ".join(s.get("run", "") for s in steps)
+    assert "libegl-mesa0" in runs and "shadergrade check" in runs
+    check = next(s for s in steps if s.get("id") == "shadergrade")
+    reporter = next(s for s in steps if "autograding-grading-reporter" in s.get("uses", ""))
+    assert reporter["with"]["runners"] == "shadergrade"
+    assert reporter["env"]["SHADERGRADE_RESULTS"] == "${{ steps.%s.outputs.result }}" % check["id"]
+    assert (ROOT / "student_template/shadergrade.yaml").read_text().strip().endswith("assignment: phong")
