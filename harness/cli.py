@@ -131,6 +131,68 @@ def validate(*, assignment: str, json_out: bool = False, software: bool = False)
     return EXIT_PASSED if result.ok else EXIT_BELOW
 
 
+def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path("report"), jobs: int | None = None,
+          resume: bool = False, shard: str | None = None, images: bool = True, software: bool = False) -> int:
+    """Grade a class: results.jsonl as it goes, then grades.csv and index.html."""
+    from harness.batch import report
+    from harness.batch.run import run_batch
+    from harness.errors import InputError
+
+    parts = None
+    if shard:
+        try:
+            k, n = (int(x) for x in shard.split("/"))
+            assert 1 <= k <= n
+        except (ValueError, AssertionError):
+            raise InputError(f"--shard {shard}: give K/N with 1 <= K <= N, e.g. 2/4") from None
+        parts = (k, n)
+    run = run_batch(submissions=submissions, assignment=assignment or "phong", out=out, jobs=jobs, resume=resume,
+                    shard=parts, images=images, software=software)
+    html, csv_path = report.build(run.jsonl, out)
+    sys.stdout.write(f"graded {run.graded} students ({run.skipped} already done) in {run.elapsed_s:.1f} s\n"
+                     f"report: {html}\ngrades: {csv_path}\nresults: {run.jsonl}\n")
+    return EXIT_PASSED
+
+
+def report_cmd(*, jsonl: Path, out: Path) -> int:
+    """Rebuild index.html and grades.csv from a results.jsonl."""
+    from harness.batch import report
+    from harness.errors import InputError
+
+    if not jsonl.is_file():
+        raise InputError(f"{jsonl}: no such file")
+    html, csv_path = report.build(jsonl, out)
+    sys.stdout.write(f"report: {html}\ngrades: {csv_path}\n")
+    return EXIT_PASSED
+
+
+def merge(*, out: Path, shards: list[Path]) -> int:
+    """Combine shard outputs (each a batch --out folder) into one report."""
+    import shutil
+
+    from harness.batch import report
+    from harness.batch.run import read_jsonl
+    from harness.errors import InputError
+
+    out.mkdir(parents=True, exist_ok=True)
+    lines = []
+    for shard in shards:
+        jsonl = shard / "results.jsonl"
+        if not jsonl.is_file():
+            raise InputError(f"{shard}: has no results.jsonl; give the --out folders of the shard runs")
+        lines += read_jsonl(jsonl)
+        if (shard / "students").is_dir() and shard.resolve() != out.resolve():
+            shutil.copytree(shard / "students", out / "students", dirs_exist_ok=True)
+    import json
+
+    with (out / "results.jsonl").open("w", encoding="utf-8") as fh:
+        for row in sorted(lines, key=lambda r: r["student"]):
+            fh.write(json.dumps(row) + "\n")
+    html, csv_path = report.build(out / "results.jsonl", out)
+    sys.stdout.write(f"merged {len(lines)} students from {len(shards)} shards\nreport: {html}\ngrades: {csv_path}\n")
+    return EXIT_PASSED
+
+
 def gradescope_build(*, assignment: str, output: Path, wheel: Path | None = None) -> int:
     """Write Gradescope's autograder zip for an assignment."""
     from harness.gradescope_build import build
@@ -192,6 +254,24 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("--json", dest="json_out", action="store_true", help="print the matrix as JSON")
     v.add_argument("--software", action="store_true", help="force Mesa llvmpipe")
 
+    b = sub.add_parser("batch", help="grade a whole class: JSONL, CSV and an HTML report")
+    b.add_argument("submissions", type=Path, help="folder of student folders, zips, or an LMS bulk download")
+    b.add_argument("--assignment", "-a", default=None)
+    b.add_argument("--out", "-o", type=Path, default=Path("report"))
+    b.add_argument("--jobs", "-j", type=int, default=None, help="worker processes (default: the CPU count)")
+    b.add_argument("--resume", action="store_true", help="grade only students not yet in results.jsonl")
+    b.add_argument("--shard", default=None, help="K/N: grade the K-th of N deterministic parts of the class")
+    b.add_argument("--no-images", dest="images", action="store_false", help="skip the PNGs")
+    b.add_argument("--software", action="store_true")
+
+    rp = sub.add_parser("report", help="rebuild index.html and grades.csv from results.jsonl")
+    rp.add_argument("jsonl", type=Path)
+    rp.add_argument("--out", "-o", type=Path, default=Path("report"))
+
+    mg = sub.add_parser("merge", help="combine the --out folders of sharded batch runs into one report")
+    mg.add_argument("shards", type=Path, nargs="+")
+    mg.add_argument("--out", "-o", type=Path, default=Path("report"))
+
     gs = sub.add_parser("gradescope", help="Gradescope: build the autograder zip")
     gs_sub = gs.add_subparsers(dest="gradescope_command", required=True)
     gb = gs_sub.add_parser("build", help="write the autograder zip (setup.sh, run_autograder, the wheel)")
@@ -226,6 +306,12 @@ def main(argv: list[str] | None = None) -> int:
             return validate(**args)
         if command == "check":
             return check(**args)
+        if command == "batch":
+            return batch(**args)
+        if command == "report":
+            return report_cmd(**args)
+        if command == "merge":
+            return merge(**args)
         if command == "gradescope":
             args.pop("gradescope_command")
             return gradescope_build(**args)

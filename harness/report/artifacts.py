@@ -15,8 +15,10 @@ def _safe(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]", "_", name)[:80] or "case"
 
 
-def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]], out: Path) -> GradeResult:
-    """Write the PNGs and return the result with artifact paths relative to `out`."""
+def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]], out: Path,
+                    prefix: str = "") -> GradeResult:
+    """Write the PNGs and return the result with artifact paths relative to `out` (after `prefix`,
+    when the paths are to be read from a folder above it)."""
     from PIL import Image  # only when PNGs are asked for
 
     out.mkdir(parents=True, exist_ok=True)
@@ -36,5 +38,5 @@ def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]
         strip = np.concatenate([pics["student"], gap, pics["reference"], gap, pics["diff"]], axis=1)
         Image.fromarray(strip, "RGB").save(out / f"{stem}.strip.png", compress_level=1)
         paths["strip"] = f"{stem}.strip.png"
-        cases.append(dataclasses.replace(case, artifacts=Artifacts(**paths)))
+        cases.append(dataclasses.replace(case, artifacts=Artifacts(**{k: prefix + v for k, v in paths.items()})))
     return dataclasses.replace(result, cases=tuple(cases))

@@ -1,0 +1,85 @@
+"""The class report, built from results.jsonl alone: grades.csv and index.html.
+
+HTML is rendered by Jinja2 with autoescaping on, so everything a student wrote (file names,
+compile logs, comments that end up in messages) reaches the page as text, never as markup.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from collections import Counter
+from pathlib import Path
+from typing import Any
+
+from harness.batch.run import read_jsonl
+
+
+def _rows(jsonl: Path) -> list[dict[str, Any]]:
+    latest: dict[str, dict[str, Any]] = {}
+    for row in read_jsonl(jsonl):
+        latest[row["student"]] = row  # a student graded twice: the last line wins
+    return [latest[k] for k in sorted(latest)]
+
+
+def write_csv(rows: list[dict[str, Any]], path: Path) -> None:
+    case_ids: list[str] = []
+    for row in rows:
+        for case in row.get("result", {}).get("cases", []):
+            if case["id"] not in case_ids:
+                case_ids.append(case["id"])
+    with path.open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(["student", "points", "max_points", "percent", "passed", "status", *case_ids])
+        for row in rows:
+            r = row.get("result")
+            if r is None:
+                w.writerow([row["student"], 0, "", 0, False, "error"] + [""] * len(case_ids))
+                continue
+            points = {c["id"]: c["points"] for c in r["cases"]}
+            w.writerow([row["student"], r["points"], r["max_points"], round(100 * r["score"], 2), r["passed"],
+                        r["status"], *[points.get(c, "") for c in case_ids]])
+
+
+def overview(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    results = [r["result"] for r in rows if "result" in r]
+    bins = [0] * 10
+    for r in results:
+        bins[min(int(r["score"] * 10), 9)] += 1
+    case_ids = list(dict.fromkeys(c["id"] for r in results for c in r["cases"]))
+    pass_rate = {cid: sum(1 for r in results for c in r["cases"] if c["id"] == cid and c["status"] == "pass")
+                 / max(1, len(results)) for cid in case_ids}
+    who: dict[str, list[str]] = {}
+    titles: dict[str, str] = {}
+    for row in rows:
+        for d in row.get("result", {}).get("diagnosis", []):
+            who.setdefault(d["mistake"], []).append(row["student"])
+            titles[d["mistake"]] = d["title"]
+    mistakes = sorted(who.items(), key=lambda kv: -len(kv[1]))
+    return {
+        "students": len(rows), "passed": sum(1 for r in results if r["passed"]),
+        "histogram": bins, "histogram_max": max(bins) or 1,
+        "pass_rate": pass_rate,
+        "mistakes": [{"id": k, "title": titles[k], "students": v} for k, v in mistakes],
+        "compile_errors": sum(1 for r in results if any(e["kind"] in ("compile", "link") for e in r["errors"])),
+        "errors": sum(1 for row in rows if "result" not in row),
+        "statuses": Counter(r["status"] for r in results),
+    }
+
+
+def write_html(rows: list[dict[str, Any]], path: Path) -> None:
+    from jinja2 import Environment, PackageLoader, select_autoescape
+
+    env = Environment(loader=PackageLoader("harness.batch", "templates"), autoescape=select_autoescape(["html"]))
+    assignment = next((r["result"]["assignment"] for r in rows if "result" in r), "")
+    html = env.get_template("report.html").render(rows=rows, o=overview(rows), assignment=assignment,
+                                                  data=json.dumps([r["student"] for r in rows]))
+    path.write_text(html, encoding="utf-8")
+
+
+def build(jsonl: Path, out: Path) -> tuple[Path, Path]:
+    rows = _rows(jsonl)
+    out.mkdir(parents=True, exist_ok=True)
+    write_csv(rows, out / "grades.csv")
+    write_html(rows, out / "index.html")
+    return out / "index.html", out / "grades.csv"

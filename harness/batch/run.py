@@ -1,0 +1,126 @@
+"""`shadergrade batch`: grade a class in parallel, one JSON line per student as each finishes.
+
+Each worker process owns one render server (its own GL context) and a reference cache that
+lives for the whole batch, so a scene's reference and mistake renders are made once per worker
+(and once per machine, through the disk cache). The parent only writes: a line is appended,
+flushed and synced when a student is done, so a batch killed half-way loses nothing, and
+`--resume` grades only the students that have no line yet.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import hashlib
+import json
+import multiprocessing as mp
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from harness.batch.intake import Entry, discover
+
+SCHEMA = "shadergrade.batch/1"
+_worker: Any = None  # this process's grading Worker, made on first use
+
+
+def shard_of(student: str, n: int) -> int:
+    """Deterministic 1..n: the same student lands in the same shard on every machine."""
+    return int(hashlib.sha256(student.encode()).hexdigest(), 16) % n + 1
+
+
+def read_jsonl(path: Path) -> list[dict[str, Any]]:
+    """Every complete line; a line cut off by a crash is ignored (it will be graded again)."""
+    rows = []
+    if not path.exists():
+        return rows
+    for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
+        try:
+            row = json.loads(line)
+        except json.JSONDecodeError:
+            continue
+        if isinstance(row, dict) and row.get("schema") == SCHEMA:
+            rows.append(row)
+    return rows
+
+
+def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, software: bool) -> dict[str, Any]:
+    global _worker
+    from harness.assignment import load_assignment
+    from harness.glsl import SourceProblem
+    from harness.report import json_report
+    from harness.report.artifacts import write_artifacts
+    from harness.submission import Submission, load_submission
+    from harness.worker import Worker
+
+    if _worker is None:
+        _worker = Worker(software=software).start()
+    assignment = load_assignment(assignment_ref)
+    if entry.folder is None:
+        sub = Submission(folder=entry.student, vertex=None, fragment=None,
+                         problems=(SourceProblem(entry.student, None, entry.problem, "input"),))
+    else:
+        try:
+            sub = load_submission(entry.folder, assignment.spec.files)
+        except Exception as exc:  # an unreadable folder is this student's result, not the batch's end
+            sub = Submission(folder=entry.student, vertex=None, fragment=None,
+                             problems=(SourceProblem(entry.student, None, str(exc), "input"),))
+    result, pictures = _worker.grade(assignment, sub, images=images)
+    if images and pictures:
+        folder = Path(out) / "students" / entry.student
+        result = write_artifacts(result, pictures, folder, prefix=f"students/{entry.student}/")
+    return {"schema": SCHEMA, "student": entry.student, "result": json_report.as_dict(result)}
+
+
+@dataclass(frozen=True)
+class BatchRun:
+    jsonl: Path
+    graded: int
+    skipped: int
+    elapsed_s: float
+
+
+def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None = None, resume: bool = False,
+              shard: tuple[int, int] | None = None, images: bool = True, software: bool = False,
+              progress: bool = True) -> BatchRun:
+    from harness.assignment import load_assignment, resolve
+    from harness.errors import SubmissionError
+
+    if not submissions.is_dir():
+        raise SubmissionError(f"{submissions}: not a folder of submissions")
+    load_assignment(assignment)  # invalid YAML stops here, before any student
+    assignment_ref = str(resolve(assignment))
+    out.mkdir(parents=True, exist_ok=True)
+    entries = discover(submissions, out / ".work")
+    if shard:
+        k, n = shard
+        entries = [e for e in entries if shard_of(e.student, n) == k]
+    jsonl = out / "results.jsonl"
+    done = {row["student"] for row in read_jsonl(jsonl)} if resume else set()
+    if not resume and jsonl.exists():
+        jsonl.unlink()
+    todo = [e for e in entries if e.student not in done]
+    jobs = max(1, min(jobs or os.cpu_count() or 1, len(todo) or 1))
+    t0 = time.monotonic()
+    with jsonl.open("a", encoding="utf-8") as sink, cf.ProcessPoolExecutor(
+            max_workers=jobs, mp_context=mp.get_context("fork")) as pool:
+        futures = {pool.submit(_grade_one, e, assignment_ref, str(out), images, software): e for e in todo}
+        for i, future in enumerate(cf.as_completed(futures), 1):
+            entry = futures[future]
+            try:
+                row = future.result()
+            except Exception as exc:  # a fault of ours for one student: record it, keep going
+                row = {"schema": SCHEMA, "student": entry.student, "error": f"{type(exc).__name__}: {exc}"}
+            sink.write(json.dumps(row) + "\n")
+            sink.flush()
+            os.fsync(sink.fileno())
+            if progress:
+                rate = (time.monotonic() - t0) / i
+                eta = rate * (len(todo) - i)
+                sys.stderr.write(f"\rgraded {i}/{len(todo)} ({entry.student[:20]:20s}) eta {eta:5.0f} s ")
+                sys.stderr.flush()
+    if progress and todo:
+        sys.stderr.write("\n")
+    return BatchRun(jsonl, len(todo), len(done), time.monotonic() - t0)

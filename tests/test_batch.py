@@ -1,0 +1,187 @@
+"""Grading a class: the LMS layouts, untrusted archives, crash-safe resume, escaping, shards."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import shutil
+import signal
+import stat
+import subprocess
+import sys
+import time
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT, SUBMISSIONS
+from harness.batch.intake import discover, extract_zip
+
+pytestmark = pytest.mark.usefixtures("renderer")
+
+
+def shadergrade(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
+    proc = subprocess.run([sys.executable, "-m", "harness", *args], capture_output=True, text=True, cwd=cwd,
+                          timeout=600)
+    assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
+    return proc
+
+
+def zip_of(fixture: str, path: Path) -> Path:
+    with zipfile.ZipFile(path, "w") as z:
+        for f in (SUBMISSIONS / fixture).iterdir():
+            z.write(f, f"{fixture}/{f.name}")  # zipped as a folder, as students do
+    return path
+
+
+def a_class(root: Path) -> Path:
+    """Six students in the three layouts an LMS download comes in."""
+    root.mkdir(parents=True)
+    for fixture in ("correct_gl120", "reflect_sign_flipped", "compile_error_vec4_to_vec3"):
+        shutil.copytree(SUBMISSIONS / fixture, root / fixture)
+    zip_of("shininess_ignored", root / "zipped_student.zip")
+    for f in (SUBMISSIONS / "ambient_times_ndotl").iterdir():
+        shutil.copy(f, root / f"doejane_12345_67890_{f.name}")
+    for f in (SUBMISSIONS / "blinn_instead_of_phong").iterdir():
+        shutil.copy(f, root / f"roesam_LATE_22222_33333_{f.name}")
+    return root
+
+
+def grades(out: Path) -> dict[str, dict[str, str]]:
+    return {row["student"]: row for row in csv.DictReader(io.StringIO((out / "grades.csv").read_text()))}
+
+
+def test_a_batch_grades_every_layout_and_writes_csv_html_and_jsonl(tmp_path):
+    out = tmp_path / "report"
+    proc = shadergrade("batch", str(a_class(tmp_path / "class")), "--out", str(out), "--jobs", "2")
+    assert proc.returncode == 0, proc.stderr
+    g = grades(out)
+    assert set(g) == {"correct_gl120", "reflect_sign_flipped", "compile_error_vec4_to_vec3", "zipped_student",
+                      "doejane", "roesam"}
+    assert g["correct_gl120"]["percent"] == "100.0" and g["correct_gl120"]["passed"] == "True"
+    assert g["compile_error_vec4_to_vec3"]["status"] == "error" and g["compile_error_vec4_to_vec3"]["points"] == "0.0"
+    assert float(g["zipped_student"]["percent"]) > 0 and float(g["doejane"]["percent"]) > 0
+    assert "01-sphere-front" in g["roesam"]
+    lines = (out / "results.jsonl").read_text().splitlines()
+    assert len(lines) == 6 and all(json.loads(x)["schema"] == "shadergrade.batch/1" for x in lines)
+    html = (out / "index.html").read_text()
+    assert "reflect() with the wrong sign" in html and 'id="students"' in html
+    for src in [p.split('"')[0] for p in html.split('<img src="')[1:]]:
+        assert (out / src).is_file(), src  # every image resolves, relative to the report
+
+
+def evil_zip(path: Path, kind: str) -> Path:
+    with zipfile.ZipFile(path, "w") as z:
+        z.writestr("phong.vert", "void main() {}")
+        if kind == "dotdot":
+            z.writestr("../../escaped.frag", "x")
+        elif kind == "absolute":
+            z.writestr("/tmp/absolute-escape.frag", "x")
+        elif kind == "symlink":
+            info = zipfile.ZipInfo("phong.frag")
+            info.external_attr = (stat.S_IFLNK | 0o777) << 16
+            z.writestr(info, "/etc/passwd")
+        elif kind == "bomb":
+            z.writestr("phong.frag", "0" * (30 * 1024 * 1024), compress_type=zipfile.ZIP_DEFLATED)
+    return path
+
+
+@pytest.mark.parametrize("kind, message", [("dotdot", "outside its folder"), ("absolute", "outside its folder"),
+                                           ("symlink", "link"), ("bomb", "MB")])
+def test_unsafe_zips_are_refused_with_a_reason_and_nothing_escapes(tmp_path, kind, message):
+    target = tmp_path / "work" / "student"
+    problem = extract_zip(evil_zip(tmp_path / "s.zip", kind), target)
+    assert message in problem
+    assert not (tmp_path / "escaped.frag").exists() and not (tmp_path / "work" / "escaped.frag").exists()
+    assert not Path("/tmp/absolute-escape.frag").exists()
+    assert not any(p.is_symlink() for p in target.rglob("*")) if target.exists() else True
+
+
+def test_a_refused_zip_is_that_students_result_and_the_others_are_graded(tmp_path):
+    root = tmp_path / "class"
+    root.mkdir()
+    evil_zip(root / "mallory.zip", "dotdot")
+    shutil.copytree(SUBMISSIONS / "correct_gl120", root / "alice")
+    out = tmp_path / "out"
+    assert shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", "--no-images").returncode == 0
+    rows = {json.loads(x)["student"]: json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()}
+    assert rows["alice"]["result"]["score"] == 1.0
+    mallory = rows["mallory"]["result"]
+    assert mallory["score"] == 0 and "outside its folder" in mallory["errors"][0]["message"]
+
+
+def test_student_text_is_escaped_in_every_field_of_the_html(tmp_path):
+    root = tmp_path / "class"
+    evil = root / "<script>alert(1)<script>"
+    shutil.copytree(SUBMISSIONS / "compile_error_vec4_to_vec3", evil)
+    vert = evil / "phong.vert"
+    vert.write_text(vert.read_text().replace("varying vec3 lPos;", "varying vec3 lPos; // <script>alert(2)</script>"))
+    other = root / "bob"
+    shutil.copytree(SUBMISSIONS / "correct_gl120", other)
+    (other / "phong.frag").rename(other / "<script>alert(3)<script>.frag")  # found by its extension
+    frag = other / "<script>alert(3)<script>.frag"
+    text = frag.read_text().replace("uniform float ks;", "uniform float ks;\nuniform vec4 scriptalert;")
+    frag.write_text(text.replace("gl_FragColor = vec4((ambient + diffuse + specular).rgb, 1.0);",
+                                 "gl_FragColor = vec4((ambient + diffuse + specular).rgb, 1.0) + scriptalert;"))
+    out = tmp_path / "out"
+    assert shadergrade("batch", str(root), "--out", str(out), "--jobs", "1").returncode == 0
+    html = (out / "index.html").read_text()
+    assert "<script>alert" not in html and html.count("<script>") == 1  # only the page's own sorting script
+    assert "&lt;script&gt;alert(3)&lt;script&gt;.frag" in html  # the file name, in bob's warning
+    assert "script_alert_1__script" in html  # the folder name, made a safe id
+
+
+def test_resume_after_the_batch_is_killed_gives_the_same_results(tmp_path):
+    root = a_class(tmp_path / "class")
+    reference_out, out = tmp_path / "whole", tmp_path / "killed"
+    assert shadergrade("batch", str(root), "--out", str(reference_out), "--jobs", "1").returncode == 0
+    proc = subprocess.Popen([sys.executable, "-m", "harness", "batch", str(root), "--out", str(out), "--jobs", "1"],
+                            cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    jsonl = out / "results.jsonl"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and (not jsonl.exists() or len(jsonl.read_text().splitlines()) < 2):
+        time.sleep(0.05)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    partial = len(jsonl.read_text().splitlines())
+    assert 2 <= partial < 6
+    resumed = shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", "--resume")
+    assert resumed.returncode == 0 and f"({partial} already done)" in resumed.stdout
+    assert grades(out) == grades(reference_out)
+
+
+def test_report_rebuilds_html_and_csv_from_the_jsonl_alone(tmp_path):
+    out = tmp_path / "out"
+    shadergrade("batch", str(a_class(tmp_path / "class")), "--out", str(out), "--jobs", "2", "--no-images")
+    html, csv_text = (out / "index.html").read_text(), (out / "grades.csv").read_text()
+    rebuilt = tmp_path / "rebuilt"
+    assert shadergrade("report", str(out / "results.jsonl"), "--out", str(rebuilt)).returncode == 0
+    assert (rebuilt / "index.html").read_text() == html and (rebuilt / "grades.csv").read_text() == csv_text
+
+
+def test_shards_split_the_class_and_merge_gives_the_unsharded_report(tmp_path):
+    root = a_class(tmp_path / "class")
+    whole = tmp_path / "whole"
+    shadergrade("batch", str(root), "--out", str(whole), "--jobs", "2", "--no-images")
+    parts = []
+    for k in (1, 2, 3):
+        part = tmp_path / f"shard{k}"
+        assert shadergrade("batch", str(root), "--out", str(part), "--shard", f"{k}/3", "--jobs", "1",
+                           "--no-images").returncode == 0
+        parts.append(part)
+    students = [set(grades(p)) for p in parts]
+    assert sum(len(s) for s in students) == 6 and set().union(*students) == set(grades(whole))
+    merged = tmp_path / "merged"
+    assert shadergrade("merge", *map(str, parts), "--out", str(merged)).returncode == 0
+    assert (merged / "grades.csv").read_text() == (whole / "grades.csv").read_text()
+
+
+def test_discover_names_students_by_folder_zip_and_prefix(tmp_path):
+    entries = discover(a_class(tmp_path / "class"), tmp_path / "work")
+    assert [e.student for e in entries] == sorted(["compile_error_vec4_to_vec3", "correct_gl120", "doejane",
+                                                   "reflect_sign_flipped", "roesam", "zipped_student"])
+    doe = next(e for e in entries if e.student == "doejane")
+    assert sorted(p.name for p in doe.folder.iterdir()) == ["phong.frag", "phong.vert"]
