@@ -6,6 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 MESA_PACKAGES="libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1"
+# --test: also what the test suite needs beyond the tool (a real browser for the HTML report test)
+WITH_TESTS=0
+[ "${1:-}" = "--test" ] && WITH_TESTS=1
 
 need_mesa() {
     command -v dpkg-query >/dev/null 2>&1 || return 1  # not Debian/Ubuntu: leave it to the user
@@ -26,6 +29,12 @@ if need_mesa; then
     as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $MESA_PACKAGES >/dev/null
 fi
 
+if [ "$WITH_TESTS" = 1 ] && ! command -v chromium >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then
+    echo "setup: installing Chromium (for the test of the HTML report in a real browser)"
+    as_root apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+fi
+
 PYTHON=${PYTHON:-python3}
 if ! "$PYTHON" -c 'import sys; assert sys.version_info >= (3, 11)' 2>/dev/null; then
     echo "setup: shadergrade needs Python 3.11 or newer (found: $("$PYTHON" --version 2>&1))" >&2
@@ -41,5 +50,9 @@ if [ ! -x .venv/bin/python ]; then
     fi
 fi
 .venv/bin/python -m pip install -q --upgrade pip >/dev/null
-.venv/bin/python -m pip install -q -e ".[test]"
+if [ "$WITH_TESTS" = 1 ]; then
+    .venv/bin/python -m pip install -q -e ".[test]"
+else
+    .venv/bin/python -m pip install -q -e .
+fi
 echo "setup: ready ($(.venv/bin/shadergrade --version))"

@@ -123,6 +123,37 @@ def _silhouette_matches(student: Frame, reference: Frame, todo: np.ndarray, s_ok
     return out
 
 
+def match_fractions(student: Frame, others: list[Frame], *, tolerance: float = 4.0,
+                    nan_matches_nan: bool = False) -> list[float]:
+    """The exact match fraction (no silhouette allowance) of `student` against each of `others`.
+
+    One vectorised pass over all of them: what the variant search and diagnosis need to rank
+    candidates, at a fraction of the cost of a full `compare` each.
+    """
+    if not others:
+        return []
+    anywhere = student.covered.copy()
+    for o in others:
+        anywhere |= o.covered
+    rows, cols = np.flatnonzero(anywhere.any(axis=1)), np.flatnonzero(anywhere.any(axis=0))
+    if len(rows) == 0:
+        return [1.0] * len(others)
+    box = (slice(rows[0], rows[-1] + 1), slice(cols[0], cols[-1] + 1))  # only where something is drawn
+    planes = np.stack([o.planes[(slice(None), *box)] for o in others])  # (k, 3, h', w')
+    covered = np.stack([o.covered[box] for o in others])
+    nonfinite = np.stack([o.nonfinite[box] for o in others])
+    s_planes, s_covered, s_nonfinite = student.planes[(slice(None), *box)], student.covered[box], student.nonfinite[box]
+    d = np.abs(planes - s_planes[None])
+    ok = np.maximum(np.maximum(d[:, 0], d[:, 1]), d[:, 2]) <= tolerance
+    ok &= covered & s_covered[None] & ~nonfinite & ~s_nonfinite[None]
+    if nan_matches_nan:
+        ok |= nonfinite & s_nonfinite[None]
+    union = covered | s_covered[None]
+    pixels = union.sum(axis=(1, 2))
+    matched = (ok & union).sum(axis=(1, 2))
+    return [float(m) / float(p) if p else 1.0 for m, p in zip(matched, pixels, strict=True)]
+
+
 def diff_heatmap(student: Frame, reference: Frame) -> np.ndarray:
     """An RGB u8 image: black where equal, through red to yellow as the error grows; blue where
     only one render covers the pixel; magenta for NaN/Inf."""

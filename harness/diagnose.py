@@ -17,7 +17,6 @@ from collections import Counter
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
-from harness.compare import Comparison
 from harness.mistakes import Mistake
 from harness.results import CaseResult, Diagnosis, Status, TermResult
 
@@ -27,13 +26,13 @@ MIN_CONFIDENCE = 0.5
 MAX_PER_CASE = 2
 
 
-def diagnose_case(reference: Comparison, candidates: Iterable[tuple[Mistake, Comparison]],
+def diagnose_case(m_ref: float, candidates: Iterable[tuple[Mistake, float]],
                   terms: tuple[TermResult, ...]) -> tuple[Diagnosis, ...]:
-    m_ref = reference.match_fraction
+    """`m_ref` and each candidate's number: the fraction of pixels the student's render shares with
+    the reference's and with the mistake's render, counted the same way."""
     wrong_terms = {t.term for t in terms if t.exercised and t.status is not Status.PASS}
     found = []
-    for mistake, c in candidates:
-        m = c.match_fraction
+    for mistake, m in candidates:
         if m < MIN_MATCH or m - m_ref < MARGIN:
             continue
         if wrong_terms and not wrong_terms & set(mistake.terms):

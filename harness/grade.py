@@ -214,17 +214,20 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     terms_checked = _term_checks(assignment, scene)
     frame, *term_frames = rendered.result()
 
-    best: tuple[cmp.Comparison, reference.Variant, Frame] | None = None
-    for k, variant in enumerate(_variants_for(assignment, scene)):
-        # the default variant comes with its term renders in the same pass; others only if needed
-        (ref, *_) = r.reference_frames(assignment, scene, variant, (None, *terms_checked) if k == 0 else (None,))
-        c = cmp.compare(frame, ref, tolerance=tol, silhouette=silhouette)
-        if best is None or c.matched > best[0].matched:
-            best = (c, variant, ref)
-        if c.matched == c.pixels:  # a perfect match cannot be beaten; anything less, try the rest
-            break
-    assert best is not None
-    full, variant, ref_frame = best
+    accepted = _variants_for(assignment, scene)
+    # the default variant comes with its term renders in the same pass; the others only if needed
+    variant = accepted[0]
+    (ref_frame, *_) = r.reference_frames(assignment, scene, variant, (None, *terms_checked))
+    full = cmp.compare(frame, ref_frame, tolerance=tol, silhouette=silhouette)
+    if full.matched < full.pixels and len(accepted) > 1:
+        # rank every accepted variant in one vectorised pass, then compare the best one fully
+        refs = [ref_frame] + [r.reference_frames(assignment, scene, v, (None,))[0] for v in accepted[1:]]
+        fractions = cmp.match_fractions(frame, refs, tolerance=tol)
+        k = max(range(len(refs)), key=lambda i: fractions[i])
+        if k > 0:
+            candidate = cmp.compare(frame, refs[k], tolerance=tol, silhouette=silhouette)
+            if candidate.matched > full.matched:
+                full, variant, ref_frame = candidate, accepted[k], refs[k]
 
     terms: list[TermResult] = []
     ref_terms = r.reference_frames(assignment, scene, variant, terms_checked)
@@ -237,12 +240,11 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     status = score.status_for(credit)
     diagnosis: tuple[Diagnosis, ...] = ()
     if status is not Status.PASS and assignment.mistakes:
-        candidates = []
-        for mistake in assignment.mistakes:
-            [mistake_frame] = r.reference_frames(assignment, scene, variant, (None,), mistake)
-            candidates.append((mistake, cmp.compare(frame, mistake_frame, tolerance=tol, silhouette=silhouette,
-                                                    stats=False, nan_matches_nan=True)))
-        diagnosis = diagnose.diagnose_case(full, candidates, tuple(terms))
+        mistake_frames = [r.reference_frames(assignment, scene, variant, (None,), m)[0] for m in assignment.mistakes]
+        # like against like: exact matches for the reference and the mistakes alike
+        m_ref, *m_mistakes = cmp.match_fractions(frame, [ref_frame, *mistake_frames], tolerance=tol,
+                                                 nan_matches_nan=True)
+        diagnosis = diagnose.diagnose_case(m_ref, zip(assignment.mistakes, m_mistakes, strict=True), tuple(terms))
     reason, messages = explain.case_reason(full, tuple(terms), status, bound_roles=student.plan.roles(),
                                            tolerance=tol)
     if diagnosis:  # refined by diagnose.reconcile once every case is known

@@ -70,7 +70,10 @@ def overview(rows: list[dict[str, Any]]) -> dict[str, Any]:
 def write_html(rows: list[dict[str, Any]], path: Path) -> None:
     from jinja2 import Environment, PackageLoader, select_autoescape
 
+    from harness.report import points
+
     env = Environment(loader=PackageLoader("harness.batch", "templates"), autoescape=select_autoescape(["html"]))
+    env.filters["points"] = points
     assignment = next((r["result"]["assignment"] for r in rows if "result" in r), "")
     html = env.get_template("report.html").render(rows=rows, o=overview(rows), assignment=assignment,
                                                   data=json.dumps([r["student"] for r in rows]))

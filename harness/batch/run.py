@@ -103,6 +103,10 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
         jsonl.unlink()
     todo = [e for e in entries if e.student not in done]
     jobs = max(1, min(jobs or os.cpu_count() or 1, len(todo) or 1))
+    if jobs > 1:
+        # each worker's llvmpipe would start a thread per core: with a worker per core they only
+        # fight over the cores, so every render server rasterises on one thread
+        os.environ.setdefault("LP_NUM_THREADS", "1")
     t0 = time.monotonic()
     with jsonl.open("a", encoding="utf-8") as sink, cf.ProcessPoolExecutor(
             max_workers=jobs, mp_context=mp.get_context("fork")) as pool:

@@ -1,0 +1,64 @@
+"""The class report in a real headless browser: it loads from the file system, sorts, shows images."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT, SUBMISSIONS
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+# Injected into a copy of the page (beside it, so relative image paths still resolve): sort by
+# score both ways with real clicks, and report which images failed to load.
+PROBE = """<script>
+window.addEventListener("load", function () {
+  var names = function () { return Array.from(document.querySelectorAll("#students tbody tr"))
+      .map(function (tr) { return tr.cells[0].textContent; }); };
+  var th = document.querySelectorAll("#students th")[1];
+  th.click(); var asc = names();
+  th.click(); var desc = names();
+  var imgs = Array.from(document.images);
+  var out = document.createElement("pre"); out.id = "probe";
+  out.textContent = JSON.stringify({asc: asc, desc: desc, images: imgs.length,
+      broken: imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); }).length});
+  document.body.appendChild(out);
+});
+</script>"""
+
+
+@pytest.fixture(scope="module")
+def chromium() -> str:
+    if CHROMIUM is None:
+        if os.environ.get("CI"):
+            pytest.fail("CI is set but Chromium is missing: run `bash .ci/setup.sh --test`", pytrace=False)
+        pytest.skip("no Chromium here (bash .ci/setup.sh --test installs it)")
+    return CHROMIUM
+
+
+def test_the_report_loads_sorts_and_shows_its_images_in_chromium(chromium, renderer, tmp_path):
+    root = tmp_path / "class"
+    for fixture in ("correct_gl120", "reflect_sign_flipped", "compile_error_vec4_to_vec3"):
+        shutil.copytree(SUBMISSIONS / fixture, root / fixture)
+    out = tmp_path / "report"
+    proc = subprocess.run([sys.executable, "-m", "harness", "batch", str(root), "--out", str(out), "--jobs", "2"],
+                          capture_output=True, text=True, cwd=ROOT, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    page = out / "probe.html"
+    page.write_text((out / "index.html").read_text().replace("</body>", PROBE + "</body>"))
+    dom = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                          "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                          f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=10000",
+                          "--dump-dom", page.as_uri()], capture_output=True, text=True, timeout=120).stdout
+    found = re.search(r'<pre id="probe">(.*?)</pre>', dom)
+    assert found, dom[-2000:]
+    probe = json.loads(found.group(1).replace("&quot;", '"'))
+    assert probe["asc"] == ["compile_error_vec4_to_vec3", "reflect_sign_flipped", "correct_gl120"]
+    assert probe["desc"] == list(reversed(probe["asc"]))
+    assert probe["images"] == 3 * 8 * 2 and probe["broken"] == 0  # two graded students, eight scenes each
