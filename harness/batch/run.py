@@ -24,6 +24,7 @@ from harness.batch.intake import Entry, discover
 
 SCHEMA = "shadergrade.batch/1"
 _worker: Any = None  # this process's grading Worker, made on first use
+_assignments: dict[str, Any] = {}  # loaded once per worker process
 
 
 def shard_of(student: str, n: int) -> int:
@@ -57,7 +58,9 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
 
     if _worker is None:
         _worker = Worker(software=software).start()
-    assignment = load_assignment(assignment_ref)
+    if assignment_ref not in _assignments:
+        _assignments[assignment_ref] = load_assignment(assignment_ref)
+    assignment = _assignments[assignment_ref]
     if entry.folder is None:
         sub = Submission(folder=entry.student, vertex=None, fragment=None,
                          problems=(SourceProblem(entry.student, None, entry.problem, "input"),))
