@@ -84,9 +84,6 @@ UNIFORMS: tuple[Role, ...] = (
        "eyePosition cameraPos eyePos viewPosition viewPos camPos eye camera_position", "vec3"),
 )
 
-TERMS = ("ambient", "diffuse", "specular")
-
-
 def _norm(name: str) -> str:
     return name.replace("_", "").lower()
 

@@ -68,6 +68,11 @@ def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None
             + (" (and the file is not UTF-8 text)" if notes else "") + ".",
             "input",
         )
+    control = re.search(r"[\x00-\x08\x0b\x0e-\x1f\x7f]", strip_comments(text))
+    if control:  # an escape sequence would reach the terminal through the compiler's messages
+        n = text.count("\n", 0, control.start()) + 1
+        return SourceProblem(file, n, f"line {n} of {file} has a control character (0x{ord(control.group()):02x}); "
+                             "GLSL code is plain text.", "input")
     return ShaderSource(stage=stage, file=file, text=text, notes=notes)
 
 

@@ -181,10 +181,6 @@ class GLContext:
             self._fbos[size] = self.ctx.framebuffer([color], depth)
         return self._fbos[size]
 
-    def render(self, program: Program, plan: BindingPlan, mesh: Mesh, values: dict[str, np.ndarray],
-               size: tuple[int, int], background: tuple[float, float, float]) -> Frame:
-        return self.render_passes(program, plan, mesh, [values], size, background)[0]
-
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float]) -> Done:
         """The interface the render server's client shares: here the render happens at once."""

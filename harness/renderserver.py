@@ -294,10 +294,6 @@ class RemoteGL:
         self._send(("render", rid, program.gl, plan, mesh.key, passes, size, background))
         return Ticket(self, rid, self.generation)
 
-    def render_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
-                      size: tuple[int, int], background: tuple[float, float, float]) -> list[Frame]:
-        return self.submit_passes(program, plan, mesh, passes, size, background).result()
-
     def release(self, program: Program) -> None:
         if program.generation == self.generation and self._conn is not None:
             try:

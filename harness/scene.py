@@ -10,7 +10,7 @@ validation error naming the key.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields, is_dataclass, replace
+from dataclasses import dataclass, field, fields, replace
 from functools import cached_property
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -283,8 +283,3 @@ class AssignmentSpec:
     @property
     def terms(self) -> tuple[str, ...]:
         return ("diffuse",) if self.diffuse_only else ("ambient", "diffuse", "specular")
-
-
-def spec_types() -> dict[str, type]:
-    """Every spec class by name (the YAML boundary uses it for 'did you mean' suggestions)."""
-    return {name: obj for name, obj in globals().items() if isinstance(obj, type) and is_dataclass(obj)}

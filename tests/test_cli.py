@@ -78,6 +78,7 @@ def test_a_compile_error_is_a_graded_result_with_file_and_line():
     (b"// \xe9t\xe9\nvoid main() { gl_FragColor = vec4(1.0) }\n", None),  # latin-1 in a comment: graded
     (b"void main() { float caf\xe9 = 1.0; }\n", "not UTF-8"),
     (b"// x\n" * (10 * 1024 * 1024 // 5), "10.0 MB"),
+    (b"void main() { gl_FragColor = vec4(1.0); }\x1b[2J\n", "control character"),
 ])
 def test_bad_fragment_files_get_a_clear_message(tmp_path, content, expect):
     folder = copy_submission("correct_gl120", tmp_path / "s")

@@ -7,7 +7,6 @@ compile logs, comments that end up in messages) reaches the page as text, never 
 from __future__ import annotations
 
 import csv
-import json
 from collections import Counter
 from pathlib import Path
 from typing import Any
@@ -75,8 +74,7 @@ def write_html(rows: list[dict[str, Any]], path: Path) -> None:
     env = Environment(loader=PackageLoader("harness.batch", "templates"), autoescape=select_autoescape(["html"]))
     env.filters["points"] = points
     assignment = next((r["result"]["assignment"] for r in rows if "result" in r), "")
-    html = env.get_template("report.html").render(rows=rows, o=overview(rows), assignment=assignment,
-                                                  data=json.dumps([r["student"] for r in rows]))
+    html = env.get_template("report.html").render(rows=rows, o=overview(rows), assignment=assignment)
     path.write_text(html, encoding="utf-8")
 
 
