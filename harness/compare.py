@@ -97,14 +97,7 @@ def _silhouette_matches(student: Frame, reference: Frame, todo: np.ndarray, s_ok
                         tolerance: float) -> np.ndarray:
     """Edge pixels that match the other render one pixel away (sparse: only the `todo` pixels)."""
     h, w = todo.shape
-    ys, xs = np.nonzero(todo)
-    # keep the pixels on a silhouette: some neighbour differs in coverage from the pixel itself
-    on_edge = np.zeros(len(ys), bool)
-    for dy, dx in _OFFSETS:
-        ny, nx = np.clip(ys + dy, 0, h - 1), np.clip(xs + dx, 0, w - 1)
-        for cov in (student.covered, reference.covered):
-            on_edge |= cov[ny, nx] != cov[ys, xs]
-    ys, xs = ys[on_edge], xs[on_edge]
+    ys, xs = np.nonzero(todo & (student.edge | reference.edge))  # only silhouette pixels get the allowance
     hit = np.zeros(len(ys), bool)
     s_here, r_here = student.planes[:, ys, xs], reference.planes[:, ys, xs]
     s_cov_here = s_ok[ys, xs]

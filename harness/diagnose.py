@@ -26,11 +26,21 @@ MIN_CONFIDENCE = 0.5
 MAX_PER_CASE = 2
 
 
+def _wrong_terms(terms: tuple[TermResult, ...]) -> set[str]:
+    return {t.term for t in terms if t.exercised and t.status is not Status.PASS}
+
+
+def candidates(mistakes: tuple[Mistake, ...], terms: tuple[TermResult, ...]) -> tuple[Mistake, ...]:
+    """The mistakes worth rendering for a case: those that change a term found wrong (if any was)."""
+    wrong = _wrong_terms(terms)
+    return tuple(m for m in mistakes if not wrong or wrong & set(m.terms))
+
+
 def diagnose_case(m_ref: float, candidates: Iterable[tuple[Mistake, float]],
                   terms: tuple[TermResult, ...]) -> tuple[Diagnosis, ...]:
     """`m_ref` and each candidate's number: the fraction of pixels the student's render shares with
     the reference's and with the mistake's render, counted the same way."""
-    wrong_terms = {t.term for t in terms if t.exercised and t.status is not Status.PASS}
+    wrong_terms = _wrong_terms(terms)
     found = []
     for mistake, m in candidates:
         if m < MIN_MATCH or m - m_ref < MARGIN:

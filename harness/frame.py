@@ -44,6 +44,22 @@ class Frame:
         p = self.planes
         return np.maximum(np.maximum(p[0], p[1]), p[2])
 
+    @cached_property
+    def edge(self) -> np.ndarray:
+        """(h, w) bool: pixels whose 3x3 neighbourhood is partly covered and partly not.
+
+        Cached: a reference frame is compared with every student of a batch.
+        """
+        c = np.pad(self.covered, 1, mode="edge")  # the image border is not a silhouette
+        h, w = self.covered.shape
+        any_, all_ = np.zeros((h, w), bool), np.ones((h, w), bool)
+        for dy in range(3):
+            for dx in range(3):
+                window = c[dy:dy + h, dx:dx + w]
+                any_ |= window
+                all_ &= window
+        return any_ & ~all_
+
     @classmethod
     def from_planes(cls, planes: np.ndarray, covered: np.ndarray, nonfinite: np.ndarray) -> Frame:
         """A frame known only in 8-bit units (from the reference cache)."""

@@ -239,12 +239,13 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     credit = score.case_credit(full, tuple(terms), credit_spec)
     status = score.status_for(credit)
     diagnosis: tuple[Diagnosis, ...] = ()
-    if status is not Status.PASS and assignment.mistakes:
-        mistake_frames = [r.reference_frames(assignment, scene, variant, (None,), m)[0] for m in assignment.mistakes]
+    candidates = diagnose.candidates(assignment.mistakes, tuple(terms)) if status is not Status.PASS else ()
+    if candidates:
+        mistake_frames = [r.reference_frames(assignment, scene, variant, (None,), m)[0] for m in candidates]
         # like against like: exact matches for the reference and the mistakes alike
         m_ref, *m_mistakes = cmp.match_fractions(frame, [ref_frame, *mistake_frames], tolerance=tol,
                                                  nan_matches_nan=True)
-        diagnosis = diagnose.diagnose_case(m_ref, zip(assignment.mistakes, m_mistakes, strict=True), tuple(terms))
+        diagnosis = diagnose.diagnose_case(m_ref, zip(candidates, m_mistakes, strict=True), tuple(terms))
     reason, messages = explain.case_reason(full, tuple(terms), status, bound_roles=student.plan.roles(),
                                            tolerance=tol)
     if diagnosis:  # refined by diagnose.reconcile once every case is known

@@ -3,7 +3,7 @@
 Each worker process owns one render server (its own GL context) and a reference cache that
 lives for the whole batch, so a scene's reference and mistake renders are made once per worker
 (and once per machine, through the disk cache). The parent only writes: a line is appended,
-flushed and synced when a student is done, so a batch killed half-way loses nothing, and
+flushed when a student is done, so a batch killed half-way loses nothing, and
 `--resume` grades only the students that have no line yet.
 """
 
@@ -111,6 +111,7 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
         # fight over the cores, so every render server rasterises on one thread
         os.environ.setdefault("LP_NUM_THREADS", "1")
     t0 = time.monotonic()
+    broken = 0
     with jsonl.open("a", encoding="utf-8") as sink, cf.ProcessPoolExecutor(
             max_workers=jobs, mp_context=mp.get_context("fork")) as pool:
         futures = {pool.submit(_grade_one, e, assignment_ref, str(out), images, software): e for e in todo}
@@ -118,16 +119,22 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
             entry = futures[future]
             try:
                 row = future.result()
+            except cf.process.BrokenProcessPool:
+                broken += 1  # no line: --resume grades these students again
+                continue
             except Exception as exc:  # a fault of ours for one student: record it, keep going
                 row = {"schema": SCHEMA, "student": entry.student, "error": f"{type(exc).__name__}: {exc}"}
             sink.write(json.dumps(row) + "\n")
-            sink.flush()
-            os.fsync(sink.fileno())
+            sink.flush()  # in the OS's hands now: a killed batch keeps every finished line
             if progress:
                 rate = (time.monotonic() - t0) / i
                 eta = rate * (len(todo) - i)
                 sys.stderr.write(f"\rgraded {i}/{len(todo)} ({entry.student[:20]:20s}) eta {eta:5.0f} s ")
                 sys.stderr.flush()
+        os.fsync(sink.fileno())
     if progress and todo:
         sys.stderr.write("\n")
-    return BatchRun(jsonl, len(todo), len(done), time.monotonic() - t0)
+    if broken:
+        sys.stderr.write(f"{broken} students were not graded: a worker process died. Run the same command "
+                         "with --resume to grade them.\n")
+    return BatchRun(jsonl, len(todo) - broken, len(done), time.monotonic() - t0)
