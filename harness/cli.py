@@ -83,7 +83,7 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
             output.write_text(text, encoding="utf-8")
         else:
             sys.stdout.write(text)
-    if fmt == "table" or (fmt == "gradescope" and output is not None):
+    if fmt in ("table", "gradescope"):  # results.json goes to a file; the person running it reads the table
         terminal.print_result(result, verbose=verbose)
         if out is not None:
             sys.stdout.write(f"images and result.json written to {out}/\n")
