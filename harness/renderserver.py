@@ -91,7 +91,9 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
             elif op == "render":
                 _, _, pid, plan, mesh_key, passes, size, background = request
                 frames = gl.render_passes(programs[pid], plan, meshes[mesh_key], passes, size, background)
-                conn.send(("frames", rid, [(f.planes.astype(np.uint8), f.covered, f.nonfinite) for f in frames]))
+                # 8-bit planes and bit-packed masks: a fifth of the bytes to pickle and pass along
+                conn.send(("frames", rid, [(f.planes.astype(np.uint8), np.packbits(f.covered), np.packbits(f.nonfinite),
+                                            f.covered.shape) for f in frames]))
             elif op == "release":
                 program = programs.pop(request[2], None)
                 if program is not None:
@@ -102,6 +104,12 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
         except BaseException as exc:  # a driver error or a bug of ours: report it and stop
             conn.send(("fault", rid, "crash", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}"))
             os._exit(1)
+
+
+def _unpack(bits: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+    import numpy as np
+
+    return np.unpackbits(bits, count=shape[0] * shape[1]).reshape(shape).astype(bool)
 
 
 @dataclass
@@ -122,7 +130,9 @@ class Ticket:
             from harness.frame import Frame
 
             reply = self.client._wait(self)
-            self._frames = [Frame.from_planes(p.astype(np.int16), c, n) for p, c, n in reply[2]]
+            self._frames = [
+                Frame.from_planes(p.astype(np.int16), _unpack(c, shape), _unpack(n, shape))
+                for p, c, n, shape in reply[2]]
         return self._frames
 
 
