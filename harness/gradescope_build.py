@@ -78,7 +78,7 @@ def build(*, assignment: str, output: Path, wheel: Path | None = None) -> Path:
     shipped = path.parent.parent == data_dir("cases")
     with tempfile.TemporaryDirectory() as tmp:
         whl = _wheel(wheel, Path(tmp))
-        target = shlex.quote(spec.id) if shipped else '"$ROOT/source/assignment"'  # noqa: Q000
+        target = shlex.quote(spec.id) if shipped else '"$ROOT/source/assignment"'
         with zipfile.ZipFile(output, "w", zipfile.ZIP_DEFLATED) as z:
             for name, text in (("setup.sh", SETUP), ("run_autograder", RUN.format(assignment=target))):
                 info = zipfile.ZipInfo(name)

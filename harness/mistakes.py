@@ -8,7 +8,7 @@ every mistake it counts.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from typing import Annotated, Literal
@@ -43,7 +43,7 @@ class Mistake:
     hint: str
     terms: Annotated[tuple[Literal["ambient", "diffuse", "specular"], ...], Len(1)]
     assignments: tuple[str, ...]
-    render: MistakeRender = field(default_factory=lambda: MistakeRender(defines=()))
+    render: MistakeRender
 
     def sources(self, model: str, variant: Variant, *, diffuse_only: bool) -> tuple[ShaderSource, ShaderSource]:
         defines = tuple((d, 1) for d in self.render.defines)

@@ -66,7 +66,10 @@ def _find(files: list[Path], names: list[str], exts: tuple[str, ...], stage: str
     return None, None
 
 
-def load_submission(folder: Path, files: FilesSpec) -> Submission:
+MAX_NESTING = 3  # an upload of the folder itself, perhaps zipped with its parent: no deeper
+
+
+def load_submission(folder: Path, files: FilesSpec, _depth: int = 0) -> Submission:
     if not folder.exists():
         raise SubmissionError(f"{folder}: no such folder")
     if folder.is_file():
@@ -78,9 +81,9 @@ def load_submission(folder: Path, files: FilesSpec) -> Submission:
     except OSError as exc:
         raise SubmissionError(f"{folder}: cannot list it ({exc})") from None
     if not any(f.name.lower().endswith(VERTEX_EXT + FRAGMENT_EXT + (".glsl",)) for f in entries) \
-            and len(subfolders) == 1:
+            and len(subfolders) == 1 and _depth < MAX_NESTING:
         # an upload of the folder itself (Gradescope, a zip made from the folder): look inside
-        return load_submission(subfolders[0], files)
+        return load_submission(subfolders[0], files, _depth + 1)
     problems: list[SourceProblem] = []
     notes: list[str] = []
     found: dict[str, ShaderSource | None] = {}

@@ -73,6 +73,17 @@ def write_reference(folder: Path, assignment: Assignment, variant: Variant | Non
     return folder
 
 
+def edited_phong(dest: Path, scene: str | None = None, old: str = "", new: str = "") -> Path:
+    """A copy of the shipped phong assignment, with one replacement in one scene file."""
+    shutil.copytree(ROOT / "cases" / "phong", dest)
+    if scene:
+        path = dest / "scenes" / scene
+        text = path.read_text()
+        assert old in text, (scene, old)
+        path.write_text(text.replace(old, new))
+    return dest
+
+
 def copy_submission(name: str, dest: Path) -> Path:
     shutil.copytree(SUBMISSIONS / name, dest)
     return dest

@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import shutil
-
-from conftest import ROOT, SUBMISSIONS
+from conftest import SUBMISSIONS, edited_phong
 from harness import refcache
 from harness.assignment import load_assignment
 from harness.grade import Renderer
@@ -14,8 +12,7 @@ from harness.worker import grade_inline
 
 def test_an_edited_scene_is_validated_again(tmp_path, monkeypatch):
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
-    folder = tmp_path / "phong"
-    shutil.copytree(ROOT / "cases" / "phong", folder)
+    folder = edited_phong(tmp_path / "phong")
     assert load_assignment(folder).scenes[0].points == 10
     assert list((tmp_path / "cache" / "assignments").glob("*.pickle"))
     scene = folder / "scenes" / "01-sphere-front.yaml"

@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import ROOT, SUBMISSIONS
+from conftest import ROOT, SUBMISSIONS, edited_phong
 
 pytestmark = pytest.mark.usefixtures("renderer")
 
@@ -164,10 +164,8 @@ def test_gradescope_build_makes_a_zip_whose_run_autograder_grades_a_submission(t
 
 
 def test_hidden_scenes_show_only_status_and_points_to_students(tmp_path):
-    folder = tmp_path / "assignment"
-    shutil.copytree(ROOT / "cases" / "phong", folder)
-    secret = folder / "scenes" / "02-sphere-offaxis-camera.yaml"
-    secret.write_text(secret.read_text() + "hidden: true\n")
+    folder = edited_phong(tmp_path / "assignment", "02-sphere-offaxis-camera.yaml", "points: 10",
+                          "points: 10\nhidden: true")
     repo = student_repo(tmp_path, "reflect_sign_flipped", assignment=str(folder))
     proc = run("check", cwd=repo, env=actions_env(tmp_path, repo))
     assert "02-sphere-offaxis-camera" not in proc.stdout

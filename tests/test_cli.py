@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, copy_submission
+from conftest import ROOT, SUBMISSIONS, copy_submission, edited_phong
 
 pytestmark = pytest.mark.usefixtures("renderer")  # needs GL: fail loudly in CI without it
 
@@ -108,10 +108,7 @@ def test_a_nonexistent_folder_exits_2_with_a_message(tmp_path):
 
 
 def test_a_scene_typo_exits_2_naming_file_key_and_line(tmp_path):
-    folder = tmp_path / "assignment"
-    shutil.copytree(ROOT / "cases" / "phong", folder)
-    scene = folder / "scenes" / "01-sphere-front.yaml"
-    scene.write_text(scene.read_text().replace("material:", "materail:"))
+    folder = edited_phong(tmp_path / "assignment", "01-sphere-front.yaml", "material:", "materail:")
     proc = run("grade", str(ROOT / "student_template"), "--assignment", str(folder))
     assert proc.returncode == 2
     assert "01-sphere-front.yaml line" in proc.stderr and "`materail`" in proc.stderr
@@ -119,10 +116,8 @@ def test_a_scene_typo_exits_2_naming_file_key_and_line(tmp_path):
 
 
 def test_a_scene_with_a_wrong_type_exits_2(tmp_path):
-    folder = tmp_path / "assignment"
-    shutil.copytree(ROOT / "cases" / "phong", folder)
-    scene = folder / "scenes" / "02-sphere-offaxis-camera.yaml"
-    scene.write_text(scene.read_text().replace("shininess: 24", "shininess: [24]"))
+    folder = edited_phong(tmp_path / "assignment", "02-sphere-offaxis-camera.yaml", "shininess: 24",
+                          "shininess: [24]")
     proc = run("grade", str(ROOT / "student_template"), "--assignment", str(folder))
     assert proc.returncode == 2 and "`material.shininess`" in proc.stderr
 
@@ -136,3 +131,17 @@ def test_doctor_reports_the_renderer():
 def test_version_and_module_entry_point():
     proc = run("--version")
     assert proc.returncode == 0 and proc.stdout.startswith("shadergrade ")
+
+
+def test_shaders_nested_in_single_folders_are_found_a_few_levels_down_only(tmp_path):
+    from harness.assignment import load_assignment
+    from harness.submission import load_submission
+
+    files = load_assignment("phong").spec.files
+    shallow = tmp_path / "a" / "upload" / "inner"
+    shutil.copytree(SUBMISSIONS / "correct_gl120", shallow)
+    assert load_submission(tmp_path / "a", files).complete
+    deep = tmp_path / "b" / "1" / "2" / "3" / "4"
+    shutil.copytree(SUBMISSIONS / "correct_gl120", deep)
+    sub = load_submission(tmp_path / "b", files)
+    assert not sub.complete and "no vertex shader found" in sub.problems[0].message

@@ -58,3 +58,12 @@ def test_validate_prints_the_matrix_and_json(tmp_path):
     assert report["schema"] == "shadergrade.validate/1" and report["reference_score"] == 1.0
     verdict = {m["id"]: m["caught"] for m in report["mistakes"]}
     assert verdict == {"specular-without-light-colour": False, "specular-dropped": True}
+
+
+def test_a_catalogue_entry_without_a_render_is_a_validation_error(tmp_path):
+    from harness.errors import SceneError
+
+    path = tmp_path / "mistakes.yaml"
+    path.write_text("- id: x\n  title: X\n  hint: h\n  terms: [diffuse]\n  assignments: [phong]\n")
+    with pytest.raises(SceneError, match=r"line 1: `0.render`: Field required"):
+        catalogue(path)

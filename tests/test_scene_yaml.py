@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from conftest import ROOT
+from conftest import edited_phong
 from harness.assignment import load_assignment, load_scene
 from harness.errors import SceneError
 
@@ -47,8 +46,7 @@ def test_broken_yaml_says_where(tmp_path):
 
 
 def test_scene_id_defaults_to_file_stem_and_ids_must_be_unique(tmp_path):
-    folder = tmp_path / "a"
-    shutil.copytree(ROOT / "cases" / "phong", folder)
+    folder = edited_phong(tmp_path / "a")
     assert load_assignment(folder).scenes[0].id == "01-sphere-front"
     (folder / "scenes" / "99-dup.yaml").write_text("id: 01-sphere-front\n")
     with pytest.raises(SceneError) as err:
