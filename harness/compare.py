@@ -1,7 +1,15 @@
-"""Per-pixel comparison of two frames (design §7). Pure numpy: no GL, no scoring policy."""
+"""Per-pixel comparison of two frames (design §7). Pure numpy: no GL, no scoring policy.
+
+Planes are uint8, so a difference is max - min, never a - b. All work stays inside the
+bounding box of what the frames cover: outside it every frame shows background, and no pixel
+there is counted. A batch compares every student with the same reference frames, so what
+depends on those alone (their boxes, edges, and the stacks `match_fractions` ranks against) is
+computed once and cached.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -9,6 +17,7 @@ import numpy as np
 from harness.frame import Frame
 
 _OFFSETS = [(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1) if (dy, dx) != (0, 0)]
+Box = tuple[slice, slice]
 
 
 @dataclass(frozen=True)
@@ -37,9 +46,20 @@ class Comparison:
         return self.matched / self.pixels if self.pixels else 1.0
 
 
+def _box(frames: Sequence[Frame], pad: int) -> Box | None:
+    """The union of the frames' covered boxes, grown by `pad` pixels inside the image."""
+    boxes = [f.box for f in frames if f.box is not None]
+    if not boxes:
+        return None
+    h, w = frames[0].covered.shape
+    return (slice(max(0, min(b[0] for b in boxes) - pad), min(h, max(b[1] for b in boxes) + pad)),
+            slice(max(0, min(b[2] for b in boxes) - pad), min(w, max(b[3] for b in boxes) + pad)))
+
+
 def _channel_max_abs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Largest per-channel |a - b| of (3, ...) arrays."""
-    d = np.abs(a - b)
+    """Largest per-channel |a - b| of (3, ...) uint8 arrays."""
+    d = np.maximum(a, b)
+    d -= np.minimum(a, b)
     return np.maximum(np.maximum(d[0], d[1]), d[2])
 
 
@@ -54,32 +74,39 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = 4.0, silhoue
     between two algebraically equal transforms. `nan_matches_nan` (for comparing with a
     mistake's render, never for grading) lets NaN in both renders count as the same.
     """
-    s, r = student.planes, reference.planes
-    s_ok = student.covered & ~student.nonfinite
-    r_ok = reference.covered & ~reference.nonfinite
-    union = student.covered | reference.covered
+    box = _box((student, reference), pad=1)  # one pixel more: the silhouette search looks there
+    t = int(tolerance)  # integer differences: d <= t is d <= floor(tolerance)
+    if box is None:
+        return Comparison(0, 0, 0, 0, 0, 0, 0.0, 0, 0.0, None)
+    s, r = student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]
+    s_cov, r_cov = student.covered[box], reference.covered[box]
+    s_nan, r_nan = student.nonfinite[box], reference.nonfinite[box]
+    s_ok, r_ok = s_cov & ~s_nan, r_cov & ~r_nan
     if active_only:
-        union = (student.covered & (student.brightest > tolerance)) | (
-            reference.covered & (reference.brightest > tolerance))
+        union = (s_cov & (student.brightest[box] > t)) | (r_cov & (reference.brightest[box] > t))
+    else:
+        union = s_cov | r_cov
     both = s_ok & r_ok
     diff = _channel_max_abs(s, r)
-    ok = both & (diff <= tolerance)
+    ok = both & (diff <= t)
 
     if silhouette:
         todo = union & ~ok
         if todo.any():  # usually a few pixels: look at their neighbourhoods only
-            ok |= _silhouette_matches(student, reference, todo, s_ok, r_ok, tolerance)
+            edge = student.edge[box] | reference.edge[box]  # only silhouette pixels get the allowance
+            ok |= _silhouette_matches(s, r, todo & edge, s_ok, r_ok, s_cov, t)
 
     if nan_matches_nan:
-        ok |= student.nonfinite & reference.nonfinite
+        ok |= s_nan & r_nan
     ok &= union
-    only_s = union & student.covered & ~reference.covered
-    only_r = union & reference.covered & ~student.covered
+    only_s = union & s_cov & ~r_cov
+    only_r = union & r_cov & ~s_cov
     worst = None
     if stats and both.any():
-        d = np.where(both, diff, -1)
+        d = np.where(both, diff.astype(np.int16), -1)  # the worst pixel is one both renders cover
         y, x = np.unravel_index(int(np.argmax(d)), d.shape)
-        worst = WorstPixel(int(x), int(y), tuple(int(c) for c in r[:, y, x]), tuple(int(c) for c in s[:, y, x]))
+        worst = WorstPixel(int(x) + box[1].start, int(y) + box[0].start, tuple(int(c) for c in r[:, y, x]),
+                           tuple(int(c) for c in s[:, y, x]))
         err = diff[both].astype(np.float64)  # per pixel, the largest channel error
         mean, mx, rmse = float(err.mean()), int(err.max()), float(np.sqrt((err ** 2).mean()))
     else:
@@ -88,62 +115,92 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = 4.0, silhoue
         pixels=int(np.count_nonzero(union)), matched=int(np.count_nonzero(ok)),
         coverage_errors=int(np.count_nonzero((only_s | only_r) & ~ok)),
         student_only=int(np.count_nonzero(only_s)), reference_only=int(np.count_nonzero(only_r)),
-        nonfinite=int(np.count_nonzero(student.nonfinite & union)),
+        nonfinite=int(np.count_nonzero(s_nan & union)),
         mean_abs_error=mean, max_abs_error=mx, rmse=rmse, worst=worst,
     )
 
 
-def _silhouette_matches(student: Frame, reference: Frame, todo: np.ndarray, s_ok: np.ndarray, r_ok: np.ndarray,
-                        tolerance: float) -> np.ndarray:
+def _silhouette_matches(s: np.ndarray, r: np.ndarray, todo: np.ndarray, s_ok: np.ndarray, r_ok: np.ndarray,
+                        s_cov: np.ndarray, t: int) -> np.ndarray:
     """Edge pixels that match the other render one pixel away (sparse: only the `todo` pixels)."""
     h, w = todo.shape
-    ys, xs = np.nonzero(todo & (student.edge | reference.edge))  # only silhouette pixels get the allowance
+    ys, xs = np.nonzero(todo)
     hit = np.zeros(len(ys), bool)
-    s_here, r_here = student.planes[:, ys, xs], reference.planes[:, ys, xs]
+    s_here, r_here = s[:, ys, xs], r[:, ys, xs]
     s_cov_here = s_ok[ys, xs]
-    r_cov_here = r_ok[ys, xs] & ~student.covered[ys, xs]
+    r_cov_here = r_ok[ys, xs] & ~s_cov[ys, xs]
     for dy, dx in _OFFSETS:
         ny, nx = np.clip(ys + dy, 0, h - 1), np.clip(xs + dx, 0, w - 1)
         inside = (ys + dy == ny) & (xs + dx == nx)
         # the student's pixel against the reference one step away, and the reverse for pixels
         # only the reference covers
-        hit |= inside & s_cov_here & r_ok[ny, nx] & (
-            _channel_max_abs(s_here, reference.planes[:, ny, nx]) <= tolerance)
-        hit |= inside & r_cov_here & s_ok[ny, nx] & (
-            _channel_max_abs(r_here, student.planes[:, ny, nx]) <= tolerance)
+        hit |= inside & s_cov_here & r_ok[ny, nx] & (_channel_max_abs(s_here, r[:, ny, nx]) <= t)
+        hit |= inside & r_cov_here & s_ok[ny, nx] & (_channel_max_abs(r_here, s[:, ny, nx]) <= t)
     out = np.zeros_like(todo)
     out[ys[hit], xs[hit]] = True
     return out
 
 
-def match_fractions(student: Frame, others: list[Frame], *, tolerance: float = 4.0,
+@dataclass(frozen=True, eq=False)
+class Stack:
+    """Frames to rank students against, cropped to what they cover and stacked once.
+
+    A batch ranks every failing student against the same variants and mistakes of a scene: the
+    Renderer keeps each stack for the whole batch, so a student pays only for the arithmetic.
+    """
+
+    box: Box | None  # None: none of the frames covers anything
+    planes: np.ndarray  # (k, 3, h', w') uint8
+    valid: np.ndarray  # (k, h', w') covered and finite
+    covered: np.ndarray  # (k, h', w')
+    nonfinite: np.ndarray  # (k, h', w')
+    covered_count: np.ndarray  # (k,) covered pixels, all of which lie in the box
+
+    @property
+    def size(self) -> int:
+        return len(self.covered_count)
+
+
+def stack(frames: Sequence[Frame]) -> Stack:
+    box = _box(frames, pad=0)
+    sl = box or (slice(0, 0), slice(0, 0))
+    covered = np.stack([f.covered[sl] for f in frames])
+    nonfinite = np.stack([f.nonfinite[sl] for f in frames])
+    return Stack(box, np.stack([f.planes[(slice(None), *sl)] for f in frames]), covered & ~nonfinite, covered,
+                 nonfinite, np.array([np.count_nonzero(f.covered) for f in frames]))
+
+
+def match_fractions(student: Frame, others: Stack | Sequence[Frame], *, tolerance: float = 4.0,
                     nan_matches_nan: bool = False) -> list[float]:
     """The exact match fraction (no silhouette allowance) of `student` against each of `others`.
 
     One vectorised pass over all of them: what the variant search and diagnosis need to rank
     candidates, at a fraction of the cost of a full `compare` each.
     """
-    if not others:
+    if not isinstance(others, Stack):
+        others = stack(others)
+    k = others.size
+    if k == 0:
         return []
-    anywhere = student.covered.copy()
-    for o in others:
-        anywhere |= o.covered
-    rows, cols = np.flatnonzero(anywhere.any(axis=1)), np.flatnonzero(anywhere.any(axis=0))
-    if len(rows) == 0:
-        return [1.0] * len(others)
-    box = (slice(rows[0], rows[-1] + 1), slice(cols[0], cols[-1] + 1))  # only where something is drawn
-    planes = np.stack([o.planes[(slice(None), *box)] for o in others])  # (k, 3, h', w')
-    covered = np.stack([o.covered[box] for o in others])
-    nonfinite = np.stack([o.nonfinite[box] for o in others])
-    s_planes, s_covered, s_nonfinite = student.planes[(slice(None), *box)], student.covered[box], student.nonfinite[box]
-    d = np.abs(planes - s_planes[None])
-    ok = np.maximum(np.maximum(d[:, 0], d[:, 1]), d[:, 2]) <= tolerance
-    ok &= covered & s_covered[None] & ~nonfinite & ~s_nonfinite[None]
+    s_count = int(np.count_nonzero(student.covered))
+    if others.box is None:  # the student's pixels, if any, are all unmatched
+        return [0.0 if s_count else 1.0] * k
+    box = others.box  # student pixels outside it are covered by the student alone: counted, never matched
+    s = student.planes[(slice(None), *box)]
+    s_cov, s_nan = student.covered[box], student.nonfinite[box]
+    t = int(tolerance)
+    wide = s.astype(np.int16)
+    lo, hi = np.clip(wide - t, 0, 255).astype(np.uint8), np.clip(wide + t, 0, 255).astype(np.uint8)
+    o = others.planes
+    ok = others.valid & (s_cov & ~s_nan)[None]
+    for c in range(3):
+        ok &= o[:, c] >= lo[c]
+        ok &= o[:, c] <= hi[c]
     if nan_matches_nan:
-        ok |= nonfinite & s_nonfinite[None]
-    union = covered | s_covered[None]
-    pixels = union.sum(axis=(1, 2))
-    matched = (ok & union).sum(axis=(1, 2))
+        ok |= others.nonfinite & s_nan[None]
+    matched = np.count_nonzero(ok.reshape(k, -1), axis=1)
+    both = np.count_nonzero((others.covered & s_cov[None]).reshape(k, -1), axis=1)
+    pixels = others.covered_count + s_count - both
     return [float(m) / float(p) if p else 1.0 for m, p in zip(matched, pixels, strict=True)]
 
 

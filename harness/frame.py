@@ -28,21 +28,30 @@ class Frame:
 
     @cached_property
     def planes(self) -> np.ndarray:
-        """(3, h, w) int16 in 8-bit units, as a UNORM8 window would show it (clamped, rounded).
+        """(3, h, w) uint8, as a UNORM8 window would show it (clamped, rounded).
 
-        Channel-first so that per-channel work runs on contiguous memory.
+        Channel-first so that per-channel work runs on contiguous memory. Unsigned: differences
+        are taken as max - min (compare.py), never a - b.
         """
         assert self.rgb is not None  # a frame from 8-bit planes has them cached from the start
         x = np.moveaxis(self.rgb, -1, 0) * 255.0 + 0.5  # round to nearest, as GL converts to UNORM
         np.clip(x, 0.0, 255.0, out=x)
         x[np.isnan(x)] = 0.0
-        return x.astype(np.int16)
+        return x.astype(np.uint8)
 
     @cached_property
     def brightest(self) -> np.ndarray:
         """(h, w) the largest channel, 8-bit units."""
         p = self.planes
         return np.maximum(np.maximum(p[0], p[1]), p[2])
+
+    @cached_property
+    def box(self) -> tuple[int, int, int, int] | None:
+        """(top, bottom, left, right), end-exclusive: the rows and columns with covered pixels."""
+        rows, cols = np.flatnonzero(self.covered.any(axis=1)), np.flatnonzero(self.covered.any(axis=0))
+        if len(rows) == 0:
+            return None
+        return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
 
     @cached_property
     def edge(self) -> np.ndarray:
@@ -69,6 +78,6 @@ class Frame:
 
     def to_u8(self) -> np.ndarray:
         """(h, w, 3) uint8 for pictures; NaN/Inf shown as magenta."""
-        out = np.ascontiguousarray(np.moveaxis(self.planes, 0, -1)).astype(np.uint8)
+        out = np.ascontiguousarray(np.moveaxis(self.planes, 0, -1))
         out[self.nonfinite] = (255, 0, 255)
         return out

@@ -65,6 +65,16 @@ class _Bound:
     plan: BindingPlan
 
 
+@dataclass(frozen=True)
+class ScenePlan:
+    """What grading a scene needs that no student changes: worked out once per Renderer."""
+
+    variants: tuple[reference.Variant, ...]  # accepted, the default first, none that cannot differ here
+    terms: tuple[str, ...]  # the term checks, () when off
+    passes: tuple[dict[str, np.ndarray], ...]  # uniform values of the full render, then of each term's
+    tolerance: float
+
+
 @dataclass
 class Renderer:
     """Meshes, reference programs and reference frames, cached for as long as it lives."""
@@ -74,7 +84,32 @@ class Renderer:
     programs: dict[tuple[object, ...], _Bound] = field(default_factory=dict)
     frames: dict[tuple[object, ...], Frame] = field(default_factory=dict)
     pending: dict[tuple[object, ...], tuple[Ticket | Done, int]] = field(default_factory=dict)
+    stacks: dict[tuple[object, ...], cmp.Stack] = field(default_factory=dict)
     _disk_bases: dict[tuple[object, ...], str] = field(default_factory=dict)
+    _plans: dict[tuple[int, int], tuple[Assignment, SceneSpec, ScenePlan]] = field(default_factory=dict)
+
+    def scene_plan(self, assignment: Assignment, scene: SceneSpec) -> ScenePlan:
+        key = (id(assignment), id(scene))
+        entry = self._plans.get(key)
+        if entry is None or entry[0] is not assignment or entry[1] is not scene:  # ids of objects since freed
+            terms = _term_checks(assignment, scene)
+            values = scene.uniform_values()
+            sp = ScenePlan(tuple(_variants_for(assignment, scene)), terms,
+                           (values, *(zero_terms(values, t) for t in terms)), assignment.tolerance(scene).abs)
+            entry = self._plans[key] = (assignment, scene, sp)
+        return entry[2]
+
+    def reference_stack(self, assignment: Assignment, scene: SceneSpec,
+                        renders: tuple[tuple[reference.Variant, Mistake | None], ...]) -> cmp.Stack:
+        """The full reference renders of (variant, mistake) pairs, stacked for `cmp.match_fractions`."""
+        spec = assignment.spec
+        key = (spec.model, spec.diffuse_only, scene.render_key, str(scene.base_dir),
+               tuple((v, m.id if m else None) for v, m in renders))
+        found = self.stacks.get(key)
+        if found is None:
+            found = self.stacks[key] = cmp.stack(
+                [self.reference_frames(assignment, scene, v, (None,), m)[0] for v, m in renders])
+        return found
 
     def mesh(self, scene: SceneSpec) -> Mesh:
         key = (repr(scene.mesh), str(scene.base_dir))
@@ -200,34 +235,35 @@ def _term_checks(assignment: Assignment, scene: SceneSpec) -> tuple[str, ...]:
 
 def submit_student(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound) -> Ticket | Done:
     """Queue the student's full render and its term renders for one scene (one request)."""
-    values = scene.uniform_values()
-    passes = [values] + [zero_terms(values, t) for t in _term_checks(assignment, scene)]
+    passes = list(r.scene_plan(assignment, scene).passes)
     return r.gl.submit_passes(student.program, student.plan, r.mesh(scene), passes, scene.size, scene.background)
 
 
 def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound, rendered: Ticket | Done, *,
                images: bool) -> tuple[CaseResult, dict[str, np.ndarray] | None]:
     t0 = time.perf_counter()
-    tol = assignment.tolerance(scene).abs
+    sp = r.scene_plan(assignment, scene)
+    tol = sp.tolerance
     credit_spec = assignment.spec.credit
     silhouette = assignment.spec.silhouette_allowance
-    terms_checked = _term_checks(assignment, scene)
+    terms_checked = sp.terms
     frame, *term_frames = rendered.result()
 
-    accepted = _variants_for(assignment, scene)
+    accepted = sp.variants
     # the default variant comes with its term renders in the same pass; the others only if needed
     variant = accepted[0]
     (ref_frame, *_) = r.reference_frames(assignment, scene, variant, (None, *terms_checked))
     full = cmp.compare(frame, ref_frame, tolerance=tol, silhouette=silhouette)
     if full.matched < full.pixels and len(accepted) > 1:
         # rank every accepted variant in one vectorised pass, then compare the best one fully
-        refs = [ref_frame] + [r.reference_frames(assignment, scene, v, (None,))[0] for v in accepted[1:]]
-        fractions = cmp.match_fractions(frame, refs, tolerance=tol)
-        k = max(range(len(refs)), key=lambda i: fractions[i])
+        ranked = r.reference_stack(assignment, scene, tuple((v, None) for v in accepted))
+        fractions = cmp.match_fractions(frame, ranked, tolerance=tol)
+        k = max(range(len(accepted)), key=lambda i: fractions[i])
         if k > 0:
-            candidate = cmp.compare(frame, refs[k], tolerance=tol, silhouette=silhouette)
+            best = r.reference_frames(assignment, scene, accepted[k], (None,))[0]
+            candidate = cmp.compare(frame, best, tolerance=tol, silhouette=silhouette)
             if candidate.matched > full.matched:
-                full, variant, ref_frame = candidate, accepted[k], refs[k]
+                full, variant, ref_frame = candidate, accepted[k], best
 
     terms: list[TermResult] = []
     ref_terms = r.reference_frames(assignment, scene, variant, terms_checked)
@@ -241,10 +277,9 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     diagnosis: tuple[Diagnosis, ...] = ()
     candidates = diagnose.candidates(assignment.mistakes, tuple(terms)) if status is not Status.PASS else ()
     if candidates:
-        mistake_frames = [r.reference_frames(assignment, scene, variant, (None,), m)[0] for m in candidates]
         # like against like: exact matches for the reference and the mistakes alike
-        m_ref, *m_mistakes = cmp.match_fractions(frame, [ref_frame, *mistake_frames], tolerance=tol,
-                                                 nan_matches_nan=True)
+        suspects = r.reference_stack(assignment, scene, ((variant, None), *((variant, m) for m in candidates)))
+        m_ref, *m_mistakes = cmp.match_fractions(frame, suspects, tolerance=tol, nan_matches_nan=True)
         diagnosis = diagnose.diagnose_case(m_ref, zip(candidates, m_mistakes, strict=True), tuple(terms))
     reason, messages = explain.case_reason(full, tuple(terms), status, bound_roles=student.plan.roles(),
                                            tolerance=tol)
@@ -324,7 +359,8 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         tickets = []
         for scene in scenes:
             tickets.append(submit_student(r, assignment, scene, bound))
-            r.prefetch(assignment, scene, _variants_for(assignment, scene)[0], (None, *_term_checks(assignment, scene)))
+            sp = r.scene_plan(assignment, scene)
+            r.prefetch(assignment, scene, sp.variants[0], (None, *sp.terms))
         for i, scene in enumerate(scenes):
             yield CaseStarted(i, scene.id)
             result, pictures = grade_case(r, assignment, scene, bound, tickets[i], images=images)

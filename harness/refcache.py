@@ -46,7 +46,7 @@ def load(k: str) -> Frame | None:
         body = raw[8:]
         if body.size != 5 * h * w:
             return None
-        planes = body[: 3 * h * w].reshape(3, h, w).astype(np.int16)
+        planes = body[: 3 * h * w].reshape(3, h, w)
         covered = body[3 * h * w: 4 * h * w].reshape(h, w).astype(bool)
         nonfinite = body[4 * h * w:].reshape(h, w).astype(bool)
     except (OSError, ValueError, IndexError):
@@ -60,7 +60,7 @@ def store(k: str, frame: Frame) -> None:
     if d is None:
         return
     h, w = frame.covered.shape
-    data = b"".join((np.array([h, w], np.uint32).tobytes(), frame.planes.astype(np.uint8).tobytes(),
+    data = b"".join((np.array([h, w], np.uint32).tobytes(), frame.planes.tobytes(),
                      frame.covered.astype(np.uint8).tobytes(), frame.nonfinite.astype(np.uint8).tobytes()))
     try:
         d.mkdir(parents=True, exist_ok=True)

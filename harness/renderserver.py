@@ -92,7 +92,7 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
                 _, _, pid, plan, mesh_key, passes, size, background = request
                 frames = gl.render_passes(programs[pid], plan, meshes[mesh_key], passes, size, background)
                 # 8-bit planes and bit-packed masks: a fifth of the bytes to pickle and pass along
-                conn.send(("frames", rid, [(f.planes.astype(np.uint8), np.packbits(f.covered), np.packbits(f.nonfinite),
+                conn.send(("frames", rid, [(f.planes, np.packbits(f.covered), np.packbits(f.nonfinite),
                                             f.covered.shape) for f in frames]))
             elif op == "release":
                 program = programs.pop(request[2], None)
@@ -125,13 +125,11 @@ class Ticket:
     def result(self) -> list[Frame]:
         """The frames; the first call waits, later ones return the same frames."""
         if self._frames is None:
-            import numpy as np
-
             from harness.frame import Frame
 
             reply = self.client._wait(self)
             self._frames = [
-                Frame.from_planes(p.astype(np.int16), _unpack(c, shape), _unpack(n, shape))
+                Frame.from_planes(p, _unpack(c, shape), _unpack(n, shape))
                 for p, c, n, shape in reply[2]]
         return self._frames
 

@@ -199,13 +199,17 @@ class SceneSpec:
         return model, view, proj
 
     def uniform_values(self) -> dict[str, np.ndarray]:
-        """Canonical value for every role of the contract."""
+        """Canonical value for every role of the contract (read-only arrays, worked out once)."""
+        return dict(self._uniform_values)
+
+    @cached_property
+    def _uniform_values(self) -> dict[str, np.ndarray]:
         model, view, proj = self.matrices_rowmajor()
         mv = view @ model
         eye_world = np.linalg.inv(view) @ np.array([0.0, 0.0, 0.0, 1.0])
         L, M = self.light, self.material
         f = np.float32
-        return {
+        values = {
             "modelMatrix": model.astype(f), "viewMatrix": view.astype(f), "projMatrix": proj.astype(f),
             "modelViewMatrix": mv.astype(f), "mvpMatrix": (proj @ mv).astype(f),
             "normalMatrix": transforms.normal_matrix(mv).astype(f),
@@ -216,9 +220,16 @@ class SceneSpec:
             "ka": np.array(M.ka, f), "kd": np.array(M.kd, f), "ks": np.array(M.ks, f),
             "cameraPosition": (eye_world / eye_world[3]).astype(f),
         }
+        for v in values.values():
+            v.flags.writeable = False  # shared by every student's render of the scene
+        return values
 
     def normal_matrix_is_rigid(self) -> bool:
         """True when model-view normals equal inverse-transpose normals after normalising."""
+        return self._rigid
+
+    @cached_property
+    def _rigid(self) -> bool:
         model, view, _ = self.matrices_rowmajor()
         a = (view @ model)[:3, :3]
         g = a.T @ a

@@ -9,6 +9,8 @@ reference shaders drift from the lecture's illumination model.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -94,8 +96,7 @@ def eye_and_rays(scene: SceneSpec) -> tuple[np.ndarray, np.ndarray]:
 
 @pytest.mark.parametrize("scene", SCENES, ids=lambda s: s.id)
 def test_reference_phong_matches_the_formula_on_an_analytic_sphere(scene, renderer):
-    fine = SceneSpec(**{**scene.__dict__, "mesh": MeshSpec(shape="sphere", segments=256, rings=128)})
-    fine.__dict__.pop("render_key", None)
+    fine = replace(scene, mesh=MeshSpec(shape="sphere", segments=256, rings=128))
     a = assignment("phong")
     [frame] = renderer.reference_frames(a, fine, variants(a.spec)[0], (None,))
 
@@ -113,7 +114,7 @@ def test_reference_phong_matches_the_formula_on_an_analytic_sphere(scene, render
 
     both = hit & frame.covered
     assert both.sum() > 0.1 * hit.size  # the sphere fills a good part of the picture
-    got = np.moveaxis(frame.planes, 0, -1)
+    got = np.moveaxis(frame.planes, 0, -1).astype(int)  # uint8: differences need a signed type
     ok = np.abs(got - expected).max(-1) <= TOLERANCE
     fraction = ok[both].mean()
     assert fraction >= 0.99, f"{scene.id}: {100 * fraction:.2f} % of pixels agree with the formula"
@@ -121,8 +122,7 @@ def test_reference_phong_matches_the_formula_on_an_analytic_sphere(scene, render
 
 @pytest.mark.parametrize("scene", SCENES, ids=lambda s: s.id)
 def test_reference_gouraud_matches_the_formula_interpolated_from_the_vertices(scene, renderer):
-    coarse = SceneSpec(**{**scene.__dict__, "mesh": MeshSpec(shape="icosphere", subdivisions=2)})
-    coarse.__dict__.pop("render_key", None)
+    coarse = replace(scene, mesh=MeshSpec(shape="icosphere", subdivisions=2))
     a = assignment("gouraud")
     [frame] = renderer.reference_frames(a, coarse, variants(a.spec)[0], (None,))
 
@@ -138,7 +138,7 @@ def test_reference_gouraud_matches_the_formula_interpolated_from_the_vertices(sc
     w, h = coarse.size
     sx = (clip[:, 0] / clip[:, 3] + 1) / 2 * w
     sy = (1 - clip[:, 1] / clip[:, 3]) / 2 * h  # rows from the top
-    got = np.moveaxis(frame.planes, 0, -1)
+    got = np.moveaxis(frame.planes, 0, -1).astype(int)  # uint8: differences need a signed type
     checked = agreed = 0
     for tri in range(mesh.triangles):
         i = slice(3 * tri, 3 * tri + 3)
