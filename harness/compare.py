@@ -16,7 +16,8 @@ import numpy as np
 
 from harness.frame import Frame
 
-_OFFSETS = [(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1) if (dy, dx) != (0, 0)]
+_DY, _DX = (np.array(d)[:, None] for d in zip(*[(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1)
+                                                   if (dy, dx) != (0, 0)], strict=True))  # (8, 1) each
 Box = tuple[slice, slice]
 
 
@@ -81,7 +82,7 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = 4.0, silhoue
     s, r = student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]
     s_cov, r_cov = student.covered[box], reference.covered[box]
     s_nan, r_nan = student.nonfinite[box], reference.nonfinite[box]
-    s_ok, r_ok = s_cov & ~s_nan, r_cov & ~r_nan
+    s_ok, r_ok = student.valid[box], reference.valid[box]
     if active_only:
         union = (s_cov & (student.brightest[box] > t)) | (r_cov & (reference.brightest[box] > t))
     else:
@@ -125,17 +126,14 @@ def _silhouette_matches(s: np.ndarray, r: np.ndarray, todo: np.ndarray, s_ok: np
     """Edge pixels that match the other render one pixel away (sparse: only the `todo` pixels)."""
     h, w = todo.shape
     ys, xs = np.nonzero(todo)
-    hit = np.zeros(len(ys), bool)
-    s_here, r_here = s[:, ys, xs], r[:, ys, xs]
-    s_cov_here = s_ok[ys, xs]
-    r_cov_here = r_ok[ys, xs] & ~s_cov[ys, xs]
-    for dy, dx in _OFFSETS:
-        ny, nx = np.clip(ys + dy, 0, h - 1), np.clip(xs + dx, 0, w - 1)
-        inside = (ys + dy == ny) & (xs + dx == nx)
-        # the student's pixel against the reference one step away, and the reverse for pixels
-        # only the reference covers
-        hit |= inside & s_cov_here & r_ok[ny, nx] & (_channel_max_abs(s_here, r[:, ny, nx]) <= t)
-        hit |= inside & r_cov_here & s_ok[ny, nx] & (_channel_max_abs(r_here, s[:, ny, nx]) <= t)
+    ny, nx = ys + _DY, xs + _DX  # (8, n): the eight neighbours of every pixel
+    inside = (ny >= 0) & (ny < h) & (nx >= 0) & (nx < w)
+    ny, nx = np.clip(ny, 0, h - 1), np.clip(nx, 0, w - 1)
+    # the student's pixel against the reference one step away, and the reverse for pixels only
+    # the reference covers
+    s_hit = inside & r_ok[ny, nx] & (_channel_max_abs(s[:, ys, xs][:, None], r[:, ny, nx]) <= t)
+    r_hit = inside & s_ok[ny, nx] & (_channel_max_abs(r[:, ys, xs][:, None], s[:, ny, nx]) <= t)
+    hit = (s_ok[ys, xs] & s_hit.any(axis=0)) | (r_ok[ys, xs] & ~s_cov[ys, xs] & r_hit.any(axis=0))
     out = np.zeros_like(todo)
     out[ys[hit], xs[hit]] = True
     return out
@@ -164,10 +162,9 @@ class Stack:
 def stack(frames: Sequence[Frame]) -> Stack:
     box = _box(frames, pad=0)
     sl = box or (slice(0, 0), slice(0, 0))
-    covered = np.stack([f.covered[sl] for f in frames])
-    nonfinite = np.stack([f.nonfinite[sl] for f in frames])
-    return Stack(box, np.stack([f.planes[(slice(None), *sl)] for f in frames]), covered & ~nonfinite, covered,
-                 nonfinite, np.array([np.count_nonzero(f.covered) for f in frames]))
+    return Stack(box, np.stack([f.planes[(slice(None), *sl)] for f in frames]), np.stack([f.valid[sl] for f in frames]),
+                 np.stack([f.covered[sl] for f in frames]), np.stack([f.nonfinite[sl] for f in frames]),
+                 np.array([np.count_nonzero(f.covered) for f in frames]))
 
 
 def match_fractions(student: Frame, others: Stack | Sequence[Frame], *, tolerance: float = 4.0,
@@ -192,7 +189,7 @@ def match_fractions(student: Frame, others: Stack | Sequence[Frame], *, toleranc
     wide = s.astype(np.int16)
     lo, hi = np.clip(wide - t, 0, 255).astype(np.uint8), np.clip(wide + t, 0, 255).astype(np.uint8)
     o = others.planes
-    ok = others.valid & (s_cov & ~s_nan)[None]
+    ok = others.valid & student.valid[box][None]
     for c in range(3):
         ok &= o[:, c] >= lo[c]
         ok &= o[:, c] <= hi[c]

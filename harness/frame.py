@@ -34,7 +34,8 @@ class Frame:
         are taken as max - min (compare.py), never a - b.
         """
         assert self.rgb is not None  # a frame from 8-bit planes has them cached from the start
-        x = np.moveaxis(self.rgb, -1, 0) * 255.0 + 0.5  # round to nearest, as GL converts to UNORM
+        x = np.ascontiguousarray(np.moveaxis(self.rgb, -1, 0)) * 255.0  # one plane after another in memory
+        x += 0.5  # round to nearest, as GL converts to UNORM
         np.clip(x, 0.0, 255.0, out=x)
         x[np.isnan(x)] = 0.0
         return x.astype(np.uint8)
@@ -54,20 +55,31 @@ class Frame:
         return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
 
     @cached_property
+    def valid(self) -> np.ndarray:
+        """(h, w) bool: covered and finite, the pixels that can match."""
+        return self.covered & ~self.nonfinite
+
+    @cached_property
     def edge(self) -> np.ndarray:
         """(h, w) bool: pixels whose 3x3 neighbourhood is partly covered and partly not.
 
-        Cached: a reference frame is compared with every student of a batch.
+        Worked out only around the covered box (elsewhere every neighbourhood is empty), as two
+        1-D passes. Cached: a reference frame is compared with every student of a batch.
         """
-        c = np.pad(self.covered, 1, mode="edge")  # the image border is not a silhouette
         h, w = self.covered.shape
-        any_, all_ = np.zeros((h, w), bool), np.ones((h, w), bool)
-        for dy in range(3):
-            for dx in range(3):
-                window = c[dy:dy + h, dx:dx + w]
-                any_ |= window
-                all_ &= window
-        return any_ & ~all_
+        out = np.zeros((h, w), bool)
+        if self.box is None:
+            return out
+        top, bottom, left, right = self.box
+        top, bottom, left, right = max(0, top - 1), min(h, bottom + 1), max(0, left - 1), min(w, right + 1)
+        # padded by repeating the border, so the image border is not a silhouette; pixel (y, x)
+        # sits at (y + 1, x + 1) in the padded array
+        c = np.pad(self.covered, 1, mode="edge")[top:bottom + 2, left:right + 2]
+        rows_any, rows_all = c[:-2] | c[1:-1] | c[2:], c[:-2] & c[1:-1] & c[2:]
+        any_ = rows_any[:, :-2] | rows_any[:, 1:-1] | rows_any[:, 2:]
+        all_ = rows_all[:, :-2] & rows_all[:, 1:-1] & rows_all[:, 2:]
+        out[top:bottom, left:right] = any_ & ~all_
+        return out
 
     @classmethod
     def from_planes(cls, planes: np.ndarray, covered: np.ndarray, nonfinite: np.ndarray) -> Frame:

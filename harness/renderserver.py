@@ -91,9 +91,10 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
             elif op == "render":
                 _, _, pid, plan, mesh_key, passes, size, background = request
                 frames = gl.render_passes(programs[pid], plan, meshes[mesh_key], passes, size, background)
-                # 8-bit planes and bit-packed masks: a fifth of the bytes to pickle and pass along
-                conn.send(("frames", rid, [(f.planes, np.packbits(f.covered), np.packbits(f.nonfinite),
-                                            f.covered.shape) for f in frames]))
+                # 8-bit planes and one byte of flags a pixel (1: covered, 2: NaN/Inf), a fifth of the
+                # bytes of the float frame and cheap to split again
+                conn.send(("frames", rid, [(f.planes, f.covered.view(np.uint8) | (f.nonfinite.view(np.uint8) << 1))
+                                           for f in frames]))
             elif op == "release":
                 program = programs.pop(request[2], None)
                 if program is not None:
@@ -106,10 +107,9 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
             os._exit(1)
 
 
-def _unpack(bits: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
-    import numpy as np
-
-    return np.unpackbits(bits, count=shape[0] * shape[1]).reshape(shape).astype(bool)
+def _split(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(covered, nonfinite) from the flags byte: each bit taken out is 0 or 1, a valid bool."""
+    return (flags & 1).view(bool), (flags >> 1).view(bool)
 
 
 @dataclass
@@ -128,9 +128,7 @@ class Ticket:
             from harness.frame import Frame
 
             reply = self.client._wait(self)
-            self._frames = [
-                Frame.from_planes(p, _unpack(c, shape), _unpack(n, shape))
-                for p, c, n, shape in reply[2]]
+            self._frames = [Frame.from_planes(planes, *_split(flags)) for planes, flags in reply[2]]
         return self._frames
 
 
