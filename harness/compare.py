@@ -3,8 +3,7 @@
 Planes are uint8, so a difference is max - min, never a - b. All work stays inside the
 bounding box of what the frames cover: outside it every frame shows background, and no pixel
 there is counted. A batch compares every student with the same reference frames, so what
-depends on those alone (their boxes, edges, and the stacks `match_fractions` ranks against) is
-computed once and cached.
+depends on a frame alone (its box, edge and valid pixels) is cached on the frame.
 """
 
 from __future__ import annotations
@@ -139,66 +138,36 @@ def _silhouette_matches(s: np.ndarray, r: np.ndarray, todo: np.ndarray, s_ok: np
     return out
 
 
-@dataclass(frozen=True, eq=False)
-class Stack:
-    """Frames to rank students against, cropped to what they cover and stacked once.
-
-    A batch ranks every failing student against the same variants and mistakes of a scene: the
-    Renderer keeps each stack for the whole batch, so a student pays only for the arithmetic.
-    """
-
-    box: Box | None  # None: none of the frames covers anything
-    planes: np.ndarray  # (k, 3, h', w') uint8
-    valid: np.ndarray  # (k, h', w') covered and finite
-    covered: np.ndarray  # (k, h', w')
-    nonfinite: np.ndarray  # (k, h', w')
-    covered_count: np.ndarray  # (k,) covered pixels, all of which lie in the box
-
-    @property
-    def size(self) -> int:
-        return len(self.covered_count)
-
-
-def stack(frames: Sequence[Frame]) -> Stack:
-    box = _box(frames, pad=0)
-    sl = box or (slice(0, 0), slice(0, 0))
-    return Stack(box, np.stack([f.planes[(slice(None), *sl)] for f in frames]), np.stack([f.valid[sl] for f in frames]),
-                 np.stack([f.covered[sl] for f in frames]), np.stack([f.nonfinite[sl] for f in frames]),
-                 np.array([np.count_nonzero(f.covered) for f in frames]))
-
-
-def match_fractions(student: Frame, others: Stack | Sequence[Frame], *, tolerance: float = 4.0,
+def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float = 4.0,
                     nan_matches_nan: bool = False) -> list[float]:
     """The exact match fraction (no silhouette allowance) of `student` against each of `others`.
 
-    One vectorised pass over all of them: what the variant search and diagnosis need to rank
-    candidates, at a fraction of the cost of a full `compare` each.
+    What the variant search and diagnosis need to rank candidates, at a fraction of the cost of
+    a full `compare` each: the student's side (its box, the tolerance band of its pixels) is
+    worked out once for all of them, and the others are only read, never copied.
     """
-    if not isinstance(others, Stack):
-        others = stack(others)
-    k = others.size
-    if k == 0:
+    if not others:
         return []
-    s_count = int(np.count_nonzero(student.covered))
-    if others.box is None:  # the student's pixels, if any, are all unmatched
-        return [0.0 if s_count else 1.0] * k
-    box = others.box  # student pixels outside it are covered by the student alone: counted, never matched
-    s = student.planes[(slice(None), *box)]
-    s_cov, s_nan = student.covered[box], student.nonfinite[box]
-    t = int(tolerance)
-    wide = s.astype(np.int16)
+    box = _box([student, *others], pad=0)
+    if box is None:
+        return [1.0] * len(others)
+    t = int(tolerance)  # integer differences: d <= tolerance is d <= floor(tolerance)
+    wide = student.planes[(slice(None), *box)].astype(np.int16)
     lo, hi = np.clip(wide - t, 0, 255).astype(np.uint8), np.clip(wide + t, 0, 255).astype(np.uint8)
-    o = others.planes
-    ok = others.valid & student.valid[box][None]
-    for c in range(3):
-        ok &= o[:, c] >= lo[c]
-        ok &= o[:, c] <= hi[c]
-    if nan_matches_nan:
-        ok |= others.nonfinite & s_nan[None]
-    matched = np.count_nonzero(ok.reshape(k, -1), axis=1)
-    both = np.count_nonzero((others.covered & s_cov[None]).reshape(k, -1), axis=1)
-    pixels = others.covered_count + s_count - both
-    return [float(m) / float(p) if p else 1.0 for m, p in zip(matched, pixels, strict=True)]
+    s_valid, s_cov, s_nan = student.valid[box], student.covered[box], student.nonfinite[box]
+    s_count = int(np.count_nonzero(s_cov))
+    out = []
+    for other in others:
+        planes = other.planes[(slice(None), *box)]
+        ok = other.valid[box] & s_valid
+        for c in range(3):
+            ok &= planes[c] >= lo[c]
+            ok &= planes[c] <= hi[c]
+        if nan_matches_nan:
+            ok |= other.nonfinite[box] & s_nan
+        pixels = s_count + other.covered_count - int(np.count_nonzero(other.covered[box] & s_cov))
+        out.append(np.count_nonzero(ok) / pixels if pixels else 1.0)
+    return out
 
 
 def diff_heatmap(student: Frame, reference: Frame) -> np.ndarray:

@@ -55,6 +55,10 @@ class Frame:
         return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
 
     @cached_property
+    def covered_count(self) -> int:
+        return int(np.count_nonzero(self.covered))
+
+    @cached_property
     def valid(self) -> np.ndarray:
         """(h, w) bool: covered and finite, the pixels that can match."""
         return self.covered & ~self.nonfinite

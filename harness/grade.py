@@ -84,7 +84,6 @@ class Renderer:
     programs: dict[tuple[object, ...], _Bound] = field(default_factory=dict)
     frames: dict[tuple[object, ...], Frame] = field(default_factory=dict)
     pending: dict[tuple[object, ...], tuple[Ticket | Done, int]] = field(default_factory=dict)
-    stacks: dict[tuple[object, ...], cmp.Stack] = field(default_factory=dict)
     _disk_bases: dict[tuple[object, ...], str] = field(default_factory=dict)
     _plans: dict[tuple[int, int], tuple[Assignment, SceneSpec, ScenePlan]] = field(default_factory=dict)
 
@@ -98,18 +97,6 @@ class Renderer:
                            (values, *(zero_terms(values, t) for t in terms)), assignment.tolerance(scene).abs)
             entry = self._plans[key] = (assignment, scene, sp)
         return entry[2]
-
-    def reference_stack(self, assignment: Assignment, scene: SceneSpec,
-                        renders: tuple[tuple[reference.Variant, Mistake | None], ...]) -> cmp.Stack:
-        """The full reference renders of (variant, mistake) pairs, stacked for `cmp.match_fractions`."""
-        spec = assignment.spec
-        key = (spec.model, spec.diffuse_only, scene.render_key, str(scene.base_dir),
-               tuple((v, m.id if m else None) for v, m in renders))
-        found = self.stacks.get(key)
-        if found is None:
-            found = self.stacks[key] = cmp.stack(
-                [self.reference_frames(assignment, scene, v, (None,), m)[0] for v, m in renders])
-        return found
 
     def mesh(self, scene: SceneSpec) -> Mesh:
         key = (repr(scene.mesh), str(scene.base_dir))
@@ -255,15 +242,14 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     (ref_frame, *_) = r.reference_frames(assignment, scene, variant, (None, *terms_checked))
     full = cmp.compare(frame, ref_frame, tolerance=tol, silhouette=silhouette)
     if full.matched < full.pixels and len(accepted) > 1:
-        # rank every accepted variant in one vectorised pass, then compare the best one fully
-        ranked = r.reference_stack(assignment, scene, tuple((v, None) for v in accepted))
-        fractions = cmp.match_fractions(frame, ranked, tolerance=tol)
+        # rank every accepted variant by exact matches, then compare the best one fully
+        refs = [ref_frame] + [r.reference_frames(assignment, scene, v, (None,))[0] for v in accepted[1:]]
+        fractions = cmp.match_fractions(frame, refs, tolerance=tol)
         k = max(range(len(accepted)), key=lambda i: fractions[i])
         if k > 0:
-            best = r.reference_frames(assignment, scene, accepted[k], (None,))[0]
-            candidate = cmp.compare(frame, best, tolerance=tol, silhouette=silhouette)
+            candidate = cmp.compare(frame, refs[k], tolerance=tol, silhouette=silhouette)
             if candidate.matched > full.matched:
-                full, variant, ref_frame = candidate, accepted[k], best
+                full, variant, ref_frame = candidate, accepted[k], refs[k]
 
     terms: list[TermResult] = []
     ref_terms = r.reference_frames(assignment, scene, variant, terms_checked)
@@ -278,8 +264,9 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     candidates = diagnose.candidates(assignment.mistakes, tuple(terms)) if status is not Status.PASS else ()
     if candidates:
         # like against like: exact matches for the reference and the mistakes alike
-        suspects = r.reference_stack(assignment, scene, ((variant, None), *((variant, m) for m in candidates)))
-        m_ref, *m_mistakes = cmp.match_fractions(frame, suspects, tolerance=tol, nan_matches_nan=True)
+        mistake_frames = [r.reference_frames(assignment, scene, variant, (None,), m)[0] for m in candidates]
+        m_ref, *m_mistakes = cmp.match_fractions(frame, [ref_frame, *mistake_frames], tolerance=tol,
+                                                 nan_matches_nan=True)
         diagnosis = diagnose.diagnose_case(m_ref, zip(candidates, m_mistakes, strict=True), tuple(terms))
     reason, messages = explain.case_reason(full, tuple(terms), status, bound_roles=student.plan.roles(),
                                            tolerance=tol)
