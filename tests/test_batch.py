@@ -71,6 +71,39 @@ def test_a_batch_grades_every_layout_and_writes_csv_html_and_jsonl(tmp_path):
     assert "reflect() with the wrong sign" in html and 'id="students"' in html
     for src in [p.split('"')[0] for p in html.split('<img src="')[1:]]:
         assert (out / src).is_file(), src  # every image resolves, relative to the report
+    # stderr is a pipe here, as in CI: plain progress lines, no bar of carriage returns
+    progress = [line for line in proc.stderr.splitlines() if line.startswith("graded ")]
+    assert progress[-1].startswith("graded 6/6 (100 %) in ") and "\r" not in proc.stderr
+
+
+def test_on_a_terminal_the_batch_shows_a_progress_bar_with_an_eta(tmp_path):
+    import pty
+
+    root = tmp_path / "class"
+    for name, fixture in (("[bold red]mallory[/]", "correct_gl120"), ("bob", "reflect_sign_flipped")):
+        shutil.copytree(SUBMISSIONS / fixture, root / name)
+    master, slave = pty.openpty()
+    proc = subprocess.Popen([sys.executable, "-m", "harness", "batch", str(root), "--out", str(tmp_path / "out"),
+                             "--jobs", "1", "--no-images"], cwd=ROOT, stdout=subprocess.DEVNULL, stderr=slave,
+                            env={**os.environ, "COLUMNS": "160", "TERM": "xterm"})
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            data = os.read(master, 65536)
+        except OSError:  # EIO: every process holding the terminal has exited
+            break
+        if not data:
+            break
+        chunks.append(data)
+    os.close(master)
+    assert proc.wait(timeout=600) == 0
+    import re
+
+    screen = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]", "", b"".join(chunks).decode("utf-8", "replace"))
+    assert "grading" in screen and "2/2" in screen and "eta" in screen, screen
+    assert "━" in screen  # the bar itself
+    assert "bold_red_mallory" in screen  # the student id as intake cleaned it, shown as text
 
 
 def evil_zip(path: Path, kind: str) -> Path:

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from harness.batch.intake import Entry, discover
+from harness.batch.progress import Progress
 
 SCHEMA = "shadergrade.batch/1"
 _worker: Any = None  # this process's grading Worker, made on first use
@@ -112,11 +113,12 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
         os.environ.setdefault("LP_NUM_THREADS", "1")
     t0 = time.monotonic()
     broken = 0
-    with jsonl.open("a", encoding="utf-8") as sink, cf.ProcessPoolExecutor(
-            max_workers=jobs, mp_context=mp.get_context("fork")) as pool:
+    with jsonl.open("a", encoding="utf-8") as sink, Progress(len(todo), enabled=progress) as bar, \
+            cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("fork")) as pool:
         futures = {pool.submit(_grade_one, e, assignment_ref, str(out), images, software): e for e in todo}
-        for i, future in enumerate(cf.as_completed(futures), 1):
+        for future in cf.as_completed(futures):
             entry = futures[future]
+            bar.advance(entry.student)
             try:
                 row = future.result()
             except cf.process.BrokenProcessPool:
@@ -126,14 +128,7 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
                 row = {"schema": SCHEMA, "student": entry.student, "error": f"{type(exc).__name__}: {exc}"}
             sink.write(json.dumps(row) + "\n")
             sink.flush()  # in the OS's hands now: a killed batch keeps every finished line
-            if progress:
-                rate = (time.monotonic() - t0) / i
-                eta = rate * (len(todo) - i)
-                sys.stderr.write(f"\rgraded {i}/{len(todo)} ({entry.student[:20]:20s}) eta {eta:5.0f} s ")
-                sys.stderr.flush()
         os.fsync(sink.fileno())
-    if progress and todo:
-        sys.stderr.write("\n")
     if broken:
         sys.stderr.write(f"{broken} students were not graded: a worker process died. Run the same command "
                          "with --resume to grade them.\n")
