@@ -42,3 +42,30 @@ def test_cache_off_writes_nothing(renderer, tmp_path, monkeypatch):
     result, _ = grade_inline(a, sub, renderer=Renderer(renderer.gl))
     assert result.score == 1.0
     assert not any(tmp_path.iterdir())
+
+
+def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(renderer, tmp_path, monkeypatch):
+    # every reference, variant and mistake frame that gets rendered is stored right after: counting
+    # the stores counts the renders
+    from harness.worker import Worker
+
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
+    stored: list[str] = []
+    real_store = refcache.store
+    monkeypatch.setattr(refcache, "store", lambda key, frame: (stored.append(key), real_store(key, frame)))
+    a = load_assignment("phong")
+    buggy = load_submission(SUBMISSIONS / "blinn_instead_of_phong", a.spec.files)
+    correct = load_submission(SUBMISSIONS / "correct_gl120", a.spec.files)
+    with Worker().start() as worker:
+        first, _ = worker.grade(a, buggy)
+        after_first = len(stored)
+        assert after_first > 4 * len(a.scenes)  # the references, their terms, and the mistakes it was compared with
+        for _ in range(3):
+            again, _ = worker.grade(a, buggy)
+            assert again.score == first.score
+        worker.grade(a, correct)
+        assert len(stored) == after_first  # nothing rendered again for later students
+        assert len(set(stored)) == len(stored)
+    with Worker().start() as fresh:  # a new process (another batch worker, the next run): from disk
+        assert fresh.grade(a, buggy)[0].score == first.score
+    assert len(stored) == after_first
