@@ -154,6 +154,7 @@ class RemoteGL:
         self._environment: dict[str, str] | None = None
         self._progress = 0.0  # when the child last answered: the clock of the request it works on
         self._outstanding = 0  # requests sent and not answered yet
+        self._threads: list[threading.Thread] = []  # this server's reader and writer
 
     # -- process -----------------------------------------------------------------------------------
 
@@ -176,8 +177,10 @@ class RemoteGL:
         self._environment = None
         self._outstanding = 0
         self._outbox = queue.Queue()
-        threading.Thread(target=self._read, args=(self._conn, self._replies), daemon=True).start()
-        threading.Thread(target=self._write, args=(self._conn, self._outbox), daemon=True).start()
+        self._threads = [threading.Thread(target=self._read, args=(self._conn, self._replies), daemon=True),
+                         threading.Thread(target=self._write, args=(self._conn, self._outbox), daemon=True)]
+        for t in self._threads:
+            t.start()
         return self
 
     @staticmethod
@@ -225,6 +228,10 @@ class RemoteGL:
             if self._proc.is_alive():
                 self._proc.kill()
             self._proc.join(5)
+        self._outbox.put(None)  # the writer stops here, the reader at the end of the dead child's pipe
+        for t in self._threads:
+            t.join(5)  # none outlives its server: the next server is forked from a single-threaded process
+        self._threads = []
         if self._conn is not None:
             self._conn.close()
         self._proc = self._conn = None

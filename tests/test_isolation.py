@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 import textwrap
+import threading
 import time
 
 import pytest
@@ -27,10 +28,14 @@ def test_a_shader_that_runs_too_long_times_out_and_the_worker_grades_the_next_on
     a = assignments["phong"]
     slow = load_submission(SUBMISSIONS / "infinite_loop", a.spec.files)
     good = load_submission(SUBMISSIONS / "correct_gl120", a.spec.files)
+    threads = threading.active_count()
     with Worker(limits=Limits(case_timeout_s=2.0, total_timeout_s=30.0)).start() as worker:
         t0 = time.monotonic()
         result, _ = worker.grade(a, slow)
         assert time.monotonic() - t0 < 20
+        # the killed server's reader and writer threads are gone: the next server is forked from a
+        # process with no other threads (Python 3.12+ warns about fork with threads, and rightly)
+        assert threading.active_count() == threads
         first, *rest = result.cases
         assert first.status is Status.ERROR and first.error_kind == "timeout" and first.points == 0
         assert first.reason.startswith("stopped after 2 s on case 01-sphere-front")

@@ -113,21 +113,24 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
         os.environ.setdefault("LP_NUM_THREADS", "1")
     t0 = time.monotonic()
     broken = 0
-    with jsonl.open("a", encoding="utf-8") as sink, Progress(len(todo), enabled=progress) as bar, \
-            cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("fork")) as pool:
+    with jsonl.open("a", encoding="utf-8") as sink, cf.ProcessPoolExecutor(
+            max_workers=jobs, mp_context=mp.get_context("fork")) as pool:
+        # with fork, the first submit starts every worker: before the progress bar's thread runs,
+        # so no worker inherits a lock that thread held
         futures = {pool.submit(_grade_one, e, assignment_ref, str(out), images, software): e for e in todo}
-        for future in cf.as_completed(futures):
-            entry = futures[future]
-            bar.advance(entry.student)
-            try:
-                row = future.result()
-            except cf.process.BrokenProcessPool:
-                broken += 1  # no line: --resume grades these students again
-                continue
-            except Exception as exc:  # a fault of ours for one student: record it, keep going
-                row = {"schema": SCHEMA, "student": entry.student, "error": f"{type(exc).__name__}: {exc}"}
-            sink.write(json.dumps(row) + "\n")
-            sink.flush()  # in the OS's hands now: a killed batch keeps every finished line
+        with Progress(len(todo), enabled=progress) as bar:
+            for future in cf.as_completed(futures):
+                entry = futures[future]
+                bar.advance(entry.student)
+                try:
+                    row = future.result()
+                except cf.process.BrokenProcessPool:
+                    broken += 1  # no line: --resume grades these students again
+                    continue
+                except Exception as exc:  # a fault of ours for one student: record it, keep going
+                    row = {"schema": SCHEMA, "student": entry.student, "error": f"{type(exc).__name__}: {exc}"}
+                sink.write(json.dumps(row) + "\n")
+                sink.flush()  # in the OS's hands now: a killed batch keeps every finished line
         os.fsync(sink.fileno())
     if broken:
         sys.stderr.write(f"{broken} students were not graded: a worker process died. Run the same command "
