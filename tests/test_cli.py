@@ -59,8 +59,8 @@ def test_out_writes_pngs_with_relative_paths(tmp_path):
         assert set(arts) == {"student", "reference", "diff", "strip"}
         for rel in arts.values():
             assert not Path(rel).is_absolute()
-            img = Image.open(out / rel)
-            assert img.size[1] == 256
+            with Image.open(out / rel) as img:
+                assert img.size[1] == 256
     assert json.loads((out / "result.json").read_text())["cases"][0]["artifacts"]
 
 

@@ -9,6 +9,7 @@ import sys
 import textwrap
 import threading
 import time
+from pathlib import Path
 
 import pytest
 
@@ -84,6 +85,6 @@ def test_the_render_server_runs_under_the_memory_cap():
     with Worker(limits=Limits(memory_mb=1536)).start() as worker:
         env = worker.gl.environment()  # waits until the server has made its GL context
         assert env["renderer"]
-        limits = open(f"/proc/{worker.gl._proc.pid}/limits").read()
+        limits = Path(f"/proc/{worker.gl._proc.pid}/limits").read_text()
         line = next(row for row in limits.splitlines() if row.startswith("Max address space"))
         assert line.split()[3] == str(1536 * 1024 * 1024), line
