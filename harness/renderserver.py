@@ -50,6 +50,9 @@ class RenderFault(Exception):
 
 def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
     """The child's loop. Never returns: exits through os._exit, skipping teardown."""
+    from harness.children import as_helper
+
+    as_helper()
     parent_end.close()  # else the parent's death never reads as end-of-file here
     try:
         limit = memory_mb * 1024 * 1024
@@ -62,11 +65,17 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
     from harness.render import GLContext
 
     GLContext._instance = None  # a context inherited through fork would be unusable
+    def send(message: tuple[Any, ...]) -> None:
+        try:
+            conn.send(message)
+        except (OSError, ValueError):  # the parent is gone: nobody is left to tell
+            os._exit(0)
+
     try:
         gl = GLContext.get(software=software)
-        conn.send(("ready", gl.environment()))
+        send(("ready", gl.environment()))
     except BaseException as exc:
-        conn.send(("no-gl", str(exc)))
+        send(("no-gl", str(exc)))
         os._exit(0)
     programs: dict[int, Program] = {}
     meshes: dict[str, Mesh] = {}
@@ -82,10 +91,10 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
             if op == "compile":
                 compiled = gl.compile(request[2], request[3])
                 if isinstance(compiled, list):
-                    conn.send(("problems", rid, compiled))
+                    send(("problems", rid, compiled))
                 else:
                     programs[rid] = compiled
-                    conn.send(("compiled", rid, compiled.active))
+                    send(("compiled", rid, compiled.active))
             elif op == "mesh":
                 meshes[rid] = Mesh(request[2], request[3], rid)
             elif op == "render":
@@ -93,17 +102,17 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
                 frames = gl.render_passes(programs[pid], plan, meshes[mesh_key], passes, size, background)
                 # 8-bit planes and one byte of flags a pixel (1: covered, 2: NaN/Inf), a fifth of the
                 # bytes of the float frame and cheap to split again
-                conn.send(("frames", rid, [(f.planes, f.covered.view(np.uint8) | (f.nonfinite.view(np.uint8) << 1))
-                                           for f in frames]))
+                send(("frames", rid, [(f.planes, f.covered.view(np.uint8) | (f.nonfinite.view(np.uint8) << 1))
+                                      for f in frames]))
             elif op == "release":
                 program = programs.pop(request[2], None)
                 if program is not None:
                     gl.release(program)
         except MemoryError:
-            conn.send(("fault", rid, "memory", f"the shader ran out of memory (cap {memory_mb} MB)"))
+            send(("fault", rid, "memory", f"the shader ran out of memory (cap {memory_mb} MB)"))
             os._exit(1)
         except BaseException as exc:  # a driver error or a bug of ours: report it and stop
-            conn.send(("fault", rid, "crash", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}"))
+            send(("fault", rid, "crash", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}"))
             os._exit(1)
 
 

@@ -186,6 +186,45 @@ def test_resume_after_the_batch_is_killed_gives_the_same_results(tmp_path):
     assert grades(out) == grades(reference_out)
 
 
+def processes_mentioning(text: str) -> list[int]:
+    """Live (not zombie) processes whose command line holds `text`."""
+    found = []
+    for proc in Path("/proc").iterdir():
+        try:
+            if text in (proc / "cmdline").read_bytes().decode(errors="replace") and \
+                    (proc / "stat").read_text().rsplit(")", 1)[1].split()[0] != "Z":
+                found.append(int(proc.name))
+        except (OSError, ValueError):
+            continue
+    return found
+
+
+def test_ctrl_c_stops_the_batch_at_once_keeps_what_is_done_and_says_how_to_resume(tmp_path):
+    root = tmp_path / "class"
+    for i in range(12):
+        shutil.copytree(SUBMISSIONS / "reflect_sign_flipped", root / f"student{i:02d}")
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "harness", "batch", str(root), "--out", str(out), "--jobs", "2", "--no-images"]
+    # a terminal's Ctrl-C: SIGINT to the whole process group (workers and render servers included)
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    jsonl = out / "results.jsonl"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and (not jsonl.exists() or len(jsonl.read_text().splitlines()) < 2):
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGINT)
+    t0 = time.monotonic()
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and time.monotonic() - t0 < 10
+    assert "Traceback" not in err and "--resume" in err, err
+    saved = len(jsonl.read_text().splitlines())
+    assert 2 <= saved < 12 and f"interrupted: {saved} of 12 students graded" in err
+    time.sleep(0.5)
+    assert processes_mentioning(str(out)) == []  # no worker or render server left behind
+    resumed = shadergrade(*cmd[3:], "--resume")
+    assert resumed.returncode == 0 and len(jsonl.read_text().splitlines()) == 12
+
+
 def test_report_rebuilds_html_and_csv_from_the_jsonl_alone(tmp_path):
     out = tmp_path / "out"
     shadergrade("batch", str(a_class(tmp_path / "class")), "--out", str(out), "--jobs", "2", "--no-images")

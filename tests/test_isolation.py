@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
+import signal
 import subprocess
 import sys
 import textwrap
@@ -88,3 +90,49 @@ def test_the_render_server_runs_under_the_memory_cap():
         limits = Path(f"/proc/{worker.gl._proc.pid}/limits").read_text()
         line = next(row for row in limits.splitlines() if row.startswith("Max address space"))
         assert line.split()[3] == str(1536 * 1024 * 1024), line
+
+
+def test_a_render_server_stuck_in_a_shader_dies_with_the_process_that_started_it(tmp_path):
+    # the server never reads again while the endless loop runs, so only the kernel can tell it that
+    # its parent (a batch worker, a `grade` run) was killed
+    endless = tmp_path / "endless"
+    shutil.copytree(SUBMISSIONS / "correct_gl120", endless)
+    frag = endless / "phong.frag"
+    text = frag.read_text()
+    assert "    gl_FragColor = " in text
+    # finite, so the compiler keeps it, and hours long (an obviously endless loop may be removed)
+    frag.write_text(text.replace("    gl_FragColor = ", "    float k = 0.0;\n"
+                                 "    for (int i = 0; i < 2000000000; i++) { k = fract(k * 1.0001 + 0.37); }\n"
+                                 "    gl_FragColor = vec4(k) + ", 1))
+    script = textwrap.dedent(f"""
+        import pathlib
+        from harness.assignment import load_assignment
+        from harness.submission import load_submission
+        from harness.worker import Limits, Worker
+        a = load_assignment("phong")
+        slow = load_submission(pathlib.Path({str(endless)!r}), a.spec.files)
+        worker = Worker(limits=Limits(case_timeout_s=300, total_timeout_s=300)).start()
+        worker.gl.environment()
+        print(worker.gl._proc.pid, flush=True)
+        worker.grade(a, slow)
+    """)
+    proc = subprocess.Popen([sys.executable, "-c", script], cwd=ROOT, stdout=subprocess.PIPE, text=True)
+    server = int(proc.stdout.readline())
+    time.sleep(1.0)  # the server is deep in the loop now
+    assert server_alive(server)
+    proc.kill()
+    proc.wait()
+    deadline = time.monotonic() + 5
+    while server_alive(server) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    alive = server_alive(server)
+    if alive:
+        os.kill(server, signal.SIGKILL)  # don't leave it spinning for hours
+    assert not alive
+
+
+def server_alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False

@@ -22,6 +22,7 @@ from typing import Any
 
 from harness.batch.intake import Entry, discover
 from harness.batch.progress import Progress
+from harness.children import as_helper
 
 SCHEMA = "shadergrade.batch/1"
 _worker: Any = None  # this process's grading Worker, made on first use
@@ -78,6 +79,24 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
     return {"schema": SCHEMA, "student": entry.student, "result": json_report.as_dict(result)}
 
 
+def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Progress) -> int:
+    """Write each student's line as it finishes; the number of students lost with a dead worker."""
+    broken = 0
+    for future in cf.as_completed(futures):
+        entry = futures[future]
+        bar.advance(entry.student)
+        try:
+            row = future.result()
+        except cf.process.BrokenProcessPool:
+            broken += 1  # no line: --resume grades these students again
+            continue
+        except Exception as exc:  # a fault of ours for one student: record it, keep going
+            row = {"schema": SCHEMA, "student": entry.student, "error": f"{type(exc).__name__}: {exc}"}
+        sink.write(json.dumps(row) + "\n")
+        sink.flush()  # in the OS's hands now: a killed batch keeps every finished line
+    return broken
+
+
 @dataclass(frozen=True)
 class BatchRun:
     jsonl: Path
@@ -112,25 +131,23 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
         # fight over the cores, so every render server rasterises on one thread
         os.environ.setdefault("LP_NUM_THREADS", "1")
     t0 = time.monotonic()
-    broken = 0
     with jsonl.open("a", encoding="utf-8") as sink, cf.ProcessPoolExecutor(
-            max_workers=jobs, mp_context=mp.get_context("fork")) as pool:
+            max_workers=jobs, mp_context=mp.get_context("fork"), initializer=as_helper) as pool:
         # with fork, the first submit starts every worker: before the progress bar's thread runs,
         # so no worker inherits a lock that thread held
         futures = {pool.submit(_grade_one, e, assignment_ref, str(out), images, software): e for e in todo}
-        with Progress(len(todo), enabled=progress) as bar:
-            for future in cf.as_completed(futures):
-                entry = futures[future]
-                bar.advance(entry.student)
-                try:
-                    row = future.result()
-                except cf.process.BrokenProcessPool:
-                    broken += 1  # no line: --resume grades these students again
-                    continue
-                except Exception as exc:  # a fault of ours for one student: record it, keep going
-                    row = {"schema": SCHEMA, "student": entry.student, "error": f"{type(exc).__name__}: {exc}"}
-                sink.write(json.dumps(row) + "\n")
-                sink.flush()  # in the OS's hands now: a killed batch keeps every finished line
+        bar = Progress(len(todo), enabled=progress)
+        try:
+            with bar:
+                broken = _collect(futures, sink, bar)
+        except KeyboardInterrupt:
+            # the pool's workers (their render servers die with them); the pool then fails the
+            # students not done yet, which have no line and are graded again by --resume
+            for worker in mp.active_children():
+                worker.kill()
+            sys.stderr.write(f"\ninterrupted: {bar.done} of {len(todo)} students graded and saved in {jsonl}. "
+                             "Run the same command with --resume to grade the rest.\n")
+            raise
         os.fsync(sink.fileno())
     if broken:
         sys.stderr.write(f"{broken} students were not graded: a worker process died. Run the same command "

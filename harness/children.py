@@ -1,0 +1,26 @@
+"""Helper processes (render servers, batch workers) never outlive the process that started them.
+
+A render server busy in a student's endless loop never reads the end of its pipe, so a parent
+that dies (SIGKILL, the OOM killer, a closed terminal) would leave it spinning forever: the kernel
+kills it with its parent instead (Linux; elsewhere this is a no-op). Ctrl-C is the parent's to
+handle: a helper ignores it, so one key press gives one message and no wall of tracebacks from
+every child.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+import signal
+
+_PR_SET_PDEATHSIG = 1
+
+
+def as_helper() -> None:
+    """Call first thing in a helper process."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    except (OSError, AttributeError):  # not Linux: the end-of-pipe check still stops an idle one
+        pass
