@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from harness.errors import HarnessError
+from harness.errors import HarnessError, OutputError
 
 if TYPE_CHECKING:
     from harness.results import GradeResult
@@ -33,6 +33,9 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
     import harness.render  # noqa: F401
     from harness.worker import Worker, grade_inline
 
+    for folder in (out, output and output.parent, junit and junit.parent):
+        if folder is not None:
+            folder.mkdir(parents=True, exist_ok=True)  # a path that cannot be written fails now, not after grading
     worker = Worker(software=software).start() if isolate else None
     try:
         from harness.assignment import load_assignment
@@ -321,12 +324,26 @@ def main(argv: list[str] | None = None) -> int:
         return exc.exit_code
     except KeyboardInterrupt:
         return 130
-    except Exception as exc:  # a bug of ours: say so plainly, without a traceback wall
-        import traceback
+    except OSError as exc:
+        if exc.filename is None:
+            return _internal_error(exc)
+        # the file system said no (a missing or read-only folder, a full disk): the user's to fix
+        sys.stderr.write(f"shadergrade: {OutputError(f'cannot use {exc.filename}: {exc.strerror}', hint=_OS_HINT)}\n")
+        return OutputError.exit_code
+    except Exception as exc:  # a bug of ours
+        return _internal_error(exc)
 
-        sys.stderr.write(f"shadergrade: internal error ({type(exc).__name__}: {exc}). This is a bug in "
-                         "shadergrade, not in your shader; please report it with the output of "
-                         "`SHADERGRADE_DEBUG=1 shadergrade ...`.\n")
-        if os.environ.get("SHADERGRADE_DEBUG"):
-            traceback.print_exc()
-        return EXIT_INTERNAL
+
+_OS_HINT = "check that the folder exists and can be written, and that the disk is not full"
+
+
+def _internal_error(exc: BaseException) -> int:
+    """Say plainly that it is our bug, without a traceback wall (SHADERGRADE_DEBUG=1 shows it)."""
+    import traceback
+
+    sys.stderr.write(f"shadergrade: internal error ({type(exc).__name__}: {exc}). This is a bug in "
+                     "shadergrade, not in your shader; please report it with the output of "
+                     "`SHADERGRADE_DEBUG=1 shadergrade ...`.\n")
+    if os.environ.get("SHADERGRADE_DEBUG"):
+        traceback.print_exc()
+    return EXIT_INTERNAL

@@ -35,6 +35,10 @@ class SubmissionError(InputError):
     """The submission folder or archive cannot be read at all."""
 
 
+class OutputError(HarnessError):
+    """A result, picture or report cannot be written: a missing or read-only folder, a full disk."""
+
+
 class GLEnvironmentError(HarnessError):
     """No usable OpenGL: EGL or Mesa is missing or broken (exit code 3)."""
 

@@ -257,3 +257,54 @@ def test_discover_names_students_by_folder_zip_and_prefix(tmp_path):
                                                    "reflect_sign_flipped", "roesam", "zipped_student"])
     doe = next(e for e in entries if e.student == "doejane")
     assert sorted(p.name for p in doe.folder.iterdir()) == ["phong.frag", "phong.vert"]
+
+
+def test_a_full_disk_stops_the_batch_with_a_message_and_resume_finishes_it(tmp_path):
+    import resource
+
+    root = tmp_path / "class"
+    for i in range(8):
+        shutil.copytree(SUBMISSIONS / "correct_gl120", root / f"student{i}")
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "harness", "batch", str(root), "--out", str(out), "--jobs", "2", "--no-images"]
+    limit = 3 * 9000  # about three result lines: the file system refuses the fourth, as a full disk would
+
+    def small_disk() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300, preexec_fn=small_disk,
+                          env={**os.environ, "SHADERGRADE_CACHE": "off"})
+    assert proc.returncode == 2, proc.stderr
+    assert f"cannot write {out / 'results.jsonl'}" in proc.stderr and "--resume" in proc.stderr
+    assert "Traceback" not in proc.stderr and "internal error" not in proc.stderr
+    saved = (out / "results.jsonl").read_text().splitlines()
+    assert 1 <= len(saved) < 8 and all(json.loads(line)["result"]["score"] == 1.0 for line in saved[:-1])
+    resumed = shadergrade(*cmd[3:], "--resume")
+    assert resumed.returncode == 0 and len(grades(out)) == 8
+
+
+def test_an_output_folder_that_cannot_be_written_is_the_users_to_fix_not_a_bug(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("a file where a folder should be")
+    for args in (["batch", str(SUBMISSIONS), "--out", str(blocker / "report")],
+                 ["grade", str(SUBMISSIONS / "correct_gl120"), "--out", str(blocker / "out")],
+                 ["report", str(blocker), "--out", str(blocker / "out")]):
+        proc = shadergrade(*args)
+        assert proc.returncode == 2 and "internal error" not in proc.stderr, proc.stderr
+        assert str(blocker) in proc.stderr
+
+
+def test_a_line_cut_off_mid_write_is_graded_again_and_the_next_line_stays_whole(tmp_path):
+    root = a_class(tmp_path / "class")
+    out = tmp_path / "out"
+    assert shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", "--no-images").returncode == 0
+    whole = grades(out)
+    jsonl = out / "results.jsonl"
+    data = jsonl.read_bytes()
+    jsonl.write_bytes(data[:-200])  # the machine died while writing the last student's line
+    resumed = shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", "--no-images", "--resume")
+    assert resumed.returncode == 0 and "(5 already done)" in resumed.stdout
+    assert grades(out) == whole
+    lines = jsonl.read_text().splitlines()
+    assert len(lines) == 7 and sum(1 for line in lines if line.startswith('{"schema"')) == 7
+    assert json.loads(lines[-1])["schema"] == "shadergrade.batch/1"  # appended on a line of its own

@@ -79,6 +79,15 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
     return {"schema": SCHEMA, "student": entry.student, "result": json_report.as_dict(result)}
 
 
+def _end_last_line(jsonl: Path) -> None:
+    """A line cut off by a crash or a full disk ends here, so the next line appended is whole."""
+    if jsonl.exists() and jsonl.stat().st_size:
+        with jsonl.open("rb+") as fh:
+            fh.seek(-1, os.SEEK_END)
+            if fh.read(1) != b"\n":
+                fh.write(b"\n")
+
+
 def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Progress) -> int:
     """Write each student's line as it finishes; the number of students lost with a dead worker."""
     broken = 0
@@ -92,8 +101,9 @@ def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Pr
             continue
         except Exception as exc:  # a fault of ours for one student: record it, keep going
             row = {"schema": SCHEMA, "student": entry.student, "error": f"{type(exc).__name__}: {exc}"}
-        sink.write(json.dumps(row) + "\n")
-        sink.flush()  # in the OS's hands now: a killed batch keeps every finished line
+        data = memoryview((json.dumps(row) + "\n").encode())
+        while data:  # unbuffered: in the OS's hands now, and nothing left over to fail again at close
+            data = data[sink.write(data):]
     return broken
 
 
@@ -109,7 +119,7 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
               shard: tuple[int, int] | None = None, images: bool = True, software: bool = False,
               progress: bool = True) -> BatchRun:
     from harness.assignment import load_assignment, resolve
-    from harness.errors import SubmissionError
+    from harness.errors import OutputError, SubmissionError
 
     if not submissions.is_dir():
         raise SubmissionError(f"{submissions}: not a folder of submissions")
@@ -131,7 +141,12 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
         # fight over the cores, so every render server rasterises on one thread
         os.environ.setdefault("LP_NUM_THREADS", "1")
     t0 = time.monotonic()
-    with jsonl.open("a", encoding="utf-8") as sink, cf.ProcessPoolExecutor(
+    try:
+        _end_last_line(jsonl)
+    except OSError as exc:
+        raise OutputError(f"cannot write {jsonl}: {exc.strerror}", hint="free some space or fix the folder's "
+                                                                        "permissions") from None
+    with jsonl.open("ab", buffering=0) as sink, cf.ProcessPoolExecutor(
             max_workers=jobs, mp_context=mp.get_context("fork"), initializer=as_helper) as pool:
         # with fork, the first submit starts every worker: before the progress bar's thread runs,
         # so no worker inherits a lock that thread held
@@ -140,13 +155,18 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
         try:
             with bar:
                 broken = _collect(futures, sink, bar)
-        except KeyboardInterrupt:
+        except BaseException as exc:  # Ctrl-C, a full disk: stop now rather than grade students nobody saves
             # the pool's workers (their render servers die with them); the pool then fails the
             # students not done yet, which have no line and are graded again by --resume
             for worker in mp.active_children():
                 worker.kill()
-            sys.stderr.write(f"\ninterrupted: {bar.done} of {len(todo)} students graded and saved in {jsonl}. "
-                             "Run the same command with --resume to grade the rest.\n")
+            if isinstance(exc, KeyboardInterrupt):
+                sys.stderr.write(f"\ninterrupted: {bar.done} of {len(todo)} students graded and saved in {jsonl}. "
+                                 "Run the same command with --resume to grade the rest.\n")
+            if isinstance(exc, OSError):
+                raise OutputError(f"cannot write {jsonl}: {exc.strerror}",
+                                  hint="free some space (or fix the folder's permissions) and run the same command "
+                                       "with --resume: the students already in it are kept") from None
             raise
         os.fsync(sink.fileno())
     if broken:
