@@ -50,6 +50,13 @@ def a_class(root: Path) -> Path:
     return root
 
 
+def copies(fixture: str, n: int, root: Path) -> Path:
+    """A class of n students who all handed in the same fixture."""
+    for i in range(n):
+        shutil.copytree(SUBMISSIONS / fixture, root / f"student{i:02d}")
+    return root
+
+
 def grades(out: Path) -> dict[str, dict[str, str]]:
     return {row["student"]: row for row in csv.DictReader(io.StringIO((out / "grades.csv").read_text()))}
 
@@ -200,9 +207,7 @@ def processes_mentioning(text: str) -> list[int]:
 
 
 def test_ctrl_c_stops_the_batch_at_once_keeps_what_is_done_and_says_how_to_resume(tmp_path):
-    root = tmp_path / "class"
-    for i in range(12):
-        shutil.copytree(SUBMISSIONS / "reflect_sign_flipped", root / f"student{i:02d}")
+    root = copies("reflect_sign_flipped", 12, tmp_path / "class")
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "harness", "batch", str(root), "--out", str(out), "--jobs", "2", "--no-images"]
     # a terminal's Ctrl-C: SIGINT to the whole process group (workers and render servers included)
@@ -262,9 +267,7 @@ def test_discover_names_students_by_folder_zip_and_prefix(tmp_path):
 def test_a_full_disk_stops_the_batch_with_a_message_and_resume_finishes_it(tmp_path):
     import resource
 
-    root = tmp_path / "class"
-    for i in range(8):
-        shutil.copytree(SUBMISSIONS / "correct_gl120", root / f"student{i}")
+    root = copies("correct_gl120", 8, tmp_path / "class")
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "harness", "batch", str(root), "--out", str(out), "--jobs", "2", "--no-images"]
     limit = 3 * 9000  # about three result lines: the file system refuses the fourth, as a full disk would
