@@ -65,6 +65,7 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
     from harness.render import GLContext
 
     GLContext._instance = None  # a context inherited through fork would be unusable
+
     def send(message: tuple[Any, ...]) -> None:
         try:
             conn.send(message)

@@ -223,7 +223,7 @@ def test_ctrl_c_stops_the_batch_at_once_keeps_what_is_done_and_says_how_to_resum
     assert proc.returncode == 130 and time.monotonic() - t0 < 10
     assert "Traceback" not in err and "--resume" in err, err
     saved = len(jsonl.read_text().splitlines())
-    assert 2 <= saved < 12 and f"interrupted: {saved} of 12 students graded" in err
+    assert 2 <= saved < 12 and f"interrupted: {saved} of 12 students are graded and saved" in err
     time.sleep(0.5)
     assert processes_mentioning(str(out)) == []  # no worker or render server left behind
     resumed = shadergrade(*cmd[3:], "--resume")

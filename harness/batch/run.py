@@ -161,8 +161,9 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
             for worker in mp.active_children():
                 worker.kill()
             if isinstance(exc, KeyboardInterrupt):
-                sys.stderr.write(f"\ninterrupted: {bar.done} of {len(todo)} students graded and saved in {jsonl}. "
-                                 "Run the same command with --resume to grade the rest.\n")
+                saved = len(read_jsonl(jsonl))
+                sys.stderr.write(f"\ninterrupted: {saved} of {len(entries)} students are graded and saved in "
+                                 f"{jsonl}. Run the same command with --resume to grade the rest.\n")
             if isinstance(exc, OSError):
                 raise OutputError(f"cannot write {jsonl}: {exc.strerror}",
                                   hint="free some space (or fix the folder's permissions) and run the same command "
