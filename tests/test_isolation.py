@@ -122,6 +122,7 @@ def test_a_render_server_stuck_in_a_shader_dies_with_the_process_that_started_it
     assert server_alive(server)
     proc.kill()
     proc.wait()
+    proc.stdout.close()
     deadline = time.monotonic() + 5
     while server_alive(server) and time.monotonic() < deadline:
         time.sleep(0.05)
