@@ -10,7 +10,6 @@ every child.
 from __future__ import annotations
 
 import ctypes
-import ctypes.util
 import signal
 
 _PR_SET_PDEATHSIG = 1
@@ -20,7 +19,7 @@ def as_helper() -> None:
     """Call first thing in a helper process."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
-        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
-        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        # the process's own symbols hold libc's; find_library would run ldconfig (25 ms) on every start
+        ctypes.CDLL(None).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
     except (OSError, AttributeError):  # not Linux: the end-of-pipe check still stops an idle one
         pass
