@@ -257,7 +257,8 @@ def test_shards_split_the_class_and_merge_gives_the_unsharded_report(tmp_path):
 
 
 def test_discover_names_students_by_folder_zip_and_prefix(tmp_path):
-    entries = discover(a_class(tmp_path / "class"), tmp_path / "work")
+    entries, skipped = discover(a_class(tmp_path / "class"), tmp_path / "work")
+    assert skipped == []
     assert [e.student for e in entries] == sorted(["compile_error_vec4_to_vec3", "correct_gl120", "doejane",
                                                    "reflect_sign_flipped", "roesam", "zipped_student"])
     doe = next(e for e in entries if e.student == "doejane")
@@ -311,3 +312,29 @@ def test_a_line_cut_off_mid_write_is_graded_again_and_the_next_line_stays_whole(
     lines = jsonl.read_text().splitlines()
     assert len(lines) == 7 and sum(1 for line in lines if line.startswith('{"schema"')) == 7
     assert json.loads(lines[-1])["schema"] == "shadergrade.batch/1"  # appended on a line of its own
+
+
+def test_submissions_that_come_to_the_same_id_are_all_graded_and_told_apart(tmp_path):
+    root = tmp_path / "class"
+    root.mkdir()
+    zip_of("shininess_ignored", root / "Doe_Jane.zip")
+    shutil.copytree(SUBMISSIONS / "correct_gl120", root / "doe jane")
+    shutil.copytree(SUBMISSIONS / "reflect_sign_flipped", root / "doe_jane")
+    shutil.copytree(SUBMISSIONS / "ambient_times_ndotl", root / "doejane")
+    for f in (SUBMISSIONS / "blinn_instead_of_phong").iterdir():
+        shutil.copy(f, root / f"doejane_12345_67890_{f.name}")
+    (root / "notes.txt").write_text("not a submission")
+    (root / "\x1b[2Jclear.txt").write_text("an escape sequence in a file name")
+    out = tmp_path / "out"
+    proc = shadergrade("batch", str(root), "--out", str(out), "--jobs", "2", "--no-images")
+    assert proc.returncode == 0, proc.stderr
+    g = grades(out)
+    # in name order; ids compared without case, as the report's folders may be on a case-blind disk
+    assert sorted(g) == ["Doe_Jane", "doe_jane-2", "doe_jane-3", "doejane", "doejane-2"]
+    assert g["doe_jane-2"]["percent"] == "100.0"  # `doe jane/`, the correct one
+    assert len({row["percent"] for row in g.values()}) == 5  # five different submissions, none overwritten
+    assert "the folder doe_jane: the same id as another submission (doe_jane), graded as doe_jane-3" in proc.stderr
+    assert "notes.txt" in proc.stderr and "?[2Jclear.txt" in proc.stderr  # what is skipped is said, safely
+    assert "\x1b" not in proc.stderr
+    rows = {json.loads(x)["student"]: json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()}
+    assert "graded as doejane-2" in rows["doejane-2"]["result"]["environment"]["notes"]

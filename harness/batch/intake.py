@@ -29,6 +29,12 @@ class Entry:
     student: str
     folder: Path | None  # the files to grade, or None when the submission could not be read
     problem: str = ""  # why not
+    note: str = ""  # for the instructor: e.g. that the id was made unique
+
+
+def _shown(name: str) -> str:
+    """A file name fit for a terminal: no control characters (an escape sequence could rewrite it)."""
+    return "".join(c if c.isprintable() else "?" for c in name)
 
 
 def _safe_id(name: str) -> str:
@@ -77,30 +83,53 @@ def extract_zip(archive: Path, target: Path) -> str:
     return ""
 
 
-def discover(submissions: Path, work: Path) -> list[Entry]:
-    """The students in `submissions`, sorted by id; zips and flat files staged under `work`."""
-    entries: dict[str, Entry] = {}
+def discover(submissions: Path, work: Path) -> tuple[list[Entry], list[str]]:
+    """The students in `submissions`, sorted by id (zips and flat files staged under `work`), and
+    the names of what is none of the three layouts and so not graded.
+
+    Two submissions that come to the same id (`doe_jane/` and `doe_jane.zip`, `Doe Jane/` and
+    `doe_jane/`) are both graded: the later one, in name order, gets `-2`, `-3`, ... and a note.
+    """
+    entries: list[Entry] = []
+    skipped: list[str] = []
+    taken: set[str] = set()  # lower case: the report's student folders may live on a case-blind disk
+
+    def claim(name: str, what: str) -> tuple[str, str]:
+        sid = base = _safe_id(name)
+        n = 1
+        while sid.lower() in taken:
+            n += 1
+            sid = f"{base}-{n}"
+        taken.add(sid.lower())
+        return sid, (f"{what}: the same id as another submission ({base}), graded as {sid}" if n > 1 else "")
+
     flat: dict[str, list[tuple[Path, str]]] = {}
     for path in sorted(submissions.iterdir()):
-        if path.name.startswith(".") or path.is_symlink():
+        if path.name.startswith("."):
+            continue
+        if path.is_symlink():  # could point anywhere on the grading machine
+            skipped.append(f"{_shown(path.name)} (a link)")
             continue
         if path.is_dir():
-            entries[_safe_id(path.name)] = Entry(_safe_id(path.name), path)
+            sid, note = claim(path.name, f"the folder {_shown(path.name)}")
+            entries.append(Entry(sid, path, note=note))
         elif path.suffix.lower() == ".zip":
-            sid = _safe_id(path.stem)
+            sid, note = claim(path.stem, f"the zip {_shown(path.name)}")
             target = work / "unzipped" / sid
             if target.exists():
                 shutil.rmtree(target)
             problem = extract_zip(path, target)
-            entries[sid] = Entry(sid, None if problem else target, problem)
+            entries.append(Entry(sid, None if problem else target, problem, note))
         elif m := _FLAT.match(path.name):
             flat.setdefault(_safe_id(m.group("student").lower()), []).append((path, m.group("file")))
-    for sid, files in flat.items():
+        else:
+            skipped.append(_shown(path.name))
+    for student, files in flat.items():
+        sid, note = claim(student, f"the files {_shown(files[0][0].name)}, ...")
         target = work / "flat" / sid
         target.mkdir(parents=True, exist_ok=True)
         for src, name in files:
             if src.stat().st_size <= MAX_ENTRY_BYTES:
                 shutil.copy(src, target / _safe_id(name))
-        if sid not in entries:
-            entries[sid] = Entry(sid, target)
-    return [entries[k] for k in sorted(entries)]
+        entries.append(Entry(sid, target, note=note))
+    return sorted(entries, key=lambda e: e.student), skipped

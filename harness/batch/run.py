@@ -16,7 +16,7 @@ import multiprocessing as mp
 import os
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -72,6 +72,8 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
         except Exception as exc:  # an unreadable folder is this student's result, not the batch's end
             sub = Submission(folder=entry.student, vertex=None, fragment=None,
                              problems=(SourceProblem(entry.student, None, str(exc), "input"),))
+    if entry.note:
+        sub = replace(sub, notes=(*sub.notes, entry.note))
     result, pictures = _worker.grade(assignment, sub, images=images)
     if images and pictures:
         folder = Path(out) / "students" / entry.student
@@ -126,7 +128,13 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
     load_assignment(assignment)  # invalid YAML stops here, before any student
     assignment_ref = str(resolve(assignment))
     out.mkdir(parents=True, exist_ok=True)
-    entries = discover(submissions, out / ".work")
+    entries, skipped = discover(submissions, out / ".work")
+    if progress:  # what the instructor may not expect
+        for e in entries:
+            if e.note:
+                sys.stderr.write(f"note: {e.note}\n")
+        if skipped:
+            sys.stderr.write(f"not graded (not a folder, a zip or an LMS file name): {', '.join(skipped)}\n")
     if shard:
         k, n = shard
         entries = [e for e in entries if shard_of(e.student, n) == k]
