@@ -179,11 +179,17 @@ def merge(*, out: Path, shards: list[Path]) -> int:
 
     out.mkdir(parents=True, exist_ok=True)
     lines = []
+    where: dict[str, Path] = {}
     for shard in shards:
         jsonl = shard / "results.jsonl"
         if not jsonl.is_file():
             raise InputError(f"{shard}: has no results.jsonl; give the --out folders of the shard runs")
-        lines += read_jsonl(jsonl)
+        for row in read_jsonl(jsonl):
+            if row["student"] in where:  # the same folder twice, or shards of two different splits
+                raise InputError(f"{row['student']} is in both {where[row['student']]} and {shard}",
+                                 hint="give each shard's --out folder once, all from the same --shard K/N split")
+            where[row["student"]] = shard
+            lines.append(row)
         if (shard / "students").is_dir() and shard.resolve() != out.resolve():
             shutil.copytree(shard / "students", out / "students", dirs_exist_ok=True)
     import json

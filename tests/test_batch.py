@@ -254,6 +254,8 @@ def test_shards_split_the_class_and_merge_gives_the_unsharded_report(tmp_path):
     merged = tmp_path / "merged"
     assert shadergrade("merge", *map(str, parts), "--out", str(merged)).returncode == 0
     assert (merged / "grades.csv").read_text() == (whole / "grades.csv").read_text()
+    twice = shadergrade("merge", *map(str, parts), str(parts[0]), "--out", str(tmp_path / "twice"))
+    assert twice.returncode == 2 and f"and {parts[0]}" in twice.stderr  # a student counted twice is refused
 
 
 def test_discover_names_students_by_folder_zip_and_prefix(tmp_path):
