@@ -16,7 +16,8 @@ from conftest import ROOT, SUBMISSIONS
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
 # Injected into a copy of the page (beside it, so relative image paths still resolve): sort by
-# score both ways with real clicks, and report which images failed to load.
+# score both ways with real clicks, then load every image (the page loads them lazily, as a
+# reader scrolls) and report which failed.
 PROBE = """<script>
 window.addEventListener("load", function () {
   var names = function () { return Array.from(document.querySelectorAll("#students tbody tr"))
@@ -25,10 +26,20 @@ window.addEventListener("load", function () {
   th.click(); var asc = names();
   th.click(); var desc = names();
   var imgs = Array.from(document.images);
-  var out = document.createElement("pre"); out.id = "probe";
-  out.textContent = JSON.stringify({asc: asc, desc: desc, images: imgs.length,
-      broken: imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); }).length});
-  document.body.appendChild(out);
+  var lazy = imgs.filter(function (i) { return i.loading === "lazy"; }).length;
+  imgs.forEach(function (i) { i.loading = "eager"; });
+  Promise.all(imgs.map(function (i) {
+    return new Promise(function (done) {
+      if (i.complete) { done(i.naturalWidth > 0); return; }
+      i.addEventListener("load", function () { done(i.naturalWidth > 0); });
+      i.addEventListener("error", function () { done(false); });
+    });
+  })).then(function (ok) {
+    var out = document.createElement("pre"); out.id = "probe";
+    out.textContent = JSON.stringify({asc: asc, desc: desc, images: imgs.length, lazy: lazy,
+        broken: ok.filter(function (x) { return !x; }).length});
+    document.body.appendChild(out);
+  });
 });
 </script>"""
 
@@ -62,3 +73,4 @@ def test_the_report_loads_sorts_and_shows_its_images_in_chromium(chromium, rende
     assert probe["asc"] == ["compile_error_vec4_to_vec3", "reflect_sign_flipped", "correct_gl120"]
     assert probe["desc"] == list(reversed(probe["asc"]))
     assert probe["images"] == 3 * 8 * 2 and probe["broken"] == 0  # two graded students, eight scenes each
+    assert probe["lazy"] == probe["images"]  # a class of hundreds does not load thousands of pictures at once
