@@ -4,6 +4,10 @@ A reference frame depends only on the reference program's source, the scene, the
 term) and the renderer; the key hashes all of them, so a changed shader, scene, OBJ file or Mesa
 version never reads a stale frame. Frames are stored as 8-bit planes plus coverage, which is all
 that comparing needs. `SHADERGRADE_CACHE=off` disables it; `SHADERGRADE_CACHE=DIR` moves it.
+
+Keys change whenever shadergrade, an assignment or Mesa does, so old frames are never read again:
+the folder is pruned back below MAX_BYTES, least recently used first (a hit refreshes the file's
+time), now and then as frames are stored.
 """
 
 from __future__ import annotations
@@ -11,6 +15,7 @@ from __future__ import annotations
 import hashlib
 import os
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +23,9 @@ import numpy as np
 from harness.frame import Frame
 
 _VERSION = "2"
+MAX_BYTES = 1 << 30  # about 3000 frames of 256 x 256
+_PRUNE_EVERY = 64  # stores; and on the first store of each process
+_stored = 0
 
 
 def cache_dir(kind: str = "references") -> Path | None:
@@ -40,8 +48,9 @@ def load(k: str) -> Frame | None:
     d = cache_dir()
     if d is None:
         return None
+    path = d / f"{k}.frame"
     try:
-        raw = np.fromfile(d / f"{k}.frame", dtype=np.uint8)
+        raw = np.fromfile(path, dtype=np.uint8)
         h, w = int(raw[:4].view(np.uint32)[0]), int(raw[4:8].view(np.uint32)[0])
         body = raw[8:]
         if body.size != 5 * h * w:
@@ -51,6 +60,10 @@ def load(k: str) -> Frame | None:
         nonfinite = body[4 * h * w:].reshape(h, w).astype(bool)
     except (OSError, ValueError, IndexError):
         return None
+    try:
+        os.utime(path)  # recently used: the last to be pruned
+    except OSError:
+        pass
     return Frame.from_planes(planes, covered, nonfinite)
 
 
@@ -62,11 +75,49 @@ def store(k: str, frame: Frame) -> None:
     h, w = frame.covered.shape
     data = b"".join((np.array([h, w], np.uint32).tobytes(), frame.planes.tobytes(),
                      frame.covered.astype(np.uint8).tobytes(), frame.nonfinite.astype(np.uint8).tobytes()))
+    tmp = None
     try:
         d.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=d, suffix=".tmp")
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
         os.replace(tmp, d / f"{k}.frame")  # atomic: parallel workers never read half a file
+    except OSError:  # a read-only home or a full disk is no reason to fail a grade
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+        return
+    global _stored
+    _stored += 1
+    if _stored % _PRUNE_EVERY == 1:
+        prune(d)
+
+
+def prune(d: Path, limit: int = MAX_BYTES) -> None:
+    """Delete the least recently used frames until the folder holds at most 80 % of `limit`, and
+    the leftovers of writes that were interrupted an hour or more ago. Never raises: another
+    worker may be pruning the same folder."""
+    frames = []
+    try:
+        with os.scandir(d) as entries:
+            for entry in entries:
+                try:
+                    st = entry.stat()
+                    if entry.name.endswith(".tmp") and st.st_mtime < time.time() - 3600:
+                        os.unlink(entry.path)
+                    elif entry.name.endswith(".frame"):
+                        frames.append((st.st_mtime, st.st_size, entry.path))
+                except OSError:
+                    continue
     except OSError:
-        pass  # a read-only home is no reason to fail a grade
+        return
+    total = sum(size for _, size, _ in frames)
+    if total <= limit:
+        return
+    for _, size, path in sorted(frames):
+        if total <= 0.8 * limit:
+            break
+        try:
+            os.unlink(path)
+        except OSError:
+            continue
+        total -= size

@@ -69,3 +69,26 @@ def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(ren
     with Worker().start() as fresh:  # a new process (another batch worker, the next run): from disk
         assert fresh.grade(a, buggy)[0].score == first.score
     assert len(stored) == after_first
+
+
+def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatch):
+    import os
+
+    import numpy as np
+
+    from harness.frame import Frame
+
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path))
+    folder = refcache.cache_dir()
+    frame = Frame.from_planes(np.zeros((3, 64, 64), np.uint8), np.ones((64, 64), bool), np.zeros((64, 64), bool))
+    for i in range(10):
+        refcache.store(f"k{i}", frame)
+        os.utime(folder / f"k{i}.frame", (1000 + i, 1000 + i))  # stored one after another, long ago
+    (folder / "left-over.tmp").write_bytes(b"x")
+    os.utime(folder / "left-over.tmp", (1000, 1000))  # an interrupted write
+    assert refcache.load("k0") is not None  # a hit: now the most recently used
+    size = (folder / "k0.frame").stat().st_size
+    refcache.prune(folder, limit=6 * size)
+    assert sorted(p.name for p in folder.iterdir()) == ["k0.frame", "k7.frame", "k8.frame", "k9.frame"]
+    refcache.prune(folder, limit=6 * size)  # below the limit: nothing more goes
+    assert len(list(folder.iterdir())) == 4
