@@ -12,6 +12,7 @@ scene, variant and term once for the whole class) and on disk (refcache.py).
 from __future__ import annotations
 
 import time
+from collections import OrderedDict
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
@@ -65,6 +66,17 @@ class _Bound:
     plan: BindingPlan
 
 
+# Reference frames a Renderer keeps in memory (a batch worker's lives for the whole class). The
+# shipped assignments need about 350 (all variants, terms and mistakes); beyond the cap the least
+# recently used are dropped and come back from the disk cache when needed again.
+MAX_FRAME_BYTES = 192 * 2**20
+
+
+def _footprint(frame: Frame) -> int:
+    h, w = frame.covered.shape
+    return 8 * h * w  # 8-bit planes, two masks, and the edge, valid and brightest masks worked out from them
+
+
 @dataclass(frozen=True)
 class ScenePlan:
     """What grading a scene needs that no student changes: worked out once per Renderer."""
@@ -82,10 +94,11 @@ class Renderer:
     gl: GLContext | Any  # GLContext, or renderserver.RemoteGL with the same calls
     meshes: dict[tuple[str, str], Mesh] = field(default_factory=dict)
     programs: dict[tuple[object, ...], _Bound] = field(default_factory=dict)
-    frames: dict[tuple[object, ...], Frame] = field(default_factory=dict)
+    frames: OrderedDict[tuple[object, ...], Frame] = field(default_factory=OrderedDict)  # least recent first
     pending: dict[tuple[object, ...], tuple[Ticket | Done, int]] = field(default_factory=dict)
     _disk_bases: dict[tuple[object, ...], str] = field(default_factory=dict)
     _plans: dict[tuple[int, int], tuple[Assignment, SceneSpec, ScenePlan]] = field(default_factory=dict)
+    _frame_bytes: int = 0
 
     def scene_plan(self, assignment: Assignment, scene: SceneSpec) -> ScenePlan:
         key = (id(assignment), id(scene))
@@ -136,7 +149,7 @@ class Renderer:
                 continue
             cached = refcache.load(self._disk_key(assignment, scene, variant, t, mistake))
             if cached is not None:
-                self.frames[key] = cached
+                self._keep(key, cached)
             else:
                 todo.append(t)
         if todo:
@@ -155,13 +168,29 @@ class Renderer:
         out = []
         for t in terms:
             key = self._key(assignment, scene, variant, t, mistake)
-            if key not in self.frames:
+            frame = self.frames.get(key)
+            if frame is None and key not in self.pending:  # dropped from memory since: from disk, or again
+                self.prefetch(assignment, scene, variant, (t,), mistake)
+                frame = self.frames.get(key)
+            if frame is None:
                 ticket, i = self.pending.pop(key)
-                frames = ticket.result()
-                self.frames[key] = frames[i]
-                refcache.store(self._disk_key(assignment, scene, variant, t, mistake), frames[i])
-            out.append(self.frames[key])
+                frame = ticket.result()[i]
+                refcache.store(self._disk_key(assignment, scene, variant, t, mistake), frame)
+                self._keep(key, frame)
+            else:
+                self.frames.move_to_end(key)  # recently used: the last to be dropped
+            out.append(frame)
         return out
+
+    def _keep(self, key: tuple[object, ...], frame: Frame) -> None:
+        """Remember a reference frame, dropping the least recently used beyond MAX_FRAME_BYTES."""
+        if key in self.frames:
+            return
+        self.frames[key] = frame
+        self._frame_bytes += _footprint(frame)
+        while self._frame_bytes > MAX_FRAME_BYTES and len(self.frames) > 1:
+            _, dropped = self.frames.popitem(last=False)
+            self._frame_bytes -= _footprint(dropped)
 
     def _disk_key(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
                   term: str | None, mistake: Mistake | None = None) -> str:

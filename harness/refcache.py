@@ -55,9 +55,11 @@ def load(k: str) -> Frame | None:
         body = raw[8:]
         if body.size != 5 * h * w:
             return None
+        masks = body[3 * h * w:]
+        if masks.max(initial=0) > 1:  # damaged: a view as bool needs exactly 0 and 1
+            return None
         planes = body[: 3 * h * w].reshape(3, h, w)
-        covered = body[3 * h * w: 4 * h * w].reshape(h, w).astype(bool)
-        nonfinite = body[4 * h * w:].reshape(h, w).astype(bool)
+        covered, nonfinite = masks.view(bool).reshape(2, h, w)  # views of the one read: no copies
     except (OSError, ValueError, IndexError):
         return None
     try:

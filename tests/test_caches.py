@@ -1,10 +1,14 @@
-"""The caches never serve something stale, and a damaged cache file is ignored."""
+"""The caches never serve something stale, a damaged cache file is ignored, and both stay within bounds."""
 
 from __future__ import annotations
+
+import numpy as np
+import pytest
 
 from conftest import SUBMISSIONS, edited_phong
 from harness import refcache
 from harness.assignment import load_assignment
+from harness.frame import Frame
 from harness.grade import Renderer
 from harness.submission import load_submission
 from harness.worker import grade_inline
@@ -74,10 +78,6 @@ def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(ren
 def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatch):
     import os
 
-    import numpy as np
-
-    from harness.frame import Frame
-
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path))
     folder = refcache.cache_dir()
     frame = Frame.from_planes(np.zeros((3, 64, 64), np.uint8), np.ones((64, 64), bool), np.zeros((64, 64), bool))
@@ -92,3 +92,22 @@ def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatc
     assert sorted(p.name for p in folder.iterdir()) == ["k0.frame", "k7.frame", "k8.frame", "k9.frame"]
     refcache.prune(folder, limit=6 * size)  # below the limit: nothing more goes
     assert len(list(folder.iterdir())) == 4
+
+
+@pytest.mark.parametrize("disk", ["cache", "off"])
+def test_a_renderer_keeps_at_most_its_budget_of_frames_and_grades_the_same(renderer, tmp_path, monkeypatch, disk):
+    from harness import grade
+
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache") if disk == "cache" else "off")
+    a = load_assignment("phong")
+    subs = [load_submission(SUBMISSIONS / name, a.spec.files) for name in ("blinn_instead_of_phong", "correct_gl120")]
+    unbounded = [grade_inline(a, s, renderer=Renderer(renderer.gl))[0] for s in subs]
+    w, h = a.scenes[0].size  # every phong scene is 256 x 256
+    frame_bytes = grade._footprint(Frame.from_planes(np.zeros((3, h, w), np.uint8), *np.zeros((2, h, w), bool)))
+    monkeypatch.setattr(grade, "MAX_FRAME_BYTES", 6 * frame_bytes)
+    small = Renderer(renderer.gl)
+    bounded = [grade_inline(a, s, renderer=small)[0] for s in subs]
+    assert len(small.frames) <= 6 and small._frame_bytes <= 6 * frame_bytes
+    for x, y in zip(unbounded, bounded, strict=True):
+        assert [(c.points, c.match_fraction, c.reason) for c in x.cases] == \
+            [(c.points, c.match_fraction, c.reason) for c in y.cases]
