@@ -137,3 +137,21 @@ def server_alive(pid: int) -> bool:
         return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
     except OSError:
         return False
+
+
+def test_a_render_that_needs_more_memory_than_the_cap_is_an_error_result_not_a_hang(assignments, monkeypatch):
+    # a 2048 x 2048 scene with term checks needs an 8192 x 2048 float framebuffer: under a 900 MB
+    # cap the driver cannot have it, and whether it says so or dies, the case is an error result
+    from dataclasses import replace
+
+    monkeypatch.setenv("SHADERGRADE_CACHE", "off")
+    a = assignments["phong"]
+    huge = replace(a, scenes=(replace(a.scenes[0], size=(2048, 2048)), a.scenes[1]))
+    good = load_submission(SUBMISSIONS / "correct_gl120", a.spec.files)
+    with Worker(limits=Limits(memory_mb=900)).start() as worker:
+        t0 = time.monotonic()
+        result, _ = worker.grade(huge, good)
+        assert time.monotonic() - t0 < 30
+        first, second = result.cases
+        assert first.status is Status.ERROR and first.error_kind in ("crash", "memory") and first.reason
+        assert second.status is Status.ERROR and second.reason.startswith("not graded")
