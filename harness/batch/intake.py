@@ -127,7 +127,9 @@ def discover(submissions: Path, work: Path) -> tuple[list[Entry], list[str]]:
     for student, files in flat.items():
         sid, note = claim(student, f"the files {_shown(files[0][0].name)}, ...")
         target = work / "flat" / sid
-        target.mkdir(parents=True, exist_ok=True)
+        if target.exists():  # staged by an earlier run: start again, so no file of then is left over
+            shutil.rmtree(target)
+        target.mkdir(parents=True)
         for src, name in files:
             if src.stat().st_size <= MAX_ENTRY_BYTES:
                 shutil.copy(src, target / _safe_id(name))
