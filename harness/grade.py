@@ -5,8 +5,8 @@ the driver later hangs or dies. The GL side is either the local context (tests, 
 a render server (renderserver.py) that runs the student's shaders in a child process; then all
 renders are queued first and each case is compared while the next one renders.
 
-Reference renders are cached in memory for the life of the Renderer (a batch renders each
-scene, variant and term once for the whole class) and on disk (refcache.py).
+Reference renders are cached in memory for the life of the Renderer, up to MAX_FRAME_BYTES (a
+batch renders each scene, variant and term once for the whole class), and on disk (refcache.py).
 """
 
 from __future__ import annotations
