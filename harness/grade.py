@@ -154,8 +154,9 @@ class Renderer:
                 todo.append(t)
         if todo:
             ref = self.reference(assignment, variant, mistake)
-            values = scene.uniform_values()
-            passes = [values if t is None else zero_terms(values, t) for t in todo]
+            sp = self.scene_plan(assignment, scene)
+            by_term = dict(zip((None, *sp.terms), sp.passes, strict=True))  # the student's passes, the same values
+            passes = [by_term[t] for t in todo]
             ticket = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), passes, scene.size,
                                            scene.background)
             for i, t in enumerate(todo):

@@ -87,3 +87,11 @@ def edited_phong(dest: Path, scene: str | None = None, old: str = "", new: str =
 def copy_submission(name: str, dest: Path) -> Path:
     shutil.copytree(SUBMISSIONS / name, dest)
     return dest
+
+
+def process_alive(pid: int) -> bool:
+    """Running, or at least not a zombie waiting to be reaped (Linux /proc)."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False

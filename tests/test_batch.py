@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, SUBMISSIONS
+from conftest import ROOT, SUBMISSIONS, process_alive
 from harness.batch.intake import discover, extract_zip
 
 pytestmark = pytest.mark.usefixtures("renderer")
@@ -194,14 +194,14 @@ def test_resume_after_the_batch_is_killed_gives_the_same_results(tmp_path):
 
 
 def processes_mentioning(text: str) -> list[int]:
-    """Live (not zombie) processes whose command line holds `text`."""
+    """Live processes whose command line holds `text`."""
     found = []
     for proc in Path("/proc").iterdir():
         try:
-            if text in (proc / "cmdline").read_bytes().decode(errors="replace") and \
-                    (proc / "stat").read_text().rsplit(")", 1)[1].split()[0] != "Z":
+            if proc.name.isdigit() and text in (proc / "cmdline").read_bytes().decode(errors="replace") \
+                    and process_alive(int(proc.name)):
                 found.append(int(proc.name))
-        except (OSError, ValueError):
+        except OSError:
             continue
     return found
 

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, SUBMISSIONS
+from conftest import ROOT, SUBMISSIONS, process_alive
 from harness.results import Status
 from harness.submission import load_submission
 from harness.worker import Limits, Worker
@@ -119,24 +119,17 @@ def test_a_render_server_stuck_in_a_shader_dies_with_the_process_that_started_it
     proc = subprocess.Popen([sys.executable, "-c", script], cwd=ROOT, stdout=subprocess.PIPE, text=True)
     server = int(proc.stdout.readline())
     time.sleep(1.0)  # the server is deep in the loop now
-    assert server_alive(server)
+    assert process_alive(server)
     proc.kill()
     proc.wait()
     proc.stdout.close()
     deadline = time.monotonic() + 5
-    while server_alive(server) and time.monotonic() < deadline:
+    while process_alive(server) and time.monotonic() < deadline:
         time.sleep(0.05)
-    alive = server_alive(server)
+    alive = process_alive(server)
     if alive:
         os.kill(server, signal.SIGKILL)  # don't leave it spinning for hours
     assert not alive
-
-
-def server_alive(pid: int) -> bool:
-    try:
-        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
-    except OSError:
-        return False
 
 
 def test_a_render_that_needs_more_memory_than_the_cap_is_an_error_result_not_a_hang(assignments, monkeypatch):
@@ -153,5 +146,6 @@ def test_a_render_that_needs_more_memory_than_the_cap_is_an_error_result_not_a_h
         result, _ = worker.grade(huge, good)
         assert time.monotonic() - t0 < 30
         first, second = result.cases
-        assert first.status is Status.ERROR and first.error_kind in ("crash", "memory") and first.reason
+        assert first.status is Status.ERROR and first.error_kind in ("crash", "memory")
+        assert "on case 01-sphere-front" in first.reason
         assert second.status is Status.ERROR and second.reason.startswith("not graded")

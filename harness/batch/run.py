@@ -149,11 +149,15 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
         # fight over the cores, so every render server rasterises on one thread
         os.environ.setdefault("LP_NUM_THREADS", "1")
     t0 = time.monotonic()
+    def cannot_write(exc: OSError) -> OutputError:
+        return OutputError(f"cannot write {jsonl}: {exc.strerror}",
+                           hint="free some space (or fix the folder's permissions) and run the same command "
+                                "with --resume: the students already in it are kept")
+
     try:
         _end_last_line(jsonl)
     except OSError as exc:
-        raise OutputError(f"cannot write {jsonl}: {exc.strerror}", hint="free some space or fix the folder's "
-                                                                        "permissions") from None
+        raise cannot_write(exc) from None
     with jsonl.open("ab", buffering=0) as sink, cf.ProcessPoolExecutor(
             max_workers=jobs, mp_context=mp.get_context("fork"), initializer=as_helper) as pool:
         # with fork, the first submit starts every worker: before the progress bar's thread runs,
@@ -173,9 +177,7 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
                 sys.stderr.write(f"\ninterrupted: {saved} of {len(entries)} students are graded and saved in "
                                  f"{jsonl}. Run the same command with --resume to grade the rest.\n")
             if isinstance(exc, OSError):
-                raise OutputError(f"cannot write {jsonl}: {exc.strerror}",
-                                  hint="free some space (or fix the folder's permissions) and run the same command "
-                                       "with --resume: the students already in it are kept") from None
+                raise cannot_write(exc) from None
             raise
         os.fsync(sink.fileno())
     if broken:
