@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from functools import cached_property
 from pathlib import Path
+from typing import Any
 
 from harness.errors import SceneError
 from harness.mistakes import Mistake
@@ -34,6 +36,21 @@ class Assignment:
     def max_points(self) -> float:
         return sum(s.points for s in self.scenes)
 
+    @cached_property
+    def constants(self) -> dict[str, int]:
+        """The framework constants any scene sets (`uniforms:`), with their number of components."""
+        out: dict[str, int] = {}
+        for scene in self.scenes:
+            for name, value in (scene.uniforms or {}).items():
+                out.setdefault(name, len(value) if isinstance(value, tuple) else 1)
+        return out
+
+    @cached_property
+    def textured(self) -> frozenset[str]:
+        """The samplers every scene gives a texture."""
+        names = [set(scene.textures or {}) for scene in self.scenes]
+        return frozenset(set.intersection(*names)) if names else frozenset()
+
 
 def resolve(name_or_path: str | Path | None) -> Path:
     """A shipped assignment's name, an assignment folder, or an assignment.yaml."""
@@ -51,14 +68,86 @@ def resolve(name_or_path: str | Path | None) -> Path:
                      hint="shipped assignments: " + ", ".join(shipped_assignments()))
 
 
-def load_scene(path: Path) -> SceneSpec:
+def load_scene(path: Path, assignment: AssignmentSpec | None = None, folder: Path | None = None) -> SceneSpec:
+    """A scene file, completed with its assignment's framework set-up (when one is given)."""
     from harness import yamlfile  # YAML and pydantic only when validating (a cache miss)
 
     data, lines = yamlfile.read_yaml(path)
     if isinstance(data, dict):
         data.setdefault("id", path.stem)
         data["base_dir"] = path.parent
-    return yamlfile.validate(SceneSpec, data, lines, path)
+        if "rotation_order" in data:
+            raise SceneError(f"{path} line {lines.get(('rotation_order',), '?')}: `rotation_order`: an assignment "
+                             "setting (assignment.yaml), the same for every scene")
+    scene = yamlfile.validate(SceneSpec, data, lines, path)
+    _check_constants(scene.uniforms, assignment, path, lines)
+    textures = _texture_files(scene.textures, path.parent, folder or path.parent, path, lines)
+    if assignment is None:
+        return replace(scene, textures=textures)
+    return replace(
+        scene, uniforms={**assignment.uniforms, **(scene.uniforms or {})},
+        textures={**assignment.textures, **(textures or {})},  # the assignment's: already checked, absolute
+        cull=scene.cull or assignment.cull, front_face=scene.front_face or assignment.front_face,
+        rotation_order=assignment.rotation_order)
+
+
+def _where(path: Path | None, lines: dict[tuple[Any, ...], int], *key: Any) -> str:
+    line = lines.get(key) or lines.get(key[:1])
+    return f"{path} line {line}" if path and line else str(path or "assignment.yaml")
+
+
+def _check_constants(uniforms: dict[str, Any] | None, assignment: AssignmentSpec | None, path: Path,
+                     lines: dict[tuple[Any, ...], int]) -> None:
+    """A constant must not be a role: the scene sets those, and the reference must see the same value."""
+    from harness.contract import UNIFORMS, AliasTable
+
+    table = AliasTable.build(UNIFORMS, assignment.aliases if assignment else None)
+    for name in uniforms or {}:
+        role = table.lookup(name)
+        if role is not None:
+            raise SceneError(f"{_where(path, lines, 'uniforms', name)}: `uniforms.{name}`: `{name}` is "
+                             f"{role.name} ({role.meaning}), which the harness sets from the scene; set it with "
+                             "the scene's light, material, transform or camera keys")
+
+
+MAX_TEXTURE_BYTES = 16 * 2**20
+MAX_TEXTURE_SIDE = 4096
+
+
+def _texture_files(textures: dict[str, Any] | None, base: Path, folder: Path, path: Path | None,
+                   lines: dict[tuple[Any, ...], int]) -> dict[str, Any] | None:
+    """Textures with their image files checked and made absolute (colours stay as they are)."""
+    if not textures:
+        return textures
+    out: dict[str, Any] = {}
+    for name, value in textures.items():
+        if not isinstance(value, str):
+            out[name] = value
+            continue
+        where = _where(path, lines, "textures", name)
+        file = (base / value).resolve()
+        roots = [folder.resolve(), base.resolve()]
+        if Path(value).is_absolute() or not any(file.is_relative_to(r) for r in roots):
+            raise SceneError(f"{where}: `textures.{name}`: `{value}` is outside the assignment's folder; give a "
+                             "path relative to the file, inside it")
+        if not file.is_file():
+            raise SceneError(f"{where}: `textures.{name}`: no image file {file}")
+        if file.stat().st_size > MAX_TEXTURE_BYTES:
+            raise SceneError(f"{where}: `textures.{name}`: {file.name} is larger than 16 MB")
+        try:
+            from PIL import Image
+
+            with Image.open(file) as image:
+                w, h = image.size
+                image.verify()
+        except Exception as exc:  # Pillow raises many types for files it cannot read
+            raise SceneError(f"{where}: `textures.{name}`: {file.name} is not an image Pillow can read ({exc})") \
+                from None
+        if max(w, h) > MAX_TEXTURE_SIDE:
+            raise SceneError(f"{where}: `textures.{name}`: {file.name} is {w}x{h}; at most "
+                             f"{MAX_TEXTURE_SIDE} pixels a side")
+        out[name] = str(file)
+    return out
 
 
 def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
@@ -77,7 +166,10 @@ def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
 def _validate_assignment(path: Path) -> Assignment:
     from harness import yamlfile
 
-    spec = yamlfile.load(AssignmentSpec, path)
+    data, lines = yamlfile.read_yaml(path)
+    spec = yamlfile.validate(AssignmentSpec, data, lines, path)
+    _check_constants(spec.uniforms, spec, path, lines)
+    spec = replace(spec, textures=_texture_files(spec.textures, path.parent, path.parent, path, lines) or {})
     folder = path.parent
     patterns = [spec.scenes] if isinstance(spec.scenes, str) else spec.scenes
     scene_paths: list[Path] = []
@@ -86,7 +178,7 @@ def _validate_assignment(path: Path) -> Assignment:
         if not found:
             raise SceneError(f"{path}: `scenes`: the pattern `{pattern}` matches no file in {folder}")
         scene_paths += [f for f in found if f not in scene_paths]
-    scenes = tuple(load_scene(p) for p in scene_paths)
+    scenes = tuple(load_scene(p, spec, folder) for p in scene_paths)
     seen: dict[str, Path] = {}
     for scene, p in zip(scenes, scene_paths, strict=True):
         if scene.id in seen:

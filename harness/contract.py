@@ -23,10 +23,14 @@ class Role:
     aliases: tuple[str, ...] = ()
     accepts: tuple[str, ...] = ()  # other declared types adapted without loss
     term: str | None = None  # the lighting term this value feeds: zeroed for term checks
+    # a declared type that does not fit is a contract error only for a strict role under its own
+    # name; a generic framework name (`scale`, `near`) of another type is simply not this role
+    strict: bool = True
 
 
-def _r(name: str, t: str, meaning: str, aliases: str = "", accepts: str = "", term: str | None = None) -> Role:
-    return Role(name, t, meaning, tuple(aliases.split()), tuple(accepts.split()), term)
+def _r(name: str, t: str, meaning: str, aliases: str = "", accepts: str = "", term: str | None = None,
+       strict: bool = True) -> Role:
+    return Role(name, t, meaning, tuple(aliases.split()), tuple(accepts.split()), term, strict)
 
 
 ATTRIBUTES: tuple[Role, ...] = (
@@ -34,15 +38,18 @@ ATTRIBUTES: tuple[Role, ...] = (
        "position aPosition a_position vertexPosition inPosition in_position vertex vPos aPos pos", "vec3"),
     _r("vNormal", "vec3", "unit vertex normal in model space",
        "normal aNormal a_normal vertexNormal inNormal in_normal vNorm aNorm", "vec4"),
+    _r("vTexCoord", "vec2", "texture coordinates of the mesh (u, v)",
+       "texCoord texcoord vTexCoords texCoords aTexCoord aTexCoords a_texcoord inTexCoord in_texcoord vTex "
+       "textureCoord textureCoords texCoordinate vUV aUV uv", "vec3 vec4"),
 )
 
 UNIFORMS: tuple[Role, ...] = (
     _r("modelMatrix", "mat4", "model -> world", "model modelMat model_matrix mModel mMatrix M uModelMatrix"),
     _r("viewMatrix", "mat4", "world -> eye (eye at the origin, looking down -z)",
-       "view viewMat view_matrix camera cameraMatrix mView vMatrix V lookAt lookAtMatrix"),
+       "view viewMat view_matrix camera cameraMatrix mView vMatrix V lookAt lookAtMatrix vMat"),
     _r("projMatrix", "mat4", "eye -> clip",
        "projectionMatrix projection proj projMat projection_matrix perspectiveMatrix perspective mProjection "
-       "pMatrix P"),
+       "pMatrix P pMat"),
     _r("modelViewMatrix", "mat4", "viewMatrix * modelMatrix", "modelView mvMatrix MV model_view_matrix mv"),
     _r("mvpMatrix", "mat4", "projMatrix * viewMatrix * modelMatrix",
        "modelViewProjectionMatrix modelViewProjection MVP mvp_matrix"),
@@ -50,70 +57,131 @@ UNIFORMS: tuple[Role, ...] = (
        "normalMat normal_matrix nMatrix", "mat4"),
     _r("lightPosition", "vec4", "light position in WORLD space, w = 1",
        "lightPos lightSourcePosition light_position lightPosition_world lPosition light_pos lightLocation "
-       "lightSourcePos", "vec3"),
+       "lightSourcePos ls_position", "vec3"),
     _r("lightColor", "vec4", "light colour I_d (also I_s)",
-       "lightSourceColor light_color lightColour lightIntensity lightDiffuse Id Il lightSourceColour", "vec3",
-       term="diffuse specular"),
+       "lightSourceColor light_color lightColour lightIntensity lightDiffuse Id Il lightSourceColour lightCol "
+       "source_light_col ls_color", "vec3", term="diffuse specular"),
     _r("ambientLight", "vec4", "ambient light I_a",
-       "ambientLightColor ambient_light ambientLightColour ambientIntensity Ia ambientLightIntensity", "vec3",
-       term="ambient"),
+       "ambientLightColor ambient_light ambientLightColour ambientIntensity Ia ambientLightIntensity ambiColor "
+       "ambient_light_col light_ambient ls_ambient_color sceneAmbLightColor ambCol", "vec3", term="ambient"),
     _r("ambientColor", "vec4", "material ambient colour O_a",
-       "ambient ambient_color ambientColour Oa m_ambient materialAmbient ambientMaterial", "vec3", term="ambient"),
+       "ambient ambient_color ambientColour Oa m_ambient materialAmbient ambientMaterial arrayAmbient ambMatCol "
+       "ambMatColor", "vec3", term="ambient"),
     _r("diffuseColor", "vec4", "material diffuse colour O_d",
-       "diffuse diffuse_color diffuseColour Od m_diffuse materialDiffuse diffuseMaterial", "vec3", term="diffuse"),
+       "diffuse diffuse_color diffuseColour Od m_diffuse materialDiffuse diffuseMaterial arrayDiffuseColor "
+       "diffuseMatCol diffMatColor", "vec3", term="diffuse"),
     _r("specularColor", "vec4", "material specular colour O_s",
        "specColor specular specular_color specularColour specColour Os m_specular materialSpecular "
-       "specularMaterial", "vec3", term="specular"),
+       "specularMaterial specMatCol specMatColor spec_color Is", "vec3", term="specular"),
     _r("shininess", "float", "specular exponent n",
        "specExp specularExponent specular_exponent sExponent exponent Ns shine specExponent materialShininess "
-       "specPower specularPower", "int", term="specular"),
+       "specPower specularPower spect specularE spec_exp n", "int", term="specular"),
     _r("ka", "float", "ambient reflection coefficient k_a",
-       "ambientReflectionCoefficient ambient_reflection_coefficient ambientCoefficient ambientCoeff kAmbient",
-       "vec3 vec4", term="ambient"),
+       "ambientReflectionCoefficient ambient_reflection_coefficient ambientCoefficient ambientCoeff kAmbient "
+       "ambRefCoef ambRefCoeff ambient_reflect_coef ambientref", "vec3 vec4", term="ambient"),
     _r("kd", "float", "diffuse reflection coefficient k_d",
-       "diffuseReflectionCoefficient diffuse_reflection_coefficient diffuseCoefficient diffuseCoeff kDiffuse",
-       "vec3 vec4", term="diffuse"),
+       "diffuseReflectionCoefficient diffuse_reflection_coefficient diffuseCoefficient diffuseCoeff kDiffuse "
+       "diffRefCoef diffRefCoeff diffuse_reflect_coef diffuseref", "vec3 vec4", term="diffuse"),
     _r("ks", "float", "specular reflection coefficient k_s",
        "specularReflectionCoefficient specular_reflection_coefficient specularCoefficient specularCoeff "
-       "kSpecular", "vec3 vec4", term="specular"),
+       "kSpecular specRefCoef specRefCoeff spec_reflect_coef specularref specularCoef", "vec3 vec4",
+       term="specular"),
     _r("kCoeff", "vec3", "(k_a, k_d, k_s) packed", "kCoeffs kCoefficients coefficients reflectionCoefficients",
        "vec4", term="ambient diffuse specular"),
     _r("attenuation", "vec3", "(constant, linear, quadratic) distance attenuation",
        "lightAttenuation attenuationCoefficients attenuationFactors"),
     _r("cameraPosition", "vec4", "eye position in WORLD space, w = 1",
-       "eyePosition cameraPos eyePos viewPosition viewPos camPos eye camera_position", "vec3"),
+       "eyePosition cameraPos eyePos viewPosition viewPos camPos eye camera_position cPosition", "vec3"),
+    # The course's later framework builds its matrices in the vertex shader from parameters
+    # (student-patterns.md, "The course's frameworks"): the scene's transform and camera.
+    _r("theta", "vec3", "rotation angles about x, y, z in degrees (the scene's rotate_deg)", strict=False),
+    _r("trans", "vec3", "translation (the scene's translate)", strict=False),
+    _r("scale", "vec3", "scale factors along x, y, z (the scene's scale)", strict=False),
+    _r("cLookAt", "vec3", "the point the camera looks at, world space", "lookAtPoint cameraTarget", strict=False),
+    _r("cUp", "vec3", "the camera's up vector, world space", "cameraUp upVector", strict=False),
+    _r("left", "float", "view volume: left edge at the near plane (glFrustum)", strict=False),
+    _r("right", "float", "view volume: right edge at the near plane", strict=False),
+    _r("top", "float", "view volume: top edge at the near plane", strict=False),
+    _r("bottom", "float", "view volume: bottom edge at the near plane", strict=False),
+    _r("near", "float", "view volume: distance to the near plane", "zNear", strict=False),
+    _r("far", "float", "view volume: distance to the far plane", "zFar", strict=False),
+    # ... and its 2021 edition sends the pieces as matrices
+    _r("translationMatrix", "mat4", "the model transform's translation", "tMat translateMatrix"),
+    _r("rotationXMatrix", "mat4", "the model transform's rotation about x", "xMat rotateXMatrix"),
+    _r("rotationYMatrix", "mat4", "the model transform's rotation about y", "yMat rotateYMatrix"),
+    _r("rotationZMatrix", "mat4", "the model transform's rotation about z", "zMat rotateZMatrix"),
+    _r("scaleMatrix", "mat4", "the model transform's scale", "sMat scaleMat"),
 )
+
+SAMPLER_TYPES = ("sampler2D", "samplerCube")  # what the harness can bind a texture to
+COMPONENTS = {
+    "float": 1, "int": 1, "uint": 1, "bool": 1, "vec2": 2, "vec3": 3, "vec4": 4, "ivec2": 2, "ivec3": 3,
+    "ivec4": 4, "uvec2": 2, "uvec3": 3, "uvec4": 4, "bvec2": 2, "bvec3": 3, "bvec4": 4, "mat2": 4, "mat3": 9,
+    "mat4": 16,
+}
+
 
 def _norm(name: str) -> str:
     return name.replace("_", "").lower()
 
 
+def _distance(a: str, b: str) -> int:
+    """Edit distance (insertions, deletions, substitutions), for "did you mean"."""
+    row = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        prev, row[0] = row[0], i
+        for j, cb in enumerate(b, 1):
+            prev, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, prev + (ca != cb))
+    return row[-1]
+
+
+MIN_STRIPPED = 3  # `u`/`a`/`in` prefixes come off only when this many letters remain (`up` is not `P`)
+
+
 @dataclass(frozen=True)
 class AliasTable:
-    """Normalised name -> role. Matching ignores case and underscores, and a `u`/`u_` prefix."""
+    """Name -> role. Matching ignores case and underscores, and a `u`, `a` or `in` prefix.
+
+    Single-letter aliases (`M`, `V`, `P`, `n`) match only exactly: a stray `m` or `p` is not a
+    matrix, and no prefix is taken off a name that would leave one or two letters.
+    """
 
     by_name: dict[str, Role]
+    exact: dict[str, Role]
 
     @classmethod
     def build(cls, roles: tuple[Role, ...], extra: dict[str, list[str]] | None = None) -> AliasTable:
         table: dict[str, Role] = {}
+        exact: dict[str, Role] = {}
         for role in roles:
             for alias in (role.name, *role.aliases, *(extra or {}).get(role.name, [])):
-                table.setdefault(_norm(alias), role)
-        return cls(table)
+                if len(alias) == 1:
+                    exact.setdefault(alias, role)
+                else:
+                    table.setdefault(_norm(alias), role)
+        return cls(table, exact)
 
     def lookup(self, name: str) -> Role | None:
+        if name in self.exact:
+            return self.exact[name]
         key = _norm(name)
         if key in self.by_name:
             return self.by_name[key]
         for prefix in ("u", "a", "in"):  # uLightPosition, aNormal, inNormal
-            if key.startswith(prefix) and key[len(prefix):] in self.by_name:
-                return self.by_name[key[len(prefix):]]
+            rest = key[len(prefix):]
+            if key.startswith(prefix) and len(rest) >= MIN_STRIPPED and rest in self.by_name:
+                return self.by_name[rest]
         return None
 
     def suggest(self, name: str) -> str | None:
-        close = difflib.get_close_matches(_norm(name), list(self.by_name), n=1, cutoff=0.75)
-        return self.by_name[close[0]].name if close else None
+        """A role whose name or alias is a typo away from `name` (none for short names)."""
+        key = _norm(name)
+        if len(key) < 4:
+            return None
+        allowed = max(1, len(key) // 5)
+        best = min(((d, role.name) for alias, role in self.by_name.items() if len(alias) >= 4
+                    for d in (_distance(key, alias),) if d <= allowed), default=None)
+        return best[1] if best else None
 
 
 @dataclass(frozen=True)
@@ -127,11 +195,31 @@ class ActiveVar:
 
 @dataclass(frozen=True)
 class Binding:
-    role: str
+    role: str  # the role; for an assignment's constant (`uniforms:`), its name
     name: str  # the student's name for it
     glsl_type: str  # as declared
     alias: bool  # bound through an alias rather than the canonical name
     adapted: bool  # declared type differs from the canonical one
+
+
+@dataclass(frozen=True)
+class SamplerBinding:
+    name: str
+    glsl_type: str
+    unit: int  # texture unit
+    textured: bool  # every scene gives it a texture; otherwise it gets a 1x1 white one
+
+
+@dataclass(frozen=True)
+class Unbound:
+    """An active variable nothing sets: it reads 0 (a uniform) or (0, 0, 0, 1) (an attribute)."""
+
+    name: str
+    glsl_type: str
+    is_attribute: bool
+    file: str
+    line: int | None
+    why: str  # "unknown" | "type" (a role's name, another type) | "texture" (a sampler with no texture)
 
 
 @dataclass(frozen=True)
@@ -140,6 +228,9 @@ class BindingPlan:
     uniforms: tuple[Binding, ...]
     problems: tuple[SourceProblem, ...] = ()  # contract errors: the program cannot be graded
     warnings: tuple[SourceProblem, ...] = ()  # likely bugs, reported but not fatal
+    constants: tuple[Binding, ...] = ()  # the assignment's `uniforms:` (flags, modes), set by exact name
+    samplers: tuple[SamplerBinding, ...] = ()
+    unbound: tuple[Unbound, ...] = ()
 
     @property
     def ok(self) -> bool:
@@ -155,61 +246,107 @@ def provided_summary() -> str:
     return f"attributes: {attrs}; uniforms: {unis}"
 
 
+def fits_constant(glsl_type: str, components: int) -> bool:
+    """Whether a constant of `components` numbers can be sent to a uniform of `glsl_type`."""
+    return COMPONENTS.get(glsl_type) == components
+
+
+Where = dict[str, tuple[str, str, int]]  # name -> (type, file, line) as the sources declare it
+
+
 def plan_bindings(
     active: list[ActiveVar],
-    declared: dict[str, tuple[str, str, int]],
+    declared: Where,
     *,
     extra_aliases: dict[str, list[str]] | None = None,
+    constants: dict[str, int] | None = None,
+    textures: frozenset[str] = frozenset(),
+    attributes: Where | None = None,
     vertex_file: str = "vertex shader",
 ) -> BindingPlan:
     """Bind a linked program's active variables to roles.
 
     `declared` maps every uniform name the sources declare to (type, file, line): a declared,
     role-bound uniform that is not active was optimised away, which nearly always means the
-    student computed something and never used it.
+    student computed something and never used it. `constants` are the assignment's `uniforms:`
+    (name -> number of components), set by their exact name before any role; `textures` the
+    samplers every scene gives a texture; `attributes` where the attributes are declared.
     """
     attr_table = AliasTable.build(ATTRIBUTES, extra_aliases)
     uni_table = AliasTable.build(UNIFORMS, extra_aliases)
+    constants = constants or {}
     problems: list[SourceProblem] = []
     warnings: list[SourceProblem] = []
+    unbound: list[Unbound] = []
 
-    def where(name: str) -> tuple[str, int | None]:
-        d = declared.get(name)
+    def where(var: ActiveVar) -> tuple[str, int | None]:
+        d = (attributes or {}).get(var.name) if var.is_attribute else declared.get(var.name)
         return (d[1], d[2]) if d else (vertex_file, None)
 
-    def bind(var: ActiveVar, table: AliasTable, kind: str, seen: dict[str, Binding]) -> Binding | None:
+    def leave_unset(var: ActiveVar, why: str, message: str) -> None:
+        file, line = where(var)
+        unbound.append(Unbound(var.name, var.glsl_type, var.is_attribute, file, line, why))
+        warnings.append(SourceProblem(file, line, message, "contract"))
+
+    def unset_words(var: ActiveVar) -> str:
+        return ("every vertex reads (0, 0, 0, 1) there, as GL defines for an attribute with no data"
+                if var.is_attribute else "it stays 0")
+
+    def bind(var: ActiveVar, table: AliasTable, kind: str, seen: dict[str, Binding]) -> None:
         role = table.lookup(var.name)
-        file, line = where(var.name)
+        file, line = where(var)
         if role is None:
             hint = table.suggest(var.name)
-            warnings.append(SourceProblem(
-                file, line,
-                f"{kind} `{var.name}` is not one the harness sets, so it stays 0"
-                + (f"; did you mean `{hint}`?" if hint else " (see docs/contract.md for the names)"),
-                "contract"))
-            return None
+            verb = "feeds" if var.is_attribute else "sets"
+            leave_unset(var, "unknown", f"{kind} `{var.name}` is not one the harness {verb}, so {unset_words(var)}"
+                        + (f"; did you mean `{hint}`?" if hint else " (see docs/contract.md for the names)"))
+            return
         if var.glsl_type != role.glsl_type and var.glsl_type not in role.accepts:
             accepted = " or ".join((role.glsl_type, *role.accepts))
-            problems.append(SourceProblem(
-                file, line,
-                f"{kind} `{var.name}` ({role.meaning}) is declared `{var.glsl_type}`, but the harness provides "
-                f"it as {accepted}; change the declaration.", "contract"))
-            return None
+            if role.strict and _norm(var.name) == _norm(role.name):
+                problems.append(SourceProblem(
+                    file, line,
+                    f"{kind} `{var.name}` ({role.meaning}) is declared `{var.glsl_type}`, but the harness provides "
+                    f"it as {accepted}; change the declaration.", "contract"))
+            else:  # a name that only resembles a role: not that role
+                leave_unset(var, "type", f"{kind} `{var.name}` is declared `{var.glsl_type}`, so it is not "
+                            f"{role.name} ({role.meaning}, a {accepted}), and nothing else the harness provides "
+                            f"has that name: {unset_words(var)}")
+            return
         if role.name in seen:
             other = seen[role.name].name
             problems.append(SourceProblem(
                 file, line,
                 f"both `{other}` and `{var.name}` mean {role.name} ({role.meaning}); keep one of them.", "contract"))
-            return None
-        b = Binding(role.name, var.name, var.glsl_type, var.name != role.name, var.glsl_type != role.glsl_type)
-        seen[role.name] = b
-        return b
+            return
+        seen[role.name] = Binding(role.name, var.name, var.glsl_type, var.name != role.name,
+                                  var.glsl_type != role.glsl_type)
 
     attrs: dict[str, Binding] = {}
     unis: dict[str, Binding] = {}
+    consts: list[Binding] = []
+    samplers: list[SamplerBinding] = []
     for var in active:
-        bind(var, attr_table if var.is_attribute else uni_table, "attribute" if var.is_attribute else "uniform",
-             attrs if var.is_attribute else unis)
+        if var.is_attribute:
+            bind(var, attr_table, "attribute", attrs)
+        elif var.name in constants:
+            if fits_constant(var.glsl_type, constants[var.name]):
+                consts.append(Binding(var.name, var.name, var.glsl_type, False, False))
+            else:
+                n = constants[var.name]
+                leave_unset(var, "type", f"uniform `{var.name}` is declared `{var.glsl_type}`, but the assignment "
+                            f"sets it to {'one number' if n == 1 else f'{n} numbers'}, so it stays 0")
+        elif var.glsl_type.startswith(("sampler", "isampler", "usampler")):
+            textured = var.name in textures
+            samplers.append(SamplerBinding(var.name, var.glsl_type, len(samplers), textured))
+            if var.glsl_type not in SAMPLER_TYPES:
+                leave_unset(var, "texture", f"sampler `{var.name}` ({var.glsl_type}) gets no texture, so it reads 0: "
+                            "the harness binds only sampler2D and samplerCube")
+            elif not textured:
+                leave_unset(var, "texture", f"sampler `{var.name}` gets a 1x1 white texture: textures are not "
+                            "graded, only the lighting")
+        else:
+            bind(var, uni_table, "uniform", unis)
 
     if "vPosition" not in attrs:
         problems.append(SourceProblem(
@@ -232,14 +369,15 @@ def plan_bindings(
                 f"`{name}` ({role.meaning}) is declared but never used: the compiler removed it. "
                 "A computed value that never reaches the output is a likely bug.", "contract"))
 
-    return BindingPlan(tuple(attrs.values()), tuple(unis.values()), tuple(problems), tuple(warnings))
+    return BindingPlan(tuple(attrs.values()), tuple(unis.values()), tuple(problems), tuple(warnings),
+                       tuple(consts), tuple(samplers), tuple(unbound))
 
 
 def zero_terms(values: dict[str, np.ndarray], keep: str) -> dict[str, np.ndarray]:
     """Canonical values with every term but `keep` switched off (design §7, term checks)."""
     out = dict(values)
     for role in UNIFORMS:
-        if role.term and role.name != "kCoeff" and keep not in role.term.split():
+        if role.term and role.name != "kCoeff" and keep not in role.term.split() and role.name in values:
             out[role.name] = np.zeros_like(values[role.name])
     return out
 
@@ -264,6 +402,19 @@ def adapt(binding: Binding, values: dict[str, np.ndarray]) -> np.ndarray:
     if t == "vec3":
         return v.reshape(-1)[:3].copy()
     return v.reshape(-1)
+
+
+def adapt_constant(binding: Binding, value: np.ndarray | None) -> np.ndarray:
+    """An assignment constant as the declared type reads it (0 in a scene that does not set it).
+
+    Matrices are given column-major, as GL stores them, so they go up as written.
+    """
+    t = binding.glsl_type
+    dtype = "f4" if t.startswith(("float", "vec", "mat")) else "u4" if t.startswith("u") else "i4"
+    if value is None:
+        return np.zeros(COMPONENTS[t], dtype=dtype)
+    v = np.asarray(value, dtype="f8").reshape(-1)
+    return (v != 0).astype(dtype) if t.startswith(("bool", "bvec")) else v.astype(dtype)
 
 
 def lossy_int_warning(binding: Binding, values: dict[str, np.ndarray]) -> str | None:

@@ -1,4 +1,4 @@
-"""What goes into a render (a Mesh) and what comes out (a Frame), as plain arrays: no GL."""
+"""What goes into a render (a Mesh, Textures, the DrawState) and what comes out (a Frame): plain data, no GL."""
 
 from __future__ import annotations
 
@@ -13,10 +13,38 @@ class Mesh:
     positions: np.ndarray  # (n, 4) float32, w = 1, three vertices per triangle
     normals: np.ndarray  # (n, 3) float32, unit length
     key: str = ""  # identifies the mesh across processes (GPU buffers are cached by it)
+    uvs: np.ndarray | None = None  # (n, 2) float32 texture coordinates; None: all 0
 
     @property
     def triangles(self) -> int:
         return len(self.positions) // 3
+
+
+@dataclass(frozen=True, eq=False)
+class Texture:
+    """RGBA8 pixels, row 0 at the bottom as GL reads them; `key` names it across processes."""
+
+    key: str
+    pixels: np.ndarray | None  # (h, w, 4) uint8; None once the renderer has it (a render request)
+
+    @classmethod
+    def solid(cls, rgba: tuple[int, int, int, int]) -> Texture:
+        return cls("solid:" + ",".join(map(str, rgba)), np.array(rgba, np.uint8).reshape(1, 1, 4))
+
+    def by_key(self) -> Texture:
+        return Texture(self.key, None)
+
+
+WHITE = Texture.solid((255, 255, 255, 255))  # what a sampler nothing binds gets
+
+
+@dataclass(frozen=True)
+class DrawState:
+    """The framework's fixed-function state for a draw: culling, winding, bound textures."""
+
+    cull: str = "none"  # none | back | front
+    front_face: str = "ccw"  # ccw | cw
+    textures: tuple[tuple[str, Texture], ...] = ()  # sampler name -> texture; others get WHITE
 
 
 @dataclass(frozen=True)

@@ -112,6 +112,25 @@ def declared_uniforms(text: str) -> dict[str, tuple[str, int]]:
     return out
 
 
+_STORAGE = re.compile(
+    r"(?:^|[;}])\s*(?:layout\s*\([^)]*\)\s*)?(?:(?:flat|smooth|noperspective|centroid|invariant)\s+)*"
+    r"\b(attribute|varying|in|out)\s+(?:(?:flat|smooth|noperspective|centroid|lowp|mediump|highp)\s+)*"
+    r"(\w+)\s+([^;{}()]+);", re.M)
+
+
+def declared_io(text: str) -> dict[str, tuple[str, str, int]]:
+    """name -> (qualifier, type, line) for the global `attribute`/`varying`/`in`/`out` declarations."""
+    clean = strip_comments(text)
+    out: dict[str, tuple[str, str, int]] = {}
+    for m in _STORAGE.finditer(clean):
+        line = clean.count("\n", 0, m.start(1)) + 1
+        for part in m.group(3).split(","):
+            name = part.split("[")[0].strip()
+            if re.fullmatch(r"[A-Za-z_]\w*", name) and name not in out:
+                out[name] = (m.group(1), m.group(2), line)
+    return out
+
+
 def glsl_version(text: str) -> str:
     m = re.search(r"^\s*#\s*version\s+(\d+)(\s+es)?", strip_comments(text), re.M)
     if not m:
@@ -146,3 +165,77 @@ def parse_compile_log(log: str, source: ShaderSource, *, kind: str = "compile") 
             problems.append(SourceProblem(source.file, None, raw, kind))
     problems = list(dict.fromkeys(problems))  # the linker repeats itself
     return problems or [SourceProblem(source.file, None, "the driver rejected this shader without a message", kind)]
+
+
+# -- varyings across the two stages ------------------------------------------------------------------
+
+_LINK_NAME = re.compile(r"`(\w+)'|varying (\w+) not written")
+_NOT_WRITTEN = re.compile(r"not written by vertex shader|has no matching output")
+_TYPES = re.compile(r"declared as type `(\w+)', but fragment shader input declared as type `(\w+)'")
+
+
+def _at(source: ShaderSource, line: int | None) -> str:
+    return f"{source.file} line {line}" if line else source.file
+
+
+def assigns(text: str, name: str) -> bool:
+    """Whether `name` is assigned anywhere (`name = ...`, `name.xyz = ...`, `name[i] += ...`)."""
+    clean = strip_comments(text)
+    return re.search(rf"\b{re.escape(name)}\s*(?:\.\w+\s*|\[[^\]]*\]\s*)?[-+*/]?=(?!=)", clean) is not None
+
+
+def reads(text: str, name: str) -> bool:
+    """Whether `name` occurs in the code beyond its own declaration."""
+    return len(re.findall(rf"\b{re.escape(name)}\b", strip_comments(text))) > 1
+
+
+def varying_problem(name: str, vertex: ShaderSource, fragment: ShaderSource, *, kind: str,
+                    driver: str = "") -> list[SourceProblem]:
+    """One problem with a varying, told in both files at its declaration in each."""
+    v = declared_io(vertex.text).get(name)
+    f = declared_io(fragment.text).get(name)
+    v_line, f_line = (v[2] if v else None), (f[2] if f else None)
+    types = _TYPES.search(driver)
+    if types:
+        message = (f"the varying `{name}` has different types in the two shaders: `{types.group(1)}` in "
+                   f"{_at(vertex, v_line)}, `{types.group(2)}` in {_at(fragment, f_line)}; declare it the same in "
+                   "both")
+    elif _NOT_WRITTEN.search(driver) or not driver:
+        if v is None:
+            decl = f"{'varying' if f and f[0] == 'varying' else 'out'} {f[1] if f else 'vec3'} {name};"
+            message = (f"{_at(fragment, f_line)} reads the varying `{name}`, but {vertex.file} does not declare "
+                       f"it: add `{decl}` to {vertex.file} and assign it in main()")
+        else:
+            message = (f"{_at(fragment, f_line)} reads the varying `{name}`, but {vertex.file} never assigns it "
+                       f"(declared at line {v_line}): assign it in main()")
+    else:
+        message = (f"{driver.rstrip('.')} (the varying `{name}`: {_at(vertex, v_line)}, {_at(fragment, f_line)})")
+    return [SourceProblem(vertex.file, v_line, message, kind), SourceProblem(fragment.file, f_line, message, kind)]
+
+
+def link_problems(log: str, vertex: ShaderSource, fragment: ShaderSource) -> list[SourceProblem]:
+    """A linker log, each varying it names located in both shaders."""
+    declared = declared_io(vertex.text).keys() | declared_io(fragment.text).keys()
+    problems: list[SourceProblem] = []
+    for p in parse_compile_log(log, vertex, kind="link"):
+        m = _LINK_NAME.search(p.message)
+        name = (m.group(1) or m.group(2)) if m else None
+        if name in declared:
+            problems += varying_problem(name, vertex, fragment, kind="link", driver=p.message.removeprefix("error: "))
+        else:
+            problems.append(p)
+    return list(dict.fromkeys(problems))
+
+
+def unwritten_varyings(vertex: ShaderSource, fragment: ShaderSource) -> list[SourceProblem]:
+    """Varyings the fragment shader reads and the vertex shader never writes, where the linker let
+    them through (GLSL 1.30 and later): they are undefined, in practice 0."""
+    v_io = declared_io(vertex.text)
+    out: list[SourceProblem] = []
+    for name, (qualifier, _, _) in declared_io(fragment.text).items():
+        if qualifier not in ("varying", "in") or not reads(fragment.text, name):
+            continue
+        v = v_io.get(name)
+        if v is None or v[0] not in ("varying", "out") or not assigns(vertex.text, name):
+            out += varying_problem(name, vertex, fragment, kind="link")
+    return out

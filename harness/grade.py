@@ -14,7 +14,7 @@ from __future__ import annotations
 import time
 from collections import OrderedDict
 from collections.abc import Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -23,8 +23,8 @@ from harness import compare as cmp
 from harness import diagnose, explain, refcache, reference, score
 from harness.assignment import Assignment
 from harness.contract import BindingPlan, lossy_int_warning, plan_bindings, zero_terms
-from harness.frame import Frame, Mesh
-from harness.glsl import ShaderSource, SourceProblem, declared_uniforms
+from harness.frame import DrawState, Frame, Mesh, Texture
+from harness.glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, unwritten_varyings
 from harness.mesh import build_mesh
 from harness.mistakes import Mistake
 from harness.render import Done, GLContext, Program
@@ -85,6 +85,7 @@ class ScenePlan:
     terms: tuple[str, ...]  # the term checks, () when off
     passes: tuple[dict[str, np.ndarray], ...]  # uniform values of the full render, then of each term's
     tolerance: float
+    state: DrawState  # the framework's culling, winding and textures
 
 
 @dataclass
@@ -98,6 +99,7 @@ class Renderer:
     pending: dict[tuple[object, ...], tuple[Ticket | Done, int]] = field(default_factory=dict)
     _disk_bases: dict[tuple[object, ...], str] = field(default_factory=dict)
     _plans: dict[tuple[int, int], tuple[Assignment, SceneSpec, ScenePlan]] = field(default_factory=dict)
+    textures: dict[str, Texture] = field(default_factory=dict)  # by repr of the scene's texture value
     _frame_bytes: int = 0
 
     def scene_plan(self, assignment: Assignment, scene: SceneSpec) -> ScenePlan:
@@ -107,9 +109,21 @@ class Renderer:
             terms = _term_checks(assignment, scene)
             values = scene.uniform_values()
             sp = ScenePlan(tuple(_variants_for(assignment, scene)), terms,
-                           (values, *(zero_terms(values, t) for t in terms)), assignment.tolerance(scene).abs)
+                           (values, *(zero_terms(values, t) for t in terms)), assignment.tolerance(scene).abs,
+                           self.draw_state(scene))
             entry = self._plans[key] = (assignment, scene, sp)
         return entry[2]
+
+    def draw_state(self, scene: SceneSpec) -> DrawState:
+        from harness.texture import build_texture
+
+        textures = []
+        for name, value in (scene.textures or {}).items():
+            k = repr(value)
+            if k not in self.textures:
+                self.textures[k] = build_texture(value)
+            textures.append((name, self.textures[k]))
+        return DrawState(scene.cull or "none", scene.front_face or "ccw", tuple(textures))
 
     def mesh(self, scene: SceneSpec) -> Mesh:
         key = (repr(scene.mesh), str(scene.base_dir))
@@ -124,7 +138,7 @@ class Renderer:
         bound = self.programs.get(key)
         if bound is None or bound.program.generation != self.gl.generation:  # a restarted server
             vs, fs = _sources(assignment, variant, mistake)
-            bound = bind(self.gl, vs, fs, {})
+            bound = bind(self.gl, vs, fs)
             if isinstance(bound, list) or not bound.plan.ok:
                 raise RuntimeError(f"the reference shader does not build: {bound}")  # a bug of ours
             self.programs[key] = bound
@@ -158,7 +172,7 @@ class Renderer:
             by_term = dict(zip((None, *sp.terms), sp.passes, strict=True))  # the student's passes, the same values
             passes = [by_term[t] for t in todo]
             ticket = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), passes, scene.size,
-                                           scene.background)
+                                           scene.background, sp.state)
             for i, t in enumerate(todo):
                 self.pending[self._key(assignment, scene, variant, t, mistake)] = (ticket, i)
 
@@ -219,15 +233,23 @@ def _sources(assignment: Assignment, variant: reference.Variant,
     return mistake.sources(spec.model, variant, diffuse_only=spec.diffuse_only)
 
 
-def bind(gl: GLContext, vs: ShaderSource, fs: ShaderSource,
-         aliases: dict[str, list[str]]) -> _Bound | list[SourceProblem]:
+def bind(gl: GLContext, vs: ShaderSource, fs: ShaderSource, assignment: Assignment | None = None
+         ) -> _Bound | list[SourceProblem]:
+    """Compile and link, then bind by role what the assignment's scenes provide (all of it for
+    the reference, which declares only roles)."""
     program = gl.compile(vs, fs)
     if isinstance(program, list):
         return program
     declared = {n: (t, vs.file, line) for n, (t, line) in declared_uniforms(vs.text).items()}
     declared.update({n: (t, fs.file, line) for n, (t, line) in declared_uniforms(fs.text).items()
                      if n not in declared})
-    plan = plan_bindings(program.active, declared, extra_aliases=aliases, vertex_file=vs.file)
+    attributes = {n: (t, vs.file, line) for n, (q, t, line) in declared_io(vs.text).items() if q in ("attribute", "in")}
+    plan = plan_bindings(program.active, declared, attributes=attributes, vertex_file=vs.file,
+                         extra_aliases=assignment.spec.aliases if assignment else None,
+                         constants=assignment.constants if assignment else None,
+                         textures=assignment.textured if assignment else frozenset())
+    if assignment is not None:  # what the linker lets through in GLSL 1.30+, told in both files
+        plan = replace(plan, warnings=(*plan.warnings, *unwritten_varyings(vs, fs)))
     return _Bound(program, plan)
 
 
@@ -252,8 +274,9 @@ def _term_checks(assignment: Assignment, scene: SceneSpec) -> tuple[str, ...]:
 
 def submit_student(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound) -> Ticket | Done:
     """Queue the student's full render and its term renders for one scene (one request)."""
-    passes = list(r.scene_plan(assignment, scene).passes)
-    return r.gl.submit_passes(student.program, student.plan, r.mesh(scene), passes, scene.size, scene.background)
+    sp = r.scene_plan(assignment, scene)
+    return r.gl.submit_passes(student.program, student.plan, r.mesh(scene), list(sp.passes), scene.size,
+                              scene.background, sp.state)
 
 
 def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound, rendered: Ticket | Done, *,
@@ -342,7 +365,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         return
     assert submission.vertex and submission.fragment
     try:
-        bound = bind(r.gl, submission.vertex, submission.fragment, assignment.spec.aliases)
+        bound = bind(r.gl, submission.vertex, submission.fragment, assignment)
     except RenderFault as fault:
         yield Header((), (), (), env)
         yield from _fault_cases(scenes, 0, fault)
@@ -373,21 +396,42 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         # Queue everything first, so a render server renders scene k+1 while we compare scene k.
         # Each student render is followed by its reference: if the driver dies on scene k, the
         # scenes before it have everything they need.
-        tickets = []
+        tickets: list[Ticket | Done | None] = []
         for scene in scenes:
+            if _no_value(plan, scene):
+                tickets.append(None)
+                continue
             tickets.append(submit_student(r, assignment, scene, bound))
             sp = r.scene_plan(assignment, scene)
             r.prefetch(assignment, scene, sp.variants[0], (None, *sp.terms))
         for i, scene in enumerate(scenes):
             yield CaseStarted(i, scene.id)
-            result, pictures = grade_case(r, assignment, scene, bound, tickets[i], images=images)
-            yield CaseDone(i, result, pictures)
+            ticket = tickets[i]
+            if ticket is None:
+                yield CaseDone(i, error_case(scene, "contract", _no_value_reason(_no_value(plan, scene))), None)
+            else:
+                result, pictures = grade_case(r, assignment, scene, bound, ticket, images=images)
+                yield CaseDone(i, result, pictures)
             done = i + 1
     except RenderFault as fault:
         yield from _fault_cases(scenes, done, fault)
         return
     finally:
         r.gl.release(bound.program)
+
+
+def _no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
+    """The student's names for roles this scene has no value for (framework parameters of a
+    scene that gives its matrices directly)."""
+    values = scene.uniform_values()
+    return [b.name for b in plan.uniforms if b.role not in values and b.role != "kCoeff"]
+
+
+def _no_value_reason(names: list[str]) -> str:
+    listed = ", ".join(f"`{n}`" for n in names)
+    return (f"contract error: this scene gives its matrices directly (`matrices:` or `camera: identity`), so "
+            f"nothing can set {listed}, which your shader builds them from; such a shader is graded on scenes "
+            "with `transform:` and `camera:`")
 
 
 def _fault_cases(scenes: tuple[SceneSpec, ...], done: int, fault: RenderFault) -> Iterator[Event]:

@@ -2,7 +2,9 @@
 
 Smooth primitives carry their exact surface normals (the limit of averaging the adjacent faces,
 without seam artefacts); flat meshes give each triangle its face normal; OBJ files keep their own
-normals or get the average of the adjacent face normals, as the lecture describes.
+normals or get the average of the adjacent face normals, as the lecture describes. Every mesh
+also carries texture coordinates, for a student's texture-coordinate attribute (OBJ: its `vt`,
+else 0): textures are not graded, but a shader that samples one must still run.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from harness.scene import MeshSpec
 MAX_OBJ_BYTES = 32 * 1024 * 1024
 
 
-Indexed = tuple[np.ndarray, np.ndarray, np.ndarray | None]  # vertices, faces, normals (or None)
+Indexed = tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray]  # vertices, faces, normals (or None), uvs
 
 
 def _grid_faces(rows: int, cols: int, wrap: bool) -> np.ndarray:
@@ -39,7 +41,8 @@ def uv_sphere(radius: float, segments: int, rings: int) -> Indexed:
     phi = np.linspace(0, 2 * np.pi, segments, endpoint=False)
     t, p = np.meshgrid(theta, phi, indexing="ij")
     n = np.stack([np.sin(t) * np.sin(p), np.cos(t), np.sin(t) * np.cos(p)], axis=-1).reshape(-1, 3)
-    return n * radius, _grid_faces(rings, segments, wrap=True), n
+    uv = np.stack([p / (2 * np.pi), 1 - t / np.pi], axis=-1).reshape(-1, 2)
+    return n * radius, _grid_faces(rings, segments, wrap=True), n, uv
 
 
 def icosphere(radius: float, subdivisions: int) -> Indexed:
@@ -68,12 +71,12 @@ def icosphere(radius: float, subdivisions: int) -> Indexed:
             new += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
         faces = new
     n = np.array(verts)
-    return n * radius, np.array(faces, dtype=np.int64), n
+    return n * radius, np.array(faces, dtype=np.int64), n, _spherical_uv(n)
 
 
 def cube(size: float) -> Indexed:
     h = size / 2
-    verts, faces = [], []
+    verts, faces, uvs = [], [], []
     for axis in range(3):
         for sign in (1, -1):
             n = np.zeros(3)
@@ -84,17 +87,21 @@ def cube(size: float) -> Indexed:
             base = len(verts)
             for du, dw in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
                 verts.append(h * (n + du * u + dw * w))
+                uvs.append(((du + 1) / 2, (dw + 1) / 2))
             faces += [(base, base + 1, base + 2), (base, base + 2, base + 3)]
-    return np.array(verts), np.array(faces, dtype=np.int64), None
+    return np.array(verts), np.array(faces, dtype=np.int64), None, np.array(uvs, float)
 
 
-def _cap(verts: list, faces: list, normals: list, y: float, radius: float, phi: np.ndarray, up: bool) -> None:
+def _cap(verts: list, faces: list, normals: list, uvs: list, y: float, radius: float, phi: np.ndarray,
+         up: bool) -> None:
     centre = len(verts)
     verts.append((0, y, 0))
     normals.append((0, 1 if up else -1, 0))
+    uvs.append((0.5, 0.5))
     for p in phi:
         verts.append((radius * np.sin(p), y, radius * np.cos(p)))
         normals.append((0, 1 if up else -1, 0))
+        uvs.append((0.5 + 0.5 * np.sin(p), 0.5 + 0.5 * np.cos(p)))
     k = len(phi)
     for j in range(k):
         a, b = centre + 1 + j, centre + 1 + (j + 1) % k
@@ -107,11 +114,13 @@ def cylinder(radius: float, height: float, segments: int, cone: bool = False) ->
     verts: list = []
     normals: list = []
     faces: list = []
+    uvs: list = []
     top_r = 0.0 if cone else radius
     slope = radius / height if cone else 0.0  # the side normal leans up on a cone
     for y, r in ((y1, top_r), (y0, radius)):
         for p in phi:
             verts.append((r * np.sin(p), y, r * np.cos(p)))
+            uvs.append((p / (2 * np.pi), 1.0 if y == y1 else 0.0))
             n = np.array([np.sin(p), slope, np.cos(p)])
             normals.append(n / np.linalg.norm(n))
     for j in range(segments):
@@ -119,9 +128,9 @@ def cylinder(radius: float, height: float, segments: int, cone: bool = False) ->
         c, d = segments + j, segments + (j + 1) % segments
         faces += [(a, c, d)] if cone else [(a, c, b), (b, c, d)]
     if not cone:
-        _cap(verts, faces, normals, y1, radius, phi, up=True)
-    _cap(verts, faces, normals, y0, radius, phi, up=False)
-    return np.array(verts, float), np.array(faces, dtype=np.int64), np.array(normals, float)
+        _cap(verts, faces, normals, uvs, y1, radius, phi, up=True)
+    _cap(verts, faces, normals, uvs, y0, radius, phi, up=False)
+    return np.array(verts, float), np.array(faces, dtype=np.int64), np.array(normals, float), np.array(uvs, float)
 
 
 def torus(radius: float, minor: float, segments: int, rings: int) -> Indexed:
@@ -137,7 +146,8 @@ def torus(radius: float, minor: float, segments: int, rings: int) -> Indexed:
             a, b = i * rings + j, i * rings + (j + 1) % rings
             c, d = ((i + 1) % segments) * rings + j, ((i + 1) % segments) * rings + (j + 1) % rings
             faces += [(a, c, b), (b, c, d)]
-    return centre + minor * n, np.array(faces, dtype=np.int64), n
+    uv = np.stack([uu / (2 * np.pi), vv / (2 * np.pi)], -1).reshape(-1, 2)
+    return centre + minor * n, np.array(faces, dtype=np.int64), n, uv
 
 
 def plane(size: float, subdivisions: int) -> Indexed:
@@ -146,7 +156,14 @@ def plane(size: float, subdivisions: int) -> Indexed:
     s = np.linspace(-size / 2, size / 2, k + 1)
     x, y = np.meshgrid(s, s[::-1])
     verts = np.stack([x, y, np.zeros_like(x)], -1).reshape(-1, 3)
-    return verts, _grid_faces(k, k, wrap=False), np.tile([0.0, 0.0, 1.0], (len(verts), 1))
+    uv = verts[:, :2] / size + 0.5
+    return verts, _grid_faces(k, k, wrap=False), np.tile([0.0, 0.0, 1.0], (len(verts), 1)), uv
+
+
+def _spherical_uv(n: np.ndarray) -> np.ndarray:
+    """(u, v) of unit directions: longitude and latitude, for meshes with no mapping of their own."""
+    return np.stack([0.5 + np.arctan2(n[:, 0], n[:, 2]) / (2 * np.pi),
+                     0.5 + np.arcsin(np.clip(n[:, 1], -1, 1)) / np.pi], axis=-1)
 
 
 def averaged_normals(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -178,7 +195,7 @@ def load_obj(path: Path) -> Indexed:
     parts = [p for p in parts if len(p.get("faces", ())) > 0]
     if not parts:
         raise SceneError(f"mesh file {path} has no triangles")
-    verts_list, faces_list, normals_list = [], [], []
+    verts_list, faces_list, normals_list, uv_list = [], [], [], []
     offset = 0
     for part in parts:
         v = np.asarray(part["vertices"], float)
@@ -186,31 +203,33 @@ def load_obj(path: Path) -> Indexed:
         faces_list.append(np.asarray(part["faces"], np.int64) + offset)
         vn = part.get("vertex_normals")
         normals_list.append(None if vn is None or np.shape(vn) != v.shape else np.asarray(vn, float))
+        uv = getattr(part.get("visual"), "uv", None)
+        uv_list.append(np.asarray(uv, float) if uv is not None and np.shape(uv) == (len(v), 2) else np.zeros((len(v), 2)))
         offset += len(v)
     verts, faces = np.concatenate(verts_list), np.concatenate(faces_list)
     has_normals = all(n is not None for n in normals_list)
     normals = np.concatenate(normals_list) if has_normals else None  # type: ignore[arg-type]
-    return verts, faces, normals
+    return verts, faces, normals, np.concatenate(uv_list)
 
 
 def build_mesh(spec: MeshSpec, base_dir: Path = Path(".")) -> Mesh:
     smooth_default = spec.shape not in ("cube", "plane")
     if spec.file is not None:
-        verts, faces, normals = load_obj((base_dir / spec.file).resolve())
+        verts, faces, normals, uvs = load_obj((base_dir / spec.file).resolve())
     elif spec.shape == "sphere":
-        verts, faces, normals = uv_sphere(spec.radius, spec.segments, spec.rings)
+        verts, faces, normals, uvs = uv_sphere(spec.radius, spec.segments, spec.rings)
     elif spec.shape == "icosphere":
-        verts, faces, normals = icosphere(spec.radius, spec.subdivisions)
+        verts, faces, normals, uvs = icosphere(spec.radius, spec.subdivisions)
     elif spec.shape == "cube":
-        verts, faces, normals = cube(spec.size)
+        verts, faces, normals, uvs = cube(spec.size)
     elif spec.shape == "cylinder":
-        verts, faces, normals = cylinder(spec.radius, spec.height, spec.segments)
+        verts, faces, normals, uvs = cylinder(spec.radius, spec.height, spec.segments)
     elif spec.shape == "cone":
-        verts, faces, normals = cylinder(spec.radius, spec.height, spec.segments, cone=True)
+        verts, faces, normals, uvs = cylinder(spec.radius, spec.height, spec.segments, cone=True)
     elif spec.shape == "torus":
-        verts, faces, normals = torus(spec.radius, spec.minor_radius, spec.segments, spec.rings)
+        verts, faces, normals, uvs = torus(spec.radius, spec.minor_radius, spec.segments, spec.rings)
     else:
-        verts, faces, normals = plane(spec.size, spec.subdivisions)
+        verts, faces, normals, uvs = plane(spec.size, spec.subdivisions)
     smooth = smooth_default if spec.smooth is None else spec.smooth
     tri = verts[faces]  # (t, 3, 3)
     area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
@@ -227,6 +246,6 @@ def build_mesh(spec: MeshSpec, base_dir: Path = Path(".")) -> Mesh:
     pos = np.concatenate([tri.reshape(-1, 3), np.ones((tri.shape[0] * 3, 1))], axis=1)
     vn = vn.reshape(-1, 3)
     vn = vn / np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
-    pos, vn = pos.astype("f4"), vn.astype("f4")
-    key = hashlib.sha1(pos.tobytes() + vn.tobytes()).hexdigest()
-    return Mesh(pos, vn, key)
+    pos, vn, uv = pos.astype("f4"), vn.astype("f4"), uvs[faces].reshape(-1, 2).astype("f4")
+    key = hashlib.sha1(pos.tobytes() + vn.tobytes() + uv.tobytes()).hexdigest()
+    return Mesh(pos, vn, key, uv)

@@ -16,15 +16,17 @@ from typing import Any
 
 import numpy as np
 
-from harness.contract import ActiveVar, BindingPlan, adapt
+from harness.contract import ActiveVar, BindingPlan, adapt, adapt_constant
 from harness.errors import GLEnvironmentError
-from harness.frame import Frame, Mesh
-from harness.glsl import ShaderSource, SourceProblem, driver_text, glsl_version, parse_compile_log
+from harness.frame import WHITE, DrawState, Frame, Mesh, Texture
+from harness.glsl import ShaderSource, SourceProblem, driver_text, glsl_version, link_problems, parse_compile_log
 
 _GL_TYPES = {
     5126: "float", 35664: "vec2", 35665: "vec3", 35666: "vec4", 5124: "int", 35667: "ivec2", 35668: "ivec3",
-    35669: "ivec4", 5125: "uint", 35670: "bool", 35674: "mat2", 35675: "mat3", 35676: "mat4",
-    35678: "sampler2D", 35680: "samplerCube",
+    35669: "ivec4", 5125: "uint", 36294: "uvec2", 36295: "uvec3", 36296: "uvec4", 35670: "bool", 35671: "bvec2",
+    35672: "bvec3", 35673: "bvec4", 35674: "mat2", 35675: "mat3", 35676: "mat4", 35677: "sampler1D",
+    35678: "sampler2D", 35679: "sampler3D", 35680: "samplerCube", 35682: "sampler2DShadow",
+    36289: "sampler2DArray", 36298: "isampler2D", 36306: "usampler2D",
 }
 
 
@@ -72,7 +74,9 @@ class GLContext:
                      "libgl1-mesa-dri), then run `shadergrade doctor`") from None
         self.software = software
         self._environment: dict[str, str] | None = None
-        self._buffers: dict[str, tuple[Any, Any]] = {}
+        self._buffers: dict[str, tuple[Any, Any, Any]] = {}
+        self._textures: dict[tuple[str, bool], Any] = {}  # (key, cube) -> GL texture
+        self._pending_textures: dict[str, Texture] = {}
         self.generation = 0
         self._fbos: dict[tuple[int, int], Any] = {}
 
@@ -125,7 +129,7 @@ class GLContext:
     def _problems(self, message: str, vertex: ShaderSource, fragment: ShaderSource) -> list[SourceProblem]:
         if message.startswith("GLSL Linker failed"):
             body = message.split("\n", 1)[1] if "\n" in message else message
-            return parse_compile_log(body, vertex, kind="link")
+            return link_problems(body, vertex, fragment)
         parts = re.split(r"^(vertex_shader|fragment_shader)\n=+\n", message, flags=re.M)
         problems: list[SourceProblem] = []
         for stage, log in zip(parts[1::2], parts[2::2], strict=False):
@@ -155,24 +159,60 @@ class GLContext:
 
     # -- drawing -----------------------------------------------------------------------------------
 
-    def _mesh_buffers(self, mesh: Mesh) -> tuple[Any, Any]:
+    def _mesh_buffers(self, mesh: Mesh) -> tuple[Any, Any, Any]:
         if mesh.key not in self._buffers:
+            uvs = mesh.uvs if mesh.uvs is not None else np.zeros((len(mesh.positions), 2), "f4")
             self._buffers[mesh.key] = (self.ctx.buffer(mesh.positions.tobytes()),
-                                       self.ctx.buffer(mesh.normals.tobytes()))
+                                       self.ctx.buffer(mesh.normals.tobytes()), self.ctx.buffer(uvs.tobytes()))
         return self._buffers[mesh.key]
 
     def _vao(self, program: Program, plan: BindingPlan, mesh: Mesh) -> Any:
         key = mesh.key
         if key not in program.vaos:
-            pos, nrm = self._mesh_buffers(mesh)
+            pos, nrm, uv = self._mesh_buffers(mesh)
             content = []
             for b in plan.attributes:
                 if b.role == "vPosition":
                     content.append((pos, "4f" if b.glsl_type == "vec4" else "3f 4x", b.name))
+                elif b.role == "vTexCoord":
+                    content.append((uv, "2f", b.name))  # GL fills a vec3/vec4's z with 0 and w with 1
                 else:
                     content.append((nrm, "3f", b.name))
             program.vaos[key] = self.ctx.vertex_array(program.gl, content)
         return program.vaos[key]
+
+    def add_texture(self, texture: Texture) -> None:
+        """Keep a texture's pixels by its key (the render server receives them before the draws)."""
+        self._pending_textures[texture.key] = texture
+
+    def _gl_texture(self, texture: Texture, cube: bool) -> Any:
+        slot = (texture.key, cube)
+        if slot not in self._textures:
+            pixels = texture.pixels if texture.pixels is not None else self._pending_textures[texture.key].pixels
+            assert pixels is not None
+            h, w = pixels.shape[:2]
+            if cube:  # every face the texture (its centre square)
+                side = min(h, w)
+                face = np.ascontiguousarray(pixels[(h - side) // 2:(h + side) // 2, (w - side) // 2:(w + side) // 2])
+                self._textures[slot] = self.ctx.texture_cube((side, side), 4, face.tobytes() * 6)
+            else:
+                self._textures[slot] = self.ctx.texture((w, h), 4, np.ascontiguousarray(pixels).tobytes())
+        return self._textures[slot]
+
+    def _apply(self, program: Program, plan: BindingPlan, state: DrawState) -> None:
+        """The framework's GL state for this draw: culling, winding, textures on their units."""
+        mgl = self._mgl
+        self.ctx.front_face = state.front_face
+        if state.cull == "none":
+            self.ctx.disable(mgl.CULL_FACE)
+        else:
+            self.ctx.cull_face = state.cull
+            self.ctx.enable(mgl.CULL_FACE)
+        bound = dict(state.textures)
+        for s in plan.samplers:
+            if s.glsl_type in ("sampler2D", "samplerCube"):
+                self._gl_texture(bound.get(s.name, WHITE), s.glsl_type == "samplerCube").use(location=s.unit)
+            program.gl[s.name].value = s.unit
 
     def _fbo(self, size: tuple[int, int]) -> Any:
         if size not in self._fbos:
@@ -182,12 +222,14 @@ class GLContext:
         return self._fbos[size]
 
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
-                      size: tuple[int, int], background: tuple[float, float, float]) -> Done:
+                      size: tuple[int, int], background: tuple[float, float, float],
+                      state: DrawState = DrawState()) -> Done:
         """The interface the render server's client shares: here the render happens at once."""
-        return Done(self.render_passes(program, plan, mesh, passes, size, background))
+        return Done(self.render_passes(program, plan, mesh, passes, size, background, state))
 
     def render_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
-                      size: tuple[int, int], background: tuple[float, float, float]) -> list[Frame]:
+                      size: tuple[int, int], background: tuple[float, float, float],
+                      state: DrawState = DrawState()) -> list[Frame]:
         """Draw the mesh once per set of uniform values, side by side in one framebuffer.
 
         One read-back for all passes: on llvmpipe each read is a full pipeline flush, so a term
@@ -199,11 +241,14 @@ class GLContext:
         fbo.use()
         fbo.clear(*background, 1.0, depth=1.0)
         self.ctx.enable(self._mgl.DEPTH_TEST)
-        self.ctx.disable(self._mgl.CULL_FACE | self._mgl.BLEND)
+        self.ctx.disable(self._mgl.BLEND)
+        self._apply(program, plan, state)
         vao = self._vao(program, plan, mesh)
         for i, values in enumerate(passes):
             for b in plan.uniforms:
                 program.gl[b.name].write(adapt(b, values).tobytes())
+            for b in plan.constants:
+                program.gl[b.name].write(adapt_constant(b, values.get(b.name)).tobytes())
             self.ctx.viewport = (i * w, 0, w, h)
             vao.render(self._mgl.TRIANGLES)
         self.ctx.viewport = (0, 0, w * n, h)

@@ -32,7 +32,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from harness.contract import BindingPlan
-    from harness.frame import Frame, Mesh
+    from harness.frame import DrawState, Frame, Mesh
     from harness.glsl import ShaderSource, SourceProblem
     from harness.render import Program
 
@@ -97,10 +97,12 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
                     programs[rid] = compiled
                     send(("compiled", rid, compiled.active))
             elif op == "mesh":
-                meshes[rid] = Mesh(request[2], request[3], rid)
+                meshes[rid] = Mesh(request[2], request[3], rid, request[4])
+            elif op == "texture":
+                gl.add_texture(request[2])
             elif op == "render":
-                _, _, pid, plan, mesh_key, passes, size, background = request
-                frames = gl.render_passes(programs[pid], plan, meshes[mesh_key], passes, size, background)
+                _, _, pid, plan, mesh_key, passes, size, background, state = request
+                frames = gl.render_passes(programs[pid], plan, meshes[mesh_key], passes, size, background, state)
                 # 8-bit planes and one byte of flags a pixel (1: covered, 2: NaN/Inf), a fifth of the
                 # bytes of the float frame and cheap to split again
                 send(("frames", rid, [(f.planes, f.covered.view(np.uint8) | (f.nonfinite.view(np.uint8) << 1))
@@ -161,6 +163,7 @@ class RemoteGL:
         self._early: dict[int, tuple[Any, ...]] = {}
         self._ids = itertools.count(1)
         self._meshes: set[str] = set()
+        self._textures: set[str] = set()
         self._environment: dict[str, str] | None = None
         self._progress = 0.0  # when the child last answered: the clock of the request it works on
         self._outstanding = 0  # requests sent and not answered yet
@@ -184,6 +187,7 @@ class RemoteGL:
         self._replies = queue.Queue()
         self._early = {}
         self._meshes = set()
+        self._textures = set()
         self._environment = None
         self._outstanding = 0
         self._outbox = queue.Queue()
@@ -307,14 +311,25 @@ class RemoteGL:
         return Program(rid, reply[2], generation=self.generation)
 
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
-                      size: tuple[int, int], background: tuple[float, float, float]) -> Ticket:
+                      size: tuple[int, int], background: tuple[float, float, float],
+                      state: DrawState | None = None) -> Ticket:
+        from dataclasses import replace
+
+        from harness.frame import DrawState
+
         if program.generation != self.generation:
             raise RenderFault("crash", "the render process was restarted")
         if mesh.key not in self._meshes:
-            self._send(("mesh", mesh.key, mesh.positions, mesh.normals))
+            self._send(("mesh", mesh.key, mesh.positions, mesh.normals, mesh.uvs))
             self._meshes.add(mesh.key)
+        state = state or DrawState()
+        for _, texture in state.textures:  # pixels once per server; the requests name them by key
+            if texture.key not in self._textures:
+                self._send(("texture", 0, texture))
+                self._textures.add(texture.key)
+        state = replace(state, textures=tuple((name, t.by_key()) for name, t in state.textures))
         rid = next(self._ids)
-        self._send(("render", rid, program.gl, plan, mesh.key, passes, size, background))
+        self._send(("render", rid, program.gl, plan, mesh.key, passes, size, background, state))
         return Ticket(self, rid, self.generation)
 
     def release(self, program: Program) -> None:

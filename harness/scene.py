@@ -10,6 +10,7 @@ validation error naming the key.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field, fields, replace
 from functools import cached_property
 from pathlib import Path
@@ -25,6 +26,13 @@ Color = Annotated[tuple[float, ...], Len(3, 4)]
 Matrix = Annotated[tuple[float, ...], Len(16, 16)]
 Names = Annotated[tuple[str, ...], Len(1)]
 FORBID = {"extra": "forbid"}  # pydantic: an unknown key is an error (a typo), not ignored
+# What a framework sets besides the roles: constants (`uniforms:`), textures, GL state
+UniformValue = bool | int | float | Annotated[tuple[float, ...], Len(2, 16)]
+TextureValue = Color | str  # a colour (RGB or RGBA, 0..1) or an image file
+Cull = Literal["none", "back", "front"]
+FrontFace = Literal["ccw", "cw"]
+RotationOrder = Literal["xyz", "zyx"]  # which axis the model transform rotates about first
+_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
 def _rgba(v: tuple[float, ...], w: float = 1.0) -> tuple[float, float, float, float]:
@@ -38,6 +46,29 @@ def _finite(obj: Any) -> None:
         values = value if isinstance(value, tuple) else (value,)
         if any(isinstance(v, float) and not math.isfinite(v) for v in values):
             raise ValueError(f"`{f.name}` must be a finite number")
+
+
+def check_uniforms(uniforms: dict[str, Any] | None) -> None:
+    for name, value in (uniforms or {}).items():
+        if not _IDENTIFIER.fullmatch(name) or name.startswith("gl_"):
+            raise ValueError(f"`uniforms`: `{name}` is not a GLSL uniform name")
+        values = value if isinstance(value, tuple) else (value,)
+        if len(values) not in (1, 2, 3, 4, 9, 16):
+            raise ValueError(f"`uniforms.{name}`: give one number, a vector of 2-4 or a matrix of 9 or 16 "
+                             "(column-major)")
+        if any(isinstance(v, float) and not math.isfinite(v) for v in values):
+            raise ValueError(f"`uniforms.{name}` must be finite")
+
+
+def check_textures(textures: dict[str, Any] | None) -> None:
+    for name, value in (textures or {}).items():
+        if not _IDENTIFIER.fullmatch(name):
+            raise ValueError(f"`textures`: `{name}` is not a GLSL sampler name")
+        if isinstance(value, str):
+            if not value.strip():
+                raise ValueError(f"`textures.{name}`: give a colour [r, g, b] or an image file")
+        elif not all(math.isfinite(c) and 0 <= c <= 1 for c in value):
+            raise ValueError(f"`textures.{name}`: colour components must be between 0 and 1")
 
 
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
@@ -75,8 +106,8 @@ class TransformSpec:
         if any(abs(c) < 1e-6 for c in self.scale):
             raise ValueError("`scale` components must be non-zero")
 
-    def matrix(self) -> np.ndarray:
-        return (transforms.translate(self.translate) @ transforms.rotate_xyz_deg(self.rotate_deg)
+    def matrix(self, rotation_order: str = "xyz") -> np.ndarray:
+        return (transforms.translate(self.translate) @ transforms.rotate_deg(self.rotate_deg, rotation_order)
                 @ transforms.scale(self.scale))
 
 
@@ -169,12 +200,23 @@ class SceneSpec:
     tolerance: ToleranceSpec | None = None
     term_checks: bool | None = None  # None: as the assignment says
     notes: str = ""  # for instructors: which mistake this scene is meant to catch
+    # What the framework sets besides the roles; None: as the assignment says (filled in by the loader)
+    uniforms: dict[str, UniformValue] | None = None  # constants by exact name: modes, flags
+    textures: dict[str, TextureValue] | None = None  # sampler -> colour or image file
+    cull: Cull | None = None
+    front_face: FrontFace | None = None
+    rotation_order: RotationOrder = "xyz"  # the assignment's (set by the loader)
     base_dir: Path = Path(".")  # where the file lives, for relative mesh paths (set by the loader)
 
     def __post_init__(self) -> None:
         if not self.id or not all(c.isalnum() or c in "-_." for c in self.id):
             raise ValueError("`id`: use letters, digits, '-', '_' and '.' only")
         _finite(self)
+        check_uniforms(self.uniforms)
+        check_textures(self.textures)
+
+    def __hash__(self) -> int:  # the dict fields are not hashable; what renders is
+        return hash((self.render_key, str(self.base_dir)))
 
     @cached_property
     def render_key(self) -> str:
@@ -184,7 +226,7 @@ class SceneSpec:
 
     def matrices_rowmajor(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(model, view, proj)."""
-        model = self.transform.matrix()
+        model = self.transform.matrix(self.rotation_order)
         if self.camera == "identity":
             view, proj = np.eye(4), np.eye(4)
         else:
@@ -220,9 +262,36 @@ class SceneSpec:
             "ka": np.array(M.ka, f), "kd": np.array(M.kd, f), "ks": np.array(M.ks, f),
             "cameraPosition": (eye_world / eye_world[3]).astype(f),
         }
+        values.update({k: v.astype(f) for k, v in self._framework_parameters().items()})
+        for name, value in (self.uniforms or {}).items():
+            values[name] = np.array(value, np.float64)  # converted to the declared type when sent
         for v in values.values():
             v.flags.writeable = False  # shared by every student's render of the scene
         return values
+
+    def _framework_parameters(self) -> dict[str, np.ndarray]:
+        """The later course framework's roles: the pieces its vertex shader builds the matrices from.
+
+        Only what the scene defines: nothing of the model transform when `matrices.model` replaces
+        it, nothing of the camera for `camera: identity` or explicit view and projection matrices.
+        """
+        out: dict[str, np.ndarray] = {}
+        m = self.matrices or MatricesSpec()
+        if m.model is None:
+            t = self.transform
+            rx, ry, rz = transforms.rotations_deg(t.rotate_deg)
+            out.update(theta=np.array(t.rotate_deg), trans=np.array(t.translate), scale=np.array(t.scale),
+                       translationMatrix=transforms.translate(t.translate), rotationXMatrix=rx, rotationYMatrix=ry,
+                       rotationZMatrix=rz, scaleMatrix=transforms.scale(t.scale))
+        if isinstance(self.camera, CameraSpec):
+            c = self.camera
+            if m.view is None:
+                out.update(cLookAt=np.array(c.target), cUp=np.array(c.up))
+            if m.proj is None:
+                left, right, bottom, top = transforms.frustum_edges(c.fov_deg, self.size[0] / self.size[1], c.near)
+                out.update({k: np.array(v) for k, v in (("left", left), ("right", right), ("bottom", bottom),
+                                                         ("top", top), ("near", c.near), ("far", c.far))})
+        return out
 
     def normal_matrix_is_rigid(self) -> bool:
         """True when model-view normals equal inverse-transpose normals after normalising."""
@@ -290,6 +359,17 @@ class AssignmentSpec:
     # the known mistakes (ids from reference_shaders/mistakes.yaml) this assignment counts; None:
     # those the catalogue lists for it, or for the shipped assignment of the same model and stage
     mistakes: tuple[str, ...] | None = None
+    # the framework's set-up, for every scene (a scene's own `uniforms:`/`textures:` add to these,
+    # its `cull:`/`front_face:` replace them)
+    uniforms: dict[str, UniformValue] = field(default_factory=dict)
+    textures: dict[str, TextureValue] = field(default_factory=dict)
+    cull: Cull = "none"
+    front_face: FrontFace = "ccw"
+    rotation_order: RotationOrder = "xyz"
+
+    def __post_init__(self) -> None:
+        check_uniforms(self.uniforms)
+        check_textures(self.textures)
 
     @property
     def terms(self) -> tuple[str, ...]:

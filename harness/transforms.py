@@ -17,14 +17,26 @@ def scale(s: tuple[float, float, float]) -> np.ndarray:
     return np.diag([*s, 1.0])
 
 
-def rotate_xyz_deg(r: tuple[float, float, float]) -> np.ndarray:
-    """Rotate about x, then y, then z (R = Rz @ Ry @ Rx)."""
+def rotations_deg(r: tuple[float, float, float]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(Rx, Ry, Rz): right-handed rotations by the three angles, in degrees."""
     ax, ay, az = (math.radians(a) for a in r)
     cx, sx, cy, sy, cz, sz = math.cos(ax), math.sin(ax), math.cos(ay), math.sin(ay), math.cos(az), math.sin(az)
     rx = np.array([[1, 0, 0, 0], [0, cx, -sx, 0], [0, sx, cx, 0], [0, 0, 0, 1]])
     ry = np.array([[cy, 0, sy, 0], [0, 1, 0, 0], [-sy, 0, cy, 0], [0, 0, 0, 1]])
     rz = np.array([[cz, -sz, 0, 0], [sz, cz, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
-    return rz @ ry @ rx
+    return rx, ry, rz
+
+
+def rotate_deg(r: tuple[float, float, float], order: str = "xyz") -> np.ndarray:
+    """The rotations applied in `order`, first letter first: "xyz" is R = Rz @ Ry @ Rx (about x
+    first), "zyx" is R = Rx @ Ry @ Rz (about z first, as the course's later framework composes)."""
+    rx, ry, rz = rotations_deg(r)
+    return rz @ ry @ rx if order == "xyz" else rx @ ry @ rz
+
+
+def rotate_xyz_deg(r: tuple[float, float, float]) -> np.ndarray:
+    """Rotate about x, then y, then z (R = Rz @ Ry @ Rx)."""
+    return rotate_deg(r, "xyz")
 
 
 def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> np.ndarray:
@@ -38,6 +50,12 @@ def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> np.ndarray:
     m[0, :3], m[1, :3], m[2, :3] = s, u, -f
     m[:3, 3] = -m[:3, :3] @ eye
     return m
+
+
+def frustum_edges(fov_deg: float, aspect: float, near: float) -> tuple[float, float, float, float]:
+    """(left, right, bottom, top) at the near plane of the symmetric frustum `perspective` makes."""
+    top = near * math.tan(math.radians(fov_deg) / 2)
+    return -top * aspect, top * aspect, -top, top
 
 
 def perspective(fov_deg: float, aspect: float, near: float, far: float) -> np.ndarray:
