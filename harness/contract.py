@@ -7,7 +7,6 @@ the renderer describes the linked program as plain `ActiveVar`s and gets a `Bind
 
 from __future__ import annotations
 
-import difflib
 from dataclasses import dataclass
 
 import numpy as np

@@ -30,6 +30,9 @@ _GL_TYPES = {
 }
 
 
+NO_STATE = DrawState()  # no culling, counter-clockwise front faces, no textures
+
+
 @dataclass
 class Program:
     """A linked program and what it exposes, as the driver reports it."""
@@ -223,13 +226,13 @@ class GLContext:
 
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
-                      state: DrawState = DrawState()) -> Done:
+                      state: DrawState = NO_STATE) -> Done:
         """The interface the render server's client shares: here the render happens at once."""
         return Done(self.render_passes(program, plan, mesh, passes, size, background, state))
 
     def render_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
-                      state: DrawState = DrawState()) -> list[Frame]:
+                      state: DrawState = NO_STATE) -> list[Frame]:
         """Draw the mesh once per set of uniform values, side by side in one framebuffer.
 
         One read-back for all passes: on llvmpipe each read is a full pipeline flush, so a term
