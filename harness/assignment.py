@@ -7,6 +7,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
+from harness.blindspots import BlindSpot, split
 from harness.errors import SceneError
 from harness.mistakes import Mistake
 from harness.resources import data_dir, shipped_assignments
@@ -20,7 +21,8 @@ class Assignment:
     spec: AssignmentSpec
     scenes: tuple[SceneSpec, ...]
     folder: Path
-    mistakes: tuple[Mistake, ...] = ()  # the known mistakes it counts (resolved when validated)
+    mistakes: tuple[Mistake, ...] = ()  # the known mistakes it counts and its scenes can show
+    blind_spots: tuple[BlindSpot, ...] = ()  # counted mistakes the set-up cannot show, and why
 
     @property
     def id(self) -> str:
@@ -184,7 +186,7 @@ def _validate_assignment(path: Path) -> Assignment:
         if scene.id in seen:
             raise SceneError(f"{p}: `id`: `{scene.id}` is already used by {seen[scene.id]}; scene ids must be unique")
         seen[scene.id] = p
-    return Assignment(spec, scenes, folder, _counted_mistakes(spec, path))
+    return Assignment(spec, scenes, folder, *split(_counted_mistakes(spec, path), scenes))
 
 
 def _counted_mistakes(spec: AssignmentSpec, path: Path) -> tuple[Mistake, ...]:

@@ -230,6 +230,7 @@ class BindingPlan:
     constants: tuple[Binding, ...] = ()  # the assignment's `uniforms:` (flags, modes), set by exact name
     samplers: tuple[SamplerBinding, ...] = ()
     unbound: tuple[Unbound, ...] = ()
+    dropped: tuple[str, ...] = ()  # roles' uniforms declared but removed by the compiler (never used)
 
     @property
     def ok(self) -> bool:
@@ -360,16 +361,18 @@ def plan_bindings(
             "the surface orientation (is the lighting missing?).", "contract"))
 
     active_names = {v.name for v in active}
+    dropped: list[str] = []
     for name, (_, file, line) in sorted(declared.items(), key=lambda kv: (kv[1][1], kv[1][2])):
         role = uni_table.lookup(name)
         if name not in active_names and role is not None:
+            dropped.append(name)
             warnings.append(SourceProblem(
                 file, line,
                 f"`{name}` ({role.meaning}) is declared but never used: the compiler removed it. "
                 "A computed value that never reaches the output is a likely bug.", "contract"))
 
     return BindingPlan(tuple(attrs.values()), tuple(unis.values()), tuple(problems), tuple(warnings),
-                       tuple(consts), tuple(samplers), tuple(unbound))
+                       tuple(consts), tuple(samplers), tuple(unbound), tuple(dropped))
 
 
 def zero_terms(values: dict[str, np.ndarray], keep: str) -> dict[str, np.ndarray]:

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from harness.compare import Comparison
+from harness.compare import Comparison, Look
+from harness.contract import BindingPlan
 from harness.results import Diagnosis, Status, TermResult
 
 MATRIX_ROLES = {"modelMatrix", "viewMatrix", "projMatrix", "modelViewMatrix", "mvpMatrix"}
@@ -63,3 +64,57 @@ def case_reason(full: Comparison, terms: tuple[TermResult, ...], status: Status,
         return (f"{names} term{'s' if len(wrong) > 1 else ''} {word}; {pct(full.match_fraction)} of pixels match",
                 tuple(messages))
     return f"{pct(full.match_fraction)} of pixels match (within {tolerance:g}/255)", tuple(messages)
+
+
+def _names(names: list[str]) -> str:
+    quoted = [f"`{n}`" for n in names]
+    return quoted[0] if len(quoted) == 1 else ", ".join(quoted[:-1]) + " and " + quoted[-1]
+
+
+def unlit_causes(plan: BindingPlan, *, empty: bool, places_with_matrices: bool) -> list[str]:
+    """What most likely keeps a render from showing any lighting, most likely first."""
+    causes = []
+    unset = [u for u in plan.unbound if not u.is_attribute and u.why in ("unknown", "type")]
+    modes = [u.name for u in unset if u.glsl_type in ("int", "bool", "uint")]
+    values = [u.name for u in unset if u.name not in modes]
+    if values:
+        causes.append(f"nothing sets {_names(values)} (it stays 0)")
+    if modes:
+        causes.append(f"{_names(modes)} {'is' if len(modes) == 1 else 'are'} 0: if a flag picks a shading mode, the "
+                      "lit one must be the one it gets (an assignment sets such flags with `uniforms:`)")
+    attrs = [u.name for u in plan.unbound if u.is_attribute]
+    if attrs:
+        causes.append(f"the attribute{'s' if len(attrs) > 1 else ''} {_names(attrs)} get{'s' if len(attrs) == 1 else ''}"
+                      " no data (every vertex reads (0, 0, 0, 1))")
+    samplers = [s.name for s in plan.samplers if not s.textured]
+    if samplers:
+        causes.append(f"the sampler{'s' if len(samplers) > 1 else ''} {_names(samplers)} "
+                      f"{'gets' if len(samplers) == 1 else 'get'} only a plain white texture")
+    if plan.dropped:
+        causes.append(f"{_names(list(plan.dropped))} {'is' if len(plan.dropped) == 1 else 'are'} declared but never "
+                      "reach the output")
+    if "vNormal" not in {b.role for b in plan.attributes}:
+        causes.append("the shader does not use the normal `vNormal`")
+    if empty:
+        if not plan.roles() & MATRIX_ROLES and places_with_matrices:
+            causes.insert(0, "nothing was drawn: your vertex shader uses none of the matrix uniforms, and this scene "
+                             "places its camera and object with them")
+        else:
+            causes.insert(0, "nothing was drawn: gl_Position puts the whole object outside the view (or behind the "
+                             "camera)")
+    return causes or ["the output does not depend on the lighting: check that the computed colour reaches "
+                      "gl_FragColor (or the fragment shader's out vec4)"]
+
+
+def unlit_reason(look: Look | None, causes: list[str]) -> tuple[str, tuple[str, ...]]:
+    """(reason, messages) for a render that shows no lighting: what is likely, not a known mistake."""
+    if look is not None and look.kind == "empty":
+        what = "nothing is drawn"
+    elif look is not None and max(look.colour) == 0:
+        what = "your render is all black"
+    elif look is not None:
+        what = f"your render is one flat colour (RGB {look.colour[0]}, {look.colour[1]}, {look.colour[2]})"
+    else:
+        what = "no lighting term shows in your render"
+    return f"{what}: {causes[0]}", (f"{what} where the reference is lit. Likely causes: " + "; ".join(causes)
+                                    + ". The names the harness sets are in docs/contract.md.",)

@@ -314,7 +314,9 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     credit = score.case_credit(full, tuple(terms), credit_spec)
     status = score.status_for(credit)
     diagnosis: tuple[Diagnosis, ...] = ()
-    candidates = diagnose.candidates(assignment.mistakes, tuple(terms)) if status is not Status.PASS else ()
+    unlit = _unlit(frame, ref_frame, tuple(terms), tol) if status is not Status.PASS else None
+    candidates = diagnose.candidates(assignment.mistakes, tuple(terms)) if status is not Status.PASS and not unlit \
+        else ()
     if candidates:
         # like against like: exact matches for the reference and the mistakes alike
         mistake_frames = [r.reference_frames(assignment, scene, variant, (None,), m)[0] for m in candidates]
@@ -325,6 +327,12 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
                                            tolerance=tol)
     if diagnosis:  # refined by diagnose.reconcile once every case is known
         reason, messages = explain.with_diagnosis(reason, messages, diagnosis[0])
+    if unlit:  # no known mistake: say what keeps the lighting from showing
+        look = cmp.flat_look(frame, tolerance=tol)
+        causes = explain.unlit_causes(student.plan, empty=look is not None and look.kind == "empty",
+                                      places_with_matrices=not _identity_matrices(scene))
+        reason, extra = explain.unlit_reason(look, causes)
+        messages = (*extra, *messages)
     result = CaseResult(
         id=scene.id, title=scene.title, status=status, points=round(scene.points * credit, 4),
         max_points=scene.points, hidden=scene.hidden, match_fraction=full.match_fraction, pixels=full.pixels,
@@ -338,6 +346,21 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
         pictures = {"student": frame.to_u8(), "reference": ref_frame.to_u8(),
                     "diff": cmp.diff_heatmap(frame, ref_frame)}
     return result, pictures
+
+
+def _unlit(frame: Frame, ref_frame: Frame, terms: tuple[TermResult, ...], tol: float) -> bool:
+    """The student's render shows no lighting where the reference does: nothing drawn, one flat
+    colour, or no lighting term present at all. Then no known mistake is the likely story."""
+    ref_look = cmp.flat_look(ref_frame, tolerance=tol)
+    look = cmp.flat_look(frame, tolerance=tol)
+    if look is not None and (ref_look is None or ref_look.kind != look.kind):
+        return True
+    exercised = [t for t in terms if t.exercised]
+    return bool(exercised) and not any(t.present for t in exercised)
+
+
+def _identity_matrices(scene: SceneSpec) -> bool:
+    return all(np.allclose(m, np.eye(4)) for m in scene.matrices_rowmajor())
 
 
 def error_case(scene: SceneSpec, kind: str, reason: str, messages: tuple[str, ...] = ()) -> CaseResult:

@@ -44,6 +44,10 @@ class Mistake:
     terms: Annotated[tuple[Literal["ambient", "diffuse", "specular"], ...], Len(1)]
     assignments: tuple[str, ...]
     render: MistakeRender
+    # what a set-up must have for the mistake to show (blindspots.FEATURES); without it the
+    # mistake's render equals the reference's
+    needs: tuple[Literal["view-transform", "model-transform", "normal-transform", "ambient-term",
+                         "smooth-normals"], ...] = ()
 
     def sources(self, model: str, variant: Variant, *, diffuse_only: bool) -> tuple[ShaderSource, ShaderSource]:
         defines = tuple((d, 1) for d in self.render.defines)

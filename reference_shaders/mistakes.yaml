@@ -11,6 +11,9 @@
 #   terms        the lighting terms it changes (diagnosis agrees with the term checks)
 #   assignments  the shipped assignments that count it as a mistake
 #   render       defines: [MISTAKE_...] on the assignment's reference; model: phong | gouraud
+#   needs        what a set-up must have for the mistake to show (harness/blindspots.py): without
+#                it the render equals the reference's, and `validate` lists it as one the set-up
+#                cannot show
 
 - id: light-not-in-eye-space
   title: Light position left in world space
@@ -21,6 +24,7 @@
   terms: [diffuse, specular]
   assignments: [phong, gouraud, phong-diffuse]
   render: {defines: [MISTAKE_LIGHT_WORLD]}
+  needs: [view-transform]
 
 - id: light-moved-by-model-matrix
   title: Light position multiplied by the model matrix
@@ -30,6 +34,7 @@
   terms: [diffuse, specular]
   assignments: [phong, gouraud, phong-diffuse]
   render: {defines: [MISTAKE_LIGHT_MODEL]}
+  needs: [model-transform]
 
 - id: normal-not-transformed
   title: Normal used in model space
@@ -39,6 +44,7 @@
   terms: [diffuse, specular]
   assignments: [phong, gouraud, phong-diffuse]
   render: {defines: [MISTAKE_NORMAL_UNTRANSFORMED]}
+  needs: [normal-transform]
 
 - id: normal-not-renormalised
   title: Interpolated normal not renormalised
@@ -48,6 +54,7 @@
   terms: [diffuse, specular]
   assignments: [phong, phong-diffuse]
   render: {defines: [MISTAKE_NO_RENORMALIZE]}
+  needs: [smooth-normals]
 
 - id: light-position-as-direction
   title: Light position (w = 1) used as a direction
@@ -111,6 +118,7 @@
   terms: [ambient]
   assignments: [phong, gouraud]
   render: {defines: [MISTAKE_AMBIENT_TIMES_NDOTL]}
+  needs: [ambient-term]
 
 - id: shininess-ignored
   title: Specular exponent hard-coded
@@ -147,6 +155,7 @@
   terms: [ambient]
   assignments: [phong, gouraud]
   render: {defines: [MISTAKE_NO_AMBIENT]}
+  needs: [ambient-term]
 
 - id: per-vertex-lighting-in-phong
   title: Lighting per vertex in a Phong assignment

@@ -22,6 +22,9 @@ def as_dict(v: Validation) -> dict[str, Any]:
             "scenes": {s: round(r.credit(s), 4) for s in scenes},
             "caught_by": [s for s in scenes if r.credit(s) < 1.0 - 1e-9],
         } for r in v.rows],
+        # counted mistakes no scene of this set-up can show (their render is the reference's)
+        "cannot_show": [{"id": b.mistake.id, "title": b.mistake.title, "reason": b.reason}
+                        for b in v.assignment.blind_spots],
     }
 
 
@@ -54,4 +57,8 @@ def render(v: Validation) -> str:
                  ", ".join(f"{c} {s}" for c, s in zip(cols, scenes, strict=True)))
     missed = [r.mistake.id for r in v.rows if not r.caught]
     lines.append("all known mistakes are caught" if not missed else f"not caught: {', '.join(missed)}")
+    if v.assignment.blind_spots:
+        lines += ["", "this set-up cannot show (the render equals the reference's whatever the scenes; not graded "
+                      "and not diagnosed):"]
+        lines += [f"  {b.mistake.id}: {b.reason}" for b in v.assignment.blind_spots]
     return "\n".join(lines) + "\n"
