@@ -6,7 +6,10 @@ from harness.compare import Comparison, Look
 from harness.contract import BindingPlan
 from harness.results import Diagnosis, Status, TermResult
 
-MATRIX_ROLES = {"modelMatrix", "viewMatrix", "projMatrix", "modelViewMatrix", "mvpMatrix"}
+# the roles a vertex shader can place the object with: matrices, or a framework's parameters
+MATRIX_ROLES = {"modelMatrix", "viewMatrix", "projMatrix", "modelViewMatrix", "mvpMatrix", "theta", "trans", "scale",
+                "cLookAt", "cUp", "left", "right", "top", "bottom", "near", "far", "translationMatrix",
+                "rotationXMatrix", "rotationYMatrix", "rotationZMatrix", "scaleMatrix"}
 
 
 def pct(x: float) -> str:
@@ -78,10 +81,10 @@ def unlit_causes(plan: BindingPlan, *, empty: bool, places_with_matrices: bool) 
     modes = [u.name for u in unset if u.glsl_type in ("int", "bool", "uint")]
     values = [u.name for u in unset if u.name not in modes]
     if values:
-        causes.append(f"nothing sets {_names(values)} (it stays 0)")
+        causes.append(f"nothing sets {_names(values)} ({'it stays' if len(values) == 1 else 'they stay'} 0)")
     if modes:
-        causes.append(f"{_names(modes)} {'is' if len(modes) == 1 else 'are'} 0: if a flag picks a shading mode, the "
-                      "lit one must be the one it gets (an assignment sets such flags with `uniforms:`)")
+        causes.append(f"nothing sets the flag{'s' if len(modes) > 1 else ''} {_names(modes)} (0): if one picks a "
+                      "shading mode, 0 must be the lit one, or the assignment sets it (`uniforms:`)")
     attrs = [u.name for u in plan.unbound if u.is_attribute]
     if attrs:
         causes.append(f"the attribute{'s' if len(attrs) > 1 else ''} {_names(attrs)} get{'s' if len(attrs) == 1 else ''}"
@@ -97,11 +100,11 @@ def unlit_causes(plan: BindingPlan, *, empty: bool, places_with_matrices: bool) 
         causes.append("the shader does not use the normal `vNormal`")
     if empty:
         if not plan.roles() & MATRIX_ROLES and places_with_matrices:
-            causes.insert(0, "nothing was drawn: your vertex shader uses none of the matrix uniforms, and this scene "
-                             "places its camera and object with them")
-        else:
-            causes.insert(0, "nothing was drawn: gl_Position puts the whole object outside the view (or behind the "
-                             "camera)")
+            causes.insert(0, "your vertex shader uses none of the matrix uniforms, and this scene places its camera "
+                             "and object with them")
+        else:  # after the unset values, which often are what puts it there
+            causes.insert(1 if values else 0, "gl_Position puts the whole object outside the view (or behind the "
+                                              "camera)")
     return causes or ["the output does not depend on the lighting: check that the computed colour reaches "
                       "gl_FragColor (or the fragment shader's out vec4)"]
 
@@ -116,5 +119,5 @@ def unlit_reason(look: Look | None, causes: list[str]) -> tuple[str, tuple[str, 
         what = f"your render is one flat colour (RGB {look.colour[0]}, {look.colour[1]}, {look.colour[2]})"
     else:
         what = "no lighting term shows in your render"
-    return f"{what}: {causes[0]}", (f"{what} where the reference is lit. Likely causes: " + "; ".join(causes)
+    return f"{what}: {causes[0]}", (f"{what}, while the reference shows the lit object. Likely causes: " + "; ".join(causes)
                                     + ". The names the harness sets are in docs/contract.md.",)
