@@ -87,8 +87,9 @@ def unlit_causes(plan: BindingPlan, *, empty: bool, places_with_matrices: bool) 
                       "shading mode, 0 must be the lit one, or the assignment sets it (`uniforms:`)")
     attrs = [u.name for u in plan.unbound if u.is_attribute]
     if attrs:
-        causes.append(f"the attribute{'s' if len(attrs) > 1 else ''} {_names(attrs)} get{'s' if len(attrs) == 1 else ''}"
-                      " no data (every vertex reads (0, 0, 0, 1))")
+        one = len(attrs) == 1
+        causes.append(f"the attribute{'' if one else 's'} {_names(attrs)} get{'s' if one else ''} no data (every "
+                      "vertex reads (0, 0, 0, 1))")
     samplers = [s.name for s in plan.samplers if not s.textured]
     if samplers:
         causes.append(f"the sampler{'s' if len(samplers) > 1 else ''} {_names(samplers)} "
@@ -119,5 +120,5 @@ def unlit_reason(look: Look | None, causes: list[str]) -> tuple[str, tuple[str, 
         what = f"your render is one flat colour (RGB {look.colour[0]}, {look.colour[1]}, {look.colour[2]})"
     else:
         what = "no lighting term shows in your render"
-    return f"{what}: {causes[0]}", (f"{what}, while the reference shows the lit object. Likely causes: " + "; ".join(causes)
-                                    + ". The names the harness sets are in docs/contract.md.",)
+    return f"{what}: {causes[0]}", (f"{what}, while the reference shows the lit object. Likely causes: "
+                                    + "; ".join(causes) + ". The names the harness sets are in docs/contract.md.",)
