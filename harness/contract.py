@@ -416,7 +416,9 @@ def adapt_constant(binding: Binding, value: np.ndarray | None) -> np.ndarray:
     if value is None:
         return np.zeros(COMPONENTS[t], dtype=dtype)
     v = np.asarray(value, dtype="f8").reshape(-1)
-    return (v != 0).astype(dtype) if t.startswith(("bool", "bvec")) else v.astype(dtype)
+    if t.startswith(("bool", "bvec")):
+        return (v != 0).astype(dtype)
+    return (v if dtype == "f4" else np.rint(v)).astype(dtype)
 
 
 def lossy_int_warning(binding: Binding, values: dict[str, np.ndarray]) -> str | None:

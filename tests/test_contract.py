@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.contract import UNIFORMS, ActiveVar, AliasTable, adapt, plan_bindings, zero_terms
+from harness.contract import ATTRIBUTES, UNIFORMS, ActiveVar, AliasTable, adapt, plan_bindings, zero_terms
 from harness.scene import SceneSpec, TransformSpec
 
 POS = ActiveVar("vPosition", "vec4", True)
@@ -92,3 +92,117 @@ def test_term_zeroing_keeps_only_one_term():
     assert float(spec_only["ks"]) == 1.0 and spec_only["lightColor"].tolist() == [1, 1, 1, 1]
     ambient_only = zero_terms(values, "ambient")
     assert ambient_only["lightColor"].tolist() == [0, 0, 0, 0] and float(ambient_only["ka"]) == 0.5
+
+
+# -- binding that never invents a role (issue 9) ----------------------------------------------------
+
+UNIS = AliasTable.build(UNIFORMS)
+
+
+@pytest.mark.parametrize("name", ["up", "uv", "uM", "uP", "uV", "aM", "inM", "umv", "m", "p", "v", "N"])
+def test_short_names_are_never_stripped_or_folded_into_a_role(name):
+    assert UNIS.lookup(name) is None
+
+
+@pytest.mark.parametrize("name, role", [("M", "modelMatrix"), ("V", "viewMatrix"), ("P", "projMatrix"),
+                                        ("n", "shininess"), ("uMVP", "mvpMatrix"), ("uLightPos", "lightPosition")])
+def test_single_letter_aliases_match_exactly_and_long_prefixed_names_still_bind(name, role):
+    assert UNIS.lookup(name).name == role
+
+
+def test_a_vec3_named_up_is_not_the_projection_matrix_and_not_a_contract_error():
+    p = plan(("up", "vec3"))
+    assert p.ok and p.roles() == set()
+    [u] = p.unbound
+    assert (u.name, u.why, u.is_attribute) == ("up", "unknown", False)
+    assert any("`up` is not one the harness sets, so it stays 0" in w.message for w in p.warnings)
+
+
+def test_an_alias_of_another_type_is_not_that_role_but_the_canonical_name_still_is_an_error():
+    p = plan(("camera", "vec3"))  # `camera` is an alias of viewMatrix, a mat4
+    assert p.ok and "viewMatrix" not in p.roles()
+    [w] = [w for w in p.warnings if "`camera`" in w.message]
+    assert "declared `vec3`, so it is not viewMatrix" in w.message and "it stays 0" in w.message
+    assert p.unbound[0].why == "type"
+    assert not plan(("shininess", "vec3")).ok  # the lecture's own name, the wrong type: say so
+
+
+def test_a_generic_framework_name_of_another_type_is_not_a_contract_error():
+    p = plan(("scale", "float"), ("near", "vec2"))
+    assert p.ok and p.roles() == set()
+    assert {u.name for u in p.unbound} == {"scale", "near"}
+
+
+@pytest.mark.parametrize("name, close", [("lightPositon", "lightPosition"), ("specColr", "specularColor"),
+                                         ("diffuseColour2", "diffuseColor"), ("pos", None), ("lampColour", None),
+                                         ("tex", None), ("flag", None)])
+def test_did_you_mean_is_offered_only_for_close_names(name, close):
+    assert UNIS.suggest(name) == close
+    message = next(w.message for w in plan((name, "vec4")).warnings if f"`{name}`" in w.message)
+    assert (f"did you mean `{close}`" in message) if close else ("did you mean" not in message)
+
+
+def test_an_attribute_nothing_feeds_reads_0_0_0_1_as_gl_defines():
+    p = plan(attrs=(POS, NRM, ActiveVar("vColor", "vec4", True)))
+    [w] = [w for w in p.warnings if "vColor" in w.message]
+    assert "reads (0, 0, 0, 1)" in w.message and "GL defines" in w.message
+    assert p.unbound[0].is_attribute
+
+
+# the names real hand-ins use (shared/student-patterns.md, "More names real hand-ins use", and the
+# framework editions' own)
+@pytest.mark.parametrize("name, role", [
+    ("spect", "shininess"), ("specularE", "shininess"), ("spec_exp", "shininess"), ("Is", "specularColor"),
+    ("specMatCol", "specularColor"), ("specMatColor", "specularColor"), ("spec_color", "specularColor"),
+    ("lightCol", "lightColor"), ("source_light_col", "lightColor"), ("ls_color", "lightColor"),
+    ("ls_position", "lightPosition"), ("ambiColor", "ambientLight"), ("ambient_light_col", "ambientLight"),
+    ("light_ambient", "ambientLight"), ("ls_ambient_color", "ambientLight"), ("sceneAmbLightColor", "ambientLight"),
+    ("ambCol", "ambientLight"), ("arrayAmbient", "ambientColor"), ("ambMatCol", "ambientColor"),
+    ("ambMatColor", "ambientColor"), ("ambient_color", "ambientColor"), ("arrayDiffuseColor", "diffuseColor"),
+    ("diffuseMatCol", "diffuseColor"), ("diffMatColor", "diffuseColor"), ("diffuse_color", "diffuseColor"),
+    ("ambRefCoef", "ka"), ("ambRefCoeff", "ka"), ("diffRefCoef", "kd"), ("specRefCoeff", "ks"),
+    ("ambient_reflect_coef", "ka"), ("diffuse_reflect_coef", "kd"), ("spec_reflect_coef", "ks"),
+    ("ambientref", "ka"), ("diffuseref", "kd"), ("specularCoef", "ks"), ("vMat", "viewMatrix"), ("pMat", "projMatrix"),
+    ("tMat", "translationMatrix"), ("xMat", "rotationXMatrix"), ("yMat", "rotationYMatrix"),
+    ("zMat", "rotationZMatrix"), ("sMat", "scaleMatrix"), ("theta", "theta"), ("trans", "trans"), ("scale", "scale"),
+    ("cPosition", "cameraPosition"), ("cLookAt", "cLookAt"), ("cUp", "cUp"), ("left", "left"), ("far", "far"),
+])
+def test_real_hand_in_names_bind_to_their_role(name, role):
+    assert UNIS.lookup(name).name == role
+
+
+def test_texture_coordinates_bind_under_their_usual_names():
+    table = AliasTable.build(ATTRIBUTES)
+    for name in ("vTexCoord", "texCoord", "aTexCoord", "a_texcoord", "uv", "vUV", "inTexCoord"):
+        assert table.lookup(name).name == "vTexCoord", name
+
+
+def test_constants_bind_by_exact_name_and_a_misfit_type_stays_unset():
+    p = plan_bindings([POS, NRM, ActiveVar("flag", "int", False), ActiveVar("tint", "vec3", False),
+                       ActiveVar("Flag", "int", False)], {}, constants={"flag": 1, "tint": 4})
+    assert [b.name for b in p.constants] == ["flag"]
+    assert {u.name: u.why for u in p.unbound} == {"tint": "type", "Flag": "unknown"}
+    assert any("sets it to 4 numbers, so it stays 0" in w.message for w in p.warnings)
+
+
+def test_a_sampler_with_no_texture_gets_white_and_a_warning_that_textures_are_not_graded():
+    active = [POS, NRM, ActiveVar("tex", "sampler2D", False), ActiveVar("bump", "sampler2D", False),
+              ActiveVar("vol", "sampler3D", False)]
+    p = plan_bindings(active, {}, textures=frozenset({"bump"}))
+    assert [(s.name, s.unit, s.textured) for s in p.samplers] == [("tex", 0, False), ("bump", 1, True),
+                                                                   ("vol", 2, False)]
+    messages = " ".join(w.message for w in p.warnings)
+    assert "`tex` gets a 1x1 white texture: textures are not graded" in messages
+    assert "`bump`" not in messages and "`vol` (sampler3D) gets no texture" in messages
+
+
+@pytest.mark.parametrize("glsl_type, value, expected", [
+    ("bool", True, [1]), ("int", 2.0, [2]), ("float", 1, [1.0]), ("bvec2", (0.0, 3.0), [0, 1]),
+    ("vec3", (0.1, 0.2, 0.3), [0.1, 0.2, 0.3]), ("mat2", (1, 2, 3, 4), [1, 2, 3, 4]), ("int", None, [0]),
+])
+def test_constants_are_sent_as_the_declared_type(glsl_type, value, expected):
+    from harness.contract import Binding, adapt_constant
+
+    sent = adapt_constant(Binding("c", "c", glsl_type, False, False), None if value is None else np.array(value))
+    assert sent.tolist() == pytest.approx(expected)
+    assert sent.dtype == (np.float32 if glsl_type.startswith(("float", "vec", "mat")) else np.int32)

@@ -83,3 +83,119 @@ def test_shipped_assignments_each_have_at_least_six_scenes():
     for name in ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse"):
         a = load_assignment(name)
         assert len(a.scenes) >= 6 and all(s.size == (256, 256) for s in a.scenes)
+
+
+# -- what a framework sets: constants, textures, culling, rotation order (issue 9) -------------------
+
+def framework_assignment(tmp_path: Path, assignment_extra: str = "", scene: str = "") -> Path:
+    folder = tmp_path / "mine"
+    (folder / "scenes").mkdir(parents=True)
+    (folder / "assignment.yaml").write_text(
+        "id: mine\ntitle: t\nmodel: phong\nfiles: {vertex: [v.glsl], fragment: [f.glsl]}\n" + assignment_extra)
+    (folder / "scenes" / "01.yaml").write_text("mesh: {shape: sphere}\n" + scene)
+    return folder
+
+
+@pytest.mark.parametrize("scene, key, words", [
+    ("uniforms:\n  flag: 1\n  lightColor: [1, 1, 1, 1]\n", "uniforms.lightColor", "lightColor (light colour"),
+    ("uniforms:\n  uLightPos: [1, 1, 1, 1]\n", "uniforms.uLightPos", "lightPosition"),
+    ("uniforms:\n  flag: [1, 2, 3, 4, 5]\n", "uniforms.flag", "a matrix of 9 or 16"),
+    ("uniforms:\n  gl_Color: 1\n", "uniforms", "not a GLSL uniform name"),
+    ("cull: sideways\n", "cull", "'back'"),
+    ("front_face: clockwise\n", "front_face", "'cw'"),
+    ("textures:\n  tex: [2, 0, 0]\n", "textures.tex", "between 0 and 1"),
+    ("textures:\n  tex: ../../../etc/passwd\n", "textures.tex", "outside the assignment's folder"),
+    ("textures:\n  tex: /etc/hostname\n", "textures.tex", "outside the assignment's folder"),
+    ("textures:\n  tex: missing.png\n", "textures.tex", "no image file"),
+    ("rotation_order: zyx\n", "rotation_order", "an assignment setting"),
+])
+def test_framework_keys_in_a_scene_are_validated_with_key_and_line(tmp_path, scene, key, words):
+    folder = framework_assignment(tmp_path, scene=scene)
+    with pytest.raises(SceneError) as err:
+        load_assignment(folder)
+    msg = str(err.value)
+    assert f"`{key}" in msg and words in msg and "01.yaml line " in msg, msg
+
+
+def test_a_file_that_is_no_image_is_named_as_such(tmp_path):
+    folder = framework_assignment(tmp_path, scene="textures: {tex: not-an-image.png}\n")
+    (folder / "scenes" / "not-an-image.png").write_text("<script>")
+    with pytest.raises(SceneError) as err:
+        load_assignment(folder)
+    assert "not an image Pillow can read" in str(err.value) and "line 2" in str(err.value)
+
+
+@pytest.mark.parametrize("extra, words", [
+    ("rotation_order: yxz\n", "`rotation_order`"), ("uniforms: {shininess: 5}\n", "`uniforms.shininess`"),
+    ("cull: all\n", "`cull`"),
+])
+def test_framework_keys_in_an_assignment_are_validated(tmp_path, extra, words):
+    with pytest.raises(SceneError) as err:
+        load_assignment(framework_assignment(tmp_path, extra))
+    assert words in str(err.value) and "assignment.yaml line 5" in str(err.value)
+
+
+def test_a_scene_adds_to_the_assignments_constants_and_textures_and_replaces_its_culling(tmp_path):
+    folder = framework_assignment(
+        tmp_path, "uniforms: {flag: 1, mode: 2}\ntextures: {tex: [1, 1, 1]}\ncull: back\nrotation_order: zyx\n",
+        "uniforms: {mode: 3, tint: [0.5, 0.5, 0.5]}\ntextures: {bump: [0, 0, 1]}\ncull: none\n")
+    a = load_assignment(folder)
+    [s] = a.scenes
+    assert s.uniforms == {"flag": 1, "mode": 3, "tint": (0.5, 0.5, 0.5)}
+    assert s.textures == {"tex": (1.0, 1.0, 1.0), "bump": (0.0, 0.0, 1.0)}
+    assert (s.cull, s.front_face, s.rotation_order) == ("none", "ccw", "zyx")
+    assert a.constants == {"flag": 1, "mode": 1, "tint": 3} and a.textured == {"tex", "bump"}
+    assert s.uniform_values()["tint"].tolist() == [0.5, 0.5, 0.5]
+
+
+def _frustum(l, r, b, t, n, f):  # glFrustum, as the later framework's vertex shader builds it
+    return np.array([[2 * n / (r - l), 0, (r + l) / (r - l), 0], [0, 2 * n / (t - b), (t + b) / (t - b), 0],
+                     [0, 0, -(f + n) / (f - n), -2 * f * n / (f - n)], [0, 0, -1, 0]])
+
+
+def _look_at(eye, at, up):  # n = normalize(eye - at), u = normalize(up x n), v = n x u
+    n = (eye - at) / np.linalg.norm(eye - at)
+    u = np.cross(up, n) / np.linalg.norm(np.cross(up, n))
+    v = np.cross(n, u)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = u, v, n
+    m[:3, 3] = [-u @ eye, -v @ eye, -n @ eye]
+    return m
+
+
+@pytest.mark.parametrize("order", ["xyz", "zyx"])
+def test_the_frameworks_parameters_rebuild_the_scenes_own_matrices(tmp_path, order):
+    from harness.transforms import rotations_deg
+
+    folder = framework_assignment(
+        tmp_path, f"rotation_order: {order}\n",
+        "size: [320, 200]\ntransform: {translate: [0.5, -1, 2], rotate_deg: [30, -50, 70], scale: [2, 1, 0.5]}\n"
+        "camera: {eye: [1, 2, 5], target: [0, 0.5, 0], up: [0.1, 1, 0], fov_deg: 50, near: 0.5, far: 40}\n")
+    [s] = load_assignment(folder).scenes
+    v = s.uniform_values()
+    model, view, proj = s.matrices_rowmajor()
+    assert v["theta"].tolist() == [30, -50, 70] and v["trans"].tolist() == [0.5, -1, 2]
+    assert v["scale"].tolist() == [2, 1, 0.5] and v["cameraPosition"][:3] == pytest.approx([1, 2, 5])
+    # the framework: translate * Rx * Ry * Rz * scale, from theta in degrees; other code: * Rz * Ry * Rx *
+    rx, ry, rz = rotations_deg((30, -50, 70))
+    t, sc = np.eye(4), np.diag([2, 1, 0.5, 1])
+    t[:3, 3] = [0.5, -1, 2]
+    expected = t @ (rx @ ry @ rz if order == "zyx" else rz @ ry @ rx) @ sc
+    assert np.allclose(model, expected)
+    pieces = [v[k] for k in ("translationMatrix", "rotationXMatrix", "rotationYMatrix", "rotationZMatrix",
+                             "scaleMatrix")]
+    if order == "zyx":  # the 2021 edition composes tMat * xMat * yMat * zMat * sMat
+        assert np.allclose(pieces[0] @ pieces[1] @ pieces[2] @ pieces[3] @ pieces[4], model, atol=1e-6)
+    assert np.allclose(_look_at(np.array([1., 2, 5]), v["cLookAt"], v["cUp"]), view, atol=1e-6)
+    edges = [float(v[k]) for k in ("left", "right", "bottom", "top", "near", "far")]
+    assert edges[0] == pytest.approx(-edges[1]) and edges[1] / edges[3] == pytest.approx(320 / 200)
+    assert np.allclose(_frustum(*edges), proj, atol=1e-5)
+
+
+def test_scenes_that_give_their_matrices_have_no_framework_parameters(tmp_path):
+    ident = load_scene(write(tmp_path, "camera: identity\n"))
+    assert "cLookAt" not in ident.uniform_values() and "left" not in ident.uniform_values()
+    assert "theta" in ident.uniform_values()  # the model transform still comes from `transform:`
+    given = load_scene(write(tmp_path, "matrices:\n  model: [1,0,0,0, 0,1,0,0, 0,0,1,0, 5,6,7,1]\n", "m.yaml"))
+    assert "theta" not in given.uniform_values() and "translationMatrix" not in given.uniform_values()
+    assert "cUp" in given.uniform_values()
