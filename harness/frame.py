@@ -62,9 +62,10 @@ class Frame:
         are taken as max - min (compare.py), never a - b.
         """
         assert self.rgb is not None  # a frame from 8-bit planes has them cached from the start
-        x = np.ascontiguousarray(np.moveaxis(self.rgb, -1, 0)) * 255.0  # one plane after another in memory
-        x += 0.5  # round to nearest, as GL converts to UNORM
-        np.clip(x, 0.0, 255.0, out=x)
+        with np.errstate(over="ignore", invalid="ignore"):  # a shader's 1e38 becomes inf, then 255
+            x = np.ascontiguousarray(np.moveaxis(self.rgb, -1, 0)) * 255.0  # one plane after another in memory
+            x += 0.5  # round to nearest, as GL converts to UNORM
+            np.clip(x, 0.0, 255.0, out=x)
         x[np.isnan(x)] = 0.0
         return x.astype(np.uint8)
 

@@ -25,7 +25,9 @@ os.environ.setdefault("SHADERGRADE_CACHE", tempfile.mkdtemp(prefix="shadergrade-
 ROOT = Path(__file__).resolve().parent.parent
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 SUBMISSIONS = FIXTURES / "submissions"
-ASSIGNMENTS = ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse")
+ASSIGNMENTS = ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse", "course2013-phong", "course2013-gouraud-diffuse",
+               "course2015-phong")
+ASSIGNMENT_FIXTURES = FIXTURES / "assignments"
 
 
 @pytest.fixture(scope="session")
@@ -52,8 +54,8 @@ def grade(renderer, assignments) -> Callable[..., GradeResult]:
     """Grade a folder in this process, sharing one context and one reference cache."""
     from harness.worker import grade_inline
 
-    def run(folder: Path | str, assignment: str = "phong") -> GradeResult:
-        a = assignments[assignment]
+    def run(folder: Path | str, assignment: str | Path = "phong") -> GradeResult:
+        a = assignments[assignment] if assignment in assignments else load_assignment(assignment)
         folder = Path(folder)
         if not folder.is_absolute():
             folder = SUBMISSIONS / folder

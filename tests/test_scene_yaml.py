@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import edited_phong
+from conftest import ASSIGNMENTS, edited_phong
 from harness.assignment import load_assignment, load_scene
 from harness.errors import SceneError
 
@@ -80,7 +80,10 @@ def test_look_at_camera_puts_the_target_on_the_negative_z_axis(tmp_path):
 
 
 def test_shipped_assignments_each_have_at_least_six_scenes():
-    for name in ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse"):
+    from harness.resources import shipped_assignments
+
+    assert set(ASSIGNMENTS) == set(shipped_assignments())
+    for name in ASSIGNMENTS:
         a = load_assignment(name)
         assert len(a.scenes) >= 6 and all(s.size == (256, 256) for s in a.scenes)
 
@@ -148,8 +151,8 @@ def test_a_scene_adds_to_the_assignments_constants_and_textures_and_replaces_its
     assert s.uniform_values()["tint"].tolist() == [0.5, 0.5, 0.5]
 
 
-def _frustum(l, r, b, t, n, f):  # glFrustum, as the later framework's vertex shader builds it
-    return np.array([[2 * n / (r - l), 0, (r + l) / (r - l), 0], [0, 2 * n / (t - b), (t + b) / (t - b), 0],
+def _frustum(left, r, b, t, n, f):  # glFrustum, as the later framework's vertex shader builds it
+    return np.array([[2 * n / (r - left), 0, (r + left) / (r - left), 0], [0, 2 * n / (t - b), (t + b) / (t - b), 0],
                      [0, 0, -(f + n) / (f - n), -2 * f * n / (f - n)], [0, 0, -1, 0]])
 
 

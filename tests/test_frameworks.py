@@ -1,0 +1,305 @@
+"""Real course code graded as handed in: the course's 2013 skeleton and its 2015-2021 framework,
+their parameter uniforms and matrices, constants, textures and culling (real renders on llvmpipe).
+
+The fixtures are written from the facts in shared/student-patterns.md ("The course's frameworks"):
+the 2013 skeleton hard-codes its matrices in the vertex shader and students named their own
+specular uniforms; the later framework sends theta/trans/scale, cPosition/cLookAt/cUp and the
+view volume, and its 2021 edition the same pieces as matrices.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import ASSIGNMENT_FIXTURES, ROOT, SUBMISSIONS
+from harness.assignment import load_assignment
+from harness.results import Status
+
+TEXTURED = ASSIGNMENT_FIXTURES / "framework2015-textured"
+
+
+def _cases(result):
+    return [(c.id, round(c.match_fraction, 3), c.reason) for c in result.cases]
+
+
+def _diagnosed(result) -> set[str]:
+    return {d.mistake for c in result.cases for d in c.diagnosis}
+
+
+def _copy(src: Path, dest: Path, **replace: str) -> Path:
+    shutil.copytree(src, dest)
+    for old, new in replace.items():
+        path = dest / "assignment.yaml"
+        text = path.read_text()
+        assert old in text, old
+        path.write_text(text.replace(old, new))
+    return dest
+
+
+def _course2015(tmp_path: Path, **replace: str) -> Path:
+    """An edited copy of course2015-phong, beside the phong scenes it shares."""
+    shutil.copytree(ROOT / "cases" / "phong", tmp_path / "cases" / "phong")
+    return _copy(ROOT / "cases" / "course2015-phong", tmp_path / "cases" / "course2015-phong", **replace)
+
+
+# -- the 2013 skeleton ----------------------------------------------------------------------------
+
+def test_the_handed_out_gouraud_diffuse_shader_scores_full_marks_on_the_2013_skeleton(grade):
+    result = grade("course2013_gouraud_diffuse_handout", "course2013-gouraud-diffuse")
+    assert result.errors == () and result.score == 1.0, _cases(result)
+    assert not any(b["role"].endswith("Matrix") for b in result.bindings)  # its matrices are in the shader
+    # unclamped N.L and model-view normals: accepted here, as the skeleton hands them out
+    assert all(c.status is Status.PASS for c in result.cases)
+
+
+def test_the_lectures_identity_assignment_is_not_the_skeletons(grade):
+    """The skeleton's matrices are not the identity: graded against the lecture's stage it fails."""
+    result = grade("course2013_gouraud_diffuse_handout", "gouraud-diffuse")
+    assert result.score < 0.2
+
+
+def test_a_correct_2013_phong_hand_in_with_its_own_specular_names_scores_full_marks(grade):
+    result = grade("course2013_phong_correct", "course2013-phong")
+    assert result.errors == () and result.score == 1.0, _cases(result)
+    bound = {b["role"]: b for b in result.bindings}
+    assert bound["specularColor"]["name"] == "specColor"
+    assert bound["shininess"]["name"] == "specExp" and bound["shininess"]["type"] == "int"
+
+
+# fixture -> the known mistake it makes
+MISTAKES_2013 = {
+    "course2013_phong_reflect_sign_flipped": "reflect-sign-flipped",
+    "course2013_phong_light_moved_by_model": "light-moved-by-model-matrix",
+    "course2013_phong_specular_without_light_color": "specular-without-light-colour",
+    "course2013_phong_lit_per_vertex": "per-vertex-lighting-in-phong",
+}
+
+
+@pytest.mark.parametrize("fixture", sorted(MISTAKES_2013))
+def test_2013_hand_ins_with_a_common_mistake_fall_below_and_are_told_which(fixture, grade):
+    result = grade(fixture, "course2013-phong")
+    assert result.errors == ()
+    assert not result.passed and result.score < 0.8, _cases(result)
+    assert MISTAKES_2013[fixture] in _diagnosed(result), _cases(result)
+
+
+def test_a_hard_coded_white_highlight_falls_below_on_the_2013_skeleton(grade):
+    result = grade("course2013_phong_hardcoded_white_specular", "course2013-phong")
+    assert not result.passed, _cases(result)
+    tinted = [c for c in result.cases if c.id.startswith(("05", "06"))]  # the scenes with a tinted specular
+    assert all(c.status is not Status.PASS for c in tinted)
+
+
+def test_culling_is_what_makes_the_2013_skeleton_show_the_near_side(renderer):
+    """Its projection has no perspective divide and no z flip: the depth test alone keeps the far
+    side of the sphere, which is what culling the front faces shows."""
+    a = load_assignment("course2013-gouraud-diffuse")
+    scene = a.scenes[0]
+    variant = renderer.scene_plan(a, scene).variants[0]
+    frames = {cull: renderer.reference_frames(a, dataclasses.replace(scene, cull=cull), variant, (None,))[0].planes
+              for cull in ("back", "none", "front")}
+    assert not np.array_equal(frames["back"], frames["none"])
+    assert np.array_equal(frames["none"], frames["front"])
+
+
+def test_validate_lists_what_the_2013_set_up_cannot_show_and_catches_the_rest():
+    proc = subprocess.run([sys.executable, "-m", "harness", "validate", "course2013-phong", "--json"],
+                          capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    report = json.loads(proc.stdout)
+    blind = {b["id"]: b["reason"] for b in report["cannot_show"]}
+    assert set(blind) == {"light-not-in-eye-space", "normal-not-transformed", "ambient-times-ndotl",
+                          "ambient-dropped"}
+    assert "view matrix is the identity" in blind["light-not-in-eye-space"]
+    assert "has an ambient term" in blind["ambient-dropped"]
+    counted = {m["id"] for m in report["mistakes"]}
+    assert not counted & set(blind) and all(m["caught"] for m in report["mistakes"])
+    table = subprocess.run([sys.executable, "-m", "harness", "validate", "course2013-gouraud-diffuse"],
+                           capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert table.returncode == 0, table.stderr
+    assert "this set-up cannot show" in table.stdout and "light-not-in-eye-space:" in table.stdout
+    assert "light-moved-by-model-matrix" in table.stdout.split("this set-up cannot show")[0]
+
+
+# -- the 2015-2021 framework ------------------------------------------------------------------------
+
+@pytest.mark.parametrize("fixture", ["course2015_phong_correct", "course2021_phong_matrices"])
+def test_later_framework_hand_ins_score_full_marks_unchanged(fixture, grade):
+    result = grade(fixture, "course2015-phong")
+    assert result.errors == () and result.score == 1.0, _cases(result)
+
+
+def test_the_2021_editions_matrices_and_names_bind_as_roles(grade):
+    result = grade("course2021_phong_matrices", "course2015-phong")
+    bound = {b["name"]: b["role"] for b in result.bindings}
+    assert {bound[n] for n in ("tMat", "xMat", "yMat", "zMat", "sMat", "vMat", "pMat")} == {
+        "translationMatrix", "rotationXMatrix", "rotationYMatrix", "rotationZMatrix", "scaleMatrix", "viewMatrix",
+        "projMatrix"}
+    assert bound["ls_position"] == "lightPosition" and bound["spec_exp"] == "shininess"
+
+
+def test_the_rotation_order_is_the_assignments_and_the_reference_follows_it(grade, tmp_path):
+    framework = grade("course2015_phong_rotations_reversed", "course2015-phong")
+    assert not framework.passed  # Rz * Ry * Rx where the framework composes Rx * Ry * Rz
+    multi = [c for c in framework.cases if c.id.startswith(("05", "06", "08", "09", "10"))]  # several axes
+    assert all(c.status is not Status.PASS for c in multi), _cases(framework)
+    single = [c for c in framework.cases if c.id.startswith(("01", "02", "03", "04", "07"))]
+    assert all(c.status is Status.PASS for c in single), _cases(framework)
+    # the same scenes with the other order: now that student is right and the framework's is not
+    other = _course2015(tmp_path, **{"rotation_order: zyx": "rotation_order: xyz"})
+    assert grade(SUBMISSIONS / "course2015_phong_rotations_reversed", other).score == 1.0
+    assert not grade(SUBMISSIONS / "course2015_phong_correct", other).passed
+
+
+def test_a_light_left_in_world_space_is_caught_where_the_camera_moves(grade):
+    result = grade("course2015_phong_light_not_moved_by_view", "course2015-phong")
+    assert not result.passed and "light-not-in-eye-space" in _diagnosed(result), _cases(result)
+
+
+def test_camera_uniforms_under_other_names_are_not_invented_roles(grade, tmp_path):
+    result = grade("course2015_phong_camera_named_eye_at_up", "course2015-phong")
+    assert not any(e.kind == "contract" for e in result.errors)  # `up` used to be "projMatrix, wrong type"
+    bound = {b["name"]: b["role"] for b in result.bindings}
+    assert "up" not in bound and "at" not in bound and bound["eye"] == "cameraPosition"
+    warned = {w.message.split("`")[1] for w in result.warnings if "is not one the harness sets" in w.message}
+    assert warned == {"at", "up"}
+    assert _diagnosed(result) == set()
+    assert all("nothing sets `at` and `up`" in c.reason for c in result.cases), _cases(result)
+    # an assignment can say what these names mean
+    mine = _course2015(tmp_path, **{"rotation_order: zyx": "rotation_order: zyx\naliases: {cLookAt: [at], cUp: [up]}"})
+    assert grade(SUBMISSIONS / "course2015_phong_camera_named_eye_at_up", mine).score == 1.0
+
+
+def test_a_framework_shader_on_scenes_that_give_their_matrices_is_told_why_it_cannot_be_graded(grade):
+    result = grade("course2015_phong_correct", "course2013-phong")  # matrices: and no transform/camera keys
+    assert all(c.status is Status.ERROR and c.error_kind == "contract" for c in result.cases)
+    assert "gives its matrices directly" in result.cases[0].reason and "`cLookAt`" in result.cases[0].reason
+
+
+# -- constants, textures and mode flags -------------------------------------------------------------
+
+def test_a_textured_shader_with_mode_flags_scores_full_marks_when_the_assignment_sets_them(grade):
+    result = grade("course2015_phong_textured", TEXTURED)
+    assert result.errors == () and result.score == 1.0, _cases(result)
+    assert not any("texture" in w.message for w in result.warnings)  # every scene gives `tex` one
+    assert {b["role"] for b in result.bindings} >= {"vTexCoord"}
+
+
+def test_mode_flags_nothing_sets_are_named_instead_of_a_made_up_mistake(grade):
+    result = grade("course2015_phong_textured", "course2015-phong")
+    assert result.score < 0.2 and _diagnosed(result) == set()
+    for case in result.cases:
+        assert case.reason.startswith("your render is one flat colour"), case.reason
+        assert "`isTex` and `flag`" in case.reason
+    assert any("`tex` gets a 1x1 white texture: textures are not graded" in w.message for w in result.warnings)
+
+
+def test_a_sampler_nothing_binds_gets_white_so_the_lighting_still_grades(grade, tmp_path):
+    folder = _copy(TEXTURED, tmp_path / "untextured", **{"textures: {tex: [1, 1, 1]}\n": ""})
+    result = grade(SUBMISSIONS / "course2015_phong_textured", folder)
+    assert result.score == 1.0, _cases(result)
+    [w] = [w for w in result.warnings if "`tex`" in w.message]
+    assert (w.file, w.line) == ("fshader.glsl", 15) and "textures are not graded" in w.message
+
+
+def test_an_image_texture_reaches_the_sampler_through_the_meshs_uvs(tmp_path):
+    from PIL import Image
+
+    from harness.submission import load_submission
+    from harness.worker import grade_isolated
+
+    folder = _copy(TEXTURED, tmp_path / "image")
+    pixels = np.zeros((1, 4, 3), np.uint8)
+    pixels[0, :2], pixels[0, 2:] = (255, 0, 0), (0, 0, 255)  # u < 0.5 red, u > 0.5 blue (unblended inside)
+    Image.fromarray(pixels).save(folder / "scenes" / "red-blue.png")
+    (folder / "scenes" / "04-plane.yaml").write_text(
+        "mesh: {shape: plane, size: 2}\ncamera: {eye: [0, 0, 3], target: [0, 0, 0]}\n"
+        "light: {position: [0, 0, 3, 1]}\nmaterial: {ambient: [1, 1, 1, 1], diffuse: [1, 1, 1, 1], ks: 0}\n"
+        "textures: {tex: red-blue.png}\n")
+    a = load_assignment(folder)
+    sub = load_submission(SUBMISSIONS / "course2015_phong_textured", a.spec.files)
+    result, images = grade_isolated(a, sub, images=True)  # through the render server, as `grade` runs it
+    student = images["04-plane"]["student"].astype(int)
+    h, w, _ = student.shape
+    left, right = student[h // 2, w // 2 - 40], student[h // 2, w // 2 + 40]
+    assert left[0] > 100 and left[2] < 20 and right[2] > 100 and right[0] < 20, (left, right)
+    assert next(c for c in result.cases if c.id == "04-plane").status is not Status.PASS  # the reference is white
+    assert all(c.status is Status.PASS for c in result.cases if c.id != "04-plane")
+
+
+# -- black renders are explained, not diagnosed ------------------------------------------------------
+
+@pytest.mark.parametrize("assignment", ["course2013-phong", "phong"])
+def test_an_unknown_light_colour_name_is_named_and_no_mistake_is_made_up(assignment, grade, tmp_path):
+    if assignment == "phong":  # the lecture's names, with ambient on: a flat ambient colour
+        folder = shutil.copytree(SUBMISSIONS / "correct_gl120", tmp_path / "s")
+        frag = folder / "phong.frag"
+        frag.write_text(frag.read_text().replace("lightColor", "lampColour"))
+    else:
+        folder = SUBMISSIONS / "course2013_phong_unknown_light_colour_name"
+    result = grade(folder, assignment)
+    assert not result.passed and _diagnosed(result) == set(), _cases(result)
+    for case in result.cases:
+        assert "nothing sets `lampColour` (it stays 0)" in case.reason, case.reason
+        assert case.reason.startswith(("your render is all black", "your render is one flat colour"))
+        assert "looks like" not in case.reason
+
+
+# -- varyings across the two files -------------------------------------------------------------------
+
+def _broken(tmp_path: Path, name: str, vert=None, frag=None) -> Path:
+    folder = shutil.copytree(SUBMISSIONS / name, tmp_path / "s")
+    for file, edit in (("phong.vert", vert), ("phong.frag", frag)):
+        if edit:
+            path = folder / file
+            old, new = edit
+            assert old in path.read_text()
+            path.write_text(path.read_text().replace(old, new))
+    return folder
+
+
+def _line(folder: Path, file: str, text: str) -> int:
+    return next(i for i, line in enumerate((folder / file).read_text().splitlines(), 1) if text in line)
+
+
+def test_a_varying_of_different_types_is_reported_in_both_files(grade, tmp_path):
+    folder = _broken(tmp_path, "correct_gl120", vert=("varying vec3 vNorm;", "varying vec4 vNorm;"))
+    vert = folder / "phong.vert"
+    vert.write_text(vert.read_text().replace("vNorm = normalize(normalMatrix * vNormal);",
+                                             "vNorm = vec4(normalize(normalMatrix * vNormal), 0.0);"))
+    result = grade(folder)
+    where = {(e.file, e.line) for e in result.errors}
+    assert where == {("phong.vert", _line(folder, "phong.vert", "varying vec4 vNorm")),
+                     ("phong.frag", _line(folder, "phong.frag", "varying vec3 vNorm"))}
+    assert all("`vNorm` has different types" in e.message and e.kind == "link" for e in result.errors)
+    assert result.cases[0].reason.startswith("does not link")
+
+
+def test_a_varying_the_vertex_shader_never_writes_is_reported_in_both_files(grade, tmp_path):
+    folder = _broken(tmp_path, "correct_gl120", vert=("    vPos = ", "    // vPos = "))
+    result = grade(folder)
+    lines = {e.file: e.line for e in result.errors}
+    assert lines == {"phong.vert": _line(folder, "phong.vert", "varying vec3 vPos"),
+                     "phong.frag": _line(folder, "phong.frag", "varying vec3 vPos")}
+    assert "never assigns it" in result.errors[0].message
+
+
+def test_a_missing_output_the_linker_lets_through_is_still_told_in_both_files(grade, tmp_path):
+    # GLSL 1.50: Mesa links a fragment input no vertex output feeds (it reads undefined values)
+    folder = _broken(tmp_path, "correct_gl150_out_vec4", vert=("out vec3 lPos;", "out vec3 lightPos;"),
+                     frag=None)
+    vert = folder / "phong.vert"
+    vert.write_text(vert.read_text().replace("lPos =", "lightPos ="))
+    result = grade(folder)
+    warned = [w for w in result.warnings if w.kind == "link"]
+    assert {(w.file, w.line is None) for w in warned} == {("phong.vert", True), ("phong.frag", False)}
+    assert "does not declare it: add `out vec3 lPos;` to phong.vert" in warned[0].message
+    assert not result.passed
