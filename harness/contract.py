@@ -246,6 +246,16 @@ def provided_summary() -> str:
     return f"attributes: {attrs}; uniforms: {unis}"
 
 
+def alias_table_markdown() -> str:
+    """The table of docs/contract.md (a test keeps the two the same)."""
+    rows = ["| role (canonical name) | type | also accepted types | meaning | aliases |",
+            "| --- | --- | --- | --- | --- |"]
+    for r in (*ATTRIBUTES, *UNIFORMS):
+        aliases = ", ".join(f"`{a}`" for a in r.aliases) or "—"
+        rows.append(f"| `{r.name}` | {r.glsl_type} | {', '.join(r.accepts) or '—'} | {r.meaning} | {aliases} |")
+    return "\n".join(rows)
+
+
 def fits_constant(glsl_type: str, components: int) -> bool:
     """Whether a constant of `components` numbers can be sent to a uniform of `glsl_type`."""
     return COMPONENTS.get(glsl_type) == components

@@ -206,3 +206,10 @@ def test_constants_are_sent_as_the_declared_type(glsl_type, value, expected):
     sent = adapt_constant(Binding("c", "c", glsl_type, False, False), None if value is None else np.array(value))
     assert sent.tolist() == pytest.approx(expected)
     assert sent.dtype == (np.float32 if glsl_type.startswith(("float", "vec", "mat")) else np.int32)
+
+
+def test_the_alias_table_in_docs_is_the_contracts():
+    from conftest import ROOT
+    from harness.contract import alias_table_markdown
+
+    assert alias_table_markdown() in (ROOT / "docs" / "contract.md").read_text(encoding="utf-8")
