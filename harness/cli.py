@@ -236,8 +236,8 @@ def _parser() -> argparse.ArgumentParser:
     g = sub.add_parser("grade", help="grade one submission folder")
     g.add_argument("submission", type=Path, help="folder with the vertex and fragment shader")
     g.add_argument("--assignment", "-a", default=None,
-                   help="shipped assignment name (phong, phong-diffuse, gouraud, gouraud-diffuse) or a folder; "
-                        "default: phong")
+                   help="shipped assignment name (phong, phong-diffuse, gouraud, gouraud-diffuse, course2013-phong, "
+                        "course2013-gouraud-diffuse, course2015-phong) or a folder; default: phong")
     g.add_argument("--json", dest="json_out", action="store_true", help="print the JSON result instead of a table")
     g.add_argument("--format", dest="fmt", choices=FORMATS, default="table",
                    help="table (default), json, or gradescope (results.json in Gradescope's format)")

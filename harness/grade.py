@@ -314,7 +314,7 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     credit = score.case_credit(full, tuple(terms), credit_spec)
     status = score.status_for(credit)
     diagnosis: tuple[Diagnosis, ...] = ()
-    unlit = _unlit(frame, ref_frame, tuple(terms), tol) if status is not Status.PASS else None
+    unlit = _unlit(frame, ref_frame, tuple(terms), tol, student.plan) if status is not Status.PASS else False
     candidates = diagnose.candidates(assignment.mistakes, tuple(terms)) if status is not Status.PASS and not unlit \
         else ()
     if candidates:
@@ -348,15 +348,24 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     return result, pictures
 
 
-def _unlit(frame: Frame, ref_frame: Frame, terms: tuple[TermResult, ...], tol: float) -> bool:
-    """The student's render shows no lighting where the reference does: nothing drawn, one flat
-    colour, or no lighting term present at all. Then no known mistake is the likely story."""
-    ref_look = cmp.flat_look(ref_frame, tolerance=tol)
+def _unlit(frame: Frame, ref_frame: Frame, terms: tuple[TermResult, ...], tol: float, plan: BindingPlan) -> bool:
+    """The student's render shows no lighting where the reference does, so that no known mistake
+    is the likely story: nothing drawn; no term that depends on the light present; or one flat
+    colour while something the shader reads is left unset (a name nothing sets, a flag, a
+    sampler's placeholder, no normal). A flat render with nothing unset is left to diagnosis: a
+    light used as a direction lights a plane evenly."""
     look = cmp.flat_look(frame, tolerance=tol)
-    if look is not None and (ref_look is None or ref_look.kind != look.kind):
+    ref_look = cmp.flat_look(ref_frame, tolerance=tol)
+    if look is not None and ref_look is not None and ref_look.kind == look.kind:
+        return False  # the reference is as flat: nothing to explain
+    if look is not None and look.kind == "empty":
         return True
-    exercised = [t for t in terms if t.exercised]
-    return bool(exercised) and not any(t.present for t in exercised)
+    lit = [t for t in terms if t.exercised and t.term != "ambient"]
+    if lit and not any(t.present for t in lit):
+        return True
+    unset = plan.unbound or any(not s.textured for s in plan.samplers) \
+        or "vNormal" not in {b.role for b in plan.attributes}
+    return look is not None and bool(unset)
 
 
 def _identity_matrices(scene: SceneSpec) -> bool:

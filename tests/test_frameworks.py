@@ -303,3 +303,24 @@ def test_a_missing_output_the_linker_lets_through_is_still_told_in_both_files(gr
     assert {(w.file, w.line is None) for w in warned} == {("phong.vert", True), ("phong.frag", False)}
     assert "does not declare it: add `out vec3 lPos;` to phong.vert" in warned[0].message
     assert not result.passed
+
+
+def test_a_flat_render_with_nothing_unset_is_still_diagnosed(renderer):
+    """A light used as a direction lights a plane evenly: flat, and the known mistake explains it."""
+    from harness.mistakes import catalogue
+    from harness.reference import variants
+    from harness.submission import Submission
+    from harness.worker import grade_inline
+
+    a = load_assignment("gouraud-diffuse")
+    m = next(m for m in catalogue() if m.id == "light-position-as-direction")
+    vs, fs = m.sources(a.spec.model, variants(a.spec)[0], diffuse_only=True)
+    result, _ = grade_inline(a, Submission("mistake", vs, fs), renderer=renderer)
+    plane = next(c for c in result.cases if c.id.startswith("06-plane"))
+    assert [d.mistake for d in plane.diagnosis] == ["light-position-as-direction"], plane.reason
+
+
+@pytest.mark.parametrize("fixture", ["course2015_phong_rotations_reversed", "course2015_phong_light_not_moved_by_view"])
+def test_mistakes_fall_below_on_a_custom_assignment_using_the_new_keys(fixture, grade):
+    result = grade(fixture, TEXTURED)
+    assert not result.passed and result.score < 0.5, _cases(result)

@@ -9,8 +9,9 @@ variants:
   clamp_diffuse: [true, false]
   gate_specular: [false]
   normal_matrix: [inverse_transpose, model_view]
-# As in the lecture, every matrix is the identity (`camera: identity`, no transform): the
-# geometry lies in clip space and a shader with hard-coded identity matrices is right.
+# As on the lecture's slides, every matrix is the identity (`camera: identity`, no transform): the
+# geometry lies in clip space and a shader with hard-coded identity matrices is right. (The
+# course's real 2013 skeleton hard-codes other matrices: see course2013-gouraud-diffuse.)
 # With the identity projection the depth test keeps the surface with the smallest z, so the
 # visible side of a solid faces -z: the lights sit at negative z.
 scenes: "scenes/*.yaml"
