@@ -101,7 +101,8 @@ def _where(path: Path | None, lines: dict[tuple[Any, ...], int], *key: Any) -> s
 def _check_constants(uniforms: dict[str, Any] | None, assignment: AssignmentSpec | None, path: Path,
                      lines: dict[tuple[Any, ...], int]) -> None:
     """A constant must not be a role: the scene sets those, and the reference must see the same value."""
-    from harness.contract import UNIFORMS, AliasTable
+    from harness.contract import AliasTable
+    from harness.roles import UNIFORMS
 
     table = AliasTable.build(UNIFORMS, assignment.aliases if assignment else None)
     for name in uniforms or {}:

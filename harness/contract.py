@@ -1,8 +1,9 @@
 """The contract between the harness and a student's shaders (design §3, docs/contract.md).
 
-The harness knows each value by its *role* (canonical name from the lecture). A student's program
-is bound by role through an alias table, with lossless type adaptation. Everything here is pure:
-the renderer describes the linked program as plain `ActiveVar`s and gets a `BindingPlan` back.
+The harness knows each value by its *role* (canonical name from the lecture, roles.py). A
+student's program is bound by role through an alias table, with lossless type adaptation.
+Everything here is pure: the renderer describes the linked program as plain `ActiveVar`s and
+gets a `BindingPlan` back.
 """
 
 from __future__ import annotations
@@ -12,112 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harness.glsl import SourceProblem
-
-
-@dataclass(frozen=True)
-class Role:
-    name: str  # canonical name, also what the reference shaders declare
-    glsl_type: str  # canonical type
-    meaning: str
-    aliases: tuple[str, ...] = ()
-    accepts: tuple[str, ...] = ()  # other declared types adapted without loss
-    term: str | None = None  # the lighting term this value feeds: zeroed for term checks
-    # a declared type that does not fit is a contract error only for a strict role under its own
-    # name; a generic framework name (`scale`, `near`) of another type is simply not this role
-    strict: bool = True
-
-
-def _r(name: str, t: str, meaning: str, aliases: str = "", accepts: str = "", term: str | None = None,
-       strict: bool = True) -> Role:
-    return Role(name, t, meaning, tuple(aliases.split()), tuple(accepts.split()), term, strict)
-
-
-ATTRIBUTES: tuple[Role, ...] = (
-    _r("vPosition", "vec4", "vertex position in model space, w = 1",
-       "position aPosition a_position vertexPosition inPosition in_position vertex vPos aPos pos", "vec3"),
-    _r("vNormal", "vec3", "unit vertex normal in model space",
-       "normal aNormal a_normal vertexNormal inNormal in_normal vNorm aNorm", "vec4"),
-    _r("vTexCoord", "vec2", "texture coordinates of the mesh (u, v)",
-       "texCoord texcoord vTexCoords texCoords aTexCoord aTexCoords a_texcoord inTexCoord in_texcoord vTex "
-       "textureCoord textureCoords texCoordinate vUV aUV uv", "vec3 vec4"),
-)
-
-UNIFORMS: tuple[Role, ...] = (
-    _r("modelMatrix", "mat4", "model -> world", "model modelMat model_matrix mModel mMatrix M uModelMatrix"),
-    _r("viewMatrix", "mat4", "world -> eye (eye at the origin, looking down -z)",
-       "view viewMat view_matrix camera cameraMatrix mView vMatrix V lookAt lookAtMatrix vMat"),
-    _r("projMatrix", "mat4", "eye -> clip",
-       "projectionMatrix projection proj projMat projection_matrix perspectiveMatrix perspective mProjection "
-       "pMatrix P pMat"),
-    _r("modelViewMatrix", "mat4", "viewMatrix * modelMatrix", "modelView mvMatrix MV model_view_matrix mv"),
-    _r("mvpMatrix", "mat4", "projMatrix * viewMatrix * modelMatrix",
-       "modelViewProjectionMatrix modelViewProjection MVP mvp_matrix"),
-    _r("normalMatrix", "mat3", "inverse transpose of the upper 3x3 of viewMatrix * modelMatrix",
-       "normalMat normal_matrix nMatrix", "mat4"),
-    _r("lightPosition", "vec4", "light position in WORLD space, w = 1",
-       "lightPos lightSourcePosition light_position lightPosition_world lPosition light_pos lightLocation "
-       "lightSourcePos ls_position", "vec3"),
-    _r("lightColor", "vec4", "light colour I_d (also I_s)",
-       "lightSourceColor light_color lightColour lightIntensity lightDiffuse Id Il lightSourceColour lightCol "
-       "source_light_col ls_color", "vec3", term="diffuse specular"),
-    _r("ambientLight", "vec4", "ambient light I_a",
-       "ambientLightColor ambient_light ambientLightColour ambientIntensity Ia ambientLightIntensity ambiColor "
-       "ambient_light_col light_ambient ls_ambient_color sceneAmbLightColor ambCol", "vec3", term="ambient"),
-    _r("ambientColor", "vec4", "material ambient colour O_a",
-       "ambient ambient_color ambientColour Oa m_ambient materialAmbient ambientMaterial arrayAmbient ambMatCol "
-       "ambMatColor", "vec3", term="ambient"),
-    _r("diffuseColor", "vec4", "material diffuse colour O_d",
-       "diffuse diffuse_color diffuseColour Od m_diffuse materialDiffuse diffuseMaterial arrayDiffuseColor "
-       "diffuseMatCol diffMatColor", "vec3", term="diffuse"),
-    _r("specularColor", "vec4", "material specular colour O_s",
-       "specColor specular specular_color specularColour specColour Os m_specular materialSpecular "
-       "specularMaterial specMatCol specMatColor spec_color Is", "vec3", term="specular"),
-    _r("shininess", "float", "specular exponent n",
-       "specExp specularExponent specular_exponent sExponent exponent Ns shine specExponent materialShininess "
-       "specPower specularPower spect specularE spec_exp n", "int", term="specular"),
-    _r("ka", "float", "ambient reflection coefficient k_a",
-       "ambientReflectionCoefficient ambient_reflection_coefficient ambientCoefficient ambientCoeff kAmbient "
-       "ambRefCoef ambRefCoeff ambient_reflect_coef ambientref", "vec3 vec4", term="ambient"),
-    _r("kd", "float", "diffuse reflection coefficient k_d",
-       "diffuseReflectionCoefficient diffuse_reflection_coefficient diffuseCoefficient diffuseCoeff kDiffuse "
-       "diffRefCoef diffRefCoeff diffuse_reflect_coef diffuseref", "vec3 vec4", term="diffuse"),
-    _r("ks", "float", "specular reflection coefficient k_s",
-       "specularReflectionCoefficient specular_reflection_coefficient specularCoefficient specularCoeff "
-       "kSpecular specRefCoef specRefCoeff spec_reflect_coef specularref specularCoef", "vec3 vec4",
-       term="specular"),
-    _r("kCoeff", "vec3", "(k_a, k_d, k_s) packed", "kCoeffs kCoefficients coefficients reflectionCoefficients",
-       "vec4", term="ambient diffuse specular"),
-    _r("attenuation", "vec3", "(constant, linear, quadratic) distance attenuation",
-       "lightAttenuation attenuationCoefficients attenuationFactors"),
-    _r("cameraPosition", "vec4", "eye position in WORLD space, w = 1",
-       "eyePosition cameraPos eyePos viewPosition viewPos camPos eye camera_position cPosition", "vec3"),
-    # The course's later framework builds its matrices in the vertex shader from parameters
-    # (student-patterns.md, "The course's frameworks"): the scene's transform and camera.
-    _r("theta", "vec3", "rotation angles about x, y, z in degrees (the scene's rotate_deg)", strict=False),
-    _r("trans", "vec3", "translation (the scene's translate)", strict=False),
-    _r("scale", "vec3", "scale factors along x, y, z (the scene's scale)", strict=False),
-    _r("cLookAt", "vec3", "the point the camera looks at, world space", "lookAtPoint cameraTarget", strict=False),
-    _r("cUp", "vec3", "the camera's up vector, world space", "cameraUp upVector", strict=False),
-    _r("left", "float", "view volume: left edge at the near plane (glFrustum)", strict=False),
-    _r("right", "float", "view volume: right edge at the near plane", strict=False),
-    _r("top", "float", "view volume: top edge at the near plane", strict=False),
-    _r("bottom", "float", "view volume: bottom edge at the near plane", strict=False),
-    _r("near", "float", "view volume: distance to the near plane", "zNear", strict=False),
-    _r("far", "float", "view volume: distance to the far plane", "zFar", strict=False),
-    # ... and its 2021 edition sends the pieces as matrices
-    _r("translationMatrix", "mat4", "the model transform's translation", "tMat translateMatrix"),
-    _r("rotationXMatrix", "mat4", "the model transform's rotation about x", "xMat rotateXMatrix"),
-    _r("rotationYMatrix", "mat4", "the model transform's rotation about y", "yMat rotateYMatrix"),
-    _r("rotationZMatrix", "mat4", "the model transform's rotation about z", "zMat rotateZMatrix"),
-    _r("scaleMatrix", "mat4", "the model transform's scale", "sMat scaleMat"),
-)
-
-SAMPLER_TYPES = ("sampler2D", "samplerCube")  # what the harness can bind a texture to
-COMPONENTS = {
-    "float": 1, "int": 1, "uint": 1, "bool": 1, "vec2": 2, "vec3": 3, "vec4": 4, "ivec2": 2, "ivec3": 3,
-    "ivec4": 4, "uvec2": 2, "uvec3": 3, "uvec4": 4, "bvec2": 2, "bvec3": 3, "bvec4": 4, "mat2": 4, "mat3": 9,
-    "mat4": 16,
-}
+from harness.roles import ATTRIBUTES, COMPONENTS, SAMPLER_TYPES, UNIFORMS, Role
 
 
 def _norm(name: str) -> str:
@@ -244,16 +140,6 @@ def provided_summary() -> str:
     attrs = ", ".join(f"{r.glsl_type} {r.name}" for r in ATTRIBUTES)
     unis = ", ".join(f"{r.glsl_type} {r.name}" for r in UNIFORMS)
     return f"attributes: {attrs}; uniforms: {unis}"
-
-
-def alias_table_markdown() -> str:
-    """The table of docs/contract.md (a test keeps the two the same)."""
-    rows = ["| role (canonical name) | type | also accepted types | meaning | aliases |",
-            "| --- | --- | --- | --- | --- |"]
-    for r in (*ATTRIBUTES, *UNIFORMS):
-        aliases = ", ".join(f"`{a}`" for a in r.aliases) or "—"
-        rows.append(f"| `{r.name}` | {r.glsl_type} | {', '.join(r.accepts) or '—'} | {r.meaning} | {aliases} |")
-    return "\n".join(rows)
 
 
 def fits_constant(glsl_type: str, components: int) -> bool:

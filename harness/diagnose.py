@@ -17,6 +17,8 @@ from collections import Counter
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
+from harness.compare import Look
+from harness.contract import BindingPlan
 from harness.mistakes import Mistake
 from harness.results import CaseResult, Diagnosis, Status, TermResult
 
@@ -24,6 +26,25 @@ MIN_MATCH = 0.90
 MARGIN = 0.01
 MIN_CONFIDENCE = 0.5
 MAX_PER_CASE = 2
+
+
+def shows_no_lighting(look: Look | None, ref_look: Look | None, terms: tuple[TermResult, ...],
+                      plan: BindingPlan) -> bool:
+    """The student's render shows no lighting where the reference does, so that no known mistake
+    is the likely story (and none is named): nothing drawn; no term that depends on the light
+    present; or one flat colour while something the shader reads is left unset (a name nothing
+    sets, a flag, a sampler's placeholder, no normal). A flat render with nothing unset is left to
+    diagnosis: a light used as a direction lights a plane evenly. `look`s from compare.flat_look."""
+    if look is not None and ref_look is not None and ref_look.kind == look.kind:
+        return False  # the reference is as flat: nothing to explain
+    if look is not None and look.kind == "empty":
+        return True
+    lit = [t for t in terms if t.exercised and t.term != "ambient"]
+    if lit and not any(t.present for t in lit):
+        return True
+    unset = plan.unbound or any(not s.textured for s in plan.samplers) \
+        or "vNormal" not in {b.role for b in plan.attributes}
+    return look is not None and bool(unset)
 
 
 def _wrong_terms(terms: tuple[TermResult, ...]) -> set[str]:

@@ -122,3 +122,10 @@ def unlit_reason(look: Look | None, causes: list[str]) -> tuple[str, tuple[str, 
         what = "no lighting term shows in your render"
     return f"{what}: {causes[0]}", (f"{what}, while the reference shows the lit object. Likely causes: "
                                     + "; ".join(causes) + ". The names the harness sets are in docs/contract.md.",)
+
+
+def no_value_reason(names: list[str]) -> str:
+    """A shader that builds its matrices from a framework's parameters, on a scene that gives none."""
+    return (f"contract error: this scene gives its matrices directly (`matrices:` or `camera: identity`), so "
+            f"nothing can set {_names(names)}, which your shader builds them from; such a shader is graded on "
+            "scenes with `transform:` and `camera:`")

@@ -314,7 +314,9 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     credit = score.case_credit(full, tuple(terms), credit_spec)
     status = score.status_for(credit)
     diagnosis: tuple[Diagnosis, ...] = ()
-    unlit = _unlit(frame, ref_frame, tuple(terms), tol, student.plan) if status is not Status.PASS else False
+    look = cmp.flat_look(frame, tolerance=tol) if status is not Status.PASS else None
+    unlit = status is not Status.PASS and diagnose.shows_no_lighting(
+        look, cmp.flat_look(ref_frame, tolerance=tol), tuple(terms), student.plan)
     candidates = diagnose.candidates(assignment.mistakes, tuple(terms)) if status is not Status.PASS and not unlit \
         else ()
     if candidates:
@@ -328,9 +330,8 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     if diagnosis:  # refined by diagnose.reconcile once every case is known
         reason, messages = explain.with_diagnosis(reason, messages, diagnosis[0])
     if unlit:  # no known mistake: say what keeps the lighting from showing
-        look = cmp.flat_look(frame, tolerance=tol)
         causes = explain.unlit_causes(student.plan, empty=look is not None and look.kind == "empty",
-                                      places_with_matrices=not _identity_matrices(scene))
+                                      places_with_matrices=not scene.matrices_are_identity())
         reason, extra = explain.unlit_reason(look, causes)
         messages = (*extra, *messages)
     result = CaseResult(
@@ -346,30 +347,6 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
         pictures = {"student": frame.to_u8(), "reference": ref_frame.to_u8(),
                     "diff": cmp.diff_heatmap(frame, ref_frame)}
     return result, pictures
-
-
-def _unlit(frame: Frame, ref_frame: Frame, terms: tuple[TermResult, ...], tol: float, plan: BindingPlan) -> bool:
-    """The student's render shows no lighting where the reference does, so that no known mistake
-    is the likely story: nothing drawn; no term that depends on the light present; or one flat
-    colour while something the shader reads is left unset (a name nothing sets, a flag, a
-    sampler's placeholder, no normal). A flat render with nothing unset is left to diagnosis: a
-    light used as a direction lights a plane evenly."""
-    look = cmp.flat_look(frame, tolerance=tol)
-    ref_look = cmp.flat_look(ref_frame, tolerance=tol)
-    if look is not None and ref_look is not None and ref_look.kind == look.kind:
-        return False  # the reference is as flat: nothing to explain
-    if look is not None and look.kind == "empty":
-        return True
-    lit = [t for t in terms if t.exercised and t.term != "ambient"]
-    if lit and not any(t.present for t in lit):
-        return True
-    unset = plan.unbound or any(not s.textured for s in plan.samplers) \
-        or "vNormal" not in {b.role for b in plan.attributes}
-    return look is not None and bool(unset)
-
-
-def _identity_matrices(scene: SceneSpec) -> bool:
-    return all(np.allclose(m, np.eye(4)) for m in scene.matrices_rowmajor())
 
 
 def error_case(scene: SceneSpec, kind: str, reason: str, messages: tuple[str, ...] = ()) -> CaseResult:
@@ -440,7 +417,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             yield CaseStarted(i, scene.id)
             ticket = tickets[i]
             if ticket is None:
-                yield CaseDone(i, error_case(scene, "contract", _no_value_reason(_no_value(plan, scene))), None)
+                yield CaseDone(i, error_case(scene, "contract", explain.no_value_reason(_no_value(plan, scene))), None)
             else:
                 result, pictures = grade_case(r, assignment, scene, bound, ticket, images=images)
                 yield CaseDone(i, result, pictures)
@@ -457,13 +434,6 @@ def _no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
     scene that gives its matrices directly)."""
     values = scene.uniform_values()
     return [b.name for b in plan.uniforms if b.role not in values and b.role != "kCoeff"]
-
-
-def _no_value_reason(names: list[str]) -> str:
-    listed = ", ".join(f"`{n}`" for n in names)
-    return (f"contract error: this scene gives its matrices directly (`matrices:` or `camera: identity`), so "
-            f"nothing can set {listed}, which your shader builds them from; such a shader is graded on scenes "
-            "with `transform:` and `camera:`")
 
 
 def _fault_cases(scenes: tuple[SceneSpec, ...], done: int, fault: RenderFault) -> Iterator[Event]:

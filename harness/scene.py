@@ -293,6 +293,9 @@ class SceneSpec:
                                                          ("top", top), ("near", c.near), ("far", c.far))})
         return out
 
+    def matrices_are_identity(self) -> bool:
+        return all(np.allclose(m, np.eye(4)) for m in self.matrices_rowmajor())
+
     def normal_matrix_is_rigid(self) -> bool:
         """True when model-view normals equal inverse-transpose normals after normalising."""
         return self._rigid

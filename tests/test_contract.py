@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.contract import ATTRIBUTES, UNIFORMS, ActiveVar, AliasTable, adapt, plan_bindings, zero_terms
+from harness.contract import ActiveVar, AliasTable, adapt, plan_bindings, zero_terms
+from harness.roles import ATTRIBUTES, UNIFORMS
 from harness.scene import SceneSpec, TransformSpec
 
 POS = ActiveVar("vPosition", "vec4", True)
@@ -210,6 +211,6 @@ def test_constants_are_sent_as_the_declared_type(glsl_type, value, expected):
 
 def test_the_alias_table_in_docs_is_the_contracts():
     from conftest import ROOT
-    from harness.contract import alias_table_markdown
+    from harness.roles import alias_table_markdown
 
     assert alias_table_markdown() in (ROOT / "docs" / "contract.md").read_text(encoding="utf-8")
