@@ -214,12 +214,15 @@ def _counted_mistakes(spec: AssignmentSpec, path: Path) -> tuple[Mistake, ...]:
 # meshes) and by the shadergrade source, so an edit anywhere means a fresh validation.
 
 
+_READ_FILES = {".yaml", ".obj", ".png", ".jpg", ".jpeg", ".bmp", ".gif", ".tga", ".tif", ".tiff", ".webp"}
+
+
 def _cache_key(path: Path) -> str | None:
     import hashlib
     import re
 
     try:
-        files = [path, *sorted(path.parent.rglob("*.yaml")), *sorted(path.parent.rglob("*.obj"))]
+        files = [path, *sorted(f for f in path.parent.rglob("*") if f.suffix.lower() in _READ_FILES)]
         text = path.read_text(encoding="utf-8", errors="replace")
         for pattern in re.findall(r"\.\./[\w./*-]+", text):  # scenes shared from another assignment
             files += sorted((path.parent / pattern).parent.glob(Path(pattern).name))
