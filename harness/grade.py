@@ -406,8 +406,9 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         # Each student render is followed by its reference: if the driver dies on scene k, the
         # scenes before it have everything they need.
         tickets: list[Ticket | Done | None] = []
-        for scene in scenes:
-            if _no_value(plan, scene):
+        unset = [_no_value(plan, scene) for scene in scenes]  # parameters a scene cannot give
+        for scene, missing in zip(scenes, unset, strict=True):
+            if missing:
                 tickets.append(None)
                 continue
             tickets.append(submit_student(r, assignment, scene, bound))
@@ -417,7 +418,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             yield CaseStarted(i, scene.id)
             ticket = tickets[i]
             if ticket is None:
-                yield CaseDone(i, error_case(scene, "contract", explain.no_value_reason(_no_value(plan, scene))), None)
+                yield CaseDone(i, error_case(scene, "contract", explain.no_value_reason(unset[i])), None)
             else:
                 result, pictures = grade_case(r, assignment, scene, bound, ticket, images=images)
                 yield CaseDone(i, result, pictures)
