@@ -175,22 +175,20 @@ class Look:
     """A render that shows nothing of the lighting: no pixel drawn, or one colour everywhere."""
 
     kind: str  # "empty" (nothing covered) | "flat" (every covered pixel the same colour)
-    colour: tuple[int, int, int]  # 8-bit; for "flat", the colour of the middle pixel of the object
+    colour: tuple[int, int, int]  # 8-bit; for "flat", the middle of the (narrow) range of colours
 
 
 def flat_look(frame: Frame, *, tolerance: float = 4.0) -> Look | None:
     """`Look` when the frame is empty or a single colour (within `tolerance`), else None."""
     if frame.box is None:
         return Look("empty", (0, 0, 0))
-    top, bottom, left, right = frame.box
-    valid = frame.valid[top:bottom, left:right]
-    if not valid.any():
+    span = frame.value_range  # cached: a reference frame is looked at for every student
+    if span is None:
         return None  # all NaN: told as such elsewhere
-    planes = frame.planes[:, top:bottom, left:right]
-    values = planes[:, valid]  # (3, n)
-    if int((values.max(axis=1) - values.min(axis=1)).max()) > int(tolerance):
+    lo, hi = (x.astype(int) for x in span)
+    if int((hi - lo).max()) > int(tolerance):
         return None
-    mid = values[:, values.shape[1] // 2]
+    mid = (lo + hi) // 2
     return Look("flat", (int(mid[0]), int(mid[1]), int(mid[2])))
 
 

@@ -76,6 +76,19 @@ class Frame:
         return np.maximum(np.maximum(p[0], p[1]), p[2])
 
     @cached_property
+    def value_range(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """(lowest, highest) 8-bit value of each channel over the valid pixels; None if there are none."""
+        if self.box is None:
+            return None
+        top, bottom, left, right = self.box
+        valid = self.valid[top:bottom, left:right]
+        if not valid.any():
+            return None
+        planes = self.planes[:, top:bottom, left:right]
+        return (np.min(planes, axis=(1, 2), where=valid, initial=255),
+                np.max(planes, axis=(1, 2), where=valid, initial=0))
+
+    @cached_property
     def box(self) -> tuple[int, int, int, int] | None:
         """(top, bottom, left, right), end-exclusive: the rows and columns with covered pixels."""
         rows, cols = np.flatnonzero(self.covered.any(axis=1)), np.flatnonzero(self.covered.any(axis=0))

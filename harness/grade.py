@@ -316,7 +316,7 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     diagnosis: tuple[Diagnosis, ...] = ()
     look = cmp.flat_look(frame, tolerance=tol) if status is not Status.PASS else None
     unlit = status is not Status.PASS and diagnose.shows_no_lighting(
-        look, cmp.flat_look(ref_frame, tolerance=tol), tuple(terms), student.plan)
+        look, cmp.flat_look(ref_frame, tolerance=tol) if look else None, tuple(terms), student.plan)
     candidates = diagnose.candidates(assignment.mistakes, tuple(terms)) if status is not Status.PASS and not unlit \
         else ()
     if candidates:
