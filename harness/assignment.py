@@ -100,14 +100,15 @@ def _where(path: Path | None, lines: dict[tuple[Any, ...], int], *key: Any) -> s
 
 def _check_constants(uniforms: dict[str, Any] | None, assignment: AssignmentSpec | None, path: Path,
                      lines: dict[tuple[Any, ...], int]) -> None:
-    """A constant must not be a role: the scene sets those, and the reference must see the same value."""
+    """A constant must not be a role: the scene sets those, and the reference must see the same value.
+    The framework parameters with generic names (`scale`, `near`) may be constants of another course."""
     from harness.contract import AliasTable
     from harness.roles import UNIFORMS
 
     table = AliasTable.build(UNIFORMS, assignment.aliases if assignment else None)
     for name in uniforms or {}:
         role = table.lookup(name)
-        if role is not None:
+        if role is not None and role.strict:
             raise SceneError(f"{_where(path, lines, 'uniforms', name)}: `uniforms.{name}`: `{name}` is "
                              f"{role.name} ({role.meaning}), which the harness sets from the scene; set it with "
                              "the scene's light, material, transform or camera keys")

@@ -202,3 +202,9 @@ def test_scenes_that_give_their_matrices_have_no_framework_parameters(tmp_path):
     given = load_scene(write(tmp_path, "matrices:\n  model: [1,0,0,0, 0,1,0,0, 0,0,1,0, 5,6,7,1]\n", "m.yaml"))
     assert "theta" not in given.uniform_values() and "translationMatrix" not in given.uniform_values()
     assert "cUp" in given.uniform_values()
+
+
+def test_a_generic_framework_name_can_be_another_courses_constant(tmp_path):
+    folder = framework_assignment(tmp_path, "uniforms: {scale: 2.5}\n")
+    [s] = load_assignment(folder).scenes
+    assert s.uniform_values()["scale"].tolist() == 2.5
