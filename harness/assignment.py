@@ -54,20 +54,39 @@ class Assignment:
         return frozenset(set.intersection(*names)) if names else frozenset()
 
 
+def looks_like_path(text: str) -> bool:
+    """`./phong`, `cases/x`, `/abs/a.yaml`: a folder or file. `phong`: a shipped assignment's name."""
+    return "/" in text or "\\" in text or text.startswith(".") or text.endswith((".yaml", ".yml"))
+
+
 def resolve(name_or_path: str | Path | None) -> Path:
-    """A shipped assignment's name, an assignment folder, or an assignment.yaml."""
+    """A shipped assignment's name, or an assignment folder or assignment.yaml given as a path.
+
+    A bare name always means the shipped assignment, whatever folder of that name lies around
+    (a student's repository, a Gradescope working directory): a folder is used only when given as
+    a path.
+    """
     if name_or_path is None:
         name_or_path = DEFAULT_ASSIGNMENT
-    p = Path(name_or_path)
-    if p.is_file():
-        return p
-    if (p / "assignment.yaml").is_file():
-        return p / "assignment.yaml"
-    shipped = data_dir("cases") / str(name_or_path) / "assignment.yaml"
-    if shipped.is_file():
-        return shipped
-    raise SceneError(f"no assignment `{name_or_path}`: not a folder with assignment.yaml, nor a shipped one",
-                     hint="shipped assignments: " + ", ".join(shipped_assignments()))
+    text = str(name_or_path)
+    try:
+        if isinstance(name_or_path, Path) or looks_like_path(text):
+            p = Path(name_or_path)
+            if p.is_file():
+                return p
+            if (p / "assignment.yaml").is_file():
+                return p / "assignment.yaml"
+            raise SceneError(f"{p}: not an assignment folder (it has no assignment.yaml)",
+                             hint="shipped assignments: " + ", ".join(shipped_assignments()))
+        shipped = data_dir("cases") / text / "assignment.yaml"
+        if shipped.is_file():
+            return shipped
+        local = Path(text) / "assignment.yaml"
+        local_hint = f"; to use the folder {text}, give it as a path: ./{text}" if local.is_file() else ""
+    except (OSError, ValueError):  # a name no file system accepts (NUL bytes, too long)
+        local_hint = ""
+    raise SceneError(f"no shipped assignment `{text}`",
+                     hint="shipped assignments: " + ", ".join(shipped_assignments()) + local_hint)
 
 
 def load_scene(path: Path, assignment: AssignmentSpec | None = None, folder: Path | None = None) -> SceneSpec:

@@ -98,6 +98,7 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
 def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str = "table", output: Path | None = None,
           software: bool = False, verbose: bool = False) -> int:
     """The student repository's check: the assignment named in shadergrade.yaml, student view."""
+    from harness.assignment import looks_like_path
     from harness.errors import InputError
 
     config = folder / "shadergrade.yaml"
@@ -113,7 +114,7 @@ def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str = "ta
     if not isinstance(data, dict) or not isinstance(data.get("assignment"), str):
         raise InputError(f"{config}: `assignment`: give the assignment's name (phong, gouraud, ...) or a folder")
     assignment = data["assignment"]
-    if (folder / assignment).exists():  # a folder inside the repository, relative to the file
+    if looks_like_path(assignment):  # a folder of the repository, relative to the file
         assignment = str(folder / assignment)
     return grade(submission=folder, assignment=assignment, fmt=fmt, output=output, junit=junit, student=True,
                  software=software, verbose=verbose)

@@ -47,6 +47,10 @@ def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None
         )
     if not data.strip():
         return SourceProblem(file, None, f"{file} is empty: write your {stage} shader in it.", "input")
+    wide = _wide_encoding(data)
+    if wide:
+        return SourceProblem(file, None, f"{file} is saved as {wide}, which the GL compiler cannot read; save it "
+                             "as UTF-8 (in most editors: Save As, Encoding: UTF-8).", "input")
     if b"\x00" in data:
         return SourceProblem(file, None, f"{file} contains binary data (NUL bytes), not GLSL text.", "input")
     if data.startswith(b"\xef\xbb\xbf"):
@@ -68,6 +72,8 @@ def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None
             + (" (and the file is not UTF-8 text)" if notes else "") + ".",
             "input",
         )
+    if _LINE.search(strip_comments(text)):
+        notes += (f"{file}: `#line` directives are ignored, so that errors point at your own lines.",)
     control = re.search(r"[\x00-\x08\x0b\x0e-\x1f\x7f]", strip_comments(text))
     if control:  # an escape sequence would reach the terminal through the compiler's messages
         n = text.count("\n", 0, control.start()) + 1
@@ -77,6 +83,29 @@ def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None
 
 
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+_LINE = re.compile(r"^[ \t]*#[ \t]*line\b[^\n]*", re.M)  # would renumber the driver's lines
+
+
+def _wide_encoding(data: bytes) -> str | None:
+    """"UTF-16" or "UTF-32" for text saved in one (a BOM, or the zero bytes of ASCII in it)."""
+    if data.startswith((b"\xff\xfe\x00\x00", b"\x00\x00\xfe\xff")):
+        return "UTF-32"
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        return "UTF-16"
+    head = data[:400]
+    head = head[:len(head) // 4 * 4]
+
+    def text(chars: bytes) -> bool:
+        return bool(chars) and sum(32 <= c < 127 or c in (9, 10, 13) for c in chars) >= 0.9 * len(chars)
+
+    if len(head) < 8:
+        return None
+    for width in (4, 2):  # ASCII spread over `width` bytes a character, either byte order
+        for at in (0, width - 1):
+            others = bytes(b for i, b in enumerate(head) if i % width != at)
+            if not any(others) and text(head[at::width]):
+                return f"UTF-{8 * width}"
+    return None
 
 
 def strip_comments(text: str) -> str:
@@ -85,8 +114,10 @@ def strip_comments(text: str) -> str:
 
 
 def driver_text(source: ShaderSource) -> str:
-    """What we hand the driver: comments blanked (lines kept) when they hold non-ASCII bytes."""
-    return strip_comments(source.text) if not source.text.isascii() else source.text
+    """What we hand the driver: comments blanked (lines kept) when they hold non-ASCII bytes, and
+    `#line` directives blanked, so that the driver's line numbers are the file's."""
+    text = strip_comments(source.text) if not source.text.isascii() else source.text
+    return _LINE.sub("", text) if "line" in text else text
 
 
 def leading_lines_stripped(text: str) -> int:
@@ -150,7 +181,7 @@ def parse_compile_log(log: str, source: ShaderSource, *, kind: str = "compile") 
     """Map a driver log back to the student's own file and line numbers."""
     offset = leading_lines_stripped(driver_text(source))
     problems: list[SourceProblem] = []
-    for raw in log.splitlines():
+    for raw in re.sub(r"(?<=\S)(?=error: )", "\n", log).splitlines():  # Mesa glues some messages together
         raw = raw.strip().lstrip(".").strip()  # Mesa ends link messages with "\n."
         if not raw or set(raw) <= {"="} or raw in {"vertex_shader", "fragment_shader", "Program"}:
             continue
@@ -159,7 +190,10 @@ def parse_compile_log(log: str, source: ShaderSource, *, kind: str = "compile") 
         for pattern in _LOG_LINE:
             m = pattern.match(raw)
             if m:
-                problems.append(SourceProblem(source.file, int(m.group("line")) + offset, m.group("msg").strip(), kind))
+                line = int(m.group("line")) + offset
+                last = source.text.count("\n") + 1
+                problems.append(SourceProblem(source.file, line if 1 <= line <= last else None,
+                                              m.group("msg").strip(), kind))
                 break
         else:
             problems.append(SourceProblem(source.file, None, raw, kind))
@@ -222,9 +256,32 @@ def link_problems(log: str, vertex: ShaderSource, fragment: ShaderSource) -> lis
         name = (m.group(1) or m.group(2)) if m else None
         if name in declared:
             problems += varying_problem(name, vertex, fragment, kind="link", driver=p.message.removeprefix("error: "))
+        elif _UNIFORM_LIMIT.search(p.message):
+            problems.append(_uniform_limit(p.message, vertex, fragment))
         else:
             problems.append(p)
     return list(dict.fromkeys(problems))
+
+
+_UNIFORM_LIMIT = re.compile(r"Too many (vertex|fragment) shader .*uniform|count of uniform locations")
+_ARRAY = re.compile(r"\buniform\s+(?:(?:lowp|mediump|highp)\s+)?\w+\s+(\w+)\s*\[\s*(\d+)\s*\]")
+
+
+def _uniform_limit(message: str, vertex: ShaderSource, fragment: ShaderSource) -> SourceProblem:
+    """Too many uniforms: at the largest uniform array of the stage the driver names (of both if none)."""
+    stage = _UNIFORM_LIMIT.search(message)
+    sources = {"vertex": [vertex], "fragment": [fragment]}.get(stage.group(1) if stage else "", [vertex, fragment])
+    arrays = []
+    for source in sources:
+        clean = strip_comments(source.text)
+        arrays += [(int(m.group(2)), source, m.group(1), clean.count("\n", 0, m.start()) + 1)
+                   for m in _ARRAY.finditer(clean)]
+    text = message.removeprefix("error: ")
+    if not arrays:
+        return SourceProblem(sources[0].file, None, text, "link")
+    size, source, name, line = max(arrays, key=lambda a: a[0])
+    return SourceProblem(source.file, line, f"the uniform array `{name}[{size}]` is larger than the GL driver allows "
+                         f"({text}); a lighting shader needs a few uniforms, not thousands", "link")
 
 
 def unwritten_varyings(vertex: ShaderSource, fragment: ShaderSource) -> list[SourceProblem]:

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from harness.errors import SubmissionError
 from harness.glsl import MAX_SOURCE_BYTES, ShaderSource, SourceProblem, decode_source, strip_comments
+from harness.safefile import NotRegular, read_regular, shown, special_kind
 from harness.scene import FilesSpec
 
 VERTEX_EXT = (".vert", ".vs", ".vsh", ".vert.glsl", ".vs.glsl")
@@ -32,14 +33,9 @@ class Submission:
         return self.vertex is not None and self.fragment is not None
 
 
-def _read_limited(path: Path) -> bytes:
-    with path.open("rb") as fh:
-        return fh.read(MAX_SOURCE_BYTES + 1)
-
-
 def _looks_like(path: Path) -> str | None:
     try:
-        text = strip_comments(_read_limited(path).decode("utf-8", "replace"))
+        text = strip_comments(read_regular(path, MAX_SOURCE_BYTES)[0].decode("utf-8", "replace"))
     except OSError:
         return None
     if re.search(r"\bgl_Position\b", text):
@@ -56,13 +52,13 @@ def _find(files: list[Path], names: list[str], exts: tuple[str, ...], stage: str
             return by_name[name.lower()], None
     by_ext = [f for f in files if f.name.lower().endswith(exts)]
     if len(by_ext) == 1:
-        return by_ext[0], f"used {by_ext[0].name} as the {stage} shader (expected {' or '.join(names)})"
+        return by_ext[0], f"used {shown(by_ext[0].name)} as the {stage} shader (expected {' or '.join(names)})"
     if len(by_ext) > 1:
-        return None, (f"several {stage} shaders ({', '.join(sorted(f.name for f in by_ext))}) and none named "
-                      f"{' or '.join(names)}: rename the one to grade")
+        return None, (f"several {stage} shaders ({', '.join(sorted(shown(f.name) for f in by_ext))}) and none "
+                      f"named {' or '.join(names)}: rename the one to grade")
     by_content = [f for f in files if f.suffix.lower() in (".glsl", ".txt", ".shader") and _looks_like(f) == stage]
     if len(by_content) == 1:
-        return by_content[0], f"used {by_content[0].name} as the {stage} shader (by its content)"
+        return by_content[0], f"used {shown(by_content[0].name)} as the {stage} shader (by its content)"
     return None, None
 
 
@@ -71,21 +67,30 @@ MAX_NESTING = 3  # an upload of the folder itself, perhaps zipped with its paren
 
 def load_submission(folder: Path, files: FilesSpec, _depth: int = 0) -> Submission:
     if not folder.exists():
-        raise SubmissionError(f"{folder}: no such folder")
-    if folder.is_file():
-        raise SubmissionError(f"{folder} is a file; give the folder that holds your shaders")
+        raise SubmissionError(f"{shown(str(folder))}: no such folder")
+    if not folder.is_dir():
+        raise SubmissionError(f"{shown(str(folder))} is a file; give the folder that holds your shaders")
+    entries: list[Path] = []
+    subfolders: list[Path] = []
+    skipped: list[str] = []  # FIFOs, sockets, devices, links: never opened
     try:
-        entries = sorted(p for p in folder.iterdir() if p.is_file() and not p.is_symlink())[:MAX_FILES_SCANNED]
-        subfolders = [p for p in folder.iterdir() if p.is_dir() and not p.is_symlink()
-                      and not p.name.startswith((".", "__MACOSX"))]
+        for p in sorted(folder.iterdir())[:MAX_FILES_SCANNED]:
+            kind = special_kind(p.lstat().st_mode)
+            if kind is None:
+                entries.append(p)
+            elif kind == "a folder":
+                if not p.name.startswith((".", "__MACOSX")):
+                    subfolders.append(p)
+            else:
+                skipped.append(f"{shown(p.name)} ({kind})")
     except OSError as exc:
-        raise SubmissionError(f"{folder}: cannot list it ({exc})") from None
+        raise SubmissionError(f"{shown(str(folder))}: cannot list it ({exc.strerror})") from None
     if not any(f.name.lower().endswith(VERTEX_EXT + FRAGMENT_EXT + (".glsl",)) for f in entries) \
             and len(subfolders) == 1 and _depth < MAX_NESTING:
         # an upload of the folder itself (Gradescope, a zip made from the folder): look inside
         return load_submission(subfolders[0], files, _depth + 1)
     problems: list[SourceProblem] = []
-    notes: list[str] = []
+    notes: list[str] = [f"skipped {', '.join(skipped)}: only regular files are read"] if skipped else []
     found: dict[str, ShaderSource | None] = {}
     for stage, names, exts in (("vertex", files.vertex, VERTEX_EXT), ("fragment", files.fragment, FRAGMENT_EXT)):
         path, note = _find(entries, names, exts, stage)
@@ -93,19 +98,24 @@ def load_submission(folder: Path, files: FilesSpec, _depth: int = 0) -> Submissi
         if path is None:
             problems.append(SourceProblem(
                 names[0], None, note or f"no {stage} shader found: expected a file named {' or '.join(names)} "
-                f"in {folder.name}/", "input"))
+                f"in {shown(folder.name)}/", "input"))
             continue
         if note:
             notes.append(note)
+        name = shown(path.name)
         try:
-            data = _read_limited(path)
-        except OSError as exc:
-            problems.append(SourceProblem(path.name, None, f"cannot read {path.name}: {exc.strerror}", "input"))
+            data, size = read_regular(path, MAX_SOURCE_BYTES)
+        except NotRegular as exc:
+            problems.append(SourceProblem(name, None, f"cannot read {name}: {exc}", "input"))
             continue
-        decoded = decode_source(data, file=path.name, stage=stage, size=path.stat().st_size)
+        except OSError as exc:
+            problems.append(SourceProblem(name, None, f"cannot read {name}: {exc.strerror}", "input"))
+            continue
+        # the cap holds whatever stat says: a file that grows (or a /proc file of size 0) is cut all the same
+        decoded = decode_source(data, file=name, stage=stage, size=max(size, len(data)))
         if isinstance(decoded, SourceProblem):
             problems.append(decoded)
         else:
             found[stage] = decoded
             notes += decoded.notes
-    return Submission(str(folder), found["vertex"], found["fragment"], tuple(problems), tuple(notes))
+    return Submission(shown(str(folder)), found["vertex"], found["fragment"], tuple(problems), tuple(notes))

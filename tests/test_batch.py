@@ -133,7 +133,7 @@ def evil_zip(path: Path, kind: str) -> Path:
                                            ("symlink", "link"), ("bomb", "MB")])
 def test_unsafe_zips_are_refused_with_a_reason_and_nothing_escapes(tmp_path, kind, message):
     target = tmp_path / "work" / "student"
-    problem = extract_zip(evil_zip(tmp_path / "s.zip", kind), target)
+    problem, _ = extract_zip(evil_zip(tmp_path / "s.zip", kind), target)
     assert message in problem
     assert not (tmp_path / "escaped.frag").exists() and not (tmp_path / "work" / "escaped.frag").exists()
     assert not Path("/tmp/absolute-escape.frag").exists()
@@ -336,7 +336,7 @@ def test_submissions_that_come_to_the_same_id_are_all_graded_and_told_apart(tmp_
     assert g["doe_jane-2"]["percent"] == "100.0"  # `doe jane/`, the correct one
     assert len({row["percent"] for row in g.values()}) == 5  # five different submissions, none overwritten
     assert "the folder doe_jane: the same id as another submission (doe_jane), graded as doe_jane-3" in proc.stderr
-    assert "notes.txt" in proc.stderr and "?[2Jclear.txt" in proc.stderr  # what is skipped is said, safely
+    assert "notes.txt" in proc.stderr and "\\x1b[2Jclear.txt" in proc.stderr  # what is skipped is said, safely
     assert "\x1b" not in proc.stderr
     rows = {json.loads(x)["student"]: json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()}
     assert "graded as doejane-2" in rows["doejane-2"]["result"]["environment"]["notes"]

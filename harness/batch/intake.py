@@ -11,12 +11,15 @@ oversized files are refused, and the refusal becomes that student's result.
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
 import stat
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
+
+from harness.safefile import NotRegular, read_regular, shown, special_kind
 
 MAX_ZIP_BYTES = 20 * 1024 * 1024  # uncompressed, per student
 MAX_ZIP_ENTRIES = 200
@@ -32,19 +35,28 @@ class Entry:
     note: str = ""  # for the instructor: e.g. that the id was made unique
 
 
-def _shown(name: str) -> str:
-    """A file name fit for a terminal: no control characters (an escape sequence could rewrite it)."""
-    return "".join(c if c.isprintable() else "?" for c in name)
-
-
 def _safe_id(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]", "_", name)[:100].strip("._") or "student"
 
 
-def extract_zip(archive: Path, target: Path) -> str:
-    """Extract `archive` into `target`, refusing anything unsafe; '' or the reason it was refused."""
+def extract_zip(archive: Path, target: Path) -> tuple[str, list[str]]:
+    """Extract `archive` into `target`, refusing anything unsafe: ('' or the reason it was refused,
+    the special entries skipped)."""
+    skipped: list[str] = []
     try:
-        with zipfile.ZipFile(archive) as z:
+        fd = os.open(archive, os.O_RDONLY | os.O_NONBLOCK | os.O_NOFOLLOW)
+    except OSError as exc:
+        return f"the zip cannot be read ({exc.strerror})", skipped
+    with os.fdopen(fd, "rb") as fh:
+        kind = special_kind(os.fstat(fh.fileno()).st_mode)
+        if kind:
+            return f"{shown(archive.name)} is {kind}, not a zip file", skipped
+        return _extract(fh, target, skipped), skipped
+
+
+def _extract(fh: object, target: Path, skipped: list[str]) -> str:
+    try:
+        with zipfile.ZipFile(fh) as z:  # type: ignore[arg-type]
             infos = z.infolist()
             if len(infos) > MAX_ZIP_ENTRIES:
                 return f"the zip holds {len(infos)} entries (at most {MAX_ZIP_ENTRIES})"
@@ -57,18 +69,22 @@ def extract_zip(archive: Path, target: Path) -> str:
                 name = info.filename
                 mode = info.external_attr >> 16
                 if stat.S_ISLNK(mode):
-                    return f"the zip holds a link ({name}); submit the files themselves"
+                    return f"the zip holds a link ({shown(name)}); submit the files themselves"
                 parts = Path(name).parts
-                if name.startswith(("/", "\\")) or ".." in parts or re.match(r"^[A-Za-z]:", name):
-                    return f"the zip holds a path outside its folder ({name})"
+                if name.startswith(("/", "\\")) or ".." in parts or re.match(r"^[A-Za-z]:", name) or "\0" in name:
+                    return f"the zip holds a path outside its folder ({shown(name)})"
                 dest = (target / name).resolve()
                 if root not in dest.parents and dest != root:
-                    return f"the zip holds a path outside its folder ({name})"
+                    return f"the zip holds a path outside its folder ({shown(name)})"
                 if info.is_dir():
                     dest.mkdir(parents=True, exist_ok=True)
                     continue
+                kind = special_kind(mode) if stat.S_IFMT(mode) else None  # no mode: a plain file
+                if kind and kind != "a folder":  # a FIFO, device or socket entry: nothing to unpack
+                    skipped.append(f"{shown(name)} ({kind})")
+                    continue
                 if info.file_size > MAX_ENTRY_BYTES:
-                    return f"{name} is {info.file_size / 2**20:.1f} MB; a shader is a few KB"
+                    return f"{shown(name)} is {info.file_size / 2**20:.1f} MB; a shader is a few KB"
                 dest.parent.mkdir(parents=True, exist_ok=True)
                 with z.open(info) as src, dest.open("wb") as out:
                     # the declared size can lie: count what really comes out
@@ -76,7 +92,7 @@ def extract_zip(archive: Path, target: Path) -> str:
                     while chunk := src.read(65536):
                         copied += len(chunk)
                         if copied > MAX_ENTRY_BYTES:
-                            return f"{name} unpacks to more than {MAX_ENTRY_BYTES // 2**20} MB"
+                            return f"{shown(name)} unpacks to more than {MAX_ENTRY_BYTES // 2**20} MB"
                         out.write(chunk)
     except (zipfile.BadZipFile, OSError, RuntimeError, NotImplementedError) as exc:
         return f"the zip cannot be read ({exc})"
@@ -107,31 +123,37 @@ def discover(submissions: Path, work: Path) -> tuple[list[Entry], list[str]]:
     for path in sorted(submissions.iterdir()):
         if path.name.startswith("."):
             continue
-        if path.is_symlink():  # could point anywhere on the grading machine
-            skipped.append(f"{_shown(path.name)} (a link)")
-            continue
-        if path.is_dir():
-            sid, note = claim(path.name, f"the folder {_shown(path.name)}")
+        kind = special_kind(path.lstat().st_mode)
+        if kind == "a folder":
+            sid, note = claim(path.name, f"the folder {shown(path.name)}")
             entries.append(Entry(sid, path, note=note))
+        elif kind:  # a link could point anywhere on the grading machine; a FIFO would block a read
+            skipped.append(f"{shown(path.name)} ({kind})")
         elif path.suffix.lower() == ".zip":
-            sid, note = claim(path.stem, f"the zip {_shown(path.name)}")
+            sid, note = claim(path.stem, f"the zip {shown(path.name)}")
             target = work / "unzipped" / sid
             if target.exists():
                 shutil.rmtree(target)
-            problem = extract_zip(path, target)
+            problem, special = extract_zip(path, target)
+            if special:
+                note = "; ".join(filter(None, (note, f"skipped in the zip: {', '.join(special)}")))
             entries.append(Entry(sid, None if problem else target, problem, note))
         elif m := _FLAT.match(path.name):
             flat.setdefault(_safe_id(m.group("student").lower()), []).append((path, m.group("file")))
         else:
-            skipped.append(_shown(path.name))
+            skipped.append(shown(path.name))
     for student, files in flat.items():
-        sid, note = claim(student, f"the files {_shown(files[0][0].name)}, ...")
+        sid, note = claim(student, f"the files {shown(files[0][0].name)}, ...")
         target = work / "flat" / sid
         if target.exists():  # staged by an earlier run: start again, so no file of then is left over
             shutil.rmtree(target)
         target.mkdir(parents=True)
         for src, name in files:
-            if src.stat().st_size <= MAX_ENTRY_BYTES:
-                shutil.copy(src, target / _safe_id(name))
+            try:
+                data, _ = read_regular(src, MAX_ENTRY_BYTES)  # the cap while reading, whatever stat says
+            except (NotRegular, OSError):
+                continue
+            if len(data) <= MAX_ENTRY_BYTES:
+                (target / _safe_id(name)).write_bytes(data)
         entries.append(Entry(sid, target, note=note))
     return sorted(entries, key=lambda e: e.student), skipped
