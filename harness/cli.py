@@ -71,7 +71,8 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
         from harness.report import junit as junit_report
 
         junit_report.write(result, junit)
-    if os.environ.get("GITHUB_ACTIONS") == "true":
+    on_actions = os.environ.get("GITHUB_ACTIONS") == "true"
+    if on_actions:
         from harness.report import github
 
         for line in github.write_actions_outputs(result, folder=folder):
@@ -87,7 +88,7 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
         else:
             sys.stdout.write(text)
     if fmt in ("table", "gradescope"):  # results.json goes to a file; the person running it reads the table
-        terminal.print_result(result, verbose=verbose)
+        terminal.print_result(result, verbose=verbose, inert=on_actions)
         if out is not None:
             sys.stdout.write(f"images and result.json written to {out}/\n")
     if any(e.kind == "input" for e in result.errors):
@@ -327,7 +328,12 @@ def main(argv: list[str] | None = None) -> int:
             return gradescope_build(**args)
         return doctor(**args)
     except HarnessError as exc:
-        sys.stderr.write(f"shadergrade: {exc}\n")
+        message = f"shadergrade: {exc}\n"
+        if os.environ.get("GITHUB_ACTIONS") == "true":  # a folder or file name is the student's text
+            from harness.report.github import inert
+
+            message = inert(message)
+        sys.stderr.write(message)
         return exc.exit_code
     except KeyboardInterrupt:
         return 130

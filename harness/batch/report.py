@@ -21,6 +21,12 @@ def _rows(jsonl: Path) -> list[dict[str, Any]]:
     return [latest[k] for k in sorted(latest)]
 
 
+def _cell(value: Any) -> Any:
+    """A spreadsheet never runs a cell as a formula: text starting with = + - @ (or a tab or a
+    carriage return) gets the usual neutralising apostrophe (OWASP, "CSV Injection")."""
+    return "'" + value if isinstance(value, str) and value[:1] in ("=", "+", "-", "@", "\t", "\r") else value
+
+
 def write_csv(rows: list[dict[str, Any]], path: Path) -> None:
     case_ids: list[str] = []
     for row in rows:
@@ -29,15 +35,15 @@ def write_csv(rows: list[dict[str, Any]], path: Path) -> None:
                 case_ids.append(case["id"])
     with path.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
-        w.writerow(["student", "points", "max_points", "percent", "passed", "status", *case_ids])
+        w.writerow([_cell(x) for x in ("student", "points", "max_points", "percent", "passed", "status", *case_ids)])
         for row in rows:
             r = row.get("result")
             if r is None:
-                w.writerow([row["student"], 0, "", 0, False, "error"] + [""] * len(case_ids))
+                w.writerow([_cell(row["student"]), 0, "", 0, False, "error"] + [""] * len(case_ids))
                 continue
             points = {c["id"]: c["points"] for c in r["cases"]}
-            w.writerow([row["student"], r["points"], r["max_points"], round(100 * r["score"], 2), r["passed"],
-                        r["status"], *[points.get(c, "") for c in case_ids]])
+            w.writerow([_cell(row["student"]), r["points"], r["max_points"], round(100 * r["score"], 2), r["passed"],
+                        _cell(r["status"]), *[points.get(c, "") for c in case_ids]])
 
 
 def overview(rows: list[dict[str, Any]]) -> dict[str, Any]:

@@ -7,13 +7,12 @@ workflow-command encoding for annotations, HTML entities and table pipes for the
 from __future__ import annotations
 
 import base64
-import html
 import json
 import os
 from pathlib import Path
 
 from harness.diagnose import summarise
-from harness.report import points
+from harness.report import markdown_text, points
 from harness.results import GradeResult, Status
 
 
@@ -52,7 +51,7 @@ def _total(result: GradeResult) -> str:
 
 
 def _md(text: str) -> str:
-    return html.escape(text).replace("|", "\\|").replace("\n", " ")
+    return markdown_text(text)
 
 
 def summary(result: GradeResult) -> str:
@@ -95,6 +94,24 @@ def classroom_result(result: GradeResult) -> dict[str, object]:
             "execution_time": f"{c.elapsed_s:.2f}s",
         } for c in result.cases],
     }
+
+
+def inert(text: str) -> str:
+    """Text printed on GitHub Actions that the runner cannot take for a workflow command.
+
+    The runner reads every line of a step's output (split at LF, CR or CRLF) as a command when,
+    after its leading whitespace, it starts with `::`, or when it holds `##[` anywhere
+    (actions/runner, src/Runner.Common/ActionCommand.cs, TryParseV2 and TryParse). Our own
+    annotations are printed apart; everything else goes through here.
+    """
+    lines = []
+    for line in text.replace("\r\n", "\n").replace("\r", "\n").split("\n"):
+        line = line.replace("##[", "## [")
+        stripped = line.lstrip()
+        if stripped.startswith("::"):
+            line = line[: len(line) - len(stripped)] + ": :" + stripped[2:]
+        lines.append(line)
+    return "\n".join(lines)
 
 
 def write_actions_outputs(result: GradeResult, *, folder: Path) -> list[str]:

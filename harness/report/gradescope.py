@@ -12,17 +12,18 @@ from pathlib import Path
 from typing import Any
 
 from harness.diagnose import summarise
-from harness.report import points
+from harness.report import markdown_text, points
 from harness.report.redact import for_students
 from harness.results import CaseResult, GradeResult, Status
 
 
 def _case_output(case: CaseResult) -> str:
-    lines = [f"**{case.reason}**", ""]
+    md = markdown_text  # reasons and messages quote the student's names and the compiler's words
+    lines = [f"**{md(case.reason)}**", ""]
     if case.status is not Status.ERROR:
         lines.append(f"{100 * case.match_fraction:.1f} % of pixels match; mean error {case.mean_abs_error:.1f}/255, "
                      f"max {case.max_abs_error}/255.")
-    lines += [f"- {m}" for m in case.messages]
+    lines += [f"- {md(m)}" for m in case.messages]
     return "\n".join(lines)
 
 
@@ -50,11 +51,12 @@ def results(result: GradeResult, *, execution_time: float | None = None) -> dict
                 })
     student = for_students(result)
     overview = [f"**{points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %)**", ""]
-    overview += [f"- {c.id}: {c.status.label}, {points(c.points)}/{points(c.max_points)}" for c in student.cases]
+    md = markdown_text
+    overview += [f"- {md(c.id)}: {c.status.label}, {points(c.points)}/{points(c.max_points)}" for c in student.cases]
     for e in result.errors:
-        overview.append(f"- error in `{e.file}`{f' line {e.line}' if e.line else ''}: {e.message}")
+        overview.append(f"- error in {md(e.file)}{f' line {e.line}' if e.line else ''}: {md(e.message)}")
     for f in summarise(student.cases):
-        overview.append(f"- looks like **{f.title}** on {len(f.scenes)} scenes: {f.hint}")
+        overview.append(f"- looks like **{md(f.title)}** on {len(f.scenes)} scenes: {md(f.hint)}")
     return {
         "score": result.points,
         "execution_time": round(execution_time if execution_time is not None else result.elapsed_s, 2),

@@ -2,11 +2,21 @@
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from harness.report import points
 from harness.results import GradeResult, Status
+
+_NOT_XML = re.compile("[^\u0009\u000a\u000d\u0020-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
+
+
+def _x(text: str) -> str:
+    """Text XML 1.0 can hold: control characters and lone surrogates (a name that is not UTF-8)
+    as \\xNN, so the file stays well-formed for every JUnit reader."""
+    return _NOT_XML.sub(lambda m: f"\\x{ord(m.group()):02x}" if ord(m.group()) < 256 else f"\\u{ord(m.group()):04x}",
+                        text)
 
 
 def to_xml(result: GradeResult) -> str:
@@ -23,17 +33,17 @@ def to_xml(result: GradeResult) -> str:
         tc = ET.SubElement(suite, "testcase", classname=f"shadergrade.{result.assignment}", name=case.id,
                            time=f"{case.elapsed_s:.3f}")
         if located is not None and case.status is Status.ERROR:
-            tc.set("file", located.file)
+            tc.set("file", _x(located.file))
             if located.line:
                 tc.set("line", str(located.line))
         details = "\n".join(case.messages)
         if case.status is Status.ERROR:
             body = "\n".join(f"{e.file}:{e.line or ''}: {e.message}" for e in result.errors) or details
-            ET.SubElement(tc, "error", message=case.reason, type=case.error_kind or "error").text = body
+            ET.SubElement(tc, "error", message=_x(case.reason), type=case.error_kind or "error").text = _x(body)
         elif case.status is not Status.PASS:
             text = (f"{points(case.points)}/{points(case.max_points)} points, "
                     f"{100 * case.match_fraction:.1f} % of pixels match")
-            ET.SubElement(tc, "failure", message=case.reason, type=case.status.label).text = (
+            ET.SubElement(tc, "failure", message=_x(case.reason), type=case.status.label).text = _x(
                 text + ("\n" + details if details else ""))
         ET.SubElement(tc, "system-out").text = f"{points(case.points)}/{points(case.max_points)} points"
     ET.indent(suite)

@@ -9,6 +9,7 @@ from typing import TextIO
 from harness.diagnose import summarise
 from harness.report import points
 from harness.results import GradeResult, Status
+from harness.safefile import shown
 
 _COLOURS = {Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
 
@@ -20,7 +21,8 @@ def _colour(text: str, status: Status, enabled: bool) -> str:
 def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, width: int = 100) -> str:
     lines: list[str] = []
     name_w = max([4] + [len(c.id) for c in result.cases])
-    lines.append(f"shadergrade: {result.submission} against `{result.assignment}`")
+    t = shown  # student-made text (names, compiler messages) never carries an escape sequence to the terminal
+    lines.append(f"shadergrade: {t(result.submission)} against `{result.assignment}`")
     lines.append("")
     header = f"{'case':<{name_w}}  {'status':<7}  {'match':>7}  {'points':>11}  reason"
     lines.append(header)
@@ -28,7 +30,7 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
     for c in result.cases:
         match = "—" if c.status is Status.ERROR else f"{100 * c.match_fraction:.1f}%"
         pts = f"{points(c.points)}/{points(c.max_points)}"
-        reason = c.reason if len(c.reason) < width else c.reason[: width - 1] + "…"
+        reason = t(c.reason) if len(c.reason) < width else t(c.reason[: width - 1]) + "…"
         lines.append(f"{c.id:<{name_w}}  {_colour(f'{c.status.label:<7}', c.status, colour)}  {match:>7}  "
                      f"{pts:>11}  {reason}")
     lines.append("-" * min(width, len(header) + 40))
@@ -48,13 +50,13 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
         lines.append("errors:")
         for e in result.errors:
             where = f"{e.file}:{e.line}" if e.line else e.file
-            lines.append(f"  {where}: {e.message}")
+            lines.append(f"  {t(where)}: {t(e.message)}")
     if result.warnings:
         lines.append("")
         lines.append("warnings (likely bugs):")
         for w in result.warnings:
             where = f"{w.file}:{w.line}" if w.line else w.file
-            lines.append(f"  {where}: {w.message}")
+            lines.append(f"  {t(where)}: {t(w.message)}")
     details = [c for c in result.cases if c.messages and (verbose or c.status is not Status.PASS)]
     if details:
         lines.append("")
@@ -62,16 +64,25 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
         for c in details:
             for m in dict.fromkeys(c.messages):
                 if not m.startswith("your render matches the known mistake"):  # summarised above
-                    lines.append(f"  {c.id}: {m}")
+                    lines.append(f"  {c.id}: {t(m)}")
+    if result.environment.get("notes"):
+        lines += ["", "notes:"] + [f"  {t(n)}" for n in result.environment["notes"].split("; ")]
     if result.bindings and verbose:
         lines.append("")
         lines.append("bound: " + ", ".join(
-            f"{b['role']}={b['name']}" + (f" ({b['type']})" if b["adapted"] else "")
+            f"{b['role']}={t(str(b['name']))}" + (f" ({b['type']})" if b["adapted"] else "")
             for b in result.bindings if b["alias"] or b["adapted"]) or "bound: canonical names only")
     return "\n".join(lines) + "\n"
 
 
-def print_result(result: GradeResult, stream: TextIO | None = None, *, verbose: bool = False) -> None:
+def print_result(result: GradeResult, stream: TextIO | None = None, *, verbose: bool = False,
+                 inert: bool = False) -> None:
+    """`inert`: on GitHub Actions, where a line of output can be a workflow command."""
     stream = stream or sys.stdout
     colour = stream.isatty() and os.environ.get("NO_COLOR") is None
-    stream.write(render(result, colour=colour, verbose=verbose))
+    text = render(result, colour=colour, verbose=verbose)
+    if inert:
+        from harness.report.github import inert as make_inert
+
+        text = make_inert(text)
+    stream.write(text)
