@@ -156,30 +156,41 @@ def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path(
     html, csv_path = report.build(run.jsonl, out)
     sys.stdout.write(f"graded {run.graded} students ({run.skipped} already done) in {run.elapsed_s:.1f} s\n"
                      f"report: {html}\ngrades: {csv_path}\nresults: {run.jsonl}\n")
-    return EXIT_PASSED
+    return EXIT_INPUT if run.not_graded else EXIT_PASSED  # a run that lost a student never says "all done"
 
 
 def report_cmd(*, jsonl: Path, out: Path) -> int:
     """Rebuild index.html and grades.csv from a results.jsonl."""
     from harness.batch import report
+    from harness.batch.lock import lock
     from harness.errors import InputError
 
     if not jsonl.is_file():
         raise InputError(f"{jsonl}: no such file")
-    html, csv_path = report.build(jsonl, out)
+    out.mkdir(parents=True, exist_ok=True)
+    with lock(out):
+        html, csv_path = report.build(jsonl, out)
     sys.stdout.write(f"report: {html}\ngrades: {csv_path}\n")
     return EXIT_PASSED
 
 
 def merge(*, out: Path, shards: list[Path]) -> int:
     """Combine shard outputs (each a batch --out folder) into one report."""
+    from harness.batch.lock import lock
+
+    out.mkdir(parents=True, exist_ok=True)
+    with lock(out):
+        return _merge(out, shards)
+
+
+def _merge(out: Path, shards: list[Path]) -> int:
+    import json
     import shutil
 
     from harness.batch import report
     from harness.batch.run import read_jsonl
     from harness.errors import InputError
 
-    out.mkdir(parents=True, exist_ok=True)
     lines = []
     where: dict[str, Path] = {}
     for shard in shards:
@@ -194,8 +205,6 @@ def merge(*, out: Path, shards: list[Path]) -> int:
             lines.append(row)
         if (shard / "students").is_dir() and shard.resolve() != out.resolve():
             shutil.copytree(shard / "students", out / "students", dirs_exist_ok=True)
-    import json
-
     with (out / "results.jsonl").open("w", encoding="utf-8") as fh:
         for row in sorted(lines, key=lambda r: r["student"]):
             fh.write(json.dumps(row) + "\n")

@@ -38,8 +38,8 @@ def write_csv(rows: list[dict[str, Any]], path: Path) -> None:
         w.writerow([_cell(x) for x in ("student", "points", "max_points", "percent", "passed", "status", *case_ids)])
         for row in rows:
             r = row.get("result")
-            if r is None:
-                w.writerow([_cell(row["student"]), 0, "", 0, False, "error"] + [""] * len(case_ids))
+            if r is None:  # a fault of ours: no grade at all, --resume grades the student again
+                w.writerow([_cell(row["student"]), "", "", "", "", "not graded"] + [""] * len(case_ids))
                 continue
             points = {c["id"]: c["points"] for c in r["cases"]}
             w.writerow([_cell(row["student"]), r["points"], r["max_points"], round(100 * r["score"], 2), r["passed"],

@@ -21,10 +21,11 @@ from pathlib import Path
 from typing import Any
 
 from harness.batch.intake import Entry, discover
+from harness.batch.lock import lock
 from harness.batch.progress import Progress
+from harness.batch.rows import SCHEMA, problem
 from harness.children import as_helper
 
-SCHEMA = "shadergrade.batch/1"
 _worker: Any = None  # this process's grading Worker, made on first use
 _assignments: dict[str, Any] = {}  # loaded once per worker process
 
@@ -34,19 +35,40 @@ def shard_of(student: str, n: int) -> int:
     return int(hashlib.sha256(student.encode()).hexdigest(), 16) % n + 1
 
 
-def read_jsonl(path: Path) -> list[dict[str, Any]]:
-    """Every complete line; a line cut off by a crash is ignored (it will be graded again)."""
+def read_jsonl(path: Path, *, warn: bool = True) -> list[dict[str, Any]]:
+    """Every line that is a student's result (or a student not graded); any other line, a line
+    cut off by a crash or one that is valid JSON but no result, is skipped with a warning (and
+    graded again by --resume)."""
     rows = []
     if not path.exists():
         return rows
-    for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
+    for n, line in enumerate(path.read_text(encoding="utf-8", errors="replace").splitlines(), 1):
+        if not line.strip():
+            continue
         try:
             row = json.loads(line)
-        except json.JSONDecodeError:
-            continue
-        if isinstance(row, dict) and row.get("schema") == SCHEMA:
+        except (json.JSONDecodeError, RecursionError):
+            row, why = None, "not complete JSON (cut off?)"
+        else:
+            why = problem(row)
+        if why is None:
             rows.append(row)
+        elif warn:
+            sys.stderr.write(f"warning: {path} line {n}: {why}; skipped\n")
     return rows
+
+
+def graded(rows: list[dict[str, Any]]) -> set[str]:
+    """The students with a result: those with none (a fault of ours) are graded again by --resume."""
+    return {row["student"] for row in rows if "result" in row}
+
+
+class NotSaved(Exception):
+    """A student's pictures could not be written: a fault of the output folder, not a grade."""
+
+    def __init__(self, filename: str, strerror: str) -> None:
+        super().__init__(filename, strerror)
+        self.filename, self.strerror = filename, strerror
 
 
 def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, software: bool) -> dict[str, Any]:
@@ -77,7 +99,10 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
     result, pictures = _worker.grade(assignment, sub, images=images)
     if images and pictures:
         folder = Path(out) / "students" / entry.student
-        result = write_artifacts(result, pictures, folder, prefix=f"students/{entry.student}/")
+        try:
+            result = write_artifacts(result, pictures, folder, prefix=f"students/{entry.student}/")
+        except OSError as exc:  # a full disk is no grade: the batch stops, --resume grades this student again
+            raise NotSaved(str(exc.filename or folder), exc.strerror or str(exc)) from None
     return {"schema": SCHEMA, "student": entry.student, "result": json_report.as_dict(result)}
 
 
@@ -91,7 +116,8 @@ def _end_last_line(jsonl: Path) -> None:
 
 
 def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Progress) -> int:
-    """Write each student's line as it finishes; the number of students lost with a dead worker."""
+    """Write each student's line as it finishes; the number of students not graded (a dead
+    worker, a fault of ours), whom --resume grades again."""
     broken = 0
     for future in cf.as_completed(futures):
         entry = futures[future]
@@ -101,7 +127,10 @@ def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Pr
         except cf.process.BrokenProcessPool:
             broken += 1  # no line: --resume grades these students again
             continue
-        except Exception as exc:  # a fault of ours for one student: record it, keep going
+        except NotSaved as exc:
+            raise OSError(28, exc.strerror, exc.filename) from None  # as a full disk: stop, --resume
+        except Exception as exc:  # a fault of ours for one student: say so, keep going, --resume retries
+            broken += 1
             row = {"schema": SCHEMA, "student": entry.student, "error": f"{type(exc).__name__}: {exc}"}
         data = memoryview((json.dumps(row) + "\n").encode())
         while data:  # unbuffered: in the OS's hands now, and nothing left over to fail again at close
@@ -115,19 +144,28 @@ class BatchRun:
     graded: int
     skipped: int
     elapsed_s: float
+    not_graded: int = 0  # students --resume must grade again
 
 
 def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None = None, resume: bool = False,
               shard: tuple[int, int] | None = None, images: bool = True, software: bool = False,
               progress: bool = True) -> BatchRun:
     from harness.assignment import load_assignment, resolve
-    from harness.errors import OutputError, SubmissionError
+    from harness.errors import SubmissionError
 
     if not submissions.is_dir():
         raise SubmissionError(f"{submissions}: not a folder of submissions")
     load_assignment(assignment)  # invalid YAML stops here, before any student
     assignment_ref = str(resolve(assignment))
     out.mkdir(parents=True, exist_ok=True)
+    with lock(out):
+        return _run(submissions, assignment_ref, out, jobs, resume, shard, images, software, progress)
+
+
+def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, resume: bool,
+         shard: tuple[int, int] | None, images: bool, software: bool, progress: bool) -> BatchRun:
+    from harness.errors import OutputError
+
     entries, skipped = discover(submissions, out / ".work")
     if progress:  # what the instructor may not expect
         for e in entries:
@@ -139,7 +177,7 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
         k, n = shard
         entries = [e for e in entries if shard_of(e.student, n) == k]
     jsonl = out / "results.jsonl"
-    done = {row["student"] for row in read_jsonl(jsonl)} if resume else set()
+    done = graded(read_jsonl(jsonl)) if resume else set()
     if not resume and jsonl.exists():
         jsonl.unlink()
     todo = [e for e in entries if e.student not in done]
@@ -150,7 +188,7 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
         os.environ.setdefault("LP_NUM_THREADS", "1")
     t0 = time.monotonic()
     def cannot_write(exc: OSError) -> OutputError:
-        return OutputError(f"cannot write {jsonl}: {exc.strerror}",
+        return OutputError(f"cannot write {exc.filename or jsonl}: {exc.strerror}",
                            hint="free some space (or fix the folder's permissions) and run the same command "
                                 "with --resume: the students already in it are kept")
 
@@ -173,7 +211,7 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
             for worker in mp.active_children():
                 worker.kill()
             if isinstance(exc, KeyboardInterrupt):
-                saved = len(read_jsonl(jsonl))
+                saved = len(graded(read_jsonl(jsonl, warn=False)))
                 sys.stderr.write(f"\ninterrupted: {saved} of {len(entries)} students are graded and saved in "
                                  f"{jsonl}. Run the same command with --resume to grade the rest.\n")
             if isinstance(exc, OSError):
@@ -181,6 +219,6 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
             raise
         os.fsync(sink.fileno())
     if broken:
-        sys.stderr.write(f"{broken} students were not graded: a worker process died. Run the same command "
-                         "with --resume to grade them.\n")
-    return BatchRun(jsonl, len(todo) - broken, len(done), time.monotonic() - t0)
+        sys.stderr.write(f"{broken} students were not graded (a worker process died, or a fault of shadergrade's "
+                         "own, in results.jsonl). Run the same command with --resume to grade them.\n")
+    return BatchRun(jsonl, len(todo) - broken, len(done), time.monotonic() - t0, broken)

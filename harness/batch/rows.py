@@ -1,0 +1,84 @@
+"""What a line of results.jsonl must hold before the report, --resume or merge trust it.
+
+A line can be valid JSON and still no result: written by another tool, edited by hand, cut and
+pasted, forged. Each is checked for the fields and types the readers use (the CSV, the HTML
+report, --resume); a picture's path must stay inside the report's folder. Pure functions.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+SCHEMA = "shadergrade.batch/1"
+_STATUSES = {"pass", "partial", "fail", "error"}
+_ID = re.compile(r"[A-Za-z0-9._-]{1,200}")
+_PICTURE = re.compile(r"students/[A-Za-z0-9._-]+/[A-Za-z0-9._-]+\.png")
+
+
+def _number(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and x == x and abs(x) < 1e12
+
+
+def _text(x: Any) -> bool:
+    return isinstance(x, str)
+
+
+def _problems(items: Any) -> str | None:
+    if not isinstance(items, list):
+        return "not a list"
+    for p in items:
+        if not (isinstance(p, dict) and _text(p.get("file")) and _text(p.get("message")) and _text(p.get("kind"))
+                and (p.get("line") is None or _number(p.get("line")))):
+            return "an entry without file, line, message and kind"
+    return None
+
+
+def _case(c: Any) -> str | None:
+    if not isinstance(c, dict):
+        return "a case that is no object"
+    if not (_text(c.get("id")) and c.get("status") in _STATUSES and _number(c.get("points"))
+            and _number(c.get("max_points")) and _text(c.get("reason"))):
+        return "a case without id, status, points, max_points and reason"
+    if not (isinstance(c.get("messages", []), list) and all(_text(m) for m in c.get("messages", []))):
+        return f"case {c['id']}: `messages` is not a list of text"
+    if not isinstance(c.get("hidden", False), bool):
+        return f"case {c['id']}: `hidden` is not true or false"
+    pictures = c.get("artifacts") or {}
+    if not isinstance(pictures, dict) or not all(_text(v) and _PICTURE.fullmatch(v) for v in pictures.values()):
+        return f"case {c['id']}: a picture outside the report's students/ folder"
+    return None
+
+
+def problem(row: Any) -> str | None:
+    """None for a line the readers can use, else what is wrong with it."""
+    if not isinstance(row, dict) or row.get("schema") != SCHEMA:
+        return f"not a line of {SCHEMA}"
+    if not (_text(row.get("student")) and _ID.fullmatch(row["student"])):
+        return "no valid `student`"
+    if "result" not in row:
+        return None if _text(row.get("error")) else "neither a `result` nor an `error`"
+    r = row["result"]
+    if not isinstance(r, dict):
+        return "`result` is not an object"
+    for key, ok in (("assignment", _text), ("score", _number), ("points", _number), ("max_points", _number),
+                    ("status", lambda x: x in _STATUSES), ("passed", lambda x: isinstance(x, bool))):
+        if not ok(r.get(key)):
+            return f"`result.{key}` is missing or of the wrong type"
+    for key in ("errors", "warnings"):
+        why = _problems(r.get(key, []))
+        if why:
+            return f"`result.{key}`: {why}"
+    diagnosis = r.get("diagnosis", [])
+    if not (isinstance(diagnosis, list) and all(
+            isinstance(d, dict) and _text(d.get("mistake")) and _text(d.get("title")) and _text(d.get("hint"))
+            and isinstance(d.get("scenes", []), list) for d in diagnosis)):
+        return "`result.diagnosis` is not a list of diagnoses"
+    cases = r.get("cases")
+    if not isinstance(cases, list):
+        return "`result.cases` is not a list"
+    for c in cases:
+        why = _case(c)
+        if why:
+            return f"`result.cases`: {why}"
+    return None
