@@ -101,6 +101,8 @@ def load_scene(path: Path, assignment: AssignmentSpec | None = None, folder: Pat
             raise SceneError(f"{path} line {lines.get(('rotation_order',), '?')}: `rotation_order`: an assignment "
                              "setting (assignment.yaml), the same for every scene")
     scene = yamlfile.validate(SceneSpec, data, lines, path)
+    if scene.mesh.file is not None:
+        _check_mesh_file(scene.mesh.file, path, folder or path.parent, lines)
     _check_constants(scene.uniforms, assignment, path, lines)
     textures = _texture_files(scene.textures, path.parent, folder or path.parent, path, lines)
     if assignment is None:
@@ -133,6 +135,40 @@ def _check_constants(uniforms: dict[str, Any] | None, assignment: AssignmentSpec
                              "the scene's light, material, transform or camera keys")
 
 
+def _within(file: Path, folder: Path) -> bool:
+    """Inside `folder`, or inside a sibling assignment folder (shipped `gouraud` shares `phong`'s
+    scenes): never anywhere else on the machine."""
+    file, folder = file.resolve(), folder.resolve()
+    if file.is_relative_to(folder):
+        return True
+    rel = file.relative_to(folder.parent) if file.is_relative_to(folder.parent) else None
+    return rel is not None and len(rel.parts) > 1 and (folder.parent / rel.parts[0] / "assignment.yaml").is_file()
+
+
+def _check_mesh_file(name: str, scene_path: Path, folder: Path, lines: dict[tuple[Any, ...], int]) -> None:
+    """An OBJ file: a relative path that stays in the assignment's folder, a regular file, not
+    too big, not too many triangles (counted from its face lines, without parsing the rest)."""
+    from harness.mesh import MAX_OBJ_BYTES
+    from harness.safefile import read_regular
+    from harness.scene import MAX_TRIANGLES
+
+    where = _where(scene_path, lines, "mesh", "file")
+    file = scene_path.parent / name
+    if Path(name).is_absolute() or not _within(file, folder):
+        raise SceneError(f"{where}: `mesh.file`: `{name}` is outside the assignment's folder; give a path relative "
+                         "to the scene file, inside it")
+    try:
+        data, _ = read_regular(file, MAX_OBJ_BYTES)
+    except OSError as exc:
+        raise SceneError(f"{where}: `mesh.file`: cannot read {file.name} ({exc.strerror or exc})") from None
+    if len(data) > MAX_OBJ_BYTES:
+        raise SceneError(f"{where}: `mesh.file`: {file.name} is larger than {MAX_OBJ_BYTES // 2**20} MB")
+    triangles = sum(max(0, len(line.split()) - 3) for line in data.splitlines() if line.startswith(b"f "))
+    if triangles > MAX_TRIANGLES:
+        raise SceneError(f"{where}: `mesh.file`: {file.name} has {triangles:,} triangles; at most "
+                         f"{MAX_TRIANGLES:,} (decimate it)")
+
+
 MAX_TEXTURE_BYTES = 16 * 2**20
 MAX_TEXTURE_SIDE = 4096
 
@@ -149,11 +185,10 @@ def _texture_files(textures: dict[str, Any] | None, base: Path, folder: Path, pa
             continue
         where = _where(path, lines, "textures", name)
         file = (base / value).resolve()
-        roots = [folder.resolve(), base.resolve()]
-        if Path(value).is_absolute() or not any(file.is_relative_to(r) for r in roots):
+        if Path(value).is_absolute() or not _within(file, folder):
             raise SceneError(f"{where}: `textures.{name}`: `{value}` is outside the assignment's folder; give a "
                              "path relative to the file, inside it")
-        if not file.is_file():
+        if not file.is_file() or file.is_symlink():
             raise SceneError(f"{where}: `textures.{name}`: no image file {file}")
         if file.stat().st_size > MAX_TEXTURE_BYTES:
             raise SceneError(f"{where}: `textures.{name}`: {file.name} is larger than 16 MB")
@@ -197,9 +232,20 @@ def _validate_assignment(path: Path) -> Assignment:
     patterns = [spec.scenes] if isinstance(spec.scenes, str) else spec.scenes
     scene_paths: list[Path] = []
     for pattern in patterns:
-        found = sorted(folder.glob(pattern))
+        where = _where(path, lines, "scenes")
+        if Path(pattern).is_absolute() or pattern.startswith(("/", "\\", "~")):
+            raise SceneError(f"{where}: `scenes`: `{pattern}` is not relative; give a pattern relative to "
+                             f"{path.name} (e.g. scenes/*.yaml)")
+        try:
+            found = sorted(f for f in folder.glob(pattern) if f.suffix in (".yaml", ".yml"))
+        except (ValueError, NotImplementedError, OSError) as exc:
+            raise SceneError(f"{where}: `scenes`: `{pattern}` is not a pattern one can use ({exc})") from None
+        outside = [f for f in found if not _within(f, folder)]
+        if outside:
+            raise SceneError(f"{where}: `scenes`: `{pattern}` reaches {outside[0]}, outside the assignment's folder "
+                             "(scenes come from it or from a sibling assignment's folder)")
         if not found:
-            raise SceneError(f"{path}: `scenes`: the pattern `{pattern}` matches no file in {folder}")
+            raise SceneError(f"{where}: `scenes`: the pattern `{pattern}` matches no .yaml file in {folder}")
         scene_paths += [f for f in found if f not in scene_paths]
     scenes = tuple(load_scene(p, spec, folder) for p in scene_paths)
     seen: dict[str, Path] = {}

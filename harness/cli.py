@@ -106,12 +106,9 @@ def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str = "ta
     if not config.is_file():
         raise InputError(f"{config}: not found", hint="a repository made from the student template has one; it "
                                                       "names the assignment, e.g. `assignment: phong`")
-    import yaml
+    from harness.yamlfile import read_yaml  # bounded: no alias bomb, no duplicate keys
 
-    try:
-        data = yaml.safe_load(config.read_text(encoding="utf-8")) or {}
-    except (yaml.YAMLError, UnicodeDecodeError) as exc:
-        raise InputError(f"{config}: not valid YAML ({exc})") from None
+    data, _ = read_yaml(config)
     if not isinstance(data, dict) or not isinstance(data.get("assignment"), str):
         raise InputError(f"{config}: `assignment`: give the assignment's name (phong, gouraud, ...) or a folder")
     assignment = data["assignment"]

@@ -72,6 +72,7 @@ def check_textures(textures: dict[str, Any] | None) -> None:
 
 
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
+MAX_TRIANGLES = 200_000  # a render of one scene stays far inside the time a case may take
 
 
 @dataclass(frozen=True)
@@ -92,6 +93,16 @@ class MeshSpec:
         if (self.shape is None) == (self.file is None):
             raise ValueError(f"give exactly one of `shape` ({' | '.join(SHAPES)}) or `file` (an OBJ path)")
         _finite(self)
+        n = self.triangles()
+        if n > MAX_TRIANGLES:
+            raise ValueError(f"{n:,} triangles; at most {MAX_TRIANGLES:,}, which is plenty to show any lighting "
+                             "(use fewer segments, rings or subdivisions)")
+
+    def triangles(self) -> int:
+        """How many triangles the shape has (0 for a file: counted when the file is checked)."""
+        seg, rings, sub = self.segments, self.rings, self.subdivisions
+        return {"sphere": 2 * seg * rings, "icosphere": 20 * 4 ** sub, "cube": 12, "cylinder": 4 * seg,
+                "cone": 2 * seg, "torus": 2 * seg * rings, "plane": 2 * 4 ** sub}.get(self.shape or "", 0)
 
 
 @dataclass(frozen=True)

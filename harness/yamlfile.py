@@ -23,43 +23,106 @@ _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 MAX_YAML_BYTES = 1024 * 1024
 
 
-def _lines(node: yaml.Node, path: tuple[Any, ...], out: dict[tuple[Any, ...], int]) -> None:
+MAX_VALUES = 20_000  # every value the document stands for, aliases expanded: scenes have hundreds
+MAX_DEPTH = 40
+
+
+def _expanded_size(root: yaml.Node) -> int:
+    """How many values the document stands for once its aliases are expanded (a "billion laughs"
+    file is a few lines that stand for billions), without expanding anything: a node's size is
+    worked out once, however many aliases point at it. A cycle (`&a [*a]`) is refused."""
+    sizes: dict[int, int] = {}
+    active: set[int] = set()
+    stack: list[tuple[yaml.Node, int]] = [(root, 0)]
+    while stack:
+        node, depth = stack.pop()
+        key = id(node)
+        if key in sizes:
+            continue
+        children = ([v for pair in node.value for v in pair] if isinstance(node, yaml.MappingNode)
+                    else node.value if isinstance(node, yaml.SequenceNode) else [])
+        if key in active:  # all its children are done now
+            active.discard(key)
+            sizes[key] = min(1 + sum(sizes[id(c)] for c in children), 10 * MAX_VALUES)
+            continue
+        if depth > MAX_DEPTH:
+            raise ValueError(f"it nests more than {MAX_DEPTH} levels deep")
+        active.add(key)
+        stack.append((node, depth))
+        for child in children:
+            if id(child) in active:
+                raise ValueError("an alias refers to a value that contains it (a recursive anchor)")
+            if id(child) not in sizes:
+                stack.append((child, depth + 1))
+    return sizes[id(root)]
+
+
+def _lines(node: yaml.Node, path: tuple[Any, ...], out: dict[tuple[Any, ...], int], seen: set[int]) -> None:
+    """Key path -> line, and a duplicate key is an error. An aliased node is walked once: its
+    lines are those of its anchor."""
     out.setdefault(path, node.start_mark.line + 1)
+    if id(node) in seen:
+        return
+    seen.add(id(node))
     if isinstance(node, yaml.MappingNode):
+        first: dict[Any, int] = {}
         for key, value in node.value:
             k = key.value
-            out[path + (k,)] = key.start_mark.line + 1
-            _lines(value, path + (k,), out)
+            line = key.start_mark.line + 1
+            if isinstance(key, yaml.ScalarNode) and k != "<<":
+                if k in first:
+                    where = ".".join(str(p) for p in (*path, k))
+                    raise _Duplicate(f"line {line}: `{where}` is given twice (lines {first[k]} and {line}); keep one")
+                first[k] = line
+            out[path + (k,)] = line
+            _lines(value, path + (k,), out, seen)
     elif isinstance(node, yaml.SequenceNode):
         for i, item in enumerate(node.value):
-            _lines(item, path + (i,), out)
+            _lines(item, path + (i,), out, seen)
+
+
+class _Duplicate(Exception):
+    pass
 
 
 def read_yaml(path: Path) -> tuple[Any, dict[tuple[Any, ...], int]]:
     """Parsed data plus a map from key path to line number."""
+    from harness.safefile import NotRegular, read_regular
+
     try:
-        if path.stat().st_size > MAX_YAML_BYTES:
+        raw, _ = read_regular(path, MAX_YAML_BYTES)  # a FIFO never blocks; the cap holds while reading
+        if len(raw) > MAX_YAML_BYTES:
             raise SceneError(f"{path}: larger than 1 MB; is this really a scene file?")
-        text = path.read_text(encoding="utf-8")
+        text = raw.decode("utf-8")
     except FileNotFoundError:
         raise SceneError(f"{path}: no such file") from None
+    except NotRegular as exc:
+        raise SceneError(f"{path}: cannot read it ({exc})") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise SceneError(f"{path}: cannot read it ({exc})") from None
     loader = _Loader(text)
+    lines: dict[tuple[Any, ...], int] = {}
     try:
         node = loader.get_single_node()
         if node is None:
             raise SceneError(f"{path}: the file is empty")
+        # before anything walks the values: aliases may stand for far more than the file holds
+        if _expanded_size(node) > MAX_VALUES:
+            raise SceneError(f"{path}: its aliases (`*name`) expand to more than {MAX_VALUES:,} values; a scene "
+                             "needs a few hundred (is this a \"billion laughs\" file?)")
+        _lines(node, (), lines, set())
         data = loader.construct_document(node)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" line {mark.line + 1}" if mark else ""
         problem = getattr(exc, "problem", None) or str(exc)
         raise SceneError(f"{path}{where}: not valid YAML: {problem}") from None
+    except _Duplicate as exc:
+        raise SceneError(f"{path} {exc}") from None
+    except (ValueError, RecursionError) as exc:
+        raise SceneError(f"{path}: not a file shadergrade reads: {exc}") from None
     finally:
         loader.dispose()
-    lines: dict[tuple[Any, ...], int] = {}
-    _lines(node, (), lines)
     return data, lines
 
 
