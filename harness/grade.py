@@ -172,7 +172,7 @@ class Renderer:
             by_term = dict(zip((None, *sp.terms), sp.passes, strict=True))  # the student's passes, the same values
             passes = [by_term[t] for t in todo]
             ticket = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), passes, scene.size,
-                                           scene.background, sp.state)
+                                           scene.background, sp.state, whose="reference")
             for i, t in enumerate(todo):
                 self.pending[self._key(assignment, scene, variant, t, mistake)] = (ticket, i)
 
@@ -440,8 +440,12 @@ def _no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
 def _fault_cases(scenes: tuple[SceneSpec, ...], done: int, fault: RenderFault) -> Iterator[Event]:
     """Error results for the cases a hung or crashed render server did not finish."""
     where = f" on case {scenes[done].id}" if done < len(scenes) else ""
-    if fault.kind == "timeout":
-        message = f"{fault.message}{where}: does your shader have a loop that never ends, or an enormous one?"
+    if fault.kind == "timeout" and fault.scene:
+        message = (f"{fault.message}{where} while rendering the reference: the scene is too heavy to render in "
+                   "time, not your shader; tell your instructor (`shadergrade validate` measures the scenes)")
+    elif fault.kind == "timeout":
+        message = (f"{fault.message}{where}: does your shader have a loop that never ends, or an enormous one? "
+                   "(a scene may take a couple of seconds of computing; a Phong shader needs a few milliseconds)")
     else:
         message = f"{fault.message}{where} while running your shader"
     for i in range(done, len(scenes)):

@@ -226,8 +226,9 @@ class GLContext:
 
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
-                      state: DrawState = NO_STATE) -> Done:
-        """The interface the render server's client shares: here the render happens at once."""
+                      state: DrawState = NO_STATE, whose: str = "student") -> Done:
+        """The interface the render server's client shares: here the render happens at once (and
+        `whose` it is, which the render server's time limits tell apart, does not matter)."""
         return Done(self.render_passes(program, plan, mesh, passes, size, background, state))
 
     def render_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],

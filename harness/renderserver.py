@@ -21,7 +21,9 @@ import sys
 import threading
 import time
 import traceback
+from collections import deque
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from harness.errors import GLEnvironmentError
@@ -42,10 +44,29 @@ DEFAULT_MEMORY_MB = 2048
 class RenderFault(Exception):
     """The student's program hung or took the driver down. A result, not a tool error."""
 
-    def __init__(self, kind: str, message: str) -> None:
+    def __init__(self, kind: str, message: str, *, scene: bool = False) -> None:
         super().__init__(message)
         self.kind = kind  # "timeout" | "crash" | "memory"
         self.message = message
+        self.scene = scene  # the reference's own render of the scene ran out of time: the scene's fault
+
+
+# Limits are CPU time of the render server, not wall time: the same shader gets the same verdict
+# on an idle laptop and on a machine grading two students at once. A request's limit grows with
+# the pixels it draws (REFERENCE_WORK: one 256x256 scene and its three term passes); a legitimate
+# Phong shader needs 10-40 ms of it, the default limit is 2 s.
+REFERENCE_WORK = 256 * 256 * 4
+POLL_S = 0.1  # how often a wait looks at the render server's CPU clock
+_TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
+
+
+def cpu_seconds(pid: int) -> float | None:
+    """User + system CPU time of a process and all its threads (Linux /proc), None if unknown."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / _TICK
+    except (OSError, IndexError, ValueError):
+        return None
 
 
 def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
@@ -134,6 +155,7 @@ class Ticket:
     sent: float = field(default_factory=time.monotonic)
     _frames: list[Frame] | None = None
 
+
     def result(self) -> list[Frame]:
         """The frames; the first call waits, later ones return the same frames."""
         if self._frames is None:
@@ -152,8 +174,9 @@ class RemoteGL:
         self.software = software
         self.memory_mb = memory_mb
         self.start_timeout_s = start_timeout_s
-        self.request_timeout_s = 20.0  # for one request, from when the child could start it
-        self.deadline: float | None = None  # monotonic time after which every wait times out
+        self.request_cpu_s = 2.0  # CPU time one request at REFERENCE_WORK may take
+        self.budget_cpu_s: float | None = None  # CPU time for all the requests of one submission
+        self.deadline: float | None = None  # wall-clock backstop: monotonic time after which every wait ends
         self.total_timeout_s = 0.0  # what `deadline` stands for, for the message
         self.generation = 0
         self._proc: Any = None
@@ -166,7 +189,9 @@ class RemoteGL:
         self._textures: set[str] = set()
         self._environment: dict[str, str] | None = None
         self._progress = 0.0  # when the child last answered: the clock of the request it works on
-        self._outstanding = 0  # requests sent and not answered yet
+        self._cpu_mark: float | None = None  # the child's CPU time then (it uses none while idle)
+        self._cpu_spent = 0.0  # by the requests since `start_budget`
+        self._queue: deque[tuple[int, float, str]] = deque()  # (rid, CPU limit, whose) sent, not answered
         self._threads: list[threading.Thread] = []  # this server's reader and writer
 
     # -- process -----------------------------------------------------------------------------------
@@ -189,7 +214,8 @@ class RemoteGL:
         self._meshes = set()
         self._textures = set()
         self._environment = None
-        self._outstanding = 0
+        self._queue = deque()
+        self._cpu_mark = None
         self._outbox = queue.Queue()
         self._threads = [threading.Thread(target=self._read, args=(self._conn, self._replies), daemon=True),
                          threading.Thread(target=self._write, args=(self._conn, self._outbox), daemon=True)]
@@ -232,6 +258,7 @@ class RemoteGL:
         if reply[0] == "ready":
             self._environment = reply[1]
             self._progress = time.monotonic()
+            self._cpu_mark = cpu_seconds(self._proc.pid)
             return
         self.kill()
         reason = reply[1] if reply[0] == "no-gl" else "the render process died while starting GL"
@@ -259,29 +286,58 @@ class RemoteGL:
 
     # -- requests ----------------------------------------------------------------------------------
 
-    def _send(self, message: tuple[Any, ...]) -> None:
+    def start_budget(self) -> None:
+        """A new submission: its requests share `budget_cpu_s` from now on."""
+        self._cpu_spent = 0.0
+
+    def _send(self, message: tuple[Any, ...], work: float = REFERENCE_WORK, whose: str = "student") -> None:
+        """`work`: pixels x passes a render draws, which scales its CPU limit."""
         if self._conn is None:
             raise RenderFault("crash", "the render process is gone")
         if message[0] in ("compile", "render"):
-            if self._outstanding == 0:
+            if not self._queue:
                 self._progress = time.monotonic()  # an idle child starts on this one now
-            self._outstanding += 1
+            self._queue.append((message[1], self.request_cpu_s * max(1.0, work / REFERENCE_WORK), whose))
         self._outbox.put(message)
+
+    def _check_time(self) -> None:
+        """Kill the child when the request it works on has used up its CPU limit (or the
+        submission its budget); a wall-clock backstop catches a child that hangs without computing."""
+        if not self._queue:
+            return
+        _, limit, whose = self._queue[0]
+        now = time.monotonic()
+        cpu = cpu_seconds(self._proc.pid) if self._proc is not None else None
+        spent = (cpu - self._cpu_mark) if cpu is not None and self._cpu_mark is not None else now - self._progress
+        if spent > limit:
+            self.kill()
+            raise RenderFault("timeout", f"stopped after {limit:g} s", scene=whose == "reference")
+        if self.budget_cpu_s is not None and self._cpu_spent + spent > self.budget_cpu_s:
+            self.kill()
+            raise RenderFault("timeout", f"stopped after {self.budget_cpu_s:g} s for the whole submission")
+        if now - self._progress > max(60.0, 30 * limit):
+            self.kill()
+            raise RenderFault("timeout", f"stopped after {now - self._progress:.0f} s without an answer")
+        if self.deadline is not None and now > self.deadline:
+            self.kill()
+            raise RenderFault("timeout", f"stopped after {self.total_timeout_s:g} s for the whole submission")
 
     def _wait(self, ticket: Ticket) -> tuple[Any, ...]:
         if ticket.generation != self.generation:
             raise RenderFault("crash", "the render process was restarted")
         while ticket.rid not in self._early:
-            limit, seconds = max(self._progress, ticket.sent) + self.request_timeout_s, self.request_timeout_s
-            if self.deadline is not None and self.deadline < limit:
-                limit, seconds = self.deadline, self.total_timeout_s
             try:
-                reply = self._replies.get(timeout=max(0.0, limit - time.monotonic()))
+                reply = self._replies.get(timeout=POLL_S)
             except queue.Empty:
-                self.kill()
-                raise RenderFault("timeout", f"stopped after {seconds:g} s") from None
+                self._check_time()
+                continue
             self._progress = time.monotonic()
-            self._outstanding -= 1
+            cpu = cpu_seconds(self._proc.pid) if self._proc is not None else None
+            if cpu is not None and self._cpu_mark is not None:
+                self._cpu_spent += cpu - self._cpu_mark
+            self._cpu_mark = cpu
+            if self._queue and reply[0] not in ("eof",):
+                self._queue.popleft()
             if reply[0] == "eof":
                 self._proc.join(1)
                 code = self._proc.exitcode
@@ -302,7 +358,7 @@ class RemoteGL:
     def compile(self, vertex: ShaderSource, fragment: ShaderSource) -> Program | list[SourceProblem]:
         self._ready()
         rid = next(self._ids)
-        self._send(("compile", rid, vertex, fragment))
+        self._send(("compile", rid, vertex, fragment), work=2 * REFERENCE_WORK)  # a compile: twice a render's time
         reply = self._wait(Ticket(self, rid, self.generation))
         if reply[0] == "problems":
             return reply[2]
@@ -312,7 +368,7 @@ class RemoteGL:
 
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
-                      state: DrawState | None = None) -> Ticket:
+                      state: DrawState | None = None, whose: str = "student") -> Ticket:
         from dataclasses import replace
 
         from harness.frame import DrawState
@@ -329,7 +385,8 @@ class RemoteGL:
                 self._textures.add(texture.key)
         state = replace(state, textures=tuple((name, t.by_key()) for name, t in state.textures))
         rid = next(self._ids)
-        self._send(("render", rid, program.gl, plan, mesh.key, passes, size, background, state))
+        self._send(("render", rid, program.gl, plan, mesh.key, passes, size, background, state),
+                   work=size[0] * size[1] * len(passes), whose=whose)
         return Ticket(self, rid, self.generation)
 
     def release(self, program: Program) -> None:

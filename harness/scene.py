@@ -368,7 +368,7 @@ class AssignmentSpec:
     passing_score: Annotated[float, Ge(0), Le(1)] = 0.6
     term_checks: bool = True
     aliases: dict[str, list[str]] = field(default_factory=dict)
-    case_timeout_s: Annotated[float, Gt(0), Le(600)] = 20.0
+    case_timeout_s: Annotated[float, Gt(0), Le(600)] = 2.0  # CPU s for a scene at 256x256 (scaled by size)
     silhouette_allowance: bool = True
     # the known mistakes (ids from reference_shaders/mistakes.yaml) this assignment counts; None:
     # those the catalogue lists for it, or for the shipped assignment of the same model and stage

@@ -29,8 +29,12 @@ Images = dict[str, dict[str, "np.ndarray"]]
 
 @dataclass(frozen=True)
 class Limits:
-    case_timeout_s: float | None = None  # one render request; None: the assignment's case_timeout_s
-    total_timeout_s: float = 120.0  # the whole submission, so eight slow cases cannot take minutes
+    """CPU time of the render server (renderserver.py), so that a verdict never hangs on how busy
+    the machine is; wall-clock time only as a backstop for a process that hangs without computing."""
+
+    case_timeout_s: float | None = None  # CPU s one scene may take at 256x256; None: the assignment's
+    total_timeout_s: float = 60.0  # CPU s for all of a submission's renders
+    wall_timeout_s: float = 600.0  # the backstop for a whole submission
     memory_mb: int = DEFAULT_MEMORY_MB  # address-space cap of the render server
     start_timeout_s: float = 60.0  # creating the GL context
 
@@ -104,9 +108,11 @@ class Worker:
         if self._renderer is None:
             self._renderer = Renderer(self.gl)
         t0 = time.perf_counter()
-        self.gl.request_timeout_s = self.limits.case_timeout_s or assignment.spec.case_timeout_s
-        self.gl.deadline = time.monotonic() + self.limits.total_timeout_s
-        self.gl.total_timeout_s = self.limits.total_timeout_s
+        self.gl.request_cpu_s = self.limits.case_timeout_s or assignment.spec.case_timeout_s
+        self.gl.budget_cpu_s = self.limits.total_timeout_s
+        self.gl.start_budget()
+        self.gl.deadline = time.monotonic() + self.limits.wall_timeout_s
+        self.gl.total_timeout_s = self.limits.wall_timeout_s
         try:
             events = list(iter_grade(assignment, submission, images=images, renderer=self._renderer))
         finally:
