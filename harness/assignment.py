@@ -303,36 +303,30 @@ def _cache_key(path: Path) -> str | None:
 
 
 def _cache_load(key: str) -> Assignment | None:
-    import pickle
+    """The validated assignment, from signed JSON (refcache.seal): data only, never code."""
+    import json
 
-    from harness.refcache import cache_dir
+    from harness import dataio
+    from harness.refcache import cache_dir, unseal
+    from harness.safefile import read_regular
 
     d = cache_dir("assignments")
     if d is None:
         return None
     try:
-        with (d / f"{key}.pickle").open("rb") as fh:
-            loaded = pickle.load(fh)
-    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError):
-        return None
-    return loaded if isinstance(loaded, Assignment) else None
+        data, _ = read_regular(d / f"{key}.json", 16 * 2**20)
+        body = unseal(key, data)
+        return dataio.from_data(Assignment, json.loads(body)) if body is not None else None
+    except (OSError, ValueError, TypeError, KeyError, RecursionError):
+        return None  # damaged, forged or from another shadergrade: validate afresh
 
 
 def _cache_store(key: str, assignment: Assignment) -> None:
-    import os
-    import pickle
-    import tempfile
+    import json
 
-    from harness.refcache import cache_dir
+    from harness import dataio
+    from harness.refcache import cache_dir, seal, write
 
     target = cache_dir("assignments")
-    if target is None:
-        return
-    try:
-        target.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=target, suffix=".tmp")
-        with os.fdopen(fd, "wb") as fh:
-            pickle.dump(assignment, fh)
-        os.replace(tmp, target / f"{key}.pickle")
-    except OSError:
-        pass
+    if target is not None:
+        write(target / f"{key}.json", seal(key, json.dumps(dataio.to_data(assignment)).encode()))

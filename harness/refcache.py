@@ -5,6 +5,11 @@ term) and the renderer; the key hashes all of them, so a changed shader, scene, 
 version never reads a stale frame. Frames are stored as 8-bit planes plus coverage, which is all
 that comparing needs. `SHADERGRADE_CACHE=off` disables it; `SHADERGRADE_CACHE=DIR` moves it.
 
+Every file carries its key and an HMAC signature made with a key of this user's, kept outside the
+cache folder (`~/.config/shadergrade/cache.key`): a flipped byte, a truncated write, a file
+copied under another name or one written by somebody else is simply not read, and the frame is
+rendered again. Nothing in the cache is code (no pickle).
+
 Keys change whenever shadergrade, an assignment or Mesa does, so old frames are never read again:
 the folder is pruned back below MAX_BYTES, least recently used first (a hit refreshes the file's
 time), now and then as frames are stored.
@@ -13,19 +18,27 @@ time), now and then as frames are stored.
 from __future__ import annotations
 
 import hashlib
+import hmac
 import os
+import secrets
+import stat
 import tempfile
 import time
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
 from harness.frame import Frame
+from harness.safefile import read_regular
 
-_VERSION = "2"
+_VERSION = "3"
 MAX_BYTES = 1 << 30  # about 3000 frames of 256 x 256
 _PRUNE_EVERY = 64  # stores; and on the first store of each process
 _stored = 0
+MAGIC = b"shadergrade-cache/3\n"
+_MAC = 32  # HMAC-SHA256
+MAX_SIDE = 4096
 
 
 def cache_dir(kind: str = "references") -> Path | None:
@@ -44,24 +57,81 @@ def key(*parts: str) -> str:
     return h.hexdigest()[:40]
 
 
+@lru_cache(maxsize=1)
+def _secret() -> bytes | None:
+    """This user's key for the cache's signatures, kept apart from the cache (which may be shared
+    or writable by others): a file an attacker wrote into the cache fails its signature. None
+    (no caching) when the key cannot be made or is readable by anyone but its owner."""
+    folder = Path(os.environ.get("XDG_CONFIG_HOME") or Path.home() / ".config") / "shadergrade"
+    path = folder / "cache.key"
+    try:
+        folder.mkdir(parents=True, exist_ok=True, mode=0o700)
+        try:
+            fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+        except FileExistsError:
+            pass
+        else:
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(secrets.token_bytes(32))
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW)
+        with os.fdopen(fd, "rb") as fh:
+            st = os.fstat(fh.fileno())
+            if not stat.S_ISREG(st.st_mode) or st.st_mode & 0o077 or st.st_uid != os.getuid():
+                return None
+            secret = fh.read(64)
+    except OSError:
+        return None
+    return secret if len(secret) >= 32 else None
+
+
+def seal(k: str, body: bytes) -> bytes | None:
+    """A cache file: its key and its body, signed (None when there is no key to sign with)."""
+    secret = _secret()
+    if secret is None:
+        return None
+    head = MAGIC + k.encode().ljust(64)[:64]
+    return head + body + hmac.new(secret, head + body, hashlib.sha256).digest()
+
+
+def unseal(k: str, data: bytes) -> bytes | None:
+    """The body of a cache file written by `seal` for key `k`, or None: another key, a damaged
+    or truncated file, or a signature that does not match (a file somebody else wrote)."""
+    secret = _secret()
+    head = MAGIC + k.encode().ljust(64)[:64]
+    if secret is None or len(data) < len(head) + _MAC or not data.startswith(head):
+        return None
+    body, mac = data[len(head):-_MAC], data[-_MAC:]
+    if not hmac.compare_digest(mac, hmac.new(secret, head + body, hashlib.sha256).digest()):
+        return None
+    return body
+
+
+def _read(path: Path, limit: int) -> bytes | None:
+    try:
+        data, _ = read_regular(path, limit)
+    except OSError:
+        return None
+    return data if len(data) <= limit else None
+
+
 def load(k: str) -> Frame | None:
     d = cache_dir()
     if d is None:
         return None
     path = d / f"{k}.frame"
-    try:
-        raw = np.fromfile(path, dtype=np.uint8)
-        h, w = int(raw[:4].view(np.uint32)[0]), int(raw[4:8].view(np.uint32)[0])
-        body = raw[8:]
-        if body.size != 5 * h * w:
-            return None
-        masks = body[3 * h * w:]
-        if masks.max(initial=0) > 1:  # damaged: a view as bool needs exactly 0 and 1
-            return None
-        planes = body[: 3 * h * w].reshape(3, h, w)
-        covered, nonfinite = masks.view(bool).reshape(2, h, w)  # views of the one read: no copies
-    except (OSError, ValueError, IndexError):
+    data = _read(path, 16 + 5 * MAX_SIDE * MAX_SIDE + 256)
+    body = unseal(k, data) if data is not None else None
+    if body is None or len(body) < 8:
         return None
+    h, w = (int(x) for x in np.frombuffer(body[:8], dtype="<u4"))
+    if not (1 <= h <= MAX_SIDE and 1 <= w <= MAX_SIDE) or len(body) != 8 + 5 * h * w:
+        return None  # signed, but not a frame: never trusted
+    raw = np.frombuffer(body, dtype=np.uint8, offset=8)
+    masks = raw[3 * h * w:]
+    if masks.max(initial=0) > 1:  # a view as bool needs exactly 0 and 1
+        return None
+    planes = raw[: 3 * h * w].reshape(3, h, w)
+    covered, nonfinite = masks.view(bool).reshape(2, h, w)  # views of the one read: no copies
     try:
         os.utime(path)  # recently used: the last to be pruned
     except OSError:
@@ -70,28 +140,38 @@ def load(k: str) -> Frame | None:
 
 
 def store(k: str, frame: Frame) -> None:
-    """Raw bytes (a size header, the 8-bit planes, coverage, NaN mask): reading it back is one read."""
+    """The 8-bit planes, coverage and NaN mask after a size header, signed: one read brings it back."""
     d = cache_dir()
     if d is None:
         return
     h, w = frame.covered.shape
-    data = b"".join((np.array([h, w], np.uint32).tobytes(), frame.planes.tobytes(),
+    body = b"".join((np.array([h, w], "<u4").tobytes(), frame.planes.tobytes(),
                      frame.covered.astype(np.uint8).tobytes(), frame.nonfinite.astype(np.uint8).tobytes()))
-    tmp = None
-    try:
-        d.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=d, suffix=".tmp")
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, d / f"{k}.frame")  # atomic: parallel workers never read half a file
-    except OSError:  # a read-only home or a full disk is no reason to fail a grade
-        if tmp is not None:
-            Path(tmp).unlink(missing_ok=True)
+    if not write(d / f"{k}.frame", seal(k, body)):
         return
     global _stored
     _stored += 1
     if _stored % _PRUNE_EVERY == 1:
         prune(d)
+
+
+def write(path: Path, data: bytes | None) -> bool:
+    """Write a cache file atomically (parallel workers never read half a file); False on failure:
+    a read-only home or a full disk is no reason to fail a grade."""
+    if data is None:
+        return False
+    tmp = None
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except OSError:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+        return False
+    return True
 
 
 def prune(d: Path, limit: int = MAX_BYTES) -> None:

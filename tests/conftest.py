@@ -21,6 +21,8 @@ from harness.submission import load_submission
 
 # Caches live in a fresh folder per test run, so no test depends on what an earlier run left.
 os.environ.setdefault("SHADERGRADE_CACHE", tempfile.mkdtemp(prefix="shadergrade-cache-"))
+# ... and the key that signs them (refcache._secret) too, not the user's own
+os.environ.setdefault("XDG_CONFIG_HOME", tempfile.mkdtemp(prefix="shadergrade-config-"))
 
 ROOT = Path(__file__).resolve().parent.parent
 FIXTURES = Path(__file__).resolve().parent / "fixtures"

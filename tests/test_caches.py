@@ -18,7 +18,7 @@ def test_an_edited_scene_is_validated_again(tmp_path, monkeypatch):
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
     folder = edited_phong(tmp_path / "phong")
     assert load_assignment(folder).scenes[0].points == 10
-    assert list((tmp_path / "cache" / "assignments").glob("*.pickle"))
+    assert list((tmp_path / "cache" / "assignments").glob("*.json"))
     scene = folder / "scenes" / "01-sphere-front.yaml"
     scene.write_text(scene.read_text().replace("points: 10", "points: 12.5"))
     assert load_assignment(folder).scenes[0].points == 12.5
