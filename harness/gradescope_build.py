@@ -45,6 +45,8 @@ RUN = """#!/usr/bin/env bash
 # Gradescope runs this for every submission. It always leaves a results.json behind.
 ROOT="${{AUTOGRADER_ROOT:-/autograder}}"
 SG="${{SHADERGRADE:-$ROOT/venv/bin/shadergrade}}"
+# from a folder the submission is not in: nothing in it can change what runs or which assignment grades
+cd "$ROOT" || exit 0
 mkdir -p "$ROOT/results"
 rm -f "$ROOT/results/results.json"
 "$SG" grade "$ROOT/submission" --assignment {assignment} --software \\
