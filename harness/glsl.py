@@ -37,7 +37,7 @@ def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None
 
     `size` is the file's real size when only its first bytes were read.
     """
-    size = len(data) if size is None else size
+    size = max(len(data), size or 0)  # what was read counts, whatever stat said
     if size > MAX_SOURCE_BYTES:
         return SourceProblem(
             file, None,
@@ -257,7 +257,8 @@ def link_problems(log: str, vertex: ShaderSource, fragment: ShaderSource) -> lis
         if name in declared:
             problems += varying_problem(name, vertex, fragment, kind="link", driver=p.message.removeprefix("error: "))
         elif _UNIFORM_LIMIT.search(p.message):
-            problems.append(_uniform_limit(p.message, vertex, fragment))
+            if not any(q.message.startswith("the uniform array") for q in problems):  # the driver says it thrice
+                problems.append(_uniform_limit(p.message, vertex, fragment))
         else:
             problems.append(p)
     return list(dict.fromkeys(problems))

@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import re
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -13,6 +14,14 @@ from harness.results import Artifacts, GradeResult
 
 def _safe(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]", "_", name)[:80] or "case"
+
+
+def _save(image: Any, path: Path) -> None:
+    """Pillow's save, with the file named when the file system refuses it (a full disk)."""
+    try:
+        image.save(path, optimize=False, compress_level=1)
+    except OSError as exc:
+        raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from None
 
 
 def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]], out: Path,
@@ -32,11 +41,11 @@ def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]
         paths = {}
         for kind in ("student", "reference", "diff"):
             rel = f"{stem}.{kind}.png"
-            Image.fromarray(pics[kind], "RGB").save(out / rel, optimize=False, compress_level=1)
+            _save(Image.fromarray(pics[kind], "RGB"), out / rel)
             paths[kind] = rel
         gap = np.full((pics["student"].shape[0], 4, 3), 255, np.uint8)
         strip = np.concatenate([pics["student"], gap, pics["reference"], gap, pics["diff"]], axis=1)
-        Image.fromarray(strip, "RGB").save(out / f"{stem}.strip.png", compress_level=1)
+        _save(Image.fromarray(strip, "RGB"), out / f"{stem}.strip.png")
         paths["strip"] = f"{stem}.strip.png"
         cases.append(dataclasses.replace(case, artifacts=Artifacts(**{k: prefix + v for k, v in paths.items()})))
     return dataclasses.replace(result, cases=tuple(cases))

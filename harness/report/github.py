@@ -14,10 +14,12 @@ from pathlib import Path
 from harness.diagnose import summarise
 from harness.report import markdown_text, points
 from harness.results import GradeResult, Status
+from harness.safefile import shown
 
 
 def _data(text: str) -> str:
-    return text.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+    # `##[` would be the runner's legacy command form (see `inert`): harmless after `::`, but never given
+    return text.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A").replace("##[", "## [")
 
 
 def _prop(text: str) -> str:
@@ -26,12 +28,12 @@ def _prop(text: str) -> str:
 
 def annotations(result: GradeResult, *, folder: Path, workspace: Path) -> list[str]:
     """`::error` for compile and contract problems, `::warning` for likely bugs."""
-    def where(file: str) -> str:
+    def where(file: str) -> str:  # the folder's own name is the student's too: shown safely
         path = (folder / file).resolve()
         try:
-            return str(path.relative_to(workspace.resolve()))
+            return shown(str(path.relative_to(workspace.resolve())))
         except ValueError:
-            return str(path)
+            return shown(str(path))
 
     lines = []
     for level, problems in (("error", result.errors), ("warning", result.warnings)):
