@@ -504,3 +504,28 @@ def test_a_line_directive_cannot_move_a_reported_error(tmp_path, grade):
     result = grade(folder)
     bad = text.splitlines().index("    vec3 N = normalize(vNorm)") + 1
     assert all(e.file == "phong.frag" and e.line in (bad, bad + 1) for e in result.errors), result.errors
+
+
+def test_run_autograder_grades_with_the_shipped_assignment_from_any_working_directory(tmp_path):
+    zip_path = tmp_path / "autograder.zip"
+    assert shadergrade("gradescope", "build", "--assignment", "phong", "-o", str(zip_path)).returncode == 0
+    root = tmp_path / "autograder"
+    with zipfile.ZipFile(zip_path) as z:
+        z.extractall(root / "source")
+    shutil.copytree(SUBMISSIONS / "correct_gl120", root / "submission")
+    # the submission brings a decoy assignment of the same name, and run_autograder starts inside it
+    decoy = edited_phong(root / "submission" / "phong")
+    for extra in sorted((decoy / "scenes").glob("*.yaml"))[1:]:
+        extra.unlink()
+    shim = tmp_path / "shadergrade"
+    shim.write_text(f"#!/bin/sh\nexec {sys.executable} -m harness \"$@\"\n")
+    shim.chmod(0o755)
+    script = root / "source" / "run_autograder"
+    script.chmod(0o755)
+    done = subprocess.run([str(script)], env={**os.environ, "AUTOGRADER_ROOT": str(root), "SHADERGRADE": str(shim),
+                                              "PYTHONPATH": str(ROOT)},
+                          capture_output=True, text=True, timeout=300, cwd=root / "submission")
+    assert done.returncode == 0, done.stderr
+    r = json.loads((root / "results" / "results.json").read_text())
+    scenes = [t for t in r["tests"] if t["max_score"] > 0]
+    assert len(scenes) == 8 and r["score"] == 80  # the shipped phong's eight scenes, not the decoy's one
