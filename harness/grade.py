@@ -237,7 +237,7 @@ def bind(gl: GLContext, vs: ShaderSource, fs: ShaderSource, assignment: Assignme
          ) -> _Bound | list[SourceProblem]:
     """Compile and link, then bind by role what the assignment's scenes provide (all of it for
     the reference, which declares only roles)."""
-    program = gl.compile(vs, fs)
+    program = gl.compile(vs, fs, whose="student" if assignment is not None else "reference")
     if isinstance(program, list):
         return program
     declared = {n: (t, vs.file, line) for n, (t, line) in declared_uniforms(vs.text).items()}

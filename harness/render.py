@@ -114,8 +114,10 @@ class GLContext:
     def _link(self, vs: str, fs: str) -> Any:
         return self.ctx.program(vertex_shader=vs, fragment_shader=fs)
 
-    def compile(self, vertex: ShaderSource, fragment: ShaderSource) -> Program | list[SourceProblem]:
-        """Link a program, or return every problem located in the student's files."""
+    def compile(self, vertex: ShaderSource, fragment: ShaderSource,
+                whose: str = "student") -> Program | list[SourceProblem]:
+        """Link a program, or return every problem located in the student's files (`whose`: as
+        in submit_passes)."""
         try:
             prog = self._link(driver_text(vertex), driver_text(fragment))
         except self._mgl.Error as exc:

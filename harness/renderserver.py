@@ -155,7 +155,6 @@ class Ticket:
     sent: float = field(default_factory=time.monotonic)
     _frames: list[Frame] | None = None
 
-
     def result(self) -> list[Frame]:
         """The frames; the first call waits, later ones return the same frames."""
         if self._frames is None:
@@ -355,10 +354,11 @@ class RemoteGL:
         assert self._environment is not None
         return dict(self._environment)
 
-    def compile(self, vertex: ShaderSource, fragment: ShaderSource) -> Program | list[SourceProblem]:
+    def compile(self, vertex: ShaderSource, fragment: ShaderSource,
+                whose: str = "student") -> Program | list[SourceProblem]:
         self._ready()
         rid = next(self._ids)
-        self._send(("compile", rid, vertex, fragment), work=2 * REFERENCE_WORK)  # a compile: twice a render's time
+        self._send(("compile", rid, vertex, fragment), work=2 * REFERENCE_WORK, whose=whose)  # twice a render's time
         reply = self._wait(Ticket(self, rid, self.generation))
         if reply[0] == "problems":
             return reply[2]
