@@ -19,7 +19,7 @@ import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from harness.safefile import NotRegular, read_regular, shown, special_kind
+from harness.safefile import read_regular, shown, special_kind
 
 MAX_ZIP_BYTES = 20 * 1024 * 1024  # uncompressed, per student
 MAX_ZIP_ENTRIES = 200
@@ -151,7 +151,7 @@ def discover(submissions: Path, work: Path) -> tuple[list[Entry], list[str]]:
         for src, name in files:
             try:
                 data, _ = read_regular(src, MAX_ENTRY_BYTES)  # the cap while reading, whatever stat says
-            except (NotRegular, OSError):
+            except OSError:  # NotRegular included: a file swapped for a FIFO since it was listed
                 continue
             if len(data) <= MAX_ENTRY_BYTES:
                 (target / _safe_id(name)).write_bytes(data)
