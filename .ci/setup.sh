@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-MESA_PACKAGES="libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1"
+MESA_PACKAGES=$(grep -v "^#" harness/mesa-packages.txt)  # the one list of them
 # --test: also what the test suite needs beyond the tool (a real browser for the HTML report test)
 WITH_TESTS=0
 [ "${1:-}" = "--test" ] && WITH_TESTS=1

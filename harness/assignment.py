@@ -1,4 +1,4 @@
-"""Load an assignment folder: assignment.yaml plus its scenes, all validated (design §4)."""
+"""Load an assignment folder: assignment.yaml plus its scenes, all validated."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The command line: one subcommand, one keyword-only function (design §1, §8).
+"""The command line: one subcommand, one keyword-only function.
 
 Exit codes: 0 passed; 1 graded but below the passing score; 2 bad input (unreadable submission,
 invalid scene); 3 environment error (no GL); 4 a bug of ours. Documented in README.md.

@@ -1,4 +1,4 @@
-"""Per-pixel comparison of two frames (design §7). Pure numpy: no GL, no scoring policy.
+"""Per-pixel comparison of two frames. Pure numpy: no GL, no scoring policy.
 
 Planes are uint8, so a difference is max - min, never a - b. All work stays inside the
 bounding box of what the frames cover: outside it every frame shows background, and no pixel

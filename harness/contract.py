@@ -1,4 +1,4 @@
-"""The contract between the harness and a student's shaders (design §3, docs/contract.md).
+"""The contract between the harness and a student's shaders (docs/contract.md).
 
 The harness knows each value by its *role* (canonical name from the lecture, roles.py). A
 student's program is bound by role through an alias table, with lossless type adaptation.
@@ -272,7 +272,7 @@ def plan_bindings(
 
 
 def zero_terms(values: dict[str, np.ndarray], keep: str) -> dict[str, np.ndarray]:
-    """Canonical values with every term but `keep` switched off (design §7, term checks)."""
+    """Canonical values with every term but `keep` switched off (term checks)."""
     out = dict(values)
     for role in UNIFORMS:
         if role.term and role.name != "kCoeff" and keep not in role.term.split() and role.name in values:

@@ -7,9 +7,7 @@ import platform
 import sys
 
 from harness.errors import GLEnvironmentError
-
-PACKAGES = "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2"
-
+from harness.resources import mesa_packages
 
 def run(*, software: bool = False) -> int:
     print(f"python      {sys.version.split()[0]} on {platform.platform()}")
@@ -29,7 +27,7 @@ def run(*, software: bool = False) -> int:
         gl = GLContext.get(software=software)
     except GLEnvironmentError as exc:
         print(f"EGL context FAILED: {exc.message}")
-        print(f"fix:        on Debian/Ubuntu run: sudo apt-get install -y {PACKAGES}")
+        print(f"fix:        on Debian/Ubuntu run: sudo apt-get install -y {mesa_packages()}")
         print("            on a machine without a GPU this gives Mesa's llvmpipe, which is all shadergrade needs.")
         return 3
     env = gl.environment()

@@ -17,14 +17,14 @@ from pathlib import Path
 
 from harness.assignment import load_assignment, resolve
 from harness.errors import InputError
-from harness.resources import data_dir
+from harness.resources import data_dir, mesa_packages
 
 SETUP = """#!/usr/bin/env bash
 # Gradescope runs this once, as root, when the autograder image is built.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
-apt-get install -y -qq libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 python3 python3-venv >/dev/null
+apt-get install -y -qq {mesa} python3 python3-venv >/dev/null
 PY=""
 for candidate in python3.13 python3.12 python3.11 python3; do
     if command -v "$candidate" >/dev/null \
@@ -82,7 +82,8 @@ def build(*, assignment: str, output: Path, wheel: Path | None = None) -> Path:
         whl = _wheel(wheel, Path(tmp))
         target = shlex.quote(spec.id) if shipped else '"$ROOT/source/assignment"'
         with zipfile.ZipFile(output, "w", zipfile.ZIP_DEFLATED) as z:
-            for name, text in (("setup.sh", SETUP), ("run_autograder", RUN.format(assignment=target))):
+            setup = SETUP.replace("{mesa}", mesa_packages())
+            for name, text in (("setup.sh", setup), ("run_autograder", RUN.format(assignment=target))):
                 info = zipfile.ZipInfo(name)
                 info.external_attr = 0o755 << 16  # executable, as Gradescope expects
                 z.writestr(info, text)

@@ -1,4 +1,4 @@
-"""The reference shaders and their policy variants (design §5)."""
+"""The reference shaders and their policy variants."""
 
 from __future__ import annotations
 

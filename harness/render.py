@@ -71,10 +71,12 @@ class GLContext:
         try:
             self.ctx = moderngl.create_standalone_context(backend="egl")
         except Exception as exc:  # glcontext raises bare Exceptions with the EGL reason
+            from harness.resources import mesa_packages
+
             raise GLEnvironmentError(
                 f"cannot create a headless OpenGL context through EGL: {exc}",
-                hint="install Mesa's EGL and llvmpipe (Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 "
-                     "libgl1-mesa-dri), then run `shadergrade doctor`") from None
+                hint=f"install Mesa's EGL and llvmpipe (Debian/Ubuntu: apt-get install {mesa_packages()}), then run "
+                     "`shadergrade doctor`") from None
         self.software = software
         self._environment: dict[str, str] | None = None
         self._buffers: dict[str, tuple[Any, Any, Any]] = {}

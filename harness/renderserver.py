@@ -1,4 +1,4 @@
-"""Student code runs here: a child process that owns the GL context and only renders (design §6).
+"""Student code runs here: a child process that owns the GL context and only renders.
 
 The parent sends requests (compile, mesh, render) and reads replies on a background thread, so
 it compares one scene while the child renders the next, and a reply that never comes is a

@@ -22,3 +22,10 @@ def data_dir(name: str) -> Path:
 
 def shipped_assignments() -> list[str]:
     return sorted(p.parent.name for p in data_dir("cases").glob("*/assignment.yaml"))
+
+
+def mesa_packages() -> str:
+    """The Debian/Ubuntu packages that give headless EGL and llvmpipe, space-separated (one list:
+    harness/mesa-packages.txt)."""
+    text = (Path(__file__).parent / "mesa-packages.txt").read_text(encoding="utf-8")
+    return " ".join(line.strip() for line in text.splitlines() if line.strip() and not line.startswith("#"))

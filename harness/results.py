@@ -1,4 +1,4 @@
-"""Grade results: frozen, versioned, JSON-serialisable values (design §8).
+"""Grade results: frozen, versioned, JSON-serialisable values.
 
 Reporters read these; nothing here knows how it is shown.
 """

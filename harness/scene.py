@@ -1,4 +1,4 @@
-"""Scene and assignment specs (design §4): frozen dataclasses, no GL, no pydantic.
+"""Scene and assignment specs: frozen dataclasses, no GL, no pydantic.
 
 The constraints live in the annotations (annotated_types, which pydantic reads). pydantic itself
 is imported only at the YAML boundary (yamlfile.py), which validates these very classes; a
@@ -330,7 +330,7 @@ class FilesSpec:
 
 @dataclass(frozen=True)
 class VariantsSpec:
-    """Which of the lecture's open choices count as correct (design §5). First value = default."""
+    """Which of the lecture's open choices count as correct. First value = default."""
 
     __pydantic_config__ = FORBID
     clamp_diffuse: Annotated[tuple[bool, ...], Len(1)] = (True, False)

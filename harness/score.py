@@ -1,4 +1,4 @@
-"""From comparisons to credit (design §7). Pure functions; the numbers are in docs/grading.md."""
+"""From comparisons to credit. Pure functions; the numbers are in docs/grading.md."""
 
 from __future__ import annotations
 

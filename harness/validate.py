@@ -1,4 +1,4 @@
-"""`shadergrade validate`: would this assignment's scenes catch the known mistakes? (design §5)
+"""`shadergrade validate`: would this assignment's scenes catch the known mistakes?
 
 Each mistake the assignment counts is rendered by the reference shaders with its MISTAKE_*
 switches, then graded like a student's submission. A mistake is *caught* when it scores below

@@ -1,1 +1,1 @@
-"""Grading a whole class (design §9): intake, parallel grading to JSONL, reports from the JSONL."""
+"""Grading a whole class: intake, parallel grading to JSONL, reports from the JSONL."""

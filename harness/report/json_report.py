@@ -1,4 +1,4 @@
-"""The versioned JSON result (schema shadergrade.grade/1, design §8)."""
+"""The versioned JSON result (schema shadergrade.grade/1)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The table a student reads in their terminal (design §8)."""
+"""The table a student reads in their terminal."""
 
 from __future__ import annotations
 
