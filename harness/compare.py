@@ -105,8 +105,10 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = 4.0, silhoue
     if stats and both.any():
         d = np.where(both, diff.astype(np.int16), -1)  # the worst pixel is one both renders cover
         y, x = np.unravel_index(int(np.argmax(d)), d.shape)
-        worst = WorstPixel(int(x) + box[1].start, int(y) + box[0].start, tuple(int(c) for c in r[:, y, x]),
-                           tuple(int(c) for c in s[:, y, x]))
+        expected, actual = r[:, y, x], s[:, y, x]
+        worst = WorstPixel(int(x) + box[1].start, int(y) + box[0].start,
+                           (int(expected[0]), int(expected[1]), int(expected[2])),
+                           (int(actual[0]), int(actual[1]), int(actual[2])))
         err = diff[both].astype(np.float64)  # per pixel, the largest channel error
         mean, mx, rmse = float(err.mean()), int(err.max()), float(np.sqrt((err ** 2).mean()))
     else:

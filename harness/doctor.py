@@ -9,6 +9,7 @@ import sys
 from harness.errors import GLEnvironmentError
 from harness.resources import mesa_packages
 
+
 def run(*, software: bool = False) -> int:
     print(f"python      {sys.version.split()[0]} on {platform.platform()}")
     for lib in ("EGL", "GL"):
@@ -17,7 +18,7 @@ def run(*, software: bool = False) -> int:
     try:
         import moderngl
 
-        print(f"moderngl    {moderngl.__version__}")
+        print(f"moderngl    {getattr(moderngl, '__version__', '?')}")
     except ImportError as exc:
         print(f"moderngl    NOT IMPORTABLE ({exc}): pip install moderngl")
         return 3

@@ -27,6 +27,7 @@ from harness.frame import DrawState, Frame, Mesh, Texture
 from harness.glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, unwritten_varyings
 from harness.mesh import build_mesh
 from harness.mistakes import Mistake
+from harness.reference import Variant
 from harness.render import Done, GLContext, Program
 from harness.renderserver import RenderFault, Ticket
 from harness.results import CaseResult, Diagnosis, Status, TermResult
@@ -81,7 +82,7 @@ def _footprint(frame: Frame) -> int:
 class ScenePlan:
     """What grading a scene needs that no student changes: worked out once per Renderer."""
 
-    variants: tuple[reference.Variant, ...]  # accepted, the default first, none that cannot differ here
+    variants: tuple[Variant, ...]  # accepted, the default first, none that cannot differ here
     terms: tuple[str, ...]  # the term checks, () when off
     passes: tuple[dict[str, np.ndarray], ...]  # uniform values of the full render, then of each term's
     tolerance: float
@@ -131,26 +132,26 @@ class Renderer:
             self.meshes[key] = build_mesh(scene.mesh, scene.base_dir)
         return self.meshes[key]
 
-    def reference(self, assignment: Assignment, variant: reference.Variant, mistake: Mistake | None = None) -> _Bound:
+    def reference(self, assignment: Assignment, variant: Variant, mistake: Mistake | None = None) -> _Bound:
         """The reference program for a variant, or a known mistake's version of it."""
         spec = assignment.spec
         key = (spec.model, spec.diffuse_only, variant, mistake.id if mistake else None)
         bound = self.programs.get(key)
         if bound is None or bound.program.generation != self.gl.generation:  # a restarted server
             vs, fs = _sources(assignment, variant, mistake)
-            bound = bind(self.gl, vs, fs)
-            if isinstance(bound, list) or not bound.plan.ok:
-                raise RuntimeError(f"the reference shader does not build: {bound}")  # a bug of ours
-            self.programs[key] = bound
+            built = bind(self.gl, vs, fs)
+            if isinstance(built, list) or not built.plan.ok:
+                raise RuntimeError(f"the reference shader does not build: {built}")  # a bug of ours
+            self.programs[key] = bound = built
         return bound
 
-    def _key(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant, term: str | None,
+    def _key(self, assignment: Assignment, scene: SceneSpec, variant: Variant, term: str | None,
              mistake: Mistake | None = None) -> tuple[object, ...]:
         spec = assignment.spec
         return (spec.model, spec.diffuse_only, variant, mistake.id if mistake else None, scene.render_key,
                 str(scene.base_dir), term)
 
-    def prefetch(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
+    def prefetch(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                  terms: tuple[str | None, ...], mistake: Mistake | None = None) -> None:
         """Start the reference renders that neither memory nor disk holds (one request for all)."""
         todo = []
@@ -176,7 +177,7 @@ class Renderer:
             for i, t in enumerate(todo):
                 self.pending[self._key(assignment, scene, variant, t, mistake)] = (ticket, i)
 
-    def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
+    def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                          terms: tuple[str | None, ...], mistake: Mistake | None = None) -> list[Frame]:
         """The reference's full render (term None) and term renders, or a known mistake's."""
         self.prefetch(assignment, scene, variant, terms, mistake)
@@ -207,7 +208,7 @@ class Renderer:
             _, dropped = self.frames.popitem(last=False)
             self._frame_bytes -= _footprint(dropped)
 
-    def _disk_key(self, assignment: Assignment, scene: SceneSpec, variant: reference.Variant,
+    def _disk_key(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                   term: str | None, mistake: Mistake | None = None) -> str:
         spec = assignment.spec
         base_key = (spec.model, spec.diffuse_only, variant, mistake.id if mistake else None, scene)
@@ -225,7 +226,7 @@ class Renderer:
         return f"{base}-{term or 'full'}"
 
 
-def _sources(assignment: Assignment, variant: reference.Variant,
+def _sources(assignment: Assignment, variant: Variant,
              mistake: Mistake | None) -> tuple[ShaderSource, ShaderSource]:
     spec = assignment.spec
     if mistake is None:
@@ -253,15 +254,15 @@ def bind(gl: GLContext, vs: ShaderSource, fs: ShaderSource, assignment: Assignme
     return _Bound(program, plan)
 
 
-def _variants_for(assignment: Assignment, scene: SceneSpec) -> list[reference.Variant]:
+def _variants_for(assignment: Assignment, scene: SceneSpec) -> list[Variant]:
     """Accepted variants, without those that cannot differ on this scene."""
     out = []
     rigid = scene.normal_matrix_is_rigid()
     for v in reference.variants(assignment.spec):
         if rigid:  # model-view and inverse-transpose normals agree after normalising
-            v = reference.Variant(v.clamp_diffuse, v.gate_specular, "inverse_transpose")
+            v = Variant(v.clamp_diffuse, v.gate_specular, "inverse_transpose")
         if assignment.spec.diffuse_only:
-            v = reference.Variant(v.clamp_diffuse, False, v.normal_matrix)
+            v = Variant(v.clamp_diffuse, False, v.normal_matrix)
         if v not in out:
             out.append(v)
     return out

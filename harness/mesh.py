@@ -76,7 +76,9 @@ def icosphere(radius: float, subdivisions: int) -> Indexed:
 
 def cube(size: float) -> Indexed:
     h = size / 2
-    verts, faces, uvs = [], [], []
+    verts: list[np.ndarray] = []
+    faces: list[tuple[int, int, int]] = []
+    uvs: list[tuple[float, float]] = []
     for axis in range(3):
         for sign in (1, -1):
             n = np.zeros(3)
@@ -195,7 +197,10 @@ def load_obj(path: Path) -> Indexed:
     parts = [p for p in parts if len(p.get("faces", ())) > 0]
     if not parts:
         raise SceneError(f"mesh file {path} has no triangles")
-    verts_list, faces_list, normals_list, uv_list = [], [], [], []
+    verts_list: list[np.ndarray] = []
+    faces_list: list[np.ndarray] = []
+    normals_list: list[np.ndarray | None] = []
+    uv_list: list[np.ndarray] = []
     offset = 0
     for part in parts:
         v = np.asarray(part["vertices"], float)
@@ -209,7 +214,7 @@ def load_obj(path: Path) -> Indexed:
         offset += len(v)
     verts, faces = np.concatenate(verts_list), np.concatenate(faces_list)
     has_normals = all(n is not None for n in normals_list)
-    normals = np.concatenate(normals_list) if has_normals else None  # type: ignore[arg-type]
+    normals = np.concatenate([n for n in normals_list if n is not None]) if has_normals else None
     return verts, faces, normals, np.concatenate(uv_list)
 
 

@@ -69,7 +69,7 @@ class GLContext:
                                      hint="reinstall shadergrade; then run `shadergrade doctor`") from None
         self._mgl = moderngl
         try:
-            self.ctx = moderngl.create_standalone_context(backend="egl")
+            self.ctx = moderngl.create_standalone_context(backend="egl")  # type: ignore[arg-type]  # stubs say dict
         except Exception as exc:  # glcontext raises bare Exceptions with the EGL reason
             from harness.resources import mesa_packages
 
@@ -105,7 +105,7 @@ class GLContext:
             "vendor": str(info.get("GL_VENDOR", "")),
             "gl_version": version,
             "mesa_version": mesa.group(1) if mesa else "",
-            "moderngl_version": self._mgl.__version__,
+            "moderngl_version": str(getattr(self._mgl, "__version__", "")),
             "numpy_version": np.__version__,
             "python_version": platform.python_version(),
             "software": str(self.software).lower(),
@@ -127,10 +127,11 @@ class GLContext:
         active = []
         for name in prog:
             member = prog[name]
+            gl_type = getattr(member, "gl_type", 0)  # moderngl's stubs do not declare it
             if isinstance(member, self._mgl.Attribute):
-                active.append(ActiveVar(name, _GL_TYPES.get(member.gl_type, f"type{member.gl_type}"), True))
+                active.append(ActiveVar(name, _GL_TYPES.get(gl_type, f"type{gl_type}"), True))
             elif isinstance(member, self._mgl.Uniform) and "[" not in name:
-                active.append(ActiveVar(name, _GL_TYPES.get(member.gl_type, f"type{member.gl_type}"), False))
+                active.append(ActiveVar(name, _GL_TYPES.get(gl_type, f"type{gl_type}"), False))
         return Program(prog, active)
 
     def _problems(self, message: str, vertex: ShaderSource, fragment: ShaderSource) -> list[SourceProblem]:

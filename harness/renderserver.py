@@ -204,7 +204,8 @@ class RemoteGL:
         # driver: then pay for a clean interpreter.
         ctx = mp.get_context("forkserver" if has_gl else "fork")
         self._conn, child = ctx.Pipe()
-        self._proc = ctx.Process(target=serve, args=(child, self._conn, self.software, self.memory_mb), daemon=True)
+        process = ctx.Process  # type: ignore[attr-defined]  # typeshed's BaseContext lacks it
+        self._proc = process(target=serve, args=(child, self._conn, self.software, self.memory_mb), daemon=True)
         self._proc.start()
         child.close()
         self.generation += 1

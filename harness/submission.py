@@ -45,7 +45,8 @@ def _looks_like(path: Path) -> str | None:
     return None
 
 
-def _find(files: list[Path], names: list[str], exts: tuple[str, ...], stage: str) -> tuple[Path | None, str | None]:
+def _find(files: list[Path], names: tuple[str, ...], exts: tuple[str, ...],
+          stage: str) -> tuple[Path | None, str | None]:
     by_name = {f.name.lower(): f for f in files}
     for name in names:
         if name.lower() in by_name:

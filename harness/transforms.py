@@ -71,5 +71,5 @@ def normal_matrix(model_view: np.ndarray) -> np.ndarray:
     return np.linalg.inv(model_view[:3, :3]).T
 
 
-def from_column_major(values: list[float]) -> np.ndarray:
+def from_column_major(values: tuple[float, ...] | list[float]) -> np.ndarray:
     return np.asarray(values, dtype=float).reshape(4, 4).T

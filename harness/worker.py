@@ -51,8 +51,9 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
     for i, scene in enumerate(assignment.scenes):
         if i in done:
             cases.append(done[i].result)
-            if done[i].images is not None:
-                images[scene.id] = done[i].images
+            pictures = done[i].images
+            if pictures is not None:
+                images[scene.id] = pictures
         else:
             cases.append(error_case(scene, "crash", "not graded: the grading stopped early"))
     from harness.diagnose import reconcile

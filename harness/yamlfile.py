@@ -184,7 +184,7 @@ def validate(model: type[M], data: Any, lines: dict[tuple[Any, ...], int], path:
     from pydantic import ValidationError
 
     try:
-        return _adapter(model).validate_python(data)  # type: ignore[no-any-return]
+        return _adapter(model).validate_python(data)  # type: ignore[arg-type]
     except ValidationError as exc:
         messages = []
         for err in exc.errors():

@@ -32,6 +32,17 @@ ASSIGNMENTS = ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse", "course20
 ASSIGNMENT_FIXTURES = FIXTURES / "assignments"
 
 
+GL_FIXTURES = {"renderer", "grade"}
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Every test that renders through the real GL stack carries the `gl` marker, so `pytest -m
+    "not gl"` runs the rest anywhere, without EGL."""
+    for item in items:
+        if GL_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.gl)
+
+
 @pytest.fixture(scope="session")
 def renderer():
     from harness.grade import Renderer

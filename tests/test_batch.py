@@ -224,8 +224,10 @@ def test_ctrl_c_stops_the_batch_at_once_keeps_what_is_done_and_says_how_to_resum
     assert "Traceback" not in err and "--resume" in err, err
     saved = len(jsonl.read_text().splitlines())
     assert 2 <= saved < 12 and f"interrupted: {saved} of 12 students are graded and saved" in err
-    time.sleep(0.5)
-    assert processes_mentioning(str(out)) == []  # no worker or render server left behind
+    deadline = time.monotonic() + 10  # no worker or render server left behind: they go, however long it takes
+    while processes_mentioning(str(out)) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert processes_mentioning(str(out)) == []
     resumed = shadergrade(*cmd[3:], "--resume")
     assert resumed.returncode == 0 and len(jsonl.read_text().splitlines()) == 12
 

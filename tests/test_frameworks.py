@@ -23,6 +23,8 @@ from conftest import ASSIGNMENT_FIXTURES, ROOT, SUBMISSIONS
 from harness.assignment import load_assignment
 from harness.results import Status
 
+pytestmark = pytest.mark.usefixtures("renderer")  # every test here renders (fails loudly in CI without GL)
+
 TEXTURED = ASSIGNMENT_FIXTURES / "framework2015-textured"
 
 

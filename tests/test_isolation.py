@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, SUBMISSIONS, process_alive
+from harness.renderserver import cpu_seconds
 from harness.results import Status
 from harness.submission import load_submission
 from harness.worker import Limits, Worker
@@ -118,8 +119,13 @@ def test_a_render_server_stuck_in_a_shader_dies_with_the_process_that_started_it
     """)
     proc = subprocess.Popen([sys.executable, "-c", script], cwd=ROOT, stdout=subprocess.PIPE, text=True)
     server = int(proc.stdout.readline())
-    time.sleep(1.0)  # the server is deep in the loop now
-    assert process_alive(server)
+    # wait until the server has computed for a second: it is in the student's loop, not reading its
+    # pipe, so only the kernel's parent-death signal can end it once its parent is killed
+    deadline = time.monotonic() + 60
+    while (cpu_seconds(server) or 0) < 1.0 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    busy = cpu_seconds(server) or 0
+    assert busy >= 1.0 and process_alive(server), busy
     proc.kill()
     proc.wait()
     proc.stdout.close()

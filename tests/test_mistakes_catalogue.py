@@ -39,6 +39,7 @@ def test_reference_scores_full_marks_and_every_counted_mistake_fails(name, assig
         assert r.result.errors == (), (r.mistake.id, r.result.errors)
 
 
+@pytest.mark.usefixtures("renderer")
 def test_validate_prints_the_matrix_and_json(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "harness", "validate", "gouraud-diffuse"], capture_output=True,
                           text=True, cwd=ROOT, timeout=300)

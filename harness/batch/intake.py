@@ -18,6 +18,7 @@ import stat
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import BinaryIO
 
 from harness.safefile import read_regular, shown, special_kind
 
@@ -54,9 +55,9 @@ def extract_zip(archive: Path, target: Path) -> tuple[str, list[str]]:
         return _extract(fh, target, skipped), skipped
 
 
-def _extract(fh: object, target: Path, skipped: list[str]) -> str:
+def _extract(fh: BinaryIO, target: Path, skipped: list[str]) -> str:
     try:
-        with zipfile.ZipFile(fh) as z:  # type: ignore[arg-type]
+        with zipfile.ZipFile(fh) as z:
             infos = z.infolist()
             if len(infos) > MAX_ZIP_ENTRIES:
                 return f"the zip holds {len(infos)} entries (at most {MAX_ZIP_ENTRIES})"

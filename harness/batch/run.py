@@ -39,12 +39,13 @@ def read_jsonl(path: Path, *, warn: bool = True) -> list[dict[str, Any]]:
     """Every line that is a student's result (or a student not graded); any other line, a line
     cut off by a crash or one that is valid JSON but no result, is skipped with a warning (and
     graded again by --resume)."""
-    rows = []
+    rows: list[dict[str, Any]] = []
     if not path.exists():
         return rows
     for n, line in enumerate(path.read_text(encoding="utf-8", errors="replace").splitlines(), 1):
         if not line.strip():
             continue
+        why: str | None
         try:
             row = json.loads(line)
         except (json.JSONDecodeError, RecursionError):

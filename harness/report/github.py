@@ -4,8 +4,6 @@ Student-controlled text (file names, compiler messages) is escaped for each chan
 workflow-command encoding for annotations, HTML entities and table pipes for the summary.
 """
 
-from __future__ import annotations
-
 import base64
 import json
 import os
