@@ -9,6 +9,7 @@ from typing import Any
 
 from harness.blindspots import BlindSpot, split
 from harness.errors import SceneError
+from harness.limits import MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE
 from harness.mistakes import Mistake
 from harness.resources import data_dir, shipped_assignments
 from harness.scene import AssignmentSpec, SceneSpec, ToleranceSpec
@@ -169,8 +170,6 @@ def _check_mesh_file(name: str, scene_path: Path, folder: Path, lines: dict[tupl
                          f"{MAX_TRIANGLES:,} (decimate it)")
 
 
-MAX_TEXTURE_BYTES = 16 * 2**20
-MAX_TEXTURE_SIDE = 4096
 
 
 def _texture_files(textures: dict[str, Any] | None, base: Path, folder: Path, path: Path | None,

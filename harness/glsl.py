@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-MAX_SOURCE_BYTES = 256 * 1024  # a real lighting shader is a few KB; 256 KB is generous
+from harness.limits import MAX_SOURCE_BYTES
 
 
 @dataclass(frozen=True)

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from harness import compare as cmp
-from harness import diagnose, explain, refcache, reference, score
+from harness import diagnose, explain, limits, refcache, reference, score
 from harness.assignment import Assignment
 from harness.contract import BindingPlan, lossy_int_warning, plan_bindings, zero_terms
 from harness.frame import DrawState, Frame, Mesh, Texture
@@ -70,7 +70,7 @@ class _Bound:
 # Reference frames a Renderer keeps in memory (a batch worker's lives for the whole class). The
 # shipped assignments need about 350 (all variants, terms and mistakes); beyond the cap the least
 # recently used are dropped and come back from the disk cache when needed again.
-MAX_FRAME_BYTES = 192 * 2**20
+MAX_FRAME_BYTES = limits.MAX_FRAME_BYTES
 
 
 def _footprint(frame: Frame) -> int:

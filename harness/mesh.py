@@ -14,11 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
+from harness import limits
 from harness.errors import SceneError
 from harness.frame import Mesh
 from harness.scene import MeshSpec
 
-MAX_OBJ_BYTES = 32 * 1024 * 1024
+MAX_OBJ_BYTES = limits.MAX_OBJ_BYTES
 
 
 Indexed = tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray]  # vertices, faces, normals (or None), uvs

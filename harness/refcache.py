@@ -29,16 +29,17 @@ from pathlib import Path
 
 import numpy as np
 
+from harness import limits
 from harness.frame import Frame
 from harness.safefile import read_regular
 
 _VERSION = "3"
-MAX_BYTES = 1 << 30  # about 3000 frames of 256 x 256
+MAX_BYTES = limits.MAX_CACHE_BYTES  # about 3000 frames of 256 x 256
 _PRUNE_EVERY = 64  # stores; and on the first store of each process
 _stored = 0
 MAGIC = b"shadergrade-cache/3\n"
 _MAC = 32  # HMAC-SHA256
-MAX_SIDE = 4096
+MAX_SIDE = limits.MAX_TEXTURE_SIDE  # a frame's side, as a texture's
 
 
 def cache_dir(kind: str = "references") -> Path | None:

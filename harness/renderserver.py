@@ -26,7 +26,25 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from harness import limits
 from harness.errors import GLEnvironmentError
+from harness.limits import Budget
+from harness.protocol import (
+    Closed,
+    Compile,
+    Compiled,
+    Fault,
+    Frames,
+    MeshData,
+    NoGL,
+    Problems,
+    Ready,
+    Release,
+    Render,
+    Reply,
+    Request,
+    TextureData,
+)
 
 # Nothing heavy at import time: the CLI imports this module before forking the server, and every
 # millisecond spent here delays the fork (numpy and the GL module are imported where used).
@@ -38,9 +56,6 @@ if TYPE_CHECKING:
     from harness.glsl import ShaderSource, SourceProblem
     from harness.render import Program
 
-DEFAULT_MEMORY_MB = 2048
-
-
 class RenderFault(Exception):
     """The student's program hung or took the driver down. A result, not a tool error."""
 
@@ -51,12 +66,6 @@ class RenderFault(Exception):
         self.scene = scene  # the reference's own render of the scene ran out of time: the scene's fault
 
 
-# Limits are CPU time of the render server, not wall time: the same shader gets the same verdict
-# on an idle laptop and on a machine grading two students at once. A request's limit grows with
-# the pixels it draws (REFERENCE_WORK: one 256x256 scene and its three term passes); a legitimate
-# Phong shader needs 10-40 ms of it, the default limit is 2 s.
-REFERENCE_WORK = 256 * 256 * 4
-POLL_S = 0.1  # how often a wait looks at the render server's CPU clock
 _TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
 
 
@@ -76,8 +85,8 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
     as_helper()
     parent_end.close()  # else the parent's death never reads as end-of-file here
     try:
-        limit = memory_mb * 1024 * 1024
-        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+        cap = memory_mb * 1024 * 1024
+        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
     except (ValueError, OSError):
         pass
     import numpy as np
@@ -87,7 +96,7 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
 
     GLContext._instance = None  # a context inherited through fork would be unusable
 
-    def send(message: tuple[Any, ...]) -> None:
+    def send(message: Reply) -> None:
         try:
             conn.send(message)
         except (OSError, ValueError):  # the parent is gone: nobody is left to tell
@@ -95,48 +104,46 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
 
     try:
         gl = GLContext.get(software=software)
-        send(("ready", gl.environment()))
+        send(Ready(gl.environment()))
     except BaseException as exc:
-        send(("no-gl", str(exc)))
+        send(NoGL(str(exc)))
         os._exit(0)
     programs: dict[int, Program] = {}
     meshes: dict[str, Mesh] = {}
     while True:
         try:
-            request = conn.recv()
+            request: Request | None = conn.recv()
         except (EOFError, OSError):
             request = None
         if request is None:
             os._exit(0)
-        op, rid = request[0], request[1]
+        rid = getattr(request, "rid", 0)
         try:
-            if op == "compile":
-                compiled = gl.compile(request[2], request[3])
+            if isinstance(request, Compile):
+                compiled = gl.compile(request.vertex, request.fragment)
                 if isinstance(compiled, list):
-                    send(("problems", rid, compiled))
+                    send(Problems(rid, compiled))
                 else:
                     programs[rid] = compiled
-                    send(("compiled", rid, compiled.active))
-            elif op == "mesh":
-                meshes[rid] = Mesh(request[2], request[3], rid, request[4])
-            elif op == "texture":
-                gl.add_texture(request[2])
-            elif op == "render":
-                _, _, pid, plan, mesh_key, passes, size, background, state = request
-                frames = gl.render_passes(programs[pid], plan, meshes[mesh_key], passes, size, background, state)
-                # 8-bit planes and one byte of flags a pixel (1: covered, 2: NaN/Inf), a fifth of the
-                # bytes of the float frame and cheap to split again
-                send(("frames", rid, [(f.planes, f.covered.view(np.uint8) | (f.nonfinite.view(np.uint8) << 1))
-                                      for f in frames]))
-            elif op == "release":
-                program = programs.pop(request[2], None)
+                    send(Compiled(rid, compiled.active))
+            elif isinstance(request, MeshData):
+                meshes[request.key] = Mesh(request.positions, request.normals, request.key, request.uvs)
+            elif isinstance(request, TextureData):
+                gl.add_texture(request.texture)
+            elif isinstance(request, Render):
+                frames = gl.render_passes(programs[request.program], request.plan, meshes[request.mesh_key],
+                                          request.passes, request.size, request.background, request.state)
+                send(Frames(rid, [(f.planes, f.covered.view(np.uint8) | (f.nonfinite.view(np.uint8) << 1))
+                                  for f in frames]))
+            elif isinstance(request, Release):
+                program = programs.pop(request.program, None)
                 if program is not None:
                     gl.release(program)
         except MemoryError:
-            send(("fault", rid, "memory", f"the shader ran out of memory (cap {memory_mb} MB)"))
+            send(Fault(rid, "memory", f"the shader ran out of memory (cap {memory_mb} MB)"))
             os._exit(1)
         except BaseException as exc:  # a driver error or a bug of ours: report it and stop
-            send(("fault", rid, "crash", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}"))
+            send(Fault(rid, "crash", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}"))
             os._exit(1)
 
 
@@ -161,36 +168,44 @@ class Ticket:
             from harness.frame import Frame
 
             reply = self.client._wait(self)
-            self._frames = [Frame.from_planes(planes, *_split(flags)) for planes, flags in reply[2]]
+            assert isinstance(reply, Frames)
+            self._frames = [Frame.from_planes(planes, *_split(flags)) for planes, flags in reply.frames]
         return self._frames
+
+
+@dataclass(frozen=True)
+class _Pending:
+    """A request the child has not answered yet, with what it may take and whose it is."""
+
+    rid: int
+    cpu_limit: float
+    whose: str  # "student" | "reference": whose fault a timeout is
 
 
 class RemoteGL:
     """The parent's side of a render server: the same calls as GLContext, answered by the child."""
 
-    def __init__(self, *, software: bool = False, memory_mb: int = DEFAULT_MEMORY_MB,
-                 start_timeout_s: float = 60.0) -> None:
+    def __init__(self, *, software: bool = False, memory_mb: int = limits.MEMORY_MB,
+                 start_timeout_s: float = limits.START_TIMEOUT_S) -> None:
         self.software = software
         self.memory_mb = memory_mb
         self.start_timeout_s = start_timeout_s
-        self.request_cpu_s = 2.0  # CPU time one request at REFERENCE_WORK may take
-        self.budget_cpu_s: float | None = None  # CPU time for all the requests of one submission
-        self.deadline: float | None = None  # wall-clock backstop: monotonic time after which every wait ends
-        self.total_timeout_s = 0.0  # what `deadline` stands for, for the message
+        self.budget = Budget(total_cpu_s=None, wall_s=None)  # until a submission sets its own (`begin`)
         self.generation = 0
         self._proc: Any = None
         self._conn: Any = None
-        self._replies: queue.Queue[tuple[Any, ...]] = queue.Queue()
-        self._outbox: queue.Queue[tuple[Any, ...] | None] = queue.Queue()
-        self._early: dict[int, tuple[Any, ...]] = {}
+        self._replies: queue.Queue[Reply] = queue.Queue()
+        self._outbox: queue.Queue[Request | None] = queue.Queue()
+        self._early: dict[int, Reply] = {}
         self._ids = itertools.count(1)
         self._meshes: set[str] = set()
         self._textures: set[str] = set()
         self._environment: dict[str, str] | None = None
         self._progress = 0.0  # when the child last answered: the clock of the request it works on
         self._cpu_mark: float | None = None  # the child's CPU time then (it uses none while idle)
-        self._cpu_spent = 0.0  # by the requests since `start_budget`
-        self._queue: deque[tuple[int, float, str]] = deque()  # (rid, CPU limit, whose) sent, not answered
+        self._cpu_spent = 0.0  # by the requests since `begin`
+        self._wall_end: float | None = None  # monotonic time the submission's backstop ends
+        self._queue: deque[_Pending] = deque()  # sent, not answered, in order
         self._threads: list[threading.Thread] = []  # this server's reader and writer
 
     # -- process -----------------------------------------------------------------------------------
@@ -224,7 +239,7 @@ class RemoteGL:
         return self
 
     @staticmethod
-    def _write(conn: Any, outbox: queue.Queue[tuple[Any, ...] | None]) -> None:
+    def _write(conn: Any, outbox: queue.Queue[Request | None]) -> None:
         # Requests carry meshes and uniform values: a busy child stops reading and the socket
         # fills. Sending from this thread keeps the caller free to time out instead of blocking.
         while True:
@@ -237,12 +252,12 @@ class RemoteGL:
                 return
 
     @staticmethod
-    def _read(conn: Any, replies: queue.Queue[tuple[Any, ...]]) -> None:
+    def _read(conn: Any, replies: queue.Queue[Reply]) -> None:
         while True:
             try:
                 replies.put(conn.recv())
             except (EOFError, OSError):
-                replies.put(("eof",))
+                replies.put(Closed())
                 return
 
     def _ready(self) -> None:
@@ -255,13 +270,13 @@ class RemoteGL:
             self.kill()
             raise GLEnvironmentError("the GL context took too long to start",
                                      hint="run `shadergrade doctor`") from None
-        if reply[0] == "ready":
-            self._environment = reply[1]
+        if isinstance(reply, Ready):
+            self._environment = reply.environment
             self._progress = time.monotonic()
             self._cpu_mark = cpu_seconds(self._proc.pid)
             return
         self.kill()
-        reason = reply[1] if reply[0] == "no-gl" else "the render process died while starting GL"
+        reason = reply.reason if isinstance(reply, NoGL) else "the render process died while starting GL"
         raise GLEnvironmentError(f"cannot render: {reason}", hint="run `shadergrade doctor` to see what is missing")
 
     def kill(self) -> None:
@@ -284,50 +299,54 @@ class RemoteGL:
             self._proc.join(2)
         self.kill()
 
-    # -- requests ----------------------------------------------------------------------------------
+    # -- time --------------------------------------------------------------------------------------
 
-    def start_budget(self) -> None:
-        """A new submission: its requests share `budget_cpu_s` from now on."""
+    def begin(self, budget: Budget) -> None:
+        """A new submission: its requests share `budget` from now on."""
+        self.budget = budget
         self._cpu_spent = 0.0
-
-    def _send(self, message: tuple[Any, ...], work: float = REFERENCE_WORK, whose: str = "student") -> None:
-        """`work`: pixels x passes a render draws, which scales its CPU limit."""
-        if self._conn is None:
-            raise RenderFault("crash", "the render process is gone")
-        if message[0] in ("compile", "render"):
-            if not self._queue:
-                self._progress = time.monotonic()  # an idle child starts on this one now
-            self._queue.append((message[1], self.request_cpu_s * max(1.0, work / REFERENCE_WORK), whose))
-        self._outbox.put(message)
+        self._wall_end = time.monotonic() + budget.wall_s if budget.wall_s is not None else None
 
     def _check_time(self) -> None:
         """Kill the child when the request it works on has used up its CPU limit (or the
         submission its budget); a wall-clock backstop catches a child that hangs without computing."""
         if not self._queue:
             return
-        _, limit, whose = self._queue[0]
+        head, budget = self._queue[0], self.budget
         now = time.monotonic()
         cpu = cpu_seconds(self._proc.pid) if self._proc is not None else None
         spent = (cpu - self._cpu_mark) if cpu is not None and self._cpu_mark is not None else now - self._progress
-        if spent > limit:
+        fault = None
+        if spent > head.cpu_limit:
+            fault = RenderFault("timeout", f"stopped after {head.cpu_limit:g} s", scene=head.whose == "reference")
+        elif budget.total_cpu_s is not None and self._cpu_spent + spent > budget.total_cpu_s:
+            fault = RenderFault("timeout", f"stopped after {budget.total_cpu_s:g} s for the whole submission")
+        elif now - self._progress > budget.request_wall_s(head.cpu_limit):
+            fault = RenderFault("timeout", f"stopped after {now - self._progress:.0f} s without an answer")
+        elif self._wall_end is not None and now > self._wall_end:
+            fault = RenderFault("timeout", f"stopped after {budget.wall_s:g} s for the whole submission")
+        if fault is not None:
             self.kill()
-            raise RenderFault("timeout", f"stopped after {limit:g} s", scene=whose == "reference")
-        if self.budget_cpu_s is not None and self._cpu_spent + spent > self.budget_cpu_s:
-            self.kill()
-            raise RenderFault("timeout", f"stopped after {self.budget_cpu_s:g} s for the whole submission")
-        if now - self._progress > max(60.0, 30 * limit):
-            self.kill()
-            raise RenderFault("timeout", f"stopped after {now - self._progress:.0f} s without an answer")
-        if self.deadline is not None and now > self.deadline:
-            self.kill()
-            raise RenderFault("timeout", f"stopped after {self.total_timeout_s:g} s for the whole submission")
+            raise fault
 
-    def _wait(self, ticket: Ticket) -> tuple[Any, ...]:
+    # -- requests ----------------------------------------------------------------------------------
+
+    def _send(self, message: Request, work: float = limits.REFERENCE_WORK, whose: str = "student") -> None:
+        """`work`: pixels x passes a render draws, which scales its CPU limit."""
+        if self._conn is None:
+            raise RenderFault("crash", "the render process is gone")
+        if isinstance(message, (Compile, Render)):
+            if not self._queue:
+                self._progress = time.monotonic()  # an idle child starts on this one now
+            self._queue.append(_Pending(message.rid, self.budget.request_limit(work), whose))
+        self._outbox.put(message)
+
+    def _wait(self, ticket: Ticket) -> Reply:
         if ticket.generation != self.generation:
             raise RenderFault("crash", "the render process was restarted")
         while ticket.rid not in self._early:
             try:
-                reply = self._replies.get(timeout=POLL_S)
+                reply = self._replies.get(timeout=limits.POLL_S)
             except queue.Empty:
                 self._check_time()
                 continue
@@ -336,18 +355,19 @@ class RemoteGL:
             if cpu is not None and self._cpu_mark is not None:
                 self._cpu_spent += cpu - self._cpu_mark
             self._cpu_mark = cpu
-            if self._queue and reply[0] not in ("eof",):
-                self._queue.popleft()
-            if reply[0] == "eof":
+            if isinstance(reply, Closed):
                 self._proc.join(1)
                 code = self._proc.exitcode
                 self.kill()
                 how = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
                 raise RenderFault("crash", f"the GL driver crashed ({how})")
-            if reply[0] == "fault":
+            if self._queue:
+                self._queue.popleft()
+            if isinstance(reply, Fault):
                 self.kill()
-                raise RenderFault(reply[2], reply[3].splitlines()[0])
-            self._early[reply[1]] = reply
+                raise RenderFault(reply.kind, reply.message.splitlines()[0])
+            if isinstance(reply, (Problems, Compiled, Frames)):
+                self._early[reply.rid] = reply
         return self._early.pop(ticket.rid)
 
     def environment(self) -> dict[str, str]:
@@ -359,13 +379,14 @@ class RemoteGL:
                 whose: str = "student") -> Program | list[SourceProblem]:
         self._ready()
         rid = next(self._ids)
-        self._send(("compile", rid, vertex, fragment), work=2 * REFERENCE_WORK, whose=whose)  # twice a render's time
+        self._send(Compile(rid, vertex, fragment), work=limits.COMPILE_WORK, whose=whose)
         reply = self._wait(Ticket(self, rid, self.generation))
-        if reply[0] == "problems":
-            return reply[2]
+        if isinstance(reply, Problems):
+            return reply.problems
+        assert isinstance(reply, Compiled)
         from harness.render import Program
 
-        return Program(rid, reply[2], generation=self.generation)
+        return Program(rid, reply.active, generation=self.generation)
 
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
@@ -377,22 +398,22 @@ class RemoteGL:
         if program.generation != self.generation:
             raise RenderFault("crash", "the render process was restarted")
         if mesh.key not in self._meshes:
-            self._send(("mesh", mesh.key, mesh.positions, mesh.normals, mesh.uvs))
+            self._send(MeshData(mesh.key, mesh.positions, mesh.normals, mesh.uvs))
             self._meshes.add(mesh.key)
         state = state or DrawState()
         for _, texture in state.textures:  # pixels once per server; the requests name them by key
             if texture.key not in self._textures:
-                self._send(("texture", 0, texture))
+                self._send(TextureData(texture))
                 self._textures.add(texture.key)
         state = replace(state, textures=tuple((name, t.by_key()) for name, t in state.textures))
         rid = next(self._ids)
-        self._send(("render", rid, program.gl, plan, mesh.key, passes, size, background, state),
+        self._send(Render(rid, program.gl, plan, mesh.key, passes, size, background, state),
                    work=size[0] * size[1] * len(passes), whose=whose)
         return Ticket(self, rid, self.generation)
 
     def release(self, program: Program) -> None:
         if program.generation == self.generation and self._conn is not None:
             try:
-                self._send(("release", 0, program.gl))
+                self._send(Release(program.gl))
             except RenderFault:
                 pass

@@ -19,7 +19,7 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from annotated_types import Ge, Gt, Le, Len, Lt
 
-from harness import transforms
+from harness import limits, transforms
 
 Vec3 = tuple[float, float, float]
 Color = Annotated[tuple[float, ...], Len(3, 4)]
@@ -72,7 +72,7 @@ def check_textures(textures: dict[str, Any] | None) -> None:
 
 
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
-MAX_TRIANGLES = 200_000  # a render of one scene stays far inside the time a case may take
+MAX_TRIANGLES = limits.MAX_TRIANGLES
 
 
 @dataclass(frozen=True)
@@ -368,7 +368,7 @@ class AssignmentSpec:
     passing_score: Annotated[float, Ge(0), Le(1)] = 0.6
     term_checks: bool = True
     aliases: dict[str, list[str]] = field(default_factory=dict)
-    case_timeout_s: Annotated[float, Gt(0), Le(600)] = 2.0  # CPU s for a scene at 256x256 (scaled by size)
+    case_timeout_s: Annotated[float, Gt(0), Le(600)] = limits.REQUEST_CPU_S  # CPU s a scene at 256x256 may take
     silhouette_allowance: bool = True
     # the known mistakes (ids from reference_shaders/mistakes.yaml) this assignment counts; None:
     # those the catalogue lists for it, or for the shipped assignment of the same model and stage

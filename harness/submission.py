@@ -12,12 +12,12 @@ from pathlib import Path
 
 from harness.errors import SubmissionError
 from harness.glsl import MAX_SOURCE_BYTES, ShaderSource, SourceProblem, decode_source, strip_comments
+from harness.limits import MAX_FILES_SCANNED, MAX_NESTING
 from harness.safefile import NotRegular, read_regular, shown, special_kind
 from harness.scene import FilesSpec
 
 VERTEX_EXT = (".vert", ".vs", ".vsh", ".vert.glsl", ".vs.glsl")
 FRAGMENT_EXT = (".frag", ".fs", ".fsh", ".frag.glsl", ".fs.glsl")
-MAX_FILES_SCANNED = 200
 
 
 @dataclass(frozen=True)
@@ -63,7 +63,6 @@ def _find(files: list[Path], names: tuple[str, ...], exts: tuple[str, ...],
     return None, None
 
 
-MAX_NESTING = 3  # an upload of the folder itself, perhaps zipped with its parent: no deeper
 
 
 def load_submission(folder: Path, files: FilesSpec, _depth: int = 0) -> Submission:

@@ -12,7 +12,9 @@ import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from harness.renderserver import DEFAULT_MEMORY_MB, RemoteGL
+from harness import limits
+from harness.limits import Budget
+from harness.renderserver import RemoteGL
 
 # Kept light on purpose: the CLI starts a worker before the heavy modules are imported, so the
 # render server's start-up overlaps with parsing the assignment.
@@ -29,14 +31,18 @@ Images = dict[str, dict[str, "np.ndarray"]]
 
 @dataclass(frozen=True)
 class Limits:
-    """CPU time of the render server (renderserver.py), so that a verdict never hangs on how busy
-    the machine is; wall-clock time only as a backstop for a process that hangs without computing."""
+    """A worker's limits (defaults and reasons in limits.py): CPU time of the render server, so
+    that a verdict never depends on how busy the machine is."""
 
     case_timeout_s: float | None = None  # CPU s one scene may take at 256x256; None: the assignment's
-    total_timeout_s: float = 60.0  # CPU s for all of a submission's renders
-    wall_timeout_s: float = 600.0  # the backstop for a whole submission
-    memory_mb: int = DEFAULT_MEMORY_MB  # address-space cap of the render server
-    start_timeout_s: float = 60.0  # creating the GL context
+    total_timeout_s: float = limits.SUBMISSION_CPU_S  # CPU s for all of a submission's renders
+    wall_timeout_s: float = limits.SUBMISSION_WALL_S  # the backstop for a whole submission
+    memory_mb: int = limits.MEMORY_MB  # address-space cap of the render server
+    start_timeout_s: float = limits.START_TIMEOUT_S  # creating the GL context
+
+    def budget(self, assignment: Assignment) -> Budget:
+        return Budget(self.case_timeout_s or assignment.spec.case_timeout_s, self.total_timeout_s,
+                      self.wall_timeout_s)
 
 
 def assemble(assignment: Assignment, submission: Submission, events: list[Event],
@@ -109,15 +115,11 @@ class Worker:
         if self._renderer is None:
             self._renderer = Renderer(self.gl)
         t0 = time.perf_counter()
-        self.gl.request_cpu_s = self.limits.case_timeout_s or assignment.spec.case_timeout_s
-        self.gl.budget_cpu_s = self.limits.total_timeout_s
-        self.gl.start_budget()
-        self.gl.deadline = time.monotonic() + self.limits.wall_timeout_s
-        self.gl.total_timeout_s = self.limits.wall_timeout_s
+        self.gl.begin(self.limits.budget(assignment))
         try:
             events = list(iter_grade(assignment, submission, images=images, renderer=self._renderer))
         finally:
-            self.gl.deadline = None
+            self.gl.begin(Budget(total_cpu_s=None, wall_s=None))  # between submissions: only per request
         return assemble(assignment, submission, events, time.perf_counter() - t0)
 
 

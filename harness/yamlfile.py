@@ -16,15 +16,16 @@ from typing import Any, TypeVar
 
 import yaml
 
+from harness import limits
 from harness.errors import SceneError
 
 M = TypeVar("M")
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-MAX_YAML_BYTES = 1024 * 1024
+MAX_YAML_BYTES = limits.MAX_YAML_BYTES
 
 
-MAX_VALUES = 20_000  # every value the document stands for, aliases expanded: scenes have hundreds
-MAX_DEPTH = 40
+MAX_VALUES = limits.MAX_YAML_VALUES  # every value the document stands for, aliases expanded: scenes have hundreds
+MAX_DEPTH = limits.MAX_YAML_DEPTH
 
 
 def _expanded_size(root: yaml.Node) -> int:

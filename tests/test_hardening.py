@@ -331,6 +331,7 @@ def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
     import dataclasses
 
     from harness.grade import Renderer, _fault_cases
+    from harness.limits import Budget
     from harness.renderserver import RemoteGL, RenderFault
 
     a = load_assignment("phong")
@@ -340,7 +341,7 @@ def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
         scene = dataclasses.replace(a.scenes[0], size=(2048, 2048))  # a scene far heavier than its limit
         sp = r.scene_plan(a, scene)
         r.reference(a, sp.variants[0])  # compiled under the ordinary limit
-        gl.request_cpu_s = 0.0001  # and now every draw is too slow
+        gl.begin(Budget(request_cpu_s=0.0001))  # and now every draw is too slow
         with pytest.raises(RenderFault) as fault:
             r.reference_frames(a, scene, sp.variants[0], (None, *sp.terms))
         assert fault.value.kind == "timeout" and fault.value.scene

@@ -20,11 +20,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import BinaryIO
 
+from harness.limits import MAX_ENTRY_BYTES, MAX_ZIP_BYTES, MAX_ZIP_ENTRIES
 from harness.safefile import read_regular, shown, special_kind
 
-MAX_ZIP_BYTES = 20 * 1024 * 1024  # uncompressed, per student
-MAX_ZIP_ENTRIES = 200
-MAX_ENTRY_BYTES = 2 * 1024 * 1024
 _FLAT = re.compile(r"^(?P<student>[A-Za-z0-9.-]+?)(?:_late)?_(?P<uid>\d+)_(?:\d+_)?(?P<file>.+)$", re.I)
 
 

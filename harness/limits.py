@@ -1,0 +1,57 @@
+"""Every limit shadergrade applies, with its default, in one place (docs/security.md says why).
+
+Time limits are CPU time of the render server, so that a verdict does not depend on how busy the
+machine is; wall-clock time is only a backstop for a process that hangs without computing.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+# -- the render server (renderserver.py) -----------------------------------------------------------
+REQUEST_CPU_S = 2.0  # one scene and its term passes at REFERENCE_WORK; a Phong shader needs 10-40 ms
+REFERENCE_WORK = 256 * 256 * 4  # pixels x passes the request limit is stated for; bigger requests scale it
+COMPILE_WORK = 2 * REFERENCE_WORK  # a compile may take twice a render's time
+SUBMISSION_CPU_S = 60.0  # all of one submission's requests
+SUBMISSION_WALL_S = 600.0  # the backstop for a whole submission
+REQUEST_WALL_MIN_S = 60.0  # the backstop for one request: this, or 30 x its CPU limit if more
+MEMORY_MB = 2048  # the render server's address space
+START_TIMEOUT_S = 60.0  # creating the GL context
+POLL_S = 0.1  # how often a wait looks at the render server's CPU clock
+
+# -- student files ----------------------------------------------------------------------------------
+MAX_SOURCE_BYTES = 256 * 1024  # a shader (a real one is a few KB)
+MAX_FILES_SCANNED = 200  # entries of a submission folder looked at
+MAX_NESTING = 3  # an upload of the folder itself, perhaps zipped with its parent: no deeper
+MAX_ZIP_BYTES = 20 * 2**20  # a student's zip, unpacked
+MAX_ZIP_ENTRIES = 200
+MAX_ENTRY_BYTES = 2 * 2**20  # one file of a zip or of the flat layout
+
+# -- instructor files --------------------------------------------------------------------------------
+MAX_YAML_BYTES = 2**20
+MAX_YAML_VALUES = 20_000  # every value a YAML document stands for, aliases expanded
+MAX_YAML_DEPTH = 40
+MAX_OBJ_BYTES = 32 * 2**20
+MAX_TRIANGLES = 200_000  # a scene's mesh
+MAX_TEXTURE_BYTES = 16 * 2**20
+MAX_TEXTURE_SIDE = 4096
+
+# -- caches ------------------------------------------------------------------------------------------
+MAX_CACHE_BYTES = 1 << 30  # the reference frames on disk, pruned least recently used first
+MAX_FRAME_BYTES = 192 * 2**20  # reference frames one Renderer keeps in memory
+
+
+@dataclass(frozen=True)
+class Budget:
+    """What one submission's renders may take: the deadline object of the render server."""
+
+    request_cpu_s: float = REQUEST_CPU_S
+    total_cpu_s: float | None = SUBMISSION_CPU_S
+    wall_s: float | None = SUBMISSION_WALL_S
+
+    def request_limit(self, work: float) -> float:
+        """The CPU seconds a request that draws `work` pixels x passes may take."""
+        return self.request_cpu_s * max(1.0, work / REFERENCE_WORK)
+
+    def request_wall_s(self, limit: float) -> float:
+        return max(REQUEST_WALL_MIN_S, 30 * limit)

@@ -1,0 +1,127 @@
+"""The render server's messages: one frozen dataclass per request and per reply.
+
+The parent (renderserver.RemoteGL) sends requests; the child (renderserver.serve) answers
+`Compile` and `Render` with exactly one reply each, in order, and answers nothing else. Every
+message travels pickled over a pipe between two of our own processes; nothing here is ever read
+from a file.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, ClassVar
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from harness.contract import ActiveVar, BindingPlan
+    from harness.frame import DrawState, Texture
+    from harness.glsl import ShaderSource, SourceProblem
+
+
+class Op(enum.Enum):
+    COMPILE = "compile"
+    MESH = "mesh"
+    TEXTURE = "texture"
+    RENDER = "render"
+    RELEASE = "release"
+
+
+# -- requests ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Compile:
+    op: ClassVar[Op] = Op.COMPILE
+    rid: int
+    vertex: ShaderSource
+    fragment: ShaderSource
+
+
+@dataclass(frozen=True)
+class MeshData:
+    """A mesh's arrays, sent once per server; renders name it by key."""
+
+    op: ClassVar[Op] = Op.MESH
+    key: str
+    positions: np.ndarray
+    normals: np.ndarray
+    uvs: np.ndarray | None
+
+
+@dataclass(frozen=True)
+class TextureData:
+    """A texture's pixels, sent once per server; renders name it by key."""
+
+    op: ClassVar[Op] = Op.TEXTURE
+    texture: Texture
+
+
+@dataclass(frozen=True)
+class Render:
+    op: ClassVar[Op] = Op.RENDER
+    rid: int
+    program: int  # the rid of its Compile
+    plan: BindingPlan
+    mesh_key: str
+    passes: list[dict[str, np.ndarray]]
+    size: tuple[int, int]
+    background: tuple[float, float, float]
+    state: DrawState  # its textures by key only
+
+
+@dataclass(frozen=True)
+class Release:
+    op: ClassVar[Op] = Op.RELEASE
+    program: int
+
+
+Request = Compile | MeshData | TextureData | Render | Release
+
+
+# -- replies -------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Ready:
+    environment: dict[str, str]
+
+
+@dataclass(frozen=True)
+class NoGL:
+    reason: str
+
+
+@dataclass(frozen=True)
+class Problems:
+    rid: int
+    problems: list[SourceProblem]
+
+
+@dataclass(frozen=True)
+class Compiled:
+    rid: int
+    active: list[ActiveVar]
+
+
+@dataclass(frozen=True)
+class Frames:
+    """Per pass, the 8-bit planes and one byte of flags a pixel (1: covered, 2: NaN or Inf): a
+    fifth of the bytes of the float frame, and cheap to split again."""
+
+    rid: int
+    frames: list[tuple[Any, Any]]
+
+
+@dataclass(frozen=True)
+class Fault:
+    rid: int
+    kind: str  # "crash" | "memory"
+    message: str
+
+
+@dataclass(frozen=True)
+class Closed:
+    """Not sent: what the parent's reader puts in the queue when the child's pipe ends."""
+
+
+Reply = Ready | NoGL | Problems | Compiled | Frames | Fault | Closed
