@@ -15,21 +15,20 @@ import time
 from collections import OrderedDict
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
-from typing import Any
 
 import numpy as np
 
 from harness import compare as cmp
 from harness import diagnose, explain, limits, refcache, reference, score
 from harness.assignment import Assignment
+from harness.backend import GLBackend, Program, Rendered
 from harness.contract import BindingPlan, lossy_int_warning, plan_bindings, zero_terms
 from harness.frame import DrawState, Frame, Mesh, Texture
 from harness.glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, unwritten_varyings
 from harness.mesh import build_mesh
 from harness.mistakes import Mistake
 from harness.reference import Variant
-from harness.render import Done, GLContext, Program
-from harness.renderserver import RenderFault, Ticket
+from harness.renderserver import RenderFault
 from harness.results import CaseResult, Diagnosis, Status, TermResult
 from harness.scene import SceneSpec
 from harness.submission import Submission
@@ -93,11 +92,11 @@ class ScenePlan:
 class Renderer:
     """Meshes, reference programs and reference frames, cached for as long as it lives."""
 
-    gl: GLContext | Any  # GLContext, or renderserver.RemoteGL with the same calls
+    gl: GLBackend  # render.GLContext, renderserver.RemoteGL or fakegl.FakeGL
     meshes: dict[tuple[str, str], Mesh] = field(default_factory=dict)
     programs: dict[tuple[object, ...], _Bound] = field(default_factory=dict)
     frames: OrderedDict[tuple[object, ...], Frame] = field(default_factory=OrderedDict)  # least recent first
-    pending: dict[tuple[object, ...], tuple[Ticket | Done, int]] = field(default_factory=dict)
+    pending: dict[tuple[object, ...], tuple[Rendered, int]] = field(default_factory=dict)
     _disk_bases: dict[tuple[object, ...], str] = field(default_factory=dict)
     _plans: dict[tuple[int, int], tuple[Assignment, SceneSpec, ScenePlan]] = field(default_factory=dict)
     textures: dict[str, Texture] = field(default_factory=dict)  # by repr of the scene's texture value
@@ -234,7 +233,7 @@ def _sources(assignment: Assignment, variant: Variant,
     return mistake.sources(spec.model, variant, diffuse_only=spec.diffuse_only)
 
 
-def bind(gl: GLContext, vs: ShaderSource, fs: ShaderSource, assignment: Assignment | None = None
+def bind(gl: GLBackend, vs: ShaderSource, fs: ShaderSource, assignment: Assignment | None = None
          ) -> _Bound | list[SourceProblem]:
     """Compile and link, then bind by role what the assignment's scenes provide (all of it for
     the reference, which declares only roles)."""
@@ -273,14 +272,14 @@ def _term_checks(assignment: Assignment, scene: SceneSpec) -> tuple[str, ...]:
     return spec.terms if assignment.term_checks(scene) and len(spec.terms) > 1 else ()
 
 
-def submit_student(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound) -> Ticket | Done:
+def submit_student(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound) -> Rendered:
     """Queue the student's full render and its term renders for one scene (one request)."""
     sp = r.scene_plan(assignment, scene)
     return r.gl.submit_passes(student.program, student.plan, r.mesh(scene), list(sp.passes), scene.size,
                               scene.background, sp.state)
 
 
-def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound, rendered: Ticket | Done, *,
+def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound, rendered: Rendered, *,
                images: bool) -> tuple[CaseResult, dict[str, np.ndarray] | None]:
     t0 = time.perf_counter()
     sp = r.scene_plan(assignment, scene)
@@ -364,7 +363,11 @@ def _first_problem(problems: tuple[SourceProblem, ...] | list[SourceProblem]) ->
 
 def iter_grade(assignment: Assignment, submission: Submission, *, software: bool = False,
                images: bool = False, renderer: Renderer | None = None) -> Iterator[Event]:
-    r = renderer or Renderer(GLContext.get(software=software))
+    if renderer is None:
+        from harness.render import GLContext
+
+        renderer = Renderer(GLContext.get(software=software))
+    r = renderer
     env = r.gl.environment()
     scenes = assignment.scenes
     if not submission.complete or submission.problems:
@@ -406,7 +409,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         # Queue everything first, so a render server renders scene k+1 while we compare scene k.
         # Each student render is followed by its reference: if the driver dies on scene k, the
         # scenes before it have everything they need.
-        tickets: list[Ticket | Done | None] = []
+        tickets: list[Rendered | None] = []
         unset = [_no_value(plan, scene) for scene in scenes]  # parameters a scene cannot give
         for scene, missing in zip(scenes, unset, strict=True):
             if missing:

@@ -11,11 +11,11 @@ from __future__ import annotations
 import os
 import platform
 import re
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from harness.backend import Done, Program
 from harness.contract import ActiveVar, BindingPlan, adapt, adapt_constant
 from harness.errors import GLEnvironmentError
 from harness.frame import WHITE, DrawState, Frame, Mesh, Texture
@@ -31,26 +31,6 @@ _GL_TYPES = {
 
 
 NO_STATE = DrawState()  # no culling, counter-clockwise front faces, no textures
-
-
-@dataclass
-class Program:
-    """A linked program and what it exposes, as the driver reports it."""
-
-    gl: Any  # moderngl.Program (or, seen from the parent of a render server, its number there)
-    active: list[ActiveVar]
-    vaos: dict[str, Any] = field(default_factory=dict)  # mesh key -> vertex array
-    generation: int = 0  # which GL context it belongs to: a restarted server knows none of the old ones
-
-
-@dataclass(frozen=True)
-class Done:
-    """A render already finished; the remote renderer returns tickets that finish later."""
-
-    frames: list[Frame]
-
-    def result(self) -> list[Frame]:
-        return self.frames
 
 
 class GLContext:

@@ -51,10 +51,10 @@ from harness.protocol import (
 if TYPE_CHECKING:
     import numpy as np
 
+    from harness.backend import Program
     from harness.contract import BindingPlan
     from harness.frame import DrawState, Frame, Mesh
     from harness.glsl import ShaderSource, SourceProblem
-    from harness.render import Program
 
 class RenderFault(Exception):
     """The student's program hung or took the driver down. A result, not a tool error."""
@@ -384,7 +384,7 @@ class RemoteGL:
         if isinstance(reply, Problems):
             return reply.problems
         assert isinstance(reply, Compiled)
-        from harness.render import Program
+        from harness.backend import Program
 
         return Program(rid, reply.active, generation=self.generation)
 

@@ -1,0 +1,267 @@
+"""A GL backend on the CPU, for testing the grading logic without EGL (backend.GLBackend).
+
+Programs are Python: a `FakeShader` has a vertex stage (clip positions and varyings per vertex)
+and a fragment stage (a colour per pixel from the interpolated varyings). A small rasteriser in
+numpy draws triangles with perspective-correct interpolation, a depth test and culling, so the
+frames are real renders of the scene, only slower. The reference shaders are understood from
+their defines (policy variants and the MISTAKE_* switches that `lighting_shader` implements),
+with the lecture's formula, as the oracle in tests/test_oracle.py evaluates it; a student's
+program is named by a `// fakegl: NAME` line in its vertex shader and looked up in `shaders`.
+
+Faults can be injected (`fail_on`): a render that raises RenderFault, as a hung or crashed render
+server would, after which the backend's generation grows as a restarted server's does.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from harness.backend import Done, Program
+from harness.contract import ActiveVar, BindingPlan, adapt, adapt_constant
+from harness.frame import DrawState, Frame, Mesh
+from harness.glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, reads
+
+Values = dict[str, np.ndarray]  # uniform values by the program's own names, as GL would hold them
+
+
+class _Uniforms(dict[str, np.ndarray]):
+    """A uniform nothing set reads 0, as in GL."""
+
+    def __missing__(self, name: str) -> np.ndarray:
+        return np.zeros(16)
+Varyings = dict[str, np.ndarray]  # name -> (n, k) per vertex, or (m, k) per pixel
+
+
+@dataclass(frozen=True)
+class FakeShader:
+    vertex: Callable[[Values, Mesh], tuple[np.ndarray, Varyings]]  # -> clip positions (n, 4), varyings
+    fragment: Callable[[Values, Varyings], np.ndarray]  # -> (m, 3) colour, unclamped
+
+
+def _n(v: np.ndarray) -> np.ndarray:
+    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)
+
+
+def _mat(values: Values, name: str) -> np.ndarray:
+    """A mat4/mat3 uniform as uploaded (column-major) back to a row-major matrix."""
+    v = np.asarray(values[name], dtype=np.float64).reshape(-1)
+    k = 4 if v.size == 16 else 3
+    return v.reshape(k, k).T
+
+
+def lighting_shader(model: str, defines: dict[str, int]) -> FakeShader:
+    """The reference's model in numpy: the uniforms by their canonical names, the variant and the
+    mistakes by the reference's own defines."""
+    d = defines.get
+
+    def light(values: Values, p: np.ndarray, n: np.ndarray, l_eye: np.ndarray) -> np.ndarray:
+        def c(name: str) -> np.ndarray:
+            return np.asarray(values[name], np.float64).reshape(-1)[:3]
+
+        def f(name: str) -> float:
+            return float(np.asarray(values[name]).reshape(-1)[0])
+
+        N = _n(n)
+        L = _n(l_eye - p) if not d("MISTAKE_LIGHT_AS_DIRECTION") else _n(np.broadcast_to(l_eye, p.shape))
+        V = _n(-p)
+        ndotl = np.sum(N * L, axis=-1, keepdims=True)
+        R = 2 * ndotl * N - L  # reflect(-L, N)
+        if d("MISTAKE_REFLECT_SIGN"):
+            R = -R
+        dist = np.linalg.norm(l_eye - p, axis=-1, keepdims=True)
+        att = c("attenuation")
+        fatt = 1.0 / (att[0] + att[1] * dist + att[2] * dist * dist)
+        diffuse_ndotl = np.maximum(ndotl, 0.0) if d("CLAMP_DIFFUSE", 1) else ndotl
+        diffuse = f("kd") * c("diffuseColor") * diffuse_ndotl
+        if d("MISTAKE_NO_DIFFUSE"):
+            diffuse = diffuse * 0
+        if d("DIFFUSE_ONLY"):
+            return fatt * c("lightColor") * diffuse
+        rdotv = np.maximum(np.sum(R * V, axis=-1, keepdims=True), 0.0)
+        specular = f("ks") * c("specularColor") * rdotv ** f("shininess")
+        if d("GATE_SPECULAR"):
+            specular = np.where(ndotl > 0, specular, 0.0)
+        if d("MISTAKE_NO_SPECULAR"):
+            specular = specular * 0
+        ambient = c("ambientLight") * f("ka") * c("ambientColor")
+        if d("MISTAKE_NO_AMBIENT"):
+            ambient = ambient * 0
+        return ambient + fatt * c("lightColor") * (diffuse + specular)
+
+    def eye_space(values: Values, mesh: Mesh) -> tuple[np.ndarray, Varyings]:
+        model_m, view = _mat(values, "modelMatrix"), _mat(values, "viewMatrix")
+        mv = view @ model_m
+        p = mesh.positions.astype(np.float64) @ mv.T
+        normal = (mesh.normals.astype(np.float64) @ (mv[:3, :3] if d("NORMAL_MODEL_VIEW")
+                                                     else _mat(values, "normalMatrix")).T)
+        l_world = np.asarray(values["lightPosition"], np.float64).reshape(-1)
+        if l_world.size == 3:  # declared vec3: a point, w = 1
+            l_world = np.append(l_world, 1.0)
+        l_eye = (l_world if d("MISTAKE_LIGHT_WORLD") else view @ l_world)[:3]
+        clip = p @ _mat(values, "projMatrix").T
+        return clip, {"p": p[:, :3], "n": normal, "l": np.broadcast_to(l_eye, (len(p), 3)).copy()}
+
+    if model == "gouraud":
+        def gouraud_vertex(values: Values, mesh: Mesh) -> tuple[np.ndarray, Varyings]:
+            clip, v = eye_space(values, mesh)
+            return clip, {"color": light(values, v["p"], v["n"], v["l"])}
+
+        return FakeShader(gouraud_vertex, lambda values, v: v["color"])
+    return FakeShader(eye_space, lambda values, v: light(values, v["p"], v["n"], v["l"]))
+
+
+def _defines(text: str) -> dict[str, int]:
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^#define (\w+) (-?\d+)$", text, re.M)}
+
+
+def rasterise(clip: np.ndarray, varyings: Varyings, size: tuple[int, int], state: DrawState
+              ) -> tuple[np.ndarray, np.ndarray, Varyings]:
+    """Triangles (three vertices each) to pixels: (covered (h, w), pixel indices of the covered
+    pixels, varyings interpolated there, perspective-correct), with GL's depth test and culling."""
+    w, h = size
+    depth = np.full((h, w), np.inf)
+    owner = np.full((h, w), -1, np.int64)
+    bary = np.zeros((h, w, 3))
+    ndc = clip[:, :3] / clip[:, 3:4]
+    sx, sy = (ndc[:, 0] + 1) * w / 2, (1 - ndc[:, 1]) * h / 2  # row 0 at the top, as frames are
+    for t in range(len(clip) // 3):
+        i = slice(3 * t, 3 * t + 3)
+        if np.any(clip[i, 3] <= 1e-9):
+            continue  # behind the eye: GL would clip it; the fake only drops it
+        x, y, z = sx[i], sy[i], ndc[i, 2]
+        area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0])
+        if abs(area) < 1e-12:
+            continue
+        ccw = area < 0  # y points down on screen: counter-clockwise in GL is negative here
+        front = ccw == (state.front_face == "ccw")
+        if (state.cull == "back" and not front) or (state.cull == "front" and front):
+            continue
+        x0, x1 = max(0, int(np.floor(x.min()))), min(w, int(np.ceil(x.max())) + 1)
+        y0, y1 = max(0, int(np.floor(y.min()))), min(h, int(np.ceil(y.max())) + 1)
+        if x0 >= x1 or y0 >= y1:
+            continue
+        px, py = np.meshgrid(np.arange(x0, x1) + 0.5, np.arange(y0, y1) + 0.5)
+        b0 = ((x[1] - px) * (y[2] - py) - (x[2] - px) * (y[1] - py)) / area
+        b1 = ((x[2] - px) * (y[0] - py) - (x[0] - px) * (y[2] - py)) / area
+        b2 = 1 - b0 - b1
+        inside = (b0 >= 0) & (b1 >= 0) & (b2 >= 0)
+        zz = b0 * z[0] + b1 * z[1] + b2 * z[2]
+        inside &= (zz >= -1) & (zz <= 1) & (zz < depth[y0:y1, x0:x1])
+        if not inside.any():
+            continue
+        depth[y0:y1, x0:x1] = np.where(inside, zz, depth[y0:y1, x0:x1])
+        owner[y0:y1, x0:x1] = np.where(inside, t, owner[y0:y1, x0:x1])
+        # perspective-correct weights: barycentrics over w, renormalised
+        pw = np.stack([b0 / clip[3 * t, 3], b1 / clip[3 * t + 1, 3], b2 / clip[3 * t + 2, 3]], -1)
+        pw /= pw.sum(-1, keepdims=True)
+        bary[y0:y1, x0:x1] = np.where(inside[..., None], pw, bary[y0:y1, x0:x1])
+    covered = owner >= 0
+    ys, xs = np.nonzero(covered)
+    tri = owner[ys, xs]
+    weights = bary[ys, xs]
+    interpolated = {name: np.einsum("mk,mkc->mc", weights, v.reshape(-1, 3, v.shape[-1])[tri])
+                    for name, v in varyings.items()}
+    return covered, np.stack([ys, xs]), interpolated
+
+
+@dataclass
+class FakeGL:
+    """backend.GLBackend on the CPU. `shaders`: a student's programs by the name in their
+    `// fakegl: NAME` line; `fail_on`: (the n-th student render, fault kind) to inject."""
+
+    shaders: dict[str, FakeShader] = field(default_factory=dict)
+    fail_on: tuple[int, str] | None = None
+    generation: int = 1
+    renders: int = 0  # student renders so far
+    compiles: list[str] = field(default_factory=list)  # the vertex files compiled, in order
+
+    def environment(self) -> dict[str, str]:
+        return {"renderer": "fakegl (numpy)", "vendor": "shadergrade", "gl_version": "fake", "mesa_version": "",
+                "moderngl_version": "", "numpy_version": np.__version__, "python_version": "", "software": "true"}
+
+    def compile(self, vertex: ShaderSource, fragment: ShaderSource,
+                whose: str = "student") -> Program | list[SourceProblem]:
+        self.compiles.append(vertex.file)
+        if vertex.file.startswith("reference/"):
+            model = "gouraud" if vertex.file.endswith("gouraud.vert") else "phong"
+            shader = lighting_shader(model, _defines(vertex.text) | _defines(fragment.text))
+        else:
+            m = re.search(r"//\s*fakegl:\s*([\w-]+)", vertex.text)
+            if m is None or m.group(1) not in self.shaders:
+                return [SourceProblem(vertex.file, 1, "the fake GL knows no shader for this program", "compile")]
+            shader = self.shaders[m.group(1)]
+        return Program(shader, _active(vertex, fragment), generation=self.generation)
+
+    def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
+                      size: tuple[int, int], background: tuple[float, float, float],
+                      state: DrawState = DrawState(), whose: str = "student") -> Done | _Faulty:  # noqa: B008
+        from harness.renderserver import RenderFault
+
+        if program.generation != self.generation:
+            raise RenderFault("crash", "the render process was restarted")
+        if whose == "student":
+            self.renders += 1
+            if self.fail_on and self.renders == self.fail_on[0]:
+                return _Faulty(self, self.fail_on[1])  # a render server fails when its answer is awaited
+        shader: FakeShader = program.gl
+        frames = []
+        for values in passes:
+            named = _Uniforms({b.name: adapt(b, values) for b in plan.uniforms})  # as GL is sent them
+            named |= {b.name: adapt_constant(b, values.get(b.name)) for b in plan.constants}
+            named |= {b.role: named[b.name] for b in plan.uniforms}  # lighting_shader reads the canonical names
+            clip, varyings = shader.vertex(named, mesh)
+            covered, (ys, xs), at_pixels = rasterise(clip, varyings, size, state)
+            rgb = np.empty((size[1], size[0], 3), np.float32)
+            rgb[:] = background
+            if len(ys):
+                rgb[ys, xs] = shader.fragment(named, at_pixels)
+            frames.append(Frame(rgb, covered, covered & ~np.isfinite(rgb.sum(-1))))
+        return Done(frames)
+
+    def release(self, program: Program) -> None:
+        pass
+
+
+@dataclass
+class _Faulty:
+    """A render that hangs or crashes: waiting for it raises, and the context is replaced."""
+
+    gl: FakeGL
+    kind: str
+
+    def result(self) -> list[Frame]:
+        from harness.renderserver import RenderFault
+
+        self.gl.generation += 1  # as a render server is replaced after a fault
+        raise RenderFault(self.kind, "stopped after 2 s" if self.kind == "timeout"
+                          else "the GL driver crashed (signal 11)")
+
+
+def _active(vertex: ShaderSource, fragment: ShaderSource) -> list[ActiveVar]:
+    """What a linker would keep: every declared uniform and attribute the code uses."""
+    out: dict[str, ActiveVar] = {}
+    for source in (vertex, fragment):
+        for name, (t, _) in declared_uniforms(source.text).items():
+            if reads(source.text, name) or any(reads(s.text, name) for s in (vertex, fragment) if s is not source):
+                out.setdefault(name, ActiveVar(name, t, False))
+    for name, (qualifier, t, _) in declared_io(vertex.text).items():
+        if qualifier in ("attribute", "in") and reads(vertex.text, name):
+            out[name] = ActiveVar(name, t, True)
+    return list(out.values())
+
+
+def fake_shader_source(name: str, uniforms: dict[str, str], attributes: dict[str, str] | None = None
+                       ) -> tuple[ShaderSource, ShaderSource]:
+    """A student's program for FakeGL: declarations the binding reads (name -> GLSL type, each
+    used once so that it counts as active) and the `// fakegl: NAME` line that picks the shader."""
+    attributes = attributes or {"vPosition": "vec4", "vNormal": "vec3"}
+    decls = "".join(f"uniform {t} {n};\n" for n, t in uniforms.items())
+    uses = " ".join(f"use({n});" for n in (*uniforms, *attributes))
+    vs = (f"// fakegl: {name}\n" + "".join(f"attribute {t} {n};\n" for n, t in attributes.items()) + decls
+          + f"void main() {{ {uses} }}\n")
+    return (ShaderSource("vertex", "student.vert", vs),
+            ShaderSource("fragment", "student.frag", "void main() { }\n"))

@@ -1,0 +1,160 @@
+"""The grading logic on the fake GL backend (harness/fakegl.py): binding, plans, scoring,
+diagnosis and restarts after faults, with no EGL at all (these tests carry no `gl` marker).
+
+FakeGL rasterises in numpy and evaluates the reference's model with its defines, so the frames
+are real renders; a student's program is a Python shader named in its vertex shader.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from harness.assignment import Assignment, load_assignment
+from harness.backend import GLBackend
+from harness.fakegl import FakeGL, fake_shader_source, lighting_shader
+from harness.grade import Renderer
+from harness.reference import reference_sources, variants
+from harness.results import Status
+from harness.scene import CameraSpec, LightSpec, MaterialSpec, MeshSpec, SceneSpec, TransformSpec
+from harness.submission import Submission
+from harness.worker import grade_inline
+
+ROLES = {"modelMatrix": "mat4", "viewMatrix": "mat4", "projMatrix": "mat4", "normalMatrix": "mat3",
+         "lightPosition": "vec4", "lightColor": "vec4", "ambientLight": "vec4", "ambientColor": "vec4",
+         "diffuseColor": "vec4", "specularColor": "vec4", "shininess": "float", "ka": "float", "kd": "float",
+         "ks": "float", "attenuation": "vec3"}
+CORRECT = lighting_shader("phong", {"CLAMP_DIFFUSE": 1})
+
+
+def small_phong(**assignment_changes: object) -> Assignment:
+    """The shipped phong assignment on three small, coarse scenes (the fake rasteriser is slow)."""
+    a = load_assignment("phong")
+    scenes = (
+        SceneSpec(id="sphere", size=(48, 48), mesh=MeshSpec(shape="sphere", segments=16, rings=8),
+                  light=LightSpec(position=(2, 2, 3, 1), color=(1, 0.9, 0.7, 1))),
+        SceneSpec(id="ellipsoid", size=(48, 48), mesh=MeshSpec(shape="sphere", segments=16, rings=8),
+                  transform=TransformSpec(rotate_deg=(0, 0, 30), scale=(1.4, 0.6, 0.9)),
+                  camera=CameraSpec(eye=(0.3, 0.4, 3.2)), light=LightSpec(position=(-1.5, 2, 2.5, 1))),
+        SceneSpec(id="cube", size=(48, 48), mesh=MeshSpec(shape="cube", size=1.2),
+                  transform=TransformSpec(rotate_deg=(15, 25, 0)),
+                  material=MaterialSpec(specular=(0.6, 0.8, 1.0, 1), shininess=6)),
+    )
+    return dataclasses.replace(a, scenes=scenes, spec=dataclasses.replace(a.spec, **assignment_changes))
+
+
+def reference_submission(a: Assignment) -> Submission:
+    vs, fs = reference_sources(a.spec.model, variants(a.spec)[0], diffuse_only=a.spec.diffuse_only)
+    return Submission("reference", vs, fs)
+
+
+def student(name: str, uniforms: dict[str, str]) -> Submission:
+    vs, fs = fake_shader_source(name, uniforms)
+    return Submission(name, vs, fs)
+
+
+@pytest.fixture()
+def fake(monkeypatch) -> FakeGL:
+    monkeypatch.setenv("SHADERGRADE_CACHE", "off")  # a fake frame must never reach the real cache
+    return FakeGL(shaders={
+        "correct": CORRECT,
+        "no-specular": lighting_shader("phong", {"CLAMP_DIFFUSE": 1, "MISTAKE_NO_SPECULAR": 1}),
+        "flag": dataclasses.replace(CORRECT, fragment=lambda values, v: (
+            CORRECT.fragment(values, v) if float(values["mode"][0]) == 1 else CORRECT.fragment(values, v) * 0 + 0.5)),
+    })
+
+
+def test_fakegl_is_a_gl_backend():
+    assert isinstance(FakeGL(), GLBackend)
+
+
+def test_the_reference_graded_against_itself_scores_full_marks(fake):
+    a = small_phong()
+    result, _ = grade_inline(a, reference_submission(a), renderer=Renderer(fake))
+    assert result.score == 1.0 and all(c.status is Status.PASS for c in result.cases)
+    assert all({t.term for t in c.terms} == {"ambient", "diffuse", "specular"} for c in result.cases)
+
+
+def test_a_student_is_bound_by_alias_and_adapted_type_and_graded_by_role(fake):
+    names = {**ROLES, "lightPos": "vec3", "specColor": "vec3", "specExp": "int"}
+    for role in ("lightPosition", "specularColor", "shininess"):
+        del names[role]
+    a = small_phong()
+    result, _ = grade_inline(a, student("correct", names), renderer=Renderer(fake))
+    bound = {b["name"]: (b["role"], b["alias"], b["adapted"]) for b in result.bindings}
+    assert bound["lightPos"] == ("lightPosition", True, True) and bound["specExp"] == ("shininess", True, True)
+    assert result.score == 1.0, [(c.id, c.match_fraction, c.reason) for c in result.cases]
+
+
+def test_a_missing_highlight_loses_the_specular_terms_credit_and_is_diagnosed(fake):
+    a = small_phong()
+    result, _ = grade_inline(a, student("no-specular", ROLES), renderer=Renderer(fake))
+    lit = [c for c in result.cases if any(t.term == "specular" and t.exercised for t in c.terms)]
+    assert lit and not result.passed
+    for case in lit:
+        spec = next(t for t in case.terms if t.term == "specular")
+        assert spec.status is Status.FAIL and not spec.present
+        assert case.reason.startswith("specular term missing"), case.reason
+    assert "specular-dropped" in {d.mistake for c in result.cases for d in c.diagnosis}
+
+
+def test_a_light_colour_nothing_sets_is_named_and_no_mistake_is_made_up(fake):
+    names = {**ROLES, "lampColour": "vec4"}
+    del names["lightColor"]
+    result, _ = grade_inline(small_phong(), student("correct", names), renderer=Renderer(fake))
+    assert not result.passed and not any(c.diagnosis for c in result.cases)
+    assert all("nothing sets `lampColour`" in c.reason for c in result.cases), [c.reason for c in result.cases]
+
+
+def test_a_mode_flag_is_set_by_the_assignments_constants(fake):
+    names = {**ROLES, "mode": "int"}
+    unset, _ = grade_inline(small_phong(), student("flag", names), renderer=Renderer(fake))
+    assert not unset.passed and all("the flag `mode`" in c.reason for c in unset.cases)
+    a = small_phong()
+    a = dataclasses.replace(a, scenes=tuple(dataclasses.replace(s, uniforms={"mode": 1}) for s in a.scenes))
+    assert a.constants == {"mode": 1}
+    set_, _ = grade_inline(a, student("flag", names), renderer=Renderer(fake))
+    assert set_.score == 1.0
+
+
+@pytest.mark.parametrize("kind, words", [("crash", "while running your shader"), ("timeout", "loop")])
+def test_a_fault_keeps_the_cases_before_it_and_the_next_grade_starts_afresh(fake, kind, words):
+    a = small_phong()
+    renderer = Renderer(fake)
+    fake.fail_on = (2, kind)  # the second scene's render fails
+    result, _ = grade_inline(a, student("correct", ROLES), renderer=renderer)
+    first, second, third = result.cases
+    assert first.status is Status.PASS
+    assert second.status is Status.ERROR and second.error_kind == kind and words in second.reason
+    assert third.status is Status.ERROR and third.reason.startswith("not graded")
+    again, _ = grade_inline(a, student("correct", ROLES), renderer=renderer)  # on the replaced context
+    assert again.score == 1.0
+    before = fake.compiles.count("reference/phong.vert")
+    renderer.reference(a, renderer.scene_plan(a, a.scenes[0]).variants[0])
+    assert fake.compiles.count("reference/phong.vert") == before + 1  # built again: the old one died with it
+
+
+def test_a_rigid_scene_renders_one_normal_matrix_variant_and_term_checks_four_passes(fake):
+    a = small_phong()
+    renderer = Renderer(fake)
+    sphere, ellipsoid, _ = a.scenes
+    assert len(renderer.scene_plan(a, sphere).variants) == 4  # clamp x gate; normals cannot differ here
+    assert len(renderer.scene_plan(a, ellipsoid).variants) == 8
+    assert len(renderer.scene_plan(a, sphere).passes) == 4  # the full render and one a term
+    off = small_phong(term_checks=False)
+    assert len(Renderer(fake).scene_plan(off, off.scenes[0]).passes) == 1
+
+
+def test_the_fake_renders_what_llvmpipe_renders(renderer, fake):
+    """The fake is only worth testing with if its frames are GL's: the reference on both backends."""
+    from harness.compare import compare
+
+    a = small_phong()
+    fake_renderer = Renderer(fake)
+    for scene in a.scenes:
+        variant = renderer.scene_plan(a, scene).variants[0]
+        real = renderer.reference_frames(a, scene, variant, (None,))[0]
+        faked = fake_renderer.reference_frames(a, scene, variant, (None,))[0]
+        c = compare(faked, real, tolerance=4)
+        assert c.match_fraction > 0.97 and c.coverage_errors < 0.03 * c.pixels, (scene.id, c)
