@@ -195,16 +195,19 @@ def _merge(out: Path, shards: list[Path]) -> int:
         if not jsonl.is_file():
             raise InputError(f"{shard}: has no results.jsonl; give the --out folders of the shard runs")
         for row in read_jsonl(jsonl):
-            if row["student"] in where:  # the same folder twice, or shards of two different splits
-                raise InputError(f"{row['student']} is in both {where[row['student']]} and {shard}",
+            if row.student in where:  # the same folder twice, or shards of two different splits
+                raise InputError(f"{row.student} is in both {where[row.student]} and {shard}",
                                  hint="give each shard's --out folder once, all from the same --shard K/N split")
-            where[row["student"]] = shard
+            where[row.student] = shard
             lines.append(row)
         if (shard / "students").is_dir() and shard.resolve() != out.resolve():
             shutil.copytree(shard / "students", out / "students", dirs_exist_ok=True)
+    from harness.report.json_report import tool_version
+    from harness.results import batch_row_to_dict
+
     with (out / "results.jsonl").open("w", encoding="utf-8") as fh:
-        for row in sorted(lines, key=lambda r: r["student"]):
-            fh.write(json.dumps(row) + "\n")
+        for row in sorted(lines, key=lambda r: r.student):
+            fh.write(json.dumps(batch_row_to_dict(row, tool_version=tool_version())) + "\n")
     html, csv_path = report.build(out / "results.jsonl", out)
     sys.stdout.write(f"merged {len(lines)} students from {len(shards)} shards\nreport: {html}\ngrades: {csv_path}\n")
     return EXIT_PASSED

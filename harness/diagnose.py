@@ -92,8 +92,6 @@ def reconcile(cases: tuple[CaseResult, ...]) -> tuple[CaseResult, ...]:
     A missing highlight and a highlight mirrored off the visible surface look the same on one
     scene; the mistake that explains more scenes of the submission is the likelier one.
     """
-    from harness import explain
-
     votes = Counter(d.mistake for c in cases for d in _leaders(c))
     out = []
     for case in cases:
@@ -102,12 +100,7 @@ def reconcile(cases: tuple[CaseResult, ...]) -> tuple[CaseResult, ...]:
             out.append(case)
             continue
         ordered = tuple(sorted(leaders, key=lambda d: -votes[d.mistake])) + case.diagnosis[len(leaders):]
-        if ordered[0] == case.diagnosis[0]:
-            out.append(case)
-            continue
-        base_reason = case.reason.split("; looks like: ")[0]
-        reason, messages = explain.with_diagnosis(base_reason, case.messages[1:], ordered[0])
-        out.append(replace(case, diagnosis=ordered, reason=reason, messages=messages))
+        out.append(case if ordered[0] == case.diagnosis[0] else replace(case, diagnosis=ordered))  # words follow
     return tuple(out)
 
 

@@ -29,7 +29,7 @@ from harness.mesh import build_mesh
 from harness.mistakes import Mistake
 from harness.reference import Variant
 from harness.renderserver import RenderFault
-from harness.results import CaseResult, Diagnosis, Status, TermResult
+from harness.results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
 from harness.scene import SceneSpec
 from harness.submission import Submission
 
@@ -40,7 +40,7 @@ class Header:
 
     errors: tuple[SourceProblem, ...]
     warnings: tuple[SourceProblem, ...]
-    bindings: tuple[dict[str, object], ...]
+    bindings: tuple[BoundName, ...]
     environment: dict[str, str]
 
 
@@ -325,22 +325,20 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
         m_ref, *m_mistakes = cmp.match_fractions(frame, [ref_frame, *mistake_frames], tolerance=tol,
                                                  nan_matches_nan=True)
         diagnosis = diagnose.diagnose_case(m_ref, zip(candidates, m_mistakes, strict=True), tuple(terms))
-    reason, messages = explain.case_reason(full, tuple(terms), status, bound_roles=student.plan.roles(),
-                                           tolerance=tol)
-    if diagnosis:  # refined by diagnose.reconcile once every case is known
-        reason, messages = explain.with_diagnosis(reason, messages, diagnosis[0])
+    why, details = explain.case_phrases(full, tuple(terms), status, bound_roles=student.plan.roles(),
+                                        tolerance=tol)
     if unlit:  # no known mistake: say what keeps the lighting from showing
-        causes = explain.unlit_causes(student.plan, empty=look is not None and look.kind == "empty",
-                                      places_with_matrices=not scene.matrices_are_identity())
-        reason, extra = explain.unlit_reason(look, causes)
-        messages = (*extra, *messages)
+        why, extra = explain.unlit_phrases(look, student.plan, places_with_matrices=not scene.matrices_are_identity())
+        details = (*extra, *details)
+    # what is reported is what the JSON holds (6 digits), so the model reads back from it unchanged
     result = CaseResult(
         id=scene.id, title=scene.title, status=status, points=round(scene.points * credit, 4),
-        max_points=scene.points, hidden=scene.hidden, match_fraction=full.match_fraction, pixels=full.pixels,
-        coverage_errors=full.coverage_errors, nonfinite_pixels=full.nonfinite,
-        mean_abs_error=full.mean_abs_error, max_abs_error=full.max_abs_error, rmse=full.rmse,
-        worst_pixel=full.worst, variant=variant.name, terms=tuple(terms), reason=reason, messages=messages,
-        diagnosis=diagnosis, elapsed_s=time.perf_counter() - t0,
+        max_points=scene.points, hidden=scene.hidden, match_fraction=round(full.match_fraction, 6),
+        pixels=full.pixels, coverage_errors=full.coverage_errors, nonfinite_pixels=full.nonfinite,
+        mean_abs_error=round(full.mean_abs_error, 6), max_abs_error=full.max_abs_error, rmse=round(full.rmse, 6),
+        worst_pixel=full.worst, variant=variant.name,
+        terms=tuple(replace(t, match_fraction=round(t.match_fraction, 6), credit=round(t.credit, 6)) for t in terms),
+        why=why, details=details, diagnosis=diagnosis, elapsed_s=round(time.perf_counter() - t0, 6),
     )
     pictures = None
     if images:
@@ -349,16 +347,9 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _
     return result, pictures
 
 
-def error_case(scene: SceneSpec, kind: str, reason: str, messages: tuple[str, ...] = ()) -> CaseResult:
+def error_case(scene: SceneSpec, kind: ErrorKind, why: Phrase) -> CaseResult:
     return CaseResult(id=scene.id, title=scene.title, status=Status.ERROR, points=0.0, max_points=scene.points,
-                      hidden=scene.hidden, reason=reason, messages=messages, error_kind=kind)
-
-
-def _first_problem(problems: tuple[SourceProblem, ...] | list[SourceProblem]) -> str:
-    p = problems[0]
-    where = f"{p.file} line {p.line}" if p.line else p.file
-    more = f" (+{len(problems) - 1} more)" if len(problems) > 1 else ""
-    return f"{where}: {p.message}{more}"
+                      hidden=scene.hidden, why=why, error_kind=kind)
 
 
 def iter_grade(assignment: Assignment, submission: Submission, *, software: bool = False,
@@ -373,8 +364,9 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
     if not submission.complete or submission.problems:
         problems = tuple(submission.problems)
         yield Header(problems, (), (), env)
+        why = explain.problem_phrase("input", problems)
         for i, scene in enumerate(scenes):
-            yield CaseDone(i, error_case(scene, "input", _first_problem(problems)), None)
+            yield CaseDone(i, error_case(scene, "input", why), None)
         return
     assert submission.vertex and submission.fragment
     try:
@@ -384,11 +376,10 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         yield from _fault_cases(scenes, 0, fault)
         return
     if isinstance(bound, list):
-        kind = "link" if all(p.kind == "link" for p in bound) else "compile"
         yield Header(tuple(bound), (), (), env)
-        word = "does not link" if kind == "link" else "does not compile"
+        why = explain.problem_phrase("link" if all(p.kind == "link" for p in bound) else "compile", bound)
         for i, scene in enumerate(scenes):
-            yield CaseDone(i, error_case(scene, "compile", f"{word}: {_first_problem(bound)}"), None)
+            yield CaseDone(i, error_case(scene, "compile", why), None)
         return
     plan = bound.plan
     warnings = list(plan.warnings)
@@ -396,13 +387,13 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         lossy = next(filter(None, (lossy_int_warning(b, s.uniform_values()) for s in scenes)), None)
         if lossy:
             warnings.append(SourceProblem(submission.fragment.file, None, lossy, "contract"))
-    bindings = tuple({"role": b.role, "name": b.name, "type": b.glsl_type, "alias": b.alias, "adapted": b.adapted}
+    bindings = tuple(BoundName(b.role, b.name, b.glsl_type, b.alias, b.adapted)
                      for b in (*plan.attributes, *plan.uniforms))
     yield Header(tuple(plan.problems), tuple(warnings), bindings, env)
     if not plan.ok:
+        why = explain.problem_phrase("contract", plan.problems)
         for i, scene in enumerate(scenes):
-            yield CaseDone(i, error_case(scene, "contract", f"contract error: {_first_problem(plan.problems)}"),
-                           None)
+            yield CaseDone(i, error_case(scene, "contract", why), None)
         return
     done = 0
     try:
@@ -422,7 +413,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             yield CaseStarted(i, scene.id)
             ticket = tickets[i]
             if ticket is None:
-                yield CaseDone(i, error_case(scene, "contract", explain.no_value_reason(unset[i])), None)
+                yield CaseDone(i, error_case(scene, "contract", phrase("no-parameters", names=unset[i])), None)
             else:
                 result, pictures = grade_case(r, assignment, scene, bound, ticket, images=images)
                 yield CaseDone(i, result, pictures)
@@ -443,17 +434,8 @@ def _no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
 
 def _fault_cases(scenes: tuple[SceneSpec, ...], done: int, fault: RenderFault) -> Iterator[Event]:
     """Error results for the cases a hung or crashed render server did not finish."""
-    where = f" on case {scenes[done].id}" if done < len(scenes) else ""
-    if fault.kind == "timeout" and fault.scene:
-        message = (f"{fault.message}{where} while rendering the reference: the scene is too heavy to render in "
-                   "time, not your shader; tell your instructor (`shadergrade validate` measures the scenes)")
-    elif fault.kind == "timeout":
-        message = (f"{fault.message}{where}: does your shader have a loop that never ends, or an enormous one? "
-                   "(a scene may take a couple of seconds of computing; a Phong shader needs a few milliseconds)")
-    else:
-        message = f"{fault.message}{where} while running your shader"
+    why = explain.fault_phrase(fault.message, scenes[done].id if done < len(scenes) else None,
+                               timeout=fault.kind == "timeout", scene=fault.scene)
+    kind: ErrorKind = fault.kind if fault.kind in ("timeout", "crash", "memory") else "crash"  # type: ignore[assignment]
     for i in range(done, len(scenes)):
-        if i == done:
-            yield CaseDone(i, error_case(scenes[i], fault.kind, message), None)
-        else:
-            yield CaseDone(i, error_case(scenes[i], fault.kind, f"not graded: {message}"), None)
+        yield CaseDone(i, error_case(scenes[i], kind, why if i == done else phrase("not-graded", because=why)), None)

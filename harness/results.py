@@ -1,19 +1,27 @@
-"""Grade results: frozen, versioned, JSON-serialisable values.
+"""Grade results: the one typed model every output is made from (frozen, versioned, JSON-able).
 
-Reporters read these; nothing here knows how it is shown.
+`to_dict` gives the JSON of schema `shadergrade.grade/1` (and `batch_row_to_dict` a line of
+`shadergrade.batch/1`); `from_dict` reads it back into the same values, so a report rebuilt from
+results.jsonl is built from the model, never from raw dicts. Explanations are structured: a
+case's `why` and `details` are `Phrase`s (a kind and its parameters); the words a student reads
+(`reason`, `messages`) are rendered from them by explain.py only when an output asks for them.
+The JSON shape is described by the TypedDicts at the end, from which schema.py generates the
+shipped JSON Schemas.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import enum
-from dataclasses import dataclass
-from typing import Any
+from dataclasses import dataclass, field
+from typing import Any, Literal, TypedDict
 
 from harness.compare import WorstPixel
 from harness.glsl import SourceProblem
 
 SCHEMA = "shadergrade.grade/1"
+BATCH_SCHEMA = "shadergrade.batch/1"
+
+ErrorKind = Literal["compile", "link", "contract", "input", "timeout", "crash", "memory"]
 
 
 class Status(enum.IntEnum):
@@ -27,6 +35,26 @@ class Status(enum.IntEnum):
     @property
     def label(self) -> str:
         return self.name.lower()
+
+    @classmethod
+    def of(cls, label: str) -> Status:
+        return cls[label.upper()]
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """One statement about a case, as data: explain.words renders it. `params` hold numbers,
+    text, tuples of them, or other phrases (the causes of an unlit render)."""
+
+    kind: str
+    params: tuple[tuple[str, Any], ...] = ()
+
+    def get(self, key: str, default: Any = None) -> Any:
+        return next((v for k, v in self.params if k == key), default)
+
+
+def phrase(kind: str, **params: Any) -> Phrase:
+    return Phrase(kind, tuple((k, tuple(v) if isinstance(v, list) else v) for k, v in params.items()))
 
 
 @dataclass(frozen=True)
@@ -57,6 +85,20 @@ class Artifacts:
 
 
 @dataclass(frozen=True)
+class BoundName:
+    """Which of the student's names a role was bound to (`b.role`; `b["role"]` reads the same)."""
+
+    role: str
+    name: str
+    type: str
+    alias: bool
+    adapted: bool
+
+    def __getitem__(self, key: str) -> Any:  # the mapping view earlier releases gave
+        return getattr(self, key)
+
+
+@dataclass(frozen=True)
 class CaseResult:
     id: str
     title: str
@@ -74,12 +116,25 @@ class CaseResult:
     worst_pixel: WorstPixel | None = None
     variant: str = ""  # the accepted reference variant that scored best
     terms: tuple[TermResult, ...] = ()
-    reason: str = ""  # one line for the table
-    messages: tuple[str, ...] = ()
+    why: Phrase | None = None  # the one-line reason, as data
+    details: tuple[Phrase, ...] = ()  # the further messages, as data
     diagnosis: tuple[Diagnosis, ...] = ()
-    error_kind: str | None = None  # compile | contract | input | timeout | crash
+    error_kind: ErrorKind | None = None
     artifacts: Artifacts | None = None
     elapsed_s: float = 0.0
+
+    @property
+    def reason(self) -> str:
+        """One line for a table (with the diagnosed mistake, if any)."""
+        from harness.explain import reason_words
+
+        return reason_words(self)
+
+    @property
+    def messages(self) -> tuple[str, ...]:
+        from harness.explain import detail_words
+
+        return detail_words(self)
 
 
 @dataclass(frozen=True)
@@ -89,9 +144,9 @@ class GradeResult:
     cases: tuple[CaseResult, ...]
     errors: tuple[SourceProblem, ...]  # compile, link, contract and input problems
     warnings: tuple[SourceProblem, ...]  # likely bugs: unused uniforms, unknown names
-    bindings: tuple[dict[str, Any], ...]  # role -> student's name, for "which alias was bound"
+    bindings: tuple[BoundName, ...]  # which alias was bound
     passing_score: float
-    environment: dict[str, str]
+    environment: dict[str, str] = field(default_factory=dict)  # versions of the GL stack and ours, notes
     elapsed_s: float = 0.0
     schema: str = SCHEMA
 
@@ -116,15 +171,274 @@ class GradeResult:
         return max((c.status for c in self.cases), default=Status.ERROR)
 
 
-def to_jsonable(obj: Any) -> Any:
-    if isinstance(obj, Status):
-        return obj.label
-    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
-        return {f.name: to_jsonable(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
-    if isinstance(obj, (list, tuple)):
-        return [to_jsonable(x) for x in obj]
-    if isinstance(obj, dict):
-        return {str(k): to_jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, float):
-        return round(obj, 6)
-    return obj
+@dataclass(frozen=True)
+class BatchRow:
+    """A line of results.jsonl: a student's result, or why they were not graded (a fault of ours)."""
+
+    student: str
+    result: GradeResult | None = None
+    error: str | None = None
+
+
+# -- to JSON and back -----------------------------------------------------------------------------------
+
+def _data(obj: Any) -> Any:
+    from harness import dataio
+
+    return dataio.to_data(obj)
+
+
+def _phrase_data(p: Phrase) -> dict[str, Any]:
+    def value(v: Any) -> Any:
+        if isinstance(v, Phrase):
+            return _phrase_data(v)
+        if isinstance(v, tuple):
+            return [value(x) for x in v]
+        return v
+
+    return {"kind": p.kind, "params": {k: value(v) for k, v in p.params}}
+
+
+def _phrase_from(d: dict[str, Any]) -> Phrase:
+    def value(v: Any) -> Any:
+        if isinstance(v, dict) and set(v) == {"kind", "params"}:
+            return _phrase_from(v)
+        if isinstance(v, list):
+            return tuple(value(x) for x in v)
+        return v
+
+    return Phrase(d["kind"], tuple((k, value(v)) for k, v in d["params"].items()))
+
+
+def _problem(p: SourceProblem) -> dict[str, Any]:
+    return {"file": p.file, "line": p.line, "message": p.message, "kind": p.kind}
+
+
+def _term(t: TermResult) -> dict[str, Any]:
+    return {"term": t.term, "exercised": t.exercised, "present": t.present, "match_fraction": t.match_fraction,
+            "credit": t.credit, "status": t.status.label}
+
+
+def case_to_dict(c: CaseResult) -> dict[str, Any]:
+    return {
+        "id": c.id, "title": c.title, "status": c.status.label, "points": c.points, "max_points": c.max_points,
+        "hidden": c.hidden, "match_fraction": c.match_fraction, "pixels": c.pixels,
+        "coverage_errors": c.coverage_errors, "nonfinite_pixels": c.nonfinite_pixels,
+        "mean_abs_error": c.mean_abs_error, "max_abs_error": c.max_abs_error, "rmse": c.rmse,
+        "worst_pixel": _data(c.worst_pixel), "variant": c.variant, "terms": {t.term: _term(t) for t in c.terms},
+        "reason": c.reason, "messages": list(c.messages),
+        "why": _phrase_data(c.why) if c.why else None, "details": [_phrase_data(p) for p in c.details],
+        "diagnosis": [_data(d) for d in c.diagnosis], "error_kind": c.error_kind,
+        "artifacts": _data(c.artifacts) if c.artifacts else {}, "elapsed_s": c.elapsed_s,
+    }
+
+
+def to_dict(result: GradeResult, *, tool_version: str = "") -> dict[str, Any]:
+    """The JSON of schema shadergrade.grade/1: the model's fields, plus what is derived from them
+    (score, passed, status, the diagnosis summary, the words of each case) for its readers."""
+    from harness.diagnose import summarise
+
+    return {
+        "schema": result.schema,
+        "tool": {"name": "shadergrade", "version": tool_version},
+        "assignment": result.assignment,
+        "submission": result.submission,
+        "score": round(result.score, 6),
+        "points": result.points,
+        "max_points": result.max_points,
+        "passed": result.passed,
+        "passing_score": result.passing_score,
+        "status": result.status.label,
+        "environment": dict(result.environment),
+        "elapsed_s": result.elapsed_s,
+        "errors": [_problem(e) for e in result.errors],
+        "warnings": [_problem(w) for w in result.warnings],
+        "bindings": [_data(b) for b in result.bindings],
+        "diagnosis": [{"mistake": f.mistake, "title": f.title, "hint": f.hint, "scenes": list(f.scenes),
+                       "graded": f.graded, "match_fraction": round(f.match_fraction, 4)}
+                      for f in summarise(result.cases)],
+        "cases": [case_to_dict(c) for c in result.cases],
+    }
+
+
+def _problem_from(d: dict[str, Any]) -> SourceProblem:
+    return SourceProblem(d["file"], d["line"], d["message"], d["kind"])
+
+
+def case_from_dict(d: dict[str, Any]) -> CaseResult:
+    w = d.get("worst_pixel")
+    return CaseResult(
+        id=d["id"], title=d["title"], status=Status.of(d["status"]), points=d["points"],
+        max_points=d["max_points"], hidden=d["hidden"], match_fraction=d["match_fraction"], pixels=d["pixels"],
+        coverage_errors=d["coverage_errors"], nonfinite_pixels=d["nonfinite_pixels"],
+        mean_abs_error=d["mean_abs_error"], max_abs_error=d["max_abs_error"], rmse=d["rmse"],
+        worst_pixel=WorstPixel(w["x"], w["y"], tuple(w["expected"]), tuple(w["actual"])) if w else None,
+        variant=d["variant"],
+        terms=tuple(TermResult(t["term"], t["exercised"], t["present"], t["match_fraction"], t["credit"],
+                               Status.of(t["status"])) for t in d["terms"].values()),
+        why=_phrase_from(d["why"]) if d.get("why") else None,
+        details=tuple(_phrase_from(p) for p in d.get("details", [])),
+        diagnosis=tuple(Diagnosis(**x) for x in d["diagnosis"]), error_kind=d["error_kind"],
+        artifacts=Artifacts(**d["artifacts"]) if d.get("artifacts") else None, elapsed_s=d["elapsed_s"],
+    )
+
+
+def from_dict(d: dict[str, Any]) -> GradeResult:
+    """The model back from its JSON (what is derived is derived again, not read)."""
+    if d.get("schema") != SCHEMA:
+        raise ValueError(f"not a {SCHEMA} result")
+    return GradeResult(
+        assignment=d["assignment"], submission=d["submission"],
+        cases=tuple(case_from_dict(c) for c in d["cases"]),
+        errors=tuple(_problem_from(e) for e in d["errors"]), warnings=tuple(_problem_from(w) for w in d["warnings"]),
+        bindings=tuple(BoundName(**b) for b in d["bindings"]), passing_score=d["passing_score"],
+        environment=dict(d["environment"]), elapsed_s=d["elapsed_s"], schema=d["schema"],
+    )
+
+
+def batch_row_to_dict(row: BatchRow, *, tool_version: str = "") -> dict[str, Any]:
+    out: dict[str, Any] = {"schema": BATCH_SCHEMA, "student": row.student}
+    if row.result is not None:
+        out["result"] = to_dict(row.result, tool_version=tool_version)
+    else:
+        out["error"] = row.error or ""
+    return out
+
+
+def batch_row_from_dict(d: dict[str, Any]) -> BatchRow:
+    if "result" in d:
+        return BatchRow(d["student"], from_dict(d["result"]))
+    return BatchRow(d["student"], None, d["error"])
+
+
+# -- the JSON's shape, for the schemas (schema.py) ----------------------------------------------------
+
+StatusLabel = Literal["pass", "partial", "fail", "error"]
+
+
+class ProblemJSON(TypedDict):
+    file: str
+    line: int | None
+    message: str
+    kind: str
+
+
+class WorstPixelJSON(TypedDict):
+    x: int
+    y: int
+    expected: list[int]
+    actual: list[int]
+
+
+class TermJSON(TypedDict):
+    term: str
+    exercised: bool
+    present: bool
+    match_fraction: float
+    credit: float
+    status: StatusLabel
+
+
+class PhraseJSON(TypedDict):
+    kind: str
+    params: dict[str, Any]
+
+
+class DiagnosisJSON(TypedDict):
+    mistake: str
+    title: str
+    hint: str
+    confidence: float
+    match_fraction: float
+
+
+class ArtifactsJSON(TypedDict, total=False):
+    student: str
+    reference: str
+    diff: str
+    strip: str
+
+
+class CaseJSON(TypedDict):
+    id: str
+    title: str
+    status: StatusLabel
+    points: float
+    max_points: float
+    hidden: bool
+    match_fraction: float
+    pixels: int
+    coverage_errors: int
+    nonfinite_pixels: int
+    mean_abs_error: float
+    max_abs_error: int
+    rmse: float
+    worst_pixel: WorstPixelJSON | None
+    variant: str
+    terms: dict[str, TermJSON]
+    reason: str
+    messages: list[str]
+    why: PhraseJSON | None
+    details: list[PhraseJSON]
+    diagnosis: list[DiagnosisJSON]
+    error_kind: ErrorKind | None
+    artifacts: ArtifactsJSON
+    elapsed_s: float
+
+
+class BindingJSON(TypedDict):
+    role: str
+    name: str
+    type: str
+    alias: bool
+    adapted: bool
+
+
+class FindingJSON(TypedDict):
+    mistake: str
+    title: str
+    hint: str
+    scenes: list[str]
+    graded: int
+    match_fraction: float
+
+
+class ToolJSON(TypedDict):
+    name: str
+    version: str
+
+
+class GradeJSON(TypedDict):
+    schema: Literal["shadergrade.grade/1"]
+    tool: ToolJSON
+    assignment: str
+    submission: str
+    score: float
+    points: float
+    max_points: float
+    passed: bool
+    passing_score: float
+    status: StatusLabel
+    environment: dict[str, str]
+    elapsed_s: float
+    errors: list[ProblemJSON]
+    warnings: list[ProblemJSON]
+    bindings: list[BindingJSON]
+    diagnosis: list[FindingJSON]
+    cases: list[CaseJSON]
+
+
+class _BatchRowBase(TypedDict):
+    schema: Literal["shadergrade.batch/1"]
+    student: str
+
+
+class BatchGradedJSON(_BatchRowBase):
+    result: GradeJSON
+
+
+class BatchNotGradedJSON(_BatchRowBase):
+    error: str
+
+
+BatchRowJSON = BatchGradedJSON | BatchNotGradedJSON

@@ -48,7 +48,8 @@ class Limits:
 def assemble(assignment: Assignment, submission: Submission, events: list[Event],
              elapsed_s: float) -> tuple[GradeResult, Images]:
     from harness.grade import CaseDone, Header, error_case
-    from harness.results import GradeResult
+    from harness.report.json_report import tool_version as shadergrade_version
+    from harness.results import GradeResult, phrase
 
     header = next((e for e in events if isinstance(e, Header)), None)
     done = {e.index: e for e in events if isinstance(e, CaseDone)}
@@ -61,17 +62,18 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
             if pictures is not None:
                 images[scene.id] = pictures
         else:
-            cases.append(error_case(scene, "crash", "not graded: the grading stopped early"))
+            cases.append(error_case(scene, "crash", phrase("stopped-early")))
     from harness.diagnose import reconcile
 
     env = dict(header.environment) if header else {}
+    env["shadergrade_version"] = shadergrade_version()
     if submission.notes:
         env["notes"] = "; ".join(submission.notes)
     result = GradeResult(
         assignment=assignment.id, submission=submission.folder, cases=reconcile(tuple(cases)),
         errors=header.errors if header else (), warnings=header.warnings if header else (),
         bindings=header.bindings if header else (), passing_score=assignment.spec.passing_score,
-        environment=env, elapsed_s=elapsed_s,
+        environment=env, elapsed_s=round(elapsed_s, 3),
     )
     return result, images
 

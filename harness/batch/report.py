@@ -1,7 +1,8 @@
 """The class report, built from results.jsonl alone: grades.csv and index.html.
 
-HTML is rendered by Jinja2 with autoescaping on, so everything a student wrote (file names,
-compile logs, comments that end up in messages) reaches the page as text, never as markup.
+Both are made from the result model (results.BatchRow, read back by read_jsonl), never from raw
+JSON. HTML is rendered by Jinja2 with autoescaping on, so everything a student wrote (file
+names, compile logs, comments that end up in messages) reaches the page as text, never as markup.
 """
 
 from __future__ import annotations
@@ -12,12 +13,14 @@ from pathlib import Path
 from typing import Any
 
 from harness.batch.run import read_jsonl
+from harness.diagnose import summarise
+from harness.results import BatchRow, GradeResult, Status
 
 
-def _rows(jsonl: Path) -> list[dict[str, Any]]:
-    latest: dict[str, dict[str, Any]] = {}
+def _rows(jsonl: Path) -> list[BatchRow]:
+    latest: dict[str, BatchRow] = {}
     for row in read_jsonl(jsonl):
-        latest[row["student"]] = row  # a student graded twice: the last line wins
+        latest[row.student] = row  # a student graded twice: the last line wins
     return [latest[k] for k in sorted(latest)]
 
 
@@ -27,59 +30,60 @@ def _cell(value: Any) -> Any:
     return "'" + value if isinstance(value, str) and value[:1] in ("=", "+", "-", "@", "\t", "\r") else value
 
 
-def write_csv(rows: list[dict[str, Any]], path: Path) -> None:
+def write_csv(rows: list[BatchRow], path: Path) -> None:
     case_ids: list[str] = []
     for row in rows:
-        for case in row.get("result", {}).get("cases", []):
-            if case["id"] not in case_ids:
-                case_ids.append(case["id"])
+        for case in row.result.cases if row.result else ():
+            if case.id not in case_ids:
+                case_ids.append(case.id)
     with path.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
         w.writerow([_cell(x) for x in ("student", "points", "max_points", "percent", "passed", "status", *case_ids)])
         for row in rows:
-            r = row.get("result")
+            r = row.result
             if r is None:  # a fault of ours: no grade at all, --resume grades the student again
-                w.writerow([_cell(row["student"]), "", "", "", "", "not graded"] + [""] * len(case_ids))
+                w.writerow([_cell(row.student), "", "", "", "", "not graded"] + [""] * len(case_ids))
                 continue
-            points = {c["id"]: c["points"] for c in r["cases"]}
-            w.writerow([_cell(row["student"]), r["points"], r["max_points"], round(100 * r["score"], 2), r["passed"],
-                        _cell(r["status"]), *[points.get(c, "") for c in case_ids]])
+            points = {c.id: c.points for c in r.cases}
+            w.writerow([_cell(row.student), r.points, r.max_points, round(100 * round(r.score, 6), 2), r.passed,
+                        _cell(r.status.label), *[points.get(c, "") for c in case_ids]])
 
 
-def overview(rows: list[dict[str, Any]]) -> dict[str, Any]:
-    results = [r["result"] for r in rows if "result" in r]
+def overview(rows: list[BatchRow]) -> dict[str, Any]:
+    results: list[GradeResult] = [r.result for r in rows if r.result is not None]
     bins = [0] * 10
     for r in results:
-        bins[min(int(r["score"] * 10), 9)] += 1
-    case_ids = list(dict.fromkeys(c["id"] for r in results for c in r["cases"]))
-    pass_rate = {cid: sum(1 for r in results for c in r["cases"] if c["id"] == cid and c["status"] == "pass")
+        bins[min(int(round(r.score, 6) * 10), 9)] += 1
+    case_ids = list(dict.fromkeys(c.id for r in results for c in r.cases))
+    pass_rate = {cid: sum(1 for r in results for c in r.cases if c.id == cid and c.status is Status.PASS)
                  / max(1, len(results)) for cid in case_ids}
     who: dict[str, list[str]] = {}
     titles: dict[str, str] = {}
     for row in rows:
-        for d in row.get("result", {}).get("diagnosis", []):
-            who.setdefault(d["mistake"], []).append(row["student"])
-            titles[d["mistake"]] = d["title"]
+        for f in summarise(row.result.cases) if row.result else ():
+            who.setdefault(f.mistake, []).append(row.student)
+            titles[f.mistake] = f.title
     mistakes = sorted(who.items(), key=lambda kv: -len(kv[1]))
     return {
-        "students": len(rows), "passed": sum(1 for r in results if r["passed"]),
+        "students": len(rows), "passed": sum(1 for r in results if r.passed),
         "histogram": bins, "histogram_max": max(bins) or 1,
         "pass_rate": pass_rate,
         "mistakes": [{"id": k, "title": titles[k], "students": v} for k, v in mistakes],
-        "compile_errors": sum(1 for r in results if any(e["kind"] in ("compile", "link") for e in r["errors"])),
-        "errors": sum(1 for row in rows if "result" not in row),
-        "statuses": Counter(r["status"] for r in results),
+        "compile_errors": sum(1 for r in results if any(e.kind in ("compile", "link") for e in r.errors)),
+        "errors": sum(1 for row in rows if row.result is None),
+        "statuses": Counter(r.status.label for r in results),
     }
 
 
-def write_html(rows: list[dict[str, Any]], path: Path) -> None:
+def write_html(rows: list[BatchRow], path: Path) -> None:
     from jinja2 import Environment, PackageLoader, select_autoescape
 
     from harness.report import points
 
     env = Environment(loader=PackageLoader("harness.batch", "templates"), autoescape=select_autoescape(["html"]))
     env.filters["points"] = points
-    assignment = next((r["result"]["assignment"] for r in rows if "result" in r), "")
+    env.globals["summarise"] = summarise
+    assignment = next((r.result.assignment for r in rows if r.result is not None), "")
     html = env.get_template("report.html").render(rows=rows, o=overview(rows), assignment=assignment)
     path.write_text(html, encoding="utf-8")
 

@@ -10,7 +10,8 @@ from __future__ import annotations
 import re
 from typing import Any
 
-SCHEMA = "shadergrade.batch/1"
+from harness.results import BATCH_SCHEMA as SCHEMA
+
 _STATUSES = {"pass", "partial", "fail", "error"}
 _ID = re.compile(r"[A-Za-z0-9._-]{1,200}")
 _PICTURE = re.compile(r"students/[A-Za-z0-9._-]+/[A-Za-z0-9._-]+\.png")

@@ -23,8 +23,9 @@ from typing import Any
 from harness.batch.intake import Entry, discover
 from harness.batch.lock import lock
 from harness.batch.progress import Progress
-from harness.batch.rows import SCHEMA, problem
+from harness.batch.rows import problem
 from harness.children import as_helper
+from harness.results import BatchRow, batch_row_from_dict, batch_row_to_dict
 
 _worker: Any = None  # this process's grading Worker, made on first use
 _assignments: dict[str, Any] = {}  # loaded once per worker process
@@ -35,11 +36,11 @@ def shard_of(student: str, n: int) -> int:
     return int(hashlib.sha256(student.encode()).hexdigest(), 16) % n + 1
 
 
-def read_jsonl(path: Path, *, warn: bool = True) -> list[dict[str, Any]]:
-    """Every line that is a student's result (or a student not graded); any other line, a line
-    cut off by a crash or one that is valid JSON but no result, is skipped with a warning (and
-    graded again by --resume)."""
-    rows: list[dict[str, Any]] = []
+def read_jsonl(path: Path, *, warn: bool = True) -> list[BatchRow]:
+    """Every line that is a student's result (or a student not graded), read into the model; any
+    other line, a line cut off by a crash or one that is valid JSON but no result, is skipped with
+    a warning (and graded again by --resume)."""
+    rows: list[BatchRow] = []
     if not path.exists():
         return rows
     for n, line in enumerate(path.read_text(encoding="utf-8", errors="replace").splitlines(), 1):
@@ -53,15 +54,19 @@ def read_jsonl(path: Path, *, warn: bool = True) -> list[dict[str, Any]]:
         else:
             why = problem(row)
         if why is None:
-            rows.append(row)
-        elif warn:
+            try:
+                rows.append(batch_row_from_dict(row))
+                continue
+            except (KeyError, TypeError, ValueError, AttributeError, IndexError) as exc:
+                why = f"not a result ({type(exc).__name__}: {exc})"
+        if warn:
             sys.stderr.write(f"warning: {path} line {n}: {why}; skipped\n")
     return rows
 
 
-def graded(rows: list[dict[str, Any]]) -> set[str]:
+def graded(rows: list[BatchRow]) -> set[str]:
     """The students with a result: those with none (a fault of ours) are graded again by --resume."""
-    return {row["student"] for row in rows if "result" in row}
+    return {row.student for row in rows if row.result is not None}
 
 
 class NotSaved(Exception):
@@ -104,7 +109,7 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
             result = write_artifacts(result, pictures, folder, prefix=f"students/{entry.student}/")
         except OSError as exc:  # a full disk is no grade: the batch stops, --resume grades this student again
             raise NotSaved(str(exc.filename or folder), exc.strerror or str(exc)) from None
-    return {"schema": SCHEMA, "student": entry.student, "result": json_report.as_dict(result)}
+    return batch_row_to_dict(BatchRow(entry.student, result), tool_version=json_report.tool_version())
 
 
 def _end_last_line(jsonl: Path) -> None:
@@ -132,7 +137,7 @@ def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Pr
             raise OSError(28, exc.strerror, exc.filename) from None  # as a full disk: stop, --resume
         except Exception as exc:  # a fault of ours for one student: say so, keep going, --resume retries
             broken += 1
-            row = {"schema": SCHEMA, "student": entry.student, "error": f"{type(exc).__name__}: {exc}"}
+            row = batch_row_to_dict(BatchRow(entry.student, None, f"{type(exc).__name__}: {exc}"))
         data = memoryview((json.dumps(row) + "\n").encode())
         while data:  # unbuffered: in the OS's hands now, and nothing left over to fail again at close
             data = data[sink.write(data):]

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from harness.results import CaseResult, GradeResult, Status
+from harness.results import CaseResult, GradeResult, Status, phrase
 
 HIDDEN_REASON = "hidden scene"
 
@@ -18,7 +18,7 @@ def hide_case(case: CaseResult, number: int) -> CaseResult:
     return CaseResult(
         id=f"hidden-{number}", title="", status=Status.PASS if case.status is Status.PASS else Status.FAIL,
         points=case.points, max_points=case.max_points, hidden=True,
-        reason=f"{HIDDEN_REASON}: {'passed' if case.status is Status.PASS else 'not passed'}",
+        why=phrase("hidden", passed=case.status is Status.PASS),
     )
 
 

@@ -7,6 +7,7 @@ import sys
 from typing import TextIO
 
 from harness.diagnose import summarise
+from harness.explain import detail_words
 from harness.report import points
 from harness.results import GradeResult, Status
 from harness.safefile import shown
@@ -57,21 +58,20 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
         for w in result.warnings:
             where = f"{w.file}:{w.line}" if w.line else w.file
             lines.append(f"  {t(where)}: {t(w.message)}")
-    details = [c for c in result.cases if c.messages and (verbose or c.status is not Status.PASS)]
+    details = [c for c in result.cases if c.details and (verbose or c.status is not Status.PASS)]
     if details:
         lines.append("")
         lines.append("details:")
         for c in details:
-            for m in dict.fromkeys(c.messages):
-                if not m.startswith("your render matches the known mistake"):  # summarised above
-                    lines.append(f"  {c.id}: {t(m)}")
+            for m in dict.fromkeys(detail_words(c, diagnosis=False)):  # the mistakes are summed up above
+                lines.append(f"  {c.id}: {t(m)}")
     if result.environment.get("notes"):
         lines += ["", "notes:"] + [f"  {t(n)}" for n in result.environment["notes"].split("; ")]
     if result.bindings and verbose:
         lines.append("")
         lines.append("bound: " + ", ".join(
-            f"{b['role']}={t(str(b['name']))}" + (f" ({b['type']})" if b["adapted"] else "")
-            for b in result.bindings if b["alias"] or b["adapted"]) or "bound: canonical names only")
+            f"{b.role}={t(b.name)}" + (f" ({b.type})" if b.adapted else "")
+            for b in result.bindings if b.alias or b.adapted) or "bound: canonical names only")
     return "\n".join(lines) + "\n"
 
 
