@@ -13,7 +13,9 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-from typing import Any, Literal, TypedDict
+from typing import Any, Literal
+
+from typing_extensions import TypedDict  # pydantic generates the schemas from these on Python 3.11 too
 
 from harness.compare import WorstPixel
 from harness.glsl import SourceProblem

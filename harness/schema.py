@@ -1,0 +1,45 @@
+"""The JSON Schemas of shadergrade's outputs, generated from the result model's JSON shape.
+
+`results.GradeJSON` and `results.BatchRowJSON` (TypedDicts beside the model) are turned into
+JSON Schema (draft 2020-12) by pydantic; the files are shipped in harness/schemas/ for anyone
+who reads the outputs, and a test checks that the shipped files are what this generates and
+that every output validates against them. Regenerate with `python -m harness.schema`.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+SCHEMAS = Path(__file__).parent / "schemas"
+FILES = {"shadergrade.grade/1": "grade-1.schema.json", "shadergrade.batch/1": "batch-1.schema.json"}
+
+
+def generate() -> dict[str, dict[str, Any]]:
+    from pydantic import TypeAdapter
+
+    from harness.results import BatchRowJSON, GradeJSON
+
+    out = {}
+    for name, shape in (("shadergrade.grade/1", GradeJSON), ("shadergrade.batch/1", BatchRowJSON)):
+        schema = TypeAdapter(shape).json_schema()
+        out[name] = {"$schema": "https://json-schema.org/draft/2020-12/schema", "$id": name,
+                     "title": name, **schema}
+    return out
+
+
+def text(schema: dict[str, Any]) -> str:
+    return json.dumps(schema, indent=2, sort_keys=True) + "\n"
+
+
+def shipped(name: str) -> dict[str, Any]:
+    data: dict[str, Any] = json.loads((SCHEMAS / FILES[name]).read_text(encoding="utf-8"))
+    return data
+
+
+if __name__ == "__main__":
+    SCHEMAS.mkdir(exist_ok=True)
+    for name, schema in generate().items():
+        (SCHEMAS / FILES[name]).write_text(text(schema), encoding="utf-8")
+        print(f"wrote {SCHEMAS / FILES[name]}")
