@@ -22,7 +22,8 @@ def generate() -> dict[str, dict[str, Any]]:
     from harness.results import BatchRowJSON, GradeJSON
 
     out = {}
-    for name, shape in (("shadergrade.grade/1", GradeJSON), ("shadergrade.batch/1", BatchRowJSON)):
+    shapes: tuple[tuple[str, Any], ...] = (("shadergrade.grade/1", GradeJSON), ("shadergrade.batch/1", BatchRowJSON))
+    for name, shape in shapes:
         schema = TypeAdapter(shape).json_schema()
         out[name] = {"$schema": "https://json-schema.org/draft/2020-12/schema", "$id": name,
                      "title": name, **schema}
