@@ -5,21 +5,20 @@ the driver later hangs or dies. The GL side is either the local context (tests, 
 a render server (renderserver.py) that runs the student's shaders in a child process; then all
 renders are queued first and each case is compared while the next one renders.
 
-Reference renders are cached in memory for the life of the Renderer, up to MAX_FRAME_BYTES (a
-batch renders each scene, variant and term once for the whole class), and on disk (refcache.py).
+The Renderer keeps what no student changes (meshes, reference programs, scene plans) and a
+ReferenceStore (refstore.py) of reference frames, in memory and on disk; grade_case fetches the
+frames a case needs and judges them with the pure steps of judge.py.
 """
 
 from __future__ import annotations
 
 import time
-from collections import OrderedDict
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from harness import compare as cmp
-from harness import diagnose, explain, limits, refcache, reference, score
+from harness import explain, judge, refcache, reference
 from harness.assignment import Assignment
 from harness.backend import GLBackend, Program, Rendered
 from harness.contract import BindingPlan, lossy_int_warning, plan_bindings, zero_terms
@@ -28,8 +27,9 @@ from harness.glsl import ShaderSource, SourceProblem, declared_io, declared_unif
 from harness.mesh import build_mesh
 from harness.mistakes import Mistake
 from harness.reference import Variant
+from harness.refstore import ReferenceStore, RefKey
 from harness.renderserver import RenderFault
-from harness.results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
+from harness.results import BoundName, CaseResult, ErrorKind, Phrase, Status, phrase
 from harness.scene import SceneSpec
 from harness.submission import Submission
 
@@ -66,17 +66,6 @@ class _Bound:
     plan: BindingPlan
 
 
-# Reference frames a Renderer keeps in memory (a batch worker's lives for the whole class). The
-# shipped assignments need about 350 (all variants, terms and mistakes); beyond the cap the least
-# recently used are dropped and come back from the disk cache when needed again.
-MAX_FRAME_BYTES = limits.MAX_FRAME_BYTES
-
-
-def _footprint(frame: Frame) -> int:
-    h, w = frame.covered.shape
-    return 8 * h * w  # 8-bit planes, two masks, and the edge, valid and brightest masks worked out from them
-
-
 @dataclass(frozen=True)
 class ScenePlan:
     """What grading a scene needs that no student changes: worked out once per Renderer."""
@@ -84,23 +73,21 @@ class ScenePlan:
     variants: tuple[Variant, ...]  # accepted, the default first, none that cannot differ here
     terms: tuple[str, ...]  # the term checks, () when off
     passes: tuple[dict[str, np.ndarray], ...]  # uniform values of the full render, then of each term's
-    tolerance: float
+    rules: judge.Rules
     state: DrawState  # the framework's culling, winding and textures
 
 
 @dataclass
 class Renderer:
-    """Meshes, reference programs and reference frames, cached for as long as it lives."""
+    """Meshes, reference programs and the reference store, kept for as long as it lives; it asks
+    the GL side for the renders the store lacks."""
 
     gl: GLBackend  # render.GLContext, renderserver.RemoteGL or fakegl.FakeGL
+    store: ReferenceStore = field(default_factory=ReferenceStore)
     meshes: dict[tuple[str, str], Mesh] = field(default_factory=dict)
-    programs: dict[tuple[object, ...], _Bound] = field(default_factory=dict)
-    frames: OrderedDict[tuple[object, ...], Frame] = field(default_factory=OrderedDict)  # least recent first
-    pending: dict[tuple[object, ...], tuple[Rendered, int]] = field(default_factory=dict)
-    _disk_bases: dict[tuple[object, ...], str] = field(default_factory=dict)
+    programs: dict[RefKey, _Bound] = field(default_factory=dict)  # by RefKey.program
     _plans: dict[tuple[int, int], tuple[Assignment, SceneSpec, ScenePlan]] = field(default_factory=dict)
     textures: dict[str, Texture] = field(default_factory=dict)  # by repr of the scene's texture value
-    _frame_bytes: int = 0
 
     def scene_plan(self, assignment: Assignment, scene: SceneSpec) -> ScenePlan:
         key = (id(assignment), id(scene))
@@ -108,9 +95,10 @@ class Renderer:
         if entry is None or entry[0] is not assignment or entry[1] is not scene:  # ids of objects since freed
             terms = _term_checks(assignment, scene)
             values = scene.uniform_values()
+            spec = assignment.spec
+            rules = judge.Rules(assignment.tolerance(scene).abs, spec.silhouette_allowance, spec.credit)
             sp = ScenePlan(tuple(_variants_for(assignment, scene)), terms,
-                           (values, *(zero_terms(values, t) for t in terms)), assignment.tolerance(scene).abs,
-                           self.draw_state(scene))
+                           (values, *(zero_terms(values, t) for t in terms)), rules, self.draw_state(scene))
             entry = self._plans[key] = (assignment, scene, sp)
         return entry[2]
 
@@ -133,8 +121,7 @@ class Renderer:
 
     def reference(self, assignment: Assignment, variant: Variant, mistake: Mistake | None = None) -> _Bound:
         """The reference program for a variant, or a known mistake's version of it."""
-        spec = assignment.spec
-        key = (spec.model, spec.diffuse_only, variant, mistake.id if mistake else None)
+        key = RefKey.of(assignment, variant, mistake)
         bound = self.programs.get(key)
         if bound is None or bound.program.generation != self.gl.generation:  # a restarted server
             vs, fs = _sources(assignment, variant, mistake)
@@ -144,37 +131,19 @@ class Renderer:
             self.programs[key] = bound = built
         return bound
 
-    def _key(self, assignment: Assignment, scene: SceneSpec, variant: Variant, term: str | None,
-             mistake: Mistake | None = None) -> tuple[object, ...]:
-        spec = assignment.spec
-        return (spec.model, spec.diffuse_only, variant, mistake.id if mistake else None, scene.render_key,
-                str(scene.base_dir), term)
-
     def prefetch(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                  terms: tuple[str | None, ...], mistake: Mistake | None = None) -> None:
-        """Start the reference renders that neither memory nor disk holds (one request for all)."""
-        todo = []
-        for t in terms:
-            key = self._key(assignment, scene, variant, t, mistake)
-            pending = self.pending.get(key)
-            if pending is not None and getattr(pending[0], "generation", self.gl.generation) != self.gl.generation:
-                del self.pending[key]  # asked of a render server that has since been replaced
-            if key in self.frames or key in self.pending:
-                continue
-            cached = refcache.load(self._disk_key(assignment, scene, variant, t, mistake))
-            if cached is not None:
-                self._keep(key, cached)
-            else:
-                todo.append(t)
+        """Start the reference renders that the store lacks (one request for all)."""
+        keys = [RefKey.of(assignment, variant, mistake, scene, t) for t in terms]
+        todo = self.store.missing(keys, generation=self.gl.generation,
+                                  disk_base=lambda: self._disk_base(assignment, scene, variant, mistake))
         if todo:
             ref = self.reference(assignment, variant, mistake)
             sp = self.scene_plan(assignment, scene)
             by_term = dict(zip((None, *sp.terms), sp.passes, strict=True))  # the student's passes, the same values
-            passes = [by_term[t] for t in todo]
-            ticket = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), passes, scene.size,
-                                           scene.background, sp.state, whose="reference")
-            for i, t in enumerate(todo):
-                self.pending[self._key(assignment, scene, variant, t, mistake)] = (ticket, i)
+            ticket = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), [by_term[k.term] for k in todo],
+                                           scene.size, scene.background, sp.state, whose="reference")
+            self.store.expect(todo, ticket)
 
     def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                          terms: tuple[str | None, ...], mistake: Mistake | None = None) -> list[Frame]:
@@ -182,47 +151,25 @@ class Renderer:
         self.prefetch(assignment, scene, variant, terms, mistake)
         out = []
         for t in terms:
-            key = self._key(assignment, scene, variant, t, mistake)
-            frame = self.frames.get(key)
-            if frame is None and key not in self.pending:  # dropped from memory since: from disk, or again
+            key = RefKey.of(assignment, variant, mistake, scene, t)
+            frame = self.store.get(key)
+            if frame is None:  # dropped from memory since: from disk, or rendered again
                 self.prefetch(assignment, scene, variant, (t,), mistake)
-                frame = self.frames.get(key)
-            if frame is None:
-                ticket, i = self.pending.pop(key)
-                frame = ticket.result()[i]
-                refcache.store(self._disk_key(assignment, scene, variant, t, mistake), frame)
-                self._keep(key, frame)
-            else:
-                self.frames.move_to_end(key)  # recently used: the last to be dropped
+                frame = self.store.get(key)
+                assert frame is not None
             out.append(frame)
         return out
 
-    def _keep(self, key: tuple[object, ...], frame: Frame) -> None:
-        """Remember a reference frame, dropping the least recently used beyond MAX_FRAME_BYTES."""
-        if key in self.frames:
-            return
-        self.frames[key] = frame
-        self._frame_bytes += _footprint(frame)
-        while self._frame_bytes > MAX_FRAME_BYTES and len(self.frames) > 1:
-            _, dropped = self.frames.popitem(last=False)
-            self._frame_bytes -= _footprint(dropped)
-
-    def _disk_key(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
-                  term: str | None, mistake: Mistake | None = None) -> str:
-        spec = assignment.spec
-        base_key = (spec.model, spec.diffuse_only, variant, mistake.id if mistake else None, scene)
-        base = self._disk_bases.get(base_key)
-        if base is None:
-            vs, fs = _sources(assignment, variant, mistake)
-            mesh_file = ""
-            if scene.mesh.file:
-                p = (scene.base_dir / scene.mesh.file).resolve()
-                st = p.stat() if p.exists() else None
-                mesh_file = f"{p}:{st.st_size}:{st.st_mtime_ns}" if st else str(p)
-            env = self.gl.environment()
-            base = refcache.key(vs.text, fs.text, scene.render_key, mesh_file, env["renderer"], env["gl_version"])
-            self._disk_bases[base_key] = base
-        return f"{base}-{term or 'full'}"
+    def _disk_base(self, assignment: Assignment, scene: SceneSpec, variant: Variant, mistake: Mistake | None) -> str:
+        """What a reference render's frames depend on, for the disk cache's key."""
+        vs, fs = _sources(assignment, variant, mistake)
+        mesh_file = ""
+        if scene.mesh.file:
+            p = (scene.base_dir / scene.mesh.file).resolve()
+            st = p.stat() if p.exists() else None
+            mesh_file = f"{p}:{st.st_size}:{st.st_mtime_ns}" if st else str(p)
+        env = self.gl.environment()
+        return refcache.key(vs.text, fs.text, scene.render_key, mesh_file, env["renderer"], env["gl_version"])
 
 
 def _sources(assignment: Assignment, variant: Variant,
@@ -281,70 +228,36 @@ def submit_student(r: Renderer, assignment: Assignment, scene: SceneSpec, studen
 
 def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound, rendered: Rendered, *,
                images: bool) -> tuple[CaseResult, dict[str, np.ndarray] | None]:
+    """The student's frames for a scene, judged: the references each step needs are fetched here,
+    the steps themselves (judge.py) are pure."""
     t0 = time.perf_counter()
     sp = r.scene_plan(assignment, scene)
-    tol = sp.tolerance
-    credit_spec = assignment.spec.credit
-    silhouette = assignment.spec.silhouette_allowance
-    terms_checked = sp.terms
+    rules = sp.rules
     frame, *term_frames = rendered.result()
 
-    accepted = sp.variants
-    # the default variant comes with its term renders in the same pass; the others only if needed
-    variant = accepted[0]
-    (ref_frame, *_) = r.reference_frames(assignment, scene, variant, (None, *terms_checked))
-    full = cmp.compare(frame, ref_frame, tolerance=tol, silhouette=silhouette)
-    if full.matched < full.pixels and len(accepted) > 1:
-        # rank every accepted variant by exact matches, then compare the best one fully
-        refs = [ref_frame] + [r.reference_frames(assignment, scene, v, (None,))[0] for v in accepted[1:]]
-        fractions = cmp.match_fractions(frame, refs, tolerance=tol)
-        k = max(range(len(accepted)), key=lambda i: fractions[i])
-        if k > 0:
-            candidate = cmp.compare(frame, refs[k], tolerance=tol, silhouette=silhouette)
-            if candidate.matched > full.matched:
-                full, variant, ref_frame = candidate, accepted[k], refs[k]
+    def references(variant: Variant, terms: tuple[str | None, ...] = (None,),
+                   mistake: Mistake | None = None) -> list[Frame]:
+        return r.reference_frames(assignment, scene, variant, terms, mistake)
 
-    terms: list[TermResult] = []
-    ref_terms = r.reference_frames(assignment, scene, variant, terms_checked)
-    for term, st, rt in zip(terms_checked, term_frames, ref_terms, strict=True):
-        ct = cmp.compare(st, rt, tolerance=tol, silhouette=silhouette, active_only=True, stats=False)
-        lit = bool((rt.covered & (rt.brightest > tol)).any())
-        present = bool((st.covered & (st.brightest > tol)).any())
-        terms.append(score.term_result(term, ct, exercised=lit, present=present, credit=credit_spec))
-    credit = score.case_credit(full, tuple(terms), credit_spec)
-    status = score.status_for(credit)
-    diagnosis: tuple[Diagnosis, ...] = ()
-    look = cmp.flat_look(frame, tolerance=tol) if status is not Status.PASS else None
-    unlit = status is not Status.PASS and diagnose.shows_no_lighting(
-        look, cmp.flat_look(ref_frame, tolerance=tol) if look else None, tuple(terms), student.plan)
-    candidates = diagnose.candidates(assignment.mistakes, tuple(terms)) if status is not Status.PASS and not unlit \
-        else ()
-    if candidates:
-        # like against like: exact matches for the reference and the mistakes alike
-        mistake_frames = [r.reference_frames(assignment, scene, variant, (None,), m)[0] for m in candidates]
-        m_ref, *m_mistakes = cmp.match_fractions(frame, [ref_frame, *mistake_frames], tolerance=tol,
-                                                 nan_matches_nan=True)
-        diagnosis = diagnose.diagnose_case(m_ref, zip(candidates, m_mistakes, strict=True), tuple(terms))
-    why, details = explain.case_phrases(full, tuple(terms), status, bound_roles=student.plan.roles(),
-                                        tolerance=tol)
-    if unlit:  # no known mistake: say what keeps the lighting from showing
-        why, extra = explain.unlit_phrases(look, student.plan, places_with_matrices=not scene.matrices_are_identity())
-        details = (*extra, *details)
-    # what is reported is what the JSON holds (6 digits), so the model reads back from it unchanged
-    result = CaseResult(
-        id=scene.id, title=scene.title, status=status, points=round(scene.points * credit, 4),
-        max_points=scene.points, hidden=scene.hidden, match_fraction=round(full.match_fraction, 6),
-        pixels=full.pixels, coverage_errors=full.coverage_errors, nonfinite_pixels=full.nonfinite,
-        mean_abs_error=round(full.mean_abs_error, 6), max_abs_error=full.max_abs_error, rmse=round(full.rmse, 6),
-        worst_pixel=full.worst, variant=variant.name,
-        terms=tuple(replace(t, match_fraction=round(t.match_fraction, 6), credit=round(t.credit, 6)) for t in terms),
-        why=why, details=details, diagnosis=diagnosis, elapsed_s=round(time.perf_counter() - t0, 6),
-    )
-    pictures = None
-    if images:
-        pictures = {"student": frame.to_u8(), "reference": ref_frame.to_u8(),
-                    "diff": cmp.diff_heatmap(frame, ref_frame)}
-    return result, pictures
+    # the default variant comes with its term renders in the same pass; the others only if needed
+    ref_frame = references(sp.variants[0], (None, *sp.terms))[0]
+    full, k = judge.compare_full(frame, ref_frame, rules), 0
+    if full.matched < full.pixels and len(sp.variants) > 1:
+        candidates = [ref_frame, *(references(v)[0] for v in sp.variants[1:])]
+        k, full = judge.best_variant(frame, full, candidates, rules)
+        ref_frame = candidates[k]
+    variant = sp.variants[k]
+    terms = judge.term_results(sp.terms, term_frames, references(variant, sp.terms), rules)
+    credit, status = judge.verdict(full, terms, rules)
+    unlit = judge.no_lighting(frame, ref_frame, status, terms, student.plan, rules)
+    suspected = judge.suspects(assignment.mistakes, status, terms, unlit)
+    found = judge.diagnosis(frame, ref_frame, suspected, [references(variant, (None,), m)[0] for m in suspected],
+                            terms, rules)
+    why, details = judge.explanation(full, terms, status, student.plan, rules, unlit,
+                                     places_with_matrices=not scene.matrices_are_identity())
+    result = judge.case_result(scene, credit=credit, status=status, full=full, variant=variant, terms=terms,
+                               why=why, details=details, found=found, elapsed_s=time.perf_counter() - t0)
+    return result, judge.pictures(frame, ref_frame) if images else None
 
 
 def error_case(scene: SceneSpec, kind: ErrorKind, why: Phrase) -> CaseResult:

@@ -96,18 +96,17 @@ def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatc
 
 @pytest.mark.parametrize("disk", ["cache", "off"])
 def test_a_renderer_keeps_at_most_its_budget_of_frames_and_grades_the_same(renderer, tmp_path, monkeypatch, disk):
-    from harness import grade
+    from harness.refstore import ReferenceStore, footprint
 
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache") if disk == "cache" else "off")
     a = load_assignment("phong")
     subs = [load_submission(SUBMISSIONS / name, a.spec.files) for name in ("blinn_instead_of_phong", "correct_gl120")]
     unbounded = [grade_inline(a, s, renderer=Renderer(renderer.gl))[0] for s in subs]
     w, h = a.scenes[0].size  # every phong scene is 256 x 256
-    frame_bytes = grade._footprint(Frame.from_planes(np.zeros((3, h, w), np.uint8), *np.zeros((2, h, w), bool)))
-    monkeypatch.setattr(grade, "MAX_FRAME_BYTES", 6 * frame_bytes)
-    small = Renderer(renderer.gl)
+    frame_bytes = footprint(Frame.from_planes(np.zeros((3, h, w), np.uint8), *np.zeros((2, h, w), bool)))
+    small = Renderer(renderer.gl, store=ReferenceStore(max_bytes=6 * frame_bytes))
     bounded = [grade_inline(a, s, renderer=small)[0] for s in subs]
-    assert len(small.frames) <= 6 and small._frame_bytes <= 6 * frame_bytes
+    assert len(small.store.frames) <= 6 and small.store.nbytes <= 6 * frame_bytes
     for x, y in zip(unbounded, bounded, strict=True):
         assert [(c.points, c.match_fraction, c.reason) for c in x.cases] == \
             [(c.points, c.match_fraction, c.reason) for c in y.cases]

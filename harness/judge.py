@@ -1,0 +1,138 @@
+"""What a case's frames say: pure steps from the student's and the references' frames to a result.
+
+grade.grade_case fetches the frames each step needs and runs the steps in order: the accepted
+variant the student matches best, the terms, the verdict, the story (no lighting shows, or a
+known mistake), the explanation, the result. Nothing here renders, caches or touches GL, so each
+step is tested on frames alone.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from harness import compare as cmp
+from harness import diagnose, explain, score
+from harness.compare import Comparison, Look
+from harness.contract import BindingPlan
+from harness.frame import Frame
+from harness.mistakes import Mistake
+from harness.reference import Variant
+from harness.results import CaseResult, Diagnosis, Phrase, Status, TermResult
+from harness.scene import CreditSpec, SceneSpec
+
+
+@dataclass(frozen=True)
+class Rules:
+    """How a scene's frames are compared and credited: the assignment's, for this scene."""
+
+    tolerance: float  # 8-bit units, per channel
+    silhouette: bool  # excuse coverage differences along the outline
+    credit: CreditSpec
+
+
+@dataclass(frozen=True)
+class Unlit:
+    """The student's render shows no lighting where the reference does."""
+
+    look: Look | None  # empty or one flat colour; None when it is only that no lit term shows
+
+
+def compare_full(frame: Frame, reference: Frame, rules: Rules) -> Comparison:
+    return cmp.compare(frame, reference, tolerance=rules.tolerance, silhouette=rules.silhouette)
+
+
+def best_variant(frame: Frame, first: Comparison, references: Sequence[Frame], rules: Rules
+                 ) -> tuple[int, Comparison]:
+    """The index of the accepted variant's render the student's matches best, and that comparison.
+    `references[0]` is the default's, already compared as `first`; the others are ranked by exact
+    matches and only the best is compared fully. Ties go to the default."""
+    fractions = cmp.match_fractions(frame, references, tolerance=rules.tolerance)
+    k = max(range(len(references)), key=lambda i: fractions[i])
+    if k > 0:
+        candidate = compare_full(frame, references[k], rules)
+        if candidate.matched > first.matched:
+            return k, candidate
+    return 0, first
+
+
+def term_results(terms: tuple[str, ...], student: Sequence[Frame], references: Sequence[Frame], rules: Rules
+                 ) -> tuple[TermResult, ...]:
+    """Each term's render against the reference's, over the pixels either lights."""
+    out = []
+    for term, st, rt in zip(terms, student, references, strict=True):
+        ct = cmp.compare(st, rt, tolerance=rules.tolerance, silhouette=rules.silhouette, active_only=True,
+                         stats=False)
+        lit = bool((rt.covered & (rt.brightest > rules.tolerance)).any())
+        present = bool((st.covered & (st.brightest > rules.tolerance)).any())
+        out.append(score.term_result(term, ct, exercised=lit, present=present, credit=rules.credit))
+    return tuple(out)
+
+
+def verdict(full: Comparison, terms: tuple[TermResult, ...], rules: Rules) -> tuple[float, Status]:
+    """The case's credit (0 to 1) and status."""
+    credit = score.case_credit(full, terms, rules.credit)
+    return credit, score.status_for(credit)
+
+
+def no_lighting(frame: Frame, reference: Frame, status: Status, terms: tuple[TermResult, ...],
+                plan: BindingPlan, rules: Rules) -> Unlit | None:
+    """Unlit when a case that does not pass shows no lighting where the reference does."""
+    if status is Status.PASS:
+        return None
+    look = cmp.flat_look(frame, tolerance=rules.tolerance)
+    ref_look = cmp.flat_look(reference, tolerance=rules.tolerance) if look else None
+    return Unlit(look) if diagnose.shows_no_lighting(look, ref_look, terms, plan) else None
+
+
+def suspects(mistakes: tuple[Mistake, ...], status: Status, terms: tuple[TermResult, ...],
+             unlit: Unlit | None) -> tuple[Mistake, ...]:
+    """The known mistakes whose renders are worth comparing with: none for a case that passes or
+    shows no lighting (no known mistake is the story then)."""
+    if status is Status.PASS or unlit is not None:
+        return ()
+    return diagnose.candidates(mistakes, terms)
+
+
+def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mistake_frames: Sequence[Frame],
+              terms: tuple[TermResult, ...], rules: Rules) -> tuple[Diagnosis, ...]:
+    """The known mistakes the student's render looks like more than it looks like the reference."""
+    if not suspected:
+        return ()
+    # like against like: exact matches for the reference and the mistakes alike
+    m_ref, *m_mistakes = cmp.match_fractions(frame, [reference, *mistake_frames], tolerance=rules.tolerance,
+                                             nan_matches_nan=True)
+    return diagnose.diagnose_case(m_ref, zip(suspected, m_mistakes, strict=True), terms)
+
+
+def explanation(full: Comparison, terms: tuple[TermResult, ...], status: Status, plan: BindingPlan,
+                rules: Rules, unlit: Unlit | None, *, places_with_matrices: bool
+                ) -> tuple[Phrase, tuple[Phrase, ...]]:
+    """(the reason, the further messages), as data."""
+    why, details = explain.case_phrases(full, terms, status, bound_roles=plan.roles(), tolerance=rules.tolerance)
+    if unlit is not None:  # no known mistake: say what keeps the lighting from showing
+        why, extra = explain.unlit_phrases(unlit.look, plan, places_with_matrices=places_with_matrices)
+        details = (*extra, *details)
+    return why, details
+
+
+def case_result(scene: SceneSpec, *, credit: float, status: Status, full: Comparison, variant: Variant,
+                terms: tuple[TermResult, ...], why: Phrase, details: tuple[Phrase, ...],
+                found: tuple[Diagnosis, ...], elapsed_s: float) -> CaseResult:
+    # what is reported is what the JSON holds (6 digits), so the model reads back from it unchanged
+    return CaseResult(
+        id=scene.id, title=scene.title, status=status, points=round(scene.points * credit, 4),
+        max_points=scene.points, hidden=scene.hidden, match_fraction=round(full.match_fraction, 6),
+        pixels=full.pixels, coverage_errors=full.coverage_errors, nonfinite_pixels=full.nonfinite,
+        mean_abs_error=round(full.mean_abs_error, 6), max_abs_error=full.max_abs_error, rmse=round(full.rmse, 6),
+        worst_pixel=full.worst, variant=variant.name,
+        terms=tuple(replace(t, match_fraction=round(t.match_fraction, 6), credit=round(t.credit, 6)) for t in terms),
+        why=why, details=details, diagnosis=found, elapsed_s=round(elapsed_s, 6),
+    )
+
+
+def pictures(frame: Frame, reference: Frame) -> dict[str, np.ndarray]:
+    """The student's render, the reference's and their difference (u8 RGB), for the report."""
+    return {"student": frame.to_u8(), "reference": reference.to_u8(), "diff": cmp.diff_heatmap(frame, reference)}

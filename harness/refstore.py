@@ -1,0 +1,126 @@
+"""Reference frames by one key: in memory, on disk (refcache.py), or still being rendered.
+
+A batch worker's store lives for the whole class, so each scene, variant, term and known
+mistake is rendered once. Memory holds up to `max_bytes` of frames (the least recently used are
+dropped and come back from disk when needed again); every frame rendered is written to disk.
+The store renders nothing: the Renderer asks it which keys are `missing`, renders those, and
+tells it what is on its way (`expect`).
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
+
+from harness import limits, refcache
+from harness.frame import Frame
+from harness.reference import Variant
+
+if TYPE_CHECKING:
+    from harness.assignment import Assignment
+    from harness.backend import Rendered
+    from harness.mistakes import Mistake
+    from harness.scene import SceneSpec
+
+
+@dataclass(frozen=True)
+class RefKey:
+    """One reference render: which program (model, variant, known mistake) on which scene and pass."""
+
+    model: str
+    diffuse_only: bool
+    variant: Variant
+    mistake: str | None  # a known mistake's id; None for the reference itself
+    scene: str = ""  # the scene's render_key: everything that changes its pixels ("" for a program)
+    base_dir: str = ""  # what the scene's mesh file is relative to
+    term: str | None = None  # the term render's term; None for the full render
+
+    @classmethod
+    def of(cls, assignment: Assignment, variant: Variant, mistake: Mistake | None = None,
+           scene: SceneSpec | None = None, term: str | None = None) -> RefKey:
+        spec = assignment.spec
+        return cls(spec.model, spec.diffuse_only, variant, mistake.id if mistake else None,
+                   scene.render_key if scene else "", str(scene.base_dir) if scene else "", term)
+
+    @property
+    def program(self) -> RefKey:
+        """The key of the program alone (what the GL side compiles once)."""
+        return replace(self, scene="", base_dir="", term=None)
+
+    @property
+    def render(self) -> RefKey:
+        """The key shared by a render's passes (full and terms): what the disk key is made from."""
+        return replace(self, term=None)
+
+
+def footprint(frame: Frame) -> int:
+    h, w = frame.covered.shape
+    return 8 * h * w  # 8-bit planes, two masks, and the edge, valid and brightest masks worked out from them
+
+
+@dataclass
+class ReferenceStore:
+    max_bytes: int = limits.MAX_FRAME_BYTES
+    frames: OrderedDict[RefKey, Frame] = field(default_factory=OrderedDict)  # least recently used first
+    pending: dict[RefKey, tuple[Rendered, int]] = field(default_factory=dict)  # a ticket and the pass's index
+    nbytes: int = 0
+    _disk_bases: dict[RefKey, str] = field(default_factory=dict)  # by RefKey.render
+
+    def missing(self, keys: Iterable[RefKey], *, generation: int, disk_base: Callable[[], str]) -> list[RefKey]:
+        """The keys that neither memory, disk nor a render on its way holds. What disk holds is
+        loaded. `disk_base()` describes the keys' render for the disk cache (the sources, mesh
+        file and renderer); it is asked once per render. A render asked of a render server that
+        has since been replaced (another `generation`) is forgotten."""
+        todo = []
+        for key in keys:
+            waiting = self.pending.get(key)
+            if waiting is not None and getattr(waiting[0], "generation", generation) != generation:
+                del self.pending[key]
+            if key in self.frames or key in self.pending:
+                continue
+            cached = refcache.load(self._disk_key(key, disk_base))
+            if cached is not None:
+                self.keep(key, cached)
+            else:
+                todo.append(key)
+        return todo
+
+    def expect(self, keys: Iterable[RefKey], ticket: Rendered) -> None:
+        """`ticket` renders `keys`' frames, in this order."""
+        for i, key in enumerate(keys):
+            self.pending[key] = (ticket, i)
+
+    def get(self, key: RefKey) -> Frame | None:
+        """The frame, waiting for its render if it is on its way; None when neither memory nor a
+        render holds it (dropped from memory since `missing`: ask again)."""
+        frame = self.frames.get(key)
+        if frame is not None:
+            self.frames.move_to_end(key)  # recently used: the last to be dropped
+            return frame
+        waiting = self.pending.pop(key, None)
+        if waiting is None:
+            return None
+        ticket, i = waiting
+        frame = ticket.result()[i]
+        refcache.store(self._disk_key(key), frame)
+        self.keep(key, frame)
+        return frame
+
+    def keep(self, key: RefKey, frame: Frame) -> None:
+        """Remember a frame, dropping the least recently used beyond max_bytes."""
+        if key in self.frames:
+            return
+        self.frames[key] = frame
+        self.nbytes += footprint(frame)
+        while self.nbytes > self.max_bytes and len(self.frames) > 1:
+            _, dropped = self.frames.popitem(last=False)
+            self.nbytes -= footprint(dropped)
+
+    def _disk_key(self, key: RefKey, disk_base: Callable[[], str] | None = None) -> str:
+        base = self._disk_bases.get(key.render)
+        if base is None:
+            assert disk_base is not None, "a render is expected only after `missing` described it"
+            base = self._disk_bases[key.render] = disk_base()
+        return f"{base}-{key.term or 'full'}"

@@ -1,0 +1,192 @@
+"""The reference store (one key for memory and disk) and the pure steps that judge a case's
+frames (judge.py), on hand-made frames: no GL, no renders."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from harness import judge
+from harness.assignment import load_assignment
+from harness.contract import BindingPlan
+from harness.frame import Frame
+from harness.reference import Variant, variants
+from harness.refstore import ReferenceStore, RefKey, footprint
+from harness.results import Status
+from harness.scene import CreditSpec
+
+SIZE = 16
+RULES = judge.Rules(tolerance=4.0, silhouette=True, credit=CreditSpec())
+
+
+def disc(colour: tuple[int, int, int], *, radius: float = 6.0, noise: int = 0, seed: int = 0) -> Frame:
+    """A disc of `colour` (give or take `noise`) on black."""
+    y, x = np.mgrid[:SIZE, :SIZE]
+    covered = (x - SIZE / 2 + 0.5) ** 2 + (y - SIZE / 2 + 0.5) ** 2 <= radius ** 2
+    planes = np.zeros((3, SIZE, SIZE), np.int16)
+    jitter = np.random.default_rng(seed).integers(-noise, noise + 1, (3, SIZE, SIZE)) if noise else 0
+    planes[:] = (np.array(colour, np.int16)[:, None, None] + jitter) * covered
+    return Frame.from_planes(np.clip(planes, 0, 255).astype(np.uint8), covered, np.zeros_like(covered))
+
+
+class Ticket:
+    """A render on its way: what the GL side's `submit_passes` returns."""
+
+    def __init__(self, frames: list[Frame], generation: int = 0) -> None:
+        self.frames, self.generation, self.waited = frames, generation, 0
+
+    def result(self) -> list[Frame]:
+        self.waited += 1
+        return self.frames
+
+
+@pytest.fixture()
+def cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
+    return tmp_path / "cache" / "references"
+
+
+# -- the key ---------------------------------------------------------------------------------------
+
+def test_one_key_says_what_renders_and_nothing_else():
+    a = load_assignment("phong")
+    scene = a.scenes[0]
+    v = variants(a.spec)[0]
+    retitled = dataclasses.replace(scene, title="another title", points=99, hidden=True)
+    moved = dataclasses.replace(scene, size=(64, 64))
+    key = RefKey.of(a, v, None, scene, "diffuse")
+    assert RefKey.of(a, v, None, retitled, "diffuse") == key  # the words and points render nothing
+    assert RefKey.of(a, v, None, moved, "diffuse") != key
+    assert RefKey.of(a, v, None, scene, None) != key
+    assert RefKey.of(a, v, a.mistakes[0], scene, "diffuse") != key
+    assert key.render == RefKey.of(a, v, None, scene, None)  # a render's passes share one disk description
+    assert key.program == RefKey.of(a, v) == RefKey.of(a, v, None, moved, "specular").program
+
+
+# -- the store -------------------------------------------------------------------------------------
+
+def keys(n: int) -> list[RefKey]:
+    return [RefKey("phong", False, Variant(True, True, "inverse_transpose"), None, f"scene{i}") for i in range(n)]
+
+
+def test_a_frame_is_rendered_once_kept_in_memory_and_read_from_disk_by_the_next_store(cache):
+    described = []
+    store = ReferenceStore()
+    full, term = keys(1)[0], dataclasses.replace(keys(1)[0], term="diffuse")
+    todo = store.missing([full, term], generation=0, disk_base=lambda: described.append(1) or "base")
+    assert todo == [full, term] and described == [1]  # one description for the render's passes
+    ticket = Ticket([disc((200, 10, 10)), disc((90, 0, 0))])
+    store.expect(todo, ticket)
+    assert store.missing([full, term], generation=0, disk_base=lambda: "base") == []  # on its way
+    got = store.get(term)
+    assert got is not None and got.planes[0].max() == 90
+    assert store.get(term) is got and ticket.waited == 1  # from memory now
+    assert sorted(p.name for p in cache.iterdir()) == ["base-diffuse.frame"]  # stored as it arrived
+    assert store.get(full) is not None and len(list(cache.iterdir())) == 2
+
+    fresh = ReferenceStore()  # another worker, the next run
+    assert fresh.missing([full, term], generation=0, disk_base=lambda: "base") == []
+    again = fresh.get(term)
+    assert again is not None and np.array_equal(again.planes, got.planes)
+    assert fresh.get(dataclasses.replace(full, term="specular")) is None  # nothing asked, nothing held
+
+
+def test_memory_holds_at_most_its_budget_least_recently_used_dropped_first(cache):
+    frame = disc((100, 100, 100))
+    store = ReferenceStore(max_bytes=3 * footprint(frame))
+    k = keys(5)
+    for key in k[:3]:
+        store.keep(key, frame)
+    assert store.get(k[0]) is frame  # used again: now the most recent
+    store.keep(k[3], frame)
+    store.keep(k[4], frame)
+    assert list(store.frames) == [k[0], k[3], k[4]] and store.nbytes == 3 * footprint(frame)
+    assert store.get(k[1]) is None  # dropped: the Renderer asks `missing` again, which reads the disk
+
+
+def test_a_render_asked_of_a_replaced_server_is_asked_again(cache):
+    store = ReferenceStore()
+    [key] = keys(1)
+    store.expect([key], Ticket([disc((1, 2, 3))], generation=1))
+    assert store.missing([key], generation=1, disk_base=lambda: "b") == []
+    assert store.missing([key], generation=2, disk_base=lambda: "b") == [key]  # the server was restarted
+    assert key not in store.pending
+
+
+def test_a_damaged_disk_frame_is_rendered_again(cache):
+    [key] = keys(1)
+    store = ReferenceStore()
+    store.expect(store.missing([key], generation=0, disk_base=lambda: "b"), Ticket([disc((5, 5, 5))]))
+    assert store.get(key) is not None
+    (cache / "b-full.frame").write_bytes(b"not a frame")
+    assert ReferenceStore().missing([key], generation=0, disk_base=lambda: "b") == [key]
+
+
+# -- the pure steps --------------------------------------------------------------------------------
+
+def test_the_best_variant_wins_only_when_it_matches_more_and_ties_go_to_the_default():
+    student = disc((180, 40, 40))
+    default, other = disc((140, 40, 40)), disc((180, 40, 40))
+    first = judge.compare_full(student, default, RULES)
+    assert first.matched < first.pixels
+    k, best = judge.best_variant(student, first, [default, other], RULES)
+    assert k == 1 and best.matched == best.pixels
+    k, best = judge.best_variant(student, first, [default, disc((140, 40, 40))], RULES)
+    assert k == 0 and best is first
+
+
+def test_terms_a_scene_does_not_light_are_not_held_against_the_student():
+    dark = disc((0, 0, 0))
+    lit, wrong = disc((120, 120, 120)), disc((60, 60, 60))
+    terms = judge.term_results(("diffuse", "specular"), [wrong, wrong], [lit, dark], RULES)
+    assert [(t.term, t.exercised, t.present, t.status) for t in terms] == \
+        [("diffuse", True, True, Status.FAIL), ("specular", False, True, Status.PASS)]
+    assert terms[1].credit == 1.0
+
+
+def test_a_flat_render_with_something_unset_shows_no_lighting_and_no_mistake_is_suspected():
+    a = load_assignment("phong")
+    plan = BindingPlan(attributes=(), uniforms=())  # nothing bound, no vNormal
+    flat, shaded = disc((50, 50, 50)), disc((120, 60, 60), noise=30)
+    full = judge.compare_full(flat, shaded, RULES)
+    terms = judge.term_results(("diffuse",), [flat], [shaded], RULES)
+    credit, status = judge.verdict(full, terms, RULES)
+    assert status is Status.FAIL and credit == 0.0
+    unlit = judge.no_lighting(flat, shaded, status, terms, plan, RULES)
+    assert unlit is not None and unlit.look is not None and unlit.look.kind == "flat"
+    assert judge.suspects(a.mistakes, status, terms, unlit) == ()
+    why, details = judge.explanation(full, terms, status, plan, RULES, unlit, places_with_matrices=True)
+    assert why.kind == "unlit" and why.get("what").kind == "flat-colour"
+    assert details[0].kind == "unlit-causes"
+    assert judge.no_lighting(shaded, shaded, Status.PASS, terms, plan, RULES) is None
+
+
+def test_a_render_that_is_a_known_mistakes_is_diagnosed_as_it():
+    a = load_assignment("phong")
+    ref, mistake = disc((150, 90, 30), noise=20, seed=1), disc((150, 90, 30), noise=20, seed=2)
+    student = mistake
+    full = judge.compare_full(student, ref, RULES)
+    terms = judge.term_results(("diffuse",), [student], [ref], RULES)
+    _, status = judge.verdict(full, terms, RULES)
+    assert status is not Status.PASS
+    suspected = judge.suspects(a.mistakes, status, terms, None)
+    assert suspected
+    found = judge.diagnosis(student, ref, suspected[:1], [mistake], terms, RULES)
+    assert [(d.mistake, d.match_fraction) for d in found] == [(suspected[0].id, 1.0)]
+    assert judge.diagnosis(student, ref, (), [], terms, RULES) == ()
+
+
+def test_the_result_holds_what_its_json_holds():
+    a = load_assignment("phong")
+    scene = a.scenes[0]
+    student, ref = disc((100, 100, 100), radius=6.0), disc((100, 100, 100), radius=6.3)
+    full = judge.compare_full(student, ref, dataclasses.replace(RULES, silhouette=False))
+    assert full.match_fraction == 112 / 120 != round(full.match_fraction, 6)
+    why, _ = judge.explanation(full, (), Status.PARTIAL, BindingPlan((), ()), RULES, None, places_with_matrices=True)
+    result = judge.case_result(scene, credit=1 / 3, status=Status.PARTIAL, full=full, variant=variants(a.spec)[0],
+                               terms=(), why=why, details=(), found=(), elapsed_s=0.1234567891)
+    assert result.match_fraction == round(full.match_fraction, 6)
+    assert result.points == round(scene.points / 3, 4) and result.elapsed_s == 0.123457
+    assert result.reason == "93.3 % of pixels match (within 4/255)"
