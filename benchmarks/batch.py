@@ -59,7 +59,7 @@ def main() -> None:
     work = Path(tempfile.mkdtemp(prefix="sg-batch-bench-"))
     submissions = make_class(args.n, work / "class")
     env = {**os.environ, "SHADERGRADE_CACHE": str(work / "cache")}
-    sg = [sys.executable, "-m", "harness"]
+    sg = [sys.executable, "-m", "shadergrade"]
     timed(sg + ["batch", str(submissions), "--out", str(work / "warm"), "--jobs", "1", "--no-images"], env)  # the cache
 
     t_loop = 0.0

@@ -1,7 +1,7 @@
 """One full grade vs the floor, measured alternately in one run (design §10).
 
 floor: a bare Python process that imports moderngl, creates the EGL context and draws once.
-grade: `python -m harness grade <correct submission> --json` on the default `phong` assignment,
+grade: `python -m shadergrade grade <correct submission> --json` on the default `phong` assignment,
        term checks included, with the worker isolation the product uses.
 
 Prints the medians and their ratio; the target is a ratio of at most 2.5 for the ordinary case,
@@ -53,7 +53,7 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=10)
     args = ap.parse_args()
     floor_cmd = [sys.executable, "-c", FLOOR]
-    grade_cmd = [sys.executable, "-m", "harness", "grade", str(SUBMISSION), "--json"]
+    grade_cmd = [sys.executable, "-m", "shadergrade", "grade", str(SUBMISSION), "--json"]
     timed(floor_cmd), timed(grade_cmd)  # warm the OS caches and Mesa's shader cache for both
     floors, grades, colds = [], [], []
     warm_env = {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-bench-")}

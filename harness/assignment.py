@@ -7,12 +7,12 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from harness.blindspots import BlindSpot, split
-from harness.errors import SceneError
-from harness.limits import MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE
-from harness.mistakes import Mistake
-from harness.resources import data_dir, shipped_assignments
-from harness.scene import AssignmentSpec, SceneSpec, ToleranceSpec
+from .blindspots import BlindSpot, split
+from .errors import SceneError
+from .limits import MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE
+from .mistakes import Mistake
+from .resources import data_dir, shipped_assignments
+from .scene import AssignmentSpec, SceneSpec, ToleranceSpec
 
 DEFAULT_ASSIGNMENT = "phong"
 
@@ -92,7 +92,7 @@ def resolve(name_or_path: str | Path | None) -> Path:
 
 def load_scene(path: Path, assignment: AssignmentSpec | None = None, folder: Path | None = None) -> SceneSpec:
     """A scene file, completed with its assignment's framework set-up (when one is given)."""
-    from harness import yamlfile  # YAML and pydantic only when validating (a cache miss)
+    from . import yamlfile  # YAML and pydantic only when validating (a cache miss)
 
     data, lines = yamlfile.read_yaml(path)
     if isinstance(data, dict):
@@ -124,8 +124,8 @@ def _check_constants(uniforms: dict[str, Any] | None, assignment: AssignmentSpec
                      lines: dict[tuple[Any, ...], int]) -> None:
     """A constant must not be a role: the scene sets those, and the reference must see the same value.
     The framework parameters with generic names (`scale`, `near`) may be constants of another course."""
-    from harness.contract import AliasTable
-    from harness.roles import UNIFORMS
+    from .contract import AliasTable
+    from .roles import UNIFORMS
 
     table = AliasTable.build(UNIFORMS, assignment.aliases if assignment else None)
     for name in uniforms or {}:
@@ -149,9 +149,9 @@ def _within(file: Path, folder: Path) -> bool:
 def _check_mesh_file(name: str, scene_path: Path, folder: Path, lines: dict[tuple[Any, ...], int]) -> None:
     """An OBJ file: a relative path that stays in the assignment's folder, a regular file, not
     too big, not too many triangles (counted from its face lines, without parsing the rest)."""
-    from harness.mesh import MAX_OBJ_BYTES
-    from harness.safefile import read_regular
-    from harness.scene import MAX_TRIANGLES
+    from .mesh import MAX_OBJ_BYTES
+    from .safefile import read_regular
+    from .scene import MAX_TRIANGLES
 
     where = _where(scene_path, lines, "mesh", "file")
     file = scene_path.parent / name
@@ -221,7 +221,7 @@ def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
 
 
 def _validate_assignment(path: Path) -> Assignment:
-    from harness import yamlfile
+    from . import yamlfile
 
     data, lines = yamlfile.read_yaml(path)
     spec = yamlfile.validate(AssignmentSpec, data, lines, path)
@@ -256,7 +256,7 @@ def _validate_assignment(path: Path) -> Assignment:
 
 
 def _counted_mistakes(spec: AssignmentSpec, path: Path) -> tuple[Mistake, ...]:
-    from harness.mistakes import catalogue
+    from .mistakes import catalogue
 
     known = {m.id: m for m in catalogue()}
     if spec.mistakes is not None:
@@ -305,9 +305,9 @@ def _cache_load(key: str) -> Assignment | None:
     """The validated assignment, from signed JSON (refcache.seal): data only, never code."""
     import json
 
-    from harness import dataio
-    from harness.refcache import cache_dir, unseal
-    from harness.safefile import read_regular
+    from . import dataio
+    from .refcache import cache_dir, unseal
+    from .safefile import read_regular
 
     d = cache_dir("assignments")
     if d is None:
@@ -323,8 +323,8 @@ def _cache_load(key: str) -> Assignment | None:
 def _cache_store(key: str, assignment: Assignment) -> None:
     import json
 
-    from harness import dataio
-    from harness.refcache import cache_dir, seal, write
+    from . import dataio
+    from .refcache import cache_dir, seal, write
 
     target = cache_dir("assignments")
     if target is not None:

@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.mistakes import Mistake
-from harness.scene import SceneSpec
+from .mistakes import Mistake
+from .scene import SceneSpec
 
 
 def _view_moves(scene: SceneSpec) -> bool:

@@ -12,11 +12,11 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from harness.errors import HarnessError, OutputError
+from .errors import HarnessError, OutputError
 
 if TYPE_CHECKING:
-    from harness.results import GradeResult
-    from harness.worker import Images
+    from .results import GradeResult
+    from .worker import Images
 
 EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV, EXIT_INTERNAL = 0, 1, 2, 3, 4
 
@@ -30,16 +30,16 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
     """Grade one submission folder and report it: table, JSON or Gradescope, JUnit, PNGs in `out`."""
     # Fork the render server early: its EGL start-up overlaps with parsing the YAML here. numpy
     # and the GL module (without moderngl) are imported first, since both sides need them.
-    import harness.render  # noqa: F401
-    from harness.worker import Worker, grade_inline
+    from . import render  # noqa: F401
+    from .worker import Worker, grade_inline
 
     for folder in (out, output and output.parent, junit and junit.parent):
         if folder is not None:
             folder.mkdir(parents=True, exist_ok=True)  # a path that cannot be written fails now, not after grading
     worker = Worker(software=software).start() if isolate else None
     try:
-        from harness.assignment import load_assignment
-        from harness.submission import load_submission
+        from .assignment import load_assignment
+        from .submission import load_submission
 
         spec = load_assignment(assignment)
         sub = load_submission(submission, spec.spec.files)
@@ -56,29 +56,29 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
 
 def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, output: Path | None,
             junit: Path | None, out: Path | None, student: bool, verbose: bool) -> int:
-    from harness.report import json_report, terminal
-    from harness.report.redact import for_students
+    from .report import json_report, terminal
+    from .report.redact import for_students
 
     if student:  # hidden scenes: status and points only, no images, reference or hints
         result = for_students(result)
         images = {k: v for k, v in images.items() if any(c.id == k for c in result.cases)}
     if out is not None:
-        from harness.report.artifacts import write_artifacts
+        from .report.artifacts import write_artifacts
 
         result = write_artifacts(result, images, out)
         (out / "result.json").write_text(json_report.dumps(result) + "\n", encoding="utf-8")
     if junit is not None:
-        from harness.report import junit as junit_report
+        from .report import junit as junit_report
 
         junit_report.write(result, junit)
     on_actions = os.environ.get("GITHUB_ACTIONS") == "true"
     if on_actions:
-        from harness.report import github
+        from .report import github
 
         for line in github.write_actions_outputs(result, folder=folder):
             sys.stdout.write(line + "\n")
     if fmt == "gradescope":
-        from harness.report import gradescope
+        from .report import gradescope
 
         gradescope.write(result, output or Path("results.json"))
     if fmt == "json":
@@ -99,14 +99,14 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
 def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str = "table", output: Path | None = None,
           software: bool = False, verbose: bool = False) -> int:
     """The student repository's check: the assignment named in shadergrade.yaml, student view."""
-    from harness.assignment import looks_like_path
-    from harness.errors import InputError
+    from .assignment import looks_like_path
+    from .errors import InputError
 
     config = folder / "shadergrade.yaml"
     if not config.is_file():
         raise InputError(f"{config}: not found", hint="a repository made from the student template has one; it "
                                                       "names the assignment, e.g. `assignment: phong`")
-    from harness.yamlfile import read_yaml  # bounded: no alias bomb, no duplicate keys
+    from .yamlfile import read_yaml  # bounded: no alias bomb, no duplicate keys
 
     data, _ = read_yaml(config)
     if not isinstance(data, dict) or not isinstance(data.get("assignment"), str):
@@ -120,11 +120,11 @@ def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str = "ta
 
 def validate(*, assignment: str, json_out: bool = False, software: bool = False) -> int:
     """Show which known mistakes the assignment's scenes catch; exit 0 only if all are caught."""
-    from harness.assignment import load_assignment
-    from harness.grade import Renderer
-    from harness.render import GLContext
-    from harness.report import validation
-    from harness.validate import validate_assignment
+    from .assignment import load_assignment
+    from .render import GLContext
+    from .renderer import Renderer
+    from .report import validation
+    from .validate import validate_assignment
 
     spec = load_assignment(assignment)
     # Only the shipped reference shaders run here (no student code), so no render server.
@@ -136,9 +136,9 @@ def validate(*, assignment: str, json_out: bool = False, software: bool = False)
 def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path("report"), jobs: int | None = None,
           resume: bool = False, shard: str | None = None, images: bool = True, software: bool = False) -> int:
     """Grade a class: results.jsonl as it goes, then grades.csv and index.html."""
-    from harness.batch import report
-    from harness.batch.run import run_batch
-    from harness.errors import InputError
+    from .batch import report
+    from .batch.run import run_batch
+    from .errors import InputError
 
     parts = None
     if shard:
@@ -158,9 +158,9 @@ def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path(
 
 def report_cmd(*, jsonl: Path, out: Path) -> int:
     """Rebuild index.html and grades.csv from a results.jsonl."""
-    from harness.batch import report
-    from harness.batch.lock import lock
-    from harness.errors import InputError
+    from .batch import report
+    from .batch.lock import lock
+    from .errors import InputError
 
     if not jsonl.is_file():
         raise InputError(f"{jsonl}: no such file")
@@ -173,7 +173,7 @@ def report_cmd(*, jsonl: Path, out: Path) -> int:
 
 def merge(*, out: Path, shards: list[Path]) -> int:
     """Combine shard outputs (each a batch --out folder) into one report."""
-    from harness.batch.lock import lock
+    from .batch.lock import lock
 
     out.mkdir(parents=True, exist_ok=True)
     with lock(out):
@@ -184,9 +184,9 @@ def _merge(out: Path, shards: list[Path]) -> int:
     import json
     import shutil
 
-    from harness.batch import report
-    from harness.batch.run import read_jsonl
-    from harness.errors import InputError
+    from .batch import report
+    from .batch.run import read_jsonl
+    from .errors import InputError
 
     lines = []
     where: dict[str, Path] = {}
@@ -202,8 +202,8 @@ def _merge(out: Path, shards: list[Path]) -> int:
             lines.append(row)
         if (shard / "students").is_dir() and shard.resolve() != out.resolve():
             shutil.copytree(shard / "students", out / "students", dirs_exist_ok=True)
-    from harness.report.json_report import tool_version
-    from harness.results import batch_row_to_dict
+    from .report.json_report import tool_version
+    from .results import batch_row_to_dict
 
     with (out / "results.jsonl").open("w", encoding="utf-8") as fh:
         for row in sorted(lines, key=lambda r: r.student):
@@ -215,7 +215,7 @@ def _merge(out: Path, shards: list[Path]) -> int:
 
 def gradescope_build(*, assignment: str, output: Path, wheel: Path | None = None) -> int:
     """Write Gradescope's autograder zip for an assignment."""
-    from harness.gradescope_build import build
+    from .gradescope_build import build
 
     path = build(assignment=assignment, output=output, wheel=wheel)
     sys.stdout.write(f"wrote {path}: upload it as the autograder of a Gradescope programming assignment\n")
@@ -224,7 +224,7 @@ def gradescope_build(*, assignment: str, output: Path, wheel: Path | None = None
 
 def doctor(*, software: bool = False) -> int:
     """Say whether GL works here, and what to install when it does not."""
-    from harness import doctor as doc
+    from . import doctor as doc
 
     return doc.run(software=software)
 
@@ -233,7 +233,7 @@ class _Version(argparse.Action):
     """Reads the version only when asked: importlib.metadata is slow to import."""
 
     def __call__(self, parser: argparse.ArgumentParser, *_: object) -> None:
-        from harness import __version__
+        from . import __version__
 
         sys.stdout.write(f"shadergrade {__version__}\n")
         parser.exit()
@@ -339,7 +339,7 @@ def main(argv: list[str] | None = None) -> int:
     except HarnessError as exc:
         message = f"shadergrade: {exc}\n"
         if os.environ.get("GITHUB_ACTIONS") == "true":  # a folder or file name is the student's text
-            from harness.report.github import inert
+            from .report.github import inert
 
             message = inert(message)
         sys.stderr.write(message)

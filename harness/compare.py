@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.frame import Frame
+from .frame import Frame
 
 _DY, _DX = (np.array(d)[:, None] for d in zip(*[(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1)
                                                    if (dy, dx) != (0, 0)], strict=True))  # (8, 1) each

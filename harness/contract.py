@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.glsl import SourceProblem
-from harness.roles import ATTRIBUTES, COMPONENTS, SAMPLER_TYPES, UNIFORMS, Role
+from .glsl import SourceProblem
+from .roles import ATTRIBUTES, COMPONENTS, SAMPLER_TYPES, UNIFORMS, Role
 
 
 def _norm(name: str) -> str:

@@ -17,10 +17,10 @@ from collections import Counter
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
-from harness.compare import Look
-from harness.contract import BindingPlan
-from harness.mistakes import Mistake
-from harness.results import CaseResult, Diagnosis, Status, TermResult
+from .compare import Look
+from .contract import BindingPlan
+from .mistakes import Mistake
+from .results import CaseResult, Diagnosis, Status, TermResult
 
 MIN_MATCH = 0.90
 MARGIN = 0.01

@@ -6,8 +6,8 @@ import ctypes.util
 import platform
 import sys
 
-from harness.errors import GLEnvironmentError
-from harness.resources import mesa_packages
+from .errors import GLEnvironmentError
+from .resources import mesa_packages
 
 
 def run(*, software: bool = False) -> int:
@@ -22,7 +22,7 @@ def run(*, software: bool = False) -> int:
     except ImportError as exc:
         print(f"moderngl    NOT IMPORTABLE ({exc}): pip install moderngl")
         return 3
-    from harness.render import GLContext
+    from .render import GLContext
 
     try:
         gl = GLContext.get(software=software)

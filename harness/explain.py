@@ -11,13 +11,13 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from harness.compare import Comparison, Look
-from harness.contract import BindingPlan
-from harness.results import Phrase, Status, TermResult, phrase
+from .compare import Comparison, Look
+from .contract import BindingPlan
+from .results import Phrase, Status, TermResult, phrase
 
 if TYPE_CHECKING:
-    from harness.glsl import SourceProblem
-    from harness.results import CaseResult
+    from .glsl import SourceProblem
+    from .results import CaseResult
 
 # the roles a vertex shader can place the object with: matrices, or a framework's parameters
 MATRIX_ROLES = {"modelMatrix", "viewMatrix", "projMatrix", "modelViewMatrix", "mvpMatrix", "theta", "trans", "scale",
@@ -150,7 +150,6 @@ def _unlit_causes(p: Phrase) -> str:
 
 
 _WORDS: dict[str, Callable[[Phrase], str]] = {
-    "text": lambda p: p.get("text"),
     "matches": lambda p: f"matches the reference ({pct(p.get('fraction'))} of pixels)",
     "mostly-nan": lambda p: f"{p.get('count')} pixels are NaN/Inf (pow of a negative base?)",
     "wrong-place": lambda p: f"object in the wrong place: {p.get('count')} pixels differ in coverage",

@@ -20,10 +20,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from harness.backend import Done, Program
-from harness.contract import ActiveVar, BindingPlan, adapt, adapt_constant
-from harness.frame import DrawState, Frame, Mesh
-from harness.glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, reads
+from .backend import Done, Program
+from .contract import ActiveVar, BindingPlan, adapt, adapt_constant
+from .frame import DrawState, Frame, Mesh
+from .glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, reads
 
 Values = dict[str, np.ndarray]  # uniform values by the program's own names, as GL would hold them
 
@@ -199,7 +199,7 @@ class FakeGL:
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
                       state: DrawState = DrawState(), whose: str = "student") -> Done | _Faulty:  # noqa: B008
-        from harness.renderserver import RenderFault
+        from .renderserver import RenderFault
 
         if program.generation != self.generation:
             raise RenderFault("crash", "the render process was restarted")
@@ -234,7 +234,7 @@ class _Faulty:
     kind: str
 
     def result(self) -> list[Frame]:
-        from harness.renderserver import RenderFault
+        from .renderserver import RenderFault
 
         self.gl.generation += 1  # as a render server is replaced after a fault
         raise RenderFault(self.kind, "stopped after 2 s" if self.kind == "timeout"

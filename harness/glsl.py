@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from harness.limits import MAX_SOURCE_BYTES
+from .limits import MAX_SOURCE_BYTES
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ the driver later hangs or dies. The GL side is either the local context (tests, 
 a render server (renderserver.py) that runs the student's shaders in a child process; then all
 renders are queued first and each case is compared while the next one renders.
 
-The Renderer keeps what no student changes (meshes, reference programs, scene plans) and a
+The Renderer (renderer.py) keeps what no student changes (meshes, reference programs, scene plans) and a
 ReferenceStore (refstore.py) of reference frames, in memory and on disk; grade_case fetches the
 frames a case needs and judges them with the pure steps of judge.py.
 """
@@ -14,24 +14,23 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterator
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass
 
 import numpy as np
 
-from harness import explain, judge, refcache, reference
-from harness.assignment import Assignment
-from harness.backend import GLBackend, Program, Rendered
-from harness.contract import BindingPlan, lossy_int_warning, plan_bindings, zero_terms
-from harness.frame import DrawState, Frame, Mesh, Texture
-from harness.glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, unwritten_varyings
-from harness.mesh import build_mesh
-from harness.mistakes import Mistake
-from harness.reference import Variant
-from harness.refstore import ReferenceStore, RefKey
-from harness.renderserver import RenderFault
-from harness.results import BoundName, CaseResult, ErrorKind, Phrase, Status, phrase
-from harness.scene import SceneSpec
-from harness.submission import Submission
+from . import explain, judge
+from .assignment import Assignment
+from .backend import Rendered
+from .contract import BindingPlan, lossy_int_warning
+from .frame import Frame
+from .glsl import SourceProblem
+from .mistakes import Mistake
+from .reference import Variant
+from .renderer import Bound, Renderer, bind, submit_student
+from .renderserver import RenderFault
+from .results import BoundName, CaseResult, ErrorKind, Phrase, Status, phrase
+from .scene import SceneSpec
+from .submission import Submission
 
 
 @dataclass(frozen=True)
@@ -60,173 +59,7 @@ class CaseDone:
 Event = Header | CaseStarted | CaseDone
 
 
-@dataclass
-class _Bound:
-    program: Program
-    plan: BindingPlan
-
-
-@dataclass(frozen=True)
-class ScenePlan:
-    """What grading a scene needs that no student changes: worked out once per Renderer."""
-
-    variants: tuple[Variant, ...]  # accepted, the default first, none that cannot differ here
-    terms: tuple[str, ...]  # the term checks, () when off
-    passes: tuple[dict[str, np.ndarray], ...]  # uniform values of the full render, then of each term's
-    rules: judge.Rules
-    state: DrawState  # the framework's culling, winding and textures
-
-
-@dataclass
-class Renderer:
-    """Meshes, reference programs and the reference store, kept for as long as it lives; it asks
-    the GL side for the renders the store lacks."""
-
-    gl: GLBackend  # render.GLContext, renderserver.RemoteGL or fakegl.FakeGL
-    store: ReferenceStore = field(default_factory=ReferenceStore)
-    meshes: dict[tuple[str, str], Mesh] = field(default_factory=dict)
-    programs: dict[RefKey, _Bound] = field(default_factory=dict)  # by RefKey.program
-    _plans: dict[tuple[int, int], tuple[Assignment, SceneSpec, ScenePlan]] = field(default_factory=dict)
-    textures: dict[str, Texture] = field(default_factory=dict)  # by repr of the scene's texture value
-
-    def scene_plan(self, assignment: Assignment, scene: SceneSpec) -> ScenePlan:
-        key = (id(assignment), id(scene))
-        entry = self._plans.get(key)
-        if entry is None or entry[0] is not assignment or entry[1] is not scene:  # ids of objects since freed
-            terms = _term_checks(assignment, scene)
-            values = scene.uniform_values()
-            spec = assignment.spec
-            rules = judge.Rules(assignment.tolerance(scene).abs, spec.silhouette_allowance, spec.credit)
-            sp = ScenePlan(tuple(_variants_for(assignment, scene)), terms,
-                           (values, *(zero_terms(values, t) for t in terms)), rules, self.draw_state(scene))
-            entry = self._plans[key] = (assignment, scene, sp)
-        return entry[2]
-
-    def draw_state(self, scene: SceneSpec) -> DrawState:
-        from harness.texture import build_texture
-
-        textures = []
-        for name, value in (scene.textures or {}).items():
-            k = repr(value)
-            if k not in self.textures:
-                self.textures[k] = build_texture(value)
-            textures.append((name, self.textures[k]))
-        return DrawState(scene.cull or "none", scene.front_face or "ccw", tuple(textures))
-
-    def mesh(self, scene: SceneSpec) -> Mesh:
-        key = (repr(scene.mesh), str(scene.base_dir))
-        if key not in self.meshes:
-            self.meshes[key] = build_mesh(scene.mesh, scene.base_dir)
-        return self.meshes[key]
-
-    def reference(self, assignment: Assignment, variant: Variant, mistake: Mistake | None = None) -> _Bound:
-        """The reference program for a variant, or a known mistake's version of it."""
-        key = RefKey.of(assignment, variant, mistake)
-        bound = self.programs.get(key)
-        if bound is None or bound.program.generation != self.gl.generation:  # a restarted server
-            vs, fs = _sources(assignment, variant, mistake)
-            built = bind(self.gl, vs, fs)
-            if isinstance(built, list) or not built.plan.ok:
-                raise RuntimeError(f"the reference shader does not build: {built}")  # a bug of ours
-            self.programs[key] = bound = built
-        return bound
-
-    def prefetch(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
-                 terms: tuple[str | None, ...], mistake: Mistake | None = None) -> None:
-        """Start the reference renders that the store lacks (one request for all)."""
-        keys = [RefKey.of(assignment, variant, mistake, scene, t) for t in terms]
-        todo = self.store.missing(keys, generation=self.gl.generation,
-                                  disk_base=lambda: self._disk_base(assignment, scene, variant, mistake))
-        if todo:
-            ref = self.reference(assignment, variant, mistake)
-            sp = self.scene_plan(assignment, scene)
-            by_term = dict(zip((None, *sp.terms), sp.passes, strict=True))  # the student's passes, the same values
-            ticket = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), [by_term[k.term] for k in todo],
-                                           scene.size, scene.background, sp.state, whose="reference")
-            self.store.expect(todo, ticket)
-
-    def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
-                         terms: tuple[str | None, ...], mistake: Mistake | None = None) -> list[Frame]:
-        """The reference's full render (term None) and term renders, or a known mistake's."""
-        self.prefetch(assignment, scene, variant, terms, mistake)
-        out = []
-        for t in terms:
-            key = RefKey.of(assignment, variant, mistake, scene, t)
-            frame = self.store.get(key)
-            if frame is None:  # dropped from memory since: from disk, or rendered again
-                self.prefetch(assignment, scene, variant, (t,), mistake)
-                frame = self.store.get(key)
-                assert frame is not None
-            out.append(frame)
-        return out
-
-    def _disk_base(self, assignment: Assignment, scene: SceneSpec, variant: Variant, mistake: Mistake | None) -> str:
-        """What a reference render's frames depend on, for the disk cache's key."""
-        vs, fs = _sources(assignment, variant, mistake)
-        mesh_file = ""
-        if scene.mesh.file:
-            p = (scene.base_dir / scene.mesh.file).resolve()
-            st = p.stat() if p.exists() else None
-            mesh_file = f"{p}:{st.st_size}:{st.st_mtime_ns}" if st else str(p)
-        env = self.gl.environment()
-        return refcache.key(vs.text, fs.text, scene.render_key, mesh_file, env["renderer"], env["gl_version"])
-
-
-def _sources(assignment: Assignment, variant: Variant,
-             mistake: Mistake | None) -> tuple[ShaderSource, ShaderSource]:
-    spec = assignment.spec
-    if mistake is None:
-        return reference.reference_sources(spec.model, variant, diffuse_only=spec.diffuse_only)
-    return mistake.sources(spec.model, variant, diffuse_only=spec.diffuse_only)
-
-
-def bind(gl: GLBackend, vs: ShaderSource, fs: ShaderSource, assignment: Assignment | None = None
-         ) -> _Bound | list[SourceProblem]:
-    """Compile and link, then bind by role what the assignment's scenes provide (all of it for
-    the reference, which declares only roles)."""
-    program = gl.compile(vs, fs, whose="student" if assignment is not None else "reference")
-    if isinstance(program, list):
-        return program
-    declared = {n: (t, vs.file, line) for n, (t, line) in declared_uniforms(vs.text).items()}
-    declared.update({n: (t, fs.file, line) for n, (t, line) in declared_uniforms(fs.text).items()
-                     if n not in declared})
-    attributes = {n: (t, vs.file, line) for n, (q, t, line) in declared_io(vs.text).items() if q in ("attribute", "in")}
-    plan = plan_bindings(program.active, declared, attributes=attributes, vertex_file=vs.file,
-                         extra_aliases=assignment.spec.aliases if assignment else None,
-                         constants=assignment.constants if assignment else None,
-                         textures=assignment.textured if assignment else frozenset())
-    if assignment is not None:  # what the linker lets through in GLSL 1.30+, told in both files
-        plan = replace(plan, warnings=(*plan.warnings, *unwritten_varyings(vs, fs)))
-    return _Bound(program, plan)
-
-
-def _variants_for(assignment: Assignment, scene: SceneSpec) -> list[Variant]:
-    """Accepted variants, without those that cannot differ on this scene."""
-    out = []
-    rigid = scene.normal_matrix_is_rigid()
-    for v in reference.variants(assignment.spec):
-        if rigid:  # model-view and inverse-transpose normals agree after normalising
-            v = Variant(v.clamp_diffuse, v.gate_specular, "inverse_transpose")
-        if assignment.spec.diffuse_only:
-            v = Variant(v.clamp_diffuse, False, v.normal_matrix)
-        if v not in out:
-            out.append(v)
-    return out
-
-
-def _term_checks(assignment: Assignment, scene: SceneSpec) -> tuple[str, ...]:
-    spec = assignment.spec
-    return spec.terms if assignment.term_checks(scene) and len(spec.terms) > 1 else ()
-
-
-def submit_student(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound) -> Rendered:
-    """Queue the student's full render and its term renders for one scene (one request)."""
-    sp = r.scene_plan(assignment, scene)
-    return r.gl.submit_passes(student.program, student.plan, r.mesh(scene), list(sp.passes), scene.size,
-                              scene.background, sp.state)
-
-
-def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: _Bound, rendered: Rendered, *,
+def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: Bound, rendered: Rendered, *,
                images: bool) -> tuple[CaseResult, dict[str, np.ndarray] | None]:
     """The student's frames for a scene, judged: the references each step needs are fetched here,
     the steps themselves (judge.py) are pure."""
@@ -268,7 +101,7 @@ def error_case(scene: SceneSpec, kind: ErrorKind, why: Phrase) -> CaseResult:
 def iter_grade(assignment: Assignment, submission: Submission, *, software: bool = False,
                images: bool = False, renderer: Renderer | None = None) -> Iterator[Event]:
     if renderer is None:
-        from harness.render import GLContext
+        from .render import GLContext
 
         renderer = Renderer(GLContext.get(software=software))
     r = renderer

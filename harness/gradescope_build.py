@@ -15,9 +15,9 @@ import tempfile
 import zipfile
 from pathlib import Path
 
-from harness.assignment import load_assignment, resolve
-from harness.errors import InputError
-from harness.resources import data_dir, mesa_packages
+from .assignment import load_assignment, resolve
+from .errors import InputError
+from .resources import data_dir, mesa_packages
 
 SETUP = """#!/usr/bin/env bash
 # Gradescope runs this once, as root, when the autograder image is built.

@@ -13,15 +13,15 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from harness import compare as cmp
-from harness import diagnose, explain, score
-from harness.compare import Comparison, Look
-from harness.contract import BindingPlan
-from harness.frame import Frame
-from harness.mistakes import Mistake
-from harness.reference import Variant
-from harness.results import CaseResult, Diagnosis, Phrase, Status, TermResult
-from harness.scene import CreditSpec, SceneSpec
+from . import compare as cmp
+from . import diagnose, explain, score
+from .compare import Comparison, Look
+from .contract import BindingPlan
+from .frame import Frame
+from .mistakes import Mistake
+from .reference import Variant
+from .results import CaseResult, Diagnosis, Phrase, Status, TermResult
+from .scene import CreditSpec, SceneSpec
 
 
 @dataclass(frozen=True)

@@ -14,10 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-from harness import limits
-from harness.errors import SceneError
-from harness.frame import Mesh
-from harness.scene import MeshSpec
+from . import limits
+from .errors import SceneError
+from .frame import Mesh
+from .scene import MeshSpec
 
 MAX_OBJ_BYTES = limits.MAX_OBJ_BYTES
 

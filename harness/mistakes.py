@@ -15,10 +15,10 @@ from typing import Annotated, Literal
 
 from annotated_types import Len
 
-from harness.glsl import ShaderSource
-from harness.reference import Variant, reference_sources
-from harness.resources import data_dir
-from harness.scene import FORBID
+from .glsl import ShaderSource
+from .reference import Variant, reference_sources
+from .resources import data_dir
+from .scene import FORBID
 
 
 @dataclass(frozen=True)
@@ -58,14 +58,14 @@ class Mistake:
 @lru_cache(maxsize=None)
 def catalogue(path: Path | None = None) -> tuple[Mistake, ...]:
     """The shipped catalogue (or another file of the same form)."""
-    from harness import yamlfile  # pydantic: only when the catalogue is first read
+    from . import yamlfile  # pydantic: only when the catalogue is first read
 
     path = path or data_dir("reference_shaders") / "mistakes.yaml"
     data, lines = yamlfile.read_yaml(path)
     mistakes = yamlfile.validate(tuple[Mistake, ...], data, lines, path)
     ids = [m.id for m in mistakes]
     if len(set(ids)) != len(ids):
-        from harness.errors import SceneError
+        from .errors import SceneError
 
         raise SceneError(f"{path}: mistake ids must be unique")
     return mistakes

@@ -29,9 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
-from harness import limits
-from harness.frame import Frame
-from harness.safefile import read_regular
+from . import limits
+from .frame import Frame
+from .safefile import read_regular
 
 _VERSION = "3"
 MAX_BYTES = limits.MAX_CACHE_BYTES  # about 3000 frames of 256 x 256

@@ -7,9 +7,9 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 
-from harness.glsl import ShaderSource
-from harness.resources import data_dir
-from harness.scene import AssignmentSpec
+from .glsl import ShaderSource
+from .resources import data_dir
+from .scene import AssignmentSpec
 
 
 @dataclass(frozen=True)

@@ -14,15 +14,15 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
-from harness import limits, refcache
-from harness.frame import Frame
-from harness.reference import Variant
+from . import limits, refcache
+from .frame import Frame
+from .reference import Variant
 
 if TYPE_CHECKING:
-    from harness.assignment import Assignment
-    from harness.backend import Rendered
-    from harness.mistakes import Mistake
-    from harness.scene import SceneSpec
+    from .assignment import Assignment
+    from .backend import Rendered
+    from .mistakes import Mistake
+    from .scene import SceneSpec
 
 
 @dataclass(frozen=True)

@@ -26,10 +26,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from harness import limits
-from harness.errors import GLEnvironmentError
-from harness.limits import Budget
-from harness.protocol import (
+from . import limits
+from .errors import GLEnvironmentError
+from .limits import Budget
+from .protocol import (
     Closed,
     Compile,
     Compiled,
@@ -51,10 +51,10 @@ from harness.protocol import (
 if TYPE_CHECKING:
     import numpy as np
 
-    from harness.backend import Program
-    from harness.contract import BindingPlan
-    from harness.frame import DrawState, Frame, Mesh
-    from harness.glsl import ShaderSource, SourceProblem
+    from .backend import Program
+    from .contract import BindingPlan
+    from .frame import DrawState, Frame, Mesh
+    from .glsl import ShaderSource, SourceProblem
 
 class RenderFault(Exception):
     """The student's program hung or took the driver down. A result, not a tool error."""
@@ -80,7 +80,7 @@ def cpu_seconds(pid: int) -> float | None:
 
 def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
     """The child's loop. Never returns: exits through os._exit, skipping teardown."""
-    from harness.children import as_helper
+    from .children import as_helper
 
     as_helper()
     parent_end.close()  # else the parent's death never reads as end-of-file here
@@ -91,8 +91,8 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
         pass
     import numpy as np
 
-    from harness.frame import Mesh
-    from harness.render import GLContext
+    from .frame import Mesh
+    from .render import GLContext
 
     GLContext._instance = None  # a context inherited through fork would be unusable
 
@@ -165,7 +165,7 @@ class Ticket:
     def result(self) -> list[Frame]:
         """The frames; the first call waits, later ones return the same frames."""
         if self._frames is None:
-            from harness.frame import Frame
+            from .frame import Frame
 
             reply = self.client._wait(self)
             assert isinstance(reply, Frames)
@@ -213,7 +213,7 @@ class RemoteGL:
     def start(self) -> RemoteGL:
         if self._proc is not None:
             return self
-        render = sys.modules.get("harness.render")
+        render = sys.modules.get(__name__.rpartition(".")[0] + ".render")  # the package, by either name
         has_gl = render is not None and render.GLContext._instance is not None
         # fork is cheap, but a child forked from a process with a live EGL context hangs in the
         # driver: then pay for a clean interpreter.
@@ -384,7 +384,7 @@ class RemoteGL:
         if isinstance(reply, Problems):
             return reply.problems
         assert isinstance(reply, Compiled)
-        from harness.backend import Program
+        from .backend import Program
 
         return Program(rid, reply.active, generation=self.generation)
 
@@ -393,7 +393,7 @@ class RemoteGL:
                       state: DrawState | None = None, whose: str = "student") -> Ticket:
         from dataclasses import replace
 
-        from harness.frame import DrawState
+        from .frame import DrawState
 
         if program.generation != self.generation:
             raise RenderFault("crash", "the render process was restarted")

@@ -5,12 +5,12 @@ from __future__ import annotations
 from importlib.resources import files
 from pathlib import Path
 
-from harness.errors import InputError
+from .errors import InputError
 
 
 def data_dir(name: str) -> Path:
-    """`reference_shaders` or `cases`: packaged under harness/_data, else the repository root."""
-    packaged = Path(str(files("harness"))) / "_data" / name
+    """`reference_shaders` or `cases`: packaged under shadergrade/_data, else the repository root."""
+    packaged = Path(str(files(__name__.rpartition(".")[0]))) / "_data" / name
     if packaged.is_dir():
         return packaged
     source_tree = Path(__file__).resolve().parent.parent / name

@@ -17,8 +17,8 @@ from typing import Any, Literal
 
 from typing_extensions import TypedDict  # pydantic generates the schemas from these on Python 3.11 too
 
-from harness.compare import WorstPixel
-from harness.glsl import SourceProblem
+from .compare import WorstPixel
+from .glsl import SourceProblem
 
 SCHEMA = "shadergrade.grade/1"
 BATCH_SCHEMA = "shadergrade.batch/1"
@@ -128,13 +128,13 @@ class CaseResult:
     @property
     def reason(self) -> str:
         """One line for a table (with the diagnosed mistake, if any)."""
-        from harness.explain import reason_words
+        from .explain import reason_words
 
         return reason_words(self)
 
     @property
     def messages(self) -> tuple[str, ...]:
-        from harness.explain import detail_words
+        from .explain import detail_words
 
         return detail_words(self)
 
@@ -185,7 +185,7 @@ class BatchRow:
 # -- to JSON and back -----------------------------------------------------------------------------------
 
 def _data(obj: Any) -> Any:
-    from harness import dataio
+    from . import dataio
 
     return dataio.to_data(obj)
 
@@ -238,7 +238,7 @@ def case_to_dict(c: CaseResult) -> dict[str, Any]:
 def to_dict(result: GradeResult, *, tool_version: str = "") -> dict[str, Any]:
     """The JSON of schema shadergrade.grade/1: the model's fields, plus what is derived from them
     (score, passed, status, the diagnosis summary, the words of each case) for its readers."""
-    from harness.diagnose import summarise
+    from .diagnose import summarise
 
     return {
         "schema": result.schema,

@@ -19,7 +19,7 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from annotated_types import Ge, Gt, Le, Len, Lt
 
-from harness import limits, transforms
+from . import limits, transforms
 
 Vec3 = tuple[float, float, float]
 Color = Annotated[tuple[float, ...], Len(3, 4)]

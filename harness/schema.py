@@ -3,7 +3,7 @@
 `results.GradeJSON` and `results.BatchRowJSON` (TypedDicts beside the model) are turned into
 JSON Schema (draft 2020-12) by pydantic; the files are shipped in harness/schemas/ for anyone
 who reads the outputs, and a test checks that the shipped files are what this generates and
-that every output validates against them. Regenerate with `python -m harness.schema`.
+that every output validates against them. Regenerate with `python -m shadergrade.schema`.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ FILES = {"shadergrade.grade/1": "grade-1.schema.json", "shadergrade.batch/1": "b
 def generate() -> dict[str, dict[str, Any]]:
     from pydantic import TypeAdapter
 
-    from harness.results import BatchRowJSON, GradeJSON
+    from .results import BatchRowJSON, GradeJSON
 
     out = {}
     shapes: tuple[tuple[str, Any], ...] = (("shadergrade.grade/1", GradeJSON), ("shadergrade.batch/1", BatchRowJSON))

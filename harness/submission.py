@@ -10,11 +10,11 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from harness.errors import SubmissionError
-from harness.glsl import MAX_SOURCE_BYTES, ShaderSource, SourceProblem, decode_source, strip_comments
-from harness.limits import MAX_FILES_SCANNED, MAX_NESTING
-from harness.safefile import NotRegular, read_regular, shown, special_kind
-from harness.scene import FilesSpec
+from .errors import SubmissionError
+from .glsl import MAX_SOURCE_BYTES, ShaderSource, SourceProblem, decode_source, strip_comments
+from .limits import MAX_FILES_SCANNED, MAX_NESTING
+from .safefile import NotRegular, read_regular, shown, special_kind
+from .scene import FilesSpec
 
 VERTEX_EXT = (".vert", ".vs", ".vsh", ".vert.glsl", ".vs.glsl")
 FRAGMENT_EXT = (".frag", ".fs", ".fsh", ".frag.glsl", ".fs.glsl")

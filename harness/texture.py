@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.errors import SceneError
-from harness.frame import Texture
+from .errors import SceneError
+from .frame import Texture
 
 
 def build_texture(value: tuple[float, ...] | str) -> Texture:

@@ -9,13 +9,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from harness.assignment import Assignment
-from harness.grade import Renderer
-from harness.mistakes import Mistake
-from harness.reference import reference_sources, variants
-from harness.results import GradeResult
-from harness.submission import Submission
-from harness.worker import grade_inline
+from .assignment import Assignment
+from .mistakes import Mistake
+from .reference import reference_sources, variants
+from .renderer import Renderer
+from .results import GradeResult
+from .submission import Submission
+from .worker import grade_inline
 
 SCHEMA = "shadergrade.validate/1"
 

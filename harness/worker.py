@@ -12,19 +12,20 @@ import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from harness import limits
-from harness.limits import Budget
-from harness.renderserver import RemoteGL
+from . import limits
+from .limits import Budget
+from .renderserver import RemoteGL
 
 # Kept light on purpose: the CLI starts a worker before the heavy modules are imported, so the
 # render server's start-up overlaps with parsing the assignment.
 if TYPE_CHECKING:
     import numpy as np
 
-    from harness.assignment import Assignment
-    from harness.grade import Event, Renderer
-    from harness.results import GradeResult
-    from harness.submission import Submission
+    from .assignment import Assignment
+    from .grade import Event
+    from .renderer import Renderer
+    from .results import GradeResult
+    from .submission import Submission
 
 Images = dict[str, dict[str, "np.ndarray"]]
 
@@ -47,9 +48,9 @@ class Limits:
 
 def assemble(assignment: Assignment, submission: Submission, events: list[Event],
              elapsed_s: float) -> tuple[GradeResult, Images]:
-    from harness.grade import CaseDone, Header, error_case
-    from harness.report.json_report import tool_version as shadergrade_version
-    from harness.results import GradeResult, phrase
+    from .grade import CaseDone, Header, error_case
+    from .report.json_report import tool_version as shadergrade_version
+    from .results import GradeResult, phrase
 
     header = next((e for e in events if isinstance(e, Header)), None)
     done = {e.index: e for e in events if isinstance(e, CaseDone)}
@@ -63,7 +64,7 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
                 images[scene.id] = pictures
         else:
             cases.append(error_case(scene, "crash", phrase("stopped-early")))
-    from harness.diagnose import reconcile
+    from .diagnose import reconcile
 
     env = dict(header.environment) if header else {}
     env["shadergrade_version"] = shadergrade_version()
@@ -81,7 +82,7 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
 def grade_inline(assignment: Assignment, submission: Submission, *, software: bool = False,
                  images: bool = False, renderer: Renderer | None = None) -> tuple[GradeResult, Images]:
     """No isolation (this process's GL context): for trusted input, tests and debugging."""
-    from harness.grade import iter_grade
+    from .grade import iter_grade
 
     t0 = time.perf_counter()
     events = list(iter_grade(assignment, submission, software=software, images=images, renderer=renderer))
@@ -112,7 +113,8 @@ class Worker:
 
     def grade(self, assignment: Assignment, submission: Submission, *,
               images: bool = False) -> tuple[GradeResult, Images]:
-        from harness.grade import Renderer, iter_grade
+        from .grade import iter_grade
+        from .renderer import Renderer
 
         if self._renderer is None:
             self._renderer = Renderer(self.gl)

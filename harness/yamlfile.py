@@ -16,8 +16,8 @@ from typing import Any, TypeVar
 
 import yaml
 
-from harness import limits
-from harness.errors import SceneError
+from . import limits
+from .errors import SceneError
 
 M = TypeVar("M")
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
@@ -88,7 +88,7 @@ class _Duplicate(Exception):
 
 def read_yaml(path: Path) -> tuple[Any, dict[tuple[Any, ...], int]]:
     """Parsed data plus a map from key path to line number."""
-    from harness.safefile import NotRegular, read_regular
+    from .safefile import NotRegular, read_regular
 
     try:
         raw, _ = read_regular(path, MAX_YAML_BYTES)  # a FIFO never blocks; the cap holds while reading

@@ -13,11 +13,11 @@ from pathlib import Path
 
 import pytest
 
-from harness.assignment import Assignment, load_assignment
-from harness.errors import GLEnvironmentError
-from harness.reference import Variant, reference_sources, variants
-from harness.results import GradeResult
-from harness.submission import load_submission
+from shadergrade.assignment import Assignment, load_assignment
+from shadergrade.errors import GLEnvironmentError
+from shadergrade.reference import Variant, reference_sources, variants
+from shadergrade.results import GradeResult
+from shadergrade.submission import load_submission
 
 # Caches live in a fresh folder per test run, so no test depends on what an earlier run left.
 os.environ.setdefault("SHADERGRADE_CACHE", tempfile.mkdtemp(prefix="shadergrade-cache-"))
@@ -45,8 +45,8 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
 
 @pytest.fixture(scope="session")
 def renderer():
-    from harness.grade import Renderer
-    from harness.render import GLContext
+    from shadergrade.render import GLContext
+    from shadergrade.renderer import Renderer
 
     try:
         gl = GLContext.get()
@@ -65,7 +65,7 @@ def assignments() -> dict[str, Assignment]:
 @pytest.fixture(scope="session")
 def grade(renderer, assignments) -> Callable[..., GradeResult]:
     """Grade a folder in this process, sharing one context and one reference cache."""
-    from harness.worker import grade_inline
+    from shadergrade.worker import grade_inline
 
     def run(folder: Path | str, assignment: str | Path = "phong") -> GradeResult:
         a = assignments[assignment] if assignment in assignments else load_assignment(assignment)

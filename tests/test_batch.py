@@ -18,13 +18,13 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, SUBMISSIONS, process_alive
-from harness.batch.intake import discover, extract_zip
+from shadergrade.batch.intake import discover, extract_zip
 
 pytestmark = pytest.mark.usefixtures("renderer")
 
 
 def shadergrade(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
-    proc = subprocess.run([sys.executable, "-m", "harness", *args], capture_output=True, text=True, cwd=cwd,
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", *args], capture_output=True, text=True, cwd=cwd,
                           timeout=600)
     assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
     return proc
@@ -90,7 +90,7 @@ def test_on_a_terminal_the_batch_shows_a_progress_bar_with_an_eta(tmp_path):
     for name, fixture in (("[bold red]mallory[/]", "correct_gl120"), ("bob", "reflect_sign_flipped")):
         shutil.copytree(SUBMISSIONS / fixture, root / name)
     master, slave = pty.openpty()
-    proc = subprocess.Popen([sys.executable, "-m", "harness", "batch", str(root), "--out", str(tmp_path / "out"),
+    proc = subprocess.Popen([sys.executable, "-m", "shadergrade", "batch", str(root), "--out", str(tmp_path / "out"),
                              "--jobs", "1", "--no-images"], cwd=ROOT, stdout=subprocess.DEVNULL, stderr=slave,
                             env={**os.environ, "COLUMNS": "160", "TERM": "xterm"})
     os.close(slave)
@@ -178,7 +178,7 @@ def test_resume_after_the_batch_is_killed_gives_the_same_results(tmp_path):
     root = a_class(tmp_path / "class")
     reference_out, out = tmp_path / "whole", tmp_path / "killed"
     assert shadergrade("batch", str(root), "--out", str(reference_out), "--jobs", "1").returncode == 0
-    proc = subprocess.Popen([sys.executable, "-m", "harness", "batch", str(root), "--out", str(out), "--jobs", "1"],
+    proc = subprocess.Popen([sys.executable, "-m", "shadergrade", "batch", str(root), "--out", str(out), "--jobs", "1"],
                             cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     jsonl = out / "results.jsonl"
     deadline = time.monotonic() + 120
@@ -209,7 +209,7 @@ def processes_mentioning(text: str) -> list[int]:
 def test_ctrl_c_stops_the_batch_at_once_keeps_what_is_done_and_says_how_to_resume(tmp_path):
     root = copies("reflect_sign_flipped", 12, tmp_path / "class")
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "harness", "batch", str(root), "--out", str(out), "--jobs", "2", "--no-images"]
+    cmd = [sys.executable, "-m", "shadergrade", "batch", str(root), "--out", str(out), "--jobs", "2", "--no-images"]
     # a terminal's Ctrl-C: SIGINT to the whole process group (workers and render servers included)
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
@@ -274,7 +274,7 @@ def test_a_full_disk_stops_the_batch_with_a_message_and_resume_finishes_it(tmp_p
 
     root = copies("correct_gl120", 8, tmp_path / "class")
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "harness", "batch", str(root), "--out", str(out), "--jobs", "2", "--no-images"]
+    cmd = [sys.executable, "-m", "shadergrade", "batch", str(root), "--out", str(out), "--jobs", "2", "--no-images"]
     limit = 3 * 9000  # about three result lines: the file system refuses the fourth, as a full disk would
 
     def small_disk() -> None:

@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 
 from conftest import SUBMISSIONS, edited_phong
-from harness import refcache
-from harness.assignment import load_assignment
-from harness.frame import Frame
-from harness.grade import Renderer
-from harness.submission import load_submission
-from harness.worker import grade_inline
+from shadergrade import refcache
+from shadergrade.assignment import load_assignment
+from shadergrade.frame import Frame
+from shadergrade.renderer import Renderer
+from shadergrade.submission import load_submission
+from shadergrade.worker import grade_inline
 
 
 def test_an_edited_scene_is_validated_again(tmp_path, monkeypatch):
@@ -51,7 +51,7 @@ def test_cache_off_writes_nothing(renderer, tmp_path, monkeypatch):
 def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(renderer, tmp_path, monkeypatch):
     # every reference, variant and mistake frame that gets rendered is stored right after: counting
     # the stores counts the renders
-    from harness.worker import Worker
+    from shadergrade.worker import Worker
 
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
     stored: list[str] = []
@@ -96,7 +96,7 @@ def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatc
 
 @pytest.mark.parametrize("disk", ["cache", "off"])
 def test_a_renderer_keeps_at_most_its_budget_of_frames_and_grades_the_same(renderer, tmp_path, monkeypatch, disk):
-    from harness.refstore import ReferenceStore, footprint
+    from shadergrade.refstore import ReferenceStore, footprint
 
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache") if disk == "cache" else "off")
     a = load_assignment("phong")

@@ -25,7 +25,7 @@ pytestmark = pytest.mark.usefixtures("renderer")
 
 
 def run(*args: str, cwd: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
-    proc = subprocess.run([sys.executable, "-m", "harness", *args], capture_output=True, text=True, cwd=cwd,
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", *args], capture_output=True, text=True, cwd=cwd,
                           env={**os.environ, "NO_COLOR": "1", **(env or {})}, timeout=300)
     assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
     return proc
@@ -143,7 +143,7 @@ def test_gradescope_build_makes_a_zip_whose_run_autograder_grades_a_submission(t
     for f in (SUBMISSIONS / "lecture_gouraud_diffuse").iterdir():
         shutil.copy(f, root / "submission" / "my-upload" / f.name)
     shim = tmp_path / "shadergrade"
-    shim.write_text(f"#!/bin/sh\nexec {sys.executable} -m harness \"$@\"\n")
+    shim.write_text(f"#!/bin/sh\nexec {sys.executable} -m shadergrade \"$@\"\n")
     shim.chmod(0o755)
     script = root / "source" / "run_autograder"
     script.chmod(0o755)
@@ -193,9 +193,9 @@ def test_hidden_scenes_show_only_status_and_points_to_students(tmp_path):
 
 
 def test_student_text_is_escaped_in_the_summary_and_annotations():
-    from harness.glsl import SourceProblem
-    from harness.report import github
-    from harness.results import GradeResult
+    from shadergrade.glsl import SourceProblem
+    from shadergrade.report import github
+    from shadergrade.results import GradeResult
 
     evil = "<script>alert(1)</script> | x\n::error::injected"
     result = GradeResult(assignment="phong", submission="s", cases=(), errors=(SourceProblem("a<b>.frag", 3, evil,

@@ -18,7 +18,7 @@ pytestmark = pytest.mark.usefixtures("renderer")  # needs GL: fail loudly in CI 
 
 def run(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
     env = {**os.environ, "NO_COLOR": "1"}
-    proc = subprocess.run([sys.executable, "-m", "harness", *args], capture_output=True, text=True, cwd=cwd,
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", *args], capture_output=True, text=True, cwd=cwd,
                           env=env, timeout=300)
     assert "Traceback" not in proc.stderr + proc.stdout, proc.stderr
     return proc
@@ -134,8 +134,8 @@ def test_version_and_module_entry_point():
 
 
 def test_shaders_nested_in_single_folders_are_found_a_few_levels_down_only(tmp_path):
-    from harness.assignment import load_assignment
-    from harness.submission import load_submission
+    from shadergrade.assignment import load_assignment
+    from shadergrade.submission import load_submission
 
     files = load_assignment("phong").spec.files
     shallow = tmp_path / "a" / "upload" / "inner"

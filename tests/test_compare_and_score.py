@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.compare import compare
-from harness.frame import Frame
-from harness.results import Status
-from harness.scene import CreditSpec
-from harness.score import case_credit, curve, status_for, term_result
+from shadergrade.compare import compare
+from shadergrade.frame import Frame
+from shadergrade.results import Status
+from shadergrade.scene import CreditSpec
+from shadergrade.score import case_credit, curve, status_for, term_result
 
 
 def frame(value=0.5, size=16, covered=None) -> Frame:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from conftest import copy_submission
-from harness.results import Status
+from shadergrade.results import Status
 
 
 def test_vec4_to_vec3_on_line_12_of_a_versionless_shader_is_reported_at_line_12(grade):

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.contract import ActiveVar, AliasTable, adapt, plan_bindings, zero_terms
-from harness.roles import ATTRIBUTES, UNIFORMS
-from harness.scene import SceneSpec, TransformSpec
+from shadergrade.contract import ActiveVar, AliasTable, adapt, plan_bindings, zero_terms
+from shadergrade.roles import ATTRIBUTES, UNIFORMS
+from shadergrade.scene import SceneSpec, TransformSpec
 
 POS = ActiveVar("vPosition", "vec4", True)
 NRM = ActiveVar("vNormal", "vec3", True)
@@ -202,7 +202,7 @@ def test_a_sampler_with_no_texture_gets_white_and_a_warning_that_textures_are_no
     ("vec3", (0.1, 0.2, 0.3), [0.1, 0.2, 0.3]), ("mat2", (1, 2, 3, 4), [1, 2, 3, 4]), ("int", None, [0]),
 ])
 def test_constants_are_sent_as_the_declared_type(glsl_type, value, expected):
-    from harness.contract import Binding, adapt_constant
+    from shadergrade.contract import Binding, adapt_constant
 
     sent = adapt_constant(Binding("c", "c", glsl_type, False, False), None if value is None else np.array(value))
     assert sent.tolist() == pytest.approx(expected)
@@ -211,6 +211,6 @@ def test_constants_are_sent_as_the_declared_type(glsl_type, value, expected):
 
 def test_the_alias_table_in_docs_is_the_contracts():
     from conftest import ROOT
-    from harness.roles import alias_table_markdown
+    from shadergrade.roles import alias_table_markdown
 
     assert alias_table_markdown() in (ROOT / "docs" / "contract.md").read_text(encoding="utf-8")

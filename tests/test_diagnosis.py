@@ -7,7 +7,7 @@ from collections import Counter
 import pytest
 
 from conftest import ROOT
-from harness.diagnose import summarise
+from shadergrade.diagnose import summarise
 
 # fixture -> the mistake it makes (ids of reference_shaders/mistakes.yaml)
 EXPECTED = {

@@ -20,8 +20,8 @@ import numpy as np
 import pytest
 
 from conftest import ASSIGNMENT_FIXTURES, ROOT, SUBMISSIONS
-from harness.assignment import load_assignment
-from harness.results import Status
+from shadergrade.assignment import load_assignment
+from shadergrade.results import Status
 
 pytestmark = pytest.mark.usefixtures("renderer")  # every test here renders (fails loudly in CI without GL)
 
@@ -113,7 +113,7 @@ def test_culling_is_what_makes_the_2013_skeleton_show_the_near_side(renderer):
 
 
 def test_validate_lists_what_the_2013_set_up_cannot_show_and_catches_the_rest():
-    proc = subprocess.run([sys.executable, "-m", "harness", "validate", "course2013-phong", "--json"],
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", "validate", "course2013-phong", "--json"],
                           capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert proc.returncode == 0, proc.stderr
     report = json.loads(proc.stdout)
@@ -124,7 +124,7 @@ def test_validate_lists_what_the_2013_set_up_cannot_show_and_catches_the_rest():
     assert "has an ambient term" in blind["ambient-dropped"]
     counted = {m["id"] for m in report["mistakes"]}
     assert not counted & set(blind) and all(m["caught"] for m in report["mistakes"])
-    table = subprocess.run([sys.executable, "-m", "harness", "validate", "course2013-gouraud-diffuse"],
+    table = subprocess.run([sys.executable, "-m", "shadergrade", "validate", "course2013-gouraud-diffuse"],
                            capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert table.returncode == 0, table.stderr
     assert "this set-up cannot show" in table.stdout and "light-not-in-eye-space:" in table.stdout
@@ -215,8 +215,8 @@ def test_a_sampler_nothing_binds_gets_white_so_the_lighting_still_grades(grade, 
 def test_an_image_texture_reaches_the_sampler_through_the_meshs_uvs(tmp_path):
     from PIL import Image
 
-    from harness.submission import load_submission
-    from harness.worker import grade_isolated
+    from shadergrade.submission import load_submission
+    from shadergrade.worker import grade_isolated
 
     folder = _copy(TEXTURED, tmp_path / "image")
     pixels = np.zeros((1, 4, 3), np.uint8)
@@ -309,10 +309,10 @@ def test_a_missing_output_the_linker_lets_through_is_still_told_in_both_files(gr
 
 def test_a_flat_render_with_nothing_unset_is_still_diagnosed(renderer):
     """A light used as a direction lights a plane evenly: flat, and the known mistake explains it."""
-    from harness.mistakes import catalogue
-    from harness.reference import variants
-    from harness.submission import Submission
-    from harness.worker import grade_inline
+    from shadergrade.mistakes import catalogue
+    from shadergrade.reference import variants
+    from shadergrade.submission import Submission
+    from shadergrade.worker import grade_inline
 
     a = load_assignment("gouraud-diffuse")
     m = next(m for m in catalogue() if m.id == "light-position-as-direction")

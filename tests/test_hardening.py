@@ -24,17 +24,17 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, SUBMISSIONS, copy_submission, edited_phong
-from harness.assignment import load_assignment
-from harness.errors import SceneError
-from harness.results import Status
-from harness.submission import load_submission
+from shadergrade.assignment import load_assignment
+from shadergrade.errors import SceneError
+from shadergrade.results import Status
+from shadergrade.submission import load_submission
 
 pytestmark = pytest.mark.usefixtures("renderer")
 
 
 def shadergrade(*args: str, cwd: Path = ROOT, env: dict[str, str] | None = None, timeout: float = 300,
                 **kw) -> subprocess.CompletedProcess[str]:
-    proc = subprocess.run([sys.executable, "-m", "harness", *args], capture_output=True, text=True, cwd=cwd,
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", *args], capture_output=True, text=True, cwd=cwd,
                           env={**os.environ, "NO_COLOR": "1", **(env or {})}, timeout=timeout, **kw)
     assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
     return proc
@@ -77,14 +77,14 @@ def test_a_fault_of_ours_leaves_the_student_not_graded_and_resume_grades_them(tm
     # a batch in which grading student1 raises, as a bug of ours would (forked workers inherit the patch)
     script = textwrap.dedent(f"""
         import sys
-        import harness.batch.run as run
+        import shadergrade.batch.run as run
         real = run._grade_one
         def buggy(entry, *args):
             if entry.student == "student1":
                 raise KeyError("a bug")
             return real(entry, *args)
         run._grade_one = buggy
-        from harness.cli import main
+        from shadergrade.cli import main
         sys.exit(main(["batch", {str(root)!r}, "--out", {str(out)!r}, "--jobs", "1", "--no-images"]))
     """)
     proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=ROOT, timeout=300)
@@ -112,7 +112,7 @@ def _grades_json(cache: str) -> list[str]:
 
 
 def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
-    from harness import refcache
+    from shadergrade import refcache
 
     uncached = _grades_json("off")
     cache = tmp_path / "cache"
@@ -160,7 +160,7 @@ def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
 
 
 def test_the_cache_is_off_when_its_signing_key_is_readable_by_others(tmp_path, monkeypatch):
-    from harness import refcache
+    from shadergrade import refcache
 
     monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
     refcache._secret.cache_clear()
@@ -204,8 +204,8 @@ def test_special_files_in_a_submission_are_skipped_and_listed_never_opened(tmp_p
 
 
 def test_a_device_or_a_file_that_lies_about_its_size_is_read_safely():
-    from harness.glsl import MAX_SOURCE_BYTES, decode_source
-    from harness.safefile import NotRegular, read_regular, special_kind
+    from shadergrade.glsl import MAX_SOURCE_BYTES, decode_source
+    from shadergrade.safefile import NotRegular, read_regular, special_kind
 
     assert special_kind(os.stat("/dev/null").st_mode) == "a character device"
     with pytest.raises(NotRegular, match="character device"):
@@ -285,7 +285,7 @@ BILLION_LAUGHS = "".join(f"l{i}: &l{i} [{', '.join([f'*l{i - 1}'] * 9) if i else
     ("x: " + "[" * 60 + "]" * 60 + "\n", "levels deep"),
 ])
 def test_a_yaml_bomb_or_duplicate_key_is_a_clear_error_within_a_second(tmp_path, text, words):
-    from harness.assignment import load_scene
+    from shadergrade.assignment import load_scene
 
     path = tmp_path / "scene.yaml"
     path.write_text(text)
@@ -330,9 +330,10 @@ def test_a_mesh_outside_the_folder_or_too_heavy_is_a_clear_error(tmp_path, mesh,
 def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
     import dataclasses
 
-    from harness.grade import Renderer, _fault_cases
-    from harness.limits import Budget
-    from harness.renderserver import RemoteGL, RenderFault
+    from shadergrade.grade import _fault_cases
+    from shadergrade.limits import Budget
+    from shadergrade.renderer import Renderer
+    from shadergrade.renderserver import RemoteGL, RenderFault
 
     a = load_assignment("phong")
     gl = RemoteGL()
@@ -356,7 +357,7 @@ def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
 
 @pytest.mark.parametrize("fixture", ["infinite_loop", "endless_loop"])  # ends by itself after long; never ends
 def test_a_shader_that_takes_seconds_a_scene_is_a_timeout_on_every_run(fixture):
-    from harness.worker import Worker
+    from shadergrade.worker import Worker
 
     a = load_assignment("phong")
     sub = load_submission(SUBMISSIONS / fixture, a.spec.files)
@@ -460,7 +461,7 @@ def test_valid_json_that_is_no_result_is_skipped_with_a_warning_everywhere(tmp_p
 
 
 def test_two_runs_writing_one_output_folder_are_refused(tmp_path):
-    from harness.batch.lock import lock
+    from shadergrade.batch.lock import lock
 
     root = a_class(tmp_path / "class", 1)
     out = tmp_path / "out"
@@ -519,7 +520,7 @@ def test_run_autograder_grades_with_the_shipped_assignment_from_any_working_dire
     for extra in sorted((decoy / "scenes").glob("*.yaml"))[1:]:
         extra.unlink()
     shim = tmp_path / "shadergrade"
-    shim.write_text(f"#!/bin/sh\nexec {sys.executable} -m harness \"$@\"\n")
+    shim.write_text(f"#!/bin/sh\nexec {sys.executable} -m shadergrade \"$@\"\n")
     shim.chmod(0o755)
     script = root / "source" / "run_autograder"
     script.chmod(0o755)

@@ -16,10 +16,10 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, SUBMISSIONS, process_alive
-from harness.renderserver import cpu_seconds
-from harness.results import Status
-from harness.submission import load_submission
-from harness.worker import Limits, Worker
+from shadergrade.renderserver import cpu_seconds
+from shadergrade.results import Status
+from shadergrade.submission import load_submission
+from shadergrade.worker import Limits, Worker
 
 pytestmark = pytest.mark.usefixtures("renderer")
 
@@ -56,7 +56,7 @@ def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
     # student's and the reference's renders of scenes 1 and 2 come first, then scene 3's.
     script = textwrap.dedent(f"""
         import json, os, pathlib
-        import harness.render as render
+        import shadergrade.render as render
         real, calls = render.GLContext.render_passes, []
         def crashing(self, *args, **kw):
             calls.append(1)
@@ -64,9 +64,9 @@ def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
                 os.abort()
             return real(self, *args, **kw)
         render.GLContext.render_passes = crashing
-        from harness.assignment import load_assignment
-        from harness.submission import load_submission
-        from harness.worker import grade_isolated
+        from shadergrade.assignment import load_assignment
+        from shadergrade.submission import load_submission
+        from shadergrade.worker import grade_isolated
         a = load_assignment("phong")
         s = load_submission(pathlib.Path({str(SUBMISSIONS / 'correct_gl120')!r}), a.spec.files)
         r, _ = grade_isolated(a, s)
@@ -107,9 +107,9 @@ def test_a_render_server_stuck_in_a_shader_dies_with_the_process_that_started_it
                                  "    gl_FragColor = vec4(k) + ", 1))
     script = textwrap.dedent(f"""
         import pathlib
-        from harness.assignment import load_assignment
-        from harness.submission import load_submission
-        from harness.worker import Limits, Worker
+        from shadergrade.assignment import load_assignment
+        from shadergrade.submission import load_submission
+        from shadergrade.worker import Limits, Worker
         a = load_assignment("phong")
         slow = load_submission(pathlib.Path({str(endless)!r}), a.spec.files)
         worker = Worker(limits=Limits(case_timeout_s=300, total_timeout_s=300)).start()

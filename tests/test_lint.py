@@ -9,8 +9,8 @@ from conftest import ROOT
 
 
 def test_ruff_finds_nothing():
-    proc = subprocess.run([sys.executable, "-m", "ruff", "check", "harness", "tests", "benchmarks"], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300)
+    proc = subprocess.run([sys.executable, "-m", "ruff", "check", "harness", "tests", "benchmarks", "hatch_build.py"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stdout + proc.stderr
 
 
@@ -24,8 +24,8 @@ def test_the_mesa_packages_are_one_list():
     the student workflow, which students copy, repeats it and must not drift."""
     import yaml
 
-    from harness.gradescope_build import SETUP
-    from harness.resources import mesa_packages
+    from shadergrade.gradescope_build import SETUP
+    from shadergrade.resources import mesa_packages
 
     packages = mesa_packages()
     assert packages.split() == ["libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgbm1"]

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.errors import SceneError
-from harness.mesh import build_mesh
-from harness.scene import MeshSpec
+from shadergrade.errors import SceneError
+from shadergrade.mesh import build_mesh
+from shadergrade.scene import MeshSpec
 
 
 @pytest.mark.parametrize("shape", ["sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane"])

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from harness.results import Status
+from shadergrade.results import Status
 
 # fixture -> the terms that must be reported wrong on at least one scene (and no other term may be)
 MISTAKES = {

@@ -9,8 +9,8 @@ import sys
 import pytest
 
 from conftest import ASSIGNMENTS, ROOT
-from harness.mistakes import catalogue
-from harness.validate import validate_assignment
+from shadergrade.mistakes import catalogue
+from shadergrade.validate import validate_assignment
 
 
 def test_the_catalogue_covers_the_deviations_an_image_can_show():
@@ -41,7 +41,7 @@ def test_reference_scores_full_marks_and_every_counted_mistake_fails(name, assig
 
 @pytest.mark.usefixtures("renderer")
 def test_validate_prints_the_matrix_and_json(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "harness", "validate", "gouraud-diffuse"], capture_output=True,
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", "validate", "gouraud-diffuse"], capture_output=True,
                           text=True, cwd=ROOT, timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert "reference" in proc.stdout and "per-fragment-lighting-in-gouraud" in proc.stdout
@@ -52,7 +52,7 @@ def test_validate_prints_the_matrix_and_json(tmp_path):
         "id: weak\ntitle: weak\nmodel: phong\nfiles: {vertex: [phong.vert], fragment: [phong.frag]}\n"
         "passing_score: 0.8\nmistakes: [specular-without-light-colour, specular-dropped]\n")
     (folder / "scenes" / "only.yaml").write_text("light: {position: [2, 2, 3, 1]}\n")
-    proc = subprocess.run([sys.executable, "-m", "harness", "validate", str(folder), "--json"],
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", "validate", str(folder), "--json"],
                           capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert proc.returncode == 1, proc.stderr
     report = json.loads(proc.stdout)
@@ -62,7 +62,7 @@ def test_validate_prints_the_matrix_and_json(tmp_path):
 
 
 def test_a_catalogue_entry_without_a_render_is_a_validation_error(tmp_path):
-    from harness.errors import SceneError
+    from shadergrade.errors import SceneError
 
     path = tmp_path / "mistakes.yaml"
     path.write_text("- id: x\n  title: X\n  hint: h\n  terms: [diffuse]\n  assignments: [phong]\n")

@@ -14,10 +14,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from harness.assignment import Assignment
-from harness.mesh import build_mesh
-from harness.reference import variants
-from harness.scene import (
+from shadergrade.assignment import Assignment
+from shadergrade.mesh import build_mesh
+from shadergrade.reference import variants
+from shadergrade.scene import (
     AssignmentSpec,
     CameraSpec,
     FilesSpec,

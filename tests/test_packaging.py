@@ -26,10 +26,18 @@ def wheel(tmp_path_factory) -> Path:
 
 def test_wheel_contains_reference_shaders_and_cases(wheel):
     names = set(zipfile.ZipFile(wheel).namelist())
-    for required in ("harness/_data/reference_shaders/phong.frag", "harness/_data/reference_shaders/lighting.glsl",
-                     "harness/_data/cases/phong/assignment.yaml",
-                     "harness/_data/cases/gouraud-diffuse/meshes/tilted-cube.obj", "harness/py.typed"):
+    for required in ("shadergrade/_data/reference_shaders/phong.frag",
+                     "shadergrade/_data/reference_shaders/lighting.glsl",
+                     "shadergrade/_data/cases/phong/assignment.yaml",
+                     "shadergrade/_data/cases/gouraud-diffuse/meshes/tilted-cube.obj", "shadergrade/py.typed",
+                     "shadergrade/batch/templates/report.html", "shadergrade/schemas/grade-1.schema.json",
+                     "_shadergrade_names.py", "_shadergrade_names.pth"):
         assert required in names, required
+    # nothing in a folder another distribution may own (PyPI's unrelated `harness`)
+    assert {n.split("/")[0] for n in names} == {"shadergrade", "_shadergrade_names.py", "_shadergrade_names.pth",
+                                               next(n.split("/")[0] for n in names if ".dist-info/" in n)}
+    entry = zipfile.ZipFile(wheel).read(next(n for n in names if n.endswith("entry_points.txt"))).decode()
+    assert "shadergrade = shadergrade.cli:run" in entry
 
 
 def test_installed_wheel_grades_from_another_folder(wheel, tmp_path):
@@ -39,7 +47,7 @@ def test_installed_wheel_grades_from_another_folder(wheel, tmp_path):
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     env = {**os.environ, "PYTHONPATH": str(target), "NO_COLOR": "1"}
-    proc = subprocess.run([sys.executable, "-m", "harness", "grade", str(ROOT / "student_template"),
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", "grade", str(ROOT / "student_template"),
                            "--assignment", "gouraud-diffuse", "--json"], cwd=elsewhere, env=env,
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode in (0, 1), proc.stderr
@@ -47,6 +55,35 @@ def test_installed_wheel_grades_from_another_folder(wheel, tmp_path):
 
     r = json.loads(proc.stdout)
     assert r["assignment"] == "gouraud-diffuse" and len(r["cases"]) == 7
-    probe = subprocess.run([sys.executable, "-c", "import harness.resources as r; print(r.data_dir('cases'))"],
+    probe = subprocess.run([sys.executable, "-c", "import shadergrade.resources as r; print(r.data_dir('cases'))"],
                            cwd=elsewhere, env=env, capture_output=True, text=True, check=True)
     assert str(target) in probe.stdout  # the packaged copy, not this source tree
+
+
+def test_the_wheel_answers_to_the_old_name_and_yields_it_to_another_harness(wheel, tmp_path):
+    # -S: no site-packages of ours (the editable install's finder), only the wheel's own .pth,
+    # read by site.addsitedir as pip's site-packages would be
+    target = tmp_path / "site"
+    subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target), str(wheel)],
+                   check=True, timeout=300)
+    probe = ("import site, sys, warnings; site.addsitedir(sys.argv[1]); warnings.simplefilter('error', UserWarning)\n"
+             "import shadergrade, shadergrade.errors as e\n"
+             "with warnings.catch_warnings(record=True) as w:\n"
+             "    warnings.simplefilter('always')\n"
+             "    import harness, harness.errors as old\n"
+             "print(harness is shadergrade, old is e, old.__spec__.name,\n"
+             "      shadergrade.__file__.startswith(sys.argv[1]), [x.category.__name__ for x in w])\n")
+    run = subprocess.run([sys.executable, "-S", "-c", probe, str(target)], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=60)
+    assert run.stdout.split() == ["True", "True", "shadergrade.errors", "True", "['DeprecationWarning']"], \
+        run.stderr
+    other = tmp_path / "other"
+    (other / "harness").mkdir(parents=True)
+    (other / "harness" / "__init__.py").write_text("WHO = 'the other harness'\n")
+    (other / "harness" / "tools.py").write_text("X = 1\n")
+    probe = ("import site, sys; site.addsitedir(sys.argv[1])\n"
+             "import harness, harness.tools, shadergrade.errors\n"
+             "print(harness.WHO, harness.tools.X, shadergrade.errors.__name__)\n")
+    run = subprocess.run([sys.executable, "-S", "-c", probe, str(target)], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=60, env={**os.environ, "PYTHONPATH": str(other)})
+    assert run.stdout.strip() == "the other harness 1 shadergrade.errors", run.stderr

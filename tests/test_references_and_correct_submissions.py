@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from conftest import ASSIGNMENTS, ROOT, write_reference
-from harness.reference import variants
-from harness.results import Status
+from shadergrade.reference import variants
+from shadergrade.results import Status
 
 
 @pytest.mark.parametrize("name", ASSIGNMENTS)

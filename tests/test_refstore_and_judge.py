@@ -8,14 +8,14 @@ import dataclasses
 import numpy as np
 import pytest
 
-from harness import judge
-from harness.assignment import load_assignment
-from harness.contract import BindingPlan
-from harness.frame import Frame
-from harness.reference import Variant, variants
-from harness.refstore import ReferenceStore, RefKey, footprint
-from harness.results import Status
-from harness.scene import CreditSpec
+from shadergrade import judge
+from shadergrade.assignment import load_assignment
+from shadergrade.contract import BindingPlan
+from shadergrade.frame import Frame
+from shadergrade.reference import Variant, variants
+from shadergrade.refstore import ReferenceStore, RefKey, footprint
+from shadergrade.results import Status
+from shadergrade.scene import CreditSpec
 
 SIZE = 16
 RULES = judge.Rules(tolerance=4.0, silhouette=True, credit=CreditSpec())

@@ -58,7 +58,7 @@ def test_the_report_loads_sorts_and_shows_its_images_in_chromium(chromium, rende
     for fixture in ("correct_gl120", "reflect_sign_flipped", "compile_error_vec4_to_vec3"):
         shutil.copytree(SUBMISSIONS / fixture, root / fixture)
     out = tmp_path / "report"
-    proc = subprocess.run([sys.executable, "-m", "harness", "batch", str(root), "--out", str(out), "--jobs", "2"],
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", "batch", str(root), "--out", str(out), "--jobs", "2"],
                           capture_output=True, text=True, cwd=ROOT, timeout=600)
     assert proc.returncode == 0, proc.stderr
     page = out / "probe.html"

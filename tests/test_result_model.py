@@ -13,9 +13,9 @@ import jsonschema
 import pytest
 
 from conftest import ROOT, SUBMISSIONS
-from harness import schema
-from harness.report.redact import for_students
-from harness.results import BatchRow, batch_row_from_dict, batch_row_to_dict, from_dict, to_dict
+from shadergrade import schema
+from shadergrade.report.redact import for_students
+from shadergrade.results import BatchRow, batch_row_from_dict, batch_row_to_dict, from_dict, to_dict
 
 
 def validator(name: str) -> jsonschema.Draft202012Validator:
@@ -25,7 +25,7 @@ def validator(name: str) -> jsonschema.Draft202012Validator:
 def test_the_shipped_schemas_are_the_ones_the_model_generates():
     for name, generated in schema.generate().items():
         assert schema.shipped(name) == json.loads(schema.text(generated)), (
-            f"{name}: run `python -m harness.schema` and ship the result")
+            f"{name}: run `python -m shadergrade.schema` and ship the result")
         jsonschema.Draft202012Validator.check_schema(generated)
 
 
@@ -41,9 +41,9 @@ FIXTURES = {  # fixture -> assignment: a pass, partial credit, a diagnosis, an u
 def test_a_result_reads_back_from_its_json_unchanged(fixture, grade):
     result = grade(fixture, FIXTURES[fixture]) if fixture != "endless_loop" else None
     if result is None:  # a timeout through the render server, as `grade` runs it
-        from harness.assignment import load_assignment
-        from harness.submission import load_submission
-        from harness.worker import Limits, grade_isolated
+        from shadergrade.assignment import load_assignment
+        from shadergrade.submission import load_submission
+        from shadergrade.worker import Limits, grade_isolated
 
         a = load_assignment("phong")
         result, _ = grade_isolated(a, load_submission(SUBMISSIONS / fixture, a.spec.files),
@@ -62,7 +62,7 @@ def test_a_result_reads_back_from_its_json_unchanged(fixture, grade):
 
 
 def run(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "harness", *args], capture_output=True, text=True, cwd=cwd,
+    return subprocess.run([sys.executable, "-m", "shadergrade", *args], capture_output=True, text=True, cwd=cwd,
                           timeout=300)
 
 
@@ -87,3 +87,17 @@ def test_every_json_output_validates_against_its_schema(tmp_path):
     assert len(lines) == 3
     for line in lines:
         batch_v.validate(json.loads(line))
+
+
+def test_every_phrase_the_harness_builds_has_words_and_no_words_are_dead():
+    import re
+
+    from shadergrade.explain import _WORDS
+
+    built = set()
+    for path in (ROOT / "harness").rglob("*.py"):
+        built |= set(re.findall(r'\bphrase\("([a-z-]+)"', path.read_text()))
+    # kinds passed through a variable: problem_phrase's (the SourceProblem kinds) and fault_phrase's
+    built |= {"compile", "link", "contract", "input", "timeout", "fault"}
+    assert built - set(_WORDS) == set()
+    assert set(_WORDS) - built == set()

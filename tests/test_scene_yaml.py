@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from conftest import ASSIGNMENTS, edited_phong
-from harness.assignment import load_assignment, load_scene
-from harness.errors import SceneError
+from shadergrade.assignment import load_assignment, load_scene
+from shadergrade.errors import SceneError
 
 
 def write(tmp_path: Path, text: str, name: str = "scene.yaml") -> Path:
@@ -80,7 +80,7 @@ def test_look_at_camera_puts_the_target_on_the_negative_z_axis(tmp_path):
 
 
 def test_shipped_assignments_each_have_at_least_six_scenes():
-    from harness.resources import shipped_assignments
+    from shadergrade.resources import shipped_assignments
 
     assert set(ASSIGNMENTS) == set(shipped_assignments())
     for name in ASSIGNMENTS:
@@ -168,7 +168,7 @@ def _look_at(eye, at, up):  # n = normalize(eye - at), u = normalize(up x n), v 
 
 @pytest.mark.parametrize("order", ["xyz", "zyx"])
 def test_the_frameworks_parameters_rebuild_the_scenes_own_matrices(tmp_path, order):
-    from harness.transforms import rotations_deg
+    from shadergrade.transforms import rotations_deg
 
     folder = framework_assignment(
         tmp_path, f"rotation_order: {order}\n",

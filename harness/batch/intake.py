@@ -20,8 +20,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import BinaryIO
 
-from harness.limits import MAX_ENTRY_BYTES, MAX_ZIP_BYTES, MAX_ZIP_ENTRIES
-from harness.safefile import read_regular, shown, special_kind
+from ..limits import MAX_ENTRY_BYTES, MAX_ZIP_BYTES, MAX_ZIP_ENTRIES
+from ..safefile import read_regular, shown, special_kind
 
 _FLAT = re.compile(r"^(?P<student>[A-Za-z0-9.-]+?)(?:_late)?_(?P<uid>\d+)_(?:\d+_)?(?P<file>.+)$", re.I)
 

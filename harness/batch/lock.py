@@ -13,7 +13,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from harness.errors import OutputError
+from ..errors import OutputError
 
 LOCK_NAME = ".shadergrade.lock"
 

@@ -12,9 +12,9 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from harness.batch.run import read_jsonl
-from harness.diagnose import summarise
-from harness.results import BatchRow, GradeResult, Status
+from ..diagnose import summarise
+from ..results import BatchRow, GradeResult, Status
+from .run import read_jsonl
 
 
 def _rows(jsonl: Path) -> list[BatchRow]:
@@ -78,9 +78,10 @@ def overview(rows: list[BatchRow]) -> dict[str, Any]:
 def write_html(rows: list[BatchRow], path: Path) -> None:
     from jinja2 import Environment, PackageLoader, select_autoescape
 
-    from harness.report import points
+    from ..report import points
 
-    env = Environment(loader=PackageLoader("harness.batch", "templates"), autoescape=select_autoescape(["html"]))
+    package = __name__.rpartition(".")[0]  # shadergrade.batch (harness.batch by its old name)
+    env = Environment(loader=PackageLoader(package, "templates"), autoescape=select_autoescape(["html"]))
     env.filters["points"] = points
     env.globals["summarise"] = summarise
     assignment = next((r.result.assignment for r in rows if r.result is not None), "")

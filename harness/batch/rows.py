@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from harness.results import BATCH_SCHEMA as SCHEMA
+from ..results import BATCH_SCHEMA as SCHEMA
 
 _STATUSES = {"pass", "partial", "fail", "error"}
 _ID = re.compile(r"[A-Za-z0-9._-]{1,200}")

@@ -20,12 +20,12 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from harness.batch.intake import Entry, discover
-from harness.batch.lock import lock
-from harness.batch.progress import Progress
-from harness.batch.rows import problem
-from harness.children import as_helper
-from harness.results import BatchRow, batch_row_from_dict, batch_row_to_dict
+from ..children import as_helper
+from ..results import BatchRow, batch_row_from_dict, batch_row_to_dict
+from .intake import Entry, discover
+from .lock import lock
+from .progress import Progress
+from .rows import problem
 
 _worker: Any = None  # this process's grading Worker, made on first use
 _assignments: dict[str, Any] = {}  # loaded once per worker process
@@ -79,12 +79,12 @@ class NotSaved(Exception):
 
 def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, software: bool) -> dict[str, Any]:
     global _worker
-    from harness.assignment import load_assignment
-    from harness.glsl import SourceProblem
-    from harness.report import json_report
-    from harness.report.artifacts import write_artifacts
-    from harness.submission import Submission, load_submission
-    from harness.worker import Worker
+    from ..assignment import load_assignment
+    from ..glsl import SourceProblem
+    from ..report import json_report
+    from ..report.artifacts import write_artifacts
+    from ..submission import Submission, load_submission
+    from ..worker import Worker
 
     if _worker is None:
         _worker = Worker(software=software).start()
@@ -156,8 +156,8 @@ class BatchRun:
 def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None = None, resume: bool = False,
               shard: tuple[int, int] | None = None, images: bool = True, software: bool = False,
               progress: bool = True) -> BatchRun:
-    from harness.assignment import load_assignment, resolve
-    from harness.errors import SubmissionError
+    from ..assignment import load_assignment, resolve
+    from ..errors import SubmissionError
 
     if not submissions.is_dir():
         raise SubmissionError(f"{submissions}: not a folder of submissions")
@@ -170,7 +170,7 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
 
 def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, resume: bool,
          shard: tuple[int, int] | None, images: bool, software: bool, progress: bool) -> BatchRun:
-    from harness.errors import OutputError
+    from ..errors import OutputError
 
     entries, skipped = discover(submissions, out / ".work")
     if progress:  # what the instructor may not expect

@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from harness.results import Artifacts, GradeResult
+from ..results import Artifacts, GradeResult
 
 
 def _safe(name: str) -> str:

@@ -9,10 +9,10 @@ import json
 import os
 from pathlib import Path
 
-from harness.diagnose import summarise
-from harness.report import markdown_text, points
-from harness.results import GradeResult, Status
-from harness.safefile import shown
+from ..diagnose import summarise
+from ..results import GradeResult, Status
+from ..safefile import shown
+from . import markdown_text, points
 
 
 def _data(text: str) -> str:

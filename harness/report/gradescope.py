@@ -11,10 +11,10 @@ import json
 from pathlib import Path
 from typing import Any
 
-from harness.diagnose import summarise
-from harness.report import markdown_text, points
-from harness.report.redact import for_students
-from harness.results import CaseResult, GradeResult, Status
+from ..diagnose import summarise
+from ..results import CaseResult, GradeResult, Status
+from . import markdown_text, points
+from .redact import for_students
 
 
 def _case_output(case: CaseResult) -> str:

@@ -6,12 +6,12 @@ import json
 from functools import lru_cache
 from typing import Any
 
-from harness.results import GradeResult, to_dict
+from ..results import GradeResult, to_dict
 
 
 @lru_cache(maxsize=1)
 def tool_version() -> str:
-    from harness import __version__  # importlib.metadata: slow to import, so read once and late
+    from .. import __version__  # importlib.metadata: slow to import, so read once and late
 
     return str(__version__)
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from harness.results import CaseResult, GradeResult, Status, phrase
+from ..results import CaseResult, GradeResult, Status, phrase
 
 HIDDEN_REASON = "hidden scene"
 

@@ -6,11 +6,11 @@ import os
 import sys
 from typing import TextIO
 
-from harness.diagnose import summarise
-from harness.explain import detail_words
-from harness.report import points
-from harness.results import GradeResult, Status
-from harness.safefile import shown
+from ..diagnose import summarise
+from ..explain import detail_words
+from ..results import GradeResult, Status
+from ..safefile import shown
+from . import points
 
 _COLOURS = {Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
 
@@ -82,7 +82,7 @@ def print_result(result: GradeResult, stream: TextIO | None = None, *, verbose: 
     colour = stream.isatty() and os.environ.get("NO_COLOR") is None
     text = render(result, colour=colour, verbose=verbose)
     if inert:
-        from harness.report.github import inert as make_inert
+        from .github import inert as make_inert
 
         text = make_inert(text)
     stream.write(text)

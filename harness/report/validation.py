@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from harness.validate import SCHEMA, Validation
+from ..validate import SCHEMA, Validation
 
 
 def as_dict(v: Validation) -> dict[str, Any]:
