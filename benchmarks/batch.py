@@ -1,4 +1,4 @@
-"""Batch speed and memory, measured in one run (design §10).
+"""Batch speed and memory, measured in one run (the figures are in the README, section Speed).
 
 Generates N synthetic submissions (correct, buggy and broken, in the styles of the fixtures) and
 prints:

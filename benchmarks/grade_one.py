@@ -1,4 +1,4 @@
-"""One full grade vs the floor, measured alternately in one run (design §10).
+"""One full grade vs the floor, measured alternately in one run (the figures are in the README, section Speed).
 
 floor: a bare Python process that imports moderngl, creates the EGL context and draws once.
 grade: `python -m shadergrade grade <correct submission> --json` on the default `phong` assignment,

@@ -19,19 +19,19 @@ only, since it runs before anything else.
 from __future__ import annotations
 
 import importlib
-import importlib.abc
 import importlib.machinery
-import importlib.util
 import os
 import sys
-import warnings
-from collections.abc import Sequence
-from types import CodeType, ModuleType
+
+TYPE_CHECKING = False  # not typing's: it costs 9 ms, and this runs in every start-up of the environment
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+    from types import CodeType, ModuleType
 
 NAME, OLD = "shadergrade", "harness"
 
 
-class _Names(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+class _Names:  # a meta path finder and its loader (duck-typed: importlib.abc costs 25 ms to import)
     """First on sys.meta_path, so that `harness.x` is never found again by path (which would
     run a second copy of the module); `harness` itself yields to another one on sys.path."""
 
@@ -40,6 +40,10 @@ class _Names(importlib.abc.MetaPathFinder, importlib.abc.Loader):
 
     def find_spec(self, fullname: str, path: Sequence[str] | None = None,
                   target: ModuleType | None = None) -> importlib.machinery.ModuleSpec | None:
+        if fullname != NAME and fullname != OLD and not fullname.startswith(OLD + "."):
+            return None  # every other import of the process: as fast as can be
+        import importlib.util
+
         if fullname == NAME:
             if self.folder is None or importlib.machinery.PathFinder.find_spec(NAME) is not None:
                 return None  # installed (a wheel on PYTHONPATH wins over this checkout, as a path would)
@@ -54,9 +58,8 @@ class _Names(importlib.abc.MetaPathFinder, importlib.abc.Loader):
         real = importlib.util.find_spec(NAME + fullname[len(OLD):])
         if real is None:
             return None
-        spec = importlib.machinery.ModuleSpec(fullname, self, is_package=real.submodule_search_locations is not None)
-        spec.loader_state = real
-        return spec
+        package = real.submodule_search_locations is not None
+        return importlib.machinery.ModuleSpec(fullname, self, is_package=package)  # type: ignore[arg-type]
 
     def _ours(self, spec: importlib.machinery.ModuleSpec) -> bool:
         places = list(spec.submodule_search_locations or ())
@@ -64,24 +67,28 @@ class _Names(importlib.abc.MetaPathFinder, importlib.abc.Loader):
 
     def create_module(self, spec: importlib.machinery.ModuleSpec) -> ModuleType:
         if spec.name == OLD:
+            import warnings
+
             warnings.warn(f"`{OLD}` is the old name of `{NAME}`: import `{NAME}` (the alias goes in 0.3)",
                           DeprecationWarning, stacklevel=2)
-        return importlib.import_module(NAME + spec.name[len(OLD):])
+        real = importlib.import_module(NAME + spec.name[len(OLD):])
+        spec.loader_state = real.__spec__  # the import system is about to set the alias's on it
+        return real
 
     def exec_module(self, module: ModuleType) -> None:
-        # the module is the real one, already run; importing it under the old name has set its
-        # __spec__ to the alias's: give it back its own (importlib.resources and reload read it)
+        # the module is the real one, already run: give it back its own __spec__ (which
+        # importlib.resources, reload and multiprocessing read)
         alias = module.__spec__
         if alias is not None and isinstance(alias.loader_state, importlib.machinery.ModuleSpec):
-            module.__spec__ = sys.modules[alias.loader_state.name].__spec__ = alias.loader_state
+            module.__spec__ = alias.loader_state
 
     def get_code(self, fullname: str) -> CodeType | None:
         """For `python -m harness`: runpy runs the real `__main__`'s code."""
+        import importlib.util
+
         real = importlib.util.find_spec(NAME + fullname[len(OLD):])
-        loader = real.loader if real is not None else None
-        if real is None or not isinstance(loader, importlib.abc.InspectLoader):
-            return None
-        return loader.get_code(real.name)
+        get_code = getattr(real.loader, "get_code", None) if real is not None else None
+        return get_code(real.name) if get_code is not None and real is not None else None
 
 
 def install(folder: str | None = None) -> None:

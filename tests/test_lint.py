@@ -38,7 +38,7 @@ def test_the_mesa_packages_are_one_list():
 def test_the_code_cites_only_documents_that_exist():
     import re
 
-    for path in (ROOT / "harness").rglob("*.py"):
+    for path in [*(ROOT / "harness").rglob("*.py"), *(ROOT / "benchmarks").rglob("*.py"), *ROOT.glob("*.py")]:
         text = path.read_text(encoding="utf-8")
         assert "design §" not in text, path
         for doc in re.findall(r"docs/[\w-]+\.md", text):
