@@ -24,6 +24,8 @@ from .scene import SceneSpec
 
 @dataclass
 class Bound:
+    """A linked program and how its names bind to the roles, constants and samplers."""
+
     program: Program
     plan: BindingPlan
 
