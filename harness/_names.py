@@ -45,12 +45,12 @@ class _Names:  # a meta path finder and its loader (duck-typed: importlib.abc co
         import importlib.util
 
         if fullname == NAME:
-            if self.folder is None or importlib.machinery.PathFinder.find_spec(NAME) is not None:
+            if self.folder is None or _regular(NAME):
                 return None  # installed (a wheel on PYTHONPATH wins over this checkout, as a path would)
             return importlib.util.spec_from_file_location(NAME, os.path.join(self.folder, "__init__.py"),
                                                           submodule_search_locations=[self.folder])
         if fullname == OLD:
-            other = importlib.machinery.PathFinder.find_spec(OLD)
+            other = _regular(OLD)
             if other is not None and not self._ours(other):
                 return None  # an unrelated `harness` is installed: it keeps its name
         elif not fullname.startswith(OLD + ".") or sys.modules.get(OLD) is not sys.modules.get(NAME):
@@ -89,6 +89,13 @@ class _Names:  # a meta path finder and its loader (duck-typed: importlib.abc co
         real = importlib.util.find_spec(NAME + fullname[len(OLD):])
         get_code = getattr(real.loader, "get_code", None) if real is not None else None
         return get_code(real.name) if get_code is not None and real is not None else None
+
+
+def _regular(name: str) -> importlib.machinery.ModuleSpec | None:
+    """The module or package `name` on sys.path; a bare folder of that name (a namespace package,
+    such as an output folder called `shadergrade/`) does not count: a package beats it."""
+    spec = importlib.machinery.PathFinder.find_spec(name)
+    return spec if spec is not None and spec.origin is not None else None
 
 
 def install(folder: str | None = None) -> None:

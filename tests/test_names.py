@@ -55,3 +55,13 @@ def test_a_source_tree_never_installed_runs_as_harness():
             "print(harness.results.__name__, 'shadergrade' in sys.modules)\n")
     run = python("-c", bare)
     assert run.stdout.split() == ["harness.results", "False"], run.stderr
+
+
+def test_bare_folders_named_like_the_package_do_not_hide_it(tmp_path):
+    # an output folder called shadergrade/ or harness/ where the command runs is a namespace
+    # package to Python, which a real package beats
+    (tmp_path / "shadergrade").mkdir()
+    (tmp_path / "harness" / "_data").mkdir(parents=True)
+    run = python("-c", ONE_COPY, cwd=tmp_path)
+    assert run.stdout.split()[:3] == ["True", "True", "True"], run.stderr
+    assert python("-m", "shadergrade", "--version", cwd=tmp_path).stdout.startswith("shadergrade ")
