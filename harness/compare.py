@@ -18,6 +18,7 @@ from .frame import Frame
 _DY, _DX = (np.array(d)[:, None] for d in zip(*[(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1)
                                                    if (dy, dx) != (0, 0)], strict=True))  # (8, 1) each
 Box = tuple[slice, slice]
+TOLERANCE = 4.0  # 8-bit units per channel: the default of an assignment's `tolerance: abs:` too
 
 
 @dataclass(frozen=True)
@@ -63,7 +64,7 @@ def _channel_max_abs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.maximum(np.maximum(d[0], d[1]), d[2])
 
 
-def compare(student: Frame, reference: Frame, *, tolerance: float = 4.0, silhouette: bool = True,
+def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, silhouette: bool = True,
             active_only: bool = False, stats: bool = True, nan_matches_nan: bool = False) -> Comparison:
     """Compare two frames in 8-bit units.
 
@@ -140,7 +141,7 @@ def _silhouette_matches(s: np.ndarray, r: np.ndarray, todo: np.ndarray, s_ok: np
     return out
 
 
-def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float = 4.0,
+def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float = TOLERANCE,
                     nan_matches_nan: bool = False) -> list[float]:
     """The exact match fraction (no silhouette allowance) of `student` against each of `others`.
 
@@ -180,7 +181,7 @@ class Look:
     colour: tuple[int, int, int]  # 8-bit; for "flat", the middle of the (narrow) range of colours
 
 
-def flat_look(frame: Frame, *, tolerance: float = 4.0) -> Look | None:
+def flat_look(frame: Frame, *, tolerance: float = TOLERANCE) -> Look | None:
     """`Look` when the frame is empty or a single colour (within `tolerance`), else None."""
     if frame.box is None:
         return Look("empty", (0, 0, 0))

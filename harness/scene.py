@@ -20,6 +20,7 @@ import numpy as np
 from annotated_types import Ge, Gt, Le, Len, Lt
 
 from . import limits, transforms
+from .compare import TOLERANCE
 
 Vec3 = tuple[float, float, float]
 Color = Annotated[tuple[float, ...], Len(3, 4)]
@@ -186,7 +187,7 @@ class MaterialSpec:
 @dataclass(frozen=True)
 class ToleranceSpec:
     __pydantic_config__ = FORBID
-    abs: Annotated[float, Ge(0), Le(255)] = 4.0
+    abs: Annotated[float, Ge(0), Le(255)] = TOLERANCE
     unit: Literal["u8"] = "u8"
 
 
