@@ -9,8 +9,9 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from .errors import HarnessError, OutputError
 
@@ -99,6 +100,12 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
 def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str = "table", output: Path | None = None,
           software: bool = False, verbose: bool = False) -> int:
     """The student repository's check: the assignment named in shadergrade.yaml, student view."""
+    return grade(submission=folder, assignment=_checked_assignment(folder), fmt=fmt, output=output, junit=junit,
+                 student=True, software=software, verbose=verbose)
+
+
+def _checked_assignment(folder: Path) -> str:
+    """The assignment a student repository's shadergrade.yaml names (a folder relative to it)."""
     from .assignment import looks_like_path
     from .errors import InputError
 
@@ -112,10 +119,28 @@ def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str = "ta
     if not isinstance(data, dict) or not isinstance(data.get("assignment"), str):
         raise InputError(f"{config}: `assignment`: give the assignment's name (phong, gouraud, ...) or a folder")
     assignment = data["assignment"]
-    if looks_like_path(assignment):  # a folder of the repository, relative to the file
-        assignment = str(folder / assignment)
-    return grade(submission=folder, assignment=assignment, fmt=fmt, output=output, junit=junit, student=True,
-                 software=software, verbose=verbose)
+    # a folder relative to the file; absolute, since `./course` under folder `.` would lose its `./`
+    return str((folder / assignment).absolute()) if looks_like_path(assignment) else assignment
+
+
+def _check_failed(folder: Path, message: str) -> None:
+    """On GitHub Actions a check that cannot grade still leaves the Classroom a result (0 points,
+    of the assignment's if it can be read), a summary and an annotation: never nothing."""
+    if os.environ.get("GITHUB_ACTIONS") != "true":
+        return
+    from .report import github
+
+    try:
+        from .assignment import load_assignment
+
+        most = sum(s.points for s in load_assignment(_checked_assignment(folder)).scenes)
+    except Exception:  # whatever kept it from grading may keep this from reading too
+        most = 0.0
+    try:
+        for line in github.write_failure_outputs(message, max_points=most):
+            print(line, flush=True)
+    except OSError:
+        pass  # the runner's files are not writable: the message on stderr is all there is
 
 
 def validate(*, assignment: str, json_out: bool = False, software: bool = False) -> int:
@@ -319,53 +344,48 @@ def run(argv: list[str] | None = None) -> int:
 def main(argv: list[str] | None = None) -> int:
     args = vars(_parser().parse_args(argv))
     command = args.pop("command")
-    try:
-        if command == "grade":
-            return grade(**args)
-        if command == "validate":
-            return validate(**args)
-        if command == "check":
-            return check(**args)
-        if command == "batch":
-            return batch(**args)
-        if command == "report":
-            return report_cmd(**args)
-        if command == "merge":
-            return merge(**args)
-        if command == "gradescope":
-            args.pop("gradescope_command")
-            return gradescope_build(**args)
-        return doctor(**args)
-    except HarnessError as exc:
-        message = f"shadergrade: {exc}\n"
+    code, message = _dispatch(command, args)
+    if message is not None:
         if os.environ.get("GITHUB_ACTIONS") == "true":  # a folder or file name is the student's text
             from .report.github import inert
 
             message = inert(message)
         sys.stderr.write(message)
-        return exc.exit_code
+        if command == "check":
+            _check_failed(args.get("folder") or Path("."), message.removeprefix("shadergrade: ").strip())
+    return code
+
+
+def _dispatch(command: str, args: dict[str, Any]) -> tuple[int, str | None]:
+    """Run a command: its exit code, and what to tell the user when it could not do its job."""
+    commands: dict[str, Callable[..., int]] = {
+        "grade": grade, "validate": validate, "check": check, "batch": batch, "report": report_cmd, "merge": merge,
+        "gradescope": gradescope_build, "doctor": doctor}
+    try:
+        args.pop("gradescope_command", None)
+        return commands[command](**args), None
+    except HarnessError as exc:
+        return exc.exit_code, f"shadergrade: {exc}\n"
     except KeyboardInterrupt:
-        return 130
+        return 130, None
     except OSError as exc:
         if exc.filename is None:
-            return _internal_error(exc)
+            return EXIT_INTERNAL, _internal_error(exc)
         # the file system said no (a missing or read-only folder, a full disk): the user's to fix
-        sys.stderr.write(f"shadergrade: {OutputError(f'cannot use {exc.filename}: {exc.strerror}', hint=_OS_HINT)}\n")
-        return OutputError.exit_code
+        return OutputError.exit_code, \
+            f"shadergrade: {OutputError(f'cannot use {exc.filename}: {exc.strerror}', hint=_OS_HINT)}\n"
     except Exception as exc:  # a bug of ours
-        return _internal_error(exc)
+        return EXIT_INTERNAL, _internal_error(exc)
 
 
 _OS_HINT = "check that the folder exists and can be written, and that the disk is not full"
 
 
-def _internal_error(exc: BaseException) -> int:
+def _internal_error(exc: BaseException) -> str:
     """Say plainly that it is our bug, without a traceback wall (SHADERGRADE_DEBUG=1 shows it)."""
     import traceback
 
-    sys.stderr.write(f"shadergrade: internal error ({type(exc).__name__}: {exc}). This is a bug in "
-                     "shadergrade, not in your shader; please report it with the output of "
-                     "`SHADERGRADE_DEBUG=1 shadergrade ...`.\n")
     if os.environ.get("SHADERGRADE_DEBUG"):
         traceback.print_exc()
-    return EXIT_INTERNAL
+    return (f"shadergrade: internal error ({type(exc).__name__}: {exc}). This is a bug in shadergrade, not in "
+            "your shader; please report it with the output of `SHADERGRADE_DEBUG=1 shadergrade ...`.\n")

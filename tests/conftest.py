@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import os
 import shutil
+import subprocess
+import sys
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
@@ -110,3 +112,27 @@ def process_alive(pid: int) -> bool:
         return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
     except OSError:
         return False
+
+
+def cli(*args: str, cwd: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
+    """`python -m shadergrade ARGS` in `cwd`, with no traceback allowed."""
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", *args], capture_output=True, text=True, cwd=cwd,
+                          env={**os.environ, "NO_COLOR": "1", **(env or {})}, timeout=300)
+    assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
+    return proc
+
+
+def student_repo(tmp_path: Path, fixture: str | None = None, assignment: str = "phong") -> Path:
+    """A repository made from the template, with a fixture's shaders in it."""
+    repo = tmp_path / "repo"
+    shutil.copytree(ROOT / "student_template", repo)
+    if fixture:
+        for f in (SUBMISSIONS / fixture).iterdir():
+            shutil.copy(f, repo / f.name)
+    (repo / "shadergrade.yaml").write_text(f"assignment: {assignment}\n")
+    return repo
+
+
+def actions_env(tmp_path: Path, repo: Path) -> dict[str, str]:
+    return {"GITHUB_ACTIONS": "true", "GITHUB_STEP_SUMMARY": str(tmp_path / "summary.md"),
+            "GITHUB_OUTPUT": str(tmp_path / "output.txt"), "GITHUB_WORKSPACE": str(repo)}

@@ -19,32 +19,10 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import ROOT, SUBMISSIONS, edited_phong
+from conftest import ROOT, SUBMISSIONS, actions_env, edited_phong, student_repo
+from conftest import cli as run
 
 pytestmark = pytest.mark.usefixtures("renderer")
-
-
-def run(*args: str, cwd: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
-    proc = subprocess.run([sys.executable, "-m", "shadergrade", *args], capture_output=True, text=True, cwd=cwd,
-                          env={**os.environ, "NO_COLOR": "1", **(env or {})}, timeout=300)
-    assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
-    return proc
-
-
-def student_repo(tmp_path: Path, fixture: str | None = None, assignment: str = "phong") -> Path:
-    """A repository made from the template, with a fixture's shaders in it."""
-    repo = tmp_path / "repo"
-    shutil.copytree(ROOT / "student_template", repo)
-    if fixture:
-        for f in (SUBMISSIONS / fixture).iterdir():
-            shutil.copy(f, repo / f.name)
-    (repo / "shadergrade.yaml").write_text(f"assignment: {assignment}\n")
-    return repo
-
-
-def actions_env(tmp_path: Path, repo: Path) -> dict[str, str]:
-    return {"GITHUB_ACTIONS": "true", "GITHUB_STEP_SUMMARY": str(tmp_path / "summary.md"),
-            "GITHUB_OUTPUT": str(tmp_path / "output.txt"), "GITHUB_WORKSPACE": str(repo)}
 
 
 def classroom(tmp_path: Path) -> dict:
@@ -62,12 +40,10 @@ def test_check_on_actions_writes_annotations_summary_and_classroom_result(tmp_pa
     summary = (tmp_path / "summary.md").read_text()
     assert "| 01-sphere-front |" in summary and "specular term missing" in summary
     assert "Specular term missing" in summary and "**Total:" in summary
-    result = classroom(tmp_path)
-    assert result["version"] == 1 and result["status"] == "fail" and result["max_score"] == 80
-    assert len(result["tests"]) == 8 and all(t["status"] == "fail" for t in result["tests"])
-    scores = [t["score"] for t in result["tests"]]
-    assert any(s != int(s) for s in scores)  # fractional
-    assert 0.3 < sum(scores) / 80 < 0.8
+    result = classroom(tmp_path)  # read as the Classroom reporter reads it: tests/test_classroom.py
+    assert result["version"] == 1 and result["status"] == "fail" and 0.3 < result["max_score"] / 80 < 0.8
+    assert len(result["tests"]) == 8 and all(t["status"] == "pass" for t in result["tests"])
+    assert any(t["score"] != int(t["score"]) for t in result["tests"])  # fractional
 
 
 def test_a_compile_error_is_annotated_on_its_line_and_carried_into_junit(tmp_path):
@@ -213,6 +189,7 @@ def test_the_template_workflow_runs_the_check_and_reports_to_classroom():
     assert "libegl-mesa0" in runs and "shadergrade check" in runs
     check = next(s for s in steps if s.get("id") == "shadergrade")
     reporter = next(s for s in steps if "autograding-grading-reporter" in s.get("uses", ""))
-    assert reporter["with"]["runners"] == "shadergrade"
+    assert reporter["with"]["runners"] == "shadergrade,missed"  # the two runners of report/classroom.py
     assert reporter["env"]["SHADERGRADE_RESULTS"] == "${{ steps.%s.outputs.result }}" % check["id"]
+    assert reporter["env"]["MISSED_RESULTS"] == "${{ steps.%s.outputs.missed }}" % check["id"]
     assert (ROOT / "student_template/shadergrade.yaml").read_text().strip().endswith("assignment: phong")

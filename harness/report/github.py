@@ -79,23 +79,6 @@ def summary(result: GradeResult) -> str:
     return "\n".join(out)
 
 
-def classroom_result(result: GradeResult) -> dict[str, object]:
-    """The JSON GitHub Classroom's autograding reporter reads (version 1), with fractional scores."""
-    status = "error" if result.errors else ("pass" if result.passed else "fail")
-    return {
-        "version": 1,
-        "status": status,
-        "max_score": result.max_points,
-        "tests": [{
-            "name": c.id,
-            "status": {Status.PASS: "pass", Status.ERROR: "error"}.get(c.status, "fail"),
-            "score": c.points,
-            "message": c.reason,
-            "execution_time": f"{c.elapsed_s:.2f}s",
-        } for c in result.cases],
-    }
-
-
 def inert(text: str) -> str:
     """Text printed on GitHub Actions that the runner cannot take for a workflow command.
 
@@ -115,15 +98,34 @@ def inert(text: str) -> str:
 
 
 def write_actions_outputs(result: GradeResult, *, folder: Path) -> list[str]:
-    """On GitHub Actions: append the summary and the Classroom result; return the annotations to print."""
-    summary_path = os.environ.get("GITHUB_STEP_SUMMARY")
-    if summary_path:
-        with open(summary_path, "a", encoding="utf-8") as fh:
-            fh.write(summary(result))
-    output_path = os.environ.get("GITHUB_OUTPUT")
-    if output_path:
-        encoded = base64.b64encode(json.dumps(classroom_result(result)).encode()).decode()
-        with open(output_path, "a", encoding="utf-8") as fh:
-            fh.write(f"result={encoded}\n")
+    """On GitHub Actions: append the summary and the Classroom results; return the annotations to print."""
+    from . import classroom
+
+    _append("GITHUB_STEP_SUMMARY", summary(result))
+    _outputs(classroom.results(result))
     workspace = Path(os.environ.get("GITHUB_WORKSPACE") or os.getcwd())
     return annotations(result, folder=folder, workspace=workspace)
+
+
+def write_failure_outputs(message: str, *, max_points: float = 0.0) -> list[str]:
+    """On GitHub Actions, when `check` cannot grade: a summary and Classroom results that say what
+    to do (0 points), and the annotation to print."""
+    from . import classroom
+
+    _append("GITHUB_STEP_SUMMARY", f"## shadergrade could not grade this repository\n\n{_md(message)}\n")
+    _outputs(classroom.failure(message, max_points=max_points))
+    return [f"::error title=shadergrade could not grade::{_data(message)}"]
+
+
+def _append(variable: str, text: str) -> None:
+    path = os.environ.get(variable)
+    if path:
+        with open(path, "a", encoding="utf-8") as fh:
+            fh.write(text)
+
+
+def _outputs(runners: dict[str, dict[str, object]]) -> None:
+    """One step output per Classroom runner: `result` (the workflow's SHADERGRADE_RESULTS) and `missed`."""
+    names = {"shadergrade": "result", "missed": "missed"}
+    _append("GITHUB_OUTPUT", "".join(f"{names[r]}={base64.b64encode(json.dumps(v).encode()).decode()}\n"
+                                     for r, v in runners.items()))

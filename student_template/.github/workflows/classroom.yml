@@ -38,6 +38,8 @@ jobs:
         if: always()
         uses: classroom-resources/autograding-grading-reporter@v1
         env:
+          # two runners: the points earned and the points missed (docs/ci.md says why)
           SHADERGRADE_RESULTS: "${{ steps.shadergrade.outputs.result }}"
+          MISSED_RESULTS: "${{ steps.shadergrade.outputs.missed }}"
         with:
-          runners: shadergrade
+          runners: shadergrade,missed

@@ -1,0 +1,114 @@
+"""GitHub Classroom: the results classroom-resources/autograding-grading-reporter@v1 reads.
+
+The reporter (src/console-results.js, src/helpers/test-helpers.js, src/notify-classroom.js)
+prints a runner's total as (passing tests / tests) x max_score, but records the grade as the sum
+of the tests' `score` over the sum of the runners' `max_score`. Partial credit fits neither one
+runner's pass count nor a failed test's zero, so there are two runners, and both numbers come out
+as our points:
+- `shadergrade`: what was earned. max_score = the points, every test passes, and a test's score is
+  what its scene earned.
+- `missed`: what was not. max_score = the rest, every test fails with score 0 and says why.
+The workflow template names both (`runners: shadergrade,missed`). The runner's own status is the
+verdict (pass at or above the passing score), so the job's colour agrees with `check`'s exit code.
+The reporter prints names, messages and test code into the job log as they are, so all student
+text goes through github.inert.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from ..results import CaseResult, GradeResult, Status
+from . import points
+from .github import inert
+
+RUNNERS = ("shadergrade", "missed")  # the workflow's `runners:`, in this order
+
+
+def _test(name: str, status: str, *, score: float = 0.0, message: str = "", test_code: str = "",
+          filename: str = "", line_no: int = 0, seconds: float = 0.0) -> dict[str, Any]:
+    # the fields and types of autograding-command-grader's tests (src/main.js, generateResult)
+    return {"name": inert(name), "status": status, "score": score, "message": inert(message),
+            "test_code": inert(test_code), "filename": inert(filename), "line_no": line_no,
+            "duration": round(1000 * seconds)}
+
+
+def _runner(status: str, max_score: float, tests: list[dict[str, Any]]) -> dict[str, Any]:
+    return {"version": 1, "status": status, "max_score": max_score, "tests": tests}
+
+
+def _exact_sum(scores: list[float], total: float) -> list[float]:
+    """`scores` with the last one nudged so that adding them up in order, as the reporter does
+    (a reduce from 0 in IEEE doubles, as Python's floats), gives `total` exactly: the grade it
+    records then reads as ours, not 47.893600000000006."""
+    if not scores:
+        return scores
+    head = 0.0
+    for s in scores[:-1]:
+        head += s
+    last = total - head
+    for _ in range(64):
+        got = head + last
+        if got == total:
+            break
+        last = math.nextafter(last, math.inf if got < total else -math.inf)
+    return [*scores[:-1], last]
+
+
+def _rest(earned: float, most: float) -> float:
+    """The missed runner's max_score: `earned + rest` is `most` exactly in doubles."""
+    rest = most - earned
+    for _ in range(64):
+        got = earned + rest
+        if got == most:
+            break
+        rest = math.nextafter(rest, math.inf if got < most else -math.inf)
+    return rest
+
+
+def _visible(cases: tuple[CaseResult, ...]) -> tuple[list[CaseResult], list[CaseResult]]:
+    return [c for c in cases if not c.hidden], [c for c in cases if c.hidden]
+
+
+def results(result: GradeResult) -> dict[str, dict[str, Any]]:
+    """The two runners' results, by runner name."""
+    verdict = "error" if result.errors else ("pass" if result.passed else "fail")
+    shown, hidden = _visible(result.cases)
+    earned: list[tuple[str, float, float]] = []  # (name, score, seconds)
+    missed: list[dict[str, Any]] = []
+    for e in result.errors:  # nothing was graded: each error where it is, once
+        where = f"{e.file}:{e.line}" if e.line else e.file
+        missed.append(_test(f"{where}: {e.kind} error", "error", message=f"{where}: {e.message}",
+                            filename=e.file, line_no=e.line or 0))
+    for c in shown:
+        if c.points > 0:
+            earned.append((f"{c.id}: {points(c.points)}/{points(c.max_points)} points", c.points, c.elapsed_s))
+        rest = c.max_points - c.points
+        if rest > 1e-9 and not (result.errors and c.status is Status.ERROR):
+            name = f"{c.id}: {points(rest)} of {points(c.max_points)} points missed"
+            if c.status is Status.ERROR:  # the reporter shows an error's message alone: it names the scene
+                missed.append(_test(name, "error", message=f"{c.id}: {c.reason}", seconds=c.elapsed_s))
+            else:
+                missed.append(_test(name, "fail", test_code=c.reason, seconds=c.elapsed_s))
+    if hidden:  # together, as the total shows them: no scene's status
+        got, most = sum(c.points for c in hidden), sum(c.max_points for c in hidden)
+        if got > 0:
+            earned.append((f"hidden scenes: {points(got)} of {points(most)} points", got, 0.0))
+        if most - got > 1e-9:
+            missed.append(_test(f"hidden scenes: {points(most - got)} of {points(most)} points missed", "fail"))
+    scores = _exact_sum([s for _, s, _ in earned], result.points)
+    earned_tests = [_test(name, "pass", score=s, seconds=t) for (name, _, t), s in zip(earned, scores, strict=True)]
+    # a runner needs a test: with none, the reporter's pass share is 0/0 and its table says NaN
+    earned_tests = earned_tests or [_test("points earned: none yet", "fail")]
+    missed = missed or [_test("nothing missed", "pass")]
+    rest = _rest(result.points, result.max_points)
+    return {RUNNERS[0]: _runner(verdict, result.points, earned_tests),
+            RUNNERS[1]: _runner(verdict, rest, missed)}
+
+
+def failure(message: str, *, max_points: float = 0.0) -> dict[str, dict[str, Any]]:
+    """When `check` cannot grade: 0 points (of the assignment's, if it could be read) and what to do."""
+    told = _test("shadergrade could not grade this repository", "error", message=message)
+    lost = _test(f"{points(max_points)} points: nothing was graded" if max_points else "nothing was graded", "fail")
+    return {RUNNERS[0]: _runner("error", 0.0, [told]), RUNNERS[1]: _runner("error", max_points, [lost])}

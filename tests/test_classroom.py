@@ -1,0 +1,241 @@
+"""GitHub Classroom reads `check`'s results the way its reporter's code reads them.
+
+`reporter` below is a port of classroom-resources/autograding-grading-reporter at tag v1
+(dist/main.js, built from src/ of the same commit), rule by rule:
+- src/main.js: `runners` is split at ","; each runner's results are the environment variable
+  `${runner.trim().toUpperCase()}_RESULTS`, base64-decoded and JSON.parse'd (a missing variable
+  throws, an empty one is "Unexpected end of JSON input"). The job fails ("Some tests failed.")
+  when any runner's `status` is "fail", or ("Some tests errored.") "error".
+- src/console-results.js: a test with status "pass" prints `✅ {name}`, one with "error" prints
+  `Error: {message || "Failed to run test '{name}'"}`, any other `❌ {name}`; pass and fail add
+  ` - line {line_no}` whenever `line_no !== 0` (so a missing line_no prints "line undefined");
+  then `Test code:\n{test_code}` when test_code is truthy. After a runner's tests, when its
+  max_score !== 0: `Total points for {runner}: {score.toFixed(2)}/{max_score}`.
+- src/helpers/test-helpers.js, getTestScore: a runner's score is
+  (tests with status "pass" / tests) x (max_score || 0): test scores are not read here.
+- src/aggregate-results.js: a table of (runner, score, max_score) and a row
+  `Total: ${sum of scores} ${sum of max_scores}`.
+- src/notify-classroom.js: for each runner with a truthy max_score, maxPoints += max_score and
+  totalPoints += each test's score; if maxPoints, the notice `Points ${totalPoints}/${maxPoints}`
+  (title "Autograding complete"): the grade Classroom records.
+JavaScript's number formatting is ported as `js` (shortest round trip, integers without ".0")
+and `to_fixed` (the exact value rounded half up, as Number.prototype.toFixed does).
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import math
+import re
+from decimal import ROUND_HALF_UP, Decimal
+from typing import Any
+
+import pytest
+import yaml
+
+from conftest import ROOT, actions_env, edited_phong, student_repo
+from conftest import cli as run
+from shadergrade.report.classroom import _exact_sum, _rest
+
+pytestmark = pytest.mark.usefixtures("renderer")
+
+UNDEFINED = object()
+
+
+def js(x: Any) -> str:
+    if x is UNDEFINED:
+        return "undefined"
+    if isinstance(x, float) and math.isnan(x):
+        return "NaN"
+    if isinstance(x, (int, float)) and not isinstance(x, bool) and float(x).is_integer() and abs(x) < 1e21:
+        return str(int(x))
+    return str(x) if isinstance(x, str) else repr(x)
+
+
+def to_fixed(x: float, digits: int = 2) -> str:
+    return str(Decimal(x).quantize(Decimal(1).scaleb(-digits), rounding=ROUND_HALF_UP))
+
+
+def reporter(runners: str, env: dict[str, str]) -> dict[str, Any]:
+    """What the reporter prints, the grade it records and whether it fails the job."""
+    loaded = []
+    for runner in runners.split(","):
+        encoded = env.get(f"{runner.strip().upper()}_RESULTS")
+        if encoded is None:
+            raise TypeError("The first argument must be of type string")  # Buffer.from(undefined)
+        text = base64.b64decode(encoded).decode()
+        if not text:
+            raise ValueError("Unexpected end of JSON input")
+        loaded.append((runner, json.loads(text)))
+    lines: list[str] = []
+    table = []
+    for runner, results in loaded:
+        lines.append(f"🔄 Processing: {runner}")
+        for t in results["tests"]:
+            line = "" if t.get("line_no", UNDEFINED) == 0 else f" - line {js(t.get('line_no', UNDEFINED))}"
+            if t["status"] == "pass":
+                lines.append(f"✅ {js(t.get('name', UNDEFINED))}{line}")
+            elif t["status"] == "error":
+                lines.append(f"Error: {t.get('message') or 'Failed to run test ' + repr(t.get('name'))}")
+            else:
+                lines.append(f"❌ {js(t.get('name', UNDEFINED))}{line}")
+            if t.get("test_code"):
+                lines.append(f"Test code:\n{t['test_code']}")
+        most = results.get("max_score") or 0
+        passed = sum(t["status"] == "pass" for t in results["tests"])
+        score = passed / len(results["tests"]) * most if results["tests"] else math.nan
+        if most != 0:
+            lines.append(f"Total points for {runner}: {to_fixed(score)}/{js(most)}")
+        table.append((runner, score, most))
+    total = 0.0
+    for _, score, _ in table:
+        total += score
+    most_total = 0.0
+    for _, _, most in table:
+        most_total += most
+    lines.append(f"Total: {js(total)} {js(most_total)}")
+    points, max_points = 0.0, 0.0
+    for _, results in loaded:
+        if not results.get("max_score"):
+            continue
+        max_points += results["max_score"]
+        for t in results["tests"]:
+            points += t.get("score", math.nan)
+    notice = f"Points {js(points)}/{js(max_points)}" if max_points else None
+    failed = any(r["status"] == "fail" for _, r in loaded) or any(r["status"] == "error" for _, r in loaded)
+    return {"console": "\n".join(lines), "notice": notice, "failed": failed, "results": dict(loaded)}
+
+
+def workflow_reporter_step() -> tuple[str, dict[str, str]]:
+    """The template workflow's reporter step: its `runners` and its env, as step-output names."""
+    workflow = yaml.safe_load((ROOT / "student_template/.github/workflows/classroom.yml").read_text())
+    [step] = [s for s in workflow["jobs"]["run-autograding-tests"]["steps"]
+              if s.get("uses", "").startswith("classroom-resources/autograding-grading-reporter@")]
+    outputs = {}
+    for var, value in step["env"].items():
+        m = re.fullmatch(r"\$\{\{ steps\.shadergrade\.outputs\.(\w+) \}\}", value)
+        assert m, value
+        outputs[var] = m.group(1)
+    return step["with"]["runners"], outputs
+
+
+def classroom_sees(tmp_path, repo, env_extra: dict[str, str] | None = None):
+    env = {**actions_env(tmp_path, repo), **(env_extra or {})}
+    proc = run("check", cwd=repo, env=env)
+    written = dict(line.split("=", 1) for line in (tmp_path / "output.txt").read_text().splitlines())
+    runners, wiring = workflow_reporter_step()
+    seen = reporter(runners, {var: written[name] for var, name in wiring.items()})
+    return proc, seen
+
+
+def our_points(repo) -> tuple[float, float]:
+    r = json.loads(run("check", "--format", "json", cwd=repo).stdout)
+    return sum(c["points"] for c in r["cases"]), sum(c["max_points"] for c in r["cases"])
+
+
+TEST_FIELDS = {"name": str, "status": str, "score": (int, float), "message": str, "test_code": str,
+               "filename": str, "line_no": int, "duration": int}  # autograding-command-grader's generateResult
+
+
+def assert_fields(seen) -> None:
+    for results in seen["results"].values():
+        assert results["version"] == 1 and results["tests"]
+        for t in results["tests"]:
+            assert set(t) == set(TEST_FIELDS), t
+            assert all(isinstance(t[k], kind) for k, kind in TEST_FIELDS.items()), t
+            assert t["status"] in ("pass", "fail", "error")
+    assert "undefined" not in seen["console"] and "NaN" not in seen["console"]
+
+
+def test_partial_credit_totals_read_as_our_points_everywhere_the_reporter_shows_them(tmp_path):
+    repo = student_repo(tmp_path)  # the template: ambient and diffuse, no specular
+    proc, seen = classroom_sees(tmp_path, repo)
+    points, most = our_points(repo)
+    assert proc.returncode == 1 and seen["failed"]  # below the passing score: red, like check
+    assert_fields(seen)
+    assert 0 < points < most == 80
+    console = seen["console"]
+    assert f"Total points for shadergrade: {to_fixed(points)}/{js(points)}" in console
+    assert f"Total: {js(points)} {js(most)}" in console
+    assert seen["notice"] == f"Points {js(round(points, 4))}/80"
+    # partial credit as partial credit: earned and missed, with the reason
+    assert re.search(r"✅ 01-sphere-front: 7\.\d+/10 points", console)
+    assert re.search(r"❌ 01-sphere-front: 2\.\d+ of 10 points missed\nTest code:\nspecular term missing", console)
+
+
+def test_full_marks_pass_the_job_with_nothing_missed(tmp_path):
+    repo = student_repo(tmp_path, "correct_gl120")
+    proc, seen = classroom_sees(tmp_path, repo)
+    assert proc.returncode == 0 and not seen["failed"]
+    assert_fields(seen)
+    assert seen["notice"] == "Points 80/80" and "✅ nothing missed" in seen["console"]
+    assert "Total points for shadergrade: 80.00/80" in seen["console"]
+
+
+def test_passing_but_not_perfect_is_green(tmp_path):
+    repo = student_repo(tmp_path, "blinn_instead_of_phong")
+    proc, seen = classroom_sees(tmp_path, repo)
+    points, most = our_points(repo)
+    assert proc.returncode == (0 if points / most >= 0.8 else 1)
+    assert seen["failed"] == (proc.returncode != 0)
+    assert seen["notice"] == f"Points {js(round(points, 4))}/80"
+
+
+def test_a_compile_error_is_an_error_at_its_file_and_line_and_zero_points(tmp_path):
+    repo = student_repo(tmp_path, "compile_error_vec4_to_vec3")
+    proc, seen = classroom_sees(tmp_path, repo)
+    assert proc.returncode == 1 and seen["failed"]
+    assert_fields(seen)
+    [error] = [t for t in seen["results"]["missed"]["tests"] if t["status"] == "error"]
+    assert (error["filename"], error["line_no"]) == ("phong.vert", 12)
+    assert "Error: phong.vert:12: " in seen["console"] and "vec4" in seen["console"]
+    assert seen["notice"] == "Points 0/80"
+
+
+@pytest.mark.parametrize("why", ["no shadergrade.yaml", "no GL"])
+def test_when_check_cannot_grade_classroom_still_gets_a_result_a_summary_and_an_annotation(tmp_path, why):
+    repo = student_repo(tmp_path)
+    env = {}
+    if why == "no shadergrade.yaml":
+        (repo / "shadergrade.yaml").unlink()
+    else:
+        env = {"__EGL_VENDOR_LIBRARY_FILENAMES": str(tmp_path / "none.json")}  # EGL finds no driver
+    proc, seen = classroom_sees(tmp_path, repo, env)
+    assert proc.returncode == (2 if why == "no shadergrade.yaml" else 3)
+    assert seen["failed"]
+    assert_fields(seen)
+    what = "shadergrade.yaml: not found" if why == "no shadergrade.yaml" else "cannot render"
+    assert re.search(rf"Error: .*{re.escape(what)}", seen["console"]), seen["console"]
+    assert seen["notice"] == (None if why == "no shadergrade.yaml" else "Points 0/80")  # 0 of the known total
+    assert "could not grade" in (tmp_path / "summary.md").read_text()
+    assert any(x.startswith("::error title=shadergrade could not grade::") and what in x
+               for x in proc.stdout.splitlines())
+
+
+def test_hidden_scenes_show_together_never_one_by_one(tmp_path):
+    repo = student_repo(tmp_path)
+    folder = edited_phong(repo / "course", "08-flat-cube.yaml", "points: 10", "points: 10\nhidden: true")
+    (repo / "shadergrade.yaml").write_text("assignment: ./course\n")
+    _, seen = classroom_sees(tmp_path, repo)
+    assert (folder / "scenes" / "08-flat-cube.yaml").is_file()
+    assert "08-flat-cube" not in seen["console"]
+    assert re.search(r"hidden scenes: [\d.]+ of 10 points", seen["console"])
+    points, _ = our_points(repo)
+    assert seen["notice"] == f"Points {js(round(points, 4))}/80"
+
+
+def test_the_recorded_sum_is_exact_in_doubles():
+    scores = [7.0712, 7.2501, 7.1009, 5.3333, 6.6667, 7.9999, 0.1, 0.2]
+    total = round(sum(scores), 4)
+    naive = 0.0
+    for s in scores:
+        naive += s
+    fixed = _exact_sum(scores, total)
+    acc = 0.0
+    for s in fixed:
+        acc += s
+    assert acc == total and abs(fixed[-1] - scores[-1]) < 1e-12
+    assert naive != total or fixed == scores  # the case this is for, or nothing to mend
+    for earned in (0.1, 31.7, 47.8936, 79.99):
+        assert earned + _rest(earned, 80.0) == 80.0
