@@ -65,7 +65,8 @@ def _channel_max_abs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, silhouette: bool = True,
-            active_only: bool = False, stats: bool = True, nan_matches_nan: bool = False) -> Comparison:
+            active_only: bool = False, stats: bool = True, nan_matches_nan: bool = False,
+            ignore: np.ndarray | None = None) -> Comparison:
     """Compare two frames in 8-bit units.
 
     The pixel set is the union of both coverages (or, with `active_only`, the covered pixels where
@@ -73,7 +74,9 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
     matches when every channel is within `tolerance`; with `silhouette`, a pixel on the edge of
     either coverage may match a neighbour one pixel away, which absorbs rasterisation differences
     between two algebraically equal transforms. `nan_matches_nan` (for comparing with a
-    mistake's render, never for grading) lets NaN in both renders count as the same.
+    mistake's render, never for grading) lets NaN in both renders count as the same. With
+    `active_only`, a NaN the student wrote is always in the set (it is no value the reference
+    has). `ignore` (h, w) leaves pixels out of the set altogether.
     """
     box = _box((student, reference), pad=1)  # one pixel more: the silhouette search looks there
     t = int(tolerance)  # integer differences: d <= t is d <= floor(tolerance)
@@ -84,9 +87,11 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
     s_nan, r_nan = student.nonfinite[box], reference.nonfinite[box]
     s_ok, r_ok = student.valid[box], reference.valid[box]
     if active_only:
-        union = (s_cov & (student.brightest[box] > t)) | (r_cov & (reference.brightest[box] > t))
+        union = (s_cov & ((student.brightest[box] > t) | s_nan)) | (r_cov & (reference.brightest[box] > t))
     else:
         union = s_cov | r_cov
+    if ignore is not None:
+        union &= ~ignore[box]
     both = s_ok & r_ok
     diff = _channel_max_abs(s, r)
     ok = both & (diff <= t)

@@ -219,7 +219,7 @@ class FakeGL:
             rgb[:] = background
             if len(ys):
                 rgb[ys, xs] = shader.fragment(named, at_pixels)
-            frames.append(Frame(rgb, covered, covered & ~np.isfinite(rgb.sum(-1))))
+            frames.append(Frame.from_rgb(rgb, covered))
         return Done(frames)
 
     def release(self, program: Program) -> None:

@@ -128,6 +128,13 @@ class Frame:
         return out
 
     @classmethod
+    def from_rgb(cls, rgb: np.ndarray, covered: np.ndarray) -> Frame:
+        """A frame as the shader wrote it. A pixel is non-finite when a channel is NaN or Inf:
+        looked at per channel, since a sum would overflow two huge finite values to Inf, and
+        +Inf + -Inf (undefined values a missing output reads) warns."""
+        return cls(rgb, covered, covered & ~np.isfinite(rgb).all(axis=-1))
+
+    @classmethod
     def from_planes(cls, planes: np.ndarray, covered: np.ndarray, nonfinite: np.ndarray) -> Frame:
         """A frame known only in 8-bit units (from the reference cache)."""
         frame = cls(None, covered, nonfinite)

@@ -60,11 +60,17 @@ def best_variant(frame: Frame, first: Comparison, references: Sequence[Frame], r
 
 def term_results(terms: tuple[str, ...], student: Sequence[Frame], references: Sequence[Frame], rules: Rules
                  ) -> tuple[TermResult, ...]:
-    """Each term's render against the reference's, over the pixels either lights."""
+    """Each term's render against the reference's, over the pixels either lights.
+
+    A pixel that is NaN in every term's render is left out of them all: zeroing a term's
+    coefficient cannot clear a NaN (0 x NaN is NaN), so one term's NaN shows in every render and
+    says nothing of the others. The full render counts it, and the NaN message explains it. A
+    NaN in some term renders only is that term's, and counts against it."""
+    poisoned = np.logical_and.reduce([f.nonfinite for f in student]) if len(student) > 1 else None
     out = []
     for term, st, rt in zip(terms, student, references, strict=True):
         ct = cmp.compare(st, rt, tolerance=rules.tolerance, silhouette=rules.silhouette, active_only=True,
-                         stats=False)
+                         stats=False, ignore=poisoned)
         lit = bool((rt.covered & (rt.brightest > rules.tolerance)).any())
         present = bool((st.covered & (st.brightest > rules.tolerance)).any())
         out.append(score.term_result(term, ct, exercised=lit, present=present, credit=rules.credit))

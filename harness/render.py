@@ -247,8 +247,7 @@ class GLContext:
         for i in range(n):
             tile = rgb[:, i * w:(i + 1) * w]
             covered = depth[:, i * w:(i + 1) * w] < 1.0
-            nonfinite = covered & ~np.isfinite(tile[..., 0] + tile[..., 1] + tile[..., 2])  # NaN, Inf propagate
-            frames.append(Frame(tile, covered, nonfinite))
+            frames.append(Frame.from_rgb(tile, covered))
         return frames
 
     def release(self, program: Program) -> None:

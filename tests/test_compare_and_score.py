@@ -82,3 +82,17 @@ def test_case_credit_blends_full_render_and_terms():
     # a perfect image with a wrong term cannot get full marks: 0.5 * 1 + 0.5 * mean(1, 0)
     assert case_credit(full, (good, bad), spec) == pytest.approx(0.75)
     assert status_for(0.75) is Status.PARTIAL and status_for(0.0) is Status.FAIL and status_for(1.0) is Status.PASS
+
+
+def test_huge_finite_colours_are_not_nan_and_opposite_infinities_raise_no_warning():
+    import warnings
+
+    rgb = np.zeros((4, 4, 3), np.float32)
+    rgb[0, 0] = (3e38, 3e38, 3e38)  # finite: clamps to white, as a window shows it
+    rgb[1, 1] = (np.inf, -np.inf, 0)  # what undefined inputs can read
+    rgb[2, 2] = (0, np.nan, 0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # as pytest runs: a warning is a failure
+        frame = Frame.from_rgb(rgb, np.ones((4, 4), bool))
+    assert sorted(zip(*np.nonzero(frame.nonfinite), strict=True)) == [(1, 1), (2, 2)]
+    assert tuple(frame.planes[:, 0, 0]) == (255, 255, 255)

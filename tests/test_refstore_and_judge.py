@@ -190,3 +190,26 @@ def test_the_result_holds_what_its_json_holds():
     assert result.match_fraction == round(full.match_fraction, 6)
     assert result.points == round(scene.points / 3, 4) and result.elapsed_s == 0.123457
     assert result.reason == "93.3 % of pixels match (within 4/255)"
+
+
+def test_a_nan_in_every_term_render_is_left_to_the_full_render_and_one_in_a_term_alone_is_its():
+    lit = disc((120, 120, 120))
+    dark = disc((0, 0, 0))
+
+    def poisoned(frame: Frame, rows: slice) -> Frame:
+        nan = np.zeros_like(frame.nonfinite)
+        nan[rows] = frame.covered[rows]
+        return Frame.from_planes(np.where(nan, 0, frame.planes).astype(np.uint8), frame.covered, nan)
+
+    refs = [lit, lit, dark]  # ambient and diffuse light the disc; the specular term is dark there
+    everywhere = [poisoned(lit, slice(0, 8)), poisoned(lit, slice(0, 8)), poisoned(dark, slice(0, 8))]
+    terms = judge.term_results(("ambient", "diffuse", "specular"), everywhere, refs, RULES)
+    assert [t.match_fraction for t in terms] == [1.0, 1.0, 1.0]  # nothing to say of any one term
+    full = judge.compare_full(everywhere[0], lit, RULES)
+    assert full.nonfinite > 0 and full.match_fraction < 0.6  # the full render counts them
+    highlight = Frame.from_planes(np.where(np.arange(SIZE)[:, None] >= 8, lit.planes, 0).astype(np.uint8),
+                                  lit.covered, lit.nonfinite)  # a specular term lit on the lower half
+    refs = [lit, lit, highlight]
+    alone = [lit, lit, poisoned(highlight, slice(0, 8))]  # NaN in the specular render only: the specular term's
+    terms = judge.term_results(("ambient", "diffuse", "specular"), alone, refs, RULES)
+    assert [t.status for t in terms] == [Status.PASS, Status.PASS, Status.FAIL]
