@@ -64,6 +64,37 @@ def _channel_max_abs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.maximum(np.maximum(d[0], d[1]), d[2])
 
 
+def _judged(student: Frame, reference: Frame, *, tolerance: float, silhouette: bool, active_only: bool,
+            nan_matches_nan: bool, ignore: np.ndarray | None
+            ) -> tuple[Box, np.ndarray, np.ndarray, np.ndarray] | None:
+    """(box, the compared pixels, those that match, the largest channel difference), all within
+    the box around both renders."""
+    box = _box((student, reference), pad=1)  # one pixel more: the silhouette search looks there
+    if box is None:
+        return None
+    t = int(tolerance)  # integer differences: d <= t is d <= floor(tolerance)
+    s, r = student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]
+    s_cov, r_cov = student.covered[box], reference.covered[box]
+    s_nan = student.nonfinite[box]
+    s_ok, r_ok = student.valid[box], reference.valid[box]
+    if active_only:
+        union = (s_cov & ((student.brightest[box] > t) | s_nan)) | (r_cov & (reference.brightest[box] > t))
+    else:
+        union = s_cov | r_cov
+    if ignore is not None:
+        union &= ~ignore[box]
+    diff = _channel_max_abs(s, r)
+    ok = s_ok & r_ok & (diff <= t)
+    if silhouette:
+        todo = union & ~ok
+        if todo.any():  # usually a few pixels: look at their neighbourhoods only
+            edge = student.edge[box] | reference.edge[box]  # only silhouette pixels get the allowance
+            ok |= _silhouette_matches(s, r, todo & edge, s_ok, r_ok, s_cov, t)
+    if nan_matches_nan:
+        ok |= s_nan & reference.nonfinite[box]
+    return box, union, ok & union, diff
+
+
 def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, silhouette: bool = True,
             active_only: bool = False, stats: bool = True, nan_matches_nan: bool = False,
             ignore: np.ndarray | None = None) -> Comparison:
@@ -78,33 +109,14 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
     `active_only`, a NaN the student wrote is always in the set (it is no value the reference
     has). `ignore` (h, w) leaves pixels out of the set altogether.
     """
-    box = _box((student, reference), pad=1)  # one pixel more: the silhouette search looks there
-    t = int(tolerance)  # integer differences: d <= t is d <= floor(tolerance)
-    if box is None:
+    judged = _judged(student, reference, tolerance=tolerance, silhouette=silhouette, active_only=active_only,
+                     nan_matches_nan=nan_matches_nan, ignore=ignore)
+    if judged is None:
         return Comparison(0, 0, 0, 0, 0, 0, 0.0, 0, 0.0, None)
+    box, union, ok, diff = judged
     s, r = student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]
     s_cov, r_cov = student.covered[box], reference.covered[box]
-    s_nan, r_nan = student.nonfinite[box], reference.nonfinite[box]
-    s_ok, r_ok = student.valid[box], reference.valid[box]
-    if active_only:
-        union = (s_cov & ((student.brightest[box] > t) | s_nan)) | (r_cov & (reference.brightest[box] > t))
-    else:
-        union = s_cov | r_cov
-    if ignore is not None:
-        union &= ~ignore[box]
-    both = s_ok & r_ok
-    diff = _channel_max_abs(s, r)
-    ok = both & (diff <= t)
-
-    if silhouette:
-        todo = union & ~ok
-        if todo.any():  # usually a few pixels: look at their neighbourhoods only
-            edge = student.edge[box] | reference.edge[box]  # only silhouette pixels get the allowance
-            ok |= _silhouette_matches(s, r, todo & edge, s_ok, r_ok, s_cov, t)
-
-    if nan_matches_nan:
-        ok |= s_nan & r_nan
-    ok &= union
+    both = student.valid[box] & reference.valid[box]
     only_s = union & s_cov & ~r_cov
     only_r = union & r_cov & ~s_cov
     worst = None
@@ -123,9 +135,21 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
         pixels=int(np.count_nonzero(union)), matched=int(np.count_nonzero(ok)),
         coverage_errors=int(np.count_nonzero((only_s | only_r) & ~ok)),
         student_only=int(np.count_nonzero(only_s)), reference_only=int(np.count_nonzero(only_r)),
-        nonfinite=int(np.count_nonzero(s_nan & union)),
+        nonfinite=int(np.count_nonzero(student.nonfinite[box] & union)),
         mean_abs_error=mean, max_abs_error=mx, rmse=rmse, worst=worst,
     )
+
+
+def mismatches(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, silhouette: bool = True
+               ) -> np.ndarray:
+    """(h, w) bool: the pixels `compare` counts as not matching, as they are scored."""
+    out = np.zeros(student.covered.shape, bool)
+    judged = _judged(student, reference, tolerance=tolerance, silhouette=silhouette, active_only=False,
+                     nan_matches_nan=False, ignore=None)
+    if judged is not None:
+        box, union, ok, _ = judged
+        out[box] = union & ~ok
+    return out
 
 
 def _silhouette_matches(s: np.ndarray, r: np.ndarray, todo: np.ndarray, s_ok: np.ndarray, r_ok: np.ndarray,
@@ -200,14 +224,34 @@ def flat_look(frame: Frame, *, tolerance: float = TOLERANCE) -> Look | None:
     return Look("flat", (int(mid[0]), int(mid[1]), int(mid[2])))
 
 
-def diff_heatmap(student: Frame, reference: Frame) -> np.ndarray:
-    """An RGB u8 image: black where equal, through red to yellow as the error grows; blue where
-    only one render covers the pixel; magenta for NaN/Inf."""
-    err = _channel_max_abs(student.planes, reference.planes).astype(np.float32) / 255.0
-    t = np.clip(err * 4.0, 0.0, 1.0)  # a quarter of the range is already full heat
-    out = np.zeros((*err.shape, 3), np.uint8)
-    out[..., 0] = np.where(err > 0, 64 + 191 * np.clip(t * 2, 0, 1), 0).astype(np.uint8)
+HEAT_FULL = 64  # 8-bit error at which the heat map is fully yellow
+MATCHED = (48, 48, 48)  # covered pixels that match: grey, so the object's shape shows
+COVERAGE = (40, 90, 255)
+NONFINITE = (255, 0, 255)
+
+
+def heat(error: np.ndarray, tolerance: float) -> np.ndarray:
+    """(..., 3) u8 colours for 8-bit errors above the tolerance: dark red just above it, through
+    red to yellow at HEAT_FULL and beyond."""
+    lo = int(tolerance) + 1
+    t = np.clip((error.astype(np.float32) - lo) / max(HEAT_FULL - lo, 1), 0.0, 1.0)
+    out = np.zeros((*error.shape, 3), np.uint8)
+    out[..., 0] = (96 + 159 * np.clip(t * 2, 0, 1)).astype(np.uint8)
     out[..., 1] = (255 * np.clip(t * 2 - 1, 0, 1)).astype(np.uint8)
-    out[student.covered != reference.covered] = (40, 90, 255)
-    out[student.nonfinite] = (255, 0, 255)
+    return out
+
+
+def diff_heatmap(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, silhouette: bool = True
+                 ) -> np.ndarray:
+    """An RGB u8 image of what is scored: black outside both renders, grey where the pixels
+    match (within the tolerance, or by the silhouette allowance), and only the pixels that count
+    as wrong in colour: red to yellow as the error grows, blue where one render alone covers the
+    pixel, magenta for NaN/Inf."""
+    wrong = mismatches(student, reference, tolerance=tolerance, silhouette=silhouette)
+    out = np.zeros((*wrong.shape, 3), np.uint8)
+    out[(student.covered | reference.covered) & ~wrong] = MATCHED
+    err = _channel_max_abs(student.planes, reference.planes)
+    out[wrong] = heat(err[wrong], tolerance)
+    out[wrong & (student.covered != reference.covered)] = COVERAGE
+    out[wrong & student.nonfinite] = NONFINITE
     return out

@@ -90,7 +90,7 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: B
                                      places_with_matrices=not scene.matrices_are_identity())
     result = judge.case_result(scene, credit=credit, status=status, full=full, variant=variant, terms=terms,
                                why=why, details=details, found=found, elapsed_s=time.perf_counter() - t0)
-    return result, judge.pictures(frame, ref_frame) if images else None
+    return result, judge.pictures(frame, ref_frame, rules) if images else None
 
 
 def error_case(scene: SceneSpec, kind: ErrorKind, why: Phrase) -> CaseResult:

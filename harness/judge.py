@@ -139,6 +139,8 @@ def case_result(scene: SceneSpec, *, credit: float, status: Status, full: Compar
     )
 
 
-def pictures(frame: Frame, reference: Frame) -> dict[str, np.ndarray]:
-    """The student's render, the reference's and their difference (u8 RGB), for the report."""
-    return {"student": frame.to_u8(), "reference": reference.to_u8(), "diff": cmp.diff_heatmap(frame, reference)}
+def pictures(frame: Frame, reference: Frame, rules: Rules) -> dict[str, np.ndarray]:
+    """The student's render, the reference's and their difference (u8 RGB), for the report: the
+    difference shows exactly the pixels scored as wrong."""
+    diff = cmp.diff_heatmap(frame, reference, tolerance=rules.tolerance, silhouette=rules.silhouette)
+    return {"student": frame.to_u8(), "reference": reference.to_u8(), "diff": diff}

@@ -1,4 +1,5 @@
-"""PNG artifacts per case: student, reference, diff heat map and a side-by-side strip."""
+"""PNG artifacts per case: student, reference, diff heat map and a labelled side-by-side strip
+with the heat map's legend."""
 
 from __future__ import annotations
 
@@ -43,9 +44,44 @@ def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]
             rel = f"{stem}.{kind}.png"
             _save(Image.fromarray(pics[kind], "RGB"), out / rel)
             paths[kind] = rel
-        gap = np.full((pics["student"].shape[0], 4, 3), 255, np.uint8)
-        strip = np.concatenate([pics["student"], gap, pics["reference"], gap, pics["diff"]], axis=1)
-        _save(Image.fromarray(strip, "RGB"), out / f"{stem}.strip.png")
+        _save(strip(pics), out / f"{stem}.strip.png")
         paths["strip"] = f"{stem}.strip.png"
         cases.append(dataclasses.replace(case, artifacts=Artifacts(**{k: prefix + v for k, v in paths.items()})))
     return dataclasses.replace(result, cases=tuple(cases))
+
+
+LABELS = ("your render", "reference", "difference")
+_GAP, _HEAD, _FOOT = 4, 18, 34
+
+
+def strip(pics: dict[str, np.ndarray]) -> Any:
+    """The three pictures side by side, each labelled, over the difference picture's legend."""
+    from PIL import Image, ImageDraw, ImageFont
+
+    from ..compare import COVERAGE, HEAT_FULL, MATCHED, NONFINITE, heat
+
+    h, w, _ = pics["student"].shape
+    font = ImageFont.load_default()
+    legend: list[tuple[tuple[int, int, int] | None, str]] = [
+        (MATCHED, "matches"), (None, f"wrong: from just over the tolerance to {HEAT_FULL}/255 off and more"),
+        (COVERAGE, "drawn by one render only"), (NONFINITE, "NaN or Inf")]
+    need = 8 + sum(26 + int(font.getlength(text)) for _, text in legend) + (60 if legend[1][0] is None else 0)
+    width = max(3 * w + 2 * _GAP, need)
+    canvas = Image.new("RGB", (width, _HEAD + h + _FOOT), (255, 255, 255))
+    draw = ImageDraw.Draw(canvas)
+    for i, (kind, label) in enumerate(zip(("student", "reference", "diff"), LABELS, strict=True)):
+        x = i * (w + _GAP)
+        canvas.paste(Image.fromarray(pics[kind], "RGB"), (x, _HEAD))
+        draw.text((x + 2, 3), label, fill=(0, 0, 0), font=font)
+    x, y = 4, _HEAD + h + 10
+    for colour, text in legend:
+        if colour is None:  # the heat scale, from just above the tolerance to full
+            ramp = heat(np.linspace(5, HEAT_FULL, 60).astype(np.uint8)[None, :], 4.0)
+            canvas.paste(Image.fromarray(np.repeat(ramp, 12, axis=0), "RGB"), (x, y))
+            x += 64
+        else:
+            draw.rectangle((x, y, x + 11, y + 11), fill=colour, outline=(0, 0, 0))
+            x += 16
+        draw.text((x, y), text, fill=(0, 0, 0), font=font)
+        x += int(font.getlength(text)) + 18
+    return canvas
