@@ -60,7 +60,8 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
     from .report import json_report, terminal
     from .report.redact import for_students
 
-    if student:  # hidden scenes: status and points only, no images, reference or hints
+    full = result  # Gradescope's results.json hides the hidden scenes itself, from students only
+    if student:  # hidden scenes: "hidden: N points" together, no images, reference or hints
         result = for_students(result)
         images = {k: v for k, v in images.items() if any(c.id == k for c in result.cases)}
     if out is not None:
@@ -81,7 +82,7 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
     if fmt == "gradescope":
         from .report import gradescope
 
-        gradescope.write(result, output or Path("results.json"))
+        gradescope.write(full, output or Path("results.json"))
     if fmt == "json":
         text = json_report.dumps(result) + "\n"
         if output is not None:

@@ -25,6 +25,12 @@ MATRIX_ROLES = {"modelMatrix", "viewMatrix", "projMatrix", "modelViewMatrix", "m
                 "rotationXMatrix", "rotationYMatrix", "rotationZMatrix", "scaleMatrix"}
 
 
+def _points(x: float) -> str:
+    from .report import points
+
+    return points(x)
+
+
 def pct(x: float) -> str:
     return f"{100 * x:.1f} %"
 
@@ -211,7 +217,8 @@ _WORDS: dict[str, Callable[[Phrase], str]] = {
     "fault": lambda p: f"{p.get('message')}{_on(p)} while running your shader",
     "not-graded": lambda p: f"not graded: {words(p.get('because'))}",
     "stopped-early": lambda p: "not graded: the grading stopped early",
-    "hidden": lambda p: f"hidden scene: {'passed' if p.get('passed') else 'not passed'}",
+    "hidden": lambda p: f"hidden: {_points(p.get('points'))} points"
+                        + (f" ({p.get('scenes')} scenes)" if p.get("scenes", 1) > 1 else ""),
 }
 
 

@@ -27,8 +27,10 @@ ErrorKind = Literal["compile", "link", "contract", "input", "timeout", "crash", 
 
 
 class Status(enum.IntEnum):
-    """Ordered: when results roll up, the worst wins (piglit)."""
+    """Ordered: when results roll up, the worst wins (piglit). HIDDEN is the student's view of
+    the hidden scenes (report/redact.py): no status at all, so it never wins."""
 
+    HIDDEN = -1
     PASS = 0
     PARTIAL = 1
     FAIL = 2
@@ -315,7 +317,7 @@ def batch_row_from_dict(d: dict[str, Any]) -> BatchRow:
 
 # -- the JSON's shape, for the schemas (schema.py) ----------------------------------------------------
 
-StatusLabel = Literal["pass", "partial", "fail", "error"]
+StatusLabel = Literal["hidden", "pass", "partial", "fail", "error"]
 
 
 class ProblemJSON(TypedDict):

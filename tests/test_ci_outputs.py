@@ -9,6 +9,7 @@ from __future__ import annotations
 import base64
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -139,30 +140,49 @@ def test_gradescope_build_makes_a_zip_whose_run_autograder_grades_a_submission(t
     assert fallback["score"] == 0 and "could not grade" in fallback["output"]
 
 
-def test_hidden_scenes_show_only_status_and_points_to_students(tmp_path):
+def test_hidden_scenes_show_students_only_hidden_n_points_on_every_channel(tmp_path):
     folder = edited_phong(tmp_path / "assignment", "02-sphere-offaxis-camera.yaml", "points: 10",
                           "points: 10\nhidden: true")
+    scene = folder / "scenes" / "05-torus-light-behind.yaml"
+    scene.write_text(scene.read_text().replace("points: 10", "points: 10\nhidden: true"))
+    secret = ("02-sphere", "05-torus")
+    told = "hidden: 20 points (2 scenes)"
     repo = student_repo(tmp_path, "reflect_sign_flipped", assignment=str(folder))
-    proc = run("check", cwd=repo, env=actions_env(tmp_path, repo))
-    assert "02-sphere-offaxis-camera" not in proc.stdout
-    assert "hidden-1" in proc.stdout and "hidden scene: not passed" in proc.stdout
+    junit = tmp_path / "junit.xml"
+    proc = run("check", "--junit", str(junit), cwd=repo, env=actions_env(tmp_path, repo))
     summary = (tmp_path / "summary.md").read_text()
-    assert "02-sphere" not in summary and "hidden-1" in summary
-    assert "02-sphere" not in json.dumps(classroom(tmp_path))
+    classroom_json = json.dumps(classroom(tmp_path)) + (tmp_path / "output.txt").read_text()
+    shown_summary = re.sub(r"\\(.)", r"\1", summary)  # as Markdown shows it: escapes read as the character
+    for channel, text in (("terminal", proc.stdout), ("summary", shown_summary), ("junit", junit.read_text())):
+        assert not any(s in text for s in secret), channel
+        assert told in text, channel
+    [row] = [x for x in proc.stdout.splitlines() if x.startswith("hidden ")]
+    assert not any(w in row for w in ("pass", "fail", "partial", "%")), row  # no status, match or points earned
+    assert "| hidden | — | — | — | hidden: 20 points (2 scenes) |" in shown_summary
+    assert ET.parse(junit).getroot().find("testcase[@name='hidden']/skipped") is not None
+    runners = {k: json.loads(base64.b64decode(v)) for k, v in
+               (x.split("=", 1) for x in (tmp_path / "output.txt").read_text().splitlines())}
+    assert [t["name"] for t in runners["result"]["tests"] if "hidden" in t["name"]] == ["hidden: 20 points"]
+    assert not any("hidden" in t["name"] for t in runners["missed"]["tests"])
+    assert not any(s in json.dumps(runners) for s in secret) and classroom_json
 
     out = tmp_path / "student-out"
     r = json.loads(run("grade", str(repo), "--assignment", str(folder), "--student", "--json", "--out", str(out),
                        cwd=tmp_path).stdout)
-    hidden = [c for c in r["cases"] if c["hidden"]]
-    assert len(hidden) == 1 and hidden[0]["messages"] == [] and hidden[0]["diagnosis"] == []
-    assert hidden[0]["artifacts"] == {} and not list(out.glob("02-*"))
+    [hidden] = [c for c in r["cases"] if c["hidden"]]
+    assert (hidden["id"], hidden["status"], hidden["max_points"], hidden["reason"]) == ("hidden", "hidden", 20, told)
+    assert hidden["messages"] == [] and hidden["diagnosis"] == [] and hidden["terms"] == {}
+    assert hidden["artifacts"] == {} and not list(out.glob("02-*")) and not list(out.glob("05-*"))
+    assert not any(s in json.dumps(r) for s in secret)
+    assert r["points"] == round(sum(c["points"] for c in r["cases"]), 4)  # the total still holds them
 
     gs = tmp_path / "results.json"
-    run("grade", str(repo), "--assignment", str(folder), "--format", "gradescope", "--output", str(gs), cwd=tmp_path)
+    run("grade", str(repo), "--assignment", str(folder), "--student", "--format", "gradescope", "--output", str(gs),
+        cwd=tmp_path)
     g = json.loads(gs.read_text())
-    [secret_test] = [t for t in g["tests"] if t["name"].startswith("02-sphere-offaxis-camera") and t["max_score"]]
-    assert secret_test["visibility"] == "hidden"  # the instructor sees its details, students do not
-    assert "02-sphere" not in g["output"] and "hidden-1" in g["output"]
+    hidden_tests = [t for t in g["tests"] if t["name"].startswith(secret) and t["max_score"]]
+    assert len(hidden_tests) == 2 and all(t["visibility"] == "hidden" for t in hidden_tests)  # the instructor's
+    assert not any(s in g["output"] for s in secret) and told in re.sub(r"\\(.)", r"\1", g["output"])
 
     instructor = json.loads(run("grade", str(repo), "--assignment", str(folder), "--json", cwd=tmp_path).stdout)
     assert any(c["id"] == "02-sphere-offaxis-camera" and c["messages"] for c in instructor["cases"])

@@ -220,7 +220,7 @@ def test_hidden_scenes_show_together_never_one_by_one(tmp_path):
     _, seen = classroom_sees(tmp_path, repo)
     assert (folder / "scenes" / "08-flat-cube.yaml").is_file()
     assert "08-flat-cube" not in seen["console"]
-    assert re.search(r"hidden scenes: [\d.]+ of 10 points", seen["console"])
+    assert "✅ hidden: 10 points" in seen["console"] and "hidden" not in seen["console"].split("missed")[-1]
     points, _ = our_points(repo)
     assert seen["notice"] == f"Points {js(round(points, 4))}/80"
 

@@ -55,11 +55,14 @@ def _md(text: str) -> str:
 
 
 def summary(result: GradeResult) -> str:
-    icon = {Status.PASS: "✅", Status.PARTIAL: "🟡", Status.FAIL: "❌", Status.ERROR: "💥"}
+    icon = {Status.HIDDEN: "", Status.PASS: "✅", Status.PARTIAL: "🟡", Status.FAIL: "❌", Status.ERROR: "💥"}
     verdict = "passed" if result.passed else "not passed"
     out = [f"## shadergrade: `{_md(result.assignment)}`: {_total(result)}, {verdict}", "",
            "| scene | status | match | points | reason |", "| --- | --- | --- | --- | --- |"]
     for c in result.cases:
+        if c.status is Status.HIDDEN:
+            out.append(f"| {_md(c.id)} | — | — | — | {_md(c.reason)} |")
+            continue
         match = "—" if c.status is Status.ERROR or c.hidden else f"{100 * c.match_fraction:.1f} %"
         score = f"{points(c.points)}/{points(c.max_points)}"
         out.append(f"| {_md(c.id)} | {icon[c.status]} {c.status.label} | {match} | {score} | {_md(c.reason)} |")

@@ -2,7 +2,7 @@
 
 Gradescope shows students the top-level `output` and the tests whose visibility allows it;
 instructors see everything. A hidden scene's test is `hidden` (its details are for the
-instructor), and the visible output mentions it only by status and points.
+instructor), and the visible output says only "hidden: N points" of the hidden scenes together.
 """
 
 from __future__ import annotations
@@ -52,7 +52,8 @@ def results(result: GradeResult, *, execution_time: float | None = None) -> dict
     student = for_students(result)
     overview = [f"**{points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %)**", ""]
     md = markdown_text
-    overview += [f"- {md(c.id)}: {c.status.label}, {points(c.points)}/{points(c.max_points)}" for c in student.cases]
+    overview += [f"- {md(c.reason)}" if c.status is Status.HIDDEN else
+                 f"- {md(c.id)}: {c.status.label}, {points(c.points)}/{points(c.max_points)}" for c in student.cases]
     for e in result.errors:
         overview.append(f"- error in {md(e.file)}{f' line {e.line}' if e.line else ''}: {md(e.message)}")
     for f in summarise(student.cases):

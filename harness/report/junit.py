@@ -22,8 +22,10 @@ def _x(text: str) -> str:
 def to_xml(result: GradeResult) -> str:
     failures = sum(1 for c in result.cases if c.status in (Status.PARTIAL, Status.FAIL))
     errors = sum(1 for c in result.cases if c.status is Status.ERROR)
+    skipped = sum(1 for c in result.cases if c.status is Status.HIDDEN)
     suite = ET.Element("testsuite", name=f"shadergrade.{result.assignment}", tests=str(len(result.cases)),
-                       failures=str(failures), errors=str(errors), time=f"{result.elapsed_s:.3f}")
+                       failures=str(failures), errors=str(errors), skipped=str(skipped),
+                       time=f"{result.elapsed_s:.3f}")
     props = ET.SubElement(suite, "properties")
     for name, value in (("score", f"{result.score:.4f}"), ("points", f"{points(result.points)}"),
                         ("max_points", f"{points(result.max_points)}"), ("passed", str(result.passed).lower())):
@@ -37,6 +39,9 @@ def to_xml(result: GradeResult) -> str:
             if located.line:
                 tc.set("line", str(located.line))
         details = "\n".join(case.messages)
+        if case.status is Status.HIDDEN:  # the student's view: no status (JUnit's word for it)
+            ET.SubElement(tc, "skipped", message=_x(case.reason))
+            continue
         if case.status is Status.ERROR:
             body = "\n".join(f"{e.file}:{e.line or ''}: {e.message}" for e in result.errors) or details
             ET.SubElement(tc, "error", message=_x(case.reason), type=case.error_kind or "error").text = _x(body)

@@ -1,8 +1,10 @@
-"""The student's view of a result: a hidden scene shows only its status and points.
+"""The student's view of a result: the hidden scenes only as "hidden: N points".
 
 Student-facing outputs (the `check` table, JSON with --student, the CI summary and annotations,
-Gradescope's visible output) pass the result through `for_students` first; instructor outputs
-use it as it is.
+the Classroom results, Gradescope's visible output, the single page) pass the result through
+`for_students` first; instructor outputs use it as it is. The hidden scenes become one case
+with status `hidden`: their points together (the total holds them, so they say nothing more),
+no status, match, reason, terms or picture of any one of them.
 """
 
 from __future__ import annotations
@@ -11,23 +13,18 @@ import dataclasses
 
 from ..results import CaseResult, GradeResult, Status, phrase
 
-HIDDEN_REASON = "hidden scene"
+HIDDEN_ID = "hidden"
 
 
-def hide_case(case: CaseResult, number: int) -> CaseResult:
-    return CaseResult(
-        id=f"hidden-{number}", title="", status=Status.PASS if case.status is Status.PASS else Status.FAIL,
-        points=case.points, max_points=case.max_points, hidden=True,
-        why=phrase("hidden", passed=case.status is Status.PASS),
-    )
+def hidden_case(hidden: list[CaseResult]) -> CaseResult:
+    most = round(sum(c.max_points for c in hidden), 4)
+    return CaseResult(id=HIDDEN_ID, title="", status=Status.HIDDEN, points=round(sum(c.points for c in hidden), 4),
+                      max_points=most, hidden=True, why=phrase("hidden", points=most, scenes=len(hidden)))
 
 
 def for_students(result: GradeResult) -> GradeResult:
-    cases, n = [], 0
-    for case in result.cases:
-        if case.hidden:
-            n += 1
-            cases.append(hide_case(case, n))
-        else:
-            cases.append(case)
-    return dataclasses.replace(result, cases=tuple(cases))
+    hidden = [c for c in result.cases if c.hidden]
+    if not hidden:
+        return result
+    shown = [c for c in result.cases if not c.hidden]
+    return dataclasses.replace(result, cases=(*shown, hidden_case(hidden)))

@@ -12,7 +12,7 @@ from ..results import GradeResult, Status
 from ..safefile import shown
 from . import points
 
-_COLOURS = {Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
+_COLOURS = {Status.HIDDEN: "0", Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
 
 
 def _colour(text: str, status: Status, enabled: bool) -> str:
@@ -29,10 +29,11 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
     lines.append(header)
     lines.append("-" * min(width, len(header) + 40))
     for c in result.cases:
-        match = "—" if c.status is Status.ERROR else f"{100 * c.match_fraction:.1f}%"
-        pts = f"{points(c.points)}/{points(c.max_points)}"
+        match = "—" if c.status in (Status.ERROR, Status.HIDDEN) else f"{100 * c.match_fraction:.1f}%"
+        pts = "" if c.status is Status.HIDDEN else f"{points(c.points)}/{points(c.max_points)}"
         reason = t(c.reason) if len(c.reason) < width else t(c.reason[: width - 1]) + "…"
-        lines.append(f"{c.id:<{name_w}}  {_colour(f'{c.status.label:<7}', c.status, colour)}  {match:>7}  "
+        label = "—" if c.status is Status.HIDDEN else c.status.label
+        lines.append(f"{c.id:<{name_w}}  {_colour(f'{label:<7}', c.status, colour)}  {match:>7}  "
                      f"{pts:>11}  {reason}")
     lines.append("-" * min(width, len(header) + 40))
     verdict = "PASSED" if result.passed else "NOT PASSED"
