@@ -25,7 +25,7 @@ EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV, EXIT_INTERNAL = 0, 1, 2, 3, 4
 FORMATS = ("table", "json", "gradescope")
 
 
-def grade(*, submission: Path, assignment: str | None = None, json_out: bool = False, fmt: str = "table",
+def grade(*, submission: Path, assignment: str | None = None, json_out: bool = False, fmt: str | None = None,
           output: Path | None = None, junit: Path | None = None, out: Path | None = None, student: bool = False,
           software: bool = False, isolate: bool = True, verbose: bool = False) -> int:
     """Grade one submission folder and report it: table, JSON or Gradescope, JUnit, PNGs in `out`."""
@@ -44,15 +44,16 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
 
         spec = load_assignment(assignment)
         sub = load_submission(submission, spec.spec.files)
+        pictures = out is not None or fmt == "gradescope"  # Gradescope's tests show them inline
         if worker is not None:
-            result, images = worker.grade(spec, sub, images=out is not None)
+            result, images = worker.grade(spec, sub, images=pictures)
         else:
-            result, images = grade_inline(spec, sub, software=software, images=out is not None)
+            result, images = grade_inline(spec, sub, software=software, images=pictures)
     finally:
         if worker is not None:
             worker.close()
-    return _report(result, images, folder=submission, fmt="json" if json_out else fmt, output=output, junit=junit,
-                   out=out, student=student, verbose=verbose)
+    return _report(result, images, folder=submission, fmt=fmt or ("json" if json_out else "table"), output=output,
+                   junit=junit, out=out, student=student, verbose=verbose)
 
 
 def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, output: Path | None,
@@ -60,15 +61,17 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
     from .report import json_report, terminal
     from .report.redact import for_students
 
-    full = result  # Gradescope's results.json hides the hidden scenes itself, from students only
+    full, all_images = result, images  # Gradescope's results.json hides the hidden scenes itself
     if student:  # hidden scenes: "hidden: N points" together, no images, reference or hints
         result = for_students(result)
         images = {k: v for k, v in images.items() if any(c.id == k for c in result.cases)}
     if out is not None:
+        from .report import page
         from .report.artifacts import write_artifacts
 
         result = write_artifacts(result, images, out)
         (out / "result.json").write_text(json_report.dumps(result) + "\n", encoding="utf-8")
+        page.write(result, out)
     if junit is not None:
         from .report import junit as junit_report
 
@@ -82,7 +85,7 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
     if fmt == "gradescope":
         from .report import gradescope
 
-        gradescope.write(full, output or Path("results.json"))
+        gradescope.write(full, output or Path("results.json"), all_images)
     if fmt == "json":
         text = json_report.dumps(result) + "\n"
         if output is not None:
@@ -92,17 +95,17 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
     if fmt in ("table", "gradescope"):  # results.json goes to a file; the person running it reads the table
         terminal.print_result(result, verbose=verbose, inert=on_actions)
         if out is not None:
-            sys.stdout.write(f"images and result.json written to {out}/\n")
+            sys.stdout.write(f"the page, its images and result.json written to {out}/ (open {out}/index.html)\n")
     if any(e.kind == "input" for e in result.errors):
         return EXIT_INPUT
     return EXIT_PASSED if result.passed else EXIT_BELOW
 
 
-def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str = "table", output: Path | None = None,
-          software: bool = False, verbose: bool = False) -> int:
+def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str | None = None, output: Path | None = None,
+          out: Path | None = None, software: bool = False, verbose: bool = False) -> int:
     """The student repository's check: the assignment named in shadergrade.yaml, student view."""
     return grade(submission=folder, assignment=_checked_assignment(folder), fmt=fmt, output=output, junit=junit,
-                 student=True, software=software, verbose=verbose)
+                 out=out, student=True, software=software, verbose=verbose)
 
 
 def _checked_assignment(folder: Path) -> str:
@@ -265,69 +268,95 @@ class _Version(argparse.Action):
         parser.exit()
 
 
+OUT_HELP = "write the page (index.html), its PNGs and result.json into this folder"
+
+
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="shadergrade", description="Grade GLSL lighting shaders per pixel.")
+    """One meaning per option everywhere: --out/-o a folder of outputs, --output the file a
+    --format writes; no abbreviations (a typo is an error, not another option)."""
+    p = argparse.ArgumentParser(prog="shadergrade", description="Grade GLSL lighting shaders per pixel.",
+                                allow_abbrev=False)
     p.add_argument("--version", action=_Version, nargs=0, default=argparse.SUPPRESS, help="print the version and exit")
     sub = p.add_subparsers(dest="command", required=True)
 
-    g = sub.add_parser("grade", help="grade one submission folder")
+    def command(name: str, text: str) -> argparse.ArgumentParser:
+        return sub.add_parser(name, help=text, description=text, allow_abbrev=False)
+
+    software = "force Mesa's llvmpipe (the same grade on every machine)"
+    g = command("grade", "grade one submission folder")
     g.add_argument("submission", type=Path, help="folder with the vertex and fragment shader")
     g.add_argument("--assignment", "-a", default=None,
                    help="shipped assignment name (phong, phong-diffuse, gouraud, gouraud-diffuse, course2013-phong, "
                         "course2013-gouraud-diffuse, course2015-phong) or a folder; default: phong")
-    g.add_argument("--json", dest="json_out", action="store_true", help="print the JSON result instead of a table")
-    g.add_argument("--format", dest="fmt", choices=FORMATS, default="table",
+    g.add_argument("--json", dest="json_out", action="store_true", help="print the JSON result instead of a table "
+                                                                        "(the same as --format json)")
+    g.add_argument("--format", dest="fmt", choices=FORMATS, default=None,
                    help="table (default), json, or gradescope (results.json in Gradescope's format)")
-    g.add_argument("--output", type=Path, default=None, help="where --format json|gradescope writes (gradescope: "
-                                                             "default results.json)")
+    g.add_argument("--output", type=Path, default=None, help="the file --format json|gradescope writes (default: "
+                                                             "stdout for json, results.json for gradescope)")
     g.add_argument("--junit", type=Path, default=None, help="also write JUnit XML (a testcase per scene) here")
-    g.add_argument("--student", action="store_true", help="student view: hidden scenes show status and points only")
-    g.add_argument("--out", "-o", type=Path, default=None, help="write PNGs and result.json into this folder")
-    g.add_argument("--software", action="store_true", help="force Mesa llvmpipe (reproducible grades)")
+    g.add_argument("--student", action="store_true", help="student view: hidden scenes only as 'hidden: N points'")
+    g.add_argument("--out", "-o", type=Path, default=None, help=OUT_HELP)
+    g.add_argument("--software", action="store_true", help=software)
     g.add_argument("--verbose", "-v", action="store_true", help="show details of passing cases and bindings")
     g.add_argument("--no-isolation", dest="isolate", action="store_false", help=argparse.SUPPRESS)
 
-    c = sub.add_parser("check", help="grade this repository against the assignment its shadergrade.yaml names")
+    c = command("check", "grade this repository against the assignment its shadergrade.yaml names (student view)")
     c.add_argument("folder", nargs="?", type=Path, default=Path("."), help="the submission (default: here)")
-    c.add_argument("--junit", type=Path, default=None, help="also write JUnit XML here")
-    c.add_argument("--format", dest="fmt", choices=FORMATS, default="table")
-    c.add_argument("--output", type=Path, default=None)
-    c.add_argument("--software", action="store_true")
-    c.add_argument("--verbose", "-v", action="store_true")
+    c.add_argument("--junit", type=Path, default=None, help="also write JUnit XML (a testcase per scene) here")
+    c.add_argument("--format", dest="fmt", choices=FORMATS, default=None,
+                   help="table (default), json, or gradescope")
+    c.add_argument("--output", type=Path, default=None, help="the file --format json|gradescope writes")
+    c.add_argument("--out", "-o", type=Path, default=None, help=OUT_HELP)
+    c.add_argument("--software", action="store_true", help=software)
+    c.add_argument("--verbose", "-v", action="store_true", help="show details of passing cases and bindings")
 
-    v = sub.add_parser("validate", help="show which known mistakes an assignment's scenes catch")
+    v = command("validate", "show which known mistakes an assignment's scenes catch")
     v.add_argument("assignment", help="shipped assignment name or an assignment folder")
     v.add_argument("--json", dest="json_out", action="store_true", help="print the matrix as JSON")
-    v.add_argument("--software", action="store_true", help="force Mesa llvmpipe")
+    v.add_argument("--software", action="store_true", help=software)
 
-    b = sub.add_parser("batch", help="grade a whole class: JSONL, CSV and an HTML report")
+    b = command("batch", "grade a whole class: JSONL, CSV and an HTML report")
     b.add_argument("submissions", type=Path, help="folder of student folders, zips, or an LMS bulk download")
-    b.add_argument("--assignment", "-a", default=None)
-    b.add_argument("--out", "-o", type=Path, default=Path("report"))
+    b.add_argument("--assignment", "-a", default=None, help="shipped assignment name or a folder; default: phong")
+    b.add_argument("--out", "-o", type=Path, default=Path("report"), help="the report folder (default: report)")
     b.add_argument("--jobs", "-j", type=int, default=None, help="worker processes (default: the CPU count)")
     b.add_argument("--resume", action="store_true", help="grade only students not yet in results.jsonl")
     b.add_argument("--shard", default=None, help="K/N: grade the K-th of N deterministic parts of the class")
     b.add_argument("--no-images", dest="images", action="store_false", help="skip the PNGs")
-    b.add_argument("--software", action="store_true")
+    b.add_argument("--software", action="store_true", help=software)
 
-    rp = sub.add_parser("report", help="rebuild index.html and grades.csv from results.jsonl")
-    rp.add_argument("jsonl", type=Path)
-    rp.add_argument("--out", "-o", type=Path, default=Path("report"))
+    rp = command("report", "rebuild index.html and grades.csv from results.jsonl")
+    rp.add_argument("jsonl", type=Path, help="a batch's results.jsonl")
+    rp.add_argument("--out", "-o", type=Path, default=Path("report"), help="the report folder (default: report)")
 
-    mg = sub.add_parser("merge", help="combine the --out folders of sharded batch runs into one report")
-    mg.add_argument("shards", type=Path, nargs="+")
-    mg.add_argument("--out", "-o", type=Path, default=Path("report"))
+    mg = command("merge", "combine the --out folders of sharded batch runs into one report")
+    mg.add_argument("shards", type=Path, nargs="+", help="the shards' --out folders")
+    mg.add_argument("--out", "-o", type=Path, default=Path("report"), help="the report folder (default: report)")
 
-    gs = sub.add_parser("gradescope", help="Gradescope: build the autograder zip")
+    gs = command("gradescope", "Gradescope: build the autograder zip")
     gs_sub = gs.add_subparsers(dest="gradescope_command", required=True)
-    gb = gs_sub.add_parser("build", help="write the autograder zip (setup.sh, run_autograder, the wheel)")
+    gb = gs_sub.add_parser("build", help="write the autograder zip (setup.sh, run_autograder, the wheel)",
+                           allow_abbrev=False)
     gb.add_argument("--assignment", "-a", default="phong", help="shipped assignment name or a folder")
-    gb.add_argument("-o", "--output", type=Path, default=Path("autograder.zip"))
+    gb.add_argument("--output", type=Path, default=Path("autograder.zip"),
+                    help="the zip to write (default: autograder.zip)")
     gb.add_argument("--wheel", type=Path, default=None, help="the shadergrade wheel to ship (default: build it)")
 
-    d = sub.add_parser("doctor", help="check that headless OpenGL works here")
-    d.add_argument("--software", action="store_true")
+    d = command("doctor", "check that headless OpenGL works here")
+    d.add_argument("--software", action="store_true", help=software)
     return p
+
+
+def _check_options(parser: argparse.ArgumentParser, args: dict[str, Any]) -> None:
+    """Options that need another: an error, not silently ignored."""
+    fmt = args.get("fmt")
+    if args.get("json_out") and fmt not in (None, "json") and "submission" in args:
+        parser.error("--json and --format {} disagree: give one".format(fmt))
+    if args.get("output") is not None and args.get("command") in ("grade", "check") \
+            and (fmt or ("json" if args.get("json_out") else "table")) == "table":
+        parser.error("--output needs --format json or --format gradescope (or --json); "
+                     "for the page and pictures, give --out DIR")
 
 
 def run(argv: list[str] | None = None) -> int:
@@ -343,7 +372,9 @@ def run(argv: list[str] | None = None) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = vars(_parser().parse_args(argv))
+    parser = _parser()
+    args = vars(parser.parse_args(argv))
+    _check_options(parser, args)
     command = args.pop("command")
     code, message = _dispatch(command, args)
     if message is not None:

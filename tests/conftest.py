@@ -27,6 +27,7 @@ os.environ.setdefault("SHADERGRADE_CACHE", tempfile.mkdtemp(prefix="shadergrade-
 os.environ.setdefault("XDG_CONFIG_HOME", tempfile.mkdtemp(prefix="shadergrade-config-"))
 
 ROOT = Path(__file__).resolve().parent.parent
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")  # for the pages' tests
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 SUBMISSIONS = FIXTURES / "submissions"
 ASSIGNMENTS = ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse", "course2013-phong", "course2013-gouraud-diffuse",

@@ -17,6 +17,7 @@ import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -106,7 +107,7 @@ def test_gradescope_gives_a_timeout_zero_and_a_message(tmp_path):
 
 def test_gradescope_build_makes_a_zip_whose_run_autograder_grades_a_submission(tmp_path):
     zip_path = tmp_path / "autograder.zip"
-    proc = run("gradescope", "build", "--assignment", "gouraud-diffuse", "-o", str(zip_path), cwd=tmp_path)
+    proc = run("gradescope", "build", "--assignment", "gouraud-diffuse", "--output", str(zip_path), cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     root = tmp_path / "autograder"  # laid out like Gradescope's /autograder
     with zipfile.ZipFile(zip_path) as z:
@@ -213,3 +214,35 @@ def test_the_template_workflow_runs_the_check_and_reports_to_classroom():
     assert reporter["env"]["SHADERGRADE_RESULTS"] == "${{ steps.%s.outputs.result }}" % check["id"]
     assert reporter["env"]["MISSED_RESULTS"] == "${{ steps.%s.outputs.missed }}" % check["id"]
     assert (ROOT / "student_template/shadergrade.yaml").read_text().strip().endswith("assignment: phong")
+
+
+def test_gradescope_tests_carry_the_pictures_inline_and_their_words_escaped(tmp_path):
+    """Gradescope shows a test's `output` as HTML with `output_format: html` (autograder
+    specification, "output_format"); files in /autograder/results are not served to the page, so
+    the pictures are PNG data URIs (gradescope/autograder_samples discussion 108)."""
+    import html as html_lib
+    import re as re_lib
+
+    from shadergrade.report import gradescope
+    from shadergrade.results import CaseResult, GradeResult, Status, phrase
+
+    evil = CaseResult(id="a", title="", status=Status.PARTIAL, points=5, max_points=10, match_fraction=0.5,
+                      why=phrase("no-parameters", names=("<script>alert(1)</script>",)))
+    result = GradeResult(assignment="phong", submission="s", cases=(evil,), errors=(), warnings=(), bindings=(),
+                         passing_score=0.8, environment={})
+    pics = {"a": {k: np.zeros((256, 256, 3), np.uint8) for k in ("student", "reference", "diff")}}
+    [test] = gradescope.results(result, images=pics)["tests"]
+    assert test["output_format"] == "html"
+    tags = re_lib.findall(r"<(\w+)", test["output"])
+    assert set(tags) <= {"p", "strong", "ul", "li", "div", "figure", "img", "figcaption", "small"}, tags
+    srcs = re_lib.findall(r'<img src="([^"]+)"', test["output"])
+    assert len(srcs) == 3 and all(s.startswith("data:image/png;base64,") for s in srcs)
+    assert "&lt;script&gt;" in test["output"] and "<script" not in test["output"]
+    assert "alert(1)" in html_lib.unescape(test["output"])
+
+    out = tmp_path / "results.json"
+    run("grade", str(SUBMISSIONS / "reflect_sign_flipped"), "--format", "gradescope", "--output", str(out),
+        cwd=tmp_path)
+    scenes = [t for t in json.loads(out.read_text())["tests"] if t["max_score"] > 0]
+    assert all(t["output_format"] == "html" and t["output"].count("data:image/png;base64,") == 3 for t in scenes)
+    assert out.stat().st_size < 1_000_000  # thumbnails: the whole file stays small

@@ -57,10 +57,10 @@ def test_out_writes_pngs_with_relative_paths(tmp_path):
     for case in r["cases"]:
         arts = case["artifacts"]
         assert set(arts) == {"student", "reference", "diff", "strip"}
-        for rel in arts.values():
+        for kind, rel in arts.items():
             assert not Path(rel).is_absolute()
-            with Image.open(out / rel) as img:
-                assert img.size[1] == 256
+            with Image.open(out / rel) as img:  # the strip has its labels above and the legend below
+                assert img.size[1] == 256 if kind != "strip" else img.size[1] > 256
     assert json.loads((out / "result.json").read_text())["cases"][0]["artifacts"]
 
 

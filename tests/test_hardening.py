@@ -510,7 +510,7 @@ def test_a_line_directive_cannot_move_a_reported_error(tmp_path, grade):
 
 def test_run_autograder_grades_with_the_shipped_assignment_from_any_working_directory(tmp_path):
     zip_path = tmp_path / "autograder.zip"
-    assert shadergrade("gradescope", "build", "--assignment", "phong", "-o", str(zip_path)).returncode == 0
+    assert shadergrade("gradescope", "build", "--assignment", "phong", "--output", str(zip_path)).returncode == 0
     root = tmp_path / "autograder"
     with zipfile.ZipFile(zip_path) as z:
         z.extractall(root / "source")

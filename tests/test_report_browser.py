@@ -11,9 +11,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT, SUBMISSIONS
-
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+from conftest import CHROMIUM, ROOT, SUBMISSIONS
 
 # Injected into a copy of the page (beside it, so relative image paths still resolve): sort by
 # score both ways with real clicks, then load every image (the page loads them lazily, as a

@@ -12,7 +12,7 @@ from pathlib import Path
 from ..diagnose import summarise
 from ..results import GradeResult, Status
 from ..safefile import shown
-from . import markdown_text, points
+from . import markdown_text, notes, points
 
 
 def _data(text: str) -> str:
@@ -76,6 +76,8 @@ def summary(result: GradeResult) -> str:
     if result.warnings:
         out += ["", "### Likely bugs", ""]
         out += [f"- `{_md(w.file)}`{f' line {w.line}' if w.line else ''}: {_md(w.message)}" for w in result.warnings]
+    if notes(result):
+        out += ["", "### Notes", ""] + [f"- {_md(n)}" for n in notes(result)]
     passing = f"passing score {100 * result.passing_score:.0f} %"
     total = f"{points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %)"
     out += ["", f"**Total: {total}, {passing}.**", ""]

@@ -10,7 +10,7 @@ from ..diagnose import summarise
 from ..explain import detail_words
 from ..results import GradeResult, Status
 from ..safefile import shown
-from . import points
+from . import notes, points
 
 _COLOURS = {Status.HIDDEN: "0", Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
 
@@ -59,20 +59,16 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
         for w in result.warnings:
             where = f"{w.file}:{w.line}" if w.line else w.file
             lines.append(f"  {t(where)}: {t(w.message)}")
-    details = [c for c in result.cases if c.details and (verbose or c.status is not Status.PASS)]
-    if details:
-        lines.append("")
-        lines.append("details:")
-        for c in details:
-            for m in dict.fromkeys(detail_words(c, diagnosis=False)):  # the mistakes are summed up above
-                lines.append(f"  {c.id}: {t(m)}")
-    if result.environment.get("notes"):
-        lines += ["", "notes:"] + [f"  {t(n)}" for n in result.environment["notes"].split("; ")]
+    told = [f"  {c.id}: {t(m)}" for c in result.cases if c.details and (verbose or c.status is not Status.PASS)
+            for m in dict.fromkeys(detail_words(c, diagnosis=False))]  # the mistakes are summed up above
+    if told:  # a section is printed only with something in it
+        lines += ["", "details:", *told]
+    if notes(result):
+        lines += ["", "notes:"] + [f"  {t(n)}" for n in notes(result)]
     if result.bindings and verbose:
-        lines.append("")
-        lines.append("bound: " + ", ".join(
-            f"{b.role}={t(b.name)}" + (f" ({b.type})" if b.adapted else "")
-            for b in result.bindings if b.alias or b.adapted) or "bound: canonical names only")
+        renamed = ", ".join(f"{b.role}={t(b.name)}" + (f" ({b.type})" if b.adapted else "")
+                            for b in result.bindings if b.alias or b.adapted)
+        lines += ["", f"bound: {renamed}" if renamed else "bound: canonical names only"]
     return "\n".join(lines) + "\n"
 
 

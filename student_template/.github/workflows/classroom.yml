@@ -27,13 +27,24 @@ jobs:
           shadergrade doctor
       - name: shadergrade
         id: shadergrade
-        run: shadergrade check --junit shadergrade-junit.xml
-      - name: Keep the JUnit report
+        run: shadergrade check --junit shadergrade-junit.xml --out shadergrade-pictures
+      - name: Keep the pictures and the JUnit report
+        id: pictures
         if: always()
         uses: actions/upload-artifact@v4
         with:
-          name: shadergrade-junit
-          path: shadergrade-junit.xml
+          name: shadergrade
+          path: |
+            shadergrade-pictures/
+            shadergrade-junit.xml
+          if-no-files-found: ignore
+      - name: Link the pictures from the job summary
+        # artifact-url: an output of upload-artifact since v4.1.0
+        if: always() && steps.pictures.outputs.artifact-url != ''
+        env:
+          URL: ${{ steps.pictures.outputs.artifact-url }}
+        run: |
+          echo "**[Your renders, the reference and what differs](${URL})**: download, unzip, open \`shadergrade-pictures/index.html\`." >> "$GITHUB_STEP_SUMMARY"
       - name: Autograding Reporter
         if: always()
         uses: classroom-resources/autograding-grading-reporter@v1
