@@ -213,6 +213,13 @@ def test_the_template_workflow_runs_the_check_and_reports_to_classroom():
     assert reporter["with"]["runners"] == "shadergrade,missed"  # the two runners of report/classroom.py
     assert reporter["env"]["SHADERGRADE_RESULTS"] == "${{ steps.%s.outputs.result }}" % check["id"]
     assert reporter["env"]["MISSED_RESULTS"] == "${{ steps.%s.outputs.missed }}" % check["id"]
+    # the pictures: written by check, uploaded whatever the verdict, linked from the job summary
+    folder = check["run"].split("--out ")[1].split()[0]
+    upload = next(s for s in steps if s.get("uses", "").startswith("actions/upload-artifact@v4"))
+    assert upload["if"] == "always()" and f"{folder}/" in upload["with"]["path"]
+    link = next(s for s in steps if "GITHUB_STEP_SUMMARY" in s.get("run", ""))
+    assert link["env"]["URL"] == "${{ steps.%s.outputs.artifact-url }}" % upload["id"]
+    assert f"{folder}/index.html" in link["run"] and "${{" not in link["run"]  # no expression in the script
     assert (ROOT / "student_template/shadergrade.yaml").read_text().strip().endswith("assignment: phong")
 
 
