@@ -72,3 +72,39 @@ def test_the_report_loads_sorts_and_shows_its_images_in_chromium(chromium, rende
     assert probe["desc"] == list(reversed(probe["asc"]))
     assert probe["images"] == 3 * 8 * 2 and probe["broken"] == 0  # two graded students, eight scenes each
     assert probe["lazy"] == probe["images"]  # a class of hundreds does not load thousands of pictures at once
+
+
+def _probe(chromium: str, page, tmp_path) -> dict:
+    probe_page = page.parent / "probe.html"
+    probe_page.write_text(page.read_text().replace("</body>", PROBE + "</body>"))
+    dom = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                          "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                          f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=10000",
+                          "--dump-dom", probe_page.as_uri()], capture_output=True, text=True, timeout=120).stdout
+    found = re.search(r'<pre id="probe">(.*?)</pre>', dom)
+    assert found, dom[-2000:]
+    return json.loads(found.group(1).replace("&quot;", '"'))
+
+
+def test_rebuilt_and_merged_reports_show_their_images_wherever_out_is(chromium, renderer, tmp_path):
+    root = tmp_path / "class"
+    for fixture in ("correct_gl120", "reflect_sign_flipped", "light_moved_by_model_matrix"):
+        shutil.copytree(SUBMISSIONS / fixture, root / fixture)
+    sg = [sys.executable, "-m", "shadergrade"]
+    shards = []
+    for k in (1, 2):
+        shard = tmp_path / f"shard{k}"
+        proc = subprocess.run([*sg, "batch", str(root), "--out", str(shard), "--jobs", "1", "--shard", f"{k}/2"],
+                              capture_output=True, text=True, cwd=ROOT, timeout=600)
+        assert proc.returncode == 0, proc.stderr
+        shards.append(shard)
+    elsewhere = tmp_path / "somewhere" / "else"
+    rebuilt = subprocess.run([*sg, "report", str(shards[0] / "results.jsonl"), "--out", str(elsewhere / "rebuilt")],
+                             capture_output=True, text=True, cwd=ROOT, timeout=300)
+    merged = subprocess.run([*sg, "merge", *map(str, shards), "--out", str(elsewhere / "merged")],
+                            capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert rebuilt.returncode == merged.returncode == 0, rebuilt.stderr + merged.stderr
+    shard_students = len((shards[0] / "results.jsonl").read_text().splitlines())
+    for folder, students in ((elsewhere / "rebuilt", shard_students), (elsewhere / "merged", 3)):
+        seen = _probe(chromium, folder / "index.html", tmp_path)
+        assert seen["images"] == students * 8 * 3 and seen["broken"] == 0, (folder, seen)  # three a scene

@@ -8,6 +8,7 @@ names, compile logs, comments that end up in messages) reaches the page as text,
 from __future__ import annotations
 
 import csv
+import dataclasses
 from collections import Counter
 from pathlib import Path
 from typing import Any
@@ -89,9 +90,31 @@ def write_html(rows: list[BatchRow], path: Path) -> None:
     path.write_text(html, encoding="utf-8")
 
 
+def bring_pictures(rows: list[BatchRow], source: Path, out: Path) -> int:
+    """Copy the pictures the rows name from the folder of their results.jsonl (their paths are
+    relative to it, inside students/: rows.py checks) into `out`, so a report rebuilt elsewhere
+    shows them. Regular files only; one already there is kept. Returns how many were copied."""
+    import shutil
+
+    if source.resolve() == out.resolve():
+        return 0
+    copied = 0
+    for row in rows:
+        for case in row.result.cases if row.result else ():
+            for rel in dataclasses.astuple(case.artifacts) if case.artifacts else ():
+                src, dst = source / rel, out / rel
+                if src.is_symlink() or not src.is_file() or dst.exists():
+                    continue
+                dst.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(src, dst)
+                copied += 1
+    return copied
+
+
 def build(jsonl: Path, out: Path) -> tuple[Path, Path]:
     rows = _rows(jsonl)
     out.mkdir(parents=True, exist_ok=True)
+    bring_pictures(rows, jsonl.parent, out)
     write_csv(rows, out / "grades.csv")
     write_html(rows, out / "index.html")
     return out / "index.html", out / "grades.csv"
