@@ -242,6 +242,20 @@ def _merge(out: Path, shards: list[Path]) -> int:
     return EXIT_PASSED
 
 
+def gradescope_run(*, zip: Path, submission: Path, output: Path) -> int:
+    """Run an autograder zip on a submission as Gradescope would, and say what it gave."""
+    from .gradescope_build import run_zip
+    from .report import points
+
+    r = run_zip(zip, submission, output)
+    tests = [t for t in r.get("tests", []) if isinstance(t, dict) and t.get("max_score")]
+    most = sum(t["max_score"] for t in tests)
+    sys.stdout.write(f"score {points(float(r.get('score', 0)))}/{points(most)}: "
+                     f"{sum(t['status'] == 'passed' for t in tests)} of {len(tests)} scenes passed; "
+                     f"results.json written to {output}\n")
+    return EXIT_PASSED
+
+
 def gradescope_build(*, assignment: str, output: Path, wheel: Path | None = None) -> int:
     """Write Gradescope's autograder zip for an assignment."""
     from .gradescope_build import build
@@ -341,7 +355,15 @@ def _parser() -> argparse.ArgumentParser:
     gb.add_argument("--assignment", "-a", default="phong", help="shipped assignment name or a folder")
     gb.add_argument("--output", type=Path, default=Path("autograder.zip"),
                     help="the zip to write (default: autograder.zip)")
-    gb.add_argument("--wheel", type=Path, default=None, help="the shadergrade wheel to ship (default: build it)")
+    gb.add_argument("--wheel", type=Path, default=None,
+                    help="the shadergrade wheel to ship (default: built from the source tree, or packed from this "
+                         "installation)")
+    gr = gs_sub.add_parser("run", help="run a built autograder zip here, as Gradescope would, on one submission",
+                           allow_abbrev=False)
+    gr.add_argument("zip", type=Path, help="the autograder zip")
+    gr.add_argument("submission", type=Path, help="the folder a student would upload")
+    gr.add_argument("--output", type=Path, default=Path("results.json"),
+                    help="where to copy its results.json (default: results.json)")
 
     d = command("doctor", "check that headless OpenGL works here")
     d.add_argument("--software", action="store_true", help=software)
@@ -394,7 +416,8 @@ def _dispatch(command: str, args: dict[str, Any]) -> tuple[int, str | None]:
         "grade": grade, "validate": validate, "check": check, "batch": batch, "report": report_cmd, "merge": merge,
         "gradescope": gradescope_build, "doctor": doctor}
     try:
-        args.pop("gradescope_command", None)
+        if args.pop("gradescope_command", None) == "run":
+            return gradescope_run(**args), None
         return commands[command](**args), None
     except HarnessError as exc:
         return exc.exit_code, f"shadergrade: {exc}\n"

@@ -14,6 +14,7 @@ import sys
 import tempfile
 import zipfile
 from pathlib import Path
+from typing import Any
 
 from .assignment import load_assignment, resolve
 from .errors import InputError
@@ -61,17 +62,20 @@ exit 0
 
 
 def _wheel(given: Path | None, workdir: Path) -> Path:
+    """The wheel to ship: the one given; built from the source tree (a checkout); or, for a plain
+    `pip install`, the installed distribution packed again (wheel.py)."""
     if given is not None:
         if not given.is_file() or not given.name.endswith(".whl"):
             raise InputError(f"{given}: not a wheel file")
         return given
     source = Path(__file__).resolve().parent.parent
-    if not (source / "pyproject.toml").is_file():
-        raise InputError("shadergrade is installed without its source tree, so it cannot build its own wheel",
-                         hint="pass --wheel PATH (e.g. from `pip download --no-deps shadergrade`)")
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(workdir), str(source)],
-                   check=True)
-    return next(workdir.glob("shadergrade-*.whl"))
+    if (source / "pyproject.toml").is_file() and (source / "hatch_build.py").is_file():
+        subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(workdir), str(source)],
+                       check=True)
+        return next(workdir.glob("shadergrade-*.whl"))
+    from .wheel import pack_installed
+
+    return pack_installed(workdir)
 
 
 def build(*, assignment: str, output: Path, wheel: Path | None = None) -> Path:
@@ -93,3 +97,47 @@ def build(*, assignment: str, output: Path, wheel: Path | None = None) -> Path:
                     if f.is_file():
                         z.write(f, f"assignment/{f.relative_to(spec.folder)}")
     return output
+
+
+def run_zip(zip_path: Path, submission: Path, output: Path) -> dict[str, Any]:
+    """Run a built autograder zip as Gradescope would, here: its files in a tree laid out like
+    /autograder (source/, submission/, results/), its own wheel installed apart (so the zip's
+    shadergrade grades, not this one), its run_autograder run. Returns results.json, copied to
+    `output`. Mesa's EGL must be here already (setup.sh installs it on Gradescope)."""
+    import json
+    import os
+    import shutil
+
+    if not zipfile.is_zipfile(zip_path):
+        raise InputError(f"{zip_path}: not a zip file")
+    if not submission.is_dir():
+        raise InputError(f"{submission}: not a folder", hint="give the folder a student would upload")
+    with tempfile.TemporaryDirectory(prefix="shadergrade-gradescope-") as tmp:
+        root = Path(tmp) / "autograder"
+        with zipfile.ZipFile(zip_path) as z:
+            names = z.namelist()
+            if not {"setup.sh", "run_autograder"} <= set(names):
+                raise InputError(f"{zip_path}: no setup.sh and run_autograder: not an autograder zip")
+            if any(n.startswith("/") or ".." in Path(n).parts for n in names):
+                raise InputError(f"{zip_path}: a path outside the zip's folder")
+            z.extractall(root / "source")
+        wheels = sorted((root / "source").glob("shadergrade-*.whl"))
+        if not wheels:
+            raise InputError(f"{zip_path}: holds no shadergrade wheel")
+        shutil.copytree(submission, root / "submission", symlinks=True)
+        site = Path(tmp) / "site"
+        subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(site),
+                        str(wheels[0])], check=True)
+        shim = Path(tmp) / "shadergrade"
+        shim.write_text(f"#!/bin/sh\nPYTHONPATH={shlex.quote(str(site))} exec {shlex.quote(sys.executable)} "
+                        f"-m shadergrade \"$@\"\n")
+        shim.chmod(0o755)
+        script = root / "source" / "run_autograder"
+        script.chmod(0o755)
+        subprocess.run([str(script)], env={**os.environ, "AUTOGRADER_ROOT": str(root), "SHADERGRADE": str(shim)},
+                       check=False, timeout=3600)
+        results = root / "results" / "results.json"
+        output.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(results, output)
+        loaded: dict[str, Any] = json.loads(results.read_text(encoding="utf-8"))
+        return loaded

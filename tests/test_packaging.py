@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -87,3 +88,45 @@ def test_the_wheel_answers_to_the_old_name_and_yields_it_to_another_harness(whee
     run = subprocess.run([sys.executable, "-S", "-c", probe, str(target)], cwd=tmp_path, capture_output=True,
                          text=True, timeout=60, env={**os.environ, "PYTHONPATH": str(other)})
     assert run.stdout.strip() == "the other harness 1 shadergrade.errors", run.stderr
+
+
+def test_gradescope_build_from_a_plain_install_packs_it_and_the_zip_grades_as_shadergrade_does(wheel, tmp_path):
+    # installed without a source tree: the wheel in the zip is the installed distribution, packed again
+    target = tmp_path / "site"
+    subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target), str(wheel)],
+                   check=True, timeout=300)
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    env = {**os.environ, "PYTHONPATH": str(target), "NO_COLOR": "1"}
+
+    def sg(*args: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run([sys.executable, "-m", "shadergrade", *args], cwd=elsewhere, env=env,
+                              capture_output=True, text=True, timeout=600)
+
+    where = subprocess.run([sys.executable, "-c", "import shadergrade; print(shadergrade.__file__)"], cwd=elsewhere,
+                           env=env, capture_output=True, text=True, check=True).stdout
+    assert where.startswith(str(target)) and not (target / "pyproject.toml").exists()  # no source tree to build
+    zip_path = tmp_path / "autograder.zip"
+    built = sg("gradescope", "build", "--assignment", "gouraud-diffuse", "--output", str(zip_path))
+    assert built.returncode == 0, built.stderr
+    with zipfile.ZipFile(zip_path) as z:
+        [packed] = [n for n in z.namelist() if n.endswith(".whl")]
+        z.extract(packed, tmp_path / "zip")
+    original, again = zipfile.ZipFile(wheel), zipfile.ZipFile(tmp_path / "zip" / packed)
+    files = {n for n in original.namelist() if not n.endswith("/RECORD")}
+    assert {n for n in again.namelist() if not n.endswith("/RECORD")} == files  # the same files
+    assert all(original.read(n) == again.read(n) for n in files)  # with the same bytes
+    record = again.read(next(n for n in again.namelist() if n.endswith("/RECORD"))).decode().splitlines()
+    assert len(record) == len(files) + 1 and all(",sha256=" in line for line in record[:-1])
+
+    submission = ROOT / "tests" / "fixtures" / "submissions" / "lecture_gouraud_diffuse"
+    ran = sg("gradescope", "run", str(zip_path), str(submission), "--output", str(tmp_path / "results.json"))
+    assert ran.returncode == 0, ran.stderr
+    direct = tmp_path / "direct.json"
+    sg("grade", str(submission), "--assignment", "gouraud-diffuse", "--software", "--format", "gradescope",
+       "--output", str(direct))
+    via_zip, here = json.loads((tmp_path / "results.json").read_text()), json.loads(direct.read_text())
+    assert via_zip["score"] == here["score"] == 70
+    assert [(t["name"], t["score"], t["status"]) for t in via_zip["tests"]] == \
+        [(t["name"], t["score"], t["status"]) for t in here["tests"]]
+    assert "score 70/70: 7 of 7 scenes passed" in ran.stdout
