@@ -163,7 +163,8 @@ def validate(*, assignment: str, json_out: bool = False, software: bool = False)
 
 
 def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path("report"), jobs: int | None = None,
-          resume: bool = False, shard: str | None = None, images: bool = True, software: bool = False) -> int:
+          resume: bool = False, shard: str | None = None, images: bool = True, software: bool = False,
+          feedback: Path | None = None) -> int:
     """Grade a class: results.jsonl as it goes, then grades.csv and index.html."""
     from .batch import report
     from .batch.run import run_batch
@@ -182,6 +183,11 @@ def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path(
     html, csv_path = report.build(run.jsonl, out)
     sys.stdout.write(f"graded {run.graded} students ({run.skipped} already done) in {run.elapsed_s:.1f} s\n"
                      f"report: {html}\ngrades: {csv_path}\nresults: {run.jsonl}\n")
+    if feedback is not None:
+        from .report.page import write_feedback
+
+        n = write_feedback(report.read_rows(run.jsonl), out, feedback)
+        sys.stdout.write(f"feedback: {n} pages in {feedback}/, one a student, to hand back\n")
     return EXIT_INPUT if run.not_graded else EXIT_PASSED  # a run that lost a student never says "all done"
 
 
@@ -339,6 +345,8 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--shard", default=None, help="K/N: grade the K-th of N deterministic parts of the class")
     b.add_argument("--no-images", dest="images", action="store_false", help="skip the PNGs")
     b.add_argument("--software", action="store_true", help=software)
+    b.add_argument("--feedback", type=Path, default=None,
+                   help="also write one self-contained page a student (their view, pictures inside) into this folder")
 
     rp = command("report", "rebuild index.html and grades.csv from results.jsonl")
     rp.add_argument("jsonl", type=Path, help="a batch's results.jsonl")

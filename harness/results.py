@@ -15,7 +15,7 @@ import enum
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-from typing_extensions import TypedDict  # pydantic generates the schemas from these on Python 3.11 too
+from typing_extensions import NotRequired, TypedDict  # pydantic makes the schemas from these on 3.11 too
 
 from .compare import WorstPixel
 from .glsl import SourceProblem
@@ -176,12 +176,25 @@ class GradeResult:
 
 
 @dataclass(frozen=True)
+class LmsId:
+    """Who a submission is in the LMS it was downloaded from, as the download's file names say
+    (batch/intake.py), so that grades go back to the right person."""
+
+    lms: Literal["canvas", "moodle", "blackboard"]
+    user_id: str  # Canvas's user id, Moodle's participant id, Blackboard's user name
+    submission_id: str = ""  # Canvas's submission (attachment) id; Blackboard's attempt time
+    late: bool = False  # Canvas's LATE mark
+    name: str = ""  # the name the LMS wrote (Canvas: lastfirst; Moodle: the full name)
+
+
+@dataclass(frozen=True)
 class BatchRow:
     """A line of results.jsonl: a student's result, or why they were not graded (a fault of ours)."""
 
     student: str
     result: GradeResult | None = None
     error: str | None = None
+    lms: LmsId | None = None
 
 
 # -- to JSON and back -----------------------------------------------------------------------------------
@@ -302,6 +315,9 @@ def from_dict(d: dict[str, Any]) -> GradeResult:
 
 def batch_row_to_dict(row: BatchRow, *, tool_version: str = "") -> dict[str, Any]:
     out: dict[str, Any] = {"schema": BATCH_SCHEMA, "student": row.student}
+    if row.lms is not None:
+        out["lms"] = {"lms": row.lms.lms, "user_id": row.lms.user_id, "submission_id": row.lms.submission_id,
+                      "late": row.lms.late, "name": row.lms.name}
     if row.result is not None:
         out["result"] = to_dict(row.result, tool_version=tool_version)
     else:
@@ -310,9 +326,10 @@ def batch_row_to_dict(row: BatchRow, *, tool_version: str = "") -> dict[str, Any
 
 
 def batch_row_from_dict(d: dict[str, Any]) -> BatchRow:
+    lms = LmsId(**d["lms"]) if d.get("lms") else None
     if "result" in d:
-        return BatchRow(d["student"], from_dict(d["result"]))
-    return BatchRow(d["student"], None, d["error"])
+        return BatchRow(d["student"], from_dict(d["result"]), lms=lms)
+    return BatchRow(d["student"], None, d["error"], lms=lms)
 
 
 # -- the JSON's shape, for the schemas (schema.py) ----------------------------------------------------
@@ -432,9 +449,18 @@ class GradeJSON(TypedDict):
     cases: list[CaseJSON]
 
 
+class LmsJSON(TypedDict):
+    lms: Literal["canvas", "moodle", "blackboard"]
+    user_id: str
+    submission_id: str
+    late: bool
+    name: str
+
+
 class _BatchRowBase(TypedDict):
     schema: Literal["shadergrade.batch/1"]
     student: str
+    lms: NotRequired[LmsJSON]  # when the submission came from an LMS download
 
 
 class BatchGradedJSON(_BatchRowBase):

@@ -428,8 +428,8 @@ def test_csv_cells_never_start_a_formula(tmp_path):
     assert shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", "--no-images").returncode == 0
     students = {r["student"] for r in grades(out)}
     assert students == {"'-2_3", "cmd"}
-    assert not any(cell[:1] in "=+-@" for row in csv.reader(io.StringIO((out / "grades.csv").read_text()))
-                   for cell in row if not cell.replace(".", "").isdigit())
+    assert not any(cell[:1] and cell[:1] in "=+-@" for row in csv.reader(io.StringIO((out / "grades.csv").read_text()))
+                   for cell in row if not cell.replace(".", "").isdigit())  # empty cells (no LMS) start nothing
 
 
 # -- 8. malformed but well-formed data ------------------------------------------------------------

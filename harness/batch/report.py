@@ -18,7 +18,8 @@ from ..results import BatchRow, GradeResult, Status
 from .run import read_jsonl
 
 
-def _rows(jsonl: Path) -> list[BatchRow]:
+def read_rows(jsonl: Path) -> list[BatchRow]:
+    """Each student's latest line of a results.jsonl, by student."""
     latest: dict[str, BatchRow] = {}
     for row in read_jsonl(jsonl):
         latest[row.student] = row  # a student graded twice: the last line wins
@@ -31,6 +32,18 @@ def _cell(value: Any) -> Any:
     return "'" + value if isinstance(value, str) and value[:1] in ("=", "+", "-", "@", "\t", "\r") else value
 
 
+# who the student is in the LMS the submissions were downloaded from, to take the grades back
+# (empty for a folder that came from none)
+LMS_COLUMNS = ("lms", "lms_user_id", "lms_submission_id", "late", "lms_name")
+
+
+def _lms_cells(row: BatchRow) -> list[Any]:
+    who = row.lms
+    if who is None:
+        return ["", "", "", "", ""]
+    return [who.lms, _cell(who.user_id), _cell(who.submission_id), who.late, _cell(who.name)]
+
+
 def write_csv(rows: list[BatchRow], path: Path) -> None:
     case_ids: list[str] = []
     for row in rows:
@@ -39,14 +52,16 @@ def write_csv(rows: list[BatchRow], path: Path) -> None:
                 case_ids.append(case.id)
     with path.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
-        w.writerow([_cell(x) for x in ("student", "points", "max_points", "percent", "passed", "status", *case_ids)])
+        w.writerow([_cell(x) for x in ("student", *LMS_COLUMNS, "points", "max_points", "percent", "passed", "status",
+                                       *case_ids)])
         for row in rows:
             r = row.result
+            who = _lms_cells(row)
             if r is None:  # a fault of ours: no grade at all, --resume grades the student again
-                w.writerow([_cell(row.student), "", "", "", "", "not graded"] + [""] * len(case_ids))
+                w.writerow([_cell(row.student), *who, "", "", "", "", "not graded"] + [""] * len(case_ids))
                 continue
             points = {c.id: c.points for c in r.cases}
-            w.writerow([_cell(row.student), r.points, r.max_points, round(100 * round(r.score, 6), 2), r.passed,
+            w.writerow([_cell(row.student), *who, r.points, r.max_points, round(100 * round(r.score, 6), 2), r.passed,
                         _cell(r.status.label), *[points.get(c, "") for c in case_ids]])
 
 
@@ -112,7 +127,7 @@ def bring_pictures(rows: list[BatchRow], source: Path, out: Path) -> int:
 
 
 def build(jsonl: Path, out: Path) -> tuple[Path, Path]:
-    rows = _rows(jsonl)
+    rows = read_rows(jsonl)
     out.mkdir(parents=True, exist_ok=True)
     bring_pictures(rows, jsonl.parent, out)
     write_csv(rows, out / "grades.csv")

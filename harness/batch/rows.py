@@ -51,12 +51,21 @@ def _case(c: Any) -> str | None:
     return None
 
 
+def _lms_id(lms: Any) -> bool:
+    return (isinstance(lms, dict) and set(lms) == {"lms", "user_id", "submission_id", "late", "name"}
+            and lms["lms"] in ("canvas", "moodle", "blackboard") and isinstance(lms["late"], bool)
+            and all(isinstance(lms[k], str) for k in ("user_id", "submission_id", "name")))
+
+
 def problem(row: Any) -> str | None:
     """None for a line the readers can use, else what is wrong with it."""
     if not isinstance(row, dict) or row.get("schema") != SCHEMA:
         return f"not a line of {SCHEMA}"
     if not (_text(row.get("student")) and _ID.fullmatch(row["student"])):
         return "no valid `student`"
+    lms = row.get("lms")
+    if lms is not None and not _lms_id(lms):
+        return "`lms` is not an LMS identity (lms, user_id, submission_id, late, name)"
     if "result" not in row:
         return None if _text(row.get("error")) else "neither a `result` nor an `error`"
     r = row["result"]

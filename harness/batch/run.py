@@ -109,7 +109,7 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
             result = write_artifacts(result, pictures, folder, prefix=f"students/{entry.student}/")
         except OSError as exc:  # a full disk is no grade: the batch stops, --resume grades this student again
             raise NotSaved(str(exc.filename or folder), exc.strerror or str(exc)) from None
-    return batch_row_to_dict(BatchRow(entry.student, result), tool_version=json_report.tool_version())
+    return batch_row_to_dict(BatchRow(entry.student, result, lms=entry.lms), tool_version=json_report.tool_version())
 
 
 def _end_last_line(jsonl: Path) -> None:
@@ -137,7 +137,7 @@ def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Pr
             raise OSError(28, exc.strerror, exc.filename) from None  # as a full disk: stop, --resume
         except Exception as exc:  # a fault of ours for one student: say so, keep going, --resume retries
             broken += 1
-            row = batch_row_to_dict(BatchRow(entry.student, None, f"{type(exc).__name__}: {exc}"))
+            row = batch_row_to_dict(BatchRow(entry.student, None, f"{type(exc).__name__}: {exc}", lms=entry.lms))
         data = memoryview((json.dumps(row) + "\n").encode())
         while data:  # unbuffered: in the OS's hands now, and nothing left over to fail again at close
             data = data[sink.write(data):]

@@ -7,10 +7,11 @@ text on the page, never markup.
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 from ..diagnose import summarise
-from ..results import GradeResult
+from ..results import Artifacts, BatchRow, GradeResult
 from . import notes, points
 
 
@@ -30,3 +31,37 @@ def write(result: GradeResult, out: Path) -> Path:
     path = out / "index.html"
     path.write_text(render(result), encoding="utf-8")
     return path
+
+
+def _inline(result: GradeResult, folder: Path) -> GradeResult:
+    """The result with its pictures as PNG data URIs: a page that needs no other file."""
+    import base64
+
+    cases = []
+    for case in result.cases:
+        if case.artifacts is None:
+            cases.append(case)
+            continue
+        uris = {}
+        for kind, rel in dataclasses.asdict(case.artifacts).items():
+            path = folder / rel
+            uris[kind] = ("data:image/png;base64," + base64.b64encode(path.read_bytes()).decode("ascii")
+                          if path.is_file() and not path.is_symlink() else "")
+        cases.append(dataclasses.replace(case, artifacts=Artifacts(**uris)))
+    return dataclasses.replace(result, cases=tuple(cases))
+
+
+def write_feedback(rows: list[BatchRow], report: Path, dest: Path) -> int:
+    """One page per graded student, `dest/STUDENT.html`, to hand back: the student's view (hidden
+    scenes as "hidden: N points"), the pictures inside the page. Returns how many were written."""
+    from .redact import for_students
+
+    dest.mkdir(parents=True, exist_ok=True)
+    written = 0
+    for row in rows:
+        if row.result is None:
+            continue
+        (dest / f"{row.student}.html").write_text(render(_inline(for_students(row.result), report)),
+                                                  encoding="utf-8")
+        written += 1
+    return written

@@ -1,0 +1,100 @@
+"""The LMS round trip: the bulk downloads of Canvas, Moodle and Blackboard are recognised, grades.csv
+keeps who each student is in the LMS, and `batch --feedback` writes a page per student to hand back.
+
+The file names follow each LMS's own conventions:
+- Canvas: `lastfirst[_LATE]_USERID_ATTACHMENTID_file`.
+- Moodle, "Download all submissions" (mod/assign/locallib.php, download_submissions): the prefix
+  is the full name with its underscores made spaces, then `_PARTICIPANTID`; then
+  `_assignsubmission_file_` and the file, either as a folder (`PREFIX_assignsubmission_file_/`)
+  or flat; online text comes as `PREFIX_assignsubmission_onlinetext_`.
+- Blackboard Learn, "Assignment File Download": `ASSIGNMENT_USER_attempt_YYYY-MM-DD-HH-MM-SS_file`
+  and the attempt's receipt `ASSIGNMENT_USER_attempt_YYYY-MM-DD-HH-MM-SS.txt`.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import re
+import shutil
+import subprocess
+
+import pytest
+
+from conftest import CHROMIUM, SUBMISSIONS
+from conftest import cli as run
+
+pytestmark = pytest.mark.usefixtures("renderer")
+
+
+def lms_class(root):
+    root.mkdir(parents=True)
+
+    def put(fixture: str, name: str) -> None:
+        for f in sorted((SUBMISSIONS / fixture).iterdir()):
+            shutil.copy(f, root / name.format(file=f.name))
+
+    put("correct_gl120", "doejane_12345_67890_{file}")  # Canvas
+    put("reflect_sign_flipped", "roesam_LATE_22222_33333_{file}")
+    moodle = root / "Ann Lee_1000001_assignsubmission_file_"  # Moodle, in folders
+    moodle.mkdir()
+    for f in (SUBMISSIONS / "correct_gl120").iterdir():
+        shutil.copy(f, moodle / f.name)
+    (root / "Ann Lee_1000001_assignsubmission_onlinetext_").mkdir()
+    (root / "Ann Lee_1000001_assignsubmission_onlinetext_" / "onlinetext.html").write_text("<p>done</p>")
+    put("shininess_ignored", "Bo Chen_1000002_assignsubmission_file_{file}")  # Moodle, flat
+    # Blackboard: a broken first attempt, a correct later one, and their receipts
+    put("compile_error_vec4_to_vec3", "Lab 3_kwu_attempt_2024-03-01-09-00-00_{file}")
+    put("correct_gl120", "Lab 3_kwu_attempt_2024-03-02-18-30-05_{file}")
+    for when in ("2024-03-01-09-00-00", "2024-03-02-18-30-05"):
+        (root / f"Lab 3_kwu_attempt_{when}.txt").write_text("Name: Kim Wu (kwu)\nAssignment: Lab 3\n")
+    return root
+
+
+def test_each_lms_download_is_graded_and_grades_csv_says_who_is_who(tmp_path):
+    out, feedback = tmp_path / "report", tmp_path / "feedback"
+    proc = run("batch", str(lms_class(tmp_path / "class")), "--out", str(out), "--jobs", "2",
+               "--feedback", str(feedback), cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    rows = {r["student"]: r for r in csv.DictReader(io.StringIO((out / "grades.csv").read_text()))}
+    assert set(rows) == {"doejane", "roesam", "Ann_Lee_1000001", "Bo_Chen_1000002", "kwu"}  # no online text student
+    who = {s: (r["lms"], r["lms_user_id"], r["lms_submission_id"], r["late"], r["lms_name"]) for s, r in rows.items()}
+    assert who["doejane"] == ("canvas", "12345", "67890", "False", "doejane")
+    assert who["roesam"] == ("canvas", "22222", "33333", "True", "roesam")
+    assert who["Ann_Lee_1000001"] == ("moodle", "1000001", "", "False", "Ann Lee")
+    assert who["Bo_Chen_1000002"] == ("moodle", "1000002", "", "False", "Bo Chen")
+    assert who["kwu"] == ("blackboard", "kwu", "2024-03-02-18-30-05", "False", "")
+    assert rows["kwu"]["percent"] == "100.0"  # the latest attempt, not the broken first one
+    assert rows["Ann_Lee_1000001"]["percent"] == "100.0" and rows["roesam"]["status"] != "pass"
+    assert "graded the latest of 2 attempts" in proc.stderr
+    lines = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
+    assert {x["student"]: x["lms"]["lms"] for x in lines}["kwu"] == "blackboard"
+
+    rebuilt = tmp_path / "rebuilt"  # from the JSONL alone: the same columns
+    assert run("report", str(out / "results.jsonl"), "--out", str(rebuilt), cwd=tmp_path).returncode == 0
+    assert (rebuilt / "grades.csv").read_text() == (out / "grades.csv").read_text()
+
+    pages = sorted(p.name for p in feedback.iterdir())
+    assert pages == sorted(f"{s}.html" for s in rows)
+    page = (feedback / "kwu.html").read_text()
+    sources = re.findall(r'<img src="([^"]*)"', page)
+    assert len(sources) == 3 * 8 and all(s.startswith("data:image/png;base64,") for s in sources)  # self-contained
+    assert "80/80 points" in page
+    if CHROMIUM:  # it opens on its own, anywhere: copy it alone elsewhere and look
+        alone = tmp_path / "elsewhere" / "kwu.html"
+        alone.parent.mkdir()
+        shutil.copy(feedback / "kwu.html", alone)
+        dom = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+                              f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=5000",
+                              "--dump-dom", alone.as_uri()], capture_output=True, text=True, timeout=120).stdout
+        assert "80/80 points" in dom and dom.count("data:image/png;base64,") == 3 * 8
+
+
+def test_a_line_with_a_forged_lms_identity_is_skipped_with_a_warning(tmp_path):
+    from shadergrade.batch.rows import problem
+
+    line = {"schema": "shadergrade.batch/1", "student": "x", "error": "e", "lms": {"lms": "evil", "user_id": "1"}}
+    assert "`lms`" in problem(line)
+    line["lms"] = {"lms": "canvas", "user_id": "1", "submission_id": "", "late": False, "name": "x"}
+    assert problem(line) is None
