@@ -243,6 +243,17 @@ def _merge(out: Path, shards: list[Path]) -> int:
     with (out / "results.jsonl").open("w", encoding="utf-8") as fh:
         for row in sorted(lines, key=lambda r: r.student):
             fh.write(json.dumps(batch_row_to_dict(row, tool_version=tool_version())) + "\n")
+    from .batch import similarity
+
+    fingerprints: dict[str, str] = {}
+    reference: list[str] = []
+    template = ""
+    for shard in shards:  # the whole class compared, across shards
+        students, ref, tmpl = similarity.read(shard / "similarity.json")
+        fingerprints.update(students)
+        reference, template = reference or ref, template or tmpl
+    if fingerprints:
+        similarity.write(out / "similarity.json", fingerprints, reference=reference, template=template)
     html, csv_path = report.build(out / "results.jsonl", out)
     sys.stdout.write(f"merged {len(lines)} students from {len(shards)} shards\nreport: {html}\ngrades: {csv_path}\n")
     return EXIT_PASSED

@@ -9,7 +9,8 @@ from .errors import InputError
 
 
 def data_dir(name: str) -> Path:
-    """`reference_shaders` or `cases`: packaged under shadergrade/_data, else the repository root."""
+    """`reference_shaders`, `cases` or `student_template`: packaged under shadergrade/_data, else the
+    repository root."""
     packaged = Path(str(files(__name__.rpartition(".")[0]))) / "_data" / name
     if packaged.is_dir():
         return packaged

@@ -1,5 +1,6 @@
 """The LMS round trip: the bulk downloads of Canvas, Moodle and Blackboard are recognised, grades.csv
-keeps who each student is in the LMS, and `batch --feedback` writes a page per student to hand back.
+keeps who each student is in the LMS, `batch --feedback` writes a page per student to hand back,
+and the report flags alike submissions for the instructor.
 
 The file names follow each LMS's own conventions:
 - Canvas: `lastfirst[_LATE]_USERID_ATTACHMENTID_file`.
@@ -22,7 +23,7 @@ import subprocess
 
 import pytest
 
-from conftest import CHROMIUM, SUBMISSIONS
+from conftest import CHROMIUM, ROOT, SUBMISSIONS
 from conftest import cli as run
 
 pytestmark = pytest.mark.usefixtures("renderer")
@@ -98,3 +99,50 @@ def test_a_line_with_a_forged_lms_identity_is_skipped_with_a_warning(tmp_path):
     assert "`lms`" in problem(line)
     line["lms"] = {"lms": "canvas", "user_id": "1", "submission_id": "", "late": False, "name": "x"}
     assert problem(line) is None
+
+
+def test_alike_submissions_and_copies_of_the_reference_or_template_are_flagged_and_grades_unchanged(tmp_path):
+    from shadergrade.assignment import load_assignment
+    from shadergrade.reference import reference_sources, variants
+
+    root = tmp_path / "class"
+    root.mkdir()
+    shutil.copytree(SUBMISSIONS / "correct_gl120", root / "ana")
+    renamed = root / "ben"  # ana's shaders with every name changed, comments and spacing redone
+    renamed.mkdir()
+    for f in (SUBMISSIONS / "correct_gl120").iterdir():
+        text = f.read_text()
+        for old, new in (("normal", "nrm"), ("lightDir", "toLight"), ("spec", "hi"), ("diff", "lam")):
+            text = re.sub(rf"\b{old}\b", new, text)
+        text = "// my own work\n" + re.sub(r"[ \t]+", "  ", text)
+        (renamed / f.name).write_text(text)
+    shutil.copytree(SUBMISSIONS / "correct_gl330", root / "cam")  # another style: not flagged
+    shutil.copytree(ROOT / "student_template", root / "dee",
+                    ignore=shutil.ignore_patterns(".github", "*.md", "*.yaml"))
+    copier = root / "eve"
+    copier.mkdir()
+    vs, fs = reference_sources("phong", variants(load_assignment("phong").spec)[0], diffuse_only=False)
+    (copier / "phong.vert").write_text(vs.text)
+    (copier / "phong.frag").write_text(fs.text)
+    out = tmp_path / "report"
+    assert run("batch", str(root), "--out", str(out), "--jobs", "2", cwd=tmp_path).returncode == 0
+    html = (out / "index.html").read_text()
+    section = html.split('id="similarity"')[1].split("</table>")[0]
+    flagged = re.findall(r"<tr><td>(.*?)</td>\s*<td>([\d.]+) % alike", section, re.S)
+    said = [(re.sub(r"<[^>]+>", "", who).split(), float(pct)) for who, pct in flagged]
+    assert (["ana", "and", "ben"], 100.0) in said  # renamed, recommented, respaced: the same code
+    assert (["dee", "and", "the", "template,", "unchanged"], 100.0) in said
+    assert (["eve", "and", "the", "reference", "shaders"], 100.0) in said
+    assert not any("cam" in who for who, _ in said)
+    grades = {r["student"]: r["points"] for r in csv.DictReader(io.StringIO((out / "grades.csv").read_text()))}
+    assert grades["ana"] == grades["ben"] == grades["eve"] == "80.0"  # flags change no grade
+    rebuilt = tmp_path / "rebuilt"  # a rebuild elsewhere keeps them
+    assert run("report", str(out / "results.jsonl"), "--out", str(rebuilt), cwd=tmp_path).returncode == 0
+    assert (rebuilt / "index.html").read_text().split('id="similarity"')[1].split("</table>")[0] == section
+    shards = [tmp_path / f"shard{k}" for k in (1, 2)]  # and shards, merged, compare the whole class
+    for k, shard in enumerate(shards, 1):
+        assert run("batch", str(root), "--out", str(shard), "--jobs", "1", "--shard", f"{k}/2",
+                   cwd=tmp_path).returncode == 0
+    assert run("merge", *map(str, shards), "--out", str(tmp_path / "merged"), cwd=tmp_path).returncode == 0
+    merged = (tmp_path / "merged" / "index.html").read_text()
+    assert merged.split('id="similarity"')[1].split("</table>")[0] == section

@@ -91,7 +91,7 @@ def overview(rows: list[BatchRow]) -> dict[str, Any]:
     }
 
 
-def write_html(rows: list[BatchRow], path: Path) -> None:
+def write_html(rows: list[BatchRow], path: Path, flags: list[Any] | None = None) -> None:
     from jinja2 import Environment, PackageLoader, select_autoescape
 
     from ..report import points
@@ -101,7 +101,8 @@ def write_html(rows: list[BatchRow], path: Path) -> None:
     env.filters["points"] = points
     env.globals["summarise"] = summarise
     assignment = next((r.result.assignment for r in rows if r.result is not None), "")
-    html = env.get_template("report.html").render(rows=rows, o=overview(rows), assignment=assignment)
+    html = env.get_template("report.html").render(rows=rows, o=overview(rows), assignment=assignment,
+                                                  flags=flags or [])
     path.write_text(html, encoding="utf-8")
 
 
@@ -127,9 +128,17 @@ def bring_pictures(rows: list[BatchRow], source: Path, out: Path) -> int:
 
 
 def build(jsonl: Path, out: Path) -> tuple[Path, Path]:
+    from . import similarity
+
     rows = read_rows(jsonl)
     out.mkdir(parents=True, exist_ok=True)
     bring_pictures(rows, jsonl.parent, out)
+    fingerprints, reference, template = similarity.read(jsonl.parent / "similarity.json")
+    if fingerprints and jsonl.parent.resolve() != out.resolve():  # the report's own copy, for a later rebuild
+        similarity.write(out / "similarity.json", fingerprints, reference=reference, template=template)
+    present = {r.student for r in rows}
+    flags = similarity.flags({s: fp for s, fp in fingerprints.items() if s in present}, reference=reference,
+                             template=template)
     write_csv(rows, out / "grades.csv")
-    write_html(rows, out / "index.html")
+    write_html(rows, out / "index.html", flags)
     return out / "index.html", out / "grades.csv"

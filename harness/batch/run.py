@@ -18,7 +18,7 @@ import sys
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..children import as_helper
 from ..results import BatchRow, batch_row_from_dict, batch_row_to_dict
@@ -26,6 +26,9 @@ from .intake import Entry, discover
 from .lock import lock
 from .progress import Progress
 from .rows import problem
+
+if TYPE_CHECKING:
+    from ..assignment import Assignment
 
 _worker: Any = None  # this process's grading Worker, made on first use
 _assignments: dict[str, Any] = {}  # loaded once per worker process
@@ -161,15 +164,16 @@ def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None
 
     if not submissions.is_dir():
         raise SubmissionError(f"{submissions}: not a folder of submissions")
-    load_assignment(assignment)  # invalid YAML stops here, before any student
+    spec = load_assignment(assignment)  # invalid YAML stops here, before any student
     assignment_ref = str(resolve(assignment))
     out.mkdir(parents=True, exist_ok=True)
     with lock(out):
-        return _run(submissions, assignment_ref, out, jobs, resume, shard, images, software, progress)
+        return _run(submissions, assignment_ref, out, jobs, resume, shard, images, software, progress, spec)
 
 
 def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, resume: bool,
-         shard: tuple[int, int] | None, images: bool, software: bool, progress: bool) -> BatchRun:
+         shard: tuple[int, int] | None, images: bool, software: bool, progress: bool,
+         assignment: Assignment) -> BatchRun:
     from ..errors import OutputError
 
     entries, skipped = discover(submissions, out / ".work")
@@ -224,6 +228,9 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
                 raise cannot_write(exc) from None
             raise
         os.fsync(sink.fileno())
+    from .similarity import for_batch
+
+    for_batch(((e.student, e.folder) for e in entries), assignment, out)  # the whole class (this shard)
     if broken:
         sys.stderr.write(f"{broken} students were not graded (a worker process died, or a fault of shadergrade's "
                          "own, in results.jsonl). Run the same command with --resume to grade them.\n")

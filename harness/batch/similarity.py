@@ -1,0 +1,164 @@
+"""How alike a class's shaders are, for the instructor to look at: submissions that are the same
+code, or nearly, once comments, spacing, number formatting and the names chosen are set aside;
+and submissions that are (near) copies of the reference shaders or of the untouched template.
+
+Flags only: a grade never changes, and near-alike code is common in an assignment where the
+lecture gives the formula, so the thresholds are high and every flag says how alike.
+
+A shader becomes a token sequence: comments and preprocessor lines dropped, GLSL's own words
+(keywords, types, built-in functions and variables) kept, every other name replaced by its
+order of first appearance in the submission (both files, so a varying keeps its number), and
+numbers written one way (1., 1.0, 1.00 are 1.0). Two submissions' likeness is the Jaccard index
+of their sets of 5-token runs: 1.0 for the same code renamed, falling as statements change.
+
+`fingerprint` is kept per student in the report folder (similarity.json), so `report` and
+`merge` compare a whole class, across shards, without the submissions.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import re
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from ..glsl import ShaderSource
+
+if TYPE_CHECKING:
+    from ..assignment import Assignment
+
+SCHEMA = "shadergrade.similarity/1"
+SAME = 0.9  # two students: flagged from here
+LIKE_REFERENCE = 0.9
+LIKE_TEMPLATE = 0.97  # a finished shader still shares most of the template's lines
+RUN = 5
+
+_TOKEN = re.compile(r"[A-Za-z_]\w*|\d+\.\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?|\d+(?:[eE][+-]?\d+)?[uU]?|"
+                    r"[-+*/%<>=!&|^]=?|&&|\|\||\+\+|--|[()\[\]{};,.?:~]")
+_COMMENT = re.compile(r"/\*.*?\*/|//[^\n]*", re.S)
+_GLSL = frozenset("""
+attribute const uniform varying buffer shared coherent volatile restrict readonly writeonly layout centroid flat
+smooth noperspective patch sample break continue do for while switch case default if else subroutine in out inout
+float double int void bool true false invariant precise discard return mat2 mat3 mat4 mat2x2 mat2x3 mat2x4 mat3x2
+mat3x3 mat3x4 mat4x2 mat4x3 mat4x4 vec2 vec3 vec4 ivec2 ivec3 ivec4 bvec2 bvec3 bvec4 uint uvec2 uvec3 uvec4 dvec2
+dvec3 dvec4 lowp mediump highp precision sampler1D sampler2D sampler3D samplerCube sampler2DShadow struct
+radians degrees sin cos tan asin acos atan pow exp log exp2 log2 sqrt inversesqrt abs sign floor trunc round ceil
+fract mod min max clamp mix step smoothstep length distance dot cross normalize faceforward reflect refract
+matrixCompMult transpose inverse determinant outerProduct texture texture2D textureCube lessThan greaterThan equal
+notEqual any all not gl_Position gl_FragColor gl_FragCoord gl_FrontFacing gl_PointSize gl_FragData
+""".split())
+
+
+def tokens(*sources: str) -> list[str]:
+    names: dict[str, str] = {}
+    out: list[str] = []
+    for i, text in enumerate(sources):
+        if i:
+            out.append("|")
+        text = _COMMENT.sub(" ", text)
+        text = "\n".join(line for line in text.splitlines() if not line.lstrip().startswith("#"))
+        for t in _TOKEN.findall(text):
+            if t[0].isalpha() or t[0] == "_":
+                if t not in _GLSL and not t.startswith("gl_"):
+                    t = names.setdefault(t, f"${len(names)}")
+            elif t[0].isdigit() or t[0] == ".":
+                if any(c in t for c in ".eE") and not t.lower().startswith("0x"):
+                    try:
+                        t = repr(float(t))
+                    except ValueError:
+                        pass
+            out.append(t)
+    return out
+
+
+def fingerprint(vertex: ShaderSource | None, fragment: ShaderSource | None) -> str:
+    """What is kept of a submission to compare it: its normalised tokens, space-separated."""
+    return " ".join(tokens(vertex.text if vertex else "", fragment.text if fragment else ""))
+
+
+def _runs(fp: str) -> frozenset[tuple[str, ...]]:
+    t = fp.split()
+    return frozenset(tuple(t[i:i + RUN]) for i in range(max(len(t) - RUN + 1, 1)))
+
+
+def likeness(a: str, b: str) -> float:
+    ra, rb = _runs(a), _runs(b)
+    return len(ra & rb) / len(ra | rb) if ra or rb else 0.0
+
+
+@dataclass(frozen=True)
+class Flag:
+    students: tuple[str, ...]  # two students, or one and what it copies
+    what: str  # "alike", "reference", "template"
+    likeness: float
+
+
+def flags(fingerprints: dict[str, str], *, reference: Iterable[str] = (), template: str = "") -> list[Flag]:
+    """Every pair of students at least SAME alike, and every student at least LIKE_REFERENCE alike
+    to one of the reference's fingerprints (its variants) or LIKE_TEMPLATE to the template's; the
+    most alike first. Empty fingerprints (nothing readable) are never flagged."""
+    runs = {s: _runs(fp) for s, fp in fingerprints.items() if fp.strip(" |")}
+    out: list[Flag] = []
+    for (a, ra), (b, rb) in itertools.combinations(sorted(runs.items()), 2):
+        j = len(ra & rb) / len(ra | rb)
+        if j >= SAME:
+            out.append(Flag((a, b), "alike", round(j, 3)))
+    refs = [_runs(r) for r in reference]
+    tmpl = _runs(template) if template else frozenset()
+    for s, rs in sorted(runs.items()):
+        best = max((len(rs & r) / len(rs | r) for r in refs), default=0.0)
+        if best >= LIKE_REFERENCE:
+            out.append(Flag((s,), "reference", round(best, 3)))
+        if tmpl and len(rs & tmpl) / len(rs | tmpl) >= LIKE_TEMPLATE:
+            out.append(Flag((s,), "template", round(len(rs & tmpl) / len(rs | tmpl), 3)))
+    return sorted(out, key=lambda f: (-f.likeness, f.students))
+
+
+def write(path: Path, students: dict[str, str], *, reference: list[str], template: str) -> None:
+    path.write_text(json.dumps({"schema": SCHEMA, "reference": reference, "template": template,
+                                "students": dict(sorted(students.items()))}), encoding="utf-8")
+
+
+def read(path: Path) -> tuple[dict[str, str], list[str], str]:
+    """(students' fingerprints, the reference's, the template's); nothing when the file is
+    missing or is not one of ours (it is only ever compared, never run)."""
+    try:
+        d = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}, [], ""
+    if not (isinstance(d, dict) and d.get("schema") == SCHEMA and isinstance(d.get("students"), dict)):
+        return {}, [], ""
+    students = {k: v for k, v in d["students"].items() if isinstance(k, str) and isinstance(v, str)}
+    reference = [r for r in d.get("reference") or [] if isinstance(r, str)]
+    template = d["template"] if isinstance(d.get("template"), str) else ""
+    return students, reference, template
+
+
+def for_batch(entries: Iterable[tuple[str, Path | None]], assignment: Assignment, out: Path) -> None:
+    """Fingerprint every student of a batch (their shaders, read as grading reads them), the
+    assignment's reference (each accepted variant) and the template, into out/similarity.json."""
+    from ..reference import reference_sources, variants
+    from ..resources import data_dir
+    from ..submission import load_submission
+
+    students = {}
+    for student, folder in entries:
+        if folder is None:
+            continue
+        try:
+            sub = load_submission(folder, assignment.spec.files)
+        except Exception:  # unreadable: the grade says why; nothing to compare
+            continue
+        students[student] = fingerprint(sub.vertex, sub.fragment)
+    spec = assignment.spec
+    reference = [fingerprint(*reference_sources(spec.model, v, diffuse_only=spec.diffuse_only)) for v in variants(spec)]
+    template = ""
+    try:
+        t = load_submission(data_dir("student_template"), spec.files)
+        template = fingerprint(t.vertex, t.fragment)
+    except Exception:  # not shipped here
+        pass
+    write(out / "similarity.json", students, reference=reference, template=template)
