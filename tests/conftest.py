@@ -137,3 +137,53 @@ def student_repo(tmp_path: Path, fixture: str | None = None, assignment: str = "
 def actions_env(tmp_path: Path, repo: Path) -> dict[str, str]:
     return {"GITHUB_ACTIONS": "true", "GITHUB_STEP_SUMMARY": str(tmp_path / "summary.md"),
             "GITHUB_OUTPUT": str(tmp_path / "output.txt"), "GITHUB_WORKSPACE": str(repo)}
+
+
+# A page in headless Chromium: `browse` injects a probe script into a copy beside the page (so
+# relative paths resolve as they would), loads it from the file system and returns what the
+# probe reported. IMAGES_JS gives the probes `loadImages` (every image loaded now: how many, how
+# many broken) and `report` (the result, as JSON in <pre id="probe">).
+IMAGES_JS = """
+function loadImages(done) {
+  var imgs = Array.from(document.images);
+  imgs.forEach(function (i) { i.loading = "eager"; });
+  Promise.all(imgs.map(function (i) {
+    return new Promise(function (ok) {
+      if (i.complete) { ok(i.naturalWidth > 0); return; }
+      i.addEventListener("load", function () { ok(i.naturalWidth > 0); });
+      i.addEventListener("error", function () { ok(false); });
+    });
+  })).then(function (loaded) { done(imgs.length, loaded.filter(function (x) { return !x; }).length); });
+}
+function report(data) {
+  var out = document.createElement("pre"); out.id = "probe"; out.textContent = JSON.stringify(data);
+  document.body.appendChild(out);
+}
+"""
+
+
+@pytest.fixture(scope="session")
+def chromium() -> str:
+    if CHROMIUM is None:
+        if os.environ.get("CI"):
+            pytest.fail("CI is set but Chromium is missing: run `bash .ci/setup.sh --test`", pytrace=False)
+        pytest.skip("no Chromium here (bash .ci/setup.sh --test installs it)")
+    return CHROMIUM
+
+
+def browse(chromium: str, page: Path, tmp_path: Path, script: str) -> dict:
+    import html
+    import json
+    import re
+
+    probe = page.parent / "probe.html"
+    probe.write_text(page.read_text().replace(
+        "</body>", f'<script id="probe-script">{IMAGES_JS}window.addEventListener("load", function () {{ {script} }});'
+                   "</script></body>"))
+    dom = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                          "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                          f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=10000",
+                          "--dump-dom", probe.as_uri()], capture_output=True, text=True, timeout=120).stdout
+    found = re.search(r'<pre id="probe">(.*?)</pre>', dom, re.S)
+    assert found, dom[-2000:]
+    return json.loads(html.unescape(found.group(1)))

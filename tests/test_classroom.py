@@ -36,7 +36,7 @@ import yaml
 
 from conftest import ROOT, actions_env, edited_phong, student_repo
 from conftest import cli as run
-from shadergrade.report.classroom import _exact_sum, _rest
+from shadergrade.report.classroom import _completing, _exact_sum
 
 pytestmark = pytest.mark.usefixtures("renderer")
 
@@ -238,4 +238,4 @@ def test_the_recorded_sum_is_exact_in_doubles():
     assert acc == total and abs(fixed[-1] - scores[-1]) < 1e-12
     assert naive != total or fixed == scores  # the case this is for, or nothing to mend
     for earned in (0.1, 31.7, 47.8936, 79.99):
-        assert earned + _rest(earned, 80.0) == 80.0
+        assert earned + _completing(earned, 80.0) == 80.0

@@ -19,11 +19,10 @@ import io
 import json
 import re
 import shutil
-import subprocess
 
 import pytest
 
-from conftest import CHROMIUM, ROOT, SUBMISSIONS
+from conftest import CHROMIUM, ROOT, SUBMISSIONS, browse
 from conftest import cli as run
 
 pytestmark = pytest.mark.usefixtures("renderer")
@@ -82,14 +81,13 @@ def test_each_lms_download_is_graded_and_grades_csv_says_who_is_who(tmp_path):
     sources = re.findall(r'<img src="([^"]*)"', page)
     assert len(sources) == 3 * 8 and all(s.startswith("data:image/png;base64,") for s in sources)  # self-contained
     assert "80/80 points" in page
-    if CHROMIUM:  # it opens on its own, anywhere: copy it alone elsewhere and look
+    if CHROMIUM:  # it opens on its own, anywhere: copy it alone elsewhere and look (CI has Chromium)
         alone = tmp_path / "elsewhere" / "kwu.html"
         alone.parent.mkdir()
         shutil.copy(feedback / "kwu.html", alone)
-        dom = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
-                              f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=5000",
-                              "--dump-dom", alone.as_uri()], capture_output=True, text=True, timeout=120).stdout
-        assert "80/80 points" in dom and dom.count("data:image/png;base64,") == 3 * 8
+        seen = browse(CHROMIUM, alone, tmp_path, "loadImages(function (n, broken) { report({n: n, broken: broken, "
+                                                 "text: document.body.innerText}); });")
+        assert seen["n"] == 3 * 8 and seen["broken"] == 0 and "80/80 points" in seen["text"]
 
 
 def test_a_line_with_a_forged_lms_identity_is_skipped_with_a_warning(tmp_path):

@@ -25,6 +25,21 @@ def wheel(tmp_path_factory) -> Path:
     return whl
 
 
+def install(wheel: Path, target: Path) -> None:
+    """The wheel alone, into a folder of its own (as pip would into site-packages)."""
+    subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target), str(wheel)],
+                   check=True, timeout=300)
+
+
+def installed_elsewhere(wheel: Path, tmp_path: Path) -> tuple[Path, Path, dict[str, str]]:
+    """(where the wheel is installed, a folder far from the source tree, the environment that
+    imports shadergrade from that installation)."""
+    target, elsewhere = tmp_path / "site", tmp_path / "elsewhere"
+    install(wheel, target)
+    elsewhere.mkdir()
+    return target, elsewhere, {**os.environ, "PYTHONPATH": str(target), "NO_COLOR": "1"}
+
+
 def test_wheel_contains_reference_shaders_and_cases(wheel):
     names = set(zipfile.ZipFile(wheel).namelist())
     for required in ("shadergrade/_data/reference_shaders/phong.frag",
@@ -42,12 +57,7 @@ def test_wheel_contains_reference_shaders_and_cases(wheel):
 
 
 def test_installed_wheel_grades_from_another_folder(wheel, tmp_path):
-    target = tmp_path / "site"
-    subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target), str(wheel)],
-                   check=True, timeout=300)
-    elsewhere = tmp_path / "elsewhere"
-    elsewhere.mkdir()
-    env = {**os.environ, "PYTHONPATH": str(target), "NO_COLOR": "1"}
+    target, elsewhere, env = installed_elsewhere(wheel, tmp_path)
     proc = subprocess.run([sys.executable, "-m", "shadergrade", "grade", str(ROOT / "student_template"),
                            "--assignment", "gouraud-diffuse", "--json"], cwd=elsewhere, env=env,
                           capture_output=True, text=True, timeout=300)
@@ -65,8 +75,7 @@ def test_the_wheel_answers_to_the_old_name_and_yields_it_to_another_harness(whee
     # -S: no site-packages of ours (the editable install's finder), only the wheel's own .pth,
     # read by site.addsitedir as pip's site-packages would be
     target = tmp_path / "site"
-    subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target), str(wheel)],
-                   check=True, timeout=300)
+    install(wheel, target)
     probe = ("import site, sys, warnings; site.addsitedir(sys.argv[1]); warnings.simplefilter('error', UserWarning)\n"
              "import shadergrade, shadergrade.errors as e\n"
              "with warnings.catch_warnings(record=True) as w:\n"
@@ -92,12 +101,7 @@ def test_the_wheel_answers_to_the_old_name_and_yields_it_to_another_harness(whee
 
 def test_gradescope_build_from_a_plain_install_packs_it_and_the_zip_grades_as_shadergrade_does(wheel, tmp_path):
     # installed without a source tree: the wheel in the zip is the installed distribution, packed again
-    target = tmp_path / "site"
-    subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target), str(wheel)],
-                   check=True, timeout=300)
-    elsewhere = tmp_path / "elsewhere"
-    elsewhere.mkdir()
-    env = {**os.environ, "PYTHONPATH": str(target), "NO_COLOR": "1"}
+    target, elsewhere, env = installed_elsewhere(wheel, tmp_path)
 
     def sg(*args: str) -> subprocess.CompletedProcess[str]:
         return subprocess.run([sys.executable, "-m", "shadergrade", *args], cwd=elsewhere, env=env,

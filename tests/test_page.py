@@ -6,69 +6,30 @@ from __future__ import annotations
 import argparse
 import json
 import re
-import subprocess
 
 import pytest
 
-from conftest import CHROMIUM, ROOT, copy_submission, edited_phong, student_repo
+from conftest import ROOT, browse, copy_submission, edited_phong, student_repo
 from conftest import cli as run
 
-# Injected into a copy of the page beside it: load every image and report which failed, the
-# labels under the pictures, the legend, and whether any element but this probe is a script.
-PROBE = """<script id="probe-script">
-window.addEventListener("load", function () {
-  var imgs = Array.from(document.images);
-  Promise.all(imgs.map(function (i) {
-    return new Promise(function (done) {
-      if (i.complete) { done(i.naturalWidth > 0); return; }
-      i.addEventListener("load", function () { done(i.naturalWidth > 0); });
-      i.addEventListener("error", function () { done(false); });
-    });
-  })).then(function (ok) {
-    var out = document.createElement("pre"); out.id = "probe";
-    out.textContent = JSON.stringify({
-      images: imgs.length, broken: ok.filter(function (x) { return !x; }).length,
-      captions: Array.from(document.querySelectorAll("figcaption")).map(function (f) { return f.textContent; }),
-      legend: (document.getElementById("legend") || {}).textContent || "",
-      scripts: document.querySelectorAll("script:not(#probe-script)").length,
-      imgs_with_handlers: document.querySelectorAll("img[onerror]").length,
-      text: document.body.innerText});
-    document.body.appendChild(out);
-  });
-});
-</script>"""
+# Load every image, and read the captions, the legend and the text; count the scripts but this
+# probe and the images with event handlers.
+LOOK = """
+  loadImages(function (n, broken) { report({
+    images: n, broken: broken,
+    captions: Array.from(document.querySelectorAll("figcaption")).map(function (f) { return f.textContent; }),
+    legend: (document.getElementById("legend") || {}).textContent || "",
+    scripts: document.querySelectorAll("script:not(#probe-script)").length,
+    imgs_with_handlers: document.querySelectorAll("img[onerror]").length,
+    text: document.body.innerText}); });
+"""
 
 
-def in_browser(page, tmp_path) -> dict:
-    if CHROMIUM is None:
-        pytest.skip("no Chromium here (bash .ci/setup.sh --test installs it)")
-    probe = page.parent / "probe.html"
-    probe.write_text(page.read_text().replace("</body>", PROBE + "</body>"))
-    dom = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
-                          "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                          f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=10000",
-                          "--dump-dom", probe.as_uri()], capture_output=True, text=True, timeout=120).stdout
-    found = re.search(r'<pre id="probe">(.*?)</pre>', dom, re.S)
-    assert found, dom[-2000:]
-    import html
-
-    return json.loads(html.unescape(found.group(1)))
-
-
-@pytest.fixture(scope="module")
-def chromium_or_fail():
-    import os
-
-    if CHROMIUM is None and os.environ.get("CI"):
-        pytest.fail("CI is set but Chromium is missing: run `bash .ci/setup.sh --test`", pytrace=False)
-
-
-def test_grade_out_writes_one_page_that_shows_every_picture_labelled_with_its_legend(renderer, tmp_path,
-                                                                                    chromium_or_fail):
+def test_grade_out_writes_one_page_that_shows_every_picture_labelled_with_its_legend(renderer, tmp_path, chromium):
     out = tmp_path / "out"
     proc = run("grade", str(ROOT / "student_template"), "--out", str(out), cwd=tmp_path)
     assert proc.returncode == 1 and f"open {out}/index.html" in proc.stdout
-    seen = in_browser(out / "index.html", tmp_path)
+    seen = browse(chromium, out / "index.html", tmp_path, LOOK)
     assert seen["images"] == 3 * 8 and seen["broken"] == 0
     assert seen["captions"] == ["your render", "reference", "difference"] * 8
     for words in ("matches", "drawn by one render only", "NaN or Inf", "64/255"):
@@ -79,27 +40,26 @@ def test_grade_out_writes_one_page_that_shows_every_picture_labelled_with_its_le
     assert "Specular term missing" in text  # what it looks like
 
 
-def test_a_compile_error_is_on_the_page_at_its_line_and_student_text_stays_text(renderer, tmp_path,
-                                                                                 chromium_or_fail):
+def test_a_compile_error_is_on_the_page_at_its_line_and_student_text_stays_text(renderer, tmp_path, chromium):
     folder = copy_submission("compile_error_vec4_to_vec3", tmp_path / "s")
     vert = folder / "phong.vert"
     vert.write_text(vert.read_text().replace("void main()", "#error <script>alert(1)</script> <img src=x "
                                                             "onerror=alert(2)>\nvoid main()", 1))
     out = tmp_path / "out"
     run("grade", str(folder), "--out", str(out), cwd=tmp_path)
-    seen = in_browser(out / "index.html", tmp_path)
+    seen = browse(chromium, out / "index.html", tmp_path, LOOK)
     assert seen["scripts"] == 0 and seen["imgs_with_handlers"] == 0 and seen["images"] == 0
     assert "phong.vert:" in seen["text"] and "<script>alert(1)</script>" in seen["text"]  # shown, as text
 
 
-def test_check_out_shows_students_hidden_scenes_only_as_hidden_n_points(renderer, tmp_path, chromium_or_fail):
+def test_check_out_shows_students_hidden_scenes_only_as_hidden_n_points(renderer, tmp_path, chromium):
     folder = edited_phong(tmp_path / "assignment", "02-sphere-offaxis-camera.yaml", "points: 10",
                           "points: 10\nhidden: true")
     repo = student_repo(tmp_path, "reflect_sign_flipped", assignment=str(folder))
     out = tmp_path / "pictures"
     proc = run("check", "--out", str(out), cwd=repo)
     assert proc.returncode == 1 and (out / "index.html").is_file()
-    seen = in_browser(out / "index.html", tmp_path)
+    seen = browse(chromium, out / "index.html", tmp_path, LOOK)
     assert "hidden: 10 points" in seen["text"] and "02-sphere" not in seen["text"]
     assert seen["images"] == 3 * 7 and seen["broken"] == 0
     assert not list(out.glob("02-*"))

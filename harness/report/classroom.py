@@ -39,33 +39,28 @@ def _runner(status: str, max_score: float, tests: list[dict[str, Any]]) -> dict[
     return {"version": 1, "status": status, "max_score": max_score, "tests": tests}
 
 
+def _completing(head: float, total: float) -> float:
+    """x such that head + x is `total` exactly in IEEE doubles (JavaScript's numbers, as Python's
+    floats): total - head, nudged by an ulp or two when that sum rounds off."""
+    x = total - head
+    for _ in range(64):
+        got = head + x
+        if got == total:
+            break
+        x = math.nextafter(x, math.inf if got < total else -math.inf)
+    return x
+
+
 def _exact_sum(scores: list[float], total: float) -> list[float]:
-    """`scores` with the last one nudged so that adding them up in order, as the reporter does
-    (a reduce from 0 in IEEE doubles, as Python's floats), gives `total` exactly: the grade it
-    records then reads as ours, not 47.893600000000006."""
+    """`scores` with the last one nudged so that adding them up in order, as the reporter does (a
+    reduce from 0), gives `total` exactly: the grade it records reads as ours, not
+    47.893600000000006."""
     if not scores:
         return scores
     head = 0.0
     for s in scores[:-1]:
         head += s
-    last = total - head
-    for _ in range(64):
-        got = head + last
-        if got == total:
-            break
-        last = math.nextafter(last, math.inf if got < total else -math.inf)
-    return [*scores[:-1], last]
-
-
-def _rest(earned: float, most: float) -> float:
-    """The missed runner's max_score: `earned + rest` is `most` exactly in doubles."""
-    rest = most - earned
-    for _ in range(64):
-        got = earned + rest
-        if got == most:
-            break
-        rest = math.nextafter(rest, math.inf if got < most else -math.inf)
-    return rest
+    return [*scores[:-1], _completing(head, total)]
 
 
 def _visible(cases: tuple[CaseResult, ...]) -> tuple[list[CaseResult], list[CaseResult]]:
@@ -102,7 +97,7 @@ def results(result: GradeResult) -> dict[str, dict[str, Any]]:
     if not missed:
         lost = result.max_points - result.points > 1e-9  # on hidden scenes only: not to be said
         missed = [_test("no points missed in the scenes shown" if lost else "nothing missed", "pass")]
-    rest = _rest(result.points, result.max_points)
+    rest = _completing(result.points, result.max_points)  # the missed runner's max: the sums are the max
     return {RUNNERS[0]: _runner(verdict, result.points, earned_tests),
             RUNNERS[1]: _runner(verdict, rest, missed)}
 
