@@ -3,7 +3,7 @@
 The zip holds setup.sh (installs Mesa's EGL and a Python 3.11+, then shadergrade from the wheel
 in the zip: nothing else of ours is downloaded), run_autograder (grades /autograder/submission
 and writes /autograder/results/results.json), the wheel, and the assignment folder when it is
-not a shipped one.
+not a shipped one. `run_zip` runs such a zip here, in a tree laid out like /autograder.
 """
 
 from __future__ import annotations
