@@ -1,19 +1,33 @@
-"""`shadergrade validate`: would this assignment's scenes catch the known mistakes?
+"""`shadergrade validate`: would this assignment's scenes catch the known mistakes, and the
+mistakes nobody listed?
 
 Each mistake the assignment counts is rendered by the reference shaders with its MISTAKE_*
 switches, then graded like a student's submission. A mistake is *caught* when it scores below
 the assignment's passing score. The reference itself must score 100 %.
+
+With `--mutants`, the same is done for every mutant of the reference (mutate.py), and those that
+pass are rendered on probe scenes (probes.py) to tell survivors from equivalents.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Literal
 
+from . import mutate
 from .assignment import Assignment
+from .grade import grade_case
 from .mistakes import Mistake
+from .mutate import Mutant
+from .probes import Probe
+from .probes import describe as probes_describe
+from .probes import held as probes_held
+from .probes import probes as probe_scenes
 from .reference import reference_sources, variants
-from .renderer import Renderer
-from .results import GradeResult
+from .renderer import Bound, Renderer, bind, submit_student
+from .results import CaseResult, GradeResult, Status
+from .scene import SceneSpec
 from .submission import Submission
 from .worker import grade_inline
 
@@ -62,3 +76,114 @@ def validate_assignment(assignment: Assignment, renderer: Renderer) -> Validatio
         result, _ = grade_inline(assignment, sub, renderer=renderer)
         rows.append(MistakeRow(mistake, result))
     return Validation(assignment, reference, tuple(rows))
+
+
+# -- mutation analysis -----------------------------------------------------------------------------
+
+Outcome = Literal["stillborn", "killed", "survived", "blind", "equivalent"]
+IDENTICAL = 1.0 - 1e-9
+
+
+@dataclass(frozen=True)
+class MutantRow:
+    mutant: Mutant
+    outcome: Outcome
+    score: float | None  # on the assignment's scenes (None: it does not compile)
+    where: str = ""  # the scene or probe where it shows most (survivors and blind spots)
+    fix: str = ""  # survivors: the scene change that catches it; blind: the held group that hides it
+
+
+@dataclass(frozen=True)
+class MutationAnalysis:
+    assignment: Assignment
+    rows: tuple[MutantRow, ...]
+    held: tuple[str, ...]  # the fields every scene keeps the same (probes.held)
+    probes: int
+
+    def count(self, outcome: Outcome) -> int:
+        return sum(r.outcome == outcome for r in self.rows)
+
+    @property
+    def kill_rate(self) -> float:
+        """Killed among the mutants that differ from the reference where the scenes can show it."""
+        k, s = self.count("killed"), self.count("survived")
+        return k / (k + s) if k + s else 1.0
+
+    def of(self, outcome: Outcome) -> tuple[MutantRow, ...]:
+        return tuple(r for r in self.rows if r.outcome == outcome)
+
+
+def _grade_on(r: Renderer, assignment: Assignment, bound: Bound, scenes: list[SceneSpec]) -> list[CaseResult]:
+    tickets = [submit_student(r, assignment, s, bound) for s in scenes]
+    return [grade_case(r, assignment, s, bound, t, images=False)[0] for s, t in zip(scenes, tickets, strict=True)]
+
+
+def _credit(case: CaseResult) -> float:
+    return case.points / case.max_points if case.max_points else 0.0
+
+
+def _identical(case: CaseResult) -> bool:
+    return case.status is Status.PASS and case.match_fraction >= IDENTICAL and _credit(case) >= IDENTICAL
+
+
+def analyse_mutants(assignment: Assignment, renderer: Renderer,
+                    only: Callable[[Mutant], bool] | None = None) -> MutationAnalysis:
+    """Grade every mutant of the assignment's reference on its scenes; probe those that pass.
+
+    killed: it scores below the passing score. Of those that pass: survived when a free probe shows
+    it (with the one-field scene change that shows it most); blind when only a held probe does
+    (the set-up fixes what would show it); equivalent when no probe does (an accepted variant, or
+    a change no render can show)."""
+    spec = assignment.spec
+    default = variants(spec)[0]
+    other = "gouraud" if spec.model == "phong" else "phong"
+    found = mutate.mutants(*reference_sources(spec.model, default, diffuse_only=spec.diffuse_only),
+                           reference_sources(other, default, diffuse_only=spec.diffuse_only))
+    if only is not None:
+        found = tuple(m for m in found if only(m))
+    all_probes = probe_scenes(spec.id, assignment.scenes)
+    free = [p for p in all_probes if p.held_group is None]
+    held_probes = [p for p in all_probes if p.held_group is not None]
+    rows = []
+    for m in found:
+        result, _ = grade_inline(assignment, _as_submission(f"mutant:{m.id}", (m.vertex, m.fragment)),
+                                 renderer=renderer)
+        if any(c.error_kind == "compile" for c in result.cases):
+            rows.append(MutantRow(m, "stillborn", None))
+            continue
+        if not result.passed:
+            rows.append(MutantRow(m, "killed", result.score))
+            continue
+        rows.append(_probe(renderer, assignment, m, result.score, free, held_probes))
+    return MutationAnalysis(assignment, tuple(rows), probes_held(assignment.scenes), len(all_probes))
+
+
+def _probe(r: Renderer, assignment: Assignment, m: Mutant, score: float, free: list[Probe],
+           held_probes: list[Probe]) -> MutantRow:
+    bound = bind(r.gl, m.vertex, m.fragment, assignment)
+    assert not isinstance(bound, list)
+    try:
+        cases = _grade_on(r, assignment, bound, [p.scene for p in free])
+        worst = min(range(len(cases)), key=lambda i: (_credit(cases[i]), cases[i].match_fraction))
+        if not _identical(cases[worst]):
+            return MutantRow(m, "survived", score, free[worst].scene.id,
+                             _fix(r, assignment, bound, free[worst], cases[worst]))
+        for p, case in zip(held_probes, _grade_on(r, assignment, bound, [p.scene for p in held_probes]),
+                           strict=True):
+            if not _identical(case):
+                return MutantRow(m, "blind", score, p.scene.id, p.held_group or "")
+        return MutantRow(m, "equivalent", score)
+    finally:
+        r.gl.release(bound.program)
+
+
+def _fix(r: Renderer, assignment: Assignment, bound: Bound, probe: Probe, case: CaseResult) -> str:
+    """The one-field change of the probe's base scene that shows the mutant most, in words."""
+    names = [f for f, _ in probe.changes]
+    singles = _grade_on(r, assignment, bound, [probe.one(f) for f in names])
+    k = min(range(len(names)), key=lambda i: (_credit(singles[i]), singles[i].match_fraction))
+    if _credit(singles[k]) < IDENTICAL:
+        return (f"scene `{probe.base.id}` with {probes_describe(probe.one(names[k]), names[k])} "
+                f"(it scores {_credit(singles[k]):.2f} there)")
+    changes = ", ".join(probes_describe(probe.scene, f) for f in names)
+    return f"a scene like `{probe.base.id}` with {changes} (it scores {_credit(case):.2f} there)"
