@@ -147,19 +147,34 @@ def _check_failed(folder: Path, message: str) -> None:
         pass  # the runner's files are not writable: the message on stderr is all there is
 
 
-def validate(*, assignment: str, json_out: bool = False, software: bool = False) -> int:
-    """Show which known mistakes the assignment's scenes catch; exit 0 only if all are caught."""
+def validate(*, assignment: str, json_out: bool = False, software: bool = False, mutants: bool = False) -> int:
+    """Show which known mistakes the assignment's scenes catch (and, with --mutants, how many
+    generated mutants); exit 0 only if all are caught and enough mutants killed."""
+    import json
+
     from .assignment import load_assignment
     from .render import GLContext
     from .renderer import Renderer
+    from .report import mutants as mutants_report
     from .report import validation
-    from .validate import validate_assignment
+    from .validate import analyse_mutants, validate_assignment
 
     spec = load_assignment(assignment)
     # Only the shipped reference shaders run here (no student code), so no render server.
-    result = validate_assignment(spec, Renderer(GLContext.get(software=software)))
-    sys.stdout.write(validation.dumps(result) + "\n" if json_out else validation.render(result))
-    return EXIT_PASSED if result.ok else EXIT_BELOW
+    renderer = Renderer(GLContext.get(software=software))
+    result = validate_assignment(spec, renderer)
+    analysis = analyse_mutants(spec, renderer) if mutants else None
+    if json_out:
+        data = validation.as_dict(result)
+        if analysis is not None:
+            data["mutants"] = mutants_report.as_dict(analysis)
+        sys.stdout.write(json.dumps(data, indent=2) + "\n")
+    else:
+        sys.stdout.write(validation.render(result))
+        if analysis is not None:
+            sys.stdout.write("\n" + mutants_report.render(analysis))
+    ok = result.ok and (analysis is None or analysis.ok)
+    return EXIT_PASSED if ok else EXIT_BELOW
 
 
 def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path("report"), jobs: int | None = None,
@@ -345,6 +360,8 @@ def _parser() -> argparse.ArgumentParser:
     v = command("validate", "show which known mistakes an assignment's scenes catch")
     v.add_argument("assignment", help="shipped assignment name or an assignment folder")
     v.add_argument("--json", dest="json_out", action="store_true", help="print the matrix as JSON")
+    v.add_argument("--mutants", action="store_true",
+                   help="also grade automatically made wrong versions of the reference (about 30 s)")
     v.add_argument("--software", action="store_true", help=software)
 
     b = command("batch", "grade a whole class: JSONL, CSV and an HTML report")

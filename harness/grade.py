@@ -18,7 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import explain, judge
+from . import compare as cmp
+from . import explain, fitting, judge
 from .assignment import Assignment
 from .backend import Rendered
 from .contract import BindingPlan, lossy_int_warning
@@ -86,11 +87,26 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: B
     suspected = judge.suspects(assignment.mistakes, status, terms, unlit)
     found = judge.diagnosis(frame, ref_frame, suspected, [references(variant, (None,), m)[0] for m in suspected],
                             terms, rules)
+    if suspected:  # a failing case some known story may explain: an input the student never reads?
+        found = fitting.merge(found, _fits(r, assignment, scene, variant, student, frame, ref_frame, terms, rules))
     why, details = judge.explanation(full, terms, status, student.plan, rules, unlit,
                                      places_with_matrices=not scene.matrices_are_identity())
     result = judge.case_result(scene, credit=credit, status=status, full=full, variant=variant, terms=terms,
                                why=why, details=details, found=found, elapsed_s=time.perf_counter() - t0)
     return result, judge.pictures(frame, ref_frame, rules) if images else None
+
+
+def _fits(r: Renderer, assignment: Assignment, scene: SceneSpec, variant: Variant, student: Bound, frame: Frame,
+          ref_frame: Frame, terms: tuple, rules: judge.Rules) -> tuple:
+    """Diagnoses of the lighting inputs the student's program does not read, by fitting the value
+    it behaves as if it used (fitting.py): rendered only when such an input exists."""
+    missing = fitting.ignored(r.reference(assignment, variant).plan.roles(), student.plan.roles())
+    if not missing:
+        return ()
+    cands = [c for role in missing for c in fitting.candidates(role, scene, assignment.scenes)]
+    frames = r.reference_overridden(assignment, scene, variant, cands)
+    m_ref, *ms = cmp.match_fractions(frame, [ref_frame, *frames], tolerance=rules.tolerance, nan_matches_nan=True)
+    return fitting.diagnose_fits(m_ref, list(zip(cands, ms, strict=True)), scene, assignment.mistakes, terms)
 
 
 def error_case(scene: SceneSpec, kind: ErrorKind, why: Phrase) -> CaseResult:
@@ -147,7 +163,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         # Each student render is followed by its reference: if the driver dies on scene k, the
         # scenes before it have everything they need.
         tickets: list[Rendered | None] = []
-        unset = [_no_value(plan, scene) for scene in scenes]  # parameters a scene cannot give
+        unset = [no_value(plan, scene) for scene in scenes]  # parameters a scene cannot give
         for scene, missing in zip(scenes, unset, strict=True):
             if missing:
                 tickets.append(None)
@@ -171,7 +187,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         r.gl.release(bound.program)
 
 
-def _no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
+def no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
     """The student's names for roles this scene has no value for (framework parameters of a
     scene that gives its matrices directly)."""
     values = scene.uniform_values()

@@ -48,6 +48,7 @@ class Mistake:
     # mistake's render equals the reference's
     needs: tuple[Literal["view-transform", "model-transform", "normal-transform", "ambient-term",
                          "smooth-normals"], ...] = ()
+    ignores: str | None = None  # the role the mistake leaves unused (a constant in its place)
 
     def sources(self, model: str, variant: Variant, *, diffuse_only: bool) -> tuple[ShaderSource, ShaderSource]:
         defines = tuple((d, 1) for d in self.render.defines)

@@ -56,6 +56,8 @@ _DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(.*)$")
 
 def _truth(expr: str, defines: dict[str, str]) -> bool:
     expr = expr.strip()
+    if "||" in expr:
+        return any(_truth(part, defines) for part in expr.split("||"))
     m = re.fullmatch(r"defined\s*\(\s*(\w+)\s*\)|defined\s+(\w+)", expr)
     if m:
         return (m.group(1) or m.group(2)) in defines
@@ -71,7 +73,7 @@ def _truth(expr: str, defines: dict[str, str]) -> bool:
 def flatten(text: str) -> str:
     """The code a reference source compiles to: conditionals resolved with its own `#define`s,
     directives other than #version and comments dropped, blank lines squeezed. Only the forms
-    the reference shaders use (#define, #if, #ifdef, #ifndef, #else, #endif)."""
+    the reference shaders use (#define, #if with defined() and ||, #ifdef, #ifndef, #else, #endif)."""
     defines: dict[str, str] = {}
     active = [True]
     taken: list[bool] = []

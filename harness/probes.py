@@ -1,11 +1,12 @@
 """Probe scenes: variations of an assignment's scenes that mutation analysis renders to tell a
 mutant that differs from the reference (a survivor) from one that cannot (equivalent). Pure.
 
-A parameter every scene of the assignment gives the same value is *held*: the framework or the
-assignment fixes it (the 2013 skeleton sends no ambient light; no lecture scene attenuates). Free
-probes vary what the scenes vary and keep what they hold; one held probe per held group varies
-that group alone, so that a mutant which only a held parameter reveals is named a blind spot of
-the set-up rather than an equivalent.
+What the assignment declares `fixed:` is *held*: its framework or policy fixes it (the 2013
+skeleton sends no ambient light; the lecture's code has no attenuation). Free probes vary
+everything else, whether or not the scenes do (a white highlight in every scene is a gap, not a
+rule), and keep what is held; one held probe per held group varies that group alone, so that a
+mutant which only a held parameter reveals is named a blind spot of the set-up rather than an
+equivalent. `constant` lists what the scenes never vary, which `validate` shows.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from . import transforms
-from .scene import CameraSpec, MatricesSpec, SceneSpec, TransformSpec
+from .scene import PROBE_FIELDS, CameraSpec, MatricesSpec, SceneSpec, TransformSpec
 
 # field -> the group it belongs to (what a held probe varies together: ka without an ambient light shows nothing)
 FIELDS = {
@@ -52,7 +53,7 @@ def value(scene: SceneSpec, name: str) -> Any:
     return getattr(getattr(scene, part), attr)
 
 
-def held(scenes: tuple[SceneSpec, ...]) -> tuple[str, ...]:
+def constant(scenes: tuple[SceneSpec, ...]) -> tuple[str, ...]:
     """The fields every scene gives the same value."""
     return tuple(f for f in FIELDS if len({value(s, f) for s in scenes}) == 1)
 
@@ -120,11 +121,11 @@ def _orbit(scene: SceneSpec, yaw: float, pitch: float) -> SceneSpec:
     return replace(scene, matrices=replace(matrices, view=tuple(float(c) for c in new_view.T.ravel())))
 
 
-def probes(assignment_id: str, scenes: tuple[SceneSpec, ...]) -> tuple[Probe, ...]:
-    """FREE_PER_SCENE free probes per scene, then one held probe per held group (seeded by the
-    assignment's id, so the same every run)."""
+def probes(assignment_id: str, scenes: tuple[SceneSpec, ...], held: tuple[str, ...]) -> tuple[Probe, ...]:
+    """FREE_PER_SCENE free probes per scene, then one held probe per group of `held` fields
+    (seeded by the assignment's id, so the same every run)."""
     rng = np.random.default_rng(zlib.crc32(assignment_id.encode()))
-    fixed = set(held(scenes))
+    fixed = set(held)
     free = [f for f in FIELDS if f not in fixed]
     out = []
     for scene in scenes:
@@ -157,3 +158,6 @@ def describe(scene: SceneSpec, name: str) -> str:
     if isinstance(v, tuple):
         v = list(v)
     return f"{name} = {v}"
+
+
+assert tuple(FIELDS) == PROBE_FIELDS  # one list of what a scene can vary

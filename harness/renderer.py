@@ -9,14 +9,14 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from . import judge, refcache, reference
+from . import fitting, judge, refcache, reference
 from .assignment import Assignment
 from .backend import GLBackend, Program, Rendered
 from .contract import BindingPlan, plan_bindings, zero_terms
 from .frame import DrawState, Frame, Mesh, Texture
 from .glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, unwritten_varyings
 from .mesh import build_mesh
-from .mistakes import Mistake
+from .mistakes import Mistake, MistakeRender
 from .reference import Variant
 from .refstore import ReferenceStore, RefKey
 from .scene import SceneSpec
@@ -124,6 +124,26 @@ class Renderer:
             out.append(frame)
         return out
 
+    def reference_overridden(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
+                             candidates: list[fitting.Candidate]) -> list[Frame]:
+        """The reference's full render with some uniform values replaced, one per candidate (in one
+        request per program; not stored: they serve one diagnosis)."""
+        sp = self.scene_plan(assignment, scene)
+        out: list[Frame | None] = [None] * len(candidates)
+        direction = next((m for m in assignment.mistakes if m.id == "light-position-as-direction"), None) \
+            or _LIGHT_AS_DIRECTION
+        for as_dir in (False, True):
+            idx = [i for i, c in enumerate(candidates) if c.as_direction == as_dir]
+            if not idx:
+                continue
+            ref = self.reference(assignment, variant, direction if as_dir else None)
+            passes = [{**sp.passes[0], **candidates[i].overrides} for i in idx]
+            frames = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), passes, scene.size,
+                                           scene.background, sp.state, whose="reference").result()
+            for i, f in zip(idx, frames, strict=True):
+                out[i] = f
+        return [f for f in out if f is not None]
+
     def _disk_base(self, assignment: Assignment, scene: SceneSpec, variant: Variant, mistake: Mistake | None) -> str:
         """What a reference render's frames depend on, for the disk cache's key."""
         vs, fs = _sources(assignment, variant, mistake)
@@ -134,6 +154,10 @@ class Renderer:
             mesh_file = f"{p}:{st.st_size}:{st.st_mtime_ns}" if st else str(p)
         env = self.gl.environment()
         return refcache.key(vs.text, fs.text, scene.render_key, mesh_file, env["renderer"], env["gl_version"])
+
+
+_LIGHT_AS_DIRECTION = Mistake("light-position-as-direction", "", "", ("diffuse",), (),
+                              MistakeRender(defines=("MISTAKE_LIGHT_AS_DIRECTION",)))
 
 
 def _sources(assignment: Assignment, variant: Variant,

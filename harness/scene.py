@@ -72,6 +72,10 @@ def check_textures(textures: dict[str, Any] | None) -> None:
             raise ValueError(f"`textures.{name}`: colour components must be between 0 and 1")
 
 
+# What a scene can vary, for mutation analysis's probes (probes.py) and an assignment's `fixed:`
+PROBE_FIELDS = ("light.position", "light.color", "light.ambient", "material.ambient", "material.ka",
+                "material.diffuse", "material.kd", "material.specular", "material.ks", "material.shininess",
+                "light.attenuation", "model", "view")
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
 MAX_TRIANGLES = limits.MAX_TRIANGLES
 
@@ -381,10 +385,17 @@ class AssignmentSpec:
     cull: Cull = "none"
     front_face: FrontFace = "ccw"
     rotation_order: RotationOrder = "xyz"
+    # what the framework or the assignment's policy fixes (PROBE_FIELDS -> why), for `validate
+    # --mutants`: probes keep these as the scenes give them, and mutants only they would show are
+    # reported as blind spots with this reason
+    fixed: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         check_uniforms(self.uniforms)
         check_textures(self.textures)
+        unknown = sorted(set(self.fixed) - set(PROBE_FIELDS))
+        if unknown:
+            raise ValueError(f"`fixed`: {', '.join(unknown)} not among {', '.join(PROBE_FIELDS)}")
 
     @property
     def terms(self) -> tuple[str, ...]:

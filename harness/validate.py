@@ -17,16 +17,16 @@ from typing import Literal
 
 from . import mutate
 from .assignment import Assignment
-from .grade import grade_case
+from .grade import grade_case, no_value
 from .mistakes import Mistake
 from .mutate import Mutant
 from .probes import Probe
+from .probes import constant as probes_constant
 from .probes import describe as probes_describe
-from .probes import held as probes_held
 from .probes import probes as probe_scenes
 from .reference import reference_sources, variants
 from .renderer import Bound, Renderer, bind, submit_student
-from .results import CaseResult, GradeResult, Status
+from .results import CaseResult, GradeResult
 from .scene import SceneSpec
 from .submission import Submission
 from .worker import grade_inline
@@ -80,8 +80,8 @@ def validate_assignment(assignment: Assignment, renderer: Renderer) -> Validatio
 
 # -- mutation analysis -----------------------------------------------------------------------------
 
+KILL_TARGET = 0.95  # of the mutants the scenes could show, the share an assignment must fail
 Outcome = Literal["stillborn", "killed", "survived", "blind", "equivalent"]
-IDENTICAL = 1.0 - 1e-9
 
 
 @dataclass(frozen=True)
@@ -97,7 +97,8 @@ class MutantRow:
 class MutationAnalysis:
     assignment: Assignment
     rows: tuple[MutantRow, ...]
-    held: tuple[str, ...]  # the fields every scene keeps the same (probes.held)
+    held: dict[str, str]  # what the assignment fixes (field -> why): probes keep it
+    constant: tuple[str, ...]  # the fields every scene keeps the same (probes.constant)
     probes: int
 
     def count(self, outcome: Outcome) -> int:
@@ -109,8 +110,21 @@ class MutationAnalysis:
         k, s = self.count("killed"), self.count("survived")
         return k / (k + s) if k + s else 1.0
 
+    @property
+    def ok(self) -> bool:
+        return self.kill_rate >= KILL_TARGET - 1e-9
+
     def of(self, outcome: Outcome) -> tuple[MutantRow, ...]:
         return tuple(r for r in self.rows if r.outcome == outcome)
+
+
+MIN_COVER = 0.02  # a probe whose reference covers less of the frame shows nothing (turned out of view)
+
+
+def _draws(r: Renderer, assignment: Assignment, scene: SceneSpec) -> bool:
+    sp = r.scene_plan(assignment, scene)
+    frame = r.reference_frames(assignment, scene, sp.variants[0], (None,))[0]
+    return bool(frame.covered.mean() >= MIN_COVER)
 
 
 def _grade_on(r: Renderer, assignment: Assignment, bound: Bound, scenes: list[SceneSpec]) -> list[CaseResult]:
@@ -122,8 +136,10 @@ def _credit(case: CaseResult) -> float:
     return case.points / case.max_points if case.max_points else 0.0
 
 
-def _identical(case: CaseResult) -> bool:
-    return case.status is Status.PASS and case.match_fraction >= IDENTICAL and _credit(case) >= IDENTICAL
+def _identical(case: CaseResult, baseline: CaseResult) -> bool:
+    """As close to the reference as the reference's own program, graded as a student's, comes
+    (on a probe a pixel or two along an edge can differ between two links of the same code)."""
+    return case.match_fraction >= baseline.match_fraction - 1e-9 and _credit(case) >= _credit(baseline) - 1e-9
 
 
 def analyse_mutants(assignment: Assignment, renderer: Renderer,
@@ -141,40 +157,65 @@ def analyse_mutants(assignment: Assignment, renderer: Renderer,
                            reference_sources(other, default, diffuse_only=spec.diffuse_only))
     if only is not None:
         found = tuple(m for m in found if only(m))
-    all_probes = probe_scenes(spec.id, assignment.scenes)
+    all_probes = [p for p in probe_scenes(spec.id, assignment.scenes, tuple(spec.fixed))
+                  if _draws(renderer, assignment, p.scene)]
     free = [p for p in all_probes if p.held_group is None]
     held_probes = [p for p in all_probes if p.held_group is not None]
-    rows = []
-    for m in found:
-        result, _ = grade_inline(assignment, _as_submission(f"mutant:{m.id}", (m.vertex, m.fragment)),
-                                 renderer=renderer)
-        if any(c.error_kind == "compile" for c in result.cases):
-            rows.append(MutantRow(m, "stillborn", None))
-            continue
-        if not result.passed:
-            rows.append(MutantRow(m, "killed", result.score))
-            continue
-        rows.append(_probe(renderer, assignment, m, result.score, free, held_probes))
-    return MutationAnalysis(assignment, tuple(rows), probes_held(assignment.scenes), len(all_probes))
+    ref = bind(renderer.gl, *reference_sources(spec.model, default, diffuse_only=spec.diffuse_only), assignment)
+    assert not isinstance(ref, list)
+    baseline = {p.scene.id: c for p, c in zip(all_probes, _grade_on(renderer, assignment, ref,
+                                                                      [p.scene for p in all_probes]), strict=True)}
+    rows = [_row(renderer, assignment, m, free, held_probes, baseline) for m in found]
+    return MutationAnalysis(assignment, tuple(rows), dict(spec.fixed), probes_constant(assignment.scenes),
+                            len(all_probes))
 
 
-def _probe(r: Renderer, assignment: Assignment, m: Mutant, score: float, free: list[Probe],
-           held_probes: list[Probe]) -> MutantRow:
+def _row(r: Renderer, assignment: Assignment, m: Mutant, free: list[Probe], held_probes: list[Probe],
+         baseline: dict[str, CaseResult]) -> MutantRow:
     bound = bind(r.gl, m.vertex, m.fragment, assignment)
-    assert not isinstance(bound, list)
+    if isinstance(bound, list):
+        return MutantRow(m, "stillborn", None)
     try:
-        cases = _grade_on(r, assignment, bound, [p.scene for p in free])
-        worst = min(range(len(cases)), key=lambda i: (_credit(cases[i]), cases[i].match_fraction))
-        if not _identical(cases[worst]):
-            return MutantRow(m, "survived", score, free[worst].scene.id,
-                             _fix(r, assignment, bound, free[worst], cases[worst]))
-        for p, case in zip(held_probes, _grade_on(r, assignment, bound, [p.scene for p in held_probes]),
-                           strict=True):
-            if not _identical(case):
-                return MutantRow(m, "blind", score, p.scene.id, p.held_group or "")
-        return MutantRow(m, "equivalent", score)
+        if not bound.plan.ok:  # a contract error: 0 points
+            return MutantRow(m, "killed", 0.0)
+        score = _score_unless_failing(r, assignment, bound)
+        if score is None:
+            return MutantRow(m, "killed", None)
+        return _probe(r, assignment, m, score, bound, free, held_probes, baseline)
     finally:
         r.gl.release(bound.program)
+
+
+def _score_unless_failing(r: Renderer, assignment: Assignment, bound: Bound) -> float | None:
+    """The mutant's score on the assignment's scenes, as grading a submission gives it; None as
+    soon as the points lost so far keep it below the passing score (most mutants: two scenes)."""
+    total = assignment.max_points
+    need = assignment.spec.passing_score * total - 1e-9
+    earned = lost = 0.0
+    for scene in assignment.scenes:
+        if no_value(bound.plan, scene):
+            points = 0.0
+        else:
+            ticket = submit_student(r, assignment, scene, bound)
+            points = grade_case(r, assignment, scene, bound, ticket, images=False)[0].points
+        earned += points
+        lost += scene.points - points
+        if total - lost < need:
+            return None
+    return earned / total if total else 1.0
+
+
+def _probe(r: Renderer, assignment: Assignment, m: Mutant, score: float, bound: Bound, free: list[Probe],
+           held_probes: list[Probe], baseline: dict[str, CaseResult]) -> MutantRow:
+    cases = _grade_on(r, assignment, bound, [p.scene for p in free])
+    worst = min(range(len(cases)), key=lambda i: (_credit(cases[i]), cases[i].match_fraction))
+    if any(not _identical(c, baseline[p.scene.id]) for p, c in zip(free, cases, strict=True)):
+        return MutantRow(m, "survived", score, free[worst].scene.id,
+                         _fix(r, assignment, bound, free[worst], cases[worst]))
+    for p, case in zip(held_probes, _grade_on(r, assignment, bound, [p.scene for p in held_probes]), strict=True):
+        if not _identical(case, baseline[p.scene.id]):  # fix: the held group
+            return MutantRow(m, "blind", score, p.scene.id, p.held_group or "")
+    return MutantRow(m, "equivalent", score)
 
 
 def _fix(r: Renderer, assignment: Assignment, bound: Bound, probe: Probe, case: CaseResult) -> str:
@@ -182,7 +223,7 @@ def _fix(r: Renderer, assignment: Assignment, bound: Bound, probe: Probe, case: 
     names = [f for f, _ in probe.changes]
     singles = _grade_on(r, assignment, bound, [probe.one(f) for f in names])
     k = min(range(len(names)), key=lambda i: (_credit(singles[i]), singles[i].match_fraction))
-    if _credit(singles[k]) < IDENTICAL:
+    if _credit(singles[k]) < 1.0 - 1e-9:
         return (f"scene `{probe.base.id}` with {probes_describe(probe.one(names[k]), names[k])} "
                 f"(it scores {_credit(singles[k]):.2f} there)")
     changes = ", ".join(probes_describe(probe.scene, f) for f in names)

@@ -45,6 +45,13 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
 #if defined(MISTAKE_REFLECT_SIGN)
     R = reflect(L, N);
 #endif
+#if defined(MISTAKE_LIGHT_W1)
+    L = normalize(vec4(lightInEye - pointInEye, 1.0)).xyz;   // a vec4 with w = 1 as the light vector
+    R = reflect(-L, N);
+#endif
+#if defined(MISTAKE_VIEW_W1)
+    V = normalize(vec4(-pointInEye, 1.0)).xyz;               // -vertexInEye with its w kept
+#endif
 
     float d = length(lightInEye - pointInEye);
     float fatt = 1.0 / (attenuation.x + attenuation.y * d + attenuation.z * d * d);
@@ -54,6 +61,9 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
     NdotL = max(NdotL, 0.0);
 #endif
     vec3 diffuse = kd * diffuseColor.rgb * NdotL;
+#if defined(MISTAKE_DIFFUSE_NO_NDOTL) || defined(MISTAKE_NDOTL_ON_AMBIENT)
+    diffuse = kd * diffuseColor.rgb;
+#endif
 #if defined(MISTAKE_NO_DIFFUSE)
     diffuse = vec3(0.0);
 #endif
@@ -77,6 +87,9 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
     RdotV = dot(R, V);
 #endif
     vec3 specular = ks * specularColor.rgb * pow(RdotV, n);
+#if defined(MISTAKE_NO_SPECULAR_COLOR)
+    specular = ks * vec3(pow(RdotV, n));                     // a white highlight whatever the material
+#endif
 #if GATE_SPECULAR
     if (dot(N, L) <= 0.0) specular = vec3(0.0);
 #endif
@@ -84,7 +97,7 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
     specular = vec3(0.0);
 #endif
     vec3 ambient = ambientLight.rgb * ka * ambientColor.rgb;
-#if defined(MISTAKE_AMBIENT_TIMES_NDOTL)
+#if defined(MISTAKE_AMBIENT_TIMES_NDOTL) || defined(MISTAKE_NDOTL_ON_AMBIENT)
     ambient *= max(dot(N, L), 0.0);
 #endif
 #if defined(MISTAKE_NO_AMBIENT)

@@ -14,6 +14,8 @@
 #   needs        what a set-up must have for the mistake to show (harness/blindspots.py): without
 #                it the render equals the reference's, and `validate` lists it as one the set-up
 #                cannot show
+#   ignores      the role whose input the mistake leaves unused (a constant instead): diagnosis
+#                fits that constant when the student's shader does not read the role (judge.fitted)
 
 - id: light-not-in-eye-space
   title: Light position left in world space
@@ -128,6 +130,7 @@
   terms: [specular]
   assignments: [phong, gouraud]
   render: {defines: [MISTAKE_FIXED_SHININESS]}
+  ignores: shininess
 
 - id: specular-dropped
   title: Specular term missing
@@ -174,3 +177,49 @@
   terms: [diffuse, specular]
   assignments: [gouraud, gouraud-diffuse]
   render: {model: phong}
+
+- id: diffuse-without-ndotl
+  title: Diffuse term without N . L
+  hint: >-
+    The diffuse term is kd * Od * max(N . L, 0): without the N . L factor every side of the object
+    is equally bright, as if it were lit from everywhere.
+  terms: [diffuse]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse]
+  render: {defines: [MISTAKE_DIFFUSE_NO_NDOTL]}
+
+- id: ndotl-on-ambient
+  title: N . L applied to the ambient term instead of the diffuse
+  hint: >-
+    N . L belongs to the diffuse term, kd * Od * max(N . L, 0); the ambient term Ia * ka * Oa has
+    no direction. Check which of the two your max(dot(N, L), 0.0) multiplies.
+  terms: [ambient, diffuse]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_NDOTL_ON_AMBIENT]}
+
+- id: light-vector-w1
+  title: Light vector built from a vec4 with w = 1
+  hint: >-
+    normalize() of a vec4 counts its w: a direction made from a point (w = 1) comes out too
+    short. Compute L from vec3s, L = normalize(lightInEye.xyz - positionInEye.xyz), or set w to 0.
+  terms: [diffuse, specular]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse]
+  render: {defines: [MISTAKE_LIGHT_W1]}
+
+- id: view-vector-w1
+  title: View vector built from a vec4 with w = 1
+  hint: >-
+    normalize(-vertexInEye) on a vec4 counts its w = 1, so V comes out too short and the highlight
+    too dim: use V = normalize(-vertexInEye.xyz).
+  terms: [specular]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_VIEW_W1]}
+
+- id: specular-colour-ignored
+  title: Material specular colour ignored
+  hint: >-
+    The highlight takes the material's specular colour: ks * Os * max(R . V, 0)^n, with Os the
+    specularColor uniform, not a fixed white.
+  terms: [specular]
+  assignments: [phong, gouraud]
+  render: {defines: [MISTAKE_NO_SPECULAR_COLOR]}
+  ignores: specularColor

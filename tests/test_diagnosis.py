@@ -76,3 +76,42 @@ def test_two_mistakes_at_once_never_get_a_confident_wrong_diagnosis(grade):
     assert any(d.mistake in allowed for _, d in named), named  # the dominant one is found somewhere
     for case_id, d in named:
         assert d.mistake in allowed or d.confidence < 0.8, (case_id, d)
+
+
+@pytest.mark.parametrize("assignment", ["phong", "gouraud-diffuse"])
+def test_generated_single_mistake_submissions_get_their_own_diagnosis(assignment, renderer, assignments, capsys):
+    """Every counted catalogue mistake as a submission, and the fixed inputs (an exponent of 10
+    or 50, a white light, a white highlight, a fixed light direction): the submission's top
+    diagnosis is the mistake it makes. The table is printed (pytest -s) and in the failure."""
+    from shadergrade import accuracy
+
+    rows = accuracy.trials(assignments[assignment], renderer)
+    text = accuracy.table(rows)
+    print(text)
+    verdicts = Counter(t.verdict for t in rows)
+    assert verdicts["right"] >= 0.95 * len(rows) - 1 and verdicts["wrong"] == 0, text
+    labels = {t.label for t in rows}
+    assert "fixed input: light from a fixed direction" in labels and any("catalogue" in x for x in labels)
+    if assignment == "phong":  # every catalogue mistake and every fixed input, all named right
+        assert verdicts == Counter(right=len(rows)) and len(rows) >= 26, text
+        exp10 = next(t for t in rows if t.label == "fixed input: exponent hard-coded to 10")
+        hints = {c.diagnosis[0].hint for c in exp10.result.cases if c.diagnosis}
+        assert any("it behaves like a fixed 10; this scene uses 32." in h for h in hints), hints
+
+
+def test_an_ignored_input_is_named_with_the_value_it_behaves_like(grade, tmp_path):
+    """A white highlight hard-coded while `specularColor` is declared: the unused declaration
+    and the render fixed at white agree, and the diagnosis says so."""
+    from conftest import copy_submission
+
+    folder = copy_submission("correct_gl120", tmp_path / "white")
+    frag = next(folder.glob("*.frag"))
+    text = frag.read_text()
+    assert "ks * specularColor * spec" in text
+    frag.write_text(text.replace("ks * specularColor * spec", "ks * vec4(1.0) * spec"))
+    result = grade(folder)
+    assert not result.passed
+    tops = Counter(c.diagnosis[0].mistake for c in result.cases if c.diagnosis)
+    assert tops.most_common(1)[0][0] == "specular-colour-ignored", tops
+    hint = next(c.diagnosis[0].hint for c in result.cases if c.diagnosis)
+    assert "does not read the specular colour (`specularColor`): it behaves like a fixed (1, 1, 1, 1)" in hint

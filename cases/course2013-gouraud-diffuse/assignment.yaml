@@ -25,3 +25,10 @@ term_checks: false
 # this set-up cannot show are listed by `shadergrade validate` and not looked for
 mistakes: [light-moved-by-model-matrix, light-position-as-direction, light-colour-twice,
            per-fragment-lighting-in-gouraud, light-not-in-eye-space, normal-not-transformed]
+# What the framework or the lecture fixes (validate --mutants keeps these in its probes and
+# reports what only they would show as blind spots, with the reason)
+fixed:
+  model: "the skeleton hard-codes its model matrix, translate(0, 0, -3)"
+  view: "the skeleton hard-codes its view matrix, the identity"
+  material.kd: "the skeleton has no kd: the scenes set kd = 1"
+  light.attenuation: "the lecture's code has no attenuation, so no scene attenuates (f_att = 1)"

@@ -22,3 +22,14 @@ tolerance: {abs: 4, unit: u8}
 credit: {full: 0.99, zero: 0.80, term_weight: 0.5}
 passing_score: 0.8
 term_checks: true
+# What the framework or the lecture fixes (validate --mutants keeps these in its probes and
+# reports what only they would show as blind spots, with the reason)
+fixed:
+  model: "the skeleton hard-codes its model matrix, translate(0, 0, -3)"
+  view: "the skeleton hard-codes its view matrix, the identity"
+  light.ambient: "the skeleton has no ambient term (ka = 0)"
+  material.ambient: "the skeleton has no ambient term (ka = 0)"
+  material.ka: "the skeleton has no ambient term (ka = 0)"
+  material.kd: "the skeleton has no kd: the scenes set kd = 1"
+  material.ks: "the skeleton has no ks: the scenes set ks = 1"
+  light.attenuation: "the lecture's code has no attenuation, so no scene attenuates (f_att = 1)"

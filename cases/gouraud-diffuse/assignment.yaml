@@ -19,3 +19,10 @@ tolerance: {abs: 4, unit: u8}
 credit: {full: 0.99, zero: 0.80}
 passing_score: 0.8
 term_checks: false
+# What the framework or the lecture fixes (validate --mutants keeps these in its probes and
+# reports what only they would show as blind spots, with the reason)
+fixed:
+  model: "as on the lecture's slides, every matrix is the identity"
+  view: "as on the lecture's slides, every matrix is the identity"
+  material.kd: "the lecture's diffuse line has no kd: the scenes set kd = 1"
+  light.attenuation: "the lecture's code has no attenuation, so no scene attenuates (f_att = 1)"

@@ -15,3 +15,7 @@ tolerance: {abs: 4, unit: u8}
 credit: {full: 0.99, zero: 0.80, term_weight: 0.5}
 passing_score: 0.8
 term_checks: true
+# What the framework or the lecture fixes (validate --mutants keeps these in its probes and
+# reports what only they would show as blind spots, with the reason)
+fixed:
+  light.attenuation: "the lecture's code has no attenuation, so no scene attenuates (f_att = 1)"

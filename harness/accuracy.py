@@ -1,0 +1,87 @@
+"""How often diagnosis names the right mistake: single-mistake submissions made from the
+catalogue and from fixed inputs, graded, and their top diagnosis compared with the mistake they
+make. For the test of docs/grading.md's figures and benchmarks/diagnosis.py.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, replace
+
+from .assignment import Assignment
+from .diagnose import summarise
+from .glsl import ShaderSource
+from .mutate import flatten
+from .reference import reference_sources, variants
+from .renderer import Renderer
+from .results import GradeResult
+from .submission import Submission
+from .worker import grade_inline
+
+# (label, expected mistake id, (what the flattened reference says, what the student writes instead), ...)
+FIXED_INPUTS = (
+    ("exponent hard-coded to 10", "shininess-ignored", (("float n = shininess;", "float n = 10.0;"),)),
+    ("exponent hard-coded to 50", "shininess-ignored", (("float n = shininess;", "float n = 50.0;"),)),
+    ("white light hard-coded", "ignored-lightColor", (("vec3 light = lightColor.rgb;", "vec3 light = vec3(1.0);"),)),
+    ("white highlight hard-coded", "specular-colour-ignored", (("specularColor.rgb", "vec3(1.0)"),)),
+    ("light from a fixed direction", "ignored-lightPosition",  # and no distance: the light is nowhere
+     (("vec3 L = normalize(lightInEye - pointInEye);", "vec3 L = normalize(vec3(1.0, 1.0, 1.0));"),
+      ("float d = length(lightInEye - pointInEye);", "float d = 0.0;"))),
+)
+
+
+@dataclass(frozen=True)
+class Trial:
+    label: str
+    expected: str
+    result: GradeResult
+
+    @property
+    def failing(self) -> int:
+        return sum(c.status.label != "pass" for c in self.result.cases)
+
+    @property
+    def top(self) -> str:
+        """The submission's first finding (the mistake on most scenes), or "-"."""
+        findings = summarise(self.result.cases)
+        return findings[0].mistake if findings else "-"
+
+    @property
+    def verdict(self) -> str:
+        return "right" if self.top == self.expected else "none" if self.top == "-" else "wrong"
+
+
+def submissions(assignment: Assignment) -> list[tuple[str, str, ShaderSource, ShaderSource]]:
+    """(label, expected mistake, vertex, fragment): each counted catalogue mistake, and each fixed
+    input the assignment's model reads."""
+    spec = assignment.spec
+    default = variants(spec)[0]
+    out = [(f"catalogue: {m.id}", m.id, *m.sources(spec.model, default, diffuse_only=spec.diffuse_only))
+           for m in assignment.mistakes]
+    vs, fs = reference_sources(spec.model, default, diffuse_only=spec.diffuse_only)
+    flat = {"vertex": flatten(vs.text), "fragment": flatten(fs.text)}
+    known = {m.id for m in assignment.mistakes} | {"ignored-lightColor", "ignored-lightPosition"}
+    for label, expected, edits in FIXED_INPUTS:
+        texts = dict(flat)
+        for old, new in edits:
+            texts = {k: t.replace(old, new) for k, t in texts.items()}
+        if texts != flat and expected in known:
+            out.append((f"fixed input: {label}", expected, replace(vs, text=texts["vertex"]),
+                        replace(fs, text=texts["fragment"])))
+    return out
+
+
+def trials(assignment: Assignment, renderer: Renderer) -> list[Trial]:
+    out = []
+    for label, expected, vs, fs in submissions(assignment):
+        sub = Submission(folder=label, vertex=vs, fragment=fs)
+        out.append(Trial(label, expected, grade_inline(assignment, sub, renderer=renderer)[0]))
+    return out
+
+
+def table(rows: list[Trial]) -> str:
+    lines = [f"{'submission':<52} {'expected':<32} {'top diagnosis':<32} verdict"]
+    lines += [f"{t.label:<52} {t.expected:<32} {t.top:<32} {t.verdict}" for t in rows]
+    c = Counter(t.verdict for t in rows)
+    lines.append(f"right {c['right']}, wrong {c['wrong']}, none {c['none']} of {len(rows)}")
+    return "\n".join(lines)

@@ -1,0 +1,130 @@
+"""Diagnosis of an ignored input: which fixed value the student's shader behaves as if it used.
+
+When a lighting input the reference reads is not read by the student's program (never declared,
+or declared and removed by the compiler as unused), the reference is rendered with that input
+fixed at plausible constants: the framework's usual values, a grid for the exponent, every other
+scene's value (a constant copied from the scene a student tried first), and for the light a
+fixed direction. A candidate that matches the student's render much better than the reference
+names the input and the number: "your exponent behaves like a fixed 10; this scene uses 32".
+Pure: grade.py renders the candidates, `diagnose_fits` judges them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import diagnose
+from .mistakes import Mistake
+from .results import Diagnosis, TermResult
+from .scene import SceneSpec
+
+# role -> (what a student calls it, the terms it feeds)
+FITTED: dict[str, tuple[str, tuple[str, ...]]] = {
+    "shininess": ("exponent", ("specular",)),
+    "specularColor": ("specular colour", ("specular",)),
+    "ks": ("ks", ("specular",)),
+    "diffuseColor": ("diffuse colour", ("diffuse",)),
+    "kd": ("kd", ("diffuse",)),
+    "ambientColor": ("ambient colour", ("ambient",)),
+    "ambientLight": ("ambient light", ("ambient",)),
+    "ka": ("ka", ("ambient",)),
+    "lightColor": ("light colour", ("diffuse", "specular")),
+    "lightPosition": ("light position", ("diffuse", "specular")),
+}
+EXPONENTS = (1, 2, 4, 5, 8, 10, 16, 20, 25, 30, 32, 40, 50, 64, 100, 128, 256)
+# fixed light directions in eye space: the axes and the diagonals a student types
+DIRECTIONS = tuple((x, y, z) for x in (-1, 0, 1) for y in (-1, 0, 1) for z in (0, 1) if (x, y, z) != (0, 0, 0))
+
+
+@dataclass(frozen=True)
+class Candidate:
+    role: str
+    label: str  # the value as the student would have typed it
+    overrides: dict[str, np.ndarray]  # uniform values replaced in the scene's full pass
+    as_direction: bool = False  # render with the light taken as a direction (the light position is d)
+
+
+def ignored(reference_roles: set[str], student_roles: set[str]) -> tuple[str, ...]:
+    """The fittable inputs the reference reads and the student's program does not."""
+    return tuple(r for r in FITTED if r in reference_roles and r not in student_roles)
+
+
+def _fmt(v: np.ndarray) -> str:
+    flat = [float(x) for x in np.ravel(v)]
+    if len(flat) == 1:
+        return f"{flat[0]:g}"
+    return "(" + ", ".join(f"{x:g}" for x in flat) + ")"
+
+
+def candidates(role: str, scene: SceneSpec, scenes: Sequence[SceneSpec]) -> tuple[Candidate, ...]:
+    values = scene.uniform_values()
+    own = values[role]
+    pool: list[np.ndarray] = []
+    if role == "shininess":
+        pool += [np.array(float(e), np.float32) for e in EXPONENTS]
+    elif role in ("ks", "kd", "ka"):
+        pool += [np.array(x, np.float32) for x in (1.0, 0.5)]
+    elif role != "lightPosition":
+        pool.append(np.array((1, 1, 1, 1), np.float32))
+    pool += [s.uniform_values()[role] for s in scenes]
+    out, seen = [], {_fmt(own)}
+    for v in pool:
+        label = _fmt(v)
+        # a zero switches the term off: the catalogue's "term missing" tells that story better
+        if label not in seen and np.any(np.ravel(v)[:3] != 0):
+            seen.add(label)
+            out.append(Candidate(role, label, {role: np.asarray(v, np.float32)}))
+    if role == "lightPosition":  # a fixed direction in eye space: lightPosition = view^-1 (d, 0)
+        inv_view = np.linalg.inv(values["viewMatrix"].astype(np.float64))
+        for d in DIRECTIONS:
+            world = inv_view @ np.array([*d, 0.0])
+            out.append(Candidate(role, f"({d[0]}, {d[1]}, {d[2]})",
+                                 {role: world.astype(np.float32)}, as_direction=True))
+    return tuple(out)
+
+
+def _sentence(c: Candidate, scene: SceneSpec) -> str:
+    what = FITTED[c.role][0]
+    actual = _fmt(scene.uniform_values()[c.role])
+    if c.as_direction:
+        return (f"your shader does not read the light position: it lights as if from the fixed direction {c.label} "
+                f"in eye space; this scene's light is at {actual} (world space).")
+    return f"your shader does not read the {what} (`{c.role}`): it behaves like a fixed {c.label}; this scene " \
+           f"uses {actual}."
+
+
+def diagnose_fits(m_ref: float, fits: Sequence[tuple[Candidate, float]], scene: SceneSpec,
+                  catalogue: Sequence[Mistake], terms: tuple[TermResult, ...]) -> tuple[Diagnosis, ...]:
+    """One diagnosis per ignored input, its best fitting value, when it passes diagnosis's bar.
+    A catalogue mistake that ignores the same input lends its id and title."""
+    best: dict[str, tuple[Candidate, float]] = {}
+    for c, m in fits:
+        if c.role not in best or m > best[c.role][1]:
+            best[c.role] = (c, m)
+    wrong = {t.term for t in terms if t.exercised and t.status.value != "pass"}
+    out = []
+    for role, (c, m) in best.items():
+        if m < diagnose.MIN_MATCH or m - m_ref < diagnose.MARGIN or (wrong and not wrong & set(FITTED[role][1])):
+            continue
+        confidence = (m - m_ref) / (1.0 - m_ref) if m_ref < 1 else 0.0
+        if confidence < diagnose.MIN_CONFIDENCE:
+            continue
+        known = next((k for k in catalogue if k.ignores == role), None)
+        ident = known.id if known else f"ignored-{role}"
+        title = known.title if known else f"Input ignored: {FITTED[role][0]} (`{role}`)"
+        hint = _sentence(c, scene) + (f" {known.hint}" if known else
+                                      f" Read `{role}` where the model uses it instead of a constant.")
+        out.append(Diagnosis(ident, title, hint, round(float(min(confidence, 1.0)), 3), round(float(m), 4)))
+    return tuple(out)
+
+
+def merge(found: tuple[Diagnosis, ...], fitted: tuple[Diagnosis, ...]) -> tuple[Diagnosis, ...]:
+    """Both kinds, best match first; a fit outranks a render of the same id and wins ties (the
+    unread input is evidence the render alone lacks)."""
+    ids = {d.mistake for d in fitted}
+    merged = [*fitted, *(d for d in found if d.mistake not in ids)]
+    merged.sort(key=lambda d: (-round(d.match_fraction, 3), d.mistake not in ids))
+    return tuple(merged[:diagnose.MAX_PER_CASE])
