@@ -1,0 +1,70 @@
+"""Diagnosis accuracy: the confusion table of docs/grading.md.
+
+For every shipped assignment, each counted catalogue mistake and each fixed input (accuracy.py)
+is graded as a submission, and its top diagnosis compared with the mistake it makes; then the
+buggy fixtures of tests/fixtures/submissions with the mistake they make, and the correct ones,
+which must get no diagnosis.
+
+    .venv/bin/python benchmarks/diagnosis.py
+"""
+
+from __future__ import annotations
+
+import sys
+from collections import Counter
+from pathlib import Path
+
+from shadergrade import accuracy
+from shadergrade.assignment import load_assignment
+from shadergrade.diagnose import summarise
+from shadergrade.render import GLContext
+from shadergrade.renderer import Renderer
+from shadergrade.resources import data_dir
+from shadergrade.submission import load_submission
+from shadergrade.worker import grade_inline
+
+FIXTURES = Path(__file__).resolve().parent.parent / "tests" / "fixtures" / "submissions"
+BUGGY = {  # fixture -> the mistake it makes (as tests/test_diagnosis.py)
+    "light_not_in_eye_space": "light-not-in-eye-space", "light_moved_by_model_matrix": "light-moved-by-model-matrix",
+    "normal_not_transformed": "normal-not-transformed", "normal_not_renormalised": "normal-not-renormalised",
+    "reflect_sign_flipped": "reflect-sign-flipped", "blinn_instead_of_phong": "blinn-half-vector",
+    "pow_of_negative_base": "no-clamp-before-pow", "specular_without_light_color": "specular-without-light-colour",
+    "ambient_times_ndotl": "ambient-times-ndotl", "shininess_ignored": "shininess-ignored",
+    "diffuse_term_dropped": "diffuse-dropped", "per_vertex_lighting_in_phong": "per-vertex-lighting-in-phong",
+}
+CORRECT = ("correct_gl120", "correct_gl110_aliases", "correct_double_sign_flip")
+
+
+def main() -> int:
+    renderer = Renderer(GLContext.get())
+    total: Counter[str] = Counter()
+    names = sorted(p.name for p in data_dir("cases").iterdir() if (p / "assignment.yaml").is_file())
+    for name in names:
+        rows = accuracy.trials(load_assignment(name), renderer)
+        total.update(t.verdict for t in rows)
+        print(f"== {name}\n{accuracy.table(rows)}\n", flush=True)
+    phong = load_assignment("phong")
+    fixtures: Counter[str] = Counter()
+    for fixture, expected in BUGGY.items():
+        result, _ = grade_inline(phong, load_submission(FIXTURES / fixture, phong.spec.files), renderer=renderer)
+        findings = summarise(result.cases)
+        top = findings[0].mistake if findings else "-"
+        verdict = "right" if top == expected else "none" if top == "-" else "wrong"
+        fixtures[verdict] += 1
+        print(f"fixture {fixture:<34} {expected:<32} {top:<32} {verdict}")
+    diagnosed = 0
+    for fixture in CORRECT:
+        result, _ = grade_inline(phong, load_submission(FIXTURES / fixture, phong.spec.files), renderer=renderer)
+        diagnosed += any(c.diagnosis for c in result.cases)
+    n = sum(total.values())
+    print(f"\ngenerated single-mistake submissions: right {total['right']}, wrong {total['wrong']}, none "
+          f"{total['none']} of {n} ({100 * total['right'] / n:.1f} % right)")
+    m = sum(fixtures.values())
+    print(f"buggy fixtures: right {fixtures['right']}, wrong {fixtures['wrong']}, none {fixtures['none']} of {m}")
+    print(f"correct fixtures diagnosed: {diagnosed} of {len(CORRECT)}")
+    ok = total["right"] >= 0.95 * n and fixtures["right"] == m and diagnosed == 0
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
