@@ -35,7 +35,7 @@ def test_grade_out_writes_one_page_that_shows_every_picture_labelled_with_its_le
     for words in ("matches", "drawn by one render only", "NaN or Inf", "64/255"):
         assert words in seen["legend"]
     text = seen["text"]
-    assert "47.89/80 points" in text and "specular term missing" in text
+    assert "48/80 points" in text and "specular term missing" in text
     assert "phong.frag:16" in text and "specularColor" in text  # a likely bug at its file and line
     assert "Specular term missing" in text  # what it looks like
 
