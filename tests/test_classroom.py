@@ -131,7 +131,8 @@ def classroom_sees(tmp_path, repo, env_extra: dict[str, str] | None = None):
 
 def our_points(repo) -> tuple[float, float]:
     r = json.loads(run("check", "--format", "json", cwd=repo).stdout)
-    return sum(c["points"] for c in r["cases"]), sum(c["max_points"] for c in r["cases"])
+    # the sum to the cases' own 4 decimals: the reporter's totals are made exact the same way
+    return round(sum(c["points"] for c in r["cases"]), 4), sum(c["max_points"] for c in r["cases"])
 
 
 TEST_FIELDS = {"name": str, "status": str, "score": (int, float), "message": str, "test_code": str,
