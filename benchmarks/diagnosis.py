@@ -16,7 +16,6 @@ from pathlib import Path
 
 from shadergrade import accuracy
 from shadergrade.assignment import load_assignment
-from shadergrade.diagnose import summarise
 from shadergrade.render import GLContext
 from shadergrade.renderer import Renderer
 from shadergrade.resources import data_dir
@@ -24,14 +23,6 @@ from shadergrade.submission import load_submission
 from shadergrade.worker import grade_inline
 
 FIXTURES = Path(__file__).resolve().parent.parent / "tests" / "fixtures" / "submissions"
-BUGGY = {  # fixture -> the mistake it makes (as tests/test_diagnosis.py)
-    "light_not_in_eye_space": "light-not-in-eye-space", "light_moved_by_model_matrix": "light-moved-by-model-matrix",
-    "normal_not_transformed": "normal-not-transformed", "normal_not_renormalised": "normal-not-renormalised",
-    "reflect_sign_flipped": "reflect-sign-flipped", "blinn_instead_of_phong": "blinn-half-vector",
-    "pow_of_negative_base": "no-clamp-before-pow", "specular_without_light_color": "specular-without-light-colour",
-    "ambient_times_ndotl": "ambient-times-ndotl", "shininess_ignored": "shininess-ignored",
-    "diffuse_term_dropped": "diffuse-dropped", "per_vertex_lighting_in_phong": "per-vertex-lighting-in-phong",
-}
 CORRECT = ("correct_gl120", "correct_gl110_aliases", "correct_double_sign_flip")
 
 
@@ -44,14 +35,9 @@ def main() -> int:
         total.update(t.verdict for t in rows)
         print(f"== {name}\n{accuracy.table(rows)}\n", flush=True)
     phong = load_assignment("phong")
-    fixtures: Counter[str] = Counter()
-    for fixture, expected in BUGGY.items():
-        result, _ = grade_inline(phong, load_submission(FIXTURES / fixture, phong.spec.files), renderer=renderer)
-        findings = summarise(result.cases)
-        top = findings[0].mistake if findings else "-"
-        verdict = "right" if top == expected else "none" if top == "-" else "wrong"
-        fixtures[verdict] += 1
-        print(f"fixture {fixture:<34} {expected:<32} {top:<32} {verdict}")
+    rows = accuracy.fixture_trials(phong, renderer, FIXTURES)
+    fixtures = Counter(t.verdict for t in rows)
+    print(f"== buggy fixtures on phong\n{accuracy.table(rows)}\n")
     diagnosed = 0
     for fixture in CORRECT:
         result, _ = grade_inline(phong, load_submission(FIXTURES / fixture, phong.spec.files), renderer=renderer)

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections import Counter
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 from .assignment import Assignment
 from .diagnose import summarise
@@ -30,15 +31,28 @@ FIXED_INPUTS = (
 )
 
 
+# the buggy fixtures of tests/fixtures/submissions (graded on `phong`) and the mistake each makes
+FIXTURE_MISTAKES = {
+    "light_not_in_eye_space": "light-not-in-eye-space",
+    "light_moved_by_model_matrix": "light-moved-by-model-matrix",
+    "normal_not_transformed": "normal-not-transformed",
+    "normal_not_renormalised": "normal-not-renormalised",
+    "reflect_sign_flipped": "reflect-sign-flipped",
+    "blinn_instead_of_phong": "blinn-half-vector",
+    "pow_of_negative_base": "no-clamp-before-pow",
+    "specular_without_light_color": "specular-without-light-colour",
+    "ambient_times_ndotl": "ambient-times-ndotl",
+    "shininess_ignored": "shininess-ignored",
+    "diffuse_term_dropped": "diffuse-dropped",
+    "per_vertex_lighting_in_phong": "per-vertex-lighting-in-phong",
+}
+
+
 @dataclass(frozen=True)
 class Trial:
     label: str
     expected: str
     result: GradeResult
-
-    @property
-    def failing(self) -> int:
-        return sum(c.status.label != "pass" for c in self.result.cases)
 
     @property
     def top(self) -> str:
@@ -77,6 +91,15 @@ def trials(assignment: Assignment, renderer: Renderer) -> list[Trial]:
         sub = Submission(folder=label, vertex=vs, fragment=fs)
         out.append(Trial(label, expected, grade_inline(assignment, sub, renderer=renderer)[0]))
     return out
+
+
+def fixture_trials(assignment: Assignment, renderer: Renderer, folder: Path) -> list[Trial]:
+    """The buggy fixtures in `folder`, graded."""
+    from .submission import load_submission
+
+    return [Trial(f"fixture: {name}", expected,
+                  grade_inline(assignment, load_submission(folder / name, assignment.spec.files), renderer=renderer)[0])
+            for name, expected in FIXTURE_MISTAKES.items()]
 
 
 def table(rows: list[Trial]) -> str:

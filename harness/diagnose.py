@@ -47,13 +47,22 @@ def shows_no_lighting(look: Look | None, ref_look: Look | None, terms: tuple[Ter
     return look is not None and bool(unset)
 
 
-def _wrong_terms(terms: tuple[TermResult, ...]) -> set[str]:
+def wrong_terms(terms: tuple[TermResult, ...]) -> set[str]:
     return {t.term for t in terms if t.exercised and t.status is not Status.PASS}
+
+
+def confidence(m_ref: float, m: float, changes: Iterable[str], wrong: set[str]) -> float | None:
+    """The confidence of a story whose render matches `m` of the student's pixels (the reference
+    `m_ref`) and which changes the terms `changes`; None when it does not clear the bar."""
+    if m < MIN_MATCH or m - m_ref < MARGIN or (wrong and not wrong & set(changes)):
+        return None
+    c = (m - m_ref) / (1.0 - m_ref) if m_ref < 1 else 0.0
+    return min(c, 1.0) if c >= MIN_CONFIDENCE else None
 
 
 def candidates(mistakes: tuple[Mistake, ...], terms: tuple[TermResult, ...]) -> tuple[Mistake, ...]:
     """The mistakes worth rendering for a case: those that change a term found wrong (if any was)."""
-    wrong = _wrong_terms(terms)
+    wrong = wrong_terms(terms)
     return tuple(m for m in mistakes if not wrong or wrong & set(m.terms))
 
 
@@ -61,17 +70,12 @@ def diagnose_case(m_ref: float, candidates: Iterable[tuple[Mistake, float]],
                   terms: tuple[TermResult, ...]) -> tuple[Diagnosis, ...]:
     """`m_ref` and each candidate's number: the fraction of pixels the student's render shares with
     the reference's and with the mistake's render, counted the same way."""
-    wrong_terms = _wrong_terms(terms)
+    wrong = wrong_terms(terms)
     found = []
     for mistake, m in candidates:
-        if m < MIN_MATCH or m - m_ref < MARGIN:
-            continue
-        if wrong_terms and not wrong_terms & set(mistake.terms):
-            continue
-        confidence = (m - m_ref) / (1.0 - m_ref) if m_ref < 1 else 0.0
-        if confidence >= MIN_CONFIDENCE:
-            found.append(Diagnosis(mistake.id, mistake.title, mistake.hint, round(min(confidence, 1.0), 3),
-                                   round(m, 4)))
+        c = confidence(m_ref, m, mistake.terms, wrong)
+        if c is not None:
+            found.append(Diagnosis(mistake.id, mistake.title, mistake.hint, round(c, 3), round(m, 4)))
     found.sort(key=lambda d: (-d.match_fraction, -d.confidence))
     return tuple(found[:MAX_PER_CASE])
 

@@ -104,20 +104,18 @@ def diagnose_fits(m_ref: float, fits: Sequence[tuple[Candidate, float]], scene: 
     for c, m in fits:
         if c.role not in best or m > best[c.role][1]:
             best[c.role] = (c, m)
-    wrong = {t.term for t in terms if t.exercised and t.status.value != "pass"}
+    wrong = diagnose.wrong_terms(terms)
     out = []
     for role, (c, m) in best.items():
-        if m < diagnose.MIN_MATCH or m - m_ref < diagnose.MARGIN or (wrong and not wrong & set(FITTED[role][1])):
-            continue
-        confidence = (m - m_ref) / (1.0 - m_ref) if m_ref < 1 else 0.0
-        if confidence < diagnose.MIN_CONFIDENCE:
+        confidence = diagnose.confidence(m_ref, m, FITTED[role][1], wrong)
+        if confidence is None:
             continue
         known = next((k for k in catalogue if k.ignores == role), None)
         ident = known.id if known else f"ignored-{role}"
         title = known.title if known else f"Input ignored: {FITTED[role][0]} (`{role}`)"
         hint = _sentence(c, scene) + (f" {known.hint}" if known else
                                       f" Read `{role}` where the model uses it instead of a constant.")
-        out.append(Diagnosis(ident, title, hint, round(float(min(confidence, 1.0)), 3), round(float(m), 4)))
+        out.append(Diagnosis(ident, title, hint, round(float(confidence), 3), round(float(m), 4)))
     return tuple(out)
 
 

@@ -18,7 +18,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import compare as cmp
 from . import explain, fitting, judge
 from .assignment import Assignment
 from .backend import Rendered
@@ -29,7 +28,7 @@ from .mistakes import Mistake
 from .reference import Variant
 from .renderer import Bound, Renderer, bind, submit_student
 from .renderserver import RenderFault
-from .results import BoundName, CaseResult, ErrorKind, Phrase, Status, phrase
+from .results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
 from .scene import SceneSpec
 from .submission import Submission
 
@@ -97,16 +96,15 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: B
 
 
 def _fits(r: Renderer, assignment: Assignment, scene: SceneSpec, variant: Variant, student: Bound, frame: Frame,
-          ref_frame: Frame, terms: tuple, rules: judge.Rules) -> tuple:
-    """Diagnoses of the lighting inputs the student's program does not read, by fitting the value
-    it behaves as if it used (fitting.py): rendered only when such an input exists."""
+          ref_frame: Frame, terms: tuple[TermResult, ...], rules: judge.Rules) -> tuple[Diagnosis, ...]:
+    """Diagnoses of the lighting inputs the student's program does not read (fitting.py): the
+    candidate renders are made only when such an input exists."""
     missing = fitting.ignored(r.reference(assignment, variant).plan.roles(), student.plan.roles())
     if not missing:
         return ()
     cands = [c for role in missing for c in fitting.candidates(role, scene, assignment.scenes)]
-    frames = r.reference_overridden(assignment, scene, variant, cands)
-    m_ref, *ms = cmp.match_fractions(frame, [ref_frame, *frames], tolerance=rules.tolerance, nan_matches_nan=True)
-    return fitting.diagnose_fits(m_ref, list(zip(cands, ms, strict=True)), scene, assignment.mistakes, terms)
+    return judge.fitted(frame, ref_frame, cands, r.reference_overridden(assignment, scene, variant, cands), scene,
+                        assignment.mistakes, terms, rules)
 
 
 def error_case(scene: SceneSpec, kind: ErrorKind, why: Phrase) -> CaseResult:

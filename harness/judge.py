@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from . import compare as cmp
-from . import diagnose, explain, score
+from . import diagnose, explain, fitting, score
 from .compare import Comparison, Look
 from .contract import BindingPlan
 from .frame import Frame
@@ -111,6 +111,15 @@ def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mi
     m_ref, *m_mistakes = cmp.match_fractions(frame, [reference, *mistake_frames], tolerance=rules.tolerance,
                                              nan_matches_nan=True)
     return diagnose.diagnose_case(m_ref, zip(suspected, m_mistakes, strict=True), terms)
+
+
+def fitted(frame: Frame, reference: Frame, candidates: Sequence[fitting.Candidate], candidate_frames: Sequence[Frame],
+           scene: SceneSpec, mistakes: tuple[Mistake, ...], terms: tuple[TermResult, ...], rules: Rules
+           ) -> tuple[Diagnosis, ...]:
+    """The inputs the student's render behaves as if fixed, with the value (fitting.py)."""
+    m_ref, *ms = cmp.match_fractions(frame, [reference, *candidate_frames], tolerance=rules.tolerance,
+                                     nan_matches_nan=True)
+    return fitting.diagnose_fits(m_ref, list(zip(candidates, ms, strict=True)), scene, mistakes, terms)
 
 
 def explanation(full: Comparison, terms: tuple[TermResult, ...], status: Status, plan: BindingPlan,

@@ -65,10 +65,14 @@ def catalogue(path: Path | None = None) -> tuple[Mistake, ...]:
     data, lines = yamlfile.read_yaml(path)
     mistakes = yamlfile.validate(tuple[Mistake, ...], data, lines, path)
     ids = [m.id for m in mistakes]
-    if len(set(ids)) != len(ids):
-        from .errors import SceneError
+    from .errors import SceneError
+    from .fitting import FITTED
 
+    if len(set(ids)) != len(ids):
         raise SceneError(f"{path}: mistake ids must be unique")
+    odd = [m.id for m in mistakes if m.ignores is not None and m.ignores not in FITTED]
+    if odd:
+        raise SceneError(f"{path}: `ignores:` of {', '.join(odd)} must be one of {', '.join(FITTED)}")
     return mistakes
 
 

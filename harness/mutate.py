@@ -126,7 +126,8 @@ def tokenize(text: str) -> list[Tok]:
             pos += 1
             continue
         if text[pos] == "#":  # #version: not code
-            pos = text.find("\n", pos) % (len(text) + 1) if "\n" in text[pos:] else len(text)
+            end = text.find("\n", pos)
+            pos = len(text) if end < 0 else end
             continue
         m = _TOKEN.match(text, pos)
         if not m or m.end() == pos:
@@ -303,15 +304,16 @@ _CONSTANT_BY_TYPE = {"float": "1.0", "vec2": "vec2(1.0)", "vec3": "vec3(1.0)", "
                      "mat3": "mat3(1.0)", "mat4": "mat4(1.0)"}
 
 
-def _body_uses(text: str, name: str) -> list[tuple[int, int]]:
-    """Spans of `name` used inside function bodies (not its declaration, not a member .name)."""
-    spans, depth = [], 0
+def _body_uses(text: str) -> dict[str, list[tuple[int, int]]]:
+    """name -> spans of its uses inside function bodies (not its declaration, not a member .name)."""
+    spans: dict[str, list[tuple[int, int]]] = {}
+    depth = 0
     toks = tokenize(text)
     for k, t in enumerate(toks):
         depth += t.text == "{"
         depth -= t.text == "}"
-        if depth > 0 and t.kind == "id" and t.text == name and not (k and toks[k - 1].text == "."):
-            spans.append((t.start, t.end))
+        if depth > 0 and t.kind == "id" and not (k and toks[k - 1].text == "."):
+            spans.setdefault(t.text, []).append((t.start, t.end))
     return spans
 
 
@@ -352,13 +354,14 @@ def mutants(vertex: ShaderSource, fragment: ShaderSource,
 
     for stage, text in flat.items():
         inputs = _inputs(text, stage)
+        used = _body_uses(text)
         for name, (typ, where) in inputs.items():
-            uses = _body_uses(text, name)
+            uses = used.get(name)
             if not uses:
                 continue
             replacements = [_CONSTANT_BY_NAME.get(name, _CONSTANT_BY_TYPE.get(typ, ""))]
             replacements += [other for other, same in inputs.items() if same == (typ, where) and other != name
-                             and _body_uses(text, other)]  # another uniform or another varying
+                             and other in used]  # another uniform or another varying
             for rep in filter(None, replacements):
                 new = text
                 for s, e in reversed(uses):

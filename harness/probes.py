@@ -20,14 +20,7 @@ import numpy as np
 from . import transforms
 from .scene import PROBE_FIELDS, CameraSpec, MatricesSpec, SceneSpec, TransformSpec
 
-# field -> the group it belongs to (what a held probe varies together: ka without an ambient light shows nothing)
-FIELDS = {
-    "light.position": "light position", "light.color": "light colour", "light.ambient": "ambient",
-    "material.ambient": "ambient", "material.ka": "ambient", "material.diffuse": "diffuse",
-    "material.kd": "diffuse", "material.specular": "specular", "material.ks": "specular",
-    "material.shininess": "shininess", "light.attenuation": "attenuation", "model": "model transform",
-    "view": "camera",
-}
+FIELDS = PROBE_FIELDS  # field -> its group
 FREE_PER_SCENE = 2
 
 
@@ -158,6 +151,3 @@ def describe(scene: SceneSpec, name: str) -> str:
     if isinstance(v, tuple):
         v = list(v)
     return f"{name} = {v}"
-
-
-assert tuple(FIELDS) == PROBE_FIELDS  # one list of what a scene can vary

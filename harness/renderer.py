@@ -16,7 +16,7 @@ from .contract import BindingPlan, plan_bindings, zero_terms
 from .frame import DrawState, Frame, Mesh, Texture
 from .glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, unwritten_varyings
 from .mesh import build_mesh
-from .mistakes import Mistake, MistakeRender
+from .mistakes import Mistake, catalogue
 from .reference import Variant
 from .refstore import ReferenceStore, RefKey
 from .scene import SceneSpec
@@ -130,8 +130,7 @@ class Renderer:
         request per program; not stored: they serve one diagnosis)."""
         sp = self.scene_plan(assignment, scene)
         out: list[Frame | None] = [None] * len(candidates)
-        direction = next((m for m in assignment.mistakes if m.id == "light-position-as-direction"), None) \
-            or _LIGHT_AS_DIRECTION
+        direction = next(m for m in catalogue() if m.id == "light-position-as-direction")  # the light as a direction
         for as_dir in (False, True):
             idx = [i for i, c in enumerate(candidates) if c.as_direction == as_dir]
             if not idx:
@@ -154,10 +153,6 @@ class Renderer:
             mesh_file = f"{p}:{st.st_size}:{st.st_mtime_ns}" if st else str(p)
         env = self.gl.environment()
         return refcache.key(vs.text, fs.text, scene.render_key, mesh_file, env["renderer"], env["gl_version"])
-
-
-_LIGHT_AS_DIRECTION = Mistake("light-position-as-direction", "", "", ("diffuse",), (),
-                              MistakeRender(defines=("MISTAKE_LIGHT_AS_DIRECTION",)))
 
 
 def _sources(assignment: Assignment, variant: Variant,

@@ -72,10 +72,15 @@ def check_textures(textures: dict[str, Any] | None) -> None:
             raise ValueError(f"`textures.{name}`: colour components must be between 0 and 1")
 
 
-# What a scene can vary, for mutation analysis's probes (probes.py) and an assignment's `fixed:`
-PROBE_FIELDS = ("light.position", "light.color", "light.ambient", "material.ambient", "material.ka",
-                "material.diffuse", "material.kd", "material.specular", "material.ks", "material.shininess",
-                "light.attenuation", "model", "view")
+# What a scene can vary, for mutation analysis's probes (probes.py) and an assignment's `fixed:`:
+# field -> the group a probe of what is fixed varies together (ka without an ambient light shows nothing)
+PROBE_FIELDS = {
+    "light.position": "light position", "light.color": "light colour", "light.ambient": "ambient",
+    "material.ambient": "ambient", "material.ka": "ambient", "material.diffuse": "diffuse",
+    "material.kd": "diffuse", "material.specular": "specular", "material.ks": "specular",
+    "material.shininess": "shininess", "light.attenuation": "attenuation", "model": "model transform",
+    "view": "camera",
+}
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
 MAX_TRIANGLES = limits.MAX_TRIANGLES
 

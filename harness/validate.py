@@ -88,7 +88,7 @@ Outcome = Literal["stillborn", "killed", "survived", "blind", "equivalent"]
 class MutantRow:
     mutant: Mutant
     outcome: Outcome
-    score: float | None  # on the assignment's scenes (None: it does not compile)
+    score: float | None  # on the assignment's scenes (None: not compiled, or stopped once below passing)
     where: str = ""  # the scene or probe where it shows most (survivors and blind spots)
     fix: str = ""  # survivors: the scene change that catches it; blind: the held group that hides it
 
@@ -97,9 +97,17 @@ class MutantRow:
 class MutationAnalysis:
     assignment: Assignment
     rows: tuple[MutantRow, ...]
-    held: dict[str, str]  # what the assignment fixes (field -> why): probes keep it
-    constant: tuple[str, ...]  # the fields every scene keeps the same (probes.constant)
-    probes: int
+    probes: int  # how many probe scenes it rendered
+
+    @property
+    def fixed(self) -> dict[str, str]:
+        """What the assignment fixes (field -> why): probes keep it."""
+        return self.assignment.spec.fixed
+
+    @property
+    def constant(self) -> tuple[str, ...]:
+        """The fields every scene keeps the same, fixed or not."""
+        return probes_constant(self.assignment.scenes)
 
     def count(self, outcome: Outcome) -> int:
         return sum(r.outcome == outcome for r in self.rows)
@@ -163,11 +171,13 @@ def analyse_mutants(assignment: Assignment, renderer: Renderer,
     held_probes = [p for p in all_probes if p.held_group is not None]
     ref = bind(renderer.gl, *reference_sources(spec.model, default, diffuse_only=spec.diffuse_only), assignment)
     assert not isinstance(ref, list)
-    baseline = {p.scene.id: c for p, c in zip(all_probes, _grade_on(renderer, assignment, ref,
-                                                                      [p.scene for p in all_probes]), strict=True)}
+    try:
+        cases = _grade_on(renderer, assignment, ref, [p.scene for p in all_probes])
+    finally:
+        renderer.gl.release(ref.program)
+    baseline = {p.scene.id: c for p, c in zip(all_probes, cases, strict=True)}
     rows = [_row(renderer, assignment, m, free, held_probes, baseline) for m in found]
-    return MutationAnalysis(assignment, tuple(rows), dict(spec.fixed), probes_constant(assignment.scenes),
-                            len(all_probes))
+    return MutationAnalysis(assignment, tuple(rows), len(all_probes))
 
 
 def _row(r: Renderer, assignment: Assignment, m: Mutant, free: list[Probe], held_probes: list[Probe],

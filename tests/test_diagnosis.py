@@ -7,23 +7,10 @@ from collections import Counter
 import pytest
 
 from conftest import ROOT
+from shadergrade import accuracy
 from shadergrade.diagnose import summarise
 
-# fixture -> the mistake it makes (ids of reference_shaders/mistakes.yaml)
-EXPECTED = {
-    "light_not_in_eye_space": "light-not-in-eye-space",
-    "light_moved_by_model_matrix": "light-moved-by-model-matrix",
-    "normal_not_transformed": "normal-not-transformed",
-    "normal_not_renormalised": "normal-not-renormalised",
-    "reflect_sign_flipped": "reflect-sign-flipped",
-    "blinn_instead_of_phong": "blinn-half-vector",
-    "pow_of_negative_base": "no-clamp-before-pow",
-    "specular_without_light_color": "specular-without-light-colour",
-    "ambient_times_ndotl": "ambient-times-ndotl",
-    "shininess_ignored": "shininess-ignored",
-    "diffuse_term_dropped": "diffuse-dropped",
-    "per_vertex_lighting_in_phong": "per-vertex-lighting-in-phong",
-}
+EXPECTED = accuracy.FIXTURE_MISTAKES  # fixture -> the mistake it makes (ids of mistakes.yaml)
 
 
 def confusion(grade) -> dict[str, Counter]:
@@ -79,17 +66,19 @@ def test_two_mistakes_at_once_never_get_a_confident_wrong_diagnosis(grade):
 
 
 @pytest.mark.parametrize("assignment", ["phong", "gouraud-diffuse"])
-def test_generated_single_mistake_submissions_get_their_own_diagnosis(assignment, renderer, assignments, capsys):
+def test_generated_single_mistake_submissions_get_their_own_diagnosis(assignment, renderer, assignments):
     """Every counted catalogue mistake as a submission, and the fixed inputs (an exponent of 10
     or 50, a white light, a white highlight, a fixed light direction): the submission's top
     diagnosis is the mistake it makes. The table is printed (pytest -s) and in the failure."""
-    from shadergrade import accuracy
-
     rows = accuracy.trials(assignments[assignment], renderer)
     text = accuracy.table(rows)
     print(text)
     verdicts = Counter(t.verdict for t in rows)
-    assert verdicts["right"] >= 0.95 * len(rows) - 1 and verdicts["wrong"] == 0, text
+    misses = {t.label: t for t in rows if t.verdict != "right"}
+    if assignment == "gouraud-diffuse":  # the one miss: a flat colour that never reads the normal is unlit
+        assert set(misses) == {"catalogue: diffuse-without-ndotl"}, text
+        case = next(c for c in misses["catalogue: diffuse-without-ndotl"].result.cases if c.status.label != "pass")
+        assert "vNormal" in " ".join(case.messages) and misses["catalogue: diffuse-without-ndotl"].verdict == "none"
     labels = {t.label for t in rows}
     assert "fixed input: light from a fixed direction" in labels and any("catalogue" in x for x in labels)
     if assignment == "phong":  # every catalogue mistake and every fixed input, all named right

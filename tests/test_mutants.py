@@ -128,9 +128,9 @@ def test_an_assignment_kills_its_mutants_and_names_the_blind_spots_of_its_framew
 
 def test_the_lecture_scenes_kill_a_hard_coded_white_highlight_and_every_ignored_input(renderer, assignments):
     """The issue's example: a white specular colour used to pass `phong` with 83 %."""
-    analysis = analyse_mutants(assignments["phong"], renderer,
-                               only=lambda m: m.kind == "input" and not m.after[0].isalpha() or
-                               m.after.startswith(("vec", "mat")))
+    analysis = analyse_mutants(assignments["phong"], renderer,  # each input replaced by a constant
+                               only=lambda m: m.kind == "input" and (m.after[0].isdigit()
+                                                                     or m.after.startswith(("vec", "mat"))))
     rows = {(r.mutant.before, r.mutant.after): r for r in analysis.rows}
     assert rows[("specularColor", "vec4(1.0)")].outcome == "killed"
     constants = [r for r in analysis.rows if r.mutant.kind == "input"]

@@ -20,7 +20,7 @@ def as_dict(m: MutationAnalysis) -> dict[str, Any]:
     return {
         "generated": len(m.rows), "stillborn": m.count("stillborn"), "equivalent": m.count("equivalent"),
         "blind": m.count("blind"), "killed": m.count("killed"), "kill_rate": round(m.kill_rate, 6),
-        "target": KILL_TARGET, "ok": m.ok, "probes": m.probes, "fixed": m.held,
+        "target": KILL_TARGET, "ok": m.ok, "probes": m.probes, "fixed": m.fixed,
         "constant_in_scenes": list(m.constant),
         "survived": [_row(r) for r in m.of("survived")],
         "blind_spots": dict(Counter(r.fix for r in m.of("blind"))),  # held group -> mutants it hides
@@ -38,7 +38,7 @@ def render(m: MutationAnalysis) -> str:
         f"killed {k} of {k + s} that the scenes could show ({100 * m.kill_rate:.1f} %; target "
         f"{100 * KILL_TARGET:.0f} %): " + ("ok" if m.ok else "NOT ENOUGH: add the scenes suggested below"),
         f"(killed: scores below the passing score; probes: {m.probes} variations of the scenes, holding what the "
-        f"assignment fixes: {', '.join(m.held) or 'nothing'})",
+        f"assignment fixes: {', '.join(m.fixed) or 'nothing'})",
         "",
         f"{'kind':<10} {'killed':>7} {'survived':>9} {'blind':>6} {'equiv.':>7} {'no GLSL':>8}",
     ]
@@ -53,7 +53,7 @@ def render(m: MutationAnalysis) -> str:
                   for r in m.of("survived")]
     blind = Counter(r.fix for r in m.of("blind"))
     if blind:
-        why = {FIELDS[f]: reason for f, reason in m.held.items()}
+        why = {FIELDS[f]: reason for f, reason in m.fixed.items()}
         lines += ["", "blind spots (only what the assignment fixes would show them):"]
         lines += [f"  {group}: {n} mutant{'s' * (n != 1)}; fixed because {why.get(group, '?')}"
                   for group, n in blind.most_common()]
