@@ -13,7 +13,7 @@ from .assignment import Assignment
 from .diagnose import summarise
 from .glsl import ShaderSource
 from .mutate import flatten
-from .reference import reference_sources, variants
+from .reference import Model, reference_sources, variants
 from .renderer import Renderer
 from .results import GradeResult
 from .submission import Submission
@@ -70,9 +70,9 @@ def submissions(assignment: Assignment) -> list[tuple[str, str, ShaderSource, Sh
     input the assignment's model reads."""
     spec = assignment.spec
     default = variants(spec)[0]
-    out = [(f"catalogue: {m.id}", m.id, *m.sources(spec.model, default, diffuse_only=spec.diffuse_only))
+    out = [(f"catalogue: {m.id}", m.id, *m.sources(Model.of(spec), default))
            for m in assignment.mistakes]
-    vs, fs = reference_sources(spec.model, default, diffuse_only=spec.diffuse_only)
+    vs, fs = reference_sources(Model.of(spec), default)
     flat = {"vertex": flatten(vs.text), "fragment": flatten(fs.text)}
     known = {m.id for m in assignment.mistakes} | {"ignored-lightColor", "ignored-lightPosition"}
     for label, expected, edits in FIXED_INPUTS:

@@ -12,9 +12,11 @@ from .errors import SceneError
 from .limits import MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE
 from .mistakes import Mistake
 from .resources import data_dir, shipped_assignments
-from .scene import AssignmentSpec, SceneSpec, ToleranceSpec
+from .scene import FIELD_ROLES, AssignmentSpec, SceneSpec, ToleranceSpec
 
 DEFAULT_ASSIGNMENT = "phong"
+ONE_LIGHT_COLOUR = ("no scene gives the light a specular colour of its own (light.specular), so the highlight's "
+                    "light is the light colour")
 
 
 @dataclass(frozen=True)
@@ -47,6 +49,20 @@ class Assignment:
             for name, value in (scene.uniforms or {}).items():
                 out.setdefault(name, len(value) if isinstance(value, tuple) else 1)
         return out
+
+    @cached_property
+    def held(self) -> dict[str, str]:
+        """What the framework fixes (scene field -> why): the assignment's `fixed:`, and the light's
+        specular colour where no scene gives one (a framework with one light colour, the lecture's)."""
+        out = dict(self.spec.fixed)
+        if all(s.light.specular is None for s in self.scenes):
+            out.setdefault("light.specular", ONE_LIGHT_COLOUR)
+        return out
+
+    @cached_property
+    def held_roles(self) -> frozenset[str]:
+        """The roles whose values the framework fixes: term checks leave them as they are."""
+        return frozenset(r for f in self.held for r in FIELD_ROLES.get(f, ()))
 
     @cached_property
     def textured(self) -> frozenset[str]:
@@ -112,7 +128,8 @@ def load_scene(path: Path, assignment: AssignmentSpec | None = None, folder: Pat
         scene, uniforms={**assignment.uniforms, **(scene.uniforms or {})},
         textures={**assignment.textures, **(textures or {})},  # the assignment's: already checked, absolute
         cull=scene.cull or assignment.cull, front_face=scene.front_face or assignment.front_face,
-        rotation_order=assignment.rotation_order)
+        rotation_order=assignment.rotation_order, light_space=assignment.light_space,
+        lighting_space=assignment.lighting_space)
 
 
 def _where(path: Path | None, lines: dict[tuple[Any, ...], int], *key: Any) -> str:
@@ -268,8 +285,15 @@ def _counted_mistakes(spec: AssignmentSpec, path: Path) -> tuple[Mistake, ...]:
     mine = tuple(m for m in known.values() if spec.id in m.assignments)
     if mine:
         return mine
-    stage = {("phong", False): "phong", ("gouraud", False): "gouraud", ("phong", True): "phong-diffuse",
-             ("gouraud", True): "gouraud-diffuse"}[(spec.model, spec.diffuse_only)]
+    # the shipped assignment of the same reference model: its mistakes make sense for this one
+    if spec.diffuse_only:
+        stage = f"{spec.model}-diffuse"
+    elif spec.specular_model == "blinn":
+        stage = f"angel-{spec.model}"
+    elif spec.lighting_space == "world" and spec.model == "phong":
+        stage = "learnopengl-phong"
+    else:
+        stage = spec.model
     return tuple(m for m in known.values() if stage in m.assignments)
 
 

@@ -25,7 +25,7 @@ class Program:
 
     gl: Any  # the backend's handle: a moderngl.Program, a render server's number for it, a fake shader
     active: list[ActiveVar]
-    vaos: dict[str, Any] = field(default_factory=dict)  # mesh key -> vertex array
+    vaos: dict[tuple[str, float], Any] = field(default_factory=dict)  # (mesh key, normal w) -> vertex array
     generation: int = 0  # which GL context it belongs to: a restarted server knows none of the old ones
 
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .glsl import SourceProblem
-from .roles import ATTRIBUTES, COMPONENTS, SAMPLER_TYPES, UNIFORMS, Role
+from .roles import ATTRIBUTES, COMPONENTS, DERIVED, SAMPLER_TYPES, STRUCT_GROUPS, UNIFORMS, Role
 
 
 def _norm(name: str) -> str:
@@ -57,6 +57,8 @@ class AliasTable:
         return cls(table, exact)
 
     def lookup(self, name: str) -> Role | None:
+        if "." in name:
+            return self._member(*name.rsplit(".", 1))
         if name in self.exact:
             return self.exact[name]
         key = _norm(name)
@@ -67,6 +69,17 @@ class AliasTable:
             if key.startswith(prefix) and len(rest) >= MIN_STRIPPED and rest in self.by_name:
                 return self.by_name[rest]
         return None
+
+    def _member(self, struct: str, member: str) -> Role | None:
+        """A struct member as the driver names it: `light.position` is lightPosition, `material.diffuse`
+        diffuseColor; a member of a struct of neither kind (`u.shininess`) by its own name."""
+        base = _norm(struct.split(".")[-1].split("[")[0])
+        group = next((g for word, g in STRUCT_GROUPS if word in base), None)
+        if group is not None:
+            joined = self.by_name.get(_norm(group + member))
+            if joined is not None or group == "light":  # a light's `diffuse` is its colour, never the material's
+                return joined
+        return self.lookup(member) if member else None
 
     def suggest(self, name: str) -> str | None:
         """A role whose name or alias is a typo away from `name` (none for short names)."""
@@ -133,7 +146,9 @@ class BindingPlan:
         return not self.problems
 
     def roles(self) -> set[str]:
-        return {b.role for b in self.uniforms}
+        """The roles the program reads, a derived one's parts included (a product reads the light)."""
+        bound = {b.role for b in self.uniforms}
+        return bound.union(*(DERIVED.get(r, ()) for r in bound))
 
 
 def provided_summary() -> str:
@@ -176,7 +191,9 @@ def plan_bindings(
     unbound: list[Unbound] = []
 
     def where(var: ActiveVar) -> tuple[str, int | None]:
-        d = (attributes or {}).get(var.name) if var.is_attribute else declared.get(var.name)
+        # a struct member is declared where its struct variable is (`uniform Material material;`)
+        d = (attributes or {}).get(var.name) if var.is_attribute else \
+            declared.get(var.name) or declared.get(var.name.split(".")[0].split("[")[0])
         return (d[1], d[2]) if d else (vertex_file, None)
 
     def leave_unset(var: ActiveVar, why: str, message: str) -> None:
@@ -271,11 +288,14 @@ def plan_bindings(
                        tuple(consts), tuple(samplers), tuple(unbound), tuple(dropped))
 
 
-def zero_terms(values: dict[str, np.ndarray], keep: str) -> dict[str, np.ndarray]:
-    """Canonical values with every term but `keep` switched off (term checks)."""
+def zero_terms(values: dict[str, np.ndarray], keep: str, held: frozenset[str] = frozenset()) -> dict[str, np.ndarray]:
+    """Canonical values with every term but `keep` switched off (term checks). The `held` roles, which
+    the framework fixes, stay: where kd = ks = 1 always, a program may read either for the other,
+    and the colours switch the terms off all the same."""
     out = dict(values)
     for role in UNIFORMS:
-        if role.term and role.name != "kCoeff" and keep not in role.term.split() and role.name in values:
+        if role.term and role.name not in DERIVED and role.name not in held and keep not in role.term.split() \
+                and role.name in values:
             out[role.name] = np.zeros_like(values[role.name])
     return out
 
@@ -286,6 +306,10 @@ def adapt(binding: Binding, values: dict[str, np.ndarray]) -> np.ndarray:
     if binding.role == "kCoeff":
         v = np.array([values["ka"], values["kd"], values["ks"], 0.0], dtype="f4")
         return v[:4 if t == "vec4" else 3]
+    if binding.role in DERIVED:  # a product light x coefficient x material, alpha 1 as Angel's code makes it
+        light, k, material = (np.asarray(values[r], dtype="f4") for r in DERIVED[binding.role])
+        rgb = light.reshape(-1)[:3] * float(k) * material.reshape(-1)[:3]
+        return np.append(rgb, 1.0).astype("f4")[:4 if t == "vec4" else 3]
     v = np.asarray(values[binding.role], dtype="f4")
     if binding.role == "normalMatrix" and t == "mat4":
         m = np.eye(4, dtype="f4")

@@ -81,7 +81,8 @@ def lighting_shader(model: str, defines: dict[str, int]) -> FakeShader:
             diffuse = diffuse * 0
         if d("DIFFUSE_ONLY"):
             return fatt * c("lightColor") * diffuse
-        rdotv = np.maximum(np.sum(R * V, axis=-1, keepdims=True), 0.0)
+        H = _n(L + V)
+        rdotv = np.maximum(np.sum((N * H) if d("HALFWAY") else (R * V), axis=-1, keepdims=True), 0.0)
         specular = f("ks") * c("specularColor") * rdotv ** f("shininess")
         if d("GATE_SPECULAR"):
             specular = np.where(ndotl > 0, specular, 0.0)
@@ -90,7 +91,8 @@ def lighting_shader(model: str, defines: dict[str, int]) -> FakeShader:
         ambient = c("ambientLight") * f("ka") * c("ambientColor")
         if d("MISTAKE_NO_AMBIENT"):
             ambient = ambient * 0
-        return ambient + fatt * c("lightColor") * (diffuse + specular)
+        light_spec = c("lightSpecular" if "lightSpecular" in values else "lightColor")  # a student's: one colour
+        return ambient + fatt * (c("lightColor") * diffuse + light_spec * specular)
 
     def eye_space(values: Values, mesh: Mesh) -> tuple[np.ndarray, Varyings]:
         model_m, view = _mat(values, "modelMatrix"), _mat(values, "viewMatrix")
@@ -101,7 +103,7 @@ def lighting_shader(model: str, defines: dict[str, int]) -> FakeShader:
         l_world = np.asarray(values["lightPosition"], np.float64).reshape(-1)
         if l_world.size == 3:  # declared vec3: a point, w = 1
             l_world = np.append(l_world, 1.0)
-        l_eye = (l_world if d("MISTAKE_LIGHT_WORLD") else view @ l_world)[:3]
+        l_eye = (l_world if d("MISTAKE_LIGHT_WORLD") or d("LIGHT_IN_EYE") else view @ l_world)[:3]
         clip = p @ _mat(values, "projMatrix").T
         return clip, {"p": p[:, :3], "n": normal, "l": np.broadcast_to(l_eye, (len(p), 3)).copy()}
 

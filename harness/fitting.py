@@ -77,21 +77,27 @@ def candidates(role: str, scene: SceneSpec, scenes: Sequence[SceneSpec]) -> tupl
         if label not in seen and np.any(np.ravel(v)[:3] != 0):
             seen.add(label)
             out.append(Candidate(role, label, {role: np.asarray(v, np.float32)}))
-    if role == "lightPosition":  # a fixed direction in eye space: lightPosition = view^-1 (d, 0)
-        inv_view = np.linalg.inv(values["viewMatrix"].astype(np.float64))
+    if role == "lightPosition":  # a fixed direction in the lighting space, sent as the light position would be
+        to_sent = np.eye(4) if _direct(scene) else np.linalg.inv(values["viewMatrix"].astype(np.float64))
         for d in DIRECTIONS:
-            world = inv_view @ np.array([*d, 0.0])
+            sent = to_sent @ np.array([*d, 0.0])
             out.append(Candidate(role, f"({d[0]}, {d[1]}, {d[2]})",
-                                 {role: world.astype(np.float32)}, as_direction=True))
+                                 {role: sent.astype(np.float32)}, as_direction=True))
     return tuple(out)
+
+
+def _direct(scene: SceneSpec) -> bool:
+    """Whether the light position arrives in the space the lighting is done in (no view matrix between)."""
+    return scene.light_space == "eye" or scene.lighting_space == "world"
 
 
 def _sentence(c: Candidate, scene: SceneSpec) -> str:
     what = FITTED[c.role][0]
     actual = _fmt(scene.uniform_values()[c.role])
     if c.as_direction:
+        space = "world" if scene.lighting_space == "world" else "eye"
         return (f"your shader does not read the light position: it lights as if from the fixed direction {c.label} "
-                f"in eye space; this scene's light is at {actual} (world space).")
+                f"in {space} space; this scene's light is at {actual} ({scene.light_space} space, as sent).")
     return f"your shader does not read the {what} (`{c.role}`): it behaves like a fixed {c.label}; this scene " \
            f"uses {actual}."
 

@@ -40,11 +40,13 @@ WHITE = Texture.solid((255, 255, 255, 255))  # what a sampler nothing binds gets
 
 @dataclass(frozen=True)
 class DrawState:
-    """The framework's fixed-function state for a draw: culling, winding, bound textures."""
+    """The framework's fixed-function state for a draw: culling, winding, bound textures, and the
+    w its normal buffer gives a vec4 normal attribute."""
 
     cull: str = "none"  # none | back | front
     front_face: str = "ccw"  # ccw | cw
     textures: tuple[tuple[str, Texture], ...] = ()  # sampler name -> texture; others get WHITE
+    normal_w: float = 1.0  # a vec4 normal attribute's w (GL gives 1 for three numbers)
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,7 @@ student sees their own file.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from .limits import MAX_SOURCE_BYTES
 
@@ -20,6 +20,7 @@ class ShaderSource:
     file: str  # the name the student gave it, for messages
     text: str
     notes: tuple[str, ...] = ()  # harmless oddities worth telling the student (encoding)
+    header: str = ""  # lines the driver gets before the text (an implied `#version 100`), never the student's
 
 
 @dataclass(frozen=True)
@@ -113,11 +114,45 @@ def strip_comments(text: str) -> str:
     return _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), text)
 
 
+_ES = re.compile(r"^\s*#\s*version\s+(?:100\b|\d+\s+es\b)", re.M)
+_LOW_PRECISION = re.compile(r"\b(?:lowp|mediump)\b")
+
+
 def driver_text(source: ShaderSource) -> str:
     """What we hand the driver: comments blanked (lines kept) when they hold non-ASCII bytes, and
-    `#line` directives blanked, so that the driver's line numbers are the file's."""
+    `#line` directives blanked, so that the driver's line numbers are the file's (less the header's).
+
+    In GLSL ES, `mediump` and `lowp` become `highp`: the spec lets a driver compute in more precision
+    than asked, desktop GPUs (where WebGL students test) do, and Mesa's half floats would otherwise
+    grade the driver's rounding of a highlight instead of the student's lighting."""
     text = strip_comments(source.text) if not source.text.isascii() else source.text
-    return _LINE.sub("", text) if "line" in text else text
+    text = _LINE.sub("", text) if "line" in text else text
+    if _ES.search(strip_comments(source.header + source.text)):
+        text = _LOW_PRECISION.sub("highp", text)
+    return source.header + text
+
+
+def driver_line_offset(source: ShaderSource) -> int:
+    """What to add to a driver's line number to get the file's."""
+    return leading_lines_stripped(driver_text(source)) - source.header.count("\n")
+
+
+_PRECISION = re.compile(r"\bprecision\s+(?:lowp|mediump|highp)\s+\w+\s*;|\b(?:lowp|mediump|highp)\s+\w+\s+\w+")
+ES100 = "#version 100\n"
+
+
+def implied_es100(vertex: ShaderSource, fragment: ShaderSource) -> tuple[ShaderSource, ShaderSource, str | None]:
+    """A WebGL 1 pair: no `#version` (GLSL ES 1.00 is implied there) and precision qualifiers, which a
+    desktop driver rejects in the GLSL 1.10 it reads an unversioned shader as. Both stages get
+    `#version 100` (the two must agree), with a note saying so. Any other pair comes back as it is."""
+    if vertex.header or fragment.header or any(re.search(r"^\s*#\s*version\b", strip_comments(s.text), re.M)
+                                               for s in (vertex, fragment)):
+        return vertex, fragment, None
+    if not any(_PRECISION.search(strip_comments(s.text)) for s in (vertex, fragment)):
+        return vertex, fragment, None
+    note = (f"{vertex.file} and {fragment.file} have no #version and use precision qualifiers: read as GLSL ES "
+            "1.00, as WebGL 1 reads them (`#version 100`)")
+    return replace(vertex, header=ES100), replace(fragment, header=ES100), note
 
 
 def leading_lines_stripped(text: str) -> int:
@@ -162,8 +197,8 @@ def declared_io(text: str) -> dict[str, tuple[str, str, int]]:
     return out
 
 
-def glsl_version(text: str) -> str:
-    m = re.search(r"^\s*#\s*version\s+(\d+)(\s+es)?", strip_comments(text), re.M)
+def glsl_version(text: str, header: str = "") -> str:
+    m = re.search(r"^\s*#\s*version\s+(\d+)(\s+es)?", strip_comments(header + text), re.M)
     if not m:
         return "110"
     return m.group(1) + (" es" if m.group(2) else "")
@@ -179,7 +214,7 @@ _LOG_LINE = [
 
 def parse_compile_log(log: str, source: ShaderSource, *, kind: str = "compile") -> list[SourceProblem]:
     """Map a driver log back to the student's own file and line numbers."""
-    offset = leading_lines_stripped(driver_text(source))
+    offset = driver_line_offset(source)
     problems: list[SourceProblem] = []
     for raw in re.sub(r"(?<=\S)(?=error: )", "\n", log).splitlines():  # Mesa glues some messages together
         raw = raw.strip().lstrip(".").strip()  # Mesa ends link messages with "\n."

@@ -29,6 +29,7 @@ from .reference import Variant
 from .renderer import Bound, Renderer, bind, submit_student
 from .renderserver import RenderFault
 from .results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
+from .roles import DERIVED
 from .scene import SceneSpec
 from .submission import Submission
 
@@ -189,7 +190,7 @@ def no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
     """The student's names for roles this scene has no value for (framework parameters of a
     scene that gives its matrices directly)."""
     values = scene.uniform_values()
-    return [b.name for b in plan.uniforms if b.role not in values and b.role != "kCoeff"]
+    return [b.name for b in plan.uniforms if b.role not in values and b.role not in DERIVED]
 
 
 def _fault_cases(scenes: tuple[SceneSpec, ...], done: int, fault: RenderFault) -> Iterator[Event]:

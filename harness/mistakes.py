@@ -8,7 +8,7 @@ every mistake it counts.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from pathlib import Path
 from typing import Annotated, Literal
@@ -16,7 +16,7 @@ from typing import Annotated, Literal
 from annotated_types import Len
 
 from .glsl import ShaderSource
-from .reference import Variant, reference_sources
+from .reference import Model, Variant, reference_sources
 from .resources import data_dir
 from .scene import FORBID
 
@@ -35,6 +35,9 @@ class MistakeRender:
             raise ValueError("give `defines`, `model` or both")
 
 
+MINOR_COST = 0.05
+
+
 @dataclass(frozen=True)
 class Mistake:
     __pydantic_config__ = FORBID
@@ -49,11 +52,14 @@ class Mistake:
     needs: tuple[Literal["view-transform", "model-transform", "normal-transform", "ambient-term",
                          "smooth-normals"], ...] = ()
     ignores: str | None = None  # the role the mistake leaves unused (a constant in its place)
+    # a small error a careful TA takes points off for without failing the work: scenes catch it when
+    # it costs at least MINOR_COST of the points, not only below the passing score
+    minor: bool = False
 
-    def sources(self, model: str, variant: Variant, *, diffuse_only: bool) -> tuple[ShaderSource, ShaderSource]:
+    def sources(self, model: Model, variant: Variant) -> tuple[ShaderSource, ShaderSource]:
         defines = tuple((d, 1) for d in self.render.defines)
-        return reference_sources(self.render.model or model, variant, diffuse_only=diffuse_only,
-                                 extra_defines=defines)
+        stage = replace(model, stage=self.render.model) if self.render.model else model
+        return reference_sources(stage, variant, extra_defines=defines)
 
 
 @lru_cache(maxsize=None)

@@ -60,7 +60,7 @@ def _draw(rng: np.random.Generator, scene: SceneSpec, name: str) -> Any:
     if name == "light.position":
         p = np.add(scene.light.position[:3], rng.normal(0.0, 1.5, 3))
         return (*(round(float(c), 3) for c in p), 1.0)
-    if name == "light.color":
+    if name in ("light.color", "light.specular"):
         return _colour(rng, 0.35, 1.0)
     if name == "light.ambient":
         return _colour(rng, 0.1, 0.45)

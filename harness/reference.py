@@ -13,6 +13,25 @@ from .scene import AssignmentSpec
 
 
 @dataclass(frozen=True)
+class Model:
+    """What an assignment's reference computes, besides the open choices (a Variant)."""
+
+    stage: str  # "phong" (per fragment) | "gouraud" (per vertex): also the reference's file names
+    diffuse_only: bool = False
+    specular: str = "phong"  # "phong": (R.V)^n | "blinn": (N.H)^n
+    light_space: str = "world"  # the space of the light position the framework sends: "world" | "eye"
+    lighting_space: str = "eye"  # where the reference lights: "eye" (eye at the origin) | "world" (eye sent)
+
+    @classmethod
+    def of(cls, spec: AssignmentSpec) -> Model:
+        return cls(spec.model, spec.diffuse_only, spec.specular_model, spec.light_space, spec.lighting_space)
+
+    def defines(self) -> dict[str, int]:
+        return {"DIFFUSE_ONLY": int(self.diffuse_only), "HALFWAY": int(self.specular == "blinn"),
+                "LIGHT_IN_EYE": int(self.light_space == "eye"), "LIGHTING_WORLD": int(self.lighting_space == "world")}
+
+
+@dataclass(frozen=True)
 class Variant:
     """One accepted reading of the lecture's open choices."""
 
@@ -57,10 +76,10 @@ def with_defines(text: str, defines: dict[str, int]) -> str:
 
 
 @lru_cache(maxsize=None)
-def reference_sources(model: str, variant: Variant, *, diffuse_only: bool,
+def reference_sources(model: Model, variant: Variant,
                       extra_defines: tuple[tuple[str, int], ...] = ()) -> tuple[ShaderSource, ShaderSource]:
-    defines = {**variant.defines(), "DIFFUSE_ONLY": int(diffuse_only), **dict(extra_defines)}
-    vs = with_defines(_read(f"{model}.vert"), defines)
-    fs = with_defines(_read(f"{model}.frag"), defines)
-    return (ShaderSource("vertex", f"reference/{model}.vert", vs),
-            ShaderSource("fragment", f"reference/{model}.frag", fs))
+    defines = {**variant.defines(), **model.defines(), **dict(extra_defines)}
+    vs = with_defines(_read(f"{model.stage}.vert"), defines)
+    fs = with_defines(_read(f"{model.stage}.frag"), defines)
+    return (ShaderSource("vertex", f"reference/{model.stage}.vert", vs),
+            ShaderSource("fragment", f"reference/{model.stage}.frag", fs))

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 
 from . import limits, refcache
 from .frame import Frame
-from .reference import Variant
+from .reference import Model, Variant
 
 if TYPE_CHECKING:
     from .assignment import Assignment
@@ -29,8 +29,7 @@ if TYPE_CHECKING:
 class RefKey:
     """One reference render: which program (model, variant, known mistake) on which scene and pass."""
 
-    model: str
-    diffuse_only: bool
+    model: Model
     variant: Variant
     mistake: str | None  # a known mistake's id; None for the reference itself
     scene: str = ""  # the scene's render_key: everything that changes its pixels ("" for a program)
@@ -41,7 +40,7 @@ class RefKey:
     def of(cls, assignment: Assignment, variant: Variant, mistake: Mistake | None = None,
            scene: SceneSpec | None = None, term: str | None = None) -> RefKey:
         spec = assignment.spec
-        return cls(spec.model, spec.diffuse_only, variant, mistake.id if mistake else None,
+        return cls(Model.of(spec), variant, mistake.id if mistake else None,
                    scene.render_key if scene else "", str(scene.base_dir) if scene else "", term)
 
     @property

@@ -19,7 +19,15 @@ from .backend import Done, Program
 from .contract import ActiveVar, BindingPlan, adapt, adapt_constant
 from .errors import GLEnvironmentError
 from .frame import WHITE, DrawState, Frame, Mesh, Texture
-from .glsl import ShaderSource, SourceProblem, driver_text, glsl_version, link_problems, parse_compile_log
+from .glsl import (
+    ShaderSource,
+    SourceProblem,
+    driver_text,
+    glsl_version,
+    implied_es100,
+    link_problems,
+    parse_compile_log,
+)
 
 _GL_TYPES = {
     5126: "float", 35664: "vec2", 35665: "vec3", 35666: "vec4", 5124: "int", 35667: "ivec2", 35668: "ivec3",
@@ -60,6 +68,7 @@ class GLContext:
         self.software = software
         self._environment: dict[str, str] | None = None
         self._buffers: dict[str, tuple[Any, Any, Any]] = {}
+        self._normals4: dict[tuple[str, float], Any] = {}
         self._textures: dict[tuple[str, bool], Any] = {}  # (key, cube) -> GL texture
         self._pending_textures: dict[str, Texture] = {}
         self.generation = 0
@@ -100,6 +109,7 @@ class GLContext:
                 whose: str = "student") -> Program | list[SourceProblem]:
         """Link a program, or return every problem located in the student's files (`whose`: as
         in submit_passes)."""
+        vertex, fragment, _ = implied_es100(vertex, fragment)
         try:
             prog = self._link(driver_text(vertex), driver_text(fragment))
         except self._mgl.Error as exc:
@@ -131,7 +141,7 @@ class GLContext:
         return problems
 
     def _fragment_only_problems(self, fragment: ShaderSource) -> list[SourceProblem]:
-        version = glsl_version(fragment.text)
+        version = glsl_version(fragment.text, fragment.header)
         header = f"#version {version}\n" if version != "110" else ""
         modern = version not in ("110", "120")
         vs = header + ("in vec4 p; void main() { gl_Position = p; }" if modern
@@ -154,8 +164,16 @@ class GLContext:
                                        self.ctx.buffer(mesh.normals.tobytes()), self.ctx.buffer(uvs.tobytes()))
         return self._buffers[mesh.key]
 
-    def _vao(self, program: Program, plan: BindingPlan, mesh: Mesh) -> Any:
-        key = mesh.key
+    def _normals_w(self, mesh: Mesh, w: float) -> Any:
+        """The normals as four numbers with the framework's w (Angel's WebGL code sends (n, 0))."""
+        key = (mesh.key, w)
+        if key not in self._normals4:
+            n = mesh.normals.astype("f4")
+            self._normals4[key] = self.ctx.buffer(np.hstack([n, np.full((len(n), 1), w, "f4")]).tobytes())
+        return self._normals4[key]
+
+    def _vao(self, program: Program, plan: BindingPlan, mesh: Mesh, normal_w: float = 1.0) -> Any:
+        key = (mesh.key, normal_w)
         if key not in program.vaos:
             pos, nrm, uv = self._mesh_buffers(mesh)
             content = []
@@ -164,6 +182,8 @@ class GLContext:
                     content.append((pos, "4f" if b.glsl_type == "vec4" else "3f 4x", b.name))
                 elif b.role == "vTexCoord":
                     content.append((uv, "2f", b.name))  # GL fills a vec3/vec4's z with 0 and w with 1
+                elif b.glsl_type == "vec4" and normal_w != 1.0:
+                    content.append((self._normals_w(mesh, normal_w), "4f", b.name))
                 else:
                     content.append((nrm, "3f", b.name))
             program.vaos[key] = self.ctx.vertex_array(program.gl, content)
@@ -232,7 +252,7 @@ class GLContext:
         self.ctx.enable(self._mgl.DEPTH_TEST)
         self.ctx.disable(self._mgl.BLEND)
         self._apply(program, plan, state)
-        vao = self._vao(program, plan, mesh)
+        vao = self._vao(program, plan, mesh, state.normal_w)
         for i, values in enumerate(passes):
             for b in plan.uniforms:
                 program.gl[b.name].write(adapt(b, values).tobytes())

@@ -62,11 +62,12 @@ class Renderer:
             spec = assignment.spec
             rules = judge.Rules(assignment.tolerance(scene).abs, spec.silhouette_allowance, spec.credit)
             sp = ScenePlan(tuple(_variants_for(assignment, scene)), terms,
-                           (values, *(zero_terms(values, t) for t in terms)), rules, self.draw_state(scene))
+                           (values, *(zero_terms(values, t, assignment.held_roles) for t in terms)), rules,
+                           self.draw_state(scene, spec.normal_w))
             entry = self._plans[key] = (assignment, scene, sp)
         return entry[2]
 
-    def draw_state(self, scene: SceneSpec) -> DrawState:
+    def draw_state(self, scene: SceneSpec, normal_w: float = 1.0) -> DrawState:
         from .texture import build_texture
 
         textures = []
@@ -75,7 +76,7 @@ class Renderer:
             if k not in self.textures:
                 self.textures[k] = build_texture(value)
             textures.append((name, self.textures[k]))
-        return DrawState(scene.cull or "none", scene.front_face or "ccw", tuple(textures))
+        return DrawState(scene.cull or "none", scene.front_face or "ccw", tuple(textures), float(normal_w))
 
     def mesh(self, scene: SceneSpec) -> Mesh:
         key = (repr(scene.mesh), str(scene.base_dir))
@@ -159,8 +160,8 @@ def _sources(assignment: Assignment, variant: Variant,
              mistake: Mistake | None) -> tuple[ShaderSource, ShaderSource]:
     spec = assignment.spec
     if mistake is None:
-        return reference.reference_sources(spec.model, variant, diffuse_only=spec.diffuse_only)
-    return mistake.sources(spec.model, variant, diffuse_only=spec.diffuse_only)
+        return reference.reference_sources(reference.Model.of(spec), variant)
+    return mistake.sources(reference.Model.of(spec), variant)
 
 
 def bind(gl: GLBackend, vs: ShaderSource, fs: ShaderSource, assignment: Assignment | None = None

@@ -52,9 +52,12 @@ UNIFORMS: tuple[Role, ...] = (
     _r("lightPosition", "vec4", "light position in WORLD space, w = 1",
        "lightPos lightSourcePosition light_position lightPosition_world lPosition light_pos lightLocation "
        "lightSourcePos ls_position", "vec3"),
-    _r("lightColor", "vec4", "light colour I_d (also I_s)",
+    _r("lightColor", "vec4", "light colour I_d (also I_s unless a scene gives lightSpecular)",
        "lightSourceColor light_color lightColour lightIntensity lightDiffuse Id Il lightSourceColour lightCol "
        "source_light_col ls_color", "vec3", term="diffuse specular"),
+    _r("lightSpecular", "vec4", "the light's specular colour I_s (the light colour unless a scene sets light.specular)",
+       "specularLight light_specular lightSpecularColor lightSpecularColour specularLightColor lightSpec Ls",
+       "vec3", term="specular"),
     _r("ambientLight", "vec4", "ambient light I_a",
        "ambientLightColor ambient_light ambientLightColour ambientIntensity Ia ambientLightIntensity ambiColor "
        "ambient_light_col light_ambient ls_ambient_color sceneAmbLightColor ambCol", "vec3", term="ambient"),
@@ -80,6 +83,13 @@ UNIFORMS: tuple[Role, ...] = (
        "specularReflectionCoefficient specular_reflection_coefficient specularCoefficient specularCoeff "
        "kSpecular specRefCoef specRefCoeff spec_reflect_coef specularref specularCoef", "vec3 vec4",
        term="specular"),
+    # Angel and Shreiner's products, computed by the application: light x coefficient x material
+    _r("ambientProduct", "vec4", "I_a k_a O_a (Angel's AmbientProduct)", "ambient_product ambientProd ambProduct",
+       "vec3", term="ambient"),
+    _r("diffuseProduct", "vec4", "I_d k_d O_d (Angel's DiffuseProduct)", "diffuse_product diffuseProd diffProduct",
+       "vec3", term="diffuse"),
+    _r("specularProduct", "vec4", "I_s k_s O_s (Angel's SpecularProduct)",
+       "specular_product specularProd specProduct", "vec3", term="specular"),
     _r("kCoeff", "vec3", "(k_a, k_d, k_s) packed", "kCoeffs kCoefficients coefficients reflectionCoefficients",
        "vec4", term="ambient diffuse specular"),
     _r("attenuation", "vec3", "(constant, linear, quadratic) distance attenuation",
@@ -106,6 +116,18 @@ UNIFORMS: tuple[Role, ...] = (
     _r("rotationZMatrix", "mat4", "the model transform's rotation about z", "zMat rotateZMatrix"),
     _r("scaleMatrix", "mat4", "the model transform's scale", "sMat scaleMat"),
 )
+
+# roles the harness computes from others when it sends them (contract.adapt): what each is made of
+DERIVED: dict[str, tuple[str, ...]] = {
+    "ambientProduct": ("ambientLight", "ka", "ambientColor"),
+    "diffuseProduct": ("lightColor", "kd", "diffuseColor"),
+    "specularProduct": ("lightSpecular", "ks", "specularColor"),
+    "kCoeff": ("ka", "kd", "ks"),
+}
+
+# a uniform struct's members (`material.diffuse`, `light.position`): a struct variable whose name
+# holds one of these words is that group, and its members are looked up as group + member
+STRUCT_GROUPS = (("light", "light"), ("lamp", "light"), ("mat", "material"))
 
 SAMPLER_TYPES = ("sampler2D", "samplerCube")  # what the harness can bind a texture to
 COMPONENTS = {

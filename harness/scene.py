@@ -33,6 +33,7 @@ TextureValue = Color | str  # a colour (RGB or RGBA, 0..1) or an image file
 Cull = Literal["none", "back", "front"]
 FrontFace = Literal["ccw", "cw"]
 RotationOrder = Literal["xyz", "zyx"]  # which axis the model transform rotates about first
+Space = Literal["world", "eye"]
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
@@ -75,11 +76,20 @@ def check_textures(textures: dict[str, Any] | None) -> None:
 # What a scene can vary, for mutation analysis's probes (probes.py) and an assignment's `fixed:`:
 # field -> the group a probe of what is fixed varies together (ka without an ambient light shows nothing)
 PROBE_FIELDS = {
-    "light.position": "light position", "light.color": "light colour", "light.ambient": "ambient",
+    "light.position": "light position", "light.color": "light colour", "light.specular": "specular light",
+    "light.ambient": "ambient",
     "material.ambient": "ambient", "material.ka": "ambient", "material.diffuse": "diffuse",
     "material.kd": "diffuse", "material.specular": "specular", "material.ks": "specular",
     "material.shininess": "shininess", "light.attenuation": "attenuation", "model": "model transform",
     "view": "camera",
+}
+# field -> the roles whose values it gives (what a term check must not zero where the field is
+# held: a framework that fixes kd = ks = 1 lets a program read either for the other)
+FIELD_ROLES = {
+    "light.color": ("lightColor",), "light.specular": ("lightSpecular",), "light.ambient": ("ambientLight",),
+    "material.ambient": ("ambientColor",), "material.ka": ("ka",), "material.diffuse": ("diffuseColor",),
+    "material.kd": ("kd",), "material.specular": ("specularColor",), "material.ks": ("ks",),
+    "material.shininess": ("shininess",),
 }
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
 MAX_TRIANGLES = limits.MAX_TRIANGLES
@@ -170,6 +180,7 @@ class LightSpec:
     position: Color = (2.0, 2.0, 2.0, 1.0)
     color: Color = (1.0, 1.0, 1.0, 1.0)
     ambient: Color = (0.2, 0.2, 0.2, 1.0)
+    specular: Color | None = None  # I_s apart from I_d (LearnOpenGL's light.specular); None: `color`
     attenuation: Vec3 = (1.0, 0.0, 0.0)
 
     def __post_init__(self) -> None:
@@ -227,6 +238,8 @@ class SceneSpec:
     cull: Cull | None = None
     front_face: FrontFace | None = None
     rotation_order: RotationOrder = "xyz"  # the assignment's (set by the loader)
+    light_space: Space = "world"  # the space of the light position sent: the assignment's (set by the loader)
+    lighting_space: Space = "eye"  # where the normal matrix takes normals: the assignment's (set by the loader)
     base_dir: Path = Path(".")  # where the file lives, for relative mesh paths (set by the loader)
 
     def __post_init__(self) -> None:
@@ -272,11 +285,13 @@ class SceneSpec:
         eye_world = np.linalg.inv(view) @ np.array([0.0, 0.0, 0.0, 1.0])
         L, M = self.light, self.material
         f = np.float32
+        light = np.array(_rgba(L.position), np.float64)
         values = {
             "modelMatrix": model.astype(f), "viewMatrix": view.astype(f), "projMatrix": proj.astype(f),
             "modelViewMatrix": mv.astype(f), "mvpMatrix": (proj @ mv).astype(f),
-            "normalMatrix": transforms.normal_matrix(mv).astype(f),
-            "lightPosition": np.array(_rgba(L.position), f), "lightColor": np.array(_rgba(L.color), f),
+            "normalMatrix": transforms.normal_matrix(model if self.lighting_space == "world" else mv).astype(f),
+            "lightPosition": (view @ light if self.light_space == "eye" else light).astype(f),
+            "lightColor": np.array(_rgba(L.color), f), "lightSpecular": np.array(_rgba(L.specular or L.color), f),
             "ambientLight": np.array(_rgba(L.ambient), f), "attenuation": np.array(L.attenuation, f),
             "ambientColor": np.array(_rgba(M.ambient), f), "diffuseColor": np.array(_rgba(M.diffuse), f),
             "specularColor": np.array(_rgba(M.specular), f), "shininess": np.array(M.shininess, f),
@@ -324,7 +339,7 @@ class SceneSpec:
     @cached_property
     def _rigid(self) -> bool:
         model, view, _ = self.matrices_rowmajor()
-        a = (view @ model)[:3, :3]
+        a = (model if self.lighting_space == "world" else view @ model)[:3, :3]
         g = a.T @ a
         return bool(np.allclose(g, np.eye(3) * g[0, 0], atol=1e-6 * max(1.0, g[0, 0])))
 
@@ -368,9 +383,15 @@ class AssignmentSpec:
     __pydantic_config__ = FORBID
     id: str
     title: str
-    model: Literal["phong", "gouraud"]
+    model: Literal["phong", "gouraud"]  # lit per fragment or per vertex
     files: FilesSpec
     diffuse_only: bool = False
+    specular_model: Literal["phong", "blinn"] = "phong"  # Phong's (R.V)^n or Blinn's (N.H)^n
+    light_space: Space = "world"  # the space of the light position the framework sends (Angel's: eye)
+    # where the framework lights: "eye" (the eye at the origin) or "world" (LearnOpenGL: the eye
+    # position sent as viewPos, normals by the model matrix's inverse transpose)
+    lighting_space: Space = "eye"
+    normal_w: Literal[0, 1] = 1  # a vec4 normal attribute's w: GL's 1 for 3 numbers, or 0 (Angel's WebGL code)
     variants: VariantsSpec = field(default_factory=VariantsSpec)
     scenes: str | tuple[str, ...] = "scenes/*.yaml"
     tolerance: ToleranceSpec = field(default_factory=ToleranceSpec)
@@ -398,6 +419,9 @@ class AssignmentSpec:
     def __post_init__(self) -> None:
         check_uniforms(self.uniforms)
         check_textures(self.textures)
+        if self.lighting_space == "world" and self.light_space == "eye":
+            raise ValueError("`light_space: eye` with `lighting_space: world`: a framework that lights in world "
+                             "space sends the light in world space")
         unknown = sorted(set(self.fixed) - set(PROBE_FIELDS))
         if unknown:
             raise ValueError(f"`fixed`: {', '.join(unknown)} not among {', '.join(PROBE_FIELDS)}")

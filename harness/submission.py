@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .errors import SubmissionError
-from .glsl import MAX_SOURCE_BYTES, ShaderSource, SourceProblem, decode_source, strip_comments
+from .glsl import MAX_SOURCE_BYTES, ShaderSource, SourceProblem, decode_source, implied_es100, strip_comments
 from .limits import MAX_FILES_SCANNED, MAX_NESTING
 from .safefile import NotRegular, read_regular, shown, special_kind
 from .scene import FilesSpec
@@ -118,4 +118,8 @@ def load_submission(folder: Path, files: FilesSpec, _depth: int = 0) -> Submissi
         else:
             found[stage] = decoded
             notes += decoded.notes
-    return Submission(shown(str(folder)), found["vertex"], found["fragment"], tuple(problems), tuple(notes))
+    vertex, fragment = found["vertex"], found["fragment"]
+    if vertex is not None and fragment is not None:
+        vertex, fragment, es = implied_es100(vertex, fragment)
+        notes += [es] if es else []
+    return Submission(shown(str(folder)), vertex, fragment, tuple(problems), tuple(notes))

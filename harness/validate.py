@@ -12,19 +12,19 @@ pass are rendered on probe scenes (probes.py) to tell survivors from equivalents
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 from . import mutate
 from .assignment import Assignment
 from .grade import grade_case, no_value
-from .mistakes import Mistake
+from .mistakes import MINOR_COST, Mistake
 from .mutate import Mutant
 from .probes import Probe
 from .probes import constant as probes_constant
 from .probes import describe as probes_describe
 from .probes import probes as probe_scenes
-from .reference import reference_sources, variants
+from .reference import Model, reference_sources, variants
 from .renderer import Bound, Renderer, bind, submit_student
 from .results import CaseResult, GradeResult
 from .scene import SceneSpec
@@ -41,6 +41,9 @@ class MistakeRow:
 
     @property
     def caught(self) -> bool:
+        """Below the passing score; a minor mistake, when it costs at least MINOR_COST of the points."""
+        if self.mistake.minor:
+            return self.result.score <= 1.0 - MINOR_COST + 1e-9
         return not self.result.passed
 
     def credit(self, scene_id: str) -> float:
@@ -67,12 +70,11 @@ def _as_submission(label: str, sources: tuple[object, object]) -> Submission:
 def validate_assignment(assignment: Assignment, renderer: Renderer) -> Validation:
     spec = assignment.spec
     default = variants(spec)[0]
-    ref = _as_submission("reference", reference_sources(spec.model, default, diffuse_only=spec.diffuse_only))
+    ref = _as_submission("reference", reference_sources(Model.of(spec), default))
     reference, _ = grade_inline(assignment, ref, renderer=renderer)
     rows = []
     for mistake in assignment.mistakes:
-        sub = _as_submission(f"mistake:{mistake.id}", mistake.sources(spec.model, default,
-                                                                     diffuse_only=spec.diffuse_only))
+        sub = _as_submission(f"mistake:{mistake.id}", mistake.sources(Model.of(spec), default))
         result, _ = grade_inline(assignment, sub, renderer=renderer)
         rows.append(MistakeRow(mistake, result))
     return Validation(assignment, reference, tuple(rows))
@@ -102,7 +104,7 @@ class MutationAnalysis:
     @property
     def fixed(self) -> dict[str, str]:
         """What the assignment fixes (field -> why): probes keep it."""
-        return self.assignment.spec.fixed
+        return self.assignment.held
 
     @property
     def constant(self) -> tuple[str, ...]:
@@ -160,16 +162,16 @@ def analyse_mutants(assignment: Assignment, renderer: Renderer,
     a change no render can show)."""
     spec = assignment.spec
     default = variants(spec)[0]
-    other = "gouraud" if spec.model == "phong" else "phong"
-    found = mutate.mutants(*reference_sources(spec.model, default, diffuse_only=spec.diffuse_only),
-                           reference_sources(other, default, diffuse_only=spec.diffuse_only))
+    model = Model.of(spec)
+    other = replace(model, stage="gouraud" if spec.model == "phong" else "phong")
+    found = mutate.mutants(*reference_sources(model, default), reference_sources(other, default))
     if only is not None:
         found = tuple(m for m in found if only(m))
-    all_probes = [p for p in probe_scenes(spec.id, assignment.scenes, tuple(spec.fixed))
+    all_probes = [p for p in probe_scenes(spec.id, assignment.scenes, tuple(assignment.held))
                   if _draws(renderer, assignment, p.scene)]
     free = [p for p in all_probes if p.held_group is None]
     held_probes = [p for p in all_probes if p.held_group is not None]
-    ref = bind(renderer.gl, *reference_sources(spec.model, default, diffuse_only=spec.diffuse_only), assignment)
+    ref = bind(renderer.gl, *reference_sources(model, default), assignment)
     assert not isinstance(ref, list)
     try:
         cases = _grade_on(renderer, assignment, ref, [p.scene for p in all_probes])

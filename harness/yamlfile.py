@@ -147,7 +147,7 @@ def _dataclass_in(annotation: Any) -> type | None:
 
 def _field_names(model: type, loc: tuple[Any, ...]) -> list[str]:
     """The keys allowed where `loc` points, for 'did you mean' suggestions."""
-    current: type | None = model
+    current: type | None = _dataclass_in(model)  # a catalogue is a tuple of them
     for part in loc[:-1]:
         if current is None:
             return []

@@ -5,6 +5,12 @@
 #ifndef NORMAL_MODEL_VIEW
 #define NORMAL_MODEL_VIEW 0
 #endif
+#ifndef LIGHT_IN_EYE
+#define LIGHT_IN_EYE 0
+#endif
+#ifndef LIGHTING_WORLD
+#define LIGHTING_WORLD 0
+#endif
 
 #include "lighting.glsl"
 
@@ -15,7 +21,10 @@ uniform mat4 modelMatrix;
 uniform mat4 viewMatrix;
 uniform mat4 projMatrix;
 uniform mat3 normalMatrix;
-uniform vec4 lightPosition;   // world space
+uniform vec4 lightPosition;   // world space (eye space with LIGHT_IN_EYE)
+#if LIGHTING_WORLD
+uniform vec4 cameraPosition;  // world space
+#endif
 
 varying vec4 color;
 
@@ -23,11 +32,28 @@ void main()
 {
     mat4 modelViewMatrix = viewMatrix * modelMatrix;
     vec4 vertexInEye = modelViewMatrix * vPosition;
+#if LIGHTING_WORLD
+    vec3 lightInEye = lightPosition.xyz;          // "in eye" read as "in the lighting space"
+    vec3 point = (modelMatrix * vPosition).xyz;
+    vec3 eye = cameraPosition.xyz;
+#if NORMAL_MODEL_VIEW
+    vec3 normalInEye = mat3(modelMatrix) * vNormal;
+#else
+    vec3 normalInEye = normalMatrix * vNormal;
+#endif
+#else
+#if LIGHT_IN_EYE
+    vec3 lightInEye = lightPosition.xyz;
+#else
     vec3 lightInEye = (viewMatrix * lightPosition).xyz;
+#endif
+    vec3 point = vertexInEye.xyz;
+    vec3 eye = vec3(0.0);
 #if NORMAL_MODEL_VIEW
     vec3 normalInEye = (modelViewMatrix * vec4(vNormal, 0.0)).xyz;
 #else
     vec3 normalInEye = normalMatrix * vNormal;
+#endif
 #endif
 
     // Known mistakes (mistakes.yaml), for diagnosis only
@@ -40,7 +66,17 @@ void main()
 #if defined(MISTAKE_NORMAL_UNTRANSFORMED)
     normalInEye = vNormal;
 #endif
+#if defined(MISTAKE_NORMAL_NOT_INVERSE)
+#if LIGHTING_WORLD
+    normalInEye = mat3(modelMatrix) * vNormal;
+#else
+    normalInEye = (modelViewMatrix * vec4(vNormal, 0.0)).xyz;
+#endif
+#endif
+#if defined(MISTAKE_POSITION_MODEL)
+    point = vPosition.xyz;
+#endif
 
-    color = vec4(illuminate(lightInEye, vertexInEye.xyz, normalInEye), 1.0);
+    color = vec4(illuminate(lightInEye, point, normalInEye, eye), 1.0);
     gl_Position = projMatrix * vertexInEye;
 }

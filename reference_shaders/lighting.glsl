@@ -1,7 +1,11 @@
 // The lecture's illumination model, shared by the Phong (per fragment) and Gouraud (per vertex)
-// references. All vectors are in eye space; the eye sits at the origin.
+// references. All vectors are in one space: eye space (the eye at the origin), or world space
+// with the eye position the framework sends (LIGHTING_WORLD, LearnOpenGL's).
 //
-//   I = Ia ka Oa + f_att Id [ kd Od max(N.L, 0) + ks Os max(R.V, 0)^n ]
+//   I = Ia ka Oa + f_att [ Id kd Od max(N.L, 0) + Is ks Os max(R.V, 0)^n ]
+//
+// with Blinn's max(N.H, 0) for max(R.V, 0) where the assignment asks for it (HALFWAY, Angel's),
+// H = normalize(L + V). Is is the light's specular colour, Id unless a scene gives it its own.
 //
 // Policy switches (the lecture leaves these open; an assignment lists which it accepts):
 #ifndef CLAMP_DIFFUSE
@@ -13,11 +17,15 @@
 #ifndef DIFFUSE_ONLY
 #define DIFFUSE_ONLY 0        // 1: the in-class stage, I = f_att Id kd Od (N.L)
 #endif
+#ifndef HALFWAY
+#define HALFWAY 0             // 1: Blinn-Phong, (N.H)^n
+#endif
 //
 // MISTAKE_* switches reproduce the known student mistakes of reference_shaders/mistakes.yaml,
 // for diagnosis and `shadergrade validate`. With none defined this is the model solution.
 
-uniform vec4 lightColor;      // Id (also Is)
+uniform vec4 lightColor;      // Id
+uniform vec4 lightSpecular;   // Is
 uniform vec4 ambientLight;    // Ia
 uniform vec4 ambientColor;    // Oa
 uniform vec4 diffuseColor;    // Od
@@ -28,11 +36,11 @@ uniform float kd;
 uniform float ks;
 uniform vec3 attenuation;     // (constant, linear, quadratic)
 
-vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
+vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye, vec3 eye)
 {
     vec3 N = normalize(normalInEye);
     vec3 L = normalize(lightInEye - pointInEye);   // surface -> light
-    vec3 V = normalize(-pointInEye);               // surface -> eye
+    vec3 V = normalize(eye - pointInEye);          // surface -> eye
     vec3 R = reflect(-L, N);                       // L mirrored about N
 #if defined(MISTAKE_NO_RENORMALIZE)
     N = normalInEye;
@@ -50,7 +58,13 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
     R = reflect(-L, N);
 #endif
 #if defined(MISTAKE_VIEW_W1)
-    V = normalize(vec4(-pointInEye, 1.0)).xyz;               // -vertexInEye with its w kept
+    V = normalize(vec4(eye - pointInEye, 1.0)).xyz;          // -vertexInEye with its w kept
+#endif
+#if defined(MISTAKE_VIEW_SIGN)
+    V = normalize(pointInEye - eye);                         // eye -> surface
+#endif
+#if defined(MISTAKE_VIEW_FROM_ORIGIN)
+    V = normalize(-pointInEye);                              // the eye taken at the origin of world space
 #endif
 
     float d = length(lightInEye - pointInEye);
@@ -79,12 +93,26 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
 #if defined(MISTAKE_FIXED_SHININESS)
     n = 32.0;
 #endif
+#if HALFWAY
+    float RdotV = max(dot(N, normalize(L + V)), 0.0);   // N.H, clamped before pow
+#else
     float RdotV = max(dot(R, V), 0.0);             // clamp before pow: pow(negative, n) is undefined
+#endif
 #if defined(MISTAKE_BLINN)
     RdotV = max(dot(N, normalize(L + V)), 0.0);
 #endif
+#if defined(MISTAKE_PHONG_R)
+    RdotV = max(dot(R, V), 0.0);                   // Phong's R.V where the assignment asks for N.H
+#endif
+#if defined(MISTAKE_HALF_UNNORMALISED)
+    RdotV = max(dot(N, L + V), 0.0);               // H = L + V, not normalised
+#endif
 #if defined(MISTAKE_NO_CLAMP_POW)
+#if HALFWAY
+    RdotV = dot(N, normalize(L + V));
+#else
     RdotV = dot(R, V);
+#endif
 #endif
     vec3 specular = ks * specularColor.rgb * pow(RdotV, n);
 #if defined(MISTAKE_NO_SPECULAR_COLOR)
@@ -104,13 +132,17 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye)
     ambient = vec3(0.0);
 #endif
     vec3 light = lightColor.rgb;
+    vec3 lightSpec = lightSpecular.rgb;
+#if defined(MISTAKE_SPEC_LIGHT_DIFFUSE)
+    lightSpec = lightColor.rgb;                    // the diffuse light colour on the highlight
+#endif
 #if defined(MISTAKE_LIGHT_COLOR_TWICE)
     light *= lightColor.rgb;
+    lightSpec *= lightSpecular.rgb;
 #endif
 #if defined(MISTAKE_SPEC_NO_LIGHT_COLOR)
-    return ambient + fatt * (light * diffuse + specular);
-#else
-    return ambient + fatt * light * (diffuse + specular);
+    lightSpec = vec3(1.0);
 #endif
+    return ambient + fatt * (light * diffuse + lightSpec * specular);
 #endif
 }

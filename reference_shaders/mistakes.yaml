@@ -16,6 +16,8 @@
 #                cannot show
 #   ignores      the role whose input the mistake leaves unused (a constant instead): diagnosis
 #                fits that constant when the student's shader does not read the role (judge.fitted)
+#   minor        true for a small error a TA takes points off for without failing the work: the
+#                scenes must make it cost 5 % of the points, not push it below the passing score
 
 - id: light-not-in-eye-space
   title: Light position left in world space
@@ -44,7 +46,7 @@
     Transform the normal into eye space too: N = normalMatrix * vNormal (the inverse transpose of
     the model-view matrix), then normalise it.
   terms: [diffuse, specular]
-  assignments: [phong, gouraud, phong-diffuse]
+  assignments: [phong, gouraud, phong-diffuse, angel-phong, angel-gouraud]
   render: {defines: [MISTAKE_NORMAL_UNTRANSFORMED]}
   needs: [normal-transform]
 
@@ -54,26 +56,28 @@
     Interpolation across a triangle shortens the normal: normalise it again in the fragment
     shader (N = normalize(vNorm)), even if the vertex shader already did.
   terms: [diffuse, specular]
-  assignments: [phong, phong-diffuse]
+  assignments: [phong, phong-diffuse, angel-phong, learnopengl-phong]
   render: {defines: [MISTAKE_NO_RENORMALIZE]}
   needs: [smooth-normals]
 
 - id: light-position-as-direction
   title: Light position (w = 1) used as a direction
   hint: >-
-    lightPosition is a point (w = 1), not a direction: the light vector is
-    L = normalize(lightInEye - positionInEye), from the surface to the light.
+    The light position is a point (w = 1), not a direction: the light vector runs from the surface
+    to the light, L = normalize(lightInEye - positionInEye) in eye space (LearnOpenGL's
+    lightDir = normalize(light.position - FragPos) in world space).
   terms: [diffuse, specular]
-  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_LIGHT_AS_DIRECTION]}
 
 - id: reflect-sign-flipped
   title: reflect() with the wrong sign
   hint: >-
     reflect(I, N) expects I pointing towards the surface: with L pointing from the surface to the
-    light, compute R = reflect(-L, N), and V from the surface to the eye (normalize(-position)).
+    light, compute R = reflect(-L, N) (LearnOpenGL's reflect(-lightDir, norm)), and V from the
+    surface to the eye.
   terms: [specular]
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_REFLECT_SIGN]}
 
 - id: blinn-half-vector
@@ -82,16 +86,16 @@
     The assignment asks for Phong's specular term, max(R . V, 0)^n with R = reflect(-L, N);
     Blinn's N . H (H = normalize(L + V)) gives a wider highlight in another place.
   terms: [specular]
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_BLINN]}
 
 - id: no-clamp-before-pow
   title: pow() of a negative base
   hint: >-
-    Clamp R . V before raising it to the power: pow(max(dot(R, V), 0.0), shininess). pow() of a
-    negative number is undefined and shows as black or NaN speckles.
+    Clamp R . V (or N . H) before raising it to the power: pow(max(dot(R, V), 0.0), shininess).
+    pow() of a negative number is undefined and shows as black or NaN speckles.
   terms: [ambient, diffuse, specular]   # the NaN shows in every term's render: 0 * NaN is NaN
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_NO_CLAMP_POW]}
 
 - id: specular-without-light-colour
@@ -118,17 +122,18 @@
     Ambient light comes from no direction: the ambient term Ia ka Oa is not multiplied by N . L,
     so the side facing away from the light keeps the ambient colour.
   terms: [ambient]
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_AMBIENT_TIMES_NDOTL]}
   needs: [ambient-term]
 
 - id: shininess-ignored
   title: Specular exponent hard-coded
   hint: >-
-    Use the shininess uniform as the exponent (pow(max(dot(R, V), 0.0), shininess)); a fixed
-    number is right only for the scenes that happen to use it.
+    Use the shininess uniform as the exponent (pow(max(dot(R, V), 0.0), shininess), Angel's
+    Shininess, LearnOpenGL's material.shininess); a fixed number is right only for the scenes
+    that happen to use it.
   terms: [specular]
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_FIXED_SHININESS]}
   ignores: shininess
 
@@ -138,7 +143,7 @@
     The specular highlight is missing: add ks * Os * max(R . V, 0)^n, times the light colour, to
     the output.
   terms: [specular]
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_NO_SPECULAR]}
 
 - id: diffuse-dropped
@@ -147,7 +152,7 @@
     The diffuse term is computed but not in the output (or not computed): add
     kd * Od * max(N . L, 0), times the light colour.
   terms: [diffuse]
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_NO_DIFFUSE]}
 
 - id: ambient-dropped
@@ -156,7 +161,7 @@
     Add the ambient term Ia * ka * Oa (ambientLight * ka * ambientColor) to the output; without
     it the side facing away from the light is black.
   terms: [ambient]
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_NO_AMBIENT]}
   needs: [ambient-term]
 
@@ -166,7 +171,7 @@
     Phong shading lights every fragment: pass the eye-space position, normal and light position
     to the fragment shader and evaluate the model there, not in the vertex shader.
   terms: [diffuse, specular]
-  assignments: [phong, phong-diffuse]
+  assignments: [phong, phong-diffuse, angel-phong, learnopengl-phong]
   render: {model: gouraud}
 
 - id: per-fragment-lighting-in-gouraud
@@ -175,7 +180,7 @@
     Gouraud shading computes the colour in the vertex shader and lets the rasteriser interpolate
     it; the fragment shader only outputs the interpolated colour.
   terms: [diffuse, specular]
-  assignments: [gouraud, gouraud-diffuse]
+  assignments: [gouraud, gouraud-diffuse, angel-gouraud]
   render: {model: phong}
 
 - id: diffuse-without-ndotl
@@ -184,7 +189,7 @@
     The diffuse term is kd * Od * max(N . L, 0): without the N . L factor every side of the object
     is equally bright, as if it were lit from everywhere.
   terms: [diffuse]
-  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_DIFFUSE_NO_NDOTL]}
 
 - id: ndotl-on-ambient
@@ -193,7 +198,7 @@
     N . L belongs to the diffuse term, kd * Od * max(N . L, 0); the ambient term Ia * ka * Oa has
     no direction. Check which of the two your max(dot(N, L), 0.0) multiplies.
   terms: [ambient, diffuse]
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_NDOTL_ON_AMBIENT]}
 
 - id: light-vector-w1
@@ -202,7 +207,7 @@
     normalize() of a vec4 counts its w: a direction made from a point (w = 1) comes out too
     short. Compute L from vec3s, L = normalize(lightInEye.xyz - positionInEye.xyz), or set w to 0.
   terms: [diffuse, specular]
-  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud]
   render: {defines: [MISTAKE_LIGHT_W1]}
 
 - id: view-vector-w1
@@ -211,7 +216,7 @@
     normalize(-vertexInEye) on a vec4 counts its w = 1, so V comes out too short and the highlight
     too dim: use V = normalize(-vertexInEye.xyz).
   terms: [specular]
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud]
   render: {defines: [MISTAKE_VIEW_W1]}
 
 - id: specular-colour-ignored
@@ -220,6 +225,106 @@
     The highlight takes the material's specular colour: ks * Os * max(R . V, 0)^n, with Os the
     specularColor uniform, not a fixed white.
   terms: [specular]
-  assignments: [phong, gouraud]
+  assignments: [phong, gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_NO_SPECULAR_COLOR]}
   ignores: specularColor
+
+# -- the textbooks' set-ups (docs/textbooks.md) ----------------------------------------------------
+
+- id: light-moved-by-modelview
+  title: Light position multiplied by ModelView again
+  hint: >-
+    In this set-up the application sends LightPosition in eye coordinates already: use
+    LightPosition.xyz as it is (L = normalize(LightPosition.xyz - pos)). Multiplying it by
+    ModelView moves the light with the object.
+  terms: [diffuse, specular]
+  assignments: [angel-phong, angel-gouraud]
+  render: {defines: [MISTAKE_LIGHT_MODEL]}
+
+- id: phong-reflection-instead-of-halfway
+  title: Phong's R . V where the assignment asks for Blinn's N . H
+  hint: >-
+    This assignment uses the halfway vector: H = normalize(L + E) and
+    Ks = pow(max(dot(N, H), 0.0), Shininess). reflect() gives Phong's R, whose highlight at the
+    same exponent is smaller and sits elsewhere.
+  terms: [specular]
+  assignments: [angel-phong, angel-gouraud]
+  render: {defines: [MISTAKE_PHONG_R]}
+
+- id: half-vector-not-normalised
+  title: Halfway vector not normalised
+  hint: >-
+    Normalise the halfway vector: H = normalize(L + E). L + E is up to twice unit length, so
+    N . (L + E) raised to the exponent blows the highlight up.
+  terms: [specular]
+  assignments: [angel-phong, angel-gouraud]
+  render: {defines: [MISTAKE_HALF_UNNORMALISED]}
+
+- id: view-vector-flipped
+  title: View vector pointing from the eye to the surface
+  hint: >-
+    The view vector points from the surface to the eye: E = normalize(-pos) with pos in eye
+    coordinates (the eye is at the origin), or LearnOpenGL's viewDir = normalize(viewPos - FragPos).
+    Yours points the other way, so the highlight lands where no mirror would put it.
+  terms: [specular]
+  assignments: [angel-phong, angel-gouraud, learnopengl-phong]
+  render: {defines: [MISTAKE_VIEW_SIGN]}
+
+- id: normal-not-in-world-space
+  title: Normal left in model space
+  hint: >-
+    Lighting is in world space, so the normal must be too: Normal = mat3(transpose(inverse(model)))
+    * aNormal in the vertex shader. aNormal as it is ignores the object's rotation and scale.
+  terms: [diffuse, specular]
+  assignments: [learnopengl-phong]
+  render: {defines: [MISTAKE_NORMAL_UNTRANSFORMED]}
+  needs: [normal-transform]
+
+- id: normal-by-model-matrix
+  title: Normal transformed by the model matrix, not its inverse transpose
+  hint: >-
+    mat3(model) * aNormal tilts the normals of a non-uniformly scaled object: use the inverse
+    transpose, Normal = mat3(transpose(inverse(model))) * aNormal (or a normal matrix sent by the
+    application).
+  terms: [diffuse, specular]
+  assignments: [learnopengl-phong]
+  render: {defines: [MISTAKE_NORMAL_NOT_INVERSE]}
+
+- id: fragment-position-in-model-space
+  title: Fragment position left in model space
+  hint: >-
+    FragPos must be the fragment's world position, FragPos = vec3(model * vec4(aPos, 1.0)): the
+    light and viewPos are in world space, aPos is not.
+  terms: [diffuse, specular]
+  assignments: [learnopengl-phong]
+  render: {defines: [MISTAKE_POSITION_MODEL]}
+  needs: [model-transform]
+
+- id: view-vector-from-origin
+  title: View vector taken from the origin in world space
+  hint: >-
+    In world space the eye is not at the origin: viewDir = normalize(viewPos - FragPos).
+    normalize(-FragPos) is right only in view space, where the camera sits at (0, 0, 0).
+  terms: [specular]
+  assignments: [learnopengl-phong]
+  render: {defines: [MISTAKE_VIEW_FROM_ORIGIN]}
+
+- id: specular-with-diffuse-light
+  title: Highlight lit by the light's diffuse colour
+  hint: >-
+    The highlight takes the light's specular colour: specular = light.specular * (spec *
+    material.specular), not light.diffuse.
+  terms: [specular]
+  assignments: [learnopengl-phong]
+  render: {defines: [MISTAKE_SPEC_LIGHT_DIFFUSE]}
+
+- id: light-vector-normalised-per-vertex
+  title: Light vector normalised per vertex, then interpolated
+  hint: >-
+    Pass the unnormalised light vector (or the light and surface positions) to the fragment
+    shader and normalise it there: L = normalize(fL). A unit vector interpolated across a
+    triangle is neither unit length nor the right direction when the point light is close.
+  terms: [diffuse, specular]
+  assignments: [angel-phong, learnopengl-phong]
+  render: {defines: [MISTAKE_L_PER_VERTEX]}
+  minor: true   # it shows only near a point light; the book's own examples use a directional one

@@ -17,7 +17,7 @@ import pytest
 
 from shadergrade.assignment import Assignment, load_assignment
 from shadergrade.errors import GLEnvironmentError
-from shadergrade.reference import Variant, reference_sources, variants
+from shadergrade.reference import Model, Variant, reference_sources, variants
 from shadergrade.results import GradeResult
 from shadergrade.submission import load_submission
 
@@ -31,7 +31,7 @@ CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")  # for t
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 SUBMISSIONS = FIXTURES / "submissions"
 ASSIGNMENTS = ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse", "course2013-phong", "course2013-gouraud-diffuse",
-               "course2015-phong")
+               "course2015-phong", "angel-phong", "angel-gouraud", "learnopengl-phong")
 ASSIGNMENT_FIXTURES = FIXTURES / "assignments"
 
 
@@ -84,7 +84,7 @@ def grade(renderer, assignments) -> Callable[..., GradeResult]:
 def write_reference(folder: Path, assignment: Assignment, variant: Variant | None = None) -> Path:
     """The reference shaders laid out as a student submission of `assignment`."""
     variant = variant or variants(assignment.spec)[0]
-    vs, fs = reference_sources(assignment.spec.model, variant, diffuse_only=assignment.spec.diffuse_only)
+    vs, fs = reference_sources(Model.of(assignment.spec), variant)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / assignment.spec.files.vertex[0]).write_text(vs.text)
     (folder / assignment.spec.files.fragment[0]).write_text(fs.text)

@@ -310,13 +310,13 @@ def test_a_missing_output_the_linker_lets_through_is_still_told_in_both_files(gr
 def test_a_flat_render_with_nothing_unset_is_still_diagnosed(renderer):
     """A light used as a direction lights a plane evenly: flat, and the known mistake explains it."""
     from shadergrade.mistakes import catalogue
-    from shadergrade.reference import variants
+    from shadergrade.reference import Model, variants
     from shadergrade.submission import Submission
     from shadergrade.worker import grade_inline
 
     a = load_assignment("gouraud-diffuse")
     m = next(m for m in catalogue() if m.id == "light-position-as-direction")
-    vs, fs = m.sources(a.spec.model, variants(a.spec)[0], diffuse_only=True)
+    vs, fs = m.sources(Model.of(a.spec), variants(a.spec)[0])
     result, _ = grade_inline(a, Submission("mistake", vs, fs), renderer=renderer)
     plane = next(c for c in result.cases if c.id.startswith("06-plane"))
     assert [d.mistake for d in plane.diagnosis] == ["light-position-as-direction"], plane.reason

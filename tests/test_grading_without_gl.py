@@ -14,7 +14,7 @@ import pytest
 from shadergrade.assignment import Assignment, load_assignment
 from shadergrade.backend import GLBackend
 from shadergrade.fakegl import FakeGL, fake_shader_source, lighting_shader
-from shadergrade.reference import reference_sources, variants
+from shadergrade.reference import Model, reference_sources, variants
 from shadergrade.renderer import Renderer
 from shadergrade.results import Status
 from shadergrade.scene import CameraSpec, LightSpec, MaterialSpec, MeshSpec, SceneSpec, TransformSpec
@@ -45,7 +45,7 @@ def small_phong(**assignment_changes: object) -> Assignment:
 
 
 def reference_submission(a: Assignment) -> Submission:
-    vs, fs = reference_sources(a.spec.model, variants(a.spec)[0], diffuse_only=a.spec.diffuse_only)
+    vs, fs = reference_sources(Model.of(a.spec), variants(a.spec)[0])
     return Submission("reference", vs, fs)
 
 

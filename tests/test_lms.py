@@ -101,7 +101,7 @@ def test_a_line_with_a_forged_lms_identity_is_skipped_with_a_warning(tmp_path):
 
 def test_alike_submissions_and_copies_of_the_reference_or_template_are_flagged_and_grades_unchanged(tmp_path):
     from shadergrade.assignment import load_assignment
-    from shadergrade.reference import reference_sources, variants
+    from shadergrade.reference import Model, reference_sources, variants
 
     root = tmp_path / "class"
     root.mkdir()
@@ -119,7 +119,7 @@ def test_alike_submissions_and_copies_of_the_reference_or_template_are_flagged_a
                     ignore=shutil.ignore_patterns(".github", "*.md", "*.yaml"))
     copier = root / "eve"
     copier.mkdir()
-    vs, fs = reference_sources("phong", variants(load_assignment("phong").spec)[0], diffuse_only=False)
+    vs, fs = reference_sources(Model("phong"), variants(load_assignment("phong").spec)[0])
     (copier / "phong.vert").write_text(vs.text)
     (copier / "phong.frag").write_text(fs.text)
     out = tmp_path / "report"

@@ -9,7 +9,7 @@ import sys
 import pytest
 
 from conftest import ASSIGNMENTS, ROOT
-from shadergrade.mistakes import catalogue
+from shadergrade.mistakes import MINOR_COST, catalogue
 from shadergrade.validate import validate_assignment
 
 
@@ -33,7 +33,9 @@ def test_reference_scores_full_marks_and_every_counted_mistake_fails(name, assig
     assert v.rows, "an assignment that counts no mistakes proves nothing"
     passing = assignments[name].spec.passing_score
     scores = {r.mistake.id: round(r.result.score, 3) for r in v.rows}
-    assert all(s < passing for s in scores.values()), scores
+    minor = {m.id for m in catalogue() if m.minor}
+    assert all(s < passing for m, s in scores.items() if m not in minor), scores
+    assert all(s <= 1 - MINOR_COST for m, s in scores.items() if m in minor), scores
     assert v.ok
     for r in v.rows:  # each mistake renders and grades: no compile error hides behind a low score
         assert r.result.errors == (), (r.mistake.id, r.result.errors)

@@ -12,15 +12,16 @@ import numpy as np
 
 from conftest import cli
 from shadergrade import mutate, probes
+from shadergrade.assignment import ONE_LIGHT_COLOUR
 from shadergrade.glsl import ShaderSource
-from shadergrade.reference import Variant, reference_sources
+from shadergrade.reference import Model, Variant, reference_sources
 from shadergrade.validate import KILL_TARGET, analyse_mutants
 
 DEFAULT = Variant(True, False, "inverse_transpose")
 
 
 def _phong() -> tuple[ShaderSource, ShaderSource]:
-    return reference_sources("phong", DEFAULT, diffuse_only=False)
+    return reference_sources(Model("phong"), DEFAULT)
 
 
 def test_flattening_keeps_the_code_the_driver_compiles_and_nothing_else():
@@ -30,7 +31,7 @@ def test_flattening_keeps_the_code_the_driver_compiles_and_nothing_else():
     assert flat.startswith("#version 120\n")
     assert "NdotL = max(NdotL, 0.0);" in flat  # CLAMP_DIFFUSE 1
     assert "if (dot(N, L) <= 0.0)" not in flat  # GATE_SPECULAR 0
-    gated = reference_sources("phong", Variant(False, True, "inverse_transpose"), diffuse_only=False)[1]
+    gated = reference_sources(Model("phong"), Variant(False, True, "inverse_transpose"))[1]
     assert "NdotL = max(NdotL, 0.0);" not in mutate.flatten(gated.text)
     assert "if (dot(N, L) <= 0.0) specular = vec3(0.0);" in mutate.flatten(gated.text)
     assert "normalMatrix * vNormal" in mutate.flatten(vs.text)
@@ -38,7 +39,7 @@ def test_flattening_keeps_the_code_the_driver_compiles_and_nothing_else():
 
 def test_every_operator_makes_the_mutants_it_describes():
     vs, fs = _phong()
-    found = mutate.mutants(vs, fs, reference_sources("gouraud", DEFAULT, diffuse_only=False))
+    found = mutate.mutants(vs, fs, reference_sources(Model("gouraud"), DEFAULT))
     by = {(m.kind, m.before, m.after): m for m in found}
     assert set(mutate.KINDS) == {m.kind for m in found}
     assert len({m.id for m in found}) == len(found)
@@ -50,14 +51,14 @@ def test_every_operator_makes_the_mutants_it_describes():
         ("input", "diffuseColor", "ambientColor"),  # another uniform of the same type
         ("input", "vNorm", "vPos"),  # another varying
         ("operand", "ks * specularColor.rgb * pow(RdotV, n)", "ks * specularColor.rgb"),
-        ("operand", "ambient + fatt * light * (diffuse + specular)", "ambient"),
+        ("operand", "ambient + fatt * (light * diffuse + lightSpec * specular)", "ambient"),
         ("operator", "lightInEye - pointInEye", "lightInEye + pointInEye"),
         ("call", "normalize(normalInEye)", "(normalInEye)"),
         ("call", "max(dot(R, V), 0.0)", "(dot(R, V))"),
         ("call", "reflect(-L, N)", "reflect(N, -L)"),
         ("sign", "-L", "L"),
         ("sign", "lightInEye - pointInEye", "(pointInEye - lightInEye)"),
-        ("w1", "normalize(-pointInEye)", "normalize(vec4(-pointInEye, 1.0)).xyz"),
+        ("w1", "normalize(eye - pointInEye)", "normalize(vec4(eye - pointInEye, 1.0)).xyz"),
         ("swizzle", "specularColor.rgb", "specularColor.bgr"),
         ("literal", "0.0", "1.0"),
     ]
@@ -74,18 +75,22 @@ def test_every_operator_makes_the_mutants_it_describes():
 def test_probes_vary_what_the_scenes_vary_and_hold_the_rest(assignments):
     a = assignments["phong"]
     scenes = a.scenes
-    assert tuple(a.spec.fixed) == probes.constant(scenes) == ("light.attenuation",)
-    made = probes.probes("phong", scenes, tuple(a.spec.fixed))
-    assert made == probes.probes("phong", scenes, tuple(a.spec.fixed))  # seeded: the same every run
+    assert tuple(a.spec.fixed) == ("light.attenuation",)
+    # the lecture's light has one colour: no scene sets light.specular, which is held with its reason
+    assert probes.constant(scenes) == ("light.specular", "light.attenuation")
+    assert a.held == {"light.attenuation": a.spec.fixed["light.attenuation"], "light.specular": ONE_LIGHT_COLOUR}
+    made = probes.probes("phong", scenes, tuple(a.held))
+    assert made == probes.probes("phong", scenes, tuple(a.held))  # seeded: the same every run
     free = [p for p in made if p.held_group is None]
     assert len(free) == probes.FREE_PER_SCENE * len(scenes)
     for p in free:
         assert p.scene.light.attenuation == p.base.light.attenuation
         assert p.scene.material.specular != p.base.material.specular
-    held = [p for p in made if p.held_group is not None]
-    assert [p.held_group for p in held] == ["attenuation"]
-    assert held[0].scene.light.attenuation != (1.0, 0.0, 0.0)
-    assert held[0].scene.material == held[0].base.material
+    held_probes = [p for p in made if p.held_group is not None]
+    assert [p.held_group for p in held_probes] == ["specular light", "attenuation"]
+    assert held_probes[1].scene.light.attenuation != (1.0, 0.0, 0.0)
+    assert held_probes[1].scene.material == held_probes[1].base.material
+    assert held_probes[0].scene.light.specular is not None and free[0].scene.light.specular is None
     one = free[0].one("material.shininess")
     assert one.material.shininess == dict(free[0].changes)["material.shininess"]
     assert replace(one, material=free[0].base.material, id=free[0].base.id) == free[0].base

@@ -140,7 +140,7 @@ def read(path: Path) -> tuple[dict[str, str], list[str], str]:
 def for_batch(entries: Iterable[tuple[str, Path | None]], assignment: Assignment, out: Path) -> None:
     """Fingerprint every student of a batch (their shaders, read as grading reads them), the
     assignment's reference (each accepted variant) and the template, into out/similarity.json."""
-    from ..reference import reference_sources, variants
+    from ..reference import Model, reference_sources, variants
     from ..resources import data_dir
     from ..submission import load_submission
 
@@ -154,7 +154,7 @@ def for_batch(entries: Iterable[tuple[str, Path | None]], assignment: Assignment
             continue
         students[student] = fingerprint(sub.vertex, sub.fragment)
     spec = assignment.spec
-    reference = [fingerprint(*reference_sources(spec.model, v, diffuse_only=spec.diffuse_only)) for v in variants(spec)]
+    reference = [fingerprint(*reference_sources(Model.of(spec), v)) for v in variants(spec)]
     template = ""
     try:
         t = load_submission(data_dir("student_template"), spec.files)

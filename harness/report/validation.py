@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
+from ..mistakes import MINOR_COST
 from ..validate import SCHEMA, Validation
 
 
@@ -19,6 +20,7 @@ def as_dict(v: Validation) -> dict[str, Any]:
         "ok": v.ok,
         "mistakes": [{
             "id": r.mistake.id, "title": r.mistake.title, "score": round(r.result.score, 6), "caught": r.caught,
+            "minor": r.mistake.minor,
             "scenes": {s: round(r.credit(s), 4) for s in scenes},
             "caught_by": [s for s in scenes if r.credit(s) < 1.0 - 1e-9],
         } for r in v.rows],
@@ -38,7 +40,8 @@ def render(v: Validation) -> str:
     name_w = max([len("reference")] + [len(r.mistake.id) for r in v.rows])
     lines = [f"shadergrade validate: `{v.assignment.id}` ({len(scenes)} scenes, {len(v.rows)} known mistakes; "
              f"cells are the credit each scene gives, a mistake is caught below the passing score "
-             f"{100 * v.assignment.spec.passing_score:.0f} %)", ""]
+             f"{100 * v.assignment.spec.passing_score:.0f} %, a minor one when it costs "
+             f"{100 * MINOR_COST:.0f} % of the points)", ""]
     head = f"{'':<{name_w}}  " + " ".join(f"{c:>6}" for c in cols) + "   total  verdict"
     lines += [head, "-" * len(head)]
 
@@ -50,8 +53,9 @@ def render(v: Validation) -> str:
     lines.append(row("reference", ref_credits, v.reference.score,
                      "ok (100 %)" if v.reference.score >= 1 - 1e-9 else "NOT 100 %: a scene or reference bug"))
     for r in v.rows:
+        verdict = "caught" if r.caught else "NOT CAUGHT: add a scene that shows it"
         lines.append(row(r.mistake.id, [r.credit(s) for s in scenes], r.result.score,
-                         "caught" if r.caught else "NOT CAUGHT: add a scene that shows it"))
+                         f"{verdict} (minor)" if r.mistake.minor else verdict))
     lines.append("")
     lines.append("· = full credit (the scene does not show the mistake). Scenes: " +
                  ", ".join(f"{c} {s}" for c, s in zip(cols, scenes, strict=True)))
