@@ -77,10 +77,19 @@ def diagnose_case(m_ref: float, candidates: Iterable[tuple[Mistake, float]],
         if c is not None:
             found.append(Diagnosis(mistake.id, mistake.title, mistake.hint, round(c, 3), round(m, 4)))
     found.sort(key=lambda d: (-d.match_fraction, -d.confidence))
-    return tuple(found[:MAX_PER_CASE])
+    return keep(found)
 
 
 TIE = 0.005  # diagnoses this close to a case's best are equally good explanations
+
+
+def keep(ordered: list[Diagnosis]) -> tuple[Diagnosis, ...]:
+    """The best MAX_PER_CASE, and every other one tied with the best: `reconcile` chooses among
+    those by the rest of the submission, then keeps MAX_PER_CASE."""
+    if not ordered:
+        return ()
+    best = ordered[0].match_fraction
+    return tuple(d for i, d in enumerate(ordered) if i < MAX_PER_CASE or d.match_fraction >= best - TIE)
 
 
 def _leaders(case: CaseResult) -> tuple[Diagnosis, ...]:
@@ -100,11 +109,9 @@ def reconcile(cases: tuple[CaseResult, ...]) -> tuple[CaseResult, ...]:
     out = []
     for case in cases:
         leaders = _leaders(case)
-        if len(leaders) < 2:
-            out.append(case)
-            continue
-        ordered = tuple(sorted(leaders, key=lambda d: -votes[d.mistake])) + case.diagnosis[len(leaders):]
-        out.append(case if ordered[0] == case.diagnosis[0] else replace(case, diagnosis=ordered))  # words follow
+        ordered = (tuple(sorted(leaders, key=lambda d: -votes[d.mistake])) + case.diagnosis[len(leaders):]
+                   )[:MAX_PER_CASE]
+        out.append(case if ordered == case.diagnosis else replace(case, diagnosis=ordered))  # words follow
     return tuple(out)
 
 

@@ -131,4 +131,4 @@ def merge(found: tuple[Diagnosis, ...], fitted: tuple[Diagnosis, ...]) -> tuple[
     ids = {d.mistake for d in fitted}
     merged = [*fitted, *(d for d in found if d.mistake not in ids)]
     merged.sort(key=lambda d: (-round(d.match_fraction, 3), d.mistake not in ids))
-    return tuple(merged[:diagnose.MAX_PER_CASE])
+    return diagnose.keep(merged)

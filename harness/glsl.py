@@ -165,9 +165,27 @@ _DECL = re.compile(
 )
 
 
+_STRUCT = re.compile(r"\bstruct\s+(\w+)\s*\{([^{}]*)\}")
+
+
+def _struct_members(clean: str) -> dict[str, list[tuple[str, str]]]:
+    """struct name -> its members as (type, name), for `uniform Material material;`."""
+    out: dict[str, list[tuple[str, str]]] = {}
+    for m in _STRUCT.finditer(clean):
+        members = []
+        for decl in m.group(2).split(";"):
+            words = re.sub(r"\b(?:lowp|mediump|highp)\b", " ", decl).split(None, 1)
+            if len(words) == 2:
+                members += [(words[0], n.split("[")[0].strip()) for n in words[1].split(",")]
+        out[m.group(1)] = [(t, n) for t, n in members if re.fullmatch(r"[A-Za-z_]\w*", n)]
+    return out
+
+
 def declared_uniforms(text: str) -> dict[str, tuple[str, int]]:
-    """name -> (type, line) for every `uniform T a, b;` outside comments (blocks are not parsed)."""
+    """name -> (type, line) for every `uniform T a, b;` outside comments (blocks are not parsed); a
+    uniform of a struct type also gives its members, as the driver names them (`material.diffuse`)."""
     clean = strip_comments(text)
+    structs = _struct_members(clean)
     out: dict[str, tuple[str, int]] = {}
     for m in _DECL.finditer(clean):
         line = clean.count("\n", 0, m.start()) + 1
@@ -175,6 +193,8 @@ def declared_uniforms(text: str) -> dict[str, tuple[str, int]]:
             name = part.split("=")[0].split("[")[0].strip()
             if re.fullmatch(r"[A-Za-z_]\w*", name):
                 out[name] = (m.group(1), line)
+                for member_type, member in structs.get(m.group(1), ()):
+                    out[f"{name}.{member}"] = (member_type, line)
     return out
 
 
