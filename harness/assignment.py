@@ -281,8 +281,8 @@ def _counted_mistakes(spec: AssignmentSpec, path: Path) -> tuple[Mistake, ...]:
         if unknown:
             raise SceneError(f"{path}: `mistakes`: unknown ids {unknown}",
                              hint="the catalogue's ids: " + ", ".join(known))
-        return tuple(known[i] for i in spec.mistakes)
-    mine = tuple(m for m in known.values() if spec.id in m.assignments)
+        return tuple(_worded(known[i], spec.id) for i in spec.mistakes)
+    mine = tuple(_worded(m, spec.id) for m in known.values() if spec.id in m.assignments)
     if mine:
         return mine
     # the shipped assignment of the same reference model: its mistakes make sense for this one
@@ -294,7 +294,13 @@ def _counted_mistakes(spec: AssignmentSpec, path: Path) -> tuple[Mistake, ...]:
         stage = "learnopengl-phong"
     else:
         stage = spec.model
-    return tuple(m for m in known.values() if stage in m.assignments)
+    return tuple(_worded(m, stage) for m in known.values() if stage in m.assignments)
+
+
+def _worded(mistake: Mistake, assignment_id: str) -> Mistake:
+    """The mistake with its hint in the assignment's own names, where the catalogue has them."""
+    hint = mistake.hints.get(assignment_id)
+    return replace(mistake, hint=hint) if hint else mistake
 
 
 # -- the cache of validated assignments ------------------------------------------------------------

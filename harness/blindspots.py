@@ -30,9 +30,10 @@ def _model_moves(scene: SceneSpec) -> bool:
 
 
 def _normals_turn(scene: SceneSpec) -> bool:
-    """The model-view matrix changes some normal's direction: not a positive multiple of I."""
+    """The matrix to the lighting space (model-view, or model for world-space lighting) changes
+    some normal's direction: not a positive multiple of I."""
     model, view, _ = scene.matrices_rowmajor()
-    a = (view @ model)[:3, :3]
+    a = (model if scene.lighting_space == "world" else view @ model)[:3, :3]
     return not (a[0, 0] > 0 and np.allclose(a, np.eye(3) * a[0, 0], atol=1e-9 * max(1.0, abs(a[0, 0]))))
 
 

@@ -115,7 +115,7 @@ def strip_comments(text: str) -> str:
 
 
 _ES = re.compile(r"^\s*#\s*version\s+(?:100\b|\d+\s+es\b)", re.M)
-_LOW_PRECISION = re.compile(r"\b(?:lowp|mediump)\b")
+_LOW_PRECISION = re.compile(r"//[^\n]*|/\*.*?\*/|\b(lowp|mediump)\b", re.S)  # comments kept as they are
 
 
 def driver_text(source: ShaderSource) -> str:
@@ -128,7 +128,7 @@ def driver_text(source: ShaderSource) -> str:
     text = strip_comments(source.text) if not source.text.isascii() else source.text
     text = _LINE.sub("", text) if "line" in text else text
     if _ES.search(strip_comments(source.header + source.text)):
-        text = _LOW_PRECISION.sub("highp", text)
+        text = _LOW_PRECISION.sub(lambda m: "highp" if m.group(1) else m.group(0), text)
     return source.header + text
 
 

@@ -8,7 +8,7 @@ every mistake it counts.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
 from typing import Annotated, Literal
@@ -55,6 +55,7 @@ class Mistake:
     # a small error a careful TA takes points off for without failing the work: scenes catch it when
     # it costs at least MINOR_COST of the points, not only below the passing score
     minor: bool = False
+    hints: dict[str, str] = field(default_factory=dict)  # assignment id -> the hint in its own names
 
     def sources(self, model: Model, variant: Variant) -> tuple[ShaderSource, ShaderSource]:
         defines = tuple((d, 1) for d in self.render.defines)
@@ -76,6 +77,9 @@ def catalogue(path: Path | None = None) -> tuple[Mistake, ...]:
 
     if len(set(ids)) != len(ids):
         raise SceneError(f"{path}: mistake ids must be unique")
+    strays = [f"{m.id}: {a}" for m in mistakes for a in m.hints if a not in m.assignments]
+    if strays:
+        raise SceneError(f"{path}: `hints:` for assignments that do not count the mistake: {', '.join(strays)}")
     odd = [m.id for m in mistakes if m.ignores is not None and m.ignores not in FITTED]
     if odd:
         raise SceneError(f"{path}: `ignores:` of {', '.join(odd)} must be one of {', '.join(FITTED)}")

@@ -8,6 +8,7 @@
 #   id           stable name (in JSON results)
 #   title        one line for tables
 #   hint         what to tell the student; they read it next to their failing scene
+#   hints        the same in an assignment's own words (assignment id -> hint), where its names differ
 #   terms        the lighting terms it changes (diagnosis agrees with the term checks)
 #   assignments  the shipped assignments that count it as a mistake
 #   render       defines: [MISTAKE_...] on the assignment's reference; model: phong | gouraud
@@ -45,6 +46,13 @@
   hint: >-
     Transform the normal into eye space too: N = normalMatrix * vNormal (the inverse transpose of
     the model-view matrix), then normalise it.
+  hints:   # this assignment's own words
+    angel-phong: >-
+      Transform the normal into eye coordinates too: N = normalize((ModelView * vec4(vNormal,
+      0.0)).xyz), or NormalMatrix * vNormal, then normalise it.
+    angel-gouraud: >-
+      Transform the normal into eye coordinates too: N = normalize((ModelView * vec4(vNormal,
+      0.0)).xyz), or NormalMatrix * vNormal.
   terms: [diffuse, specular]
   assignments: [phong, gouraud, phong-diffuse, angel-phong, angel-gouraud]
   render: {defines: [MISTAKE_NORMAL_UNTRANSFORMED]}
@@ -121,6 +129,16 @@
   hint: >-
     Ambient light comes from no direction: the ambient term Ia ka Oa is not multiplied by N . L,
     so the side facing away from the light keeps the ambient colour.
+  hints:   # this assignment's own words
+    angel-phong: >-
+      Ambient light comes from no direction: AmbientProduct is added as it is, not multiplied by
+      max(dot(L, N), 0.0).
+    angel-gouraud: >-
+      Ambient light comes from no direction: AmbientProduct is added as it is, not multiplied by
+      max(dot(L, N), 0.0).
+    learnopengl-phong: >-
+      Ambient light comes from no direction: light.ambient * material.ambient is not multiplied by
+      diff.
   terms: [ambient]
   assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_AMBIENT_TIMES_NDOTL]}
@@ -142,6 +160,16 @@
   hint: >-
     The specular highlight is missing: add ks * Os * max(R . V, 0)^n, times the light colour, to
     the output.
+  hints:   # this assignment's own words
+    angel-phong: >-
+      The highlight is missing: specular = pow(max(dot(N, H), 0.0), Shininess) * SpecularProduct,
+      with H = normalize(L + E).
+    angel-gouraud: >-
+      The highlight is missing: specular = pow(max(dot(N, H), 0.0), Shininess) * SpecularProduct,
+      with H = normalize(L + E).
+    learnopengl-phong: >-
+      The highlight is missing: specular = light.specular * (spec * material.specular), with spec
+      = pow(max(dot(viewDir, reflectDir), 0.0), material.shininess).
   terms: [specular]
   assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_NO_SPECULAR]}
@@ -151,6 +179,14 @@
   hint: >-
     The diffuse term is computed but not in the output (or not computed): add
     kd * Od * max(N . L, 0), times the light colour.
+  hints:   # this assignment's own words
+    angel-phong: >-
+      The diffuse term is missing from the colour: diffuse = max(dot(L, N), 0.0) * DiffuseProduct.
+    angel-gouraud: >-
+      The diffuse term is missing from the colour: diffuse = max(dot(L, N), 0.0) * DiffuseProduct.
+    learnopengl-phong: >-
+      The diffuse term is missing from the result: diffuse = light.diffuse * (max(dot(norm,
+      lightDir), 0.0) * material.diffuse).
   terms: [diffuse]
   assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_NO_DIFFUSE]}
@@ -160,6 +196,16 @@
   hint: >-
     Add the ambient term Ia * ka * Oa (ambientLight * ka * ambientColor) to the output; without
     it the side facing away from the light is black.
+  hints:   # this assignment's own words
+    angel-phong: >-
+      Add the ambient product to the colour (ambient = AmbientProduct); without it the side facing
+      away from the light is black.
+    angel-gouraud: >-
+      Add the ambient product to the colour (ambient = AmbientProduct); without it the side facing
+      away from the light is black.
+    learnopengl-phong: >-
+      Add the ambient term, light.ambient * material.ambient, to the result; without it the side
+      facing away from the light is black.
   terms: [ambient]
   assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_NO_AMBIENT]}
@@ -170,6 +216,13 @@
   hint: >-
     Phong shading lights every fragment: pass the eye-space position, normal and light position
     to the fragment shader and evaluate the model there, not in the vertex shader.
+  hints:   # this assignment's own words
+    angel-phong: >-
+      Phong shading lights every fragment: pass fN, fL and fE from the vertex shader and compute
+      the colour in the fragment shader.
+    learnopengl-phong: >-
+      Phong shading lights every fragment: pass FragPos and Normal from the vertex shader and
+      light in the fragment shader.
   terms: [diffuse, specular]
   assignments: [phong, phong-diffuse, angel-phong, learnopengl-phong]
   render: {model: gouraud}
@@ -188,6 +241,16 @@
   hint: >-
     The diffuse term is kd * Od * max(N . L, 0): without the N . L factor every side of the object
     is equally bright, as if it were lit from everywhere.
+  hints:   # this assignment's own words
+    angel-phong: >-
+      The diffuse term is Kd * DiffuseProduct with Kd = max(dot(L, N), 0.0): without it every side
+      is equally bright.
+    angel-gouraud: >-
+      The diffuse term is Kd * DiffuseProduct with Kd = max(dot(L, N), 0.0): without it every side
+      is equally bright.
+    learnopengl-phong: >-
+      The diffuse term is light.diffuse * (diff * material.diffuse) with diff = max(dot(norm,
+      lightDir), 0.0): without it every side is equally bright.
   terms: [diffuse]
   assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_DIFFUSE_NO_NDOTL]}
@@ -197,6 +260,16 @@
   hint: >-
     N . L belongs to the diffuse term, kd * Od * max(N . L, 0); the ambient term Ia * ka * Oa has
     no direction. Check which of the two your max(dot(N, L), 0.0) multiplies.
+  hints:   # this assignment's own words
+    angel-phong: >-
+      max(dot(L, N), 0.0) belongs to the diffuse term (Kd * DiffuseProduct); AmbientProduct has no
+      direction.
+    angel-gouraud: >-
+      max(dot(L, N), 0.0) belongs to the diffuse term (Kd * DiffuseProduct); AmbientProduct has no
+      direction.
+    learnopengl-phong: >-
+      diff = max(dot(norm, lightDir), 0.0) belongs to the diffuse term; light.ambient *
+      material.ambient has no direction.
   terms: [ambient, diffuse]
   assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
   render: {defines: [MISTAKE_NDOTL_ON_AMBIENT]}
@@ -242,7 +315,7 @@
   render: {defines: [MISTAKE_LIGHT_MODEL]}
 
 - id: phong-reflection-instead-of-halfway
-  title: Phong's R . V where the assignment asks for Blinn's N . H
+  title: Reflection R . V used instead of the halfway vector's N . H
   hint: >-
     This assignment uses the halfway vector: H = normalize(L + E) and
     Ks = pow(max(dot(N, H), 0.0), Shininess). reflect() gives Phong's R, whose highlight at the

@@ -156,8 +156,9 @@ def for_batch(entries: Iterable[tuple[str, Path | None]], assignment: Assignment
     spec = assignment.spec
     reference = [fingerprint(*reference_sources(Model.of(spec), v)) for v in variants(spec)]
     template = ""
+    own = assignment.folder / "template"  # a textbook assignment's starting point, else the lecture's
     try:
-        t = load_submission(data_dir("student_template"), spec.files)
+        t = load_submission(own if own.is_dir() else data_dir("student_template"), spec.files)
         template = fingerprint(t.vertex, t.fragment)
     except Exception:  # not shipped here
         pass
