@@ -33,7 +33,7 @@ from . import limits
 from .frame import Frame
 from .safefile import read_regular
 
-_VERSION = "3"
+_VERSION = "4"  # what a key leaves out changed (4: term passes keep what the framework fixes)
 MAX_BYTES = limits.MAX_CACHE_BYTES  # about 3000 frames of 256 x 256
 _PRUNE_EVERY = 64  # stores; and on the first store of each process
 _stored = 0

@@ -49,7 +49,7 @@ UNIFORMS: tuple[Role, ...] = (
        "modelViewProjectionMatrix modelViewProjection MVP mvp_matrix"),
     _r("normalMatrix", "mat3", "inverse transpose of the upper 3x3 of viewMatrix * modelMatrix",
        "normalMat normal_matrix nMatrix", "mat4"),
-    _r("lightPosition", "vec4", "light position in WORLD space, w = 1",
+    _r("lightPosition", "vec4", "light position in WORLD space (eye space where the assignment sends it so), w = 1",
        "lightPos lightSourcePosition light_position lightPosition_world lPosition light_pos lightLocation "
        "lightSourcePos ls_position", "vec3"),
     _r("lightColor", "vec4", "light colour I_d (also I_s unless a scene gives lightSpecular)",

@@ -70,12 +70,14 @@ def _as_submission(label: str, sources: tuple[object, object]) -> Submission:
 def validate_assignment(assignment: Assignment, renderer: Renderer) -> Validation:
     spec = assignment.spec
     default = variants(spec)[0]
+    # graded without the catalogue: the matrix needs the credits, not what diagnosis would name
+    plain = replace(assignment, mistakes=())
     ref = _as_submission("reference", reference_sources(Model.of(spec), default))
-    reference, _ = grade_inline(assignment, ref, renderer=renderer)
+    reference, _ = grade_inline(plain, ref, renderer=renderer)
     rows = []
     for mistake in assignment.mistakes:
         sub = _as_submission(f"mistake:{mistake.id}", mistake.sources(Model.of(spec), default))
-        result, _ = grade_inline(assignment, sub, renderer=renderer)
+        result, _ = grade_inline(plain, sub, renderer=renderer)
         rows.append(MistakeRow(mistake, result))
     return Validation(assignment, reference, tuple(rows))
 
