@@ -94,6 +94,11 @@ UNIFORMS: tuple[Role, ...] = (
        "vec4", term="ambient diffuse specular"),
     _r("attenuation", "vec3", "(constant, linear, quadratic) distance attenuation",
        "lightAttenuation attenuationCoefficients attenuationFactors"),
+    # ... one number each, as LearnOpenGL's Light struct has them (light.constant, light.linear, ...)
+    _r("attenuationConstant", "float", "the constant term of the attenuation", "lightConstant constantAttenuation"),
+    _r("attenuationLinear", "float", "the linear term of the attenuation", "lightLinear linearAttenuation"),
+    _r("attenuationQuadratic", "float", "the quadratic term of the attenuation",
+       "lightQuadratic quadraticAttenuation"),
     _r("cameraPosition", "vec4", "eye position in WORLD space, w = 1",
        "eyePosition cameraPos eyePos viewPosition viewPos camPos eye camera_position cPosition", "vec3"),
     # The course's later framework builds its matrices in the vertex shader from parameters

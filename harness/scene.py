@@ -293,6 +293,8 @@ class SceneSpec:
             "lightPosition": (view @ light if self.light_space == "eye" else light).astype(f),
             "lightColor": np.array(_rgba(L.color), f), "lightSpecular": np.array(_rgba(L.specular or L.color), f),
             "ambientLight": np.array(_rgba(L.ambient), f), "attenuation": np.array(L.attenuation, f),
+            "attenuationConstant": np.array(L.attenuation[0], f), "attenuationLinear": np.array(L.attenuation[1], f),
+            "attenuationQuadratic": np.array(L.attenuation[2], f),
             "ambientColor": np.array(_rgba(M.ambient), f), "diffuseColor": np.array(_rgba(M.diffuse), f),
             "specularColor": np.array(_rgba(M.specular), f), "shininess": np.array(M.shininess, f),
             "ka": np.array(M.ka, f), "kd": np.array(M.kd, f), "ks": np.array(M.ks, f),

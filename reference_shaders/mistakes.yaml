@@ -336,11 +336,12 @@
 - id: view-vector-flipped
   title: View vector pointing from the eye to the surface
   hint: >-
-    The view vector points from the surface to the eye: E = normalize(-pos) with pos in eye
-    coordinates (the eye is at the origin), or LearnOpenGL's viewDir = normalize(viewPos - FragPos).
-    Yours points the other way, so the highlight lands where no mirror would put it.
+    The eye vector points from the surface to the eye: E = normalize(-pos) with pos in eye
+    coordinates (the eye is at the origin). Yours points the other way, so the halfway vector and
+    the highlight land where no mirror would put them.
   terms: [specular]
-  assignments: [angel-phong, angel-gouraud, learnopengl-phong]
+  # not for Phong's R . V: -V there gives the very image of reflect(L, N) (reflect-sign-flipped)
+  assignments: [angel-phong, angel-gouraud]
   render: {defines: [MISTAKE_VIEW_SIGN]}
 
 - id: normal-not-in-world-space

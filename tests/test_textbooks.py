@@ -25,6 +25,7 @@ FIXTURES = {
     "angel_phong_light_normalised_per_vertex": ("angel-phong", "light-vector-normalised-per-vertex"),
     "angel_gouraud_half_vector_unnormalised": ("angel-gouraud", "half-vector-not-normalised"),
     "learnopengl_materials": ("learnopengl-phong", None),  # the Materials chapter as printed
+    "learnopengl_point_light_attenuated": ("learnopengl-phong", None),  # Light casters: light.constant, ...
     "learnopengl_normal_by_model_matrix": ("learnopengl-phong", "normal-by-model-matrix"),
     "learnopengl_fragpos_in_model_space": ("learnopengl-phong", "fragment-position-in-model-space"),
     "learnopengl_view_from_origin": ("learnopengl-phong", "view-vector-from-origin"),
@@ -194,3 +195,16 @@ def test_a_hint_in_an_assignments_own_words_must_be_for_an_assignment_that_count
                     "  assignments: [phong]\n  render: {defines: [MISTAKE_NO_DIFFUSE]}\n")
     with pytest.raises(SceneError, match="x: gouraud"):
         catalogue(path)
+
+
+def test_a_batch_compares_a_textbook_class_with_its_own_template(tmp_path, assignments):
+    from shadergrade.batch import similarity
+    from shadergrade.submission import load_submission
+
+    a = assignments["learnopengl-phong"]
+    similarity.for_batch([("alice", SUBMISSIONS / "learnopengl_materials")], a, tmp_path)
+    _, _, template = similarity.read(tmp_path / "similarity.json")
+    own = load_submission(ROOT / "cases" / "learnopengl-phong" / "template", a.spec.files)
+    lecture = load_submission(ROOT / "student_template", assignments["phong"].spec.files)
+    assert template == similarity.fingerprint(own.vertex, own.fragment) != similarity.fingerprint(
+        lecture.vertex, lecture.fragment)
