@@ -22,7 +22,7 @@ def test_every_accepted_reference_variant_scores_full_marks(name, assignments, g
 
 @pytest.mark.parametrize("fixture", [
     "correct_gl120", "correct_gl110_aliases", "correct_gl150_out_vec4", "correct_gl330", "correct_gles300",
-    "correct_double_sign_flip",
+    "correct_gles100", "correct_double_sign_flip",
 ])
 def test_correct_student_solution_scores_full_marks_on_phong(fixture, grade):
     result = grade(fixture)

@@ -17,6 +17,7 @@ from shadergrade.roles import UNIFORMS
 # fixture -> (assignment, the mistake it makes; None: correct)
 FIXTURES = {
     "angel_gouraud_desktop": ("angel-gouraud", None),  # #version 150, vshader53 style
+    "angel_gouraud_webgl1": ("angel-gouraud", None),  # WebGL 1 per vertex: vec4 normal, pos negated first
     "angel_phong_webgl1": ("angel-phong", None),  # no #version, precision mediump, gl_FragColor, vec4 normal
     "angel_phong_es300": ("angel-phong", None),  # #version 300 es, ModelView * vec4 normal with w = 0
     "angel_phong_reflect_instead_of_halfway": ("angel-phong", "phong-reflection-instead-of-halfway"),
