@@ -195,6 +195,7 @@ class BatchRow:
     result: GradeResult | None = None
     error: str | None = None
     lms: LmsId | None = None
+    same_as: str | None = None  # the student whose byte-identical submission was graded for this one
 
 
 # -- to JSON and back -----------------------------------------------------------------------------------
@@ -322,14 +323,17 @@ def batch_row_to_dict(row: BatchRow, *, tool_version: str = "") -> dict[str, Any
         out["result"] = to_dict(row.result, tool_version=tool_version)
     else:
         out["error"] = row.error or ""
+    if row.same_as is not None:
+        out["same_as"] = row.same_as
     return out
 
 
 def batch_row_from_dict(d: dict[str, Any]) -> BatchRow:
     lms = LmsId(**d["lms"]) if d.get("lms") else None
+    same_as = d.get("same_as")
     if "result" in d:
-        return BatchRow(d["student"], from_dict(d["result"]), lms=lms)
-    return BatchRow(d["student"], None, d["error"], lms=lms)
+        return BatchRow(d["student"], from_dict(d["result"]), lms=lms, same_as=same_as)
+    return BatchRow(d["student"], None, d["error"], lms=lms, same_as=same_as)
 
 
 # -- the JSON's shape, for the schemas (schema.py) ----------------------------------------------------
@@ -461,6 +465,9 @@ class _BatchRowBase(TypedDict):
     schema: Literal["shadergrade.batch/1"]
     student: str
     lms: NotRequired[LmsJSON]  # when the submission came from an LMS download
+    # the student whose byte-identical submission was graded once for both: the result is theirs,
+    # with this student's folder as its submission
+    same_as: NotRequired[str]
 
 
 class BatchGradedJSON(_BatchRowBase):

@@ -51,10 +51,38 @@ def a_class(root: Path) -> Path:
 
 
 def copies(fixture: str, n: int, root: Path) -> Path:
-    """A class of n students who all handed in the same fixture."""
+    """A class of n students who all handed in the same fixture, each with a comment of their own (so
+    that each is graded: byte-identical submissions are graded once)."""
     for i in range(n):
         shutil.copytree(SUBMISSIONS / fixture, root / f"student{i:02d}")
+        for f in (root / f"student{i:02d}").iterdir():
+            f.write_text(f.read_text() + f"// student {i}\n")
     return root
+
+
+def test_byte_identical_submissions_are_graded_once_and_marked_in_the_jsonl(tmp_path):
+    root = tmp_path / "class"
+    for name, fixture in (("alice", "reflect_sign_flipped"), ("bob", "reflect_sign_flipped"),
+                          ("carol", "correct_gl120"), ("dave", "reflect_sign_flipped")):
+        shutil.copytree(SUBMISSIONS / fixture, root / name)
+    (root / "dave" / "phong.frag").write_text((root / "dave" / "phong.frag").read_text() + "// mine\n")
+    out = tmp_path / "out"
+    assert shadergrade("batch", str(root), "--out", str(out), "--jobs", "2", "--no-images").returncode == 0
+    rows = {r["student"]: r for r in map(json.loads, (out / "results.jsonl").read_text().splitlines())}
+    assert set(rows) == {"alice", "bob", "carol", "dave"}
+    assert rows["bob"]["same_as"] == "alice" and all("same_as" not in rows[s] for s in ("alice", "carol", "dave"))
+    alice, bob = rows["alice"]["result"], rows["bob"]["result"]
+    assert bob["submission"].endswith("bob") and alice["submission"].endswith("alice")
+    assert {**bob, "submission": "", "elapsed_s": 0} == {**alice, "submission": "", "elapsed_s": 0}
+    assert grades(out)["bob"] == {**grades(out)["alice"], "student": "bob"}
+    # a comment of one's own is another submission: graded, the same score
+    assert rows["dave"]["result"]["score"] == alice["score"]
+    import jsonschema
+
+    from shadergrade import schema
+
+    for row in rows.values():  # the mark is part of the published shape
+        jsonschema.Draft202012Validator(schema.shipped("shadergrade.batch/1")).validate(row)
 
 
 def grades(out: Path) -> dict[str, dict[str, str]]:

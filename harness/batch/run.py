@@ -124,27 +124,66 @@ def _end_last_line(jsonl: Path) -> None:
                 fh.write(b"\n")
 
 
-def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Progress) -> int:
-    """Write each student's line as it finishes; the number of students not graded (a dead
-    worker, a fault of ours), whom --resume grades again."""
+def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Progress,
+             same: dict[str, list[tuple[Entry, str]]]) -> int:
+    """Write each student's line as it finishes, and the lines of the students whose submission is
+    byte-identical to theirs (`same`); the number of students not graded (a dead worker, a fault
+    of ours), whom --resume grades again."""
     broken = 0
     for future in cf.as_completed(futures):
         entry = futures[future]
-        bar.advance(entry.student)
+        copies = same.get(entry.student, [])
+        for e in (entry, *(c for c, _ in copies)):
+            bar.advance(e.student)
         try:
             row = future.result()
         except cf.process.BrokenProcessPool:
-            broken += 1  # no line: --resume grades these students again
+            broken += 1 + len(copies)  # no line: --resume grades these students again
             continue
         except NotSaved as exc:
             raise OSError(28, exc.strerror, exc.filename) from None  # as a full disk: stop, --resume
         except Exception as exc:  # a fault of ours for one student: say so, keep going, --resume retries
-            broken += 1
+            broken += 1 + len(copies)
             row = batch_row_to_dict(BatchRow(entry.student, None, f"{type(exc).__name__}: {exc}", lms=entry.lms))
-        data = memoryview((json.dumps(row) + "\n").encode())
+        lines = [row, *(_copy(row, entry.student, e, folder) for e, folder in copies)]
+        data = memoryview("".join(json.dumps(r) + "\n" for r in lines).encode())
         while data:  # unbuffered: in the OS's hands now, and nothing left over to fail again at close
             data = data[sink.write(data):]
     return broken
+
+
+def _copy(row: dict[str, Any], graded_as: str, entry: Entry, folder: str) -> dict[str, Any]:
+    """The line of a student whose submission is byte-identical to `graded_as`'s: that result, with
+    this student's folder as its submission, marked as reused."""
+    from ..report.json_report import tool_version
+
+    other = batch_row_from_dict(row)
+    result = replace(other.result, submission=folder) if other.result is not None else None
+    return batch_row_to_dict(BatchRow(entry.student, result, other.error, lms=entry.lms, same_as=graded_as),
+                             tool_version=tool_version())
+
+
+def identical(entries: list[Entry], assignment: Assignment) -> dict[str, list[tuple[Entry, str]]]:
+    """Byte-identical submissions, read as grading reads them (the files the assignment's names
+    pick, decoded, with every note that goes into the result): the first student of each group
+    -> the others, with the folder their result names. Each group is graded once."""
+    from ..submission import load_submission
+
+    first: dict[str, str] = {}
+    out: dict[str, list[tuple[Entry, str]]] = {}
+    for e in entries:
+        if e.folder is None:
+            continue
+        try:
+            sub = load_submission(e.folder, assignment.spec.files)
+        except Exception:  # unreadable: graded on its own, which says why
+            continue
+        key = hashlib.sha256(repr((sub.vertex, sub.fragment, sub.problems, sub.notes, e.note)).encode()).hexdigest()
+        if key in first:
+            out.setdefault(first[key], []).append((e, sub.folder))
+        else:
+            first[key] = e.student
+    return out
 
 
 @dataclass(frozen=True)
@@ -197,6 +236,9 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
         # fight over the cores, so every render server rasterises on one thread
         os.environ.setdefault("LP_NUM_THREADS", "1")
     t0 = time.monotonic()
+    same = identical(todo, assignment)  # byte-identical submissions: graded once
+    copies = {e.student for group in same.values() for e, _ in group}
+
     def cannot_write(exc: OSError) -> OutputError:
         return OutputError(f"cannot write {exc.filename or jsonl}: {exc.strerror}",
                            hint="free some space (or fix the folder's permissions) and run the same command "
@@ -210,11 +252,12 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
             max_workers=jobs, mp_context=mp.get_context("fork"), initializer=as_helper) as pool:
         # with fork, the first submit starts every worker: before the progress bar's thread runs,
         # so no worker inherits a lock that thread held
-        futures = {pool.submit(_grade_one, e, assignment_ref, str(out), images, software): e for e in todo}
+        futures = {pool.submit(_grade_one, e, assignment_ref, str(out), images, software): e for e in todo
+                   if e.student not in copies}
         bar = Progress(len(todo), enabled=progress)
         try:
             with bar:
-                broken = _collect(futures, sink, bar)
+                broken = _collect(futures, sink, bar, same)
         except BaseException as exc:  # Ctrl-C, a full disk: stop now rather than grade students nobody saves
             # the pool's workers (their render servers die with them); the pool then fails the
             # students not done yet, which have no line and are graded again by --resume
