@@ -1,10 +1,14 @@
 """Batch speed and memory, measured in one run (the figures are in the README, section Speed).
 
-Generates N synthetic submissions (correct, buggy and broken, in the styles of the fixtures) and
-prints:
+Generates N synthetic submissions (correct, buggy and broken, in the styles of the fixtures; each
+with a comment of its own, so that none is a byte-identical copy graded once) and prints:
 - a batch with --jobs 1 against a loop of `shadergrade grade` per submission (target >= 3x),
-- --jobs 2 against --jobs 1 (target >= 1.7x on a 2-core machine),
-- the peak memory of a worker process (target < 300 MB).
+- --jobs 2: the cores it keeps busy (target >= 1.85 of 2) and its CPU per student against
+  --jobs 1 (target within 5 %),
+- the peak memory of a worker process (target < 200 MB),
+- last, the batch's CPU per student against the raster limit, the same passes drawn and read
+  back in a tight moderngl loop (benchmarks/raster_limit.py; target <= 1.25).
+`--save-grades FILE` keeps the --jobs 1 grades.csv, to show that a change leaves every grade as it was.
 All runs share one warm cache folder, so none of them is charged for the first reference renders.
 
 It also prints the CPU time of each batch (all its processes), which explains the --jobs 2
@@ -38,8 +42,16 @@ MIX = ["correct_gl120", "correct_gl150_out_vec4", "reflect_sign_flipped", "blinn
 def make_class(n: int, root: Path) -> Path:
     for i in range(n):
         fixture = MIX[i % len(MIX)]
-        shutil.copytree(FIXTURES / fixture, root / f"student{i:03d}_{fixture}")
+        folder = root / f"student{i:03d}_{fixture}"
+        shutil.copytree(FIXTURES / fixture, folder)
+        for f in folder.iterdir():
+            f.write_text(f.read_text() + f"// student {i}\n")
     return root
+
+
+def linking(n: int) -> int:
+    """How many students of a class of n draw anything (one kind in MIX does not compile)."""
+    return sum(1 for i in range(n) if not MIX[i % len(MIX)].startswith("compile_error"))
 
 
 def timed(cmd: list[str], env: dict[str, str]) -> tuple[float, float]:
@@ -55,6 +67,7 @@ def timed(cmd: list[str], env: dict[str, str]) -> tuple[float, float]:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("-n", type=int, default=50)
+    ap.add_argument("--save-grades", type=Path)
     args = ap.parse_args()
     work = Path(tempfile.mkdtemp(prefix="sg-batch-bench-"))
     submissions = make_class(args.n, work / "class")
@@ -71,16 +84,26 @@ def main() -> None:
     peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024  # the largest child, KiB on Linux
     cores = os.cpu_count() or 1
 
+    if args.save_grades:
+        shutil.copy(work / "j1" / "grades.csv", args.save_grades)
+    limit = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "raster_limit.py"), "phong",
+                            str(linking(args.n)), "1"], capture_output=True, text=True, cwd=ROOT, env=env, check=True)
+    draws_ms, compile_ms = (float(x) / args.n for x in limit.stdout.split()[-2:])
+
     print(f"{args.n} submissions ({len(MIX)} kinds: correct, buggy, broken), warm cache, {cores} CPUs")
     print(f"loop of `shadergrade grade`: {t_loop:6.1f} s")
     print(f"batch --jobs 1:              {t_1:6.1f} s   -> {t_loop / t_1:.2f}x faster than the loop (target >= 3)")
-    print(f"batch --jobs 2:              {t_2:6.1f} s   -> {t_1 / t_2:.2f}x faster than --jobs 1 (target >= 1.7)")
-    print(f"  cores kept busy:           --jobs 1 {cpu_1 / t_1:.2f}, --jobs 2 {cpu_2 / t_2:.2f} of {cores}")
+    print(f"batch --jobs 2:              {t_2:6.1f} s   -> {t_1 / t_2:.2f}x faster than --jobs 1")
+    print(f"  cores kept busy:           --jobs 1 {cpu_1 / t_1:.2f}, --jobs 2 {cpu_2 / t_2:.2f} of {cores} "
+          "(target >= 1.85 of 2)")
     per_1, per_2 = 1000 * cpu_1 / args.n, 1000 * cpu_2 / args.n
-    print(f"  CPU time per student:      --jobs 1 {per_1:.0f} ms, --jobs 2 {per_2:.0f} ms")
-    print(f"  most --jobs 2 could gain:  {cores * t_1 / cpu_2:.2f}x on {cores} cores (the --jobs 2 CPU time spread "
-          "over every core)")
-    print(f"peak memory of one process:  {peak_mb:6.0f} MB (target < 300)")
+    print(f"  CPU time per student:      --jobs 1 {per_1:.0f} ms, --jobs 2 {per_2:.0f} ms "
+          f"({100 * (per_2 / per_1 - 1):+.0f} %; target within 5 %)")
+    print(f"peak memory of one process:  {peak_mb:6.0f} MB (target < 200)")
+    print(f"raster limit per student:    {draws_ms:6.0f} ms (the same passes in a tight moderngl loop), and "
+          f"{compile_ms:.0f} ms to compile a program never seen (each student's is one)")
+    print(f"cpu per student / (raster limit + compiling) = {per_1 / (draws_ms + compile_ms):.2f}")
+    print(f"cpu per student / raster limit = {per_1 / draws_ms:.2f} (target <= 1.25)")
     shutil.rmtree(work, ignore_errors=True)
 
 

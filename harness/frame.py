@@ -133,8 +133,10 @@ class Frame:
     def from_rgb(cls, rgb: np.ndarray, covered: np.ndarray) -> Frame:
         """A frame as the shader wrote it. A pixel is non-finite when a channel is NaN or Inf:
         looked at per channel, since a sum would overflow two huge finite values to Inf, and
-        +Inf + -Inf (undefined values a missing output reads) warns."""
-        return cls(rgb, covered, covered & ~np.isfinite(rgb).all(axis=-1))
+        +Inf + -Inf (undefined values a missing output reads) warns. The three channels are and-ed
+        as planes: numpy's reduction over a trailing axis of 3 costs five times as much."""
+        finite = np.isfinite(rgb)
+        return cls(rgb, covered, covered & ~(finite[..., 0] & finite[..., 1] & finite[..., 2]))
 
     @classmethod
     def from_planes(cls, planes: np.ndarray, covered: np.ndarray, nonfinite: np.ndarray) -> Frame:
