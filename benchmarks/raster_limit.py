@@ -34,10 +34,10 @@ def main(assignment_name: str, students: int, repeat: int = 3) -> tuple[float, f
     from shadergrade.renderer import Renderer
 
     a = load_assignment(assignment_name)
-    ctx = moderngl.create_standalone_context(backend="egl")
+    ctx = GLContext.get().ctx  # the product's context, with its driver settings
     vs, fs = reference_sources(Model.of(a.spec), variants(a.spec)[0])
     prog = ctx.program(vertex_shader=driver_text(vs), fragment_shader=driver_text(fs))
-    plan_source = Renderer(GLContext.__new__(GLContext))  # scene plans only: no GL of its own
+    plan_source = Renderer(GLContext.get())  # for its scene plans
     active = [n for n in prog if isinstance(prog[n], moderngl.Uniform)]
     plan = plan_bindings([ActiveVar(n, _GL_TYPES[prog[n].gl_type], False) for n in active]
                          + [ActiveVar("vPosition", "vec4", True), ActiveVar("vNormal", "vec3", True)], {})

@@ -50,6 +50,11 @@ class GLContext:
         if software:
             os.environ["LIBGL_ALWAYS_SOFTWARE"] = "1"
             os.environ["GALLIUM_DRIVER"] = "llvmpipe"
+        # llvmpipe's LLVM optimisation passes are half of compiling a shader and win a few per cent
+        # drawing it: every student's program is compiled once and drawn for a few dozen passes. The
+        # frames are the same bit for bit (benchmarks/frames_identical.py GALLIVM_PERF=nopt: all
+        # 44,531 that grading the shipped assignments and fixtures renders). A GPU driver ignores it.
+        os.environ.setdefault("GALLIVM_PERF", "nopt")
         try:
             import moderngl
         except ImportError as exc:

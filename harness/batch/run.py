@@ -131,7 +131,7 @@ def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Pr
     of ours), whom --resume grades again."""
     broken = 0
     for future in cf.as_completed(futures):
-        entry = futures[future]
+        entry = futures.pop(future)  # its result is written below, then freed: memory flat in the class size
         copies = same.get(entry.student, [])
         for e in (entry, *(c for c, _ in copies)):
             bar.advance(e.student)
