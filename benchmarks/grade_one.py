@@ -1,12 +1,14 @@
 """One full grade vs the floor, measured alternately in one run (the figures are in the README, section Speed).
 
 floor: a bare Python process that imports moderngl, creates the EGL context and draws once.
-grade: `python -m shadergrade grade <correct submission> --json` on the default `phong` assignment,
-       term checks included, with the worker isolation the product uses.
+grade: `python -m shadergrade grade <submission> --json` on the default `phong` assignment,
+       term checks included, with the worker isolation the product uses: the template (failing,
+       so diagnosis runs) and a correct submission.
 
-Prints the medians and their ratio; the target is a ratio of at most 2.5 for the ordinary case,
-a student re-running the grader (the validated assignment and the reference renders come from
-the cache). A cold run (empty cache: validate the YAML, render the references) is printed too.
+Prints the medians and their ratios to the floor, the ordinary case being a student re-running
+the grader (the validated assignment and the reference renders come from the cache); targets:
+the template at most 2.0x, a passing submission 1.8x, a cold run (empty cache: validate the
+YAML, render the references) 3.5x.
 Run it as
     .venv/bin/python benchmarks/grade_one.py [--rounds 10]
 """
@@ -24,6 +26,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 SUBMISSION = ROOT / "tests" / "fixtures" / "submissions" / "correct_gl120"
+TEMPLATE = ROOT / "student_template"
 
 FLOOR = """
 import moderngl, numpy as np
@@ -43,7 +46,7 @@ def timed(cmd: list[str], env: dict[str, str] | None = None) -> float:
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, capture_output=True, cwd=ROOT, env=env)
     elapsed = time.perf_counter() - t0
-    if proc.returncode not in (0,):
+    if proc.returncode not in (0, 1):  # 1: graded, below the passing score (the template)
         sys.exit(f"command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stderr.decode()}")
     return elapsed
 
@@ -54,19 +57,24 @@ def main() -> None:
     args = ap.parse_args()
     floor_cmd = [sys.executable, "-c", FLOOR]
     grade_cmd = [sys.executable, "-m", "shadergrade", "grade", str(SUBMISSION), "--json"]
-    timed(floor_cmd), timed(grade_cmd)  # warm the OS caches and Mesa's shader cache for both
-    floors, grades, colds = [], [], []
+    template_cmd = [sys.executable, "-m", "shadergrade", "grade", str(TEMPLATE), "--json"]
+    timed(floor_cmd), timed(grade_cmd), timed(template_cmd)  # warm the OS caches and Mesa's shader cache
+    floors, grades, templates, colds = [], [], [], []
     warm_env = {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-bench-")}
-    timed(grade_cmd, warm_env)  # fills this run's cache
+    timed(grade_cmd, warm_env), timed(template_cmd, warm_env)  # fills this run's cache
     for _ in range(args.rounds):
         floors.append(timed(floor_cmd))
         grades.append(timed(grade_cmd, warm_env))
+        templates.append(timed(template_cmd, warm_env))
         colds.append(timed(grade_cmd, {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-cold-")}))
-    f, g, c = statistics.median(floors), statistics.median(grades), statistics.median(colds)
+    f, g, t, c = (statistics.median(x) for x in (floors, grades, templates, colds))
     print(f"floor (python + moderngl + EGL context + one draw): median {f * 1000:.0f} ms over {args.rounds}")
-    print(f"grade (phong, 8 scenes, term checks, isolated):     median {g * 1000:.0f} ms over {args.rounds}")
-    print(f"grade, cold cache (validate YAML, render references): median {c * 1000:.0f} ms")
-    print(f"ratio grade/floor: {g / f:.2f}  (target <= 2.5); cold: {c / f:.2f}")
+    print(f"template (failing: diagnosis runs), isolated:      median {t * 1000:.0f} ms")
+    print(f"passing submission (phong, 8 scenes, term checks): median {g * 1000:.0f} ms")
+    print(f"passing, cold cache (validate YAML, references):   median {c * 1000:.0f} ms")
+    print(f"ratios to the floor: template {t / f:.2f} (target <= 2.0), passing {g / f:.2f} (target <= 1.8), "
+          f"cold {c / f:.2f} (target <= 3.5)")
+
 
 if __name__ == "__main__":
     main()

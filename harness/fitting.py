@@ -11,6 +11,7 @@ Pure: grade.py renders the candidates, `diagnose_fits` judges them.
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -45,6 +46,14 @@ class Candidate:
     label: str  # the value as the student would have typed it
     overrides: dict[str, np.ndarray]  # uniform values replaced in the scene's full pass
     as_direction: bool = False  # render with the light taken as a direction (the light position is d)
+
+    @property
+    def digest(self) -> str:
+        """What tells its render from every other candidate's, exactly (for the reference store)."""
+        h = hashlib.sha256(b"direction" if self.as_direction else b"point")
+        for name, value in sorted(self.overrides.items()):
+            h.update(name.encode() + b"\0" + np.asarray(value, "<f4").tobytes())
+        return h.hexdigest()[:20]
 
 
 def ignored(reference_roles: set[str], student_roles: set[str]) -> tuple[str, ...]:

@@ -35,6 +35,7 @@ class RefKey:
     scene: str = ""  # the scene's render_key: everything that changes its pixels ("" for a program)
     base_dir: str = ""  # what the scene's mesh file is relative to
     term: str | None = None  # the term render's term; None for the full render
+    overrides: str = ""  # a digest of the uniform values a fitting candidate replaces ("" for none)
 
     @classmethod
     def of(cls, assignment: Assignment, variant: Variant, mistake: Mistake | None = None,
@@ -46,7 +47,7 @@ class RefKey:
     @property
     def program(self) -> RefKey:
         """The key of the program alone (what the GL side compiles once)."""
-        return replace(self, scene="", base_dir="", term=None)
+        return replace(self, scene="", base_dir="", term=None, overrides="")
 
     @property
     def render(self) -> RefKey:
@@ -122,4 +123,4 @@ class ReferenceStore:
         if base is None:
             assert disk_base is not None, "a render is expected only after `missing` described it"
             base = self._disk_bases[key.render] = disk_base()
-        return f"{base}-{key.term or 'full'}"
+        return f"{base}-{key.term or 'full'}" + (f"-{key.overrides}" if key.overrides else "")

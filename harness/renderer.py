@@ -127,22 +127,35 @@ class Renderer:
 
     def reference_overridden(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                              candidates: list[fitting.Candidate]) -> list[Frame]:
-        """The reference's full render with some uniform values replaced, one per candidate (in one
-        request per program; not stored: they serve one diagnosis)."""
+        """The reference's full render with some uniform values replaced, one per candidate: stored
+        like any reference render (a student who runs the grader again asks for the same ones),
+        and the missing ones rendered in one request per program."""
         sp = self.scene_plan(assignment, scene)
-        out: list[Frame | None] = [None] * len(candidates)
         direction = next(m for m in catalogue() if m.id == "light-position-as-direction")  # the light as a direction
+        keys = [replace(RefKey.of(assignment, variant, direction if c.as_direction else None, scene),
+                        overrides=c.digest) for c in candidates]
+        by_key = dict(zip(keys, candidates, strict=True))
         for as_dir in (False, True):
-            idx = [i for i, c in enumerate(candidates) if c.as_direction == as_dir]
-            if not idx:
-                continue
-            ref = self.reference(assignment, variant, direction if as_dir else None)
-            passes = [{**sp.passes[0], **candidates[i].overrides} for i in idx]
-            frames = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), passes, scene.size,
-                                           scene.background, sp.state, whose="reference").result()
-            for i, f in zip(idx, frames, strict=True):
-                out[i] = f
-        return [f for f in out if f is not None]
+            mistake = direction if as_dir else None
+            mine = [k for k, c in by_key.items() if c.as_direction == as_dir]
+            def base(m: Mistake | None = mistake) -> str:
+                return self._disk_base(assignment, scene, variant, m)
+
+            todo = self.store.missing(mine, generation=self.gl.generation, disk_base=base)
+            if todo:
+                ref = self.reference(assignment, variant, mistake)
+                passes = [{**sp.passes[0], **by_key[k].overrides} for k in todo]
+                self.store.expect(todo, self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), passes,
+                                                              scene.size, scene.background, sp.state,
+                                                              whose="reference"))
+        out = []
+        for key in keys:
+            frame = self.store.get(key)
+            if frame is None:  # loaded from disk, then dropped from memory by the others: once more
+                out += self.reference_overridden(assignment, scene, variant, [by_key[key]])
+            else:
+                out.append(frame)
+        return out
 
     def _disk_base(self, assignment: Assignment, scene: SceneSpec, variant: Variant, mistake: Mistake | None) -> str:
         """What a reference render's frames depend on, for the disk cache's key."""
