@@ -33,7 +33,7 @@ from . import limits
 from .frame import Frame
 from .safefile import read_regular
 
-_VERSION = "4"  # what a key leaves out changed (4: term passes keep what the framework fixes)
+_VERSION = "5"  # the file format or what a key leaves out changed (5: frames stored cropped to their box)
 MAX_BYTES = limits.MAX_CACHE_BYTES  # about 3000 frames of 256 x 256
 _PRUNE_EVERY = 64  # stores; and on the first store of each process
 _stored = 0
@@ -115,24 +115,33 @@ def _read(path: Path, limit: int) -> bytes | None:
     return data if len(data) <= limit else None
 
 
+_HEAD = 6 * 4 + 3  # size, the covered box (top, bottom, left, right), the colour outside it
+
+
 def load(k: str) -> Frame | None:
     d = cache_dir()
     if d is None:
         return None
     path = d / f"{k}.frame"
-    data = _read(path, 16 + 5 * MAX_SIDE * MAX_SIDE + 256)
+    data = _read(path, _HEAD + 5 * MAX_SIDE * MAX_SIDE + 256)
     body = unseal(k, data) if data is not None else None
-    if body is None or len(body) < 8:
+    if body is None or len(body) < _HEAD:
         return None
-    h, w = (int(x) for x in np.frombuffer(body[:8], dtype="<u4"))
-    if not (1 <= h <= MAX_SIDE and 1 <= w <= MAX_SIDE) or len(body) != 8 + 5 * h * w:
+    h, w, top, bottom, left, right = (int(x) for x in np.frombuffer(body[:24], dtype="<u4"))
+    bh, bw = bottom - top, right - left
+    if not (1 <= h <= MAX_SIDE and 1 <= w <= MAX_SIDE and 0 <= top <= bottom <= h and 0 <= left <= right <= w) \
+            or len(body) != _HEAD + 5 * bh * bw:
         return None  # signed, but not a frame: never trusted
-    raw = np.frombuffer(body, dtype=np.uint8, offset=8)
-    masks = raw[3 * h * w:]
+    raw = np.frombuffer(body, dtype=np.uint8, offset=_HEAD)
+    masks = raw[3 * bh * bw:]
     if masks.max(initial=0) > 1:  # a view as bool needs exactly 0 and 1
         return None
-    planes = raw[: 3 * h * w].reshape(3, h, w)
-    covered, nonfinite = masks.view(bool).reshape(2, h, w)  # views of the one read: no copies
+    planes = np.empty((3, h, w), np.uint8)
+    planes[:] = np.frombuffer(body, dtype=np.uint8, count=3, offset=24)[:, None, None]
+    planes[:, top:bottom, left:right] = raw[: 3 * bh * bw].reshape(3, bh, bw)
+    covered, nonfinite = np.zeros((2, h, w), bool)
+    box = masks.view(bool).reshape(2, bh, bw)
+    covered[top:bottom, left:right], nonfinite[top:bottom, left:right] = box
     try:
         os.utime(path)  # recently used: the last to be pruned
     except OSError:
@@ -141,13 +150,26 @@ def load(k: str) -> Frame | None:
 
 
 def store(k: str, frame: Frame) -> None:
-    """The 8-bit planes, coverage and NaN mask after a size header, signed: one read brings it back."""
+    """The 8-bit planes, coverage and NaN mask of the box the coverage fills, with the one colour
+    around it (the clear colour), after a size header, signed: one read of a third of the bytes
+    brings it back (the signature is most of a load's cost)."""
     d = cache_dir()
     if d is None:
         return
     h, w = frame.covered.shape
-    body = b"".join((np.array([h, w], "<u4").tobytes(), frame.planes.tobytes(),
-                     frame.covered.astype(np.uint8).tobytes(), frame.nonfinite.astype(np.uint8).tobytes()))
+    planes = frame.planes
+    top, bottom, left, right = frame.box or (0, 0, 0, 0)
+    fill = np.zeros(3, np.uint8)
+    outside = np.ones((h, w), bool)
+    outside[top:bottom, left:right] = False
+    if outside.any():
+        fill = planes[:, outside][:, 0]
+        if not (planes[:, outside] == fill[:, None]).all():  # not one colour around it: keep it all
+            top, bottom, left, right = 0, h, 0, w
+    crop = (slice(top, bottom), slice(left, right))
+    body = b"".join((np.array([h, w, top, bottom, left, right], "<u4").tobytes(), fill.tobytes(),
+                     np.ascontiguousarray(planes[:, crop[0], crop[1]]).tobytes(),
+                     frame.covered[crop].astype(np.uint8).tobytes(), frame.nonfinite[crop].astype(np.uint8).tobytes()))
     if not write(d / f"{k}.frame", seal(k, body)):
         return
     global _stored

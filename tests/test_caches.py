@@ -75,6 +75,33 @@ def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(ren
     assert len(stored) == after_first
 
 
+@pytest.mark.parametrize("case", ["empty", "partly", "all", "a-column", "stray-pixel", "nan"])
+def test_a_frame_comes_back_from_disk_exactly_though_stored_cropped_to_its_box(case, tmp_path, monkeypatch):
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path))
+    rng = np.random.default_rng(1)
+    h, w = 64, 80
+    covered = np.zeros((h, w), bool)
+    if case == "partly":
+        covered[10:30, 5:70] = rng.uniform(size=(20, 65)) > 0.3
+    elif case == "all":
+        covered[:] = True
+    elif case != "empty":
+        covered[:, 3:9] = True
+    rgb = np.where(covered[..., None], rng.uniform(-0.1, 1.2, (h, w, 3)), 0.25).astype(np.float32)
+    if case == "stray-pixel":  # off the box but not the clear colour: the file keeps the whole frame
+        rgb[0, 70] = (0.9, 0.9, 0.9)
+    if case == "nan":
+        rgb[5, 4] = np.nan
+    frame = Frame.from_rgb(rgb, covered)
+    refcache.store("k", frame)
+    back = refcache.load("k")
+    assert back is not None
+    for a, b in ((back.planes, frame.planes), (back.covered, frame.covered), (back.nonfinite, frame.nonfinite)):
+        assert a.shape == b.shape and a.dtype == b.dtype and (a == b).all()
+    size = (refcache.cache_dir() / "k.frame").stat().st_size
+    assert size < 5 * h * w if case in ("empty", "partly", "a-column", "nan") else size > 5 * h * w
+
+
 def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatch):
     import os
 
