@@ -3,8 +3,9 @@
 Renders, with the shader cache of shadergrade off, every frame grading can need on every shipped
 assignment: the reference in every accepted variant and every catalogue mistake on every scene,
 full and term passes, and every fixture submission of tests/fixtures that links, on every scene
-it can draw. It does so twice, in two fresh processes, without and with the setting, and compares
-a hash of each assignment's frames (8-bit planes, coverage, non-finite pixels).
+it can draw. It does so twice, in two fresh processes, with the variable set empty (the driver's
+default) and with the setting, and compares a hash of each assignment's frames (8-bit planes,
+coverage, non-finite pixels).
 
     .venv/bin/python benchmarks/frames_identical.py GALLIVM_PERF=nopt
 
@@ -63,9 +64,10 @@ def hashes() -> None:
 def main(setting: str) -> int:
     key, _, value = setting.partition("=")
     runs = []
-    for extra in ({}, {key: value}):
-        env = {k: v for k, v in os.environ.items() if k != key}  # the baseline: the driver's default
-        env.update(SHADERGRADE_CACHE="off", **extra)
+    # the baseline sets it empty, the driver's default: an unset one would get shadergrade's own
+    # default (render.GLContext sets GALLIVM_PERF=nopt), and prove nothing
+    for setting_value in ("", value):
+        env = {**os.environ, "SHADERGRADE_CACHE": "off", key: setting_value}
         out = subprocess.run([sys.executable, __file__, "--hashes"], capture_output=True, text=True, env=env,
                              cwd=ROOT, check=True).stdout
         runs.append(dict(line.split(" ", 1) for line in out.splitlines()))

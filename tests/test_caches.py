@@ -75,6 +75,29 @@ def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(ren
     assert len(stored) == after_first
 
 
+def test_the_fitted_values_renders_are_stored_and_a_student_running_again_gets_them_from_disk(
+        renderer, tmp_path, monkeypatch):
+    from shadergrade.worker import Worker
+
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
+    stored: list[str] = []
+    real_store = refcache.store
+    monkeypatch.setattr(refcache, "store", lambda key, frame: (stored.append(key), real_store(key, frame)))
+    a = load_assignment("phong")
+    fixed = load_submission(SUBMISSIONS / "shininess_ignored", a.spec.files)  # an exponent hard-coded
+    with Worker().start() as worker:
+        first, _ = worker.grade(a, fixed)
+    fitted = [d for c in first.cases for d in c.diagnosis if d.mistake == "shininess-ignored"]
+    assert fitted and any("behaves like a fixed" in d.hint for d in fitted)
+    candidates = [k for k in stored if len(k.split("-")) == 3]  # base-pass-digest of the values replaced
+    assert len(candidates) > len(a.scenes) and len(set(stored)) == len(stored)
+    before = len(stored)
+    with Worker().start() as again:  # the student runs the grader again: a new process
+        second, _ = again.grade(a, fixed)
+    assert [c.diagnosis for c in second.cases] == [c.diagnosis for c in first.cases]
+    assert second.score == first.score and len(stored) == before  # nothing rendered again
+
+
 @pytest.mark.parametrize("case", ["empty", "partly", "all", "a-column", "stray-pixel", "nan"])
 def test_a_frame_comes_back_from_disk_exactly_though_stored_cropped_to_its_box(case, tmp_path, monkeypatch):
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path))
