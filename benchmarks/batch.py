@@ -5,7 +5,7 @@ with a comment of its own, so that none is a byte-identical copy graded once) an
 - a batch with --jobs 1 against a loop of `shadergrade grade` per submission (target >= 3x),
 - --jobs 2: the cores it keeps busy (target >= 1.85 of 2) and its CPU per student against
   --jobs 1 (target within 5 %),
-- the peak memory of a worker process (target < 200 MB),
+- the peak memory of the largest process it ran (benchmarks/memory.py has the batch's own),
 - last, the batch's CPU per student against the raster limit, the same passes drawn and read
   back in a tight moderngl loop (benchmarks/raster_limit.py; target <= 1.25).
 `--save-grades FILE` keeps the --jobs 1 grades.csv, to show that a change leaves every grade as it was.
@@ -99,7 +99,8 @@ def main() -> None:
     per_1, per_2 = 1000 * cpu_1 / args.n, 1000 * cpu_2 / args.n
     print(f"  CPU time per student:      --jobs 1 {per_1:.0f} ms, --jobs 2 {per_2:.0f} ms "
           f"({100 * (per_2 / per_1 - 1):+.0f} %; target within 5 %)")
-    print(f"peak memory of one process:  {peak_mb:6.0f} MB (target < 200)")
+    print(f"peak memory of one process:  {peak_mb:6.0f} MB (the largest this script waited for, a `grade` of the "
+          "loop included; benchmarks/memory.py tells a batch's workers and render servers apart)")
     print(f"raster limit per student:    {draws_ms:6.0f} ms (the same passes in a tight moderngl loop), and "
           f"{compile_ms:.0f} ms to compile a program never seen (each student's is one)")
     print(f"cpu per student / (raster limit + compiling) = {per_1 / (draws_ms + compile_ms):.2f}")

@@ -38,7 +38,7 @@ MAX_TEXTURE_SIDE = 4096
 
 # -- caches ------------------------------------------------------------------------------------------
 MAX_CACHE_BYTES = 1 << 30  # the reference frames on disk, pruned least recently used first
-MAX_FRAME_BYTES = 192 * 2**20  # reference frames one Renderer keeps in memory
+MAX_FRAME_BYTES = 112 * 2**20  # reference frames one Renderer keeps in memory (beyond: from disk again)
 
 
 @dataclass(frozen=True)
