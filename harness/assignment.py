@@ -226,14 +226,16 @@ def _texture_files(textures: dict[str, Any] | None, base: Path, folder: Path, pa
 
 def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
     """Load and validate an assignment, from the cache when none of its files changed."""
+    from . import validcache
+
     path = resolve(name_or_path)
     key = _cache_key(path)
-    cached = _cache_load(key) if key else None
+    cached: Assignment | None = validcache.load("assignments", key, Assignment) if key else None
     if cached is not None:
         return cached
     assignment = _validate_assignment(path)
     if key:
-        _cache_store(key, assignment)
+        validcache.store("assignments", key, assignment)
     return assignment
 
 
@@ -303,59 +305,24 @@ def _worded(mistake: Mistake, assignment_id: str) -> Mistake:
     return replace(mistake, hint=hint) if hint else mistake
 
 
-# -- the cache of validated assignments ------------------------------------------------------------
-# Validating needs pydantic, whose import costs more than a whole grade's rendering. The cache is
-# keyed by the path, size and modification time of every file the assignment reads (YAML and
-# meshes) and by the shadergrade source, so an edit anywhere means a fresh validation.
+# -- the cache of validated assignments (validcache.py) ---------------------------------------------
+# Keyed by every file the assignment reads (YAML and meshes) and the mistake catalogue.
 
 
 _READ_FILES = {".yaml", ".obj", ".png", ".jpg", ".jpeg", ".bmp", ".gif", ".tga", ".tif", ".tiff", ".webp"}
 
 
 def _cache_key(path: Path) -> str | None:
-    import hashlib
     import re
+
+    from . import validcache
 
     try:
         files = [path, *sorted(f for f in path.parent.rglob("*") if f.suffix.lower() in _READ_FILES)]
         text = path.read_text(encoding="utf-8", errors="replace")
         for pattern in re.findall(r"\.\./[\w./*-]+", text):  # scenes shared from another assignment
             files += sorted((path.parent / pattern).parent.glob(Path(pattern).name))
-        stamp = [f"{f.resolve()}:{f.stat().st_size}:{f.stat().st_mtime_ns}" for f in files]
-        code = Path(__file__).parent
-        stamp += [f"{m.name}:{m.stat().st_mtime_ns}" for m in sorted(code.glob("*.py"))]
-        catalogue = data_dir("reference_shaders") / "mistakes.yaml"
-        stamp.append(f"{catalogue}:{catalogue.stat().st_size}:{catalogue.stat().st_mtime_ns}")
     except OSError:
         return None
-    return hashlib.sha256("\n".join(stamp).encode()).hexdigest()[:40]
+    return validcache.key([*files, data_dir("reference_shaders") / "mistakes.yaml"])
 
-
-def _cache_load(key: str) -> Assignment | None:
-    """The validated assignment, from signed JSON (refcache.seal): data only, never code."""
-    import json
-
-    from . import dataio
-    from .refcache import cache_dir, unseal
-    from .safefile import read_regular
-
-    d = cache_dir("assignments")
-    if d is None:
-        return None
-    try:
-        data, _ = read_regular(d / f"{key}.json", 16 * 2**20)
-        body = unseal(key, data)
-        return dataio.from_data(Assignment, json.loads(body)) if body is not None else None
-    except (OSError, ValueError, TypeError, KeyError, RecursionError):
-        return None  # damaged, forged or from another shadergrade: validate afresh
-
-
-def _cache_store(key: str, assignment: Assignment) -> None:
-    import json
-
-    from . import dataio
-    from .refcache import cache_dir, seal, write
-
-    target = cache_dir("assignments")
-    if target is not None:
-        write(target / f"{key}.json", seal(key, json.dumps(dataio.to_data(assignment)).encode()))

@@ -65,10 +65,24 @@ class Mistake:
 
 @lru_cache(maxsize=None)
 def catalogue(path: Path | None = None) -> tuple[Mistake, ...]:
-    """The shipped catalogue (or another file of the same form)."""
-    from . import yamlfile  # pydantic: only when the catalogue is first read
+    """The shipped catalogue (or another file of the same form), validated once per change of it
+    (validcache.py): pydantic is imported only then."""
+    from . import validcache
 
     path = path or data_dir("reference_shaders") / "mistakes.yaml"
+    key = validcache.key([path])
+    cached: tuple[Mistake, ...] | None = validcache.load("mistakes", key, tuple[Mistake, ...]) if key else None
+    if cached is not None:
+        return cached
+    mistakes = _validated(path)
+    if key:
+        validcache.store("mistakes", key, mistakes)
+    return mistakes
+
+
+def _validated(path: Path) -> tuple[Mistake, ...]:
+    from . import yamlfile
+
     data, lines = yamlfile.read_yaml(path)
     mistakes = yamlfile.validate(tuple[Mistake, ...], data, lines, path)
     ids = [m.id for m in mistakes]

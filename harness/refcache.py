@@ -33,7 +33,7 @@ from . import limits
 from .frame import Frame
 from .safefile import read_regular
 
-_VERSION = "5"  # the file format or what a key leaves out changed (5: frames stored cropped to their box)
+_VERSION = "6"  # the file format or what a key leaves out changed (6: masks as bits)
 MAX_BYTES = limits.MAX_CACHE_BYTES  # about 3000 frames of 256 x 256
 _PRUNE_EVERY = 64  # stores; and on the first store of each process
 _stored = 0
@@ -94,17 +94,19 @@ def seal(k: str, body: bytes) -> bytes | None:
     return head + body + hmac.new(secret, head + body, hashlib.sha256).digest()
 
 
-def unseal(k: str, data: bytes) -> bytes | None:
+def unseal(k: str, data: bytes) -> memoryview | None:
     """The body of a cache file written by `seal` for key `k`, or None: another key, a damaged
-    or truncated file, or a signature that does not match (a file somebody else wrote)."""
+    or truncated file, or a signature that does not match (a file somebody else wrote). A view,
+    not a copy: a frame's body is most of what a load costs."""
     secret = _secret()
     head = MAGIC + k.encode().ljust(64)[:64]
     if secret is None or len(data) < len(head) + _MAC or not data.startswith(head):
         return None
-    body, mac = data[len(head):-_MAC], data[-_MAC:]
-    if not hmac.compare_digest(mac, hmac.new(secret, head + body, hashlib.sha256).digest()):
+    view = memoryview(data)
+    mac = hmac.new(secret, view[:-_MAC], hashlib.sha256).digest()
+    if not hmac.compare_digest(view[-_MAC:], mac):
         return None
-    return body
+    return view[len(head):-_MAC]
 
 
 def _read(path: Path, limit: int) -> bytes | None:
@@ -115,7 +117,8 @@ def _read(path: Path, limit: int) -> bytes | None:
     return data if len(data) <= limit else None
 
 
-_HEAD = 6 * 4 + 3  # size, the covered box (top, bottom, left, right), the colour outside it
+_HEAD = 7 * 4 + 3  # size, the covered box (top, bottom, left, right), flags, the colour outside it
+_NONFINITE = 1  # flag: a NaN mask follows (rare: a reference frame is finite)
 
 
 def load(k: str) -> Frame | None:
@@ -123,25 +126,24 @@ def load(k: str) -> Frame | None:
     if d is None:
         return None
     path = d / f"{k}.frame"
-    data = _read(path, _HEAD + 5 * MAX_SIDE * MAX_SIDE + 256)
+    data = _read(path, _HEAD + 4 * MAX_SIDE * MAX_SIDE + 256)
     body = unseal(k, data) if data is not None else None
     if body is None or len(body) < _HEAD:
         return None
-    h, w, top, bottom, left, right = (int(x) for x in np.frombuffer(body[:24], dtype="<u4"))
+    h, w, top, bottom, left, right, flags = (int(x) for x in np.frombuffer(body, dtype="<u4", count=7))
     bh, bw = bottom - top, right - left
+    n, bits = bh * bw, (bh * bw + 7) // 8
     if not (1 <= h <= MAX_SIDE and 1 <= w <= MAX_SIDE and 0 <= top <= bottom <= h and 0 <= left <= right <= w) \
-            or len(body) != _HEAD + 5 * bh * bw:
+            or flags & ~_NONFINITE or len(body) != _HEAD + 3 * n + bits * (2 if flags & _NONFINITE else 1):
         return None  # signed, but not a frame: never trusted
     raw = np.frombuffer(body, dtype=np.uint8, offset=_HEAD)
-    masks = raw[3 * bh * bw:]
-    if masks.max(initial=0) > 1:  # a view as bool needs exactly 0 and 1
-        return None
     planes = np.empty((3, h, w), np.uint8)
-    planes[:] = np.frombuffer(body, dtype=np.uint8, count=3, offset=24)[:, None, None]
-    planes[:, top:bottom, left:right] = raw[: 3 * bh * bw].reshape(3, bh, bw)
+    planes[:] = np.frombuffer(body, dtype=np.uint8, count=3, offset=28)[:, None, None]
+    planes[:, top:bottom, left:right] = raw[: 3 * n].reshape(3, bh, bw)
     covered, nonfinite = np.zeros((2, h, w), bool)
-    box = masks.view(bool).reshape(2, bh, bw)
-    covered[top:bottom, left:right], nonfinite[top:bottom, left:right] = box
+    covered[top:bottom, left:right] = np.unpackbits(raw[3 * n:3 * n + bits], count=n).view(bool).reshape(bh, bw)
+    if flags & _NONFINITE:
+        nonfinite[top:bottom, left:right] = np.unpackbits(raw[3 * n + bits:], count=n).view(bool).reshape(bh, bw)
     try:
         os.utime(path)  # recently used: the last to be pruned
     except OSError:
@@ -150,9 +152,10 @@ def load(k: str) -> Frame | None:
 
 
 def store(k: str, frame: Frame) -> None:
-    """The 8-bit planes, coverage and NaN mask of the box the coverage fills, with the one colour
-    around it (the clear colour), after a size header, signed: one read of a third of the bytes
-    brings it back (the signature is most of a load's cost)."""
+    """The 8-bit planes of the box the coverage fills, with the one colour around it (the clear
+    colour), and the coverage (and NaN mask, when there are NaNs) as bits, after a size header,
+    signed: one read of about 3.1 bytes a pixel of the box brings it back (reading and checking
+    the signature are most of a load's cost)."""
     d = cache_dir()
     if d is None:
         return
@@ -167,9 +170,12 @@ def store(k: str, frame: Frame) -> None:
         if not (planes[:, outside] == fill[:, None]).all():  # not one colour around it: keep it all
             top, bottom, left, right = 0, h, 0, w
     crop = (slice(top, bottom), slice(left, right))
-    body = b"".join((np.array([h, w, top, bottom, left, right], "<u4").tobytes(), fill.tobytes(),
+    nonfinite = frame.nonfinite[crop]
+    flags = _NONFINITE if nonfinite.any() else 0
+    body = b"".join((np.array([h, w, top, bottom, left, right, flags], "<u4").tobytes(), fill.tobytes(),
                      np.ascontiguousarray(planes[:, crop[0], crop[1]]).tobytes(),
-                     frame.covered[crop].astype(np.uint8).tobytes(), frame.nonfinite[crop].astype(np.uint8).tobytes()))
+                     np.packbits(frame.covered[crop]).tobytes(),
+                     np.packbits(nonfinite).tobytes() if flags else b""))
     if not write(d / f"{k}.frame", seal(k, body)):
         return
     global _stored

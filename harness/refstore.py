@@ -51,8 +51,9 @@ class RefKey:
 
     @property
     def render(self) -> RefKey:
-        """The key shared by a render's passes (full and terms): what the disk key is made from."""
-        return replace(self, term=None)
+        """The key shared by a program's renders of one scene (full, terms, fitted values): what
+        the disk key is made from."""
+        return replace(self, term=None, overrides="")
 
 
 def footprint(frame: Frame) -> int:

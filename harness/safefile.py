@@ -48,7 +48,7 @@ def read_regular(path: Path, limit: int) -> tuple[bytes, int]:
             raise NotRegular(path, kind)
         chunks, got = [], 0
         while got <= limit:
-            chunk = os.read(fd, min(65536, limit + 1 - got))
+            chunk = os.read(fd, min(max(st.st_size + 1 - got, 65536), limit + 1 - got))  # one read mostly
             if not chunk:
                 break
             chunks.append(chunk)

@@ -122,7 +122,10 @@ def test_a_frame_comes_back_from_disk_exactly_though_stored_cropped_to_its_box(c
     for a, b in ((back.planes, frame.planes), (back.covered, frame.covered), (back.nonfinite, frame.nonfinite)):
         assert a.shape == b.shape and a.dtype == b.dtype and (a == b).all()
     size = (refcache.cache_dir() / "k.frame").stat().st_size
-    assert size < 5 * h * w if case in ("empty", "partly", "a-column", "nan") else size > 5 * h * w
+    whole = 3 * h * w + h * w // 8  # 8-bit planes and the coverage as bits
+    assert size < whole if case in ("empty", "partly", "a-column", "nan") else size > whole
+    if case in ("all", "stray-pixel"):  # no NaNs: no NaN mask; the header, key and signature are small
+        assert size < whole + 200
 
 
 def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatch):

@@ -107,7 +107,8 @@ def _grades_json(cache: str) -> list[str]:
     for fixture in FIXTURES:
         proc = shadergrade("grade", str(SUBMISSIONS / fixture), "--json", env={"SHADERGRADE_CACHE": cache})
         r = json.loads(proc.stdout)
-        rows.append(json.dumps([r["points"], [(c["id"], c["points"], c["reason"]) for c in r["cases"]]]))
+        rows.append(json.dumps([r["points"], [(c["id"], c["points"], c["reason"], [d["title"] for d in c["diagnosis"]])
+                                              for c in r["cases"]]]))
     return rows
 
 
@@ -155,6 +156,10 @@ def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
         text = f.read_bytes().replace(b'"points": 10.0', b'"points": 99.0')  # a forged assignment
         f.write_bytes(text)
     (cache / "assignments" / "evil.pickle").write_bytes(b"cos\nsystem\n(S'touch pwned'\ntR.")
+    catalogues = list((cache / "mistakes").glob("*.json"))
+    assert catalogues  # the validated catalogue is cached too
+    for f in catalogues:  # a forged catalogue: every mistake's title replaced
+        f.write_bytes(f.read_bytes().replace(b'"title": "', b'"title": "FORGED '))
     assert _grades_json(str(cache)) == uncached
     assert not (tmp_path / "pwned").exists() and not (ROOT / "pwned").exists()
 
