@@ -8,7 +8,7 @@ grade: `python -m shadergrade grade <submission> --json` on the default `phong` 
 Prints the medians and their ratios to the floor, the ordinary case being a student re-running
 the grader (the validated assignment and the reference renders come from the cache); targets:
 the template at most 2.0x, a passing submission 1.8x, a cold run (empty cache: validate the
-YAML, render the references) 3.5x.
+YAML, render the references) 3.5x. Both sides run with bytecode compiled, as installed.
 Run it as
     .venv/bin/python benchmarks/grade_one.py [--rounds 10]
 """
@@ -55,6 +55,10 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--rounds", type=int, default=10)
     args = ap.parse_args()
+    # Bytecode as an install has it (pip compiles it; an editable install writes it on first use):
+    # a shell with PYTHONDONTWRITEBYTECODE would otherwise compile every module on every run.
+    os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+    os.environ["PYTHONPYCACHEPREFIX"] = tempfile.mkdtemp(prefix="sg-pyc-")
     floor_cmd = [sys.executable, "-c", FLOOR]
     grade_cmd = [sys.executable, "-m", "shadergrade", "grade", str(SUBMISSION), "--json"]
     template_cmd = [sys.executable, "-m", "shadergrade", "grade", str(TEMPLATE), "--json"]

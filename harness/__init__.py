@@ -8,8 +8,15 @@ __all__ = ["__version__"]
 
 
 def __getattr__(name: str) -> Any:
-    # Read lazily: importlib.metadata costs ~30 ms at start-up, which a grade cannot spare.
+    # Read lazily: importlib.metadata costs ~15 ms at start-up, which a grade cannot spare; the
+    # build writes _version.py (hatch's version hook, pyproject.toml) so that it is seldom needed.
     if name == "__version__":
+        try:
+            from ._version import __version__ as written
+
+            return written
+        except ImportError:
+            pass
         from importlib.metadata import PackageNotFoundError, version
 
         try:

@@ -51,7 +51,7 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
             result, images = grade_inline(spec, sub, software=software, images=pictures)
     finally:
         if worker is not None:
-            worker.close()
+            worker.close(wait=not _exits_after)
     return _report(result, images, folder=submission, fmt=fmt or ("json" if json_out else "table"), output=output,
                    junit=junit, out=out, student=student, verbose=verbose)
 
@@ -417,12 +417,17 @@ def _check_options(parser: argparse.ArgumentParser, args: dict[str, Any]) -> Non
                      "for the page and pictures, give --out DIR")
 
 
+_exits_after = False  # run(): the process ends with the command (a render server is not waited for)
+
+
 def run(argv: list[str] | None = None) -> int:
     """The console script: main(), then a quick exit.
 
     Everything is written and flushed by then; skipping the interpreter's teardown of numpy and
     friends saves a noticeable part of a grade that takes a third of a second.
     """
+    global _exits_after
+    _exits_after = True
     code = main(argv)
     sys.stdout.flush()
     sys.stderr.flush()

@@ -186,15 +186,17 @@ def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float
     t = int(tolerance)  # integer differences: d <= tolerance is d <= floor(tolerance)
     wide = student.planes[(slice(None), *box)].astype(np.int16)
     lo, hi = np.clip(wide - t, 0, 255).astype(np.uint8), np.clip(wide + t, 0, 255).astype(np.uint8)
+    # lo <= p <= hi as one test: (p - lo) mod 256 <= hi - lo, since a p below lo wraps past hi - lo
+    span = hi - lo
     s_valid, s_cov, s_nan = student.valid[box], student.covered[box], student.nonfinite[box]
     s_count = int(np.count_nonzero(s_cov))
     out = []
+    d = np.empty(span.shape[1:], np.uint8)
     for other in others:
         planes = other.planes[(slice(None), *box)]
         ok = other.valid[box] & s_valid
         for c in range(3):
-            ok &= planes[c] >= lo[c]
-            ok &= planes[c] <= hi[c]
+            ok &= np.subtract(planes[c], lo[c], out=d) <= span[c]
         if nan_matches_nan:
             ok |= other.nonfinite[box] & s_nan
         pixels = s_count + other.covered_count - int(np.count_nonzero(other.covered[box] & s_cov))

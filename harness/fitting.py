@@ -56,9 +56,14 @@ class Candidate:
         return h.hexdigest()[:20]
 
 
-def ignored(reference_roles: set[str], student_roles: set[str]) -> tuple[str, ...]:
-    """The fittable inputs the reference reads and the student's program does not."""
-    return tuple(r for r in FITTED if r in reference_roles and r not in student_roles)
+def ignored(reference_roles: set[str], student_roles: set[str], terms: Sequence[TermResult] = ()) -> tuple[str, ...]:
+    """The fittable inputs the reference reads and the student's program does not, less those
+    that feed only terms the student's render lacks altogether (`terms`, the term checks): such an
+    input is unread because its term is missing, which the catalogue's "term missing" tells, and
+    no value of it fits (the candidate with the faintest term would win: "a fixed exponent 256")."""
+    absent = {t.term for t in terms if t.exercised and not t.present}
+    return tuple(r for r in FITTED if r in reference_roles and r not in student_roles
+                 and not set(FITTED[r][1]) <= absent)
 
 
 def _fmt(v: np.ndarray) -> str:

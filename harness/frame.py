@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -139,10 +139,18 @@ class Frame:
         return cls(rgb, covered, covered & ~(finite[..., 0] & finite[..., 1] & finite[..., 2]))
 
     @classmethod
-    def from_planes(cls, planes: np.ndarray, covered: np.ndarray, nonfinite: np.ndarray) -> Frame:
-        """A frame known only in 8-bit units (from the reference cache)."""
+    def from_planes(cls, planes: np.ndarray, covered: np.ndarray, nonfinite: np.ndarray | None = None,
+                    box: tuple[int, int, int, int] | None | bool = False) -> Frame:
+        """A frame known only in 8-bit units (from the reference cache). nonfinite None: all
+        finite (a shared read-only mask, and `valid` is `covered`). `box`, when the caller knows
+        it (False: worked out when asked)."""
+        known: dict[str, object] = {"planes": planes}
+        if nonfinite is None:
+            nonfinite, known["valid"] = _all_finite(covered.shape), covered
         frame = cls(None, covered, nonfinite)
-        frame.__dict__["planes"] = planes
+        if box is not False:
+            known["box"] = box
+        frame.__dict__.update(known)
         return frame
 
     def to_u8(self) -> np.ndarray:
@@ -150,3 +158,11 @@ class Frame:
         out = np.ascontiguousarray(np.moveaxis(self.planes, 0, -1))
         out[self.nonfinite] = (255, 0, 255)
         return out
+
+
+@lru_cache(maxsize=8)
+def _all_finite(shape: tuple[int, ...]) -> np.ndarray:
+    """No NaN anywhere, shared by the frames of one size: read-only, so no frame can change it."""
+    out = np.zeros(shape, bool)
+    out.setflags(write=False)
+    return out

@@ -18,12 +18,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import explain, fitting, judge
+from . import explain, fitting, judge, reference
 from .assignment import Assignment
 from .backend import Rendered
 from .contract import BindingPlan, lossy_int_warning
 from .frame import Frame
-from .glsl import SourceProblem
+from .glsl import SourceProblem, declared_uniforms
 from .mistakes import Mistake
 from .reference import Variant
 from .renderer import Bound, Renderer, bind, submit_student
@@ -100,7 +100,7 @@ def _fits(r: Renderer, assignment: Assignment, scene: SceneSpec, variant: Varian
           ref_frame: Frame, terms: tuple[TermResult, ...], rules: judge.Rules) -> tuple[Diagnosis, ...]:
     """Diagnoses of the lighting inputs the student's program does not read (fitting.py): the
     candidate renders are made only when such an input exists."""
-    missing = fitting.ignored(r.reference(assignment, variant).plan.roles(), student.plan.roles())
+    missing = fitting.ignored(r.reference(assignment, variant).plan.roles(), student.plan.roles(), terms)
     if not missing:
         return ()
     cands = [c for role in missing for c in fitting.candidates(role, scene, assignment.scenes)]
@@ -158,6 +158,8 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         return
     done = 0
     try:
+        if _may_fit(r, assignment, plan):  # compiled while the render server is idle, not behind the renders
+            r.reference(assignment, r.scene_plan(assignment, scenes[0]).variants[0])
         # Queue everything first, so a render server renders scene k+1 while we compare scene k.
         # Each student render is followed by its reference: if the driver dies on scene k, the
         # scenes before it have everything they need.
@@ -184,6 +186,16 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         return
     finally:
         r.gl.release(bound.program)
+
+
+def _may_fit(r: Renderer, assignment: Assignment, plan: BindingPlan) -> bool:
+    """Whether the student's program leaves out an input the reference declares: fitting may then
+    ask for the reference program's roles (`_fits`)."""
+    if not assignment.mistakes or not assignment.scenes:
+        return False
+    vs, fs = reference.reference_sources(reference.Model.of(assignment.spec),
+                                         r.scene_plan(assignment, assignment.scenes[0]).variants[0])
+    return bool(fitting.ignored({*declared_uniforms(vs.text), *declared_uniforms(fs.text)}, plan.roles()))
 
 
 def no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:

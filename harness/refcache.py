@@ -119,6 +119,7 @@ def _read(path: Path, limit: int) -> bytes | None:
 
 _HEAD = 7 * 4 + 3  # size, the covered box (top, bottom, left, right), flags, the colour outside it
 _NONFINITE = 1  # flag: a NaN mask follows (rare: a reference frame is finite)
+_EXACT_BOX = 2  # flag: the stored box is the coverage's (not the whole frame kept for a stray colour)
 
 
 def load(k: str) -> Frame | None:
@@ -133,22 +134,26 @@ def load(k: str) -> Frame | None:
     h, w, top, bottom, left, right, flags = (int(x) for x in np.frombuffer(body, dtype="<u4", count=7))
     bh, bw = bottom - top, right - left
     n, bits = bh * bw, (bh * bw + 7) // 8
+    size = _HEAD + 3 * n + bits * (2 if flags & _NONFINITE else 1)
     if not (1 <= h <= MAX_SIDE and 1 <= w <= MAX_SIDE and 0 <= top <= bottom <= h and 0 <= left <= right <= w) \
-            or flags & ~_NONFINITE or len(body) != _HEAD + 3 * n + bits * (2 if flags & _NONFINITE else 1):
+            or flags & ~(_NONFINITE | _EXACT_BOX) or len(body) != size:
         return None  # signed, but not a frame: never trusted
     raw = np.frombuffer(body, dtype=np.uint8, offset=_HEAD)
     planes = np.empty((3, h, w), np.uint8)
     planes[:] = np.frombuffer(body, dtype=np.uint8, count=3, offset=28)[:, None, None]
     planes[:, top:bottom, left:right] = raw[: 3 * n].reshape(3, bh, bw)
-    covered, nonfinite = np.zeros((2, h, w), bool)
+    covered = np.zeros((h, w), bool)
     covered[top:bottom, left:right] = np.unpackbits(raw[3 * n:3 * n + bits], count=n).view(bool).reshape(bh, bw)
+    nonfinite = None
     if flags & _NONFINITE:
+        nonfinite = np.zeros((h, w), bool)
         nonfinite[top:bottom, left:right] = np.unpackbits(raw[3 * n + bits:], count=n).view(bool).reshape(bh, bw)
     try:
         os.utime(path)  # recently used: the last to be pruned
     except OSError:
         pass
-    return Frame.from_planes(planes, covered, nonfinite)
+    box = (top, bottom, left, right) if n else None
+    return Frame.from_planes(planes, covered, nonfinite, box if flags & _EXACT_BOX else False)
 
 
 def store(k: str, frame: Frame) -> None:
@@ -162,20 +167,22 @@ def store(k: str, frame: Frame) -> None:
     h, w = frame.covered.shape
     planes = frame.planes
     top, bottom, left, right = frame.box or (0, 0, 0, 0)
+    flags = _EXACT_BOX
     fill = np.zeros(3, np.uint8)
     outside = np.ones((h, w), bool)
     outside[top:bottom, left:right] = False
     if outside.any():
         fill = planes[:, outside][:, 0]
         if not (planes[:, outside] == fill[:, None]).all():  # not one colour around it: keep it all
-            top, bottom, left, right = 0, h, 0, w
+            top, bottom, left, right, flags = 0, h, 0, w, 0
     crop = (slice(top, bottom), slice(left, right))
     nonfinite = frame.nonfinite[crop]
-    flags = _NONFINITE if nonfinite.any() else 0
+    if nonfinite.any():
+        flags |= _NONFINITE
     body = b"".join((np.array([h, w, top, bottom, left, right, flags], "<u4").tobytes(), fill.tobytes(),
                      np.ascontiguousarray(planes[:, crop[0], crop[1]]).tobytes(),
                      np.packbits(frame.covered[crop]).tobytes(),
-                     np.packbits(nonfinite).tobytes() if flags else b""))
+                     np.packbits(nonfinite).tobytes() if flags & _NONFINITE else b""))
     if not write(d / f"{k}.frame", seal(k, body)):
         return
     global _stored

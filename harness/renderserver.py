@@ -293,9 +293,13 @@ class RemoteGL:
         self._proc = self._conn = None
         self._environment = None
 
-    def close(self) -> None:
+    def close(self, *, wait: bool = True) -> None:
+        """Stop the child after the requests still queued. wait=False, for a process about to exit:
+        the child stops by itself and nobody waits for a GL driver's teardown (10-20 ms)."""
         if self._proc is not None and self._proc.is_alive() and self._conn is not None:
-            self._outbox.put(None)  # after any requests still queued
+            self._outbox.put(None)
+            if not wait:
+                return
             self._proc.join(2)
         self.kill()
 

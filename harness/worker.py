@@ -102,8 +102,8 @@ class Worker:
         self.gl.start()
         return self
 
-    def close(self) -> None:
-        self.gl.close()
+    def close(self, *, wait: bool = True) -> None:
+        self.gl.close(wait=wait)
 
     def __enter__(self) -> Worker:
         return self

@@ -119,8 +119,11 @@ def test_a_frame_comes_back_from_disk_exactly_though_stored_cropped_to_its_box(c
     refcache.store("k", frame)
     back = refcache.load("k")
     assert back is not None
-    for a, b in ((back.planes, frame.planes), (back.covered, frame.covered), (back.nonfinite, frame.nonfinite)):
+    assert ("box" in back.__dict__) == (case != "stray-pixel")  # told by the file, or worked out when asked
+    for a, b in ((back.planes, frame.planes), (back.covered, frame.covered), (back.nonfinite, frame.nonfinite),
+                 (back.valid, frame.valid)):
         assert a.shape == b.shape and a.dtype == b.dtype and (a == b).all()
+    assert back.box == frame.box
     size = (refcache.cache_dir() / "k.frame").stat().st_size
     whole = 3 * h * w + h * w // 8  # 8-bit planes and the coverage as bits
     assert size < whole if case in ("empty", "partly", "a-column", "nan") else size > whole

@@ -96,3 +96,25 @@ def test_huge_finite_colours_are_not_nan_and_opposite_infinities_raise_no_warnin
         frame = Frame.from_rgb(rgb, np.ones((4, 4), bool))
     assert sorted(zip(*np.nonzero(frame.nonfinite), strict=True)) == [(1, 1), (2, 2)]
     assert tuple(frame.planes[:, 0, 0]) == (255, 255, 255)
+
+
+@pytest.mark.parametrize("tolerance", [0, 1, 3, 4.5, 127, 128, 255])
+def test_match_fractions_is_compare_without_the_silhouette_allowance(tolerance):
+    """The ranking shortcut (one wrapped difference per channel) counts exactly what compare does,
+    also where the tolerance band is cut off at 0 or 255."""
+    from shadergrade.compare import match_fractions
+
+    rng = np.random.default_rng(int(tolerance * 10))
+    cov = rng.uniform(size=(24, 24)) > 0.2
+    base = rng.integers(0, 256, (24, 24, 3)) / 255.0
+    base[:4] = 0.0
+    base[4:8] = 1.0  # the band's ends
+    student = Frame.from_rgb(base.astype(np.float32), cov)
+    others = []
+    for shift in (-6, -5, -4, 0, 1, 4, 5, 200, -200):
+        noisy = base + rng.integers(-abs(shift), abs(shift) + 1, base.shape) / 255.0
+        others.append(Frame.from_rgb(noisy.astype(np.float32), rng.uniform(size=(24, 24)) > 0.1))
+    got = match_fractions(student, others, tolerance=tolerance)
+    want = [compare(student, o, tolerance=tolerance, silhouette=False).match_fraction for o in others]
+    assert got == pytest.approx(want, abs=1e-12)
+    assert len(set(got)) > 3  # the cases differ: a test that can fail

@@ -104,3 +104,35 @@ def test_an_ignored_input_is_named_with_the_value_it_behaves_like(grade, tmp_pat
     assert tops.most_common(1)[0][0] == "specular-colour-ignored", tops
     hint = next(c.diagnosis[0].hint for c in result.cases if c.diagnosis)
     assert "does not read the specular colour (`specularColor`): it behaves like a fixed (1, 1, 1, 1)" in hint
+
+
+def test_inputs_of_a_term_the_render_lacks_are_not_fitted(grade, assignments):
+    """The template draws no highlight and reads neither the exponent, the specular colour nor
+    ks. Every fitted value would only change the missing highlight, and the faintest would win
+    ("behaves like a fixed 256"): the term missing is the story, told alone for those inputs."""
+    from conftest import ROOT
+
+    result = grade(ROOT / "student_template")
+    assert not result.passed
+    assert all(c.diagnosis and c.diagnosis[0].mistake == "specular-dropped" for c in result.cases)
+    hints = [d.hint for c in result.cases for d in c.diagnosis]
+    assert not [h for h in hints if "behaves like a fixed" in h], hints
+
+
+def test_fitting_leaves_out_only_the_inputs_of_absent_terms():
+    from shadergrade.fitting import ignored
+    from shadergrade.results import Status, TermResult
+
+    def term(name, present, exercised=True):
+        return TermResult(name, exercised, present, 0.0, 0.0, Status.FAIL)
+
+    reference = {"shininess", "ks", "lightColor", "lightPosition", "kd"}
+    student = {"kd"}
+    every = ("ks", "lightColor", "lightPosition", "shininess")
+    assert set(ignored(reference, student)) == set(every)
+    no_highlight = (term("ambient", True), term("diffuse", True), term("specular", False))
+    assert set(ignored(reference, student, no_highlight)) == {"lightColor", "lightPosition"}  # they feed diffuse too
+    unlit = (term("diffuse", False), term("specular", False))
+    assert ignored(reference, student, unlit) == ()
+    not_exercised = (term("specular", False, exercised=False),)  # a scene without a highlight says nothing
+    assert set(ignored(reference, student, not_exercised)) == set(every)
