@@ -65,11 +65,11 @@ class Frame:
         """
         assert self.rgb is not None  # a frame from 8-bit planes has them cached from the start
         with np.errstate(over="ignore", invalid="ignore"):  # a shader's 1e38 becomes inf, then 255
-            x = np.ascontiguousarray(np.moveaxis(self.rgb, -1, 0)) * 255.0  # one plane after another in memory
+            x = self.rgb * 255.0  # as read back, interleaved: rearranged once it is 8-bit (a quarter of the bytes)
             x += 0.5  # round to nearest, as GL converts to UNORM
-            np.clip(x, 0.0, 255.0, out=x)
-        x[np.isnan(x)] = 0.0
-        return x.astype(np.uint8)
+            np.fmax(x, 0.0, out=x)  # fmax, not clip: NaN becomes 0 as well, in the same pass
+            np.fmin(x, 255.0, out=x)
+        return np.ascontiguousarray(np.moveaxis(x.astype(np.uint8), -1, 0))  # one plane after another
 
     @cached_property
     def brightest(self) -> np.ndarray:

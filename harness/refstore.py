@@ -14,6 +14,8 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from . import limits, refcache
 from .frame import Frame
 from .reference import Model, Variant
@@ -57,8 +59,15 @@ class RefKey:
 
 
 def footprint(frame: Frame) -> int:
-    h, w = frame.covered.shape
-    return 8 * h * w  # 8-bit planes, two masks, and the edge, valid and brightest masks worked out from them
+    """The bytes of the arrays a frame holds now: its planes and masks, and the masks worked out
+    from them so far (edge, brightest, valid). A mask shared by all frames (no NaN) counts nothing."""
+    seen: set[int] = set()
+    total = 0
+    for value in frame.__dict__.values():
+        if isinstance(value, np.ndarray) and value.flags.writeable and id(value) not in seen:
+            seen.add(id(value))
+            total += value.nbytes
+    return total
 
 
 @dataclass
@@ -66,7 +75,8 @@ class ReferenceStore:
     max_bytes: int = limits.MAX_FRAME_BYTES
     frames: OrderedDict[RefKey, Frame] = field(default_factory=OrderedDict)  # least recently used first
     pending: dict[RefKey, tuple[Rendered, int]] = field(default_factory=dict)  # a ticket and the pass's index
-    nbytes: int = 0
+    nbytes: int = 0  # of the frames, as counted when each was kept (or since recounted)
+    _sizes: dict[RefKey, int] = field(default_factory=dict)
     _disk_bases: dict[RefKey, str] = field(default_factory=dict)  # by RefKey.render
 
     def missing(self, keys: Iterable[RefKey], *, generation: int, disk_base: Callable[[], str]) -> list[RefKey]:
@@ -114,10 +124,14 @@ class ReferenceStore:
         if key in self.frames:
             return
         self.frames[key] = frame
-        self.nbytes += footprint(frame)
+        self._sizes[key] = size = footprint(frame)
+        self.nbytes += size
+        if self.nbytes > self.max_bytes:  # frames grow as their masks are worked out: count again
+            self._sizes = {k: footprint(f) for k, f in self.frames.items()}
+            self.nbytes = sum(self._sizes.values())
         while self.nbytes > self.max_bytes and len(self.frames) > 1:
-            _, dropped = self.frames.popitem(last=False)
-            self.nbytes -= footprint(dropped)
+            dropped, _ = self.frames.popitem(last=False)
+            self.nbytes -= self._sizes.pop(dropped)
 
     def _disk_key(self, key: RefKey, disk_base: Callable[[], str] | None = None) -> str:
         base = self._disk_bases.get(key.render)

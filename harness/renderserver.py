@@ -147,9 +147,11 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
             os._exit(1)
 
 
-def _split(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(covered, nonfinite) from the flags byte: each bit taken out is 0 or 1, a valid bool."""
-    return (flags & 1).view(bool), (flags >> 1).view(bool)
+def _split(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """(covered, nonfinite) from the flags byte: each bit taken out is 0 or 1, a valid bool.
+    nonfinite None: no NaN anywhere (Frame.from_planes shares one mask for those)."""
+    covered = (flags & 1).view(bool)
+    return covered, (flags >> 1).view(bool) if flags.max(initial=0) > 1 else None
 
 
 @dataclass

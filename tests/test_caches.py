@@ -157,12 +157,16 @@ def test_a_renderer_keeps_at_most_its_budget_of_frames_and_grades_the_same(rende
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache") if disk == "cache" else "off")
     a = load_assignment("phong")
     subs = [load_submission(SUBMISSIONS / name, a.spec.files) for name in ("blinn_instead_of_phong", "correct_gl120")]
-    unbounded = [grade_inline(a, s, renderer=Renderer(renderer.gl))[0] for s in subs]
+    big = Renderer(renderer.gl)
+    unbounded = [grade_inline(a, s, renderer=big)[0] for s in subs]
     w, h = a.scenes[0].size  # every phong scene is 256 x 256
     frame_bytes = footprint(Frame.from_planes(np.zeros((3, h, w), np.uint8), *np.zeros((2, h, w), bool)))
+    assert frame_bytes == 5 * h * w  # planes, coverage, its own NaN mask
+    assert footprint(Frame.from_planes(np.zeros((3, h, w), np.uint8), np.zeros((h, w), bool))) == 4 * h * w  # shared
     small = Renderer(renderer.gl, store=ReferenceStore(max_bytes=6 * frame_bytes))
     bounded = [grade_inline(a, s, renderer=small)[0] for s in subs]
-    assert len(small.store.frames) <= 6 and small.store.nbytes <= 6 * frame_bytes
+    assert small.store.nbytes <= 6 * frame_bytes and len(small.store.frames) <= 6 * 5 // 4  # 4 bytes a pixel at least
+    assert len(big.store.frames) > 3 * len(small.store.frames)
     for x, y in zip(unbounded, bounded, strict=True):
         assert [(c.points, c.match_fraction, c.reason) for c in x.cases] == \
             [(c.points, c.match_fraction, c.reason) for c in y.cases]

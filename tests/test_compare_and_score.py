@@ -118,3 +118,42 @@ def test_match_fractions_is_compare_without_the_silhouette_allowance(tolerance):
     want = [compare(student, o, tolerance=tolerance, silhouette=False).match_fraction for o in others]
     assert got == pytest.approx(want, abs=1e-12)
     assert len(set(got)) > 3  # the cases differ: a test that can fail
+
+
+def test_planes_round_clamp_and_zero_nans_as_a_unorm8_window_shows_them():
+    """The 8-bit planes are round(clamp(255 x, 0, 255)) channel by channel, NaN as 0: written
+    out here the slow way, on the values where a shortcut could differ."""
+    rng = np.random.default_rng(7)
+    edges = np.array([np.nan, np.inf, -np.inf, -0.0, 0.0, 1e38, -1e38, 1.0, 2.0, -0.001,
+                      0.5 / 255, 1.5 / 255, 254.5 / 255, 0.998, 1.002], np.float32)
+    values = np.concatenate([edges, rng.uniform(-0.5, 1.5, 4000).astype(np.float32),
+                             (rng.integers(0, 256, 1000) / 255.0 + 0.5 / 255).astype(np.float32)])
+    rgb = np.resize(values, 3 * 40 * 42).reshape(40, 42, 3)
+    got = Frame.from_rgb(rgb, np.ones((40, 42), bool)).planes
+    want = np.zeros((3, 40, 42), np.uint8)
+    for c in range(3):
+        for y in range(40):
+            for x in range(42):
+                v = float(rgb[y, x, c])
+                if v == v:  # not NaN
+                    with np.errstate(over="ignore"):  # 1e38 * 255 is inf, then 255
+                        scaled = float(np.float32(np.float32(v) * np.float32(255.0)) + np.float32(0.5))
+                    want[c, y, x] = int(min(max(np.float32(scaled), 0.0), 255.0))
+    assert got.dtype == np.uint8 and got.shape == (3, 40, 42)
+    assert (got == want).all()
+
+
+def test_planes_equal_the_clip_then_zero_nans_formula_on_every_kind_of_float():
+    """Random bit patterns (every exponent, denormals, NaNs with payloads, infinities) and values
+    near each 8-bit step: byte for byte what clip, then NaN to 0, gives."""
+    rng = np.random.default_rng(11)
+    bits = rng.integers(0, 2**32, 3 * 256 * 256, dtype=np.uint64).astype(np.uint32).view(np.float32)
+    steps = (rng.integers(0, 256, 3 * 256 * 256) + rng.uniform(0.49, 0.51, 3 * 256 * 256)) / 255.0
+    for values in (bits, steps.astype(np.float32)):
+        rgb = values.reshape(256, 256, 3)
+        with np.errstate(over="ignore", invalid="ignore"):
+            x = np.ascontiguousarray(np.moveaxis(rgb, -1, 0)) * 255.0
+            x += 0.5
+            np.clip(x, 0.0, 255.0, out=x)
+        x[np.isnan(x)] = 0.0
+        assert (Frame.from_rgb(rgb, np.ones((256, 256), bool)).planes == x.astype(np.uint8)).all()

@@ -106,6 +106,22 @@ def test_memory_holds_at_most_its_budget_least_recently_used_dropped_first(cache
     assert store.get(k[1]) is None  # dropped: the Renderer asks `missing` again, which reads the disk
 
 
+def test_memory_counts_the_masks_a_frame_works_out_after_it_was_kept(cache):
+    frames = [disc((100, 100, 100), seed=i) for i in range(4)]
+    base = footprint(frames[0])
+    assert base == 5 * SIZE * SIZE  # planes, coverage, NaN mask
+    store = ReferenceStore(max_bytes=3 * base + base // 2)
+    k = keys(4)
+    for key, frame in zip(k[:3], frames, strict=False):
+        store.keep(key, frame)
+    assert len(store.frames) == 3 and store.nbytes == 3 * base
+    for frame in frames[:3]:  # compare works these out later, once for every student
+        assert frame.edge.any() and frame.brightest.any() and frame.valid.any()
+    store.keep(k[3], frames[3])
+    assert store.nbytes == sum(footprint(f) for f in store.frames.values()) <= store.max_bytes
+    assert list(store.frames) == k[2:]  # the two least recently used made room
+
+
 def test_a_render_asked_of_a_replaced_server_is_asked_again(cache):
     store = ReferenceStore()
     [key] = keys(1)
