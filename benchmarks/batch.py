@@ -17,7 +17,7 @@ while it compares the last), so on N cores --jobs 2 can be at most N x (--jobs 1
 (--jobs 2 CPU time) faster, and the CPU time per student shows whether two workers get in each
 other's way (it would grow).
 
-    .venv/bin/python benchmarks/batch.py [-n 50]
+    .venv/bin/python benchmarks/batch.py [-n 50] [--rounds 3]
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ import argparse
 import os
 import resource
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -67,11 +68,14 @@ def timed(cmd: list[str], env: dict[str, str]) -> tuple[float, float]:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("-n", type=int, default=50)
+    ap.add_argument("--rounds", type=int, default=3, help="--jobs 1 and --jobs 2 taken in turn; medians")
     ap.add_argument("--save-grades", type=Path)
     args = ap.parse_args()
     work = Path(tempfile.mkdtemp(prefix="sg-batch-bench-"))
     submissions = make_class(args.n, work / "class")
-    env = {**os.environ, "SHADERGRADE_CACHE": str(work / "cache")}
+    # bytecode as an install has it (grade_one.py says why); a cache folder of this run's own
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    env.update(SHADERGRADE_CACHE=str(work / "cache"), PYTHONPYCACHEPREFIX=str(work / "pyc"))
     sg = [sys.executable, "-m", "shadergrade"]
     timed(sg + ["batch", str(submissions), "--out", str(work / "warm"), "--jobs", "1", "--no-images"], env)  # the cache
 
@@ -79,18 +83,26 @@ def main() -> None:
     for student in sorted(submissions.iterdir()):
         t_loop += timed(sg + ["grade", str(student), "--json"], env)[0]
     batch = sg + ["batch", str(submissions), "--no-images", "--out"]
-    t_1, cpu_1 = timed(batch + [str(work / "j1"), "--jobs", "1"], env)
-    t_2, cpu_2 = timed(batch + [str(work / "j2"), "--jobs", "2"], env)
+    runs: dict[int, list[tuple[float, float]]] = {1: [], 2: []}
+    limits: list[tuple[float, float]] = []
+    for r in range(args.rounds):  # in turn, so that the machine's noise falls on all alike
+        for jobs in (1, 2):
+            runs[jobs].append(timed(batch + [str(work / f"j{jobs}-{r}"), "--jobs", str(jobs)], env))
+        limit = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "raster_limit.py"), "phong",
+                                str(linking(args.n)), "1"], capture_output=True, text=True, cwd=ROOT, env=env,
+                               check=True)
+        limits.append(tuple(float(x) / args.n for x in limit.stdout.split()[-2:]))  # type: ignore[arg-type]
+    t_1, cpu_1 = (statistics.median(x) for x in zip(*runs[1], strict=True))
+    t_2, cpu_2 = (statistics.median(x) for x in zip(*runs[2], strict=True))
+    draws_ms, compile_ms = (statistics.median(x) for x in zip(*limits, strict=True))
     peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024  # the largest child, KiB on Linux
     cores = os.cpu_count() or 1
 
     if args.save_grades:
-        shutil.copy(work / "j1" / "grades.csv", args.save_grades)
-    limit = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "raster_limit.py"), "phong",
-                            str(linking(args.n)), "1"], capture_output=True, text=True, cwd=ROOT, env=env, check=True)
-    draws_ms, compile_ms = (float(x) / args.n for x in limit.stdout.split()[-2:])
+        shutil.copy(work / "j1-0" / "grades.csv", args.save_grades)
 
-    print(f"{args.n} submissions ({len(MIX)} kinds: correct, buggy, broken), warm cache, {cores} CPUs")
+    print(f"{args.n} submissions ({len(MIX)} kinds: correct, buggy, broken), warm cache, {cores} CPUs, "
+          f"medians of {args.rounds} batches each")
     print(f"loop of `shadergrade grade`: {t_loop:6.1f} s")
     print(f"batch --jobs 1:              {t_1:6.1f} s   -> {t_loop / t_1:.2f}x faster than the loop (target >= 3)")
     print(f"batch --jobs 2:              {t_2:6.1f} s   -> {t_1 / t_2:.2f}x faster than --jobs 1")

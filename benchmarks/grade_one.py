@@ -5,7 +5,10 @@ grade: `python -m shadergrade grade <submission> --json` on the default `phong` 
        term checks included, with the worker isolation the product uses: the template (failing,
        so diagnosis runs) and a correct submission.
 
-Prints the medians and their ratios to the floor, the ordinary case being a student re-running
+floor with the draws: the same, drawing every pass a grade of the phong assignment draws (its
+       eight scenes, full and term renders) with the reference shader and reading them back.
+
+Prints the medians and their ratios to both floors, the ordinary case being a student re-running
 the grader (the validated assignment and the reference renders come from the cache); targets:
 the template at most 2.0x, a passing submission 1.8x, a cold run (empty cache: validate the
 YAML, render the references) 3.5x. Both sides run with bytecode compiled, as installed.
@@ -41,6 +44,21 @@ vao.render()
 fbo.read()
 """
 
+# The floor with what a grade cannot skip: the same process, drawing every pass of the
+# assignment's scenes with the reference shader and reading them back (benchmarks/raster_limit.py),
+# with the product's driver setting. A grade is that, plus reading its input and comparing.
+FLOOR_DRAWS = """
+import os, pickle, sys
+os.environ.setdefault("GALLIVM_PERF", "nopt")
+import moderngl, numpy as np
+sys.path.insert(0, sys.argv[2])
+from raster_limit import draw_all
+ctx = moderngl.create_standalone_context(backend="egl")
+with open(sys.argv[1], "rb") as fh:
+    vs, fs, scenes = pickle.load(fh)
+draw_all(ctx, vs, fs, scenes)()
+"""
+
 
 def timed(cmd: list[str], env: dict[str, str] | None = None) -> float:
     t0 = time.perf_counter()
@@ -60,24 +78,32 @@ def main() -> None:
     os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
     os.environ["PYTHONPYCACHEPREFIX"] = tempfile.mkdtemp(prefix="sg-pyc-")
     floor_cmd = [sys.executable, "-c", FLOOR]
+    dumped = Path(tempfile.mkdtemp(prefix="sg-passes-")) / "phong.pickle"
+    subprocess.run([sys.executable, "-c", "import pickle, sys; sys.path.insert(0, sys.argv[2]); "
+                    "import raster_limit; pickle.dump(raster_limit.passes('phong'), open(sys.argv[1], 'wb'))",
+                    str(dumped), str(ROOT / "benchmarks")], check=True, cwd=ROOT)
+    draws_cmd = [sys.executable, "-c", FLOOR_DRAWS, str(dumped), str(ROOT / "benchmarks")]
     grade_cmd = [sys.executable, "-m", "shadergrade", "grade", str(SUBMISSION), "--json"]
     template_cmd = [sys.executable, "-m", "shadergrade", "grade", str(TEMPLATE), "--json"]
-    timed(floor_cmd), timed(grade_cmd), timed(template_cmd)  # warm the OS caches and Mesa's shader cache
-    floors, grades, templates, colds = [], [], [], []
+    timed(floor_cmd), timed(draws_cmd), timed(grade_cmd), timed(template_cmd)  # warm the OS and Mesa's caches
+    floors, draws, grades, templates, colds = [], [], [], [], []
     warm_env = {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-bench-")}
     timed(grade_cmd, warm_env), timed(template_cmd, warm_env)  # fills this run's cache
     for _ in range(args.rounds):
         floors.append(timed(floor_cmd))
+        draws.append(timed(draws_cmd))
         grades.append(timed(grade_cmd, warm_env))
         templates.append(timed(template_cmd, warm_env))
         colds.append(timed(grade_cmd, {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-cold-")}))
-    f, g, t, c = (statistics.median(x) for x in (floors, grades, templates, colds))
+    f, d, g, t, c = (statistics.median(x) for x in (floors, draws, grades, templates, colds))
     print(f"floor (python + moderngl + EGL context + one draw): median {f * 1000:.0f} ms over {args.rounds}")
+    print(f"floor with the grade's draws (all 32 passes, read back): median {d * 1000:.0f} ms")
     print(f"template (failing: diagnosis runs), isolated:      median {t * 1000:.0f} ms")
     print(f"passing submission (phong, 8 scenes, term checks): median {g * 1000:.0f} ms")
     print(f"passing, cold cache (validate YAML, references):   median {c * 1000:.0f} ms")
     print(f"ratios to the floor: template {t / f:.2f} (target <= 2.0), passing {g / f:.2f} (target <= 1.8), "
           f"cold {c / f:.2f} (target <= 3.5)")
+    print(f"ratios to the floor with the draws: template {t / d:.2f}, passing {g / d:.2f}, cold {c / d:.2f}")
 
 
 if __name__ == "__main__":
