@@ -60,7 +60,8 @@ class RefKey:
 
 def footprint(frame: Frame) -> int:
     """The bytes of the arrays a frame holds now: its planes and masks, and the masks worked out
-    from them so far (edge, brightest, valid). A mask shared by all frames (no NaN) counts nothing."""
+    from them so far (edge, brightest, valid). A read-only array is the mask all frames without
+    NaN share (frame.py): it counts nothing; `valid` that is `covered` counts once."""
     seen: set[int] = set()
     total = 0
     for value in frame.__dict__.values():

@@ -297,7 +297,9 @@ class RemoteGL:
 
     def close(self, *, wait: bool = True) -> None:
         """Stop the child after the requests still queued. wait=False, for a process about to exit:
-        the child stops by itself and nobody waits for a GL driver's teardown (10-20 ms)."""
+        nobody waits for a GL driver's teardown (10-20 ms); the child stops at the end of its
+        queue, or is killed when this process ends (children.as_helper: PDEATHSIG), so a
+        student's endless loop never outlives the grader."""
         if self._proc is not None and self._proc.is_alive() and self._conn is not None:
             self._outbox.put(None)
             if not wait:

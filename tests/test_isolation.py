@@ -155,3 +155,30 @@ def test_a_render_that_needs_more_memory_than_the_cap_is_an_error_result_not_a_h
         assert first.status is Status.ERROR and first.error_kind in ("crash", "memory")
         assert "on case 01-sphere-front" in first.reason
         assert second.status is Status.ERROR and second.reason.startswith("not graded")
+
+
+def test_the_command_line_leaves_no_render_server_behind(tmp_path):
+    """`grade` does not wait for its render server's teardown: the server ends by itself, or with
+    the command (parent-death signal). Every process the run started carries a marker in its
+    environment; none is left a moment after the command has returned."""
+    marker = f"shadergrade-test-{os.getpid()}-{time.monotonic_ns()}"
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", "grade", str(SUBMISSIONS / "correct_gl120"), "--json"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=120,
+                          env={**os.environ, "SHADERGRADE_TEST_MARKER": marker})
+    assert proc.returncode == 0 and json.loads(proc.stdout)["passed"], proc.stderr
+
+    def marked() -> list[int]:
+        found = []
+        for entry in Path("/proc").iterdir():
+            if entry.name.isdigit():
+                try:
+                    if marker.encode() in (entry / "environ").read_bytes():
+                        found.append(int(entry.name))
+                except OSError:
+                    continue
+        return found
+
+    deadline = time.monotonic() + 5
+    while marked() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert marked() == []
