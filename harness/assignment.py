@@ -229,14 +229,7 @@ def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
     from . import validcache
 
     path = resolve(name_or_path)
-    key = _cache_key(path)
-    cached: Assignment | None = validcache.load("assignments", key, Assignment) if key else None
-    if cached is not None:
-        return cached
-    assignment = _validate_assignment(path)
-    if key:
-        validcache.store("assignments", key, assignment)
-    return assignment
+    return validcache.through("assignments", _cache_key(path), Assignment, lambda: _validate_assignment(path))
 
 
 def _validate_assignment(path: Path) -> Assignment:

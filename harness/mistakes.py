@@ -70,14 +70,7 @@ def catalogue(path: Path | None = None) -> tuple[Mistake, ...]:
     from . import validcache
 
     path = path or data_dir("reference_shaders") / "mistakes.yaml"
-    key = validcache.key([path])
-    cached: tuple[Mistake, ...] | None = validcache.load("mistakes", key, tuple[Mistake, ...]) if key else None
-    if cached is not None:
-        return cached
-    mistakes = _validated(path)
-    if key:
-        validcache.store("mistakes", key, mistakes)
-    return mistakes
+    return validcache.through("mistakes", validcache.key([path]), tuple[Mistake, ...], lambda: _validated(path))
 
 
 def _validated(path: Path) -> tuple[Mistake, ...]:

@@ -10,15 +10,28 @@ from __future__ import annotations
 
 import hashlib
 import json
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar, cast
 
 from . import dataio
 from .refcache import cache_dir, seal, unseal, write
 from .safefile import read_regular
 
 MAX_BYTES = 16 * 2**20
+T = TypeVar("T")
+
+
+def through(kind: str, k: str | None, tp: Any, validate: Callable[[], T]) -> T:
+    """The data stored under `k` when it loads, else `validate()`'s, stored (`k` None: uncached)."""
+    if k is not None:
+        cached = load(kind, k, tp)
+        if cached is not None:
+            return cast(T, cached)
+    value = validate()
+    if k is not None:
+        store(kind, k, value)
+    return value
 
 
 def key(files: Iterable[Path]) -> str | None:
