@@ -120,8 +120,12 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
 
         renderer = Renderer(GLContext.get(software=software))
     r = renderer
-    env = r.gl.environment()
     scenes = assignment.scenes
+    if submission.complete and not submission.problems:
+        for scene in scenes:  # worked out while a render server starts, instead of after it
+            r.mesh(scene)
+            r.scene_plan(assignment, scene)
+    env = r.gl.environment()
     if not submission.complete or submission.problems:
         problems = tuple(submission.problems)
         yield Header(problems, (), (), env)
