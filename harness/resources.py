@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from importlib.resources import files
 from pathlib import Path
 
 from .errors import InputError
@@ -10,8 +9,9 @@ from .errors import InputError
 
 def data_dir(name: str) -> Path:
     """`reference_shaders`, `cases` or `student_template`: packaged under shadergrade/_data, else the
-    repository root."""
-    packaged = Path(str(files(__name__.rpartition(".")[0]))) / "_data" / name
+    repository root. Found from this file: a package installed on disk is where its modules are
+    (importlib.resources would say the same, after importing zipfile and its readers: 6 ms)."""
+    packaged = Path(__file__).resolve().parent / "_data" / name
     if packaged.is_dir():
         return packaged
     source_tree = Path(__file__).resolve().parent.parent / name

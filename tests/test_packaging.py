@@ -49,6 +49,8 @@ def test_wheel_contains_reference_shaders_and_cases(wheel):
                      "shadergrade/batch/templates/report.html", "shadergrade/schemas/grade-1.schema.json",
                      "_shadergrade_names.py", "_shadergrade_names.pth"):
         assert required in names, required
+    # the version as a module (hatch's version hook): a grade reports it without importlib.metadata
+    assert "__version__ = VERSION = '" in zipfile.ZipFile(wheel).read("shadergrade/_version.py").decode()
     # nothing in a folder another distribution may own (PyPI's unrelated `harness`)
     assert {n.split("/")[0] for n in names} == {"shadergrade", "_shadergrade_names.py", "_shadergrade_names.pth",
                                                next(n.split("/")[0] for n in names if ".dist-info/" in n)}
