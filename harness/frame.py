@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property, lru_cache
+from functools import cached_property
 
 import numpy as np
 
@@ -134,8 +134,13 @@ class Frame:
         """A frame as the shader wrote it. A pixel is non-finite when a channel is NaN or Inf:
         looked at per channel, since a sum would overflow two huge finite values to Inf, and
         +Inf + -Inf (undefined values a missing output reads) warns. The three channels are and-ed
-        as planes: numpy's reduction over a trailing axis of 3 costs five times as much."""
+        as planes: numpy's reduction over a trailing axis of 3 costs five times as much; and only
+        when one is not finite at all (one reduction tells)."""
         finite = np.isfinite(rgb)
+        if finite.all():  # the usual case: the shared mask, and `valid` is `covered`
+            frame = cls(rgb, covered, _all_finite(covered.shape))
+            frame.__dict__["valid"] = covered
+            return frame
         return cls(rgb, covered, covered & ~(finite[..., 0] & finite[..., 1] & finite[..., 2]))
 
     @classmethod
@@ -160,9 +165,18 @@ class Frame:
         return out
 
 
-@lru_cache(maxsize=8)
+_SHARED: dict[tuple[int, ...], np.ndarray] = {}
+
+
 def _all_finite(shape: tuple[int, ...]) -> np.ndarray:
     """No NaN anywhere, shared by the frames of one size: read-only, so no frame can change it."""
-    out = np.zeros(shape, bool)
-    out.setflags(write=False)
+    out = _SHARED.get(shape)
+    if out is None:
+        out = _SHARED[shape] = np.zeros(shape, bool)
+        out.setflags(write=False)
     return out
+
+
+def is_shared(array: np.ndarray) -> bool:
+    """Whether `array` is the NaN mask frames share (it costs no frame any memory)."""
+    return _SHARED.get(array.shape) is array

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import limits, refcache
-from .frame import Frame
+from .frame import Frame, is_shared
 from .reference import Model, Variant
 
 if TYPE_CHECKING:
@@ -59,13 +59,14 @@ class RefKey:
 
 
 def footprint(frame: Frame) -> int:
-    """The bytes of the arrays a frame holds now: its planes and masks, and the masks worked out
-    from them so far (edge, brightest, valid). A read-only array is the mask all frames without
-    NaN share (frame.py): it counts nothing; `valid` that is `covered` counts once."""
+    """The bytes of the arrays a frame holds now: its planes and masks (and the float colours of a
+    frame drawn in this process), and the masks worked out from them so far (edge, brightest,
+    valid). The NaN mask all frames without NaN share counts nothing; `valid` that is `covered`
+    counts once."""
     seen: set[int] = set()
     total = 0
     for value in frame.__dict__.values():
-        if isinstance(value, np.ndarray) and value.flags.writeable and id(value) not in seen:
+        if isinstance(value, np.ndarray) and not is_shared(value) and id(value) not in seen:
             seen.add(id(value))
             total += value.nbytes
     return total

@@ -91,7 +91,7 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
         pass
     import numpy as np
 
-    from .frame import Mesh
+    from .frame import Mesh, is_shared
     from .render import GLContext
 
     GLContext._instance = None  # a context inherited through fork would be unusable
@@ -133,7 +133,8 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
             elif isinstance(request, Render):
                 frames = gl.render_passes(programs[request.program], request.plan, meshes[request.mesh_key],
                                           request.passes, request.size, request.background, request.state)
-                send(Frames(rid, [(f.planes, f.covered.view(np.uint8) | (f.nonfinite.view(np.uint8) << 1))
+                send(Frames(rid, [(f.planes, f.covered.view(np.uint8) | (f.nonfinite.view(np.uint8) << 1)
+                                   if not is_shared(f.nonfinite) else f.covered.view(np.uint8))  # no NaN
                                   for f in frames]))
             elif isinstance(request, Release):
                 program = programs.pop(request.program, None)

@@ -157,3 +157,20 @@ def test_planes_equal_the_clip_then_zero_nans_formula_on_every_kind_of_float():
             np.clip(x, 0.0, 255.0, out=x)
         x[np.isnan(x)] = 0.0
         assert (Frame.from_rgb(rgb, np.ones((256, 256), bool)).planes == x.astype(np.uint8)).all()
+
+
+def test_a_frame_without_nan_shares_one_read_only_mask_and_one_with_nan_has_its_own():
+    from shadergrade.frame import is_shared
+
+    cov = np.zeros((8, 9), bool)
+    cov[2:6, 3:7] = True
+    finite = Frame.from_rgb(np.full((8, 9, 3), 0.5, np.float32), cov)
+    assert is_shared(finite.nonfinite) and not finite.nonfinite.any() and finite.valid is cov
+    with pytest.raises(ValueError):
+        finite.nonfinite[0, 0] = True  # read-only: no frame can change the others' mask
+    rgb = np.full((8, 9, 3), 0.5, np.float32)
+    rgb[3, 4, 1] = np.nan
+    rgb[0, 0, 2] = np.inf  # not covered: not counted
+    nan = Frame.from_rgb(rgb, cov)
+    assert not is_shared(nan.nonfinite) and np.argwhere(nan.nonfinite).tolist() == [[3, 4]]
+    assert nan.valid.sum() == cov.sum() - 1
