@@ -15,6 +15,7 @@ from __future__ import annotations
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -197,9 +198,15 @@ def _may_fit(r: Renderer, assignment: Assignment, plan: BindingPlan) -> bool:
     ask for the reference program's roles (`_fits`)."""
     if not assignment.mistakes or not assignment.scenes:
         return False
-    vs, fs = reference.reference_sources(reference.Model.of(assignment.spec),
-                                         r.scene_plan(assignment, assignment.scenes[0]).variants[0])
-    return bool(fitting.ignored({*declared_uniforms(vs.text), *declared_uniforms(fs.text)}, plan.roles()))
+    variant = r.scene_plan(assignment, assignment.scenes[0]).variants[0]
+    return bool(fitting.ignored(set(_declared(reference.Model.of(assignment.spec), variant)), plan.roles()))
+
+
+@lru_cache(maxsize=16)
+def _declared(model: reference.Model, variant: Variant) -> frozenset[str]:
+    """The uniforms the reference program declares (once per model, not per student of a batch)."""
+    vs, fs = reference.reference_sources(model, variant)
+    return frozenset({*declared_uniforms(vs.text), *declared_uniforms(fs.text)})
 
 
 def no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
