@@ -428,6 +428,11 @@ def run(argv: list[str] | None = None) -> int:
     """
     global _exits_after
     _exits_after = True
+    # numpy's OpenBLAS starts a thread per core at import, and each spins waiting for work for a
+    # while: about 200 ms of CPU in a grade's first half second, taken from the core the render
+    # server starts on. Nothing here multiplies matrices big enough to want threads; a user's own
+    # setting stands. Set before anything imports numpy (the render server and workers inherit it).
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     code = main(argv)
     sys.stdout.flush()
     sys.stderr.flush()

@@ -128,6 +128,21 @@ def test_doctor_reports_the_renderer():
     assert "renderer" in proc.stdout and "ok: shadergrade can render here" in proc.stdout
 
 
+@pytest.mark.parametrize("preset, expect", [(None, "1"), ("3", "3")])
+def test_the_command_keeps_openblas_to_one_thread_unless_told_otherwise(preset, expect):
+    # Its threads would spin on the core the render server needs; the setting only counts if it is
+    # made before numpy is imported, so main() must find numpy not imported yet.
+    probe = ("import os, sys\nfrom shadergrade import cli\n"
+             "cli.main = lambda argv: print(os.environ.get('OPENBLAS_NUM_THREADS'), 'numpy' in sys.modules) or 0\n"
+             "cli.run([])")
+    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    if preset is not None:
+        env["OPENBLAS_NUM_THREADS"] = preset
+    proc = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split() == [expect, "False"]
+
+
 def test_version_and_module_entry_point():
     proc = run("--version")
     assert proc.returncode == 0 and proc.stdout.startswith("shadergrade ")
