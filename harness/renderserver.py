@@ -200,6 +200,7 @@ class RemoteGL:
         self._replies: queue.Queue[Reply] = queue.Queue()
         self._outbox: queue.Queue[Request | None] = queue.Queue()
         self._early: dict[int, Reply] = {}
+        self._ahead: dict[tuple[ShaderSource, ShaderSource], Ticket] = {}  # compile_ahead's, not yet claimed
         self._ids = itertools.count(1)
         self._meshes: set[str] = set()
         self._textures: set[str] = set()
@@ -229,6 +230,7 @@ class RemoteGL:
         self.generation += 1
         self._replies = queue.Queue()
         self._early = {}
+        self._ahead = {}
         self._meshes = set()
         self._textures = set()
         self._environment = None
@@ -384,12 +386,33 @@ class RemoteGL:
         assert self._environment is not None
         return dict(self._environment)
 
+    def compile_ahead(self, vertex: ShaderSource, fragment: ShaderSource) -> None:
+        """Send a student's program now, even before the child has made its GL context (the
+        request waits in the pipe): `compile` of the same sources takes its answer. The child
+        compiles while the grader imports and plans, instead of waiting for them."""
+        if self._conn is None:
+            return
+        rid = next(self._ids)
+        self._send(Compile(rid, vertex, fragment), work=limits.COMPILE_WORK)
+        self._ahead[(vertex, fragment)] = Ticket(self, rid, self.generation)
+
+    def drop_ahead(self) -> None:
+        """Forget the programs compiled ahead and never asked for (a grade that stopped before
+        binding): released in the child, whose answer is then never waited for."""
+        for ticket in self._ahead.values():
+            if ticket.generation == self.generation and self._conn is not None:
+                self._send(Release(ticket.rid))
+        self._ahead = {}
+
     def compile(self, vertex: ShaderSource, fragment: ShaderSource,
                 whose: str = "student") -> Program | list[SourceProblem]:
         self._ready()
-        rid = next(self._ids)
-        self._send(Compile(rid, vertex, fragment), work=limits.COMPILE_WORK, whose=whose)
-        reply = self._wait(Ticket(self, rid, self.generation))
+        ticket = self._ahead.pop((vertex, fragment), None)
+        if ticket is None or ticket.generation != self.generation:
+            ticket = Ticket(self, next(self._ids), self.generation)
+            self._send(Compile(ticket.rid, vertex, fragment), work=limits.COMPILE_WORK, whose=whose)
+        reply = self._wait(ticket)
+        rid = ticket.rid
         if isinstance(reply, Problems):
             return reply.problems
         assert isinstance(reply, Compiled)

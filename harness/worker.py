@@ -113,16 +113,20 @@ class Worker:
 
     def grade(self, assignment: Assignment, submission: Submission, *,
               images: bool = False) -> tuple[GradeResult, Images]:
+        self.gl.begin(self.limits.budget(assignment))
+        if submission.complete and not submission.problems:  # compiled while the grader's modules load
+            assert submission.vertex and submission.fragment
+            self.gl.compile_ahead(submission.vertex, submission.fragment)
         from .grade import iter_grade
         from .renderer import Renderer
 
         if self._renderer is None:
             self._renderer = Renderer(self.gl)
         t0 = time.perf_counter()
-        self.gl.begin(self.limits.budget(assignment))
         try:
             events = list(iter_grade(assignment, submission, images=images, renderer=self._renderer))
         finally:
+            self.gl.drop_ahead()
             self.gl.begin(Budget(total_cpu_s=None, wall_s=None))  # between submissions: only per request
         return assemble(assignment, submission, events, time.perf_counter() - t0)
 

@@ -182,3 +182,46 @@ def test_the_command_line_leaves_no_render_server_behind(tmp_path):
     while marked() and time.monotonic() < deadline:
         time.sleep(0.05)
     assert marked() == []
+
+
+def test_the_students_program_is_compiled_once_and_ahead_of_everything_else(assignments, monkeypatch):
+    """Worker.grade sends the student's program before the grading modules load and the scenes
+    are planned; binding takes that answer instead of compiling again."""
+    from shadergrade.protocol import Compile, Release, Render
+    from shadergrade.renderserver import RemoteGL
+
+    a = assignments["phong"]
+    good = load_submission(SUBMISSIONS / "correct_gl120", a.spec.files)
+    sent: list[object] = []
+    real = RemoteGL._send
+    monkeypatch.setattr(RemoteGL, "_send", lambda self, message, *args, **kw: (sent.append(message),
+                                                                              real(self, message, *args, **kw))[1])
+    import shadergrade.grade
+
+    planned = shadergrade.grade.iter_grade
+
+    def iter_grade(*args, **kw):
+        sent.append("grading")
+        yield from planned(*args, **kw)
+
+    monkeypatch.setattr(shadergrade.grade, "iter_grade", iter_grade)
+    with Worker().start() as worker:
+        result, _ = worker.grade(a, good)
+        assert result.score == 1.0
+        student = [m for m in sent if isinstance(m, Compile) and m.fragment == good.fragment]
+        assert len(student) == 1 and sent[:2] == [student[0], "grading"]  # before any mesh, render or reference
+        assert not any(isinstance(m, Release) and m.program == student[0].rid for m in sent[:-1])  # it was used
+        renders = [m for m in sent if isinstance(m, Render) and m.program == student[0].rid]
+        assert len(renders) == len(a.scenes)
+
+        # a program compiled ahead and never asked for is released in the child, and the same
+        # sources asked for later are compiled afresh (and work)
+        sent.clear()
+        worker.gl.compile_ahead(good.vertex, good.fragment)
+        worker.gl.drop_ahead()
+        (ahead,), (released,) = ([m for m in sent if isinstance(m, t)] for t in (Compile, Release))
+        assert released.program == ahead.rid
+        again = worker.gl.compile(good.vertex, good.fragment)
+        assert not isinstance(again, list) and again.gl != ahead.rid
+        again_result, _ = worker.grade(a, good)
+        assert again_result.score == 1.0
