@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from . import limits
+from . import limits, protocol
 from .errors import GLEnvironmentError
 from .limits import Budget
 from .protocol import (
@@ -98,7 +98,7 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
 
     def send(message: Reply) -> None:
         try:
-            conn.send(message)
+            protocol.send(conn, message)
         except (OSError, ValueError):  # the parent is gone: nobody is left to tell
             os._exit(0)
 
@@ -112,7 +112,7 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
     meshes: dict[str, Mesh] = {}
     while True:
         try:
-            request: Request | None = conn.recv()
+            request: Request | None = protocol.receive(conn)
         except (EOFError, OSError):
             request = None
         if request is None:
@@ -250,7 +250,7 @@ class RemoteGL:
         while True:
             message = outbox.get()
             try:
-                conn.send(message)
+                protocol.send(conn, message)
             except (OSError, ValueError):
                 return
             if message is None:
@@ -260,7 +260,7 @@ class RemoteGL:
     def _read(conn: Any, replies: queue.Queue[Reply]) -> None:
         while True:
             try:
-                replies.put(conn.recv())
+                replies.put(protocol.receive(conn))
             except (EOFError, OSError):
                 replies.put(Closed())
                 return

@@ -225,3 +225,45 @@ def test_the_students_program_is_compiled_once_and_ahead_of_everything_else(assi
         assert not isinstance(again, list) and again.gl != ahead.rid
         again_result, _ = worker.grade(a, good)
         assert again_result.score == 1.0
+
+
+def test_messages_carry_large_arrays_as_they_lie_and_small_ones_in_the_pickle():
+    """protocol.send/receive over a real pipe: frame-sized arrays travel out of band (one
+    send_bytes each after the pickle, never copied into it), uniform-sized ones inside the pickle;
+    everything comes back equal, and the arrays read-only (frames are never written to)."""
+    import multiprocessing as mp
+
+    import numpy as np
+
+    from shadergrade import protocol
+
+    def round_trip(message: object) -> tuple[object, list[int]]:
+        parent, child = mp.Pipe()
+        writes: list[int] = []
+
+        class Counting:  # the connection as `send` sees it
+            def send_bytes(self, data: object) -> None:
+                writes.append(memoryview(data).nbytes)  # type: ignore[arg-type]
+                child.send_bytes(data)  # type: ignore[arg-type]
+
+        writer = threading.Thread(target=protocol.send, args=(Counting(), message))  # a pipe holds less than a frame
+        writer.start()
+        try:
+            return protocol.receive(parent), writes
+        finally:
+            writer.join()
+            parent.close()
+            child.close()
+
+    planes = np.arange(3 * 256 * 256, dtype=np.uint32).astype(np.uint8).reshape(3, 256, 256)
+    flags = (np.arange(256 * 256) % 3).astype(np.uint8).reshape(256, 256)
+    strided = np.zeros((256, 512), np.uint8)[:, ::2]  # not contiguous: pickled in-band, as a copy
+    got, writes = round_trip(protocol.Frames(7, [(planes, flags), (strided, {"u": np.float32([1, 2, 3])})]))
+    assert isinstance(got, protocol.Frames) and writes[1:] == [planes.nbytes, flags.nbytes]
+    (p, f), (s, extra) = got.frames
+    assert got.rid == 7 and (p == planes).all() and (f == flags).all() and (s == strided).all()
+    assert (extra["u"] == np.float32([1, 2, 3])).all()
+    assert not p.flags.writeable and not f.flags.writeable
+    for small in (None, protocol.Release(3)):  # the writer's stop, a request without arrays
+        got, writes = round_trip(small)
+        assert got == small and len(writes) == 1
