@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .frame import Frame
+from .frame import Frame, is_shared
 
 _DY, _DX = (np.array(d)[:, None] for d in zip(*[(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1)
                                                    if (dy, dx) != (0, 0)], strict=True))  # (8, 1) each
@@ -109,6 +109,10 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
     `active_only`, a NaN the student wrote is always in the set (it is no value the reference
     has). `ignore` (h, w) leaves pixels out of the set altogether.
     """
+    box = _box((student, reference), pad=1)
+    if box is not None and _same_pixels(student, reference, box):
+        return _agreement(student, reference, box, tolerance=tolerance, active_only=active_only, stats=stats,
+                          ignore=ignore)
     judged = _judged(student, reference, tolerance=tolerance, silhouette=silhouette, active_only=active_only,
                      nan_matches_nan=nan_matches_nan, ignore=ignore)
     if judged is None:
@@ -138,6 +142,33 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
         nonfinite=int(np.count_nonzero(student.nonfinite[box] & union)),
         mean_abs_error=mean, max_abs_error=mx, rmse=rmse, worst=worst,
     )
+
+
+def _same_pixels(student: Frame, reference: Frame, box: Box) -> bool:
+    """Whether two frames without NaN cover the same pixels with the same colours in `box`: most
+    term renders of a batch are the reference's to the bit (a correct term, or one a mistake
+    leaves alone), and then there is nothing to search."""
+    return (is_shared(student.nonfinite) and is_shared(reference.nonfinite)
+            and np.array_equal(student.covered[box], reference.covered[box])
+            and np.array_equal(student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]))
+
+
+def _agreement(student: Frame, reference: Frame, box: Box, *, tolerance: float, active_only: bool, stats: bool,
+               ignore: np.ndarray | None) -> Comparison:
+    """What `compare` finds for frames `_same_pixels` says are alike: every pixel of the set
+    matches, with no error; the worst pixel (an error of 0) is the first one covered."""
+    covered = reference.covered[box]
+    union = covered & (reference.brightest[box] > int(tolerance)) if active_only else covered
+    if ignore is not None:
+        union = union & ~ignore[box]
+    n = int(np.count_nonzero(union))
+    worst = None
+    if stats and covered.any():
+        y, x = np.unravel_index(int(np.argmax(covered)), covered.shape)
+        r, g, b = (int(c) for c in reference.planes[:, y + box[0].start, x + box[1].start])
+        worst = WorstPixel(int(x) + box[1].start, int(y) + box[0].start, (r, g, b), (r, g, b))
+    return Comparison(pixels=n, matched=n, coverage_errors=0, student_only=0, reference_only=0, nonfinite=0,
+                      mean_abs_error=0.0, max_abs_error=0, rmse=0.0, worst=worst)
 
 
 def mismatches(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, silhouette: bool = True

@@ -77,6 +77,17 @@ class Frame:
         p = self.planes
         return np.maximum(np.maximum(p[0], p[1]), p[2])
 
+    def lights(self, tolerance: float) -> bool:
+        """Whether a covered pixel is brighter than `tolerance` (8-bit units): a term render that
+        shows its term. Looked at in the box; remembered per tolerance, since a reference frame
+        is asked for every student of a batch."""
+        known: dict[float, bool] = self.__dict__.setdefault("_lights", {})
+        if tolerance not in known:
+            top, bottom, left, right = self.box or (0, 0, 0, 0)
+            inside = (slice(top, bottom), slice(left, right))
+            known[tolerance] = bool((self.covered[inside] & (self.brightest[inside] > tolerance)).any())
+        return known[tolerance]
+
     @cached_property
     def value_range(self) -> tuple[np.ndarray, np.ndarray] | None:
         """(lowest, highest) 8-bit value of each channel over the valid pixels; None if there are none."""

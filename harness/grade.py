@@ -91,7 +91,7 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: B
     if suspected:  # a failing case some known story may explain: an input the student never reads?
         found = fitting.merge(found, _fits(r, assignment, scene, variant, student, frame, ref_frame, terms, rules))
     why, details = judge.explanation(full, terms, status, student.plan, rules, unlit,
-                                     places_with_matrices=not scene.matrices_are_identity())
+                                     places_with_matrices=unlit is not None and not scene.matrices_are_identity())
     result = judge.case_result(scene, credit=credit, status=status, full=full, variant=variant, terms=terms,
                                why=why, details=details, found=found, elapsed_s=time.perf_counter() - t0)
     return result, judge.pictures(frame, ref_frame, rules) if images else None

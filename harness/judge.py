@@ -17,7 +17,7 @@ from . import compare as cmp
 from . import diagnose, explain, fitting, score
 from .compare import Comparison, Look
 from .contract import BindingPlan
-from .frame import Frame
+from .frame import Frame, is_shared
 from .mistakes import Mistake
 from .reference import Variant
 from .results import CaseResult, Diagnosis, Phrase, Status, TermResult
@@ -66,13 +66,14 @@ def term_results(terms: tuple[str, ...], student: Sequence[Frame], references: S
     coefficient cannot clear a NaN (0 x NaN is NaN), so one term's NaN shows in every render and
     says nothing of the others. The full render counts it, and the NaN message explains it. A
     NaN in some term renders only is that term's, and counts against it."""
-    poisoned = np.logical_and.reduce([f.nonfinite for f in student]) if len(student) > 1 else None
+    poisoned = None  # a render without NaN (the shared mask) poisons nothing
+    if len(student) > 1 and not any(is_shared(f.nonfinite) for f in student):
+        poisoned = np.logical_and.reduce([f.nonfinite for f in student])
     out = []
     for term, st, rt in zip(terms, student, references, strict=True):
         ct = cmp.compare(st, rt, tolerance=rules.tolerance, silhouette=rules.silhouette, active_only=True,
                          stats=False, ignore=poisoned)
-        lit = bool((rt.covered & (rt.brightest > rules.tolerance)).any())
-        present = bool((st.covered & (st.brightest > rules.tolerance)).any())
+        lit, present = rt.lights(rules.tolerance), st.lights(rules.tolerance)
         out.append(score.term_result(term, ct, exercised=lit, present=present, credit=rules.credit))
     return tuple(out)
 

@@ -332,6 +332,10 @@ class SceneSpec:
         return out
 
     def matrices_are_identity(self) -> bool:
+        return self._identity
+
+    @cached_property
+    def _identity(self) -> bool:  # worked out once: a batch asks for every student's failing case
         return all(np.allclose(m, np.eye(4)) for m in self.matrices_rowmajor())
 
     def normal_matrix_is_rigid(self) -> bool:

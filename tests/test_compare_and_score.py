@@ -98,6 +98,33 @@ def test_huge_finite_colours_are_not_nan_and_opposite_infinities_raise_no_warnin
     assert tuple(frame.planes[:, 0, 0]) == (255, 255, 255)
 
 
+@pytest.mark.parametrize("active_only", [False, True])
+@pytest.mark.parametrize("stats", [False, True])
+@pytest.mark.parametrize("ignoring", [False, True])
+def test_frames_alike_to_the_bit_compare_as_the_full_search_would(active_only, stats, ignoring, monkeypatch):
+    """compare's shortcut for two NaN-free frames with the same pixels (most term renders of a
+    batch) gives the Comparison the full search gives for the same frames, worst pixel included."""
+    import shadergrade.compare as cmp
+
+    rng = np.random.default_rng(7)
+    planes = rng.integers(0, 256, (3, 30, 40)).astype(np.uint8)
+    planes[:, :, :12] //= 64  # a dark part, under the tolerance: out of an active-only set
+    covered = np.zeros((30, 40), bool)
+    covered[5:27, 3:33] = rng.uniform(size=(22, 30)) > 0.15
+    ignore = rng.uniform(size=(30, 40)) > 0.7 if ignoring else None
+
+    def pair(shared: bool) -> tuple[Frame, Frame]:  # two frames, same bytes; shared NaN masks or not
+        return tuple(Frame.from_planes(planes.copy(), covered.copy(), None if shared else np.zeros((30, 40), bool))
+                     for _ in range(2))  # type: ignore[return-value]
+
+    slow = compare(*pair(False), tolerance=4, active_only=active_only, stats=stats, ignore=ignore)
+    monkeypatch.setattr(cmp, "_judged", lambda *a, **k: pytest.fail("the full search ran"))
+    fast = compare(*pair(True), tolerance=4, active_only=active_only, stats=stats, ignore=ignore)
+    assert fast == slow
+    assert fast.matched == fast.pixels > 0 and (fast.worst is not None) == stats
+    assert (fast.pixels == covered.sum()) == (not active_only and not ignoring)  # the set each option asks for
+
+
 @pytest.mark.parametrize("tolerance", [0, 1, 3, 4.5, 127, 128, 255])
 def test_match_fractions_is_compare_without_the_silhouette_allowance(tolerance):
     """The ranking shortcut (one wrapped difference per channel) counts exactly what compare does,
