@@ -207,7 +207,9 @@ def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float
 
     What the variant search and diagnosis need to rank candidates, at a fraction of the cost of
     a full `compare` each: the student's side (its box, the tolerance band of its pixels) is
-    worked out once for all of them, and the others are only read, never copied.
+    worked out once for all of them, and each other is only read inside its own covered box
+    (no pixel outside it can match, or be covered by both), from the cache's crop when it was
+    loaded (Frame.planes_in): never copied, never made whole.
     """
     if not others:
         return []
@@ -222,15 +224,21 @@ def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float
     s_valid, s_cov, s_nan = student.valid[box], student.covered[box], student.nonfinite[box]
     s_count = int(np.count_nonzero(s_cov))
     out = []
-    d = np.empty(span.shape[1:], np.uint8)
+    scratch = np.empty(span.shape[1:], np.uint8)
     for other in others:
-        planes = other.planes[(slice(None), *box)]
-        ok = other.valid[box] & s_valid
+        if other.box is None:  # nothing covered: nothing matches
+            out.append(0.0 if s_count else 1.0)
+            continue
+        top, bottom, left, right = other.box
+        own = (slice(top, bottom), slice(left, right))  # in the frame
+        mine = (slice(top - box[0].start, bottom - box[0].start), slice(left - box[1].start, right - box[1].start))
+        planes, d = other.planes_in(top, bottom, left, right), scratch[mine]
+        ok = other.valid[own] & s_valid[mine]
         for c in range(3):
-            ok &= np.subtract(planes[c], lo[c], out=d) <= span[c]
+            ok &= np.subtract(planes[c], lo[c][mine], out=d) <= span[c][mine]
         if nan_matches_nan:
-            ok |= other.nonfinite[box] & s_nan
-        pixels = s_count + other.covered_count - int(np.count_nonzero(other.covered[box] & s_cov))
+            ok |= other.nonfinite[own] & s_nan[mine]
+        pixels = s_count + other.covered_count - int(np.count_nonzero(other.covered[own] & s_cov[mine]))
         out.append(np.count_nonzero(ok) / pixels if pixels else 1.0)
     return out
 

@@ -63,6 +63,13 @@ class Frame:
         Channel-first so that per-channel work runs on contiguous memory. Unsigned: differences
         are taken as max - min (compare.py), never a - b.
         """
+        window = self.__dict__.get("_window")
+        if window is not None:  # a frame from the cache, whole only when asked for
+            (top, bottom, left, right), crop, fill = window
+            out = np.empty((3, *self.covered.shape), np.uint8)
+            out[:] = fill[:, None, None]
+            out[:, top:bottom, left:right] = crop
+            return out
         assert self.rgb is not None  # a frame from 8-bit planes has them cached from the start
         with np.errstate(over="ignore", invalid="ignore"):  # a shader's 1e38 becomes inf, then 255
             x = self.rgb * 255.0  # as read back, interleaved: rearranged once it is 8-bit (a quarter of the bytes)
@@ -70,6 +77,16 @@ class Frame:
             np.fmax(x, 0.0, out=x)  # fmax, not clip: NaN becomes 0 as well, in the same pass
             np.fmin(x, 255.0, out=x)
         return np.ascontiguousarray(np.moveaxis(x.astype(np.uint8), -1, 0))  # one plane after another
+
+    def planes_in(self, top: int, bottom: int, left: int, right: int) -> np.ndarray:
+        """planes[:, top:bottom, left:right], read from the cached crop when it holds them (no
+        whole frame made for a mistake's render that is only matched against)."""
+        window = self.__dict__.get("_window")
+        if window is not None and "planes" not in self.__dict__:
+            (t, b, lft, r), crop, _ = window
+            if t <= top and bottom <= b and lft <= left and right <= r:
+                return crop[:, top - t:bottom - t, left - lft:right - lft]
+        return self.planes[:, top:bottom, left:right]
 
     @cached_property
     def brightest(self) -> np.ndarray:
@@ -161,11 +178,28 @@ class Frame:
         finite (a shared read-only mask, and `valid` is `covered`). `box`, when the caller knows
         it (False: worked out when asked)."""
         known: dict[str, object] = {"planes": planes}
+        if box is not False:
+            known["box"] = box
+        return cls._known(covered, nonfinite, known)
+
+    @classmethod
+    def from_window(cls, covered: np.ndarray, nonfinite: np.ndarray | None, window: tuple[int, int, int, int],
+                    crop: np.ndarray, fill: np.ndarray, *, exact: bool) -> Frame:
+        """A frame from the reference cache: its planes known in `window` only (`crop`, read-only,
+        often a view of the file read), `fill` around it. The whole planes are made when first
+        asked for (`planes_in` reads the crop). `exact`: the window is the covered box."""
+        known: dict[str, object] = {"_window": (window, crop, fill)}
+        if exact:
+            known["box"] = window if window[0] < window[1] and window[2] < window[3] else None
+        return cls._known(covered, nonfinite, known)
+
+    @classmethod
+    def _known(cls, covered: np.ndarray, nonfinite: np.ndarray | None, known: dict[str, object]) -> Frame:
+        """A frame of 8-bit data with what is `known` of it cached; nonfinite None: the NaN mask
+        all frames without NaN share, and `valid` is `covered`."""
         if nonfinite is None:
             nonfinite, known["valid"] = _all_finite(covered.shape), covered
         frame = cls(None, covered, nonfinite)
-        if box is not False:
-            known["box"] = box
         frame.__dict__.update(known)
         return frame
 

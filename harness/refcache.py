@@ -138,10 +138,8 @@ def load(k: str) -> Frame | None:
     if not (1 <= h <= MAX_SIDE and 1 <= w <= MAX_SIDE and 0 <= top <= bottom <= h and 0 <= left <= right <= w) \
             or flags & ~(_NONFINITE | _EXACT_BOX) or len(body) != size:
         return None  # signed, but not a frame: never trusted
-    raw = np.frombuffer(body, dtype=np.uint8, offset=_HEAD)
-    planes = np.empty((3, h, w), np.uint8)
-    planes[:] = np.frombuffer(body, dtype=np.uint8, count=3, offset=28)[:, None, None]
-    planes[:, top:bottom, left:right] = raw[: 3 * n].reshape(3, bh, bw)
+    raw = np.frombuffer(body, dtype=np.uint8, offset=_HEAD)  # read-only views of the bytes read, not copies
+    fill = np.frombuffer(body, dtype=np.uint8, count=3, offset=28)
     covered = np.zeros((h, w), bool)
     covered[top:bottom, left:right] = np.unpackbits(raw[3 * n:3 * n + bits], count=n).view(bool).reshape(bh, bw)
     nonfinite = None
@@ -152,8 +150,8 @@ def load(k: str) -> Frame | None:
         os.utime(path)  # recently used: the last to be pruned
     except OSError:
         pass
-    box = (top, bottom, left, right) if n else None
-    return Frame.from_planes(planes, covered, nonfinite, box if flags & _EXACT_BOX else False)
+    return Frame.from_window(covered, nonfinite, (top, bottom, left, right), raw[: 3 * n].reshape(3, bh, bw), fill,
+                             exact=bool(flags & _EXACT_BOX))
 
 
 def store(k: str, frame: Frame) -> None:

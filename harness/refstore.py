@@ -59,12 +59,13 @@ class RefKey:
 
 
 def footprint(frame: Frame) -> int:
-    """The bytes of the arrays a frame holds now: its planes and masks (and the float colours of a
-    frame drawn in this process), and the masks worked out from them so far (edge, brightest,
-    valid). The NaN mask all frames without NaN share counts nothing; `valid` that is `covered`
-    counts once."""
+    """The bytes of the arrays a frame holds now: its planes (or the crop of them it was loaded
+    with) and masks (and the float colours of a frame drawn in this process), and the masks worked
+    out from them so far (edge, brightest, valid). The NaN mask all frames without NaN share
+    counts nothing; `valid` that is `covered` counts once."""
     seen: set[int] = set()
-    total = 0
+    window = frame.__dict__.get("_window")  # a cached frame's crop (Frame.from_window), a view of the file read
+    total = window[1].nbytes if window is not None else 0
     for value in frame.__dict__.values():
         if isinstance(value, np.ndarray) and not is_shared(value) and id(value) not in seen:
             seen.add(id(value))

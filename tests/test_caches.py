@@ -8,7 +8,9 @@ import pytest
 from conftest import SUBMISSIONS, edited_phong
 from shadergrade import refcache
 from shadergrade.assignment import load_assignment
+from shadergrade.compare import match_fractions
 from shadergrade.frame import Frame
+from shadergrade.refstore import footprint
 from shadergrade.renderer import Renderer
 from shadergrade.submission import load_submission
 from shadergrade.worker import grade_inline
@@ -120,6 +122,17 @@ def test_a_frame_comes_back_from_disk_exactly_though_stored_cropped_to_its_box(c
     back = refcache.load("k")
     assert back is not None
     assert ("box" in back.__dict__) == (case != "stray-pixel")  # told by the file, or worked out when asked
+    # matched against (diagnosis), it is read in its crop and never made whole; the student's box
+    # starts elsewhere, so that the crop's place in it counts
+    seen = np.zeros((h, w), bool)
+    seen[2:h - 3, 1:w - 2] = True
+    student = Frame.from_rgb(np.where(covered[..., None], rgb, 0.3).astype(np.float32), seen)
+    fractions = match_fractions(student, [back], nan_matches_nan=True)
+    assert fractions == match_fractions(student, [frame], nan_matches_nan=True)
+    top, bottom, left, right = frame.box or (0, 0, 0, 0)
+    assert (back.planes_in(top, bottom, left, right) == frame.planes[:, top:bottom, left:right]).all()
+    assert "planes" not in back.__dict__ and footprint(back) >= 3 * (bottom - top) * (right - left)  # the crop counts
+    assert (back.planes_in(0, h, 0, w) == frame.planes).all()  # beyond the crop: made whole
     for a, b in ((back.planes, frame.planes), (back.covered, frame.covered), (back.nonfinite, frame.nonfinite),
                  (back.valid, frame.valid)):
         assert a.shape == b.shape and a.dtype == b.dtype and (a == b).all()
