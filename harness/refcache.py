@@ -31,11 +31,12 @@ import numpy as np
 
 from . import limits
 from .frame import Frame
-from .safefile import read_regular
+from .safefile import read_regular_stat
 
 _VERSION = "6"  # the file format or what a key leaves out changed (6: masks as bits)
 MAX_BYTES = limits.MAX_CACHE_BYTES  # about 3000 frames of 256 x 256
 _PRUNE_EVERY = 64  # stores; and on the first store of each process
+_TOUCH_S = 600  # a file read is marked used unless it was written or marked this recently
 _stored = 0
 MAGIC = b"shadergrade-cache/3\n"
 _MAC = 32  # HMAC-SHA256
@@ -44,10 +45,16 @@ MAX_SIDE = limits.MAX_TEXTURE_SIDE  # a frame's side, as a texture's
 
 def cache_dir(kind: str = "references") -> Path | None:
     """Where shadergrade keeps `kind` (references, assignments); None when caching is off."""
-    where = os.environ.get("SHADERGRADE_CACHE", "")
+    env = os.environ
+    return _cache_dir(kind, env.get("SHADERGRADE_CACHE", ""), env.get("XDG_CACHE_HOME"), env.get("HOME"))
+
+
+@lru_cache(maxsize=16)
+def _cache_dir(kind: str, where: str, xdg: str | None, home: str | None) -> Path | None:
+    # by the variables it depends on: asked for every frame a grade loads
     if where.lower() in ("off", "0", "no", "false"):
         return None
-    root = Path(where) if where else Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "shadergrade"
+    root = Path(where) if where else Path(xdg or Path.home() / ".cache") / "shadergrade"
     return root / kind
 
 
@@ -109,12 +116,13 @@ def unseal(k: str, data: bytes) -> memoryview | None:
     return view[len(head):-_MAC]
 
 
-def _read(path: Path, limit: int) -> bytes | None:
+def _read(path: Path, limit: int) -> tuple[bytes, float] | None:
+    """(the file's bytes, its modification time), or None."""
     try:
-        data, _ = read_regular(path, limit)
+        data, st = read_regular_stat(path, limit)
     except OSError:
         return None
-    return data if len(data) <= limit else None
+    return (data, st.st_mtime) if len(data) <= limit else None
 
 
 _HEAD = 7 * 4 + 3  # size, the covered box (top, bottom, left, right), flags, the colour outside it
@@ -127,8 +135,11 @@ def load(k: str) -> Frame | None:
     if d is None:
         return None
     path = d / f"{k}.frame"
-    data = _read(path, _HEAD + 4 * MAX_SIDE * MAX_SIDE + 256)
-    body = unseal(k, data) if data is not None else None
+    read = _read(path, _HEAD + 4 * MAX_SIDE * MAX_SIDE + 256)
+    if read is None:
+        return None
+    data, mtime = read
+    body = unseal(k, data)
     if body is None or len(body) < _HEAD:
         return None
     h, w, top, bottom, left, right, flags = (int(x) for x in np.frombuffer(body, dtype="<u4", count=7))
@@ -146,10 +157,11 @@ def load(k: str) -> Frame | None:
     if flags & _NONFINITE:
         nonfinite = np.zeros((h, w), bool)
         nonfinite[top:bottom, left:right] = np.unpackbits(raw[3 * n + bits:], count=n).view(bool).reshape(bh, bw)
-    try:
-        os.utime(path)  # recently used: the last to be pruned
-    except OSError:
-        pass
+    if mtime < time.time() - _TOUCH_S:
+        try:
+            os.utime(path)  # recently used: the last to be pruned
+        except OSError:
+            pass
     return Frame.from_window(covered, nonfinite, (top, bottom, left, right), raw[: 3 * n].reshape(3, bh, bw), fill,
                              exact=bool(flags & _EXACT_BOX))
 

@@ -35,6 +35,12 @@ class NotRegular(OSError):
 def read_regular(path: Path, limit: int) -> tuple[bytes, int]:
     """(up to limit + 1 bytes of the file, its size as fstat says): a FIFO never blocks, a link is
     not followed, and a file that grows while it is read is cut at the cap all the same."""
+    data, st = read_regular_stat(path, limit)
+    return data, st.st_size
+
+
+def read_regular_stat(path: Path, limit: int) -> tuple[bytes, os.stat_result]:
+    """`read_regular`, with the whole fstat of the file read."""
     try:
         fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_NOFOLLOW | getattr(os, "O_CLOEXEC", 0))
     except OSError as exc:
@@ -53,7 +59,7 @@ def read_regular(path: Path, limit: int) -> tuple[bytes, int]:
                 break
             chunks.append(chunk)
             got += len(chunk)
-        return b"".join(chunks), st.st_size
+        return b"".join(chunks), st
     finally:
         os.close(fd)
 

@@ -144,6 +144,22 @@ def test_a_frame_comes_back_from_disk_exactly_though_stored_cropped_to_its_box(c
         assert size < whole + 200
 
 
+def test_a_frame_read_is_marked_used_unless_that_was_done_lately(tmp_path, monkeypatch):
+    # a grade reads ~200 frames: marking each (a metadata write) only when its time is old keeps
+    # the least-recently-used order the pruning needs, to within refcache._TOUCH_S
+    import os
+    import time
+
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path))
+    refcache.store("k", Frame.from_planes(np.zeros((3, 8, 8), np.uint8), np.ones((8, 8), bool)))
+    path = refcache.cache_dir() / "k.frame"
+    for age, touched in ((60, False), (refcache._TOUCH_S + 60, True)):
+        then = time.time() - age
+        os.utime(path, (then, then))
+        assert refcache.load("k") is not None
+        assert (path.stat().st_mtime > then + 1) == touched
+
+
 def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatch):
     import os
 
