@@ -71,12 +71,7 @@ class Frame:
             out[:, top:bottom, left:right] = crop
             return out
         assert self.rgb is not None  # a frame from 8-bit planes has them cached from the start
-        with np.errstate(over="ignore", invalid="ignore"):  # a shader's 1e38 becomes inf, then 255
-            x = self.rgb * 255.0  # as read back, interleaved: rearranged once it is 8-bit (a quarter of the bytes)
-            x += 0.5  # round to nearest, as GL converts to UNORM
-            np.fmax(x, 0.0, out=x)  # fmax, not clip: NaN becomes 0 as well, in the same pass
-            np.fmin(x, 255.0, out=x)
-        return np.ascontiguousarray(np.moveaxis(x.astype(np.uint8), -1, 0))  # one plane after another
+        return np.ascontiguousarray(np.moveaxis(_unorm8(self.rgb), -1, 0))  # one plane after another
 
     def planes_in(self, top: int, bottom: int, left: int, right: int) -> np.ndarray:
         """planes[:, top:bottom, left:right], read from the cached crop when it holds them (no
@@ -159,17 +154,32 @@ class Frame:
 
     @classmethod
     def from_rgb(cls, rgb: np.ndarray, covered: np.ndarray) -> Frame:
-        """A frame as the shader wrote it. A pixel is non-finite when a channel is NaN or Inf:
-        looked at per channel, since a sum would overflow two huge finite values to Inf, and
-        +Inf + -Inf (undefined values a missing output reads) warns. The three channels are and-ed
-        as planes: numpy's reduction over a trailing axis of 3 costs five times as much; and only
-        when one is not finite at all (one reduction tells)."""
-        finite = np.isfinite(rgb)
-        if finite.all():  # the usual case: the shared mask, and `valid` is `covered`
-            frame = cls(rgb, covered, _all_finite(covered.shape))
-            frame.__dict__["valid"] = covered
-            return frame
-        return cls(rgb, covered, covered & ~(finite[..., 0] & finite[..., 1] & finite[..., 2]))
+        """A frame as the shader wrote it (`_nonfinite` says what counts as NaN)."""
+        return cls._known(covered, _nonfinite(rgb, covered), {}, rgb)
+
+    @classmethod
+    def drawn(cls, rgb: np.ndarray, covered: np.ndarray) -> Frame:
+        """`from_rgb` for a frame GL drew on a cleared framebuffer, its planes made at once: every
+        pixel outside the covered box holds the clear colour, so only the box is looked at for
+        NaN (an uncovered pixel never counts as one) and converted; around it, the conversion of
+        one such pixel. The same planes and masks, for less work (benchmarks/frames_identical.py
+        --hashes gives the same hashes either way)."""
+        h, w = covered.shape
+        rows, cols = np.flatnonzero(covered.any(axis=1)), np.flatnonzero(covered.any(axis=0))
+        box = (int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1) if len(rows) else None
+        top, bottom, left, right = box or (0, 0, 0, 0)
+        inside = (slice(top, bottom), slice(left, right))
+        planes = np.empty((3, h, w), np.uint8)
+        if (bottom - top) * (right - left) < h * w:  # a pixel outside the box, holding the clear colour
+            y, x = (0, 0) if top > 0 or left > 0 else (h - 1, w - 1)
+            planes[:] = _unorm8(rgb[y, x])[:, None, None]
+        planes[:, top:bottom, left:right] = np.moveaxis(_unorm8(rgb[inside]), -1, 0)
+        nan = _nonfinite(rgb[inside], covered[inside])
+        nonfinite = None
+        if nan is not None:
+            nonfinite = np.zeros((h, w), bool)
+            nonfinite[inside] = nan
+        return cls._known(covered, nonfinite, {"planes": planes, "box": box}, rgb)
 
     @classmethod
     def from_planes(cls, planes: np.ndarray, covered: np.ndarray, nonfinite: np.ndarray | None = None,
@@ -194,12 +204,13 @@ class Frame:
         return cls._known(covered, nonfinite, known)
 
     @classmethod
-    def _known(cls, covered: np.ndarray, nonfinite: np.ndarray | None, known: dict[str, object]) -> Frame:
-        """A frame of 8-bit data with what is `known` of it cached; nonfinite None: the NaN mask
-        all frames without NaN share, and `valid` is `covered`."""
+    def _known(cls, covered: np.ndarray, nonfinite: np.ndarray | None, known: dict[str, object],
+               rgb: np.ndarray | None = None) -> Frame:
+        """A frame with what is `known` of it cached; nonfinite None: the NaN mask all frames
+        without NaN share, and `valid` is `covered`."""
         if nonfinite is None:
             nonfinite, known["valid"] = _all_finite(covered.shape), covered
-        frame = cls(None, covered, nonfinite)
+        frame = cls(rgb, covered, nonfinite)
         frame.__dict__.update(known)
         return frame
 
@@ -208,6 +219,28 @@ class Frame:
         out = np.ascontiguousarray(np.moveaxis(self.planes, 0, -1))
         out[self.nonfinite] = (255, 0, 255)
         return out
+
+
+def _nonfinite(rgb: np.ndarray, covered: np.ndarray) -> np.ndarray | None:
+    """(h, w) the covered pixels with NaN or Inf in a channel; None when there are none (one
+    reduction tells, the usual case). Looked at per channel, since a sum would overflow two huge
+    finite values to Inf, and +Inf + -Inf (undefined values a missing output reads) warns; the
+    three are and-ed as planes: numpy's reduction over a trailing axis of 3 costs five times as
+    much."""
+    finite = np.isfinite(rgb)
+    if finite.all():
+        return None
+    return covered & ~(finite[..., 0] & finite[..., 1] & finite[..., 2])
+
+
+def _unorm8(rgb: np.ndarray) -> np.ndarray:
+    """(..., 3) uint8 of float colours as a UNORM8 window shows them: clamped, rounded to nearest."""
+    with np.errstate(over="ignore", invalid="ignore"):  # a shader's 1e38 becomes inf, then 255
+        x = rgb * 255.0  # as read back, interleaved: rearranged once it is 8-bit (a quarter of the bytes)
+        x += 0.5  # round to nearest, as GL converts to UNORM
+        np.fmax(x, 0.0, out=x)  # fmax, not clip: NaN becomes 0 as well, in the same pass
+        np.fmin(x, 255.0, out=x)
+    return x.astype(np.uint8)
 
 
 _SHARED: dict[tuple[int, ...], np.ndarray] = {}

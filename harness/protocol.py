@@ -106,11 +106,12 @@ class Compiled:
 
 @dataclass(frozen=True)
 class Frames:
-    """Per pass, the 8-bit planes and one byte of flags a pixel (1: covered, 2: NaN or Inf): a
-    fifth of the bytes of the float frame, and cheap to split again."""
+    """Per pass, the 8-bit planes, one byte of flags a pixel (1: covered, 2: NaN or Inf) and the
+    covered box (the render worked it out): a fifth of the bytes of the float frame, and cheap to
+    split again."""
 
     rid: int
-    frames: list[tuple[Any, Any]]
+    frames: list[tuple[Any, Any, tuple[int, int, int, int] | None]]
 
 
 @dataclass(frozen=True)

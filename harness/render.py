@@ -272,7 +272,7 @@ class GLContext:
         for i in range(n):
             tile = rgb[:, i * w:(i + 1) * w]
             covered = depth[:, i * w:(i + 1) * w] < 1.0
-            frames.append(Frame.from_rgb(tile, covered))
+            frames.append(Frame.drawn(tile, covered))
         return frames
 
     def release(self, program: Program) -> None:

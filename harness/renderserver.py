@@ -138,8 +138,8 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
                 frames = gl.render_passes(programs[request.program], request.plan, meshes[request.mesh_key],
                                           request.passes, request.size, request.background, request.state)
                 send(Frames(rid, [(f.planes, f.covered.view(np.uint8) | (f.nonfinite.view(np.uint8) << 1)
-                                   if not is_shared(f.nonfinite) else f.covered.view(np.uint8))  # no NaN
-                                  for f in frames]))
+                                   if not is_shared(f.nonfinite) else f.covered.view(np.uint8),  # no NaN
+                                   f.box) for f in frames]))
             elif isinstance(request, Release):
                 program = programs.pop(request.program, None)
                 if program is not None:
@@ -176,7 +176,7 @@ class Ticket:
 
             reply = self.client._wait(self)
             assert isinstance(reply, Frames)
-            self._frames = [Frame.from_planes(planes, *_split(flags)) for planes, flags in reply.frames]
+            self._frames = [Frame.from_planes(planes, *_split(flags), box=box) for planes, flags, box in reply.frames]
         return self._frames
 
 

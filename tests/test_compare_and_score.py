@@ -201,3 +201,26 @@ def test_a_frame_without_nan_shares_one_read_only_mask_and_one_with_nan_has_its_
     nan = Frame.from_rgb(rgb, cov)
     assert not is_shared(nan.nonfinite) and np.argwhere(nan.nonfinite).tolist() == [[3, 4]]
     assert nan.valid.sum() == cov.sum() - 1
+
+
+@pytest.mark.parametrize("where", ["inside", "top-left", "bottom-right", "all", "none", "one-column"])
+def test_a_frame_drawn_on_a_cleared_framebuffer_converts_its_box_as_the_whole_frame(where):
+    """Frame.drawn looks at the covered box only: around it, GL left the clear colour. Boxes at
+    every border (the clear colour is then read from the opposite corner), none, the whole frame;
+    NaN and Inf in a covered pixel, and values beyond 0..1."""
+    rng = np.random.default_rng(3)
+    h, w = 20, 30
+    covered = np.zeros((h, w), bool)
+    region = {"inside": np.s_[4:15, 6:20], "top-left": np.s_[0:9, 0:11], "bottom-right": np.s_[12:, 17:],
+              "all": np.s_[:, :], "none": np.s_[0:0, 0:0], "one-column": np.s_[:, 29:]}[where]
+    covered[region] = rng.uniform(size=covered[region].shape) > 0.25
+    clear = np.float32([0.2, 0.45, 1.0])
+    rgb = np.where(covered[..., None], rng.uniform(-0.5, 1.5, (h, w, 3)), clear).astype(np.float32)
+    if where in ("inside", "all"):
+        ys, xs = covered.nonzero()
+        rgb[ys[0], xs[0]] = (np.nan, np.inf, 0.5)
+    got, want = Frame.drawn(rgb, covered), Frame.from_rgb(rgb, covered)
+    for x, y in ((got.planes, want.planes), (got.nonfinite, want.nonfinite), (got.valid, want.valid)):
+        assert x.shape == y.shape and x.dtype == y.dtype and (x == y).all()
+    assert got.box == want.box and (got.box is None) == (where == "none")
+    assert bool(got.nonfinite.any()) == (where in ("inside", "all"))

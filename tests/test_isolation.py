@@ -258,10 +258,12 @@ def test_messages_carry_large_arrays_as_they_lie_and_small_ones_in_the_pickle():
     planes = np.arange(3 * 256 * 256, dtype=np.uint32).astype(np.uint8).reshape(3, 256, 256)
     flags = (np.arange(256 * 256) % 3).astype(np.uint8).reshape(256, 256)
     strided = np.zeros((256, 512), np.uint8)[:, ::2]  # not contiguous: pickled in-band, as a copy
-    got, writes = round_trip(protocol.Frames(7, [(planes, flags), (strided, {"u": np.float32([1, 2, 3])})]))
+    got, writes = round_trip(protocol.Frames(7, [(planes, flags, (0, 256, 1, 255)),
+                                                 (strided, {"u": np.float32([1, 2, 3])}, None)]))
     assert isinstance(got, protocol.Frames) and writes[1:] == [planes.nbytes, flags.nbytes]
-    (p, f), (s, extra) = got.frames
+    (p, f, box), (s, extra, _) = got.frames
     assert got.rid == 7 and (p == planes).all() and (f == flags).all() and (s == strided).all()
+    assert box == (0, 256, 1, 255)
     assert (extra["u"] == np.float32([1, 2, 3])).all()
     assert not p.flags.writeable and not f.flags.writeable
     for small in (None, protocol.Release(3)):  # the writer's stop, a request without arrays

@@ -75,3 +75,29 @@ def test_template_gets_partial_credit_and_is_told_specular_is_missing(grade):
         assert all(t.status is Status.PASS for t in case.terms if t.term != "specular")
     unused = {w.message.split("`")[1] for w in result.warnings if "never used" in w.message}
     assert unused == {"specularColor", "shininess", "ks"}
+
+
+@pytest.mark.parametrize("fixture", ["correct_gl120", "pow_of_negative_base"])  # the second draws NaNs
+def test_a_drawn_frame_converted_in_its_box_is_the_frame_converted_whole(fixture, renderer, assignments):
+    """render_passes converts only the covered box to 8-bit (Frame.drawn); on real renders, with
+    and without NaN, that is what converting the whole float frame gives."""
+    import numpy as np
+
+    from conftest import SUBMISSIONS
+    from shadergrade.frame import Frame
+    from shadergrade.renderer import bind, submit_student
+    from shadergrade.submission import load_submission
+
+    a = assignments["phong"]
+    sub = load_submission(SUBMISSIONS / fixture, a.spec.files)
+    bound = bind(renderer.gl, sub.vertex, sub.fragment, a)
+    nan = 0
+    for scene in a.scenes:
+        for f in submit_student(renderer, a, scene, bound).result():
+            whole = Frame.from_rgb(f.rgb, f.covered)
+            for x, y in ((f.planes, whole.planes), (f.nonfinite, whole.nonfinite), (f.valid, whole.valid)):
+                assert x.dtype == y.dtype and (x == y).all()
+            assert f.box == whole.box
+            nan += int(np.count_nonzero(f.nonfinite))
+    renderer.gl.release(bound.program)
+    assert (nan > 0) == (fixture == "pow_of_negative_base")
