@@ -122,10 +122,6 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         renderer = Renderer(GLContext.get(software=software))
     r = renderer
     scenes = assignment.scenes
-    if submission.complete and not submission.problems:
-        for scene in scenes:  # worked out while a render server starts, instead of after it
-            r.mesh(scene)
-            r.scene_plan(assignment, scene)
     env = r.gl.environment()
     if not submission.complete or submission.problems:
         problems = tuple(submission.problems)
@@ -163,19 +159,22 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         return
     done = 0
     try:
-        if _may_fit(r, assignment, plan):  # compiled while the render server is idle, not behind the renders
-            r.reference(assignment, r.scene_plan(assignment, scenes[0]).variants[0])
-        # Queue everything first, so a render server renders scene k+1 while we compare scene k.
-        # Each student render is followed by its reference: if the driver dies on scene k, the
-        # scenes before it have everything they need.
+        # Queue everything first, so a render server renders scene k+1 while we compare scene k;
+        # each scene's mesh and plan are worked out as it is queued, so the server starts on the
+        # first one at once (the student's program was sent ahead: Worker.grade). Each student
+        # render is followed by its reference: if the driver dies on scene k, the scenes before
+        # it have everything they need.
         tickets: list[Rendered | None] = []
-        unset = [no_value(plan, scene) for scene in scenes]  # parameters a scene cannot give
-        for scene, missing in zip(scenes, unset, strict=True):
-            if missing:
+        unset = []  # per scene, the parameters it cannot give
+        for scene in scenes:
+            unset.append(no_value(plan, scene))
+            if unset[-1]:
                 tickets.append(None)
                 continue
             tickets.append(submit_student(r, assignment, scene, bound))
             sp = r.scene_plan(assignment, scene)
+            if sum(t is not None for t in tickets) == 1 and _may_fit(r, assignment, plan):
+                r.reference(assignment, sp.variants[0])  # fitting may need it: compiled after one draw, not all
             r.prefetch(assignment, scene, sp.variants[0], (None, *sp.terms))
         for i, scene in enumerate(scenes):
             yield CaseStarted(i, scene.id)

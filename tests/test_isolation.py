@@ -205,11 +205,18 @@ def test_the_students_program_is_compiled_once_and_ahead_of_everything_else(assi
         yield from planned(*args, **kw)
 
     monkeypatch.setattr(shadergrade.grade, "iter_grade", iter_grade)
+    from shadergrade.renderer import Renderer
+
+    build = Renderer.mesh
+    monkeypatch.setattr(Renderer, "mesh", lambda self, scene: (sent.append(("mesh", scene.id)), build(self, scene))[1])
     with Worker().start() as worker:
         result, _ = worker.grade(a, good)
         assert result.score == 1.0
         student = [m for m in sent if isinstance(m, Compile) and m.fragment == good.fragment]
         assert len(student) == 1 and sent[:2] == [student[0], "grading"]  # before any mesh, render or reference
+        # the first scene is drawn while the others are planned: its render goes before their meshes
+        first_render = next(i for i, m in enumerate(sent) if isinstance(m, Render))
+        assert first_render < sent.index(("mesh", a.scenes[1].id))
         assert not any(isinstance(m, Release) and m.program == student[0].rid for m in sent[:-1])  # it was used
         renders = [m for m in sent if isinstance(m, Render) and m.program == student[0].rid]
         assert len(renders) == len(a.scenes)
