@@ -110,7 +110,7 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
     has). `ignore` (h, w) leaves pixels out of the set altogether.
     """
     box = _box((student, reference), pad=1)
-    if box is not None and _same_pixels(student, reference, box):
+    if box is not None and tolerance >= 0 and _same_pixels(student, reference, box):
         return _agreement(student, reference, box, tolerance=tolerance, active_only=active_only, stats=stats,
                           ignore=ignore)
     judged = _judged(student, reference, tolerance=tolerance, silhouette=silhouette, active_only=active_only,

@@ -11,8 +11,8 @@ copied under another name or one written by somebody else is simply not read, an
 rendered again. Nothing in the cache is code (no pickle).
 
 Keys change whenever shadergrade, an assignment or Mesa does, so old frames are never read again:
-the folder is pruned back below MAX_BYTES, least recently used first (a hit refreshes the file's
-time), now and then as frames are stored.
+the folder is pruned back below MAX_BYTES, least recently used first (a hit refreshes a file's
+time over ten minutes old), now and then as frames are stored.
 """
 
 from __future__ import annotations
