@@ -8,8 +8,9 @@ grade: `python -m shadergrade grade <submission> --json` on the default `phong` 
 floor with the draws: the same, drawing every pass a grade of the phong assignment draws (its
        eight scenes, full and term renders) with the reference shader and reading them back.
 
-Prints the medians and their ratios to both floors, the ordinary case being a student re-running
-the grader (the validated assignment and the reference renders come from the cache); targets:
+Prints the medians, and the median of each round's ratios to both floors, the ordinary case
+being a student re-running the grader (the validated assignment and the reference renders come
+from the cache); targets:
 the template at most 2.0x, a passing submission 1.8x, a cold run (empty cache: validate the
 YAML, render the references) 3.5x. Both sides run with bytecode compiled, as installed.
 Run it as
@@ -101,9 +102,17 @@ def main() -> None:
     print(f"template (failing: diagnosis runs), isolated:      median {t * 1000:.0f} ms")
     print(f"passing submission (phong, 8 scenes, term checks): median {g * 1000:.0f} ms")
     print(f"passing, cold cache (validate YAML, references):   median {c * 1000:.0f} ms")
-    print(f"ratios to the floor: template {t / f:.2f} (target <= 2.0), passing {g / f:.2f} (target <= 1.8), "
-          f"cold {c / f:.2f} (target <= 3.5)")
-    print(f"ratios to the floor with the draws: template {t / d:.2f}, passing {g / d:.2f}, cold {c / d:.2f}")
+
+    # Each ratio is taken within its round (the floor and the grade a second apart), then the
+    # median over the rounds: the machine's slow spells last minutes and move every time of a
+    # round alike, so this is steadier than a ratio of medians taken minutes apart.
+    def ratio(xs: list[float], base: list[float]) -> float:
+        return statistics.median(x / b for x, b in zip(xs, base, strict=True))
+
+    print(f"ratios to the floor: template {ratio(templates, floors):.2f} (target <= 2.0), "
+          f"passing {ratio(grades, floors):.2f} (target <= 1.8), cold {ratio(colds, floors):.2f} (target <= 3.5)")
+    print(f"ratios to the floor with the draws: template {ratio(templates, draws):.2f}, "
+          f"passing {ratio(grades, draws):.2f}, cold {ratio(colds, draws):.2f}")
 
 
 if __name__ == "__main__":
