@@ -7,7 +7,8 @@ with a comment of its own, so that none is a byte-identical copy graded once) an
   --jobs 1 (target within 5 %),
 - the peak memory of the largest process it ran (benchmarks/memory.py has the batch's own),
 - last, the batch's CPU per student against the raster limit, the same passes drawn and read
-  back in a tight moderngl loop (benchmarks/raster_limit.py; target <= 1.25).
+  back in a tight moderngl loop (benchmarks/raster_limit.py; target <= 1.25): the median of the
+  rounds' ratios, as for --jobs 2 against --jobs 1.
 `--save-grades FILE` keeps the --jobs 1 grades.csv, to show that a change leaves every grade as it was.
 All runs share one warm cache folder, so none of them is charged for the first reference renders.
 
@@ -31,6 +32,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -109,14 +111,23 @@ def main() -> None:
     print(f"  cores kept busy:           --jobs 1 {cpu_1 / t_1:.2f}, --jobs 2 {cpu_2 / t_2:.2f} of {cores} "
           "(target >= 1.85 of 2)")
     per_1, per_2 = 1000 * cpu_1 / args.n, 1000 * cpu_2 / args.n
+
+    # Ratios are taken within each round (its batches and its raster limit minutes apart at most),
+    # then the median over the rounds: the machine's slow spells move a round's figures alike.
+    def ratio(part: Callable[[int], float]) -> float:
+        return statistics.median(part(r) for r in range(args.rounds))
+
+    jobs_2 = ratio(lambda r: runs[2][r][1] / runs[1][r][1])
     print(f"  CPU time per student:      --jobs 1 {per_1:.0f} ms, --jobs 2 {per_2:.0f} ms "
-          f"({100 * (per_2 / per_1 - 1):+.0f} %; target within 5 %)")
+          f"({100 * (jobs_2 - 1):+.0f} %; target within 5 %)")
     print(f"peak memory of one process:  {peak_mb:6.0f} MB (the largest this script waited for, a `grade` of the "
           "loop included; benchmarks/memory.py tells a batch's workers and render servers apart)")
     print(f"raster limit per student:    {draws_ms:6.0f} ms (the same passes in a tight moderngl loop), and "
           f"{compile_ms:.0f} ms to compile a program never seen (each student's is one)")
-    print(f"cpu per student / (raster limit + compiling) = {per_1 / (draws_ms + compile_ms):.2f}")
-    print(f"cpu per student / raster limit = {per_1 / draws_ms:.2f} (target <= 1.25)")
+    per_limit = ratio(lambda r: 1000 * runs[1][r][1] / args.n / limits[r][0])
+    per_both = ratio(lambda r: 1000 * runs[1][r][1] / args.n / (limits[r][0] + limits[r][1]))
+    print(f"cpu per student / (raster limit + compiling) = {per_both:.2f}")
+    print(f"cpu per student / raster limit = {per_limit:.2f} (target <= 1.25)")
     shutil.rmtree(work, ignore_errors=True)
 
 
