@@ -63,7 +63,7 @@ class Frame:
         Channel-first so that per-channel work runs on contiguous memory. Unsigned: differences
         are taken as max - min (compare.py), never a - b.
         """
-        window = self.__dict__.get("_window")
+        window = self.__dict__.pop("_window", None)  # made whole, the crop (the file's bytes) is let go
         if window is not None:  # a frame from the cache, whole only when asked for
             (top, bottom, left, right), crop, fill = window
             out = np.empty((3, *self.covered.shape), np.uint8)

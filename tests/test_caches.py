@@ -133,6 +133,8 @@ def test_a_frame_comes_back_from_disk_exactly_though_stored_cropped_to_its_box(c
     assert (back.planes_in(top, bottom, left, right) == frame.planes[:, top:bottom, left:right]).all()
     assert "planes" not in back.__dict__ and footprint(back) >= 3 * (bottom - top) * (right - left)  # the crop counts
     assert (back.planes_in(0, h, 0, w) == frame.planes).all()  # beyond the crop: made whole
+    back.planes  # noqa: B018  # once whole, the crop is let go (the store counts it no more)
+    assert "_window" not in back.__dict__
     for a, b in ((back.planes, frame.planes), (back.covered, frame.covered), (back.nonfinite, frame.nonfinite),
                  (back.valid, frame.valid)):
         assert a.shape == b.shape and a.dtype == b.dtype and (a == b).all()
@@ -194,7 +196,8 @@ def test_a_renderer_keeps_at_most_its_budget_of_frames_and_grades_the_same(rende
     assert footprint(Frame.from_planes(np.zeros((3, h, w), np.uint8), np.zeros((h, w), bool))) == 4 * h * w  # shared
     small = Renderer(renderer.gl, store=ReferenceStore(max_bytes=6 * frame_bytes))
     bounded = [grade_inline(a, s, renderer=small)[0] for s in subs]
-    assert small.store.nbytes <= 6 * frame_bytes and len(small.store.frames) <= 6 * 5 // 4  # 4 bytes a pixel at least
+    # a frame holds 1 byte a pixel at least (its coverage; one read from disk, only its crop besides)
+    assert small.store.nbytes <= 6 * frame_bytes and len(small.store.frames) <= 6 * 5
     assert len(big.store.frames) > 3 * len(small.store.frames)
     for x, y in zip(unbounded, bounded, strict=True):
         assert [(c.points, c.match_fraction, c.reason) for c in x.cases] == \
