@@ -416,13 +416,12 @@ class RemoteGL:
             ticket = Ticket(self, next(self._ids), self.generation)
             self._send(Compile(ticket.rid, vertex, fragment), work=limits.COMPILE_WORK, whose=whose)
         reply = self._wait(ticket)
-        rid = ticket.rid
         if isinstance(reply, Problems):
             return reply.problems
         assert isinstance(reply, Compiled)
         from .backend import Program
 
-        return Program(rid, reply.active, generation=self.generation)
+        return Program(ticket.rid, reply.active, generation=self.generation)
 
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
