@@ -64,14 +64,11 @@ def _channel_max_abs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.maximum(np.maximum(d[0], d[1]), d[2])
 
 
-def _judged(student: Frame, reference: Frame, *, tolerance: float, silhouette: bool, active_only: bool,
-            nan_matches_nan: bool, ignore: np.ndarray | None
-            ) -> tuple[Box, np.ndarray, np.ndarray, np.ndarray] | None:
-    """(box, the compared pixels, those that match, the largest channel difference), all within
-    the box around both renders."""
-    box = _box((student, reference), pad=1)  # one pixel more: the silhouette search looks there
-    if box is None:
-        return None
+def _judged(student: Frame, reference: Frame, box: Box, *, tolerance: float, silhouette: bool,
+            active_only: bool, nan_matches_nan: bool, ignore: np.ndarray | None
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(the compared pixels, those that match, the largest channel difference), all within `box`,
+    the box around both renders (`_box(..., pad=1)`: the silhouette search looks one pixel out)."""
     t = int(tolerance)  # integer differences: d <= t is d <= floor(tolerance)
     s, r = student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]
     s_cov, r_cov = student.covered[box], reference.covered[box]
@@ -92,7 +89,7 @@ def _judged(student: Frame, reference: Frame, *, tolerance: float, silhouette: b
             ok |= _silhouette_matches(s, r, todo & edge, s_ok, r_ok, s_cov, t)
     if nan_matches_nan:
         ok |= s_nan & reference.nonfinite[box]
-    return box, union, ok & union, diff
+    return union, ok & union, diff
 
 
 def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, silhouette: bool = True,
@@ -110,14 +107,13 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
     has). `ignore` (h, w) leaves pixels out of the set altogether.
     """
     box = _box((student, reference), pad=1)
-    if box is not None and tolerance >= 0 and _same_pixels(student, reference, box):
+    if box is None:
+        return Comparison(0, 0, 0, 0, 0, 0, 0.0, 0, 0.0, None)
+    if tolerance >= 0 and _same_pixels(student, reference, box):
         return _agreement(student, reference, box, tolerance=tolerance, active_only=active_only, stats=stats,
                           ignore=ignore)
-    judged = _judged(student, reference, tolerance=tolerance, silhouette=silhouette, active_only=active_only,
-                     nan_matches_nan=nan_matches_nan, ignore=ignore)
-    if judged is None:
-        return Comparison(0, 0, 0, 0, 0, 0, 0.0, 0, 0.0, None)
-    box, union, ok, diff = judged
+    union, ok, diff = _judged(student, reference, box, tolerance=tolerance, silhouette=silhouette,
+                              active_only=active_only, nan_matches_nan=nan_matches_nan, ignore=ignore)
     s, r = student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]
     s_cov, r_cov = student.covered[box], reference.covered[box]
     both = student.valid[box] & reference.valid[box]
@@ -175,10 +171,10 @@ def mismatches(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE
                ) -> np.ndarray:
     """(h, w) bool: the pixels `compare` counts as not matching, as they are scored."""
     out = np.zeros(student.covered.shape, bool)
-    judged = _judged(student, reference, tolerance=tolerance, silhouette=silhouette, active_only=False,
-                     nan_matches_nan=False, ignore=None)
-    if judged is not None:
-        box, union, ok, _ = judged
+    box = _box((student, reference), pad=1)
+    if box is not None:
+        union, ok, _ = _judged(student, reference, box, tolerance=tolerance, silhouette=silhouette,
+                               active_only=False, nan_matches_nan=False, ignore=None)
         out[box] = union & ~ok
     return out
 
