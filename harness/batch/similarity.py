@@ -17,9 +17,10 @@ of their sets of 5-token runs: 1.0 for the same code renamed, falling as stateme
 
 from __future__ import annotations
 
-import itertools
 import json
+import math
 import re
+from collections import Counter
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
@@ -96,16 +97,49 @@ class Flag:
     likeness: float
 
 
+def _alike(runs: dict[str, frozenset[tuple[str, ...]]], threshold: float) -> list[tuple[str, str, float]]:
+    """Every pair (a, b), a < b, at least `threshold` alike, with its likeness, the most alike first.
+
+    Comparing every pair is quadratic: 5 s for a class of 500, in every report. Prefix filtering
+    (Chaudhuri, Ganti & Kaushik, ICDE 2006; Bayardo, Ma & Srikant, WWW 2007) finds the same
+    pairs: order every set's runs by how few students share them, rarest first. Two sets with
+    J >= t share at least ceil(t |R|) runs, so the rarest run they share lies among the first
+    |R| - ceil(t |R|) + 1 of R's (and of S's, alike): a pair that shares none of those cannot
+    be flagged. Students write their own code in the rarest runs, so few pairs are left to count.
+    """
+    shared = Counter(r for rs in runs.values() for r in rs)
+    rank = {r: i for i, r in enumerate(sorted(shared, key=lambda r: (shared[r], r)))}
+    ordered = {s: sorted(rank[r] for r in rs) for s, rs in runs.items()}  # small numbers, fast to intersect
+    sets = {s: frozenset(o) for s, o in ordered.items()}
+    bar = threshold - 1e-9  # a float's t |R| may land a hair above the integer: err on the longer prefix
+    seen: dict[int, list[str]] = {}
+    pairs: set[tuple[str, str]] = set()
+    for s in sorted(ordered):
+        o = ordered[s]
+        for r in o[:len(o) - math.ceil(bar * len(o)) + 1]:
+            earlier = seen.setdefault(r, [])
+            pairs.update((a, s) for a in earlier)
+            earlier.append(s)
+    out = []
+    for a, b in pairs:
+        la, lb = len(sets[a]), len(sets[b])
+        if min(la, lb) < bar * max(la, lb):  # J <= |small| / |large|
+            continue
+        both = len(sets[a] & sets[b])
+        j = both / (la + lb - both)  # |A u B| = |A| + |B| - |A n B|: the same number as counting it
+        if j >= threshold:
+            out.append((a, b, j))
+    return sorted(out, key=lambda p: (-p[2], p[0], p[1]))
+
+
 def flags(fingerprints: dict[str, str], *, reference: Iterable[str] = (), template: str = "") -> list[Flag]:
     """Every pair of students at least SAME alike, and every student at least LIKE_REFERENCE alike
     to one of the reference's fingerprints (its variants) or LIKE_TEMPLATE to the template's; the
     most alike first. Empty fingerprints (nothing readable) are never flagged."""
     runs = {s: _runs(fp) for s, fp in fingerprints.items() if fp.strip(" |")}
     out: list[Flag] = []
-    for (a, ra), (b, rb) in itertools.combinations(sorted(runs.items()), 2):
-        j = len(ra & rb) / len(ra | rb)
-        if j >= SAME:
-            out.append(Flag((a, b), "alike", round(j, 3)))
+    for a, b, j in _alike(runs, SAME):
+        out.append(Flag((a, b), "alike", round(j, 3)))
     refs = [_runs(r) for r in reference]
     tmpl = _runs(template) if template else frozenset()
     for s, rs in sorted(runs.items()):
