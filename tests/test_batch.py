@@ -109,6 +109,37 @@ def test_a_batch_grades_every_layout_and_writes_csv_html_and_jsonl(tmp_path):
     # stderr is a pipe here, as in CI: plain progress lines, no bar of carriage returns
     progress = [line for line in proc.stderr.splitlines() if line.startswith("graded ")]
     assert progress[-1].startswith("graded 6/6 (100 %) in ") and "\r" not in proc.stderr
+    # the class's fingerprints, made while the students were graded, are the class's
+    from shadergrade.assignment import load_assignment
+    from shadergrade.batch import similarity
+
+    entries, _ = discover(tmp_path / "class", tmp_path / "work")
+    students, reference, template = similarity.class_prints([(e.student, e.folder) for e in entries],
+                                                            load_assignment("phong"))
+    assert similarity.read(out / "similarity.json") == (students, reference, template) and len(students) == 6
+
+
+def test_the_parents_aside_work_gives_its_result_or_its_error_and_a_broken_template_is_left_to_the_report(
+        monkeypatch, tmp_path):
+    from shadergrade.assignment import load_assignment
+    from shadergrade.batch import report, run, similarity
+
+    a = load_assignment("phong")
+    entries = [("ana", SUBMISSIONS / "correct_gl120"), ("ben", None)]
+    report.template.cache_clear()
+    assert run._Aside(entries, a).result() == similarity.class_prints(entries, a)
+    assert report.template.cache_info().currsize == 1  # compiled beside the grading, used by the report
+
+    def fails(*_):
+        raise OSError(5, "Input/output error")
+
+    monkeypatch.setattr(similarity, "class_prints", fails)
+    with pytest.raises(OSError, match="Input/output"):
+        run._Aside(entries, a).result()
+    monkeypatch.undo()
+    report.template.cache_clear()
+    monkeypatch.setattr(report, "template", fails)
+    assert run._Aside(entries, a).result()[0].keys() == {"ana"}
 
 
 def test_on_a_terminal_the_batch_shows_a_progress_bar_with_an_eta(tmp_path):

@@ -203,8 +203,7 @@ def test_a_batch_compares_a_textbook_class_with_its_own_template(tmp_path, assig
     from shadergrade.submission import load_submission
 
     a = assignments["learnopengl-phong"]
-    similarity.for_batch([("alice", SUBMISSIONS / "learnopengl_materials")], a, tmp_path)
-    _, _, template = similarity.read(tmp_path / "similarity.json")
+    _, _, template = similarity.class_prints([("alice", SUBMISSIONS / "learnopengl_materials")], a)
     own = load_submission(ROOT / "cases" / "learnopengl-phong" / "template", a.spec.files)
     lecture = load_submission(ROOT / "student_template", assignments["phong"].spec.files)
     assert template == similarity.fingerprint(own.vertex, own.fragment) != similarity.fingerprint(

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import functools
 from collections import Counter
 from pathlib import Path
 from typing import Any
@@ -91,7 +92,10 @@ def overview(rows: list[BatchRow]) -> dict[str, Any]:
     }
 
 
-def write_html(rows: list[BatchRow], path: Path, flags: list[Any] | None = None) -> None:
+@functools.cache
+def template() -> Any:
+    """The page's Jinja2 template, compiled once a process (importing Jinja2 and compiling it cost
+    about 0.1 s: a batch has it made while its students are graded)."""
     from jinja2 import Environment, PackageLoader, select_autoescape
 
     from ..report import points
@@ -100,9 +104,12 @@ def write_html(rows: list[BatchRow], path: Path, flags: list[Any] | None = None)
     env = Environment(loader=PackageLoader(package, "templates"), autoescape=select_autoescape(["html"]))
     env.filters["points"] = points
     env.globals["summarise"] = summarise
+    return env.get_template("report.html")
+
+
+def write_html(rows: list[BatchRow], path: Path, flags: list[Any] | None = None) -> None:
     assignment = next((r.result.assignment for r in rows if r.result is not None), "")
-    html = env.get_template("report.html").render(rows=rows, o=overview(rows), assignment=assignment,
-                                                  flags=flags or [])
+    html = template().render(rows=rows, o=overview(rows), assignment=assignment, flags=flags or [])
     path.write_text(html, encoding="utf-8")
 
 

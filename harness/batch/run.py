@@ -15,6 +15,7 @@ import json
 import multiprocessing as mp
 import os
 import sys
+import threading
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -186,6 +187,40 @@ def identical(entries: list[Entry], assignment: Assignment) -> dict[str, list[tu
     return out
 
 
+class _Aside:
+    """The parent's own share of a batch, done in a thread while the workers grade (its main
+    thread only waits for them then), rather than after the last student, with one core idle:
+    fingerprinting the class for the similarity flags, and compiling the report's template."""
+
+    def __init__(self, entries: list[tuple[str, Path | None]], assignment: Assignment) -> None:
+        self._prints: tuple[dict[str, str], list[str], str] | None = None
+        self._error: BaseException | None = None
+        self._thread = threading.Thread(target=self._work, args=(entries, assignment), name="shadergrade-aside",
+                                        daemon=True)  # an interrupted batch never waits for it
+        self._thread.start()
+
+    def _work(self, entries: list[tuple[str, Path | None]], assignment: Assignment) -> None:
+        from . import report
+        from .similarity import class_prints
+
+        try:
+            self._prints = class_prints(entries, assignment)
+        except BaseException as exc:  # raised where the result is asked for
+            self._error = exc
+            return
+        try:
+            report.template()
+        except Exception:  # a broken template fails the report itself, where it says so
+            pass
+
+    def result(self) -> tuple[dict[str, str], list[str], str]:
+        self._thread.join()
+        if self._error is not None:
+            raise self._error
+        assert self._prints is not None
+        return self._prints
+
+
 @dataclass(frozen=True)
 class BatchRun:
     jsonl: Path
@@ -254,6 +289,7 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
         # so no worker inherits a lock that thread held
         futures = {pool.submit(_grade_one, e, assignment_ref, str(out), images, software): e for e in todo
                    if e.student not in copies}
+        aside = _Aside([(e.student, e.folder) for e in entries], assignment)  # every worker is forked by now
         bar = Progress(len(todo), enabled=progress)
         try:
             with bar:
@@ -271,9 +307,10 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
                 raise cannot_write(exc) from None
             raise
         os.fsync(sink.fileno())
-    from .similarity import for_batch
+    from .similarity import write
 
-    for_batch(((e.student, e.folder) for e in entries), assignment, out)  # the whole class (this shard)
+    students, reference, template = aside.result()  # the whole class (this shard)
+    write(out / "similarity.json", students, reference=reference, template=template)
     if broken:
         sys.stderr.write(f"{broken} students were not graded (a worker process died, or a fault of shadergrade's "
                          "own, in results.jsonl). Run the same command with --resume to grade them.\n")

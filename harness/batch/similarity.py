@@ -171,9 +171,11 @@ def read(path: Path) -> tuple[dict[str, str], list[str], str]:
     return students, reference, template
 
 
-def for_batch(entries: Iterable[tuple[str, Path | None]], assignment: Assignment, out: Path) -> None:
-    """Fingerprint every student of a batch (their shaders, read as grading reads them), the
-    assignment's reference (each accepted variant) and the template, into out/similarity.json."""
+def class_prints(entries: Iterable[tuple[str, Path | None]], assignment: Assignment
+                 ) -> tuple[dict[str, str], list[str], str]:
+    """Every student of a batch fingerprinted (their shaders, read as grading reads them), the
+    assignment's reference (each accepted variant) and the template: (the students', the
+    reference's, the template's), for similarity.json."""
     from ..reference import Model, reference_sources, variants
     from ..resources import data_dir
     from ..submission import load_submission
@@ -196,4 +198,4 @@ def for_batch(entries: Iterable[tuple[str, Path | None]], assignment: Assignment
         template = fingerprint(t.vertex, t.fragment)
     except Exception:  # not shipped here
         pass
-    write(out / "similarity.json", students, reference=reference, template=template)
+    return students, reference, template
