@@ -101,9 +101,9 @@ class ReferenceStore:
                 todo.append(key)
         return todo
 
-    def expect(self, keys: Iterable[RefKey], ticket: Rendered) -> None:
-        """`ticket` renders `keys`' frames, in this order."""
-        for i, key in enumerate(keys):
+    def expect(self, keys: list[RefKey], ticket: Rendered, places: list[int] | None = None) -> None:
+        """`ticket` renders `keys`' frames, in this order (or at these `places` of its passes)."""
+        for key, i in zip(keys, places if places is not None else range(len(keys)), strict=True):
             self.pending[key] = (ticket, i)
 
     def get(self, key: RefKey) -> Frame | None:

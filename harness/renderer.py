@@ -105,10 +105,15 @@ class Renderer:
         if todo:
             ref = self.reference(assignment, variant, mistake)
             sp = self.scene_plan(assignment, scene)
-            by_term = dict(zip((None, *sp.terms), sp.passes, strict=True))  # the student's passes, the same values
-            ticket = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), [by_term[k.term] for k in todo],
+            # Each pass is drawn where the student's same pass is, side by side: llvmpipe's
+            # interpolation differs by one 8-bit step here and there from one place in the
+            # framebuffer to the next, so a frame drawn elsewhere (the ambient term first, when the
+            # disk held the full render) is not the same frame. Missing only some: the passes up to
+            # the last of them are drawn, and each is taken from its own place.
+            places = [(None, *sp.terms).index(k.term) for k in todo]
+            ticket = self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), list(sp.passes[:max(places) + 1]),
                                            scene.size, scene.background, sp.state, whose="reference")
-            self.store.expect(todo, ticket)
+            self.store.expect(todo, ticket, places)
 
     def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                          terms: tuple[str | None, ...], mistake: Mistake | None = None) -> list[Frame]:
@@ -144,10 +149,11 @@ class Renderer:
             todo = self.store.missing(mine, generation=self.gl.generation, disk_base=base)
             if todo:
                 ref = self.reference(assignment, variant, mistake)
-                passes = [{**sp.passes[0], **by_key[k].overrides} for k in todo]
-                self.store.expect(todo, self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene), passes,
-                                                              scene.size, scene.background, sp.state,
-                                                              whose="reference"))
+                for k in todo:  # each where the student's full render is (`prefetch` says why): one request each
+                    self.store.expect([k], self.gl.submit_passes(ref.program, ref.plan, self.mesh(scene),
+                                                                 [{**sp.passes[0], **by_key[k].overrides}],
+                                                                 scene.size, scene.background, sp.state,
+                                                                 whose="reference"))
         out = []
         for key in keys:
             frame = self.store.get(key)
