@@ -173,8 +173,8 @@ class Frame:
         if (bottom - top) * (right - left) < h * w:  # a pixel outside the box, holding the clear colour
             y, x = (0, 0) if top > 0 or left > 0 else (h - 1, w - 1)
             planes[:] = _unorm8(rgb[y, x])[:, None, None]
-        planes[:, top:bottom, left:right] = np.moveaxis(_unorm8(rgb[inside]), -1, 0)
         nan = _nonfinite(rgb[inside], covered[inside])
+        planes[:, top:bottom, left:right] = np.moveaxis(_unorm8(rgb[inside], finite=nan is None), -1, 0)
         nonfinite = None
         if nan is not None:
             nonfinite = np.zeros((h, w), bool)
@@ -233,13 +233,17 @@ def _nonfinite(rgb: np.ndarray, covered: np.ndarray) -> np.ndarray | None:
     return covered & ~(finite[..., 0] & finite[..., 1] & finite[..., 2])
 
 
-def _unorm8(rgb: np.ndarray) -> np.ndarray:
-    """(..., 3) uint8 of float colours as a UNORM8 window shows them: clamped, rounded to nearest."""
+def _unorm8(rgb: np.ndarray, *, finite: bool = False) -> np.ndarray:
+    """(..., 3) uint8 of float colours as a UNORM8 window shows them: clamped, rounded to nearest.
+    `finite`: the caller knows there is no NaN or Inf in `rgb`."""
     with np.errstate(over="ignore", invalid="ignore"):  # a shader's 1e38 becomes inf, then 255
         x = rgb * 255.0  # as read back, interleaved: rearranged once it is 8-bit (a quarter of the bytes)
         x += 0.5  # round to nearest, as GL converts to UNORM
-        np.fmax(x, 0.0, out=x)  # fmax, not clip: NaN becomes 0 as well, in the same pass
-        np.fmin(x, 255.0, out=x)
+        if finite:  # one pass, a third of fmax and fmin's two: the same bytes for every finite float32
+            np.clip(x, 0.0, 255.0, out=x)  # (all 2**32 bit patterns compared: see the CHANGELOG)
+        else:
+            np.fmax(x, 0.0, out=x)  # fmax, not clip: NaN becomes 0 as well, in the same pass
+            np.fmin(x, 255.0, out=x)
     return x.astype(np.uint8)
 
 

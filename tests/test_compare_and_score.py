@@ -186,6 +186,25 @@ def test_planes_equal_the_clip_then_zero_nans_formula_on_every_kind_of_float():
         assert (Frame.from_rgb(rgb, np.ones((256, 256), bool)).planes == x.astype(np.uint8)).all()
 
 
+def test_a_drawn_frame_without_nan_takes_the_one_pass_clamp_and_gets_the_same_bytes():
+    """Frame.drawn clamps a frame with no NaN or Inf in one pass (clip) rather than fmax and fmin:
+    random finite bit patterns (every exponent, denormals, -0, 3e38 whose 255x overflows) and
+    values at each 8-bit step give the bytes of the NaN-proof conversion. (All 2**32 float32
+    patterns were compared once: CHANGELOG.)"""
+    from shadergrade.frame import _unorm8
+
+    rng = np.random.default_rng(13)
+    bits = rng.integers(0, 2**32, 3 * 128 * 128, dtype=np.uint64).astype(np.uint32).view(np.float32)
+    bits = np.where(np.isfinite(bits), bits, np.float32(3e38))
+    steps = ((rng.integers(0, 256, 3 * 128 * 128) + rng.uniform(0.49, 0.51, 3 * 128 * 128)) / 255.0)
+    covered = np.ones((128, 128), bool)
+    for values in (bits, steps.astype(np.float32), -bits):
+        rgb = values.reshape(128, 128, 3)
+        assert (_unorm8(rgb, finite=True) == _unorm8(rgb)).all()
+        got, want = Frame.drawn(rgb, covered), Frame.from_rgb(rgb, covered)
+        assert (got.planes == want.planes).all() and not got.nonfinite.any()
+
+
 def test_a_frame_without_nan_shares_one_read_only_mask_and_one_with_nan_has_its_own():
     from shadergrade.frame import is_shared
 
