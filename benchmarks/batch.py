@@ -11,6 +11,10 @@ with a comment of its own, so that none is a byte-identical copy graded once) an
   rounds' ratios, as for --jobs 2 against --jobs 1.
 `--save-grades FILE` keeps the --jobs 1 grades.csv, to show that a change leaves every grade as it was.
 All runs share one warm cache folder, so none of them is charged for the first reference renders.
+Before each run, every student's files get a new last comment: Mesa keeps compiled programs in
+its own disk cache (~/.cache/mesa_shader_cache), keyed by the source text, and a class graded
+again would skip compiling (3 instead of about 40 ms a student), which a class graded for the
+first time never does.
 
 It also prints the CPU time of each batch (all its processes), which explains the --jobs 2
 figure: a worker already keeps more than one core busy (its render server draws the next scene
@@ -52,6 +56,16 @@ def make_class(n: int, root: Path) -> Path:
     return root
 
 
+def restamp(root: Path, run: str) -> None:
+    """A new last comment in every file of the class: programs the driver has never compiled."""
+    for folder in root.iterdir():
+        for f in folder.iterdir():
+            text = f.read_text()
+            if "\n// run " in text:
+                text = text[:text.rindex("\n// run ") + 1]
+            f.write_text(text + f"// run {run}\n")
+
+
 def linking(n: int) -> int:
     """How many students of a class of n draw anything (one kind in MIX does not compile)."""
     return sum(1 for i in range(n) if not MIX[i % len(MIX)].startswith("compile_error"))
@@ -82,6 +96,7 @@ def main() -> None:
     timed(sg + ["batch", str(submissions), "--out", str(work / "warm"), "--jobs", "1", "--no-images"], env)  # the cache
 
     t_loop = 0.0
+    restamp(submissions, f"loop {time.time_ns()}")
     for student in sorted(submissions.iterdir()):
         t_loop += timed(sg + ["grade", str(student), "--json"], env)[0]
     batch = sg + ["batch", str(submissions), "--no-images", "--out"]
@@ -89,6 +104,7 @@ def main() -> None:
     limits: list[tuple[float, float]] = []
     for r in range(args.rounds):  # in turn, so that the machine's noise falls on all alike
         for jobs in (1, 2):
+            restamp(submissions, f"{r} {jobs} {time.time_ns()}")
             runs[jobs].append(timed(batch + [str(work / f"j{jobs}-{r}"), "--jobs", str(jobs)], env))
         limit = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "raster_limit.py"), "phong",
                                 str(linking(args.n)), "1"], capture_output=True, text=True, cwd=ROOT, env=env,
@@ -103,8 +119,8 @@ def main() -> None:
     if args.save_grades:
         shutil.copy(work / "j1-0" / "grades.csv", args.save_grades)
 
-    print(f"{args.n} submissions ({len(MIX)} kinds: correct, buggy, broken), warm cache, {cores} CPUs, "
-          f"medians of {args.rounds} batches each")
+    print(f"{args.n} submissions ({len(MIX)} kinds: correct, buggy, broken), warm cache, programs new to the "
+          f"driver, {cores} CPUs, medians of {args.rounds} batches each")
     print(f"loop of `shadergrade grade`: {t_loop:6.1f} s")
     print(f"batch --jobs 1:              {t_1:6.1f} s   -> {t_loop / t_1:.2f}x faster than the loop (target >= 3)")
     print(f"batch --jobs 2:              {t_2:6.1f} s   -> {t_1 / t_2:.2f}x faster than --jobs 1")
