@@ -134,7 +134,7 @@ class Renderer:
                              candidates: list[fitting.Candidate]) -> list[Frame]:
         """The reference's full render with some uniform values replaced, one per candidate: stored
         like any reference render (a student who runs the grader again asks for the same ones),
-        and the missing ones rendered in one request per program."""
+        and the missing ones rendered one request each, where the full render is drawn."""
         sp = self.scene_plan(assignment, scene)
         direction = next(m for m in catalogue() if m.id == "light-position-as-direction")  # the light as a direction
         keys = [replace(RefKey.of(assignment, variant, direction if c.as_direction else None, scene),

@@ -100,7 +100,7 @@ class Flag:
 def _alike(runs: dict[str, frozenset[tuple[str, ...]]], threshold: float) -> list[tuple[str, str, float]]:
     """Every pair (a, b), a < b, at least `threshold` alike, with its likeness, the most alike first.
 
-    Comparing every pair is quadratic: 5 s for a class of 500, in every report. Prefix filtering
+    Comparing every pair is quadratic: 4.6 s for a class of 500, in every report. Prefix filtering
     (Chaudhuri, Ganti & Kaushik, ICDE 2006; Bayardo, Ma & Srikant, WWW 2007) finds the same
     pairs: order every set's runs by how few students share them, rarest first. Two sets with
     J >= t share at least ceil(t |R|) runs, so the rarest run they share lies among the first
