@@ -137,7 +137,9 @@ def test_a_reference_frame_is_the_same_whichever_passes_are_drawn_beside_it(rend
                                sp.state).result()[0]
     second = r.gl.submit_passes(ref.program, ref.plan, r.mesh(scene), list(sp.passes[:2]), scene.size,
                                 scene.background, sp.state).result()[1]
-    assert (first.covered == second.covered).all() and not (first.planes == second.planes).all()
+    assert (first.covered == second.covered).all()
+    assert not (first.planes == second.planes).all(), \
+        "this driver draws a pass alike at every place of the framebuffer: the checks above prove nothing here"
 
 
 def test_a_fitting_candidates_render_is_the_same_whichever_candidates_are_drawn_with_it(renderer, assignments,
