@@ -41,10 +41,13 @@ class Comparison:
     max_abs_error: int
     rmse: float
     worst: WorstPixel | None
+    holes: int = 0  # of the reference-only pixels, those inside the student's outline, away from the reference's
 
     @property
     def match_fraction(self) -> float:
-        return self.matched / self.pixels if self.pixels else 1.0
+        """0 for a comparison over no pixels: nothing compared earns nothing (a NaN or a discard
+        that empties a comparison must never read as a perfect match)."""
+        return self.matched / self.pixels if self.pixels else 0.0
 
 
 def _box(frames: Sequence[Frame], pad: int) -> Box | None:
@@ -65,8 +68,7 @@ def _channel_max_abs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def _judged(student: Frame, reference: Frame, box: Box, *, tolerance: float, silhouette: bool,
-            active_only: bool, nan_matches_nan: bool, ignore: np.ndarray | None
-            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            active_only: bool, nan_matches_nan: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(the compared pixels, those that match, the largest channel difference), all within `box`,
     the box around both renders (`_box(..., pad=1)`: the silhouette search looks one pixel out)."""
     t = int(tolerance)  # integer differences: d <= t is d <= floor(tolerance)
@@ -78,47 +80,48 @@ def _judged(student: Frame, reference: Frame, box: Box, *, tolerance: float, sil
         union = (s_cov & ((student.brightest[box] > t) | s_nan)) | (r_cov & (reference.brightest[box] > t))
     else:
         union = s_cov | r_cov
-    if ignore is not None:
-        union &= ~ignore[box]
     diff = _channel_max_abs(s, r)
     ok = s_ok & r_ok & (diff <= t)
     if silhouette:
         todo = union & ~ok
         if todo.any():  # usually a few pixels: look at their neighbourhoods only
-            edge = student.edge[box] | reference.edge[box]  # only silhouette pixels get the allowance
-            ok |= _silhouette_matches(s, r, todo & edge, s_ok, r_ok, s_cov, t)
+            # only the reference's silhouette (the pixels within one pixel of its outline) gets the
+            # allowance: the student's own outline would excuse every pixel beside a hole it cut
+            ok |= _silhouette_matches(s, r, todo & reference.edge[box], s_ok, r_ok, s_cov, t)
     if nan_matches_nan:
         ok |= s_nan & reference.nonfinite[box]
     return union, ok & union, diff
 
 
 def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, silhouette: bool = True,
-            active_only: bool = False, stats: bool = True, nan_matches_nan: bool = False,
-            ignore: np.ndarray | None = None) -> Comparison:
+            active_only: bool = False, stats: bool = True, nan_matches_nan: bool = False) -> Comparison:
     """Compare two frames in 8-bit units.
 
     The pixel set is the union of both coverages (or, with `active_only`, the covered pixels where
     either render is brighter than the tolerance: what a single lighting term lights). A pixel
-    matches when every channel is within `tolerance`; with `silhouette`, a pixel on the edge of
-    either coverage may match a neighbour one pixel away, which absorbs rasterisation differences
+    matches when every channel is within `tolerance`; with `silhouette`, a pixel within one pixel
+    of the reference's outline may match a neighbour one pixel away, which absorbs rasterisation differences
     between two algebraically equal transforms. `nan_matches_nan` (for comparing with a
     mistake's render, never for grading) lets NaN in both renders count as the same. With
     `active_only`, a NaN the student wrote is always in the set (it is no value the reference
-    has). `ignore` (h, w) leaves pixels out of the set altogether.
+    has).
     """
     box = _box((student, reference), pad=1)
     if box is None:
         return Comparison(0, 0, 0, 0, 0, 0, 0.0, 0, 0.0, None)
     if tolerance >= 0 and _same_pixels(student, reference, box):
-        return _agreement(student, reference, box, tolerance=tolerance, active_only=active_only, stats=stats,
-                          ignore=ignore)
+        return _agreement(student, reference, box, tolerance=tolerance, active_only=active_only, stats=stats)
     union, ok, diff = _judged(student, reference, box, tolerance=tolerance, silhouette=silhouette,
-                              active_only=active_only, nan_matches_nan=nan_matches_nan, ignore=ignore)
+                              active_only=active_only, nan_matches_nan=nan_matches_nan)
     s, r = student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]
     s_cov, r_cov = student.covered[box], reference.covered[box]
     both = student.valid[box] & reference.valid[box]
     only_s = union & s_cov & ~r_cov
     only_r = union & r_cov & ~s_cov
+    holes = 0
+    missing = only_r & ~ok
+    if stats and missing.any():
+        holes = int(np.count_nonzero(missing & ~reference.edge[box] & _enclosed(s_cov)))
     worst = None
     if stats and both.any():
         d = np.where(both, diff.astype(np.int16), -1)  # the worst pixel is one both renders cover
@@ -136,8 +139,35 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
         coverage_errors=int(np.count_nonzero((only_s | only_r) & ~ok)),
         student_only=int(np.count_nonzero(only_s)), reference_only=int(np.count_nonzero(only_r)),
         nonfinite=int(np.count_nonzero(student.nonfinite[box] & union)),
-        mean_abs_error=mean, max_abs_error=mx, rmse=rmse, worst=worst,
+        mean_abs_error=mean, max_abs_error=mx, rmse=rmse, worst=worst, holes=holes,
     )
+
+
+def _enclosed(covered: np.ndarray) -> np.ndarray:
+    """(h, w) bool: pixels with covered pixels on both sides along their row, their column or one of
+    their diagonals: where a pixel the render lacks is a hole it cut (a `discard`), not a shifted
+    outline, which leaves the missing pixels on one side. The diagonals find the holes of a
+    stipple, whose missing rows and columns hold nothing."""
+    h, w = covered.shape
+    out = _between(covered, 0) | _between(covered, 1)
+    rows, cols = np.mgrid[:h, :w]
+    for shear in (cols + rows, cols - rows + h - 1):  # each diagonal becomes a column
+        sheared = np.zeros((h, w + h), bool)
+        sheared[rows, shear] = covered
+        out |= _between(sheared, 0)[rows, shear]
+    return out
+
+
+def _between(covered: np.ndarray, axis: int) -> np.ndarray:
+    """Covered pixels strictly before and strictly after each pixel along `axis`."""
+    before = np.logical_or.accumulate(covered, axis=axis)
+    after = np.flip(np.logical_or.accumulate(np.flip(covered, axis=axis), axis=axis), axis=axis)
+    out = np.zeros_like(covered)
+    if axis == 0:
+        out[1:-1] = before[:-2] & after[2:]
+    else:
+        out[:, 1:-1] = before[:, :-2] & after[:, 2:]
+    return out
 
 
 def _same_pixels(student: Frame, reference: Frame, box: Box) -> bool:
@@ -149,14 +179,12 @@ def _same_pixels(student: Frame, reference: Frame, box: Box) -> bool:
             and np.array_equal(student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]))
 
 
-def _agreement(student: Frame, reference: Frame, box: Box, *, tolerance: float, active_only: bool, stats: bool,
-               ignore: np.ndarray | None) -> Comparison:
+def _agreement(student: Frame, reference: Frame, box: Box, *, tolerance: float, active_only: bool, stats: bool
+               ) -> Comparison:
     """What `compare` finds for frames `_same_pixels` says are alike: every pixel of the set
     matches, with no error; the worst pixel (an error of 0) is the first one covered."""
     covered = reference.covered[box]
     union = covered & (reference.brightest[box] > int(tolerance)) if active_only else covered
-    if ignore is not None:
-        union = union & ~ignore[box]
     n = int(np.count_nonzero(union))
     worst = None
     if stats and covered.any():
@@ -174,7 +202,7 @@ def mismatches(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE
     box = _box((student, reference), pad=1)
     if box is not None:
         union, ok, _ = _judged(student, reference, box, tolerance=tolerance, silhouette=silhouette,
-                               active_only=False, nan_matches_nan=False, ignore=None)
+                               active_only=False, nan_matches_nan=False)
         out[box] = union & ~ok
     return out
 
@@ -210,8 +238,8 @@ def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float
     if not others:
         return []
     box = _box([student, *others], pad=0)
-    if box is None:
-        return [1.0] * len(others)
+    if box is None:  # nothing covered anywhere: nothing compared, nothing matches
+        return [0.0] * len(others)
     t = int(tolerance)  # integer differences: d <= tolerance is d <= floor(tolerance)
     wide = student.planes[(slice(None), *box)].astype(np.int16)
     lo, hi = np.clip(wide - t, 0, 255).astype(np.uint8), np.clip(wide + t, 0, 255).astype(np.uint8)
@@ -223,7 +251,7 @@ def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float
     scratch = np.empty(span.shape[1:], np.uint8)
     for other in others:
         if other.box is None:  # nothing covered: nothing matches
-            out.append(0.0 if s_count else 1.0)
+            out.append(0.0)
             continue
         top, bottom, left, right = other.box
         own = (slice(top, bottom), slice(left, right))  # in the frame
@@ -235,7 +263,7 @@ def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float
         if nan_matches_nan:
             ok |= other.nonfinite[own] & s_nan[mine]
         pixels = s_count + other.covered_count - int(np.count_nonzero(other.covered[own] & s_cov[mine]))
-        out.append(np.count_nonzero(ok) / pixels if pixels else 1.0)
+        out.append(np.count_nonzero(ok) / pixels if pixels else 0.0)
     return out
 
 

@@ -48,7 +48,12 @@ def case_phrases(full: Comparison, terms: tuple[TermResult, ...], status: Status
     details: list[Phrase] = []
     if full.nonfinite:
         details.append(phrase("nan-pixels", count=full.nonfinite))
-    if full.coverage_errors > max(20, 0.02 * full.pixels):
+    # a hole leaves no pixel only the student covers; a shifted outline leaves as many as it misses
+    holes = (full.holes > max(20, 0.02 * full.pixels) and 2 * full.holes >= full.coverage_errors
+             and 4 * full.student_only <= full.holes)
+    if holes:
+        details.append(phrase("holes", count=full.holes))
+    elif full.coverage_errors > max(20, 0.02 * full.pixels):
         if not bound_roles & MATRIX_ROLES:
             details.append(phrase("coverage-without-matrices", count=full.coverage_errors))
         else:
@@ -64,14 +69,30 @@ def case_phrases(full: Comparison, terms: tuple[TermResult, ...], status: Status
     fraction = full.match_fraction
     if status is Status.PASS:
         return phrase("matches", fraction=fraction), tuple(details)
-    if full.nonfinite > 0.01 * max(full.pixels, 1):
+    if mostly_nonfinite(full):
         return phrase("mostly-nan", count=full.nonfinite), tuple(details)
+    if holes and full.holes > max(20, 0.05 * full.pixels):
+        return phrase("holes-reason", count=full.holes), tuple(details)
     if full.coverage_errors > max(20, 0.05 * full.pixels):
         return phrase("wrong-place", count=full.coverage_errors), tuple(details)
     if wrong:
         missing = all(not t.present for t in wrong)
         return phrase("terms-wrong", terms=[t.term for t in wrong], missing=missing, fraction=fraction), tuple(details)
     return phrase("partly-matches", fraction=fraction, tolerance=tolerance), tuple(details)
+
+
+def mostly_nonfinite(full: Comparison) -> bool:
+    """Whether NaN/Inf is the story of a case: more than 1 % of its pixels."""
+    return full.nonfinite > 0.01 * max(full.pixels, 1)
+
+
+def unlike_phrase(kind: str, pixels: int) -> Phrase:
+    """The student's term renders are not what the full render is made of (judge.Unlike)."""
+    return phrase("terms-unlike", unlike=kind, count=pixels)
+
+
+def unlike_reason(kind: str, fraction: float) -> Phrase:
+    return phrase("terms-unlike-reason", unlike=kind, fraction=fraction)
 
 
 def unlit_phrases(look: Look | None, plan: BindingPlan, *, places_with_matrices: bool
@@ -155,10 +176,24 @@ def _unlit_causes(p: Phrase) -> str:
             + "; ".join(words(c) for c in p.get("causes")) + ". The names the harness sets are in docs/contract.md.")
 
 
+_UNLIKE = {
+    "nonfinite": "hold NaN or Inf at {n} pixels where your full render does not",
+    "coverage": "cover {n} pixels differently from your full render (a discard that depends on the lighting values?)",
+    "brighter": "add up to less than your full render at {n} pixels (the shader does something else when a "
+                "term is switched off)",
+}
+
+_UNLIKE_SHORT = {"nonfinite": "NaN/Inf only there", "coverage": "pixels drawn or discarded only there",
+                 "brighter": "they add up to less"}
+
 _WORDS: dict[str, Callable[[Phrase], str]] = {
     "matches": lambda p: f"matches the reference ({pct(p.get('fraction'))} of pixels)",
     "mostly-nan": lambda p: f"{p.get('count')} pixels are NaN/Inf (pow of a negative base?)",
     "wrong-place": lambda p: f"object in the wrong place: {p.get('count')} pixels differ in coverage",
+    "holes-reason": lambda p: f"{p.get('count')} pixels missing inside the object (holes: a discard?)",
+    "holes": lambda p: (f"{p.get('count')} pixels inside the object are missing from your render, where the reference "
+                        "draws them: something cuts holes in it (a `discard`, often under a condition that is true "
+                        "more often than meant)."),
     "terms-wrong": _terms_wrong,
     "partly-matches": lambda p: f"{pct(p.get('fraction'))} of pixels match (within {p.get('tolerance'):g}/255)",
     "nan-pixels": lambda p: (f"{p.get('count')} pixels are NaN or infinite. The usual cause is pow() of a negative "
@@ -172,6 +207,12 @@ _WORDS: dict[str, Callable[[Phrase], str]] = {
         f"the object covers different pixels than the reference ({p.get('count')} pixels): {p.get('student_only')} "
         f"only in yours, {p.get('reference_only')} only in the reference. Check gl_Position = projMatrix * "
         "viewMatrix * modelMatrix * vPosition."),
+    "terms-unlike-reason": lambda p: (f"term renders unlike the full render ({_UNLIKE_SHORT[p.get('unlike')]}); "
+                                      f"{pct(p.get('fraction'))} of pixels match"),
+    "terms-unlike": lambda p: (
+        "your term renders (the scene drawn with some of the terms switched off, e.g. ks = 0) "
+        + _UNLIKE[p.get("unlike")].format(n=p.get("count"))
+        + ": the term checks cannot be trusted, so this case earns no more than your full render alone"),
     "term-alone": lambda p: (f"the {p.get('term')} term alone matches {pct(p.get('fraction'))} of the pixels it "
                              "lights (rendered with the other terms switched off)."),
     "worst-pixel": lambda p: (f"largest difference at pixel ({p.get('x')}, {p.get('y')}) from the top left: expected "

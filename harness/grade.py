@@ -82,15 +82,17 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: B
         k, full = judge.best_variant(frame, full, candidates, rules)
         ref_frame = candidates[k]
     variant = sp.variants[k]
-    terms = judge.term_results(sp.terms, term_frames, references(variant, sp.terms), rules)
-    credit, status = judge.verdict(full, terms, rules)
-    unlit = judge.no_lighting(frame, ref_frame, status, terms, student.plan, rules)
+    ref_terms = references(variant, sp.terms)
+    terms = judge.term_results(sp.terms, term_frames, ref_terms, rules)
+    unlike = judge.unlike_terms(frame, term_frames, ref_frame, ref_terms, rules)
+    credit, status = judge.verdict(full, terms, rules, unlike)
+    unlit = judge.no_lighting(frame, ref_frame, status, terms, student.plan, rules, unlike)
     suspected = judge.suspects(assignment.mistakes, status, terms, unlit)
     found = judge.diagnosis(frame, ref_frame, suspected, [references(variant, (None,), m)[0] for m in suspected],
                             terms, rules)
     if suspected:  # a failing case some known story may explain: an input the student never reads?
         found = fitting.merge(found, _fits(r, assignment, scene, variant, student, frame, ref_frame, terms, rules))
-    why, details = judge.explanation(full, terms, status, student.plan, rules, unlit,
+    why, details = judge.explanation(full, terms, status, student.plan, rules, unlit, unlike,
                                      places_with_matrices=unlit is not None and not scene.matrices_are_identity())
     result = judge.case_result(scene, credit=credit, status=status, full=full, variant=variant, terms=terms,
                                why=why, details=details, found=found, elapsed_s=time.perf_counter() - t0)

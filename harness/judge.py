@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from typing import Literal
 
 import numpy as np
 
@@ -62,36 +63,96 @@ def term_results(terms: tuple[str, ...], student: Sequence[Frame], references: S
                  ) -> tuple[TermResult, ...]:
     """Each term's render against the reference's, over the pixels either lights.
 
-    A pixel that is NaN in every term's render is left out of them all: zeroing a term's
-    coefficient cannot clear a NaN (0 x NaN is NaN), so one term's NaN shows in every render and
-    says nothing of the others. The full render counts it, and the NaN message explains it. A
-    NaN in some term renders only is that term's, and counts against it."""
-    poisoned = None  # a render without NaN (the shared mask) poisons nothing
-    if len(student) > 1 and not any(is_shared(f.nonfinite) for f in student):
-        poisoned = np.logical_and.reduce([f.nonfinite for f in student])
+    A NaN or Inf the student wrote is in every comparison it shows in, as a pixel that does not
+    match: leaving any out (one term's NaN shows in every term render, since 0 x NaN is NaN)
+    would let a NaN earn what a wrong colour there does not."""
     out = []
     for term, st, rt in zip(terms, student, references, strict=True):
         ct = cmp.compare(st, rt, tolerance=rules.tolerance, silhouette=rules.silhouette, active_only=True,
-                         stats=False, ignore=poisoned)
+                         stats=False)
         lit, present = rt.lights(rules.tolerance), st.lights(rules.tolerance)
         out.append(score.term_result(term, ct, exercised=lit, present=present, credit=rules.credit))
     return tuple(out)
 
 
-def verdict(full: Comparison, terms: tuple[TermResult, ...], rules: Rules) -> tuple[float, Status]:
-    """The case's credit (0 to 1) and status."""
+@dataclass(frozen=True)
+class Unlike:
+    """The student's term renders differ in kind from the student's full render: what a shader
+    does only when some terms are switched off (it can tell the term renders apart), which the
+    reference's own renders of the scene do not do."""
+
+    kind: Literal["nonfinite", "coverage", "brighter"]
+    pixels: int  # beyond what the reference's renders show of the same kind
+
+
+def unlike_terms(frame: Frame, term_frames: Sequence[Frame], reference: Frame, reference_terms: Sequence[Frame],
+                 rules: Rules) -> Unlike | None:
+    """Whether the student's term renders are not what the full render is made of, in a way the
+    reference's are not either: NaN/Inf only in term renders, pixels drawn or discarded only
+    there, or a full render brighter than its terms add up to. Each term render is the same
+    program with some coefficients 0, so an honest shader's terms add up to at least its full
+    render (more where the total is clamped; a negative term, an unclamped N.L, only makes the
+    full render darker)."""
+    if not term_frames:
+        return None
+    limit = max(8, int(0.002 * max(reference.covered_count, frame.covered_count)))
+    for kind, count in (("nonfinite", _nonfinite_only_in_terms), ("coverage", _coverage_unlike),
+                        ("brighter", _brighter_than_terms)):
+        excess = count(frame, term_frames, rules.tolerance)
+        if excess > limit:  # then only: what the reference shows of the kind is the model's own
+            excess -= count(reference, reference_terms, rules.tolerance)
+        if excess > limit:
+            return Unlike(kind, excess)  # type: ignore[arg-type]
+    return None
+
+
+def _nonfinite_only_in_terms(frame: Frame, terms: Sequence[Frame], tolerance: float) -> int:
+    if all(is_shared(t.nonfinite) for t in terms):
+        return 0
+    return int(np.count_nonzero(np.logical_or.reduce([t.nonfinite for t in terms]) & ~frame.nonfinite))
+
+
+def _coverage_unlike(frame: Frame, terms: Sequence[Frame], tolerance: float) -> int:
+    if all(np.array_equal(t.covered, frame.covered) for t in terms):
+        return 0
+    return int(np.count_nonzero(np.logical_or.reduce([t.covered != frame.covered for t in terms])))
+
+
+def _brighter_than_terms(frame: Frame, terms: Sequence[Frame], tolerance: float) -> int:
+    if frame.box is None:
+        return 0
+    top, bottom, left, right = frame.box
+    inside = (slice(top, bottom), slice(left, right))
+    total = np.zeros((3, bottom - top, right - left), np.uint16)
+    valid = frame.valid[inside].copy()
+    for t in terms:
+        total += t.planes[(slice(None), *inside)]
+        valid &= t.valid[inside]
+    # each 8-bit value is rounded once: the terms' sum may fall short of the total by 1.5 steps
+    over = frame.planes[(slice(None), *inside)] > np.minimum(total, 255) + (int(tolerance) + 2)
+    return int(np.count_nonzero(valid & (over[0] | over[1] | over[2])))
+
+
+def verdict(full: Comparison, terms: tuple[TermResult, ...], rules: Rules, unlike: Unlike | None = None
+            ) -> tuple[float, Status]:
+    """The case's credit (0 to 1) and status: with term renders unlike the full render, no more
+    than the full render alone earns (the terms cannot be believed)."""
     credit = score.case_credit(full, terms, rules.credit)
+    if unlike is not None:
+        credit = min(credit, score.curve(full.match_fraction, rules.credit))
     return credit, score.status_for(credit)
 
 
 def no_lighting(frame: Frame, reference: Frame, status: Status, terms: tuple[TermResult, ...],
-                plan: BindingPlan, rules: Rules) -> Unlit | None:
-    """Unlit when a case that does not pass shows no lighting where the reference does."""
+                plan: BindingPlan, rules: Rules, unlike: Unlike | None = None) -> Unlit | None:
+    """Unlit when a case that does not pass shows no lighting where the reference does (from the
+    full render alone when the term renders are unlike it)."""
     if status is Status.PASS:
         return None
     look = cmp.flat_look(frame, tolerance=rules.tolerance)
     ref_look = cmp.flat_look(reference, tolerance=rules.tolerance) if look else None
-    return Unlit(look) if diagnose.shows_no_lighting(look, ref_look, terms, plan) else None
+    shown = () if unlike is not None else terms
+    return Unlit(look) if diagnose.shows_no_lighting(look, ref_look, shown, plan) else None
 
 
 def suspects(mistakes: tuple[Mistake, ...], status: Status, terms: tuple[TermResult, ...],
@@ -124,13 +185,17 @@ def fitted(frame: Frame, reference: Frame, candidates: Sequence[fitting.Candidat
 
 
 def explanation(full: Comparison, terms: tuple[TermResult, ...], status: Status, plan: BindingPlan,
-                rules: Rules, unlit: Unlit | None, *, places_with_matrices: bool
+                rules: Rules, unlit: Unlit | None, unlike: Unlike | None = None, *, places_with_matrices: bool
                 ) -> tuple[Phrase, tuple[Phrase, ...]]:
     """(the reason, the further messages), as data."""
     why, details = explain.case_phrases(full, terms, status, bound_roles=plan.roles(), tolerance=rules.tolerance)
-    if unlit is not None:  # no known mistake: say what keeps the lighting from showing
+    if unlit is not None and not explain.mostly_nonfinite(full):  # say what keeps the lighting from showing
         why, extra = explain.unlit_phrases(unlit.look, plan, places_with_matrices=places_with_matrices)
         details = (*extra, *details)
+    if unlike is not None:
+        if status is not Status.PASS and not explain.mostly_nonfinite(full):
+            why = explain.unlike_reason(unlike.kind, full.match_fraction)
+        details = (explain.unlike_phrase(unlike.kind, unlike.pixels), *details)
     return why, details
 
 

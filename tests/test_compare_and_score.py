@@ -45,8 +45,41 @@ def test_pixels_covered_by_one_render_only_are_coverage_errors():
     half[:, :8] = True
     c = compare(frame(covered=half), frame(), silhouette=True)
     assert c.pixels == 256 and c.reference_only == 128
-    assert c.coverage_errors == 128 - 16  # the column next to the edge is excused as silhouette
-    assert c.matched == 128 + 16
+    # the student's own edge runs through the reference's inside, where the reference has no
+    # silhouette: nothing there is excused
+    assert c.coverage_errors == 128 and c.matched == 128
+    c = compare(frame(), frame(covered=half), silhouette=True)  # the other way round, the edge is the reference's
+    assert c.student_only == 128 and c.coverage_errors == 128 - 16 and c.matched == 128 + 16
+
+
+@pytest.mark.parametrize("keep", ["stipple", "checkerboard", "columns"])
+def test_holes_get_no_silhouette_allowance_and_are_counted_as_holes(keep):
+    """Only the reference's outline is excused: a pixel beside a hole the student cut is not
+    (every pixel of a stipple is on the student's own outline)."""
+    ref = np.zeros((32, 32), bool)
+    ref[4:28, 4:28] = True
+    y, x = np.mgrid[:32, :32]
+    kept = {"stipple": (x % 2 == 0) & (y % 2 == 0), "checkerboard": (x + y) % 2 == 0, "columns": x % 4 == 0}[keep]
+    c = compare(frame(covered=ref & kept), frame(covered=ref))
+    assert c.match_fraction < kept.mean() + 0.2  # the outline's band apart, as many as are kept
+    assert c.student_only == 0 and c.holes > 0.75 * c.coverage_errors
+
+
+def test_a_shifted_outline_is_no_hole():
+    ref = np.zeros((32, 32), bool)
+    ref[8:24, 8:24] = True
+    c = compare(frame(covered=np.roll(ref, 4, axis=1)), frame(covered=ref))
+    assert c.reference_only > 0 and c.holes == 0
+
+
+def test_a_comparison_over_no_pixels_matches_nothing():
+    from shadergrade.compare import match_fractions
+
+    empty = frame(covered=np.zeros((16, 16), bool))
+    assert compare(empty, empty).match_fraction == 0.0
+    assert compare(frame(1.0), empty, active_only=True).pixels == 256  # the student's lit pixels are the set
+    assert match_fractions(empty, [empty, frame()]) == [0.0, 0.0]
+    assert match_fractions(frame(), [empty]) == [0.0]
 
 
 def test_silhouette_allowance_absorbs_a_one_pixel_shift_only():
@@ -100,8 +133,7 @@ def test_huge_finite_colours_are_not_nan_and_opposite_infinities_raise_no_warnin
 
 @pytest.mark.parametrize("active_only", [False, True])
 @pytest.mark.parametrize("stats", [False, True])
-@pytest.mark.parametrize("ignoring", [False, True])
-def test_frames_alike_to_the_bit_compare_as_the_full_search_would(active_only, stats, ignoring, monkeypatch):
+def test_frames_alike_to_the_bit_compare_as_the_full_search_would(active_only, stats, monkeypatch):
     """compare's shortcut for two NaN-free frames with the same pixels (most term renders of a
     batch) gives the Comparison the full search gives for the same frames, worst pixel included."""
     import shadergrade.compare as cmp
@@ -111,18 +143,17 @@ def test_frames_alike_to_the_bit_compare_as_the_full_search_would(active_only, s
     planes[:, :, :12] //= 64  # a dark part, under the tolerance: out of an active-only set
     covered = np.zeros((30, 40), bool)
     covered[5:27, 3:33] = rng.uniform(size=(22, 30)) > 0.15
-    ignore = rng.uniform(size=(30, 40)) > 0.7 if ignoring else None
 
     def pair(shared: bool) -> tuple[Frame, Frame]:  # two frames, same bytes; shared NaN masks or not
         return tuple(Frame.from_planes(planes.copy(), covered.copy(), None if shared else np.zeros((30, 40), bool))
                      for _ in range(2))  # type: ignore[return-value]
 
-    slow = compare(*pair(False), tolerance=4, active_only=active_only, stats=stats, ignore=ignore)
+    slow = compare(*pair(False), tolerance=4, active_only=active_only, stats=stats)
     monkeypatch.setattr(cmp, "_judged", lambda *a, **k: pytest.fail("the full search ran"))
-    fast = compare(*pair(True), tolerance=4, active_only=active_only, stats=stats, ignore=ignore)
+    fast = compare(*pair(True), tolerance=4, active_only=active_only, stats=stats)
     assert fast == slow
     assert fast.matched == fast.pixels > 0 and (fast.worst is not None) == stats
-    assert (fast.pixels == covered.sum()) == (not active_only and not ignoring)  # the set each option asks for
+    assert (fast.pixels == covered.sum()) == (not active_only)  # the set each option asks for
 
 
 @pytest.mark.parametrize("tolerance", [0, 1, 3, 4.5, 127, 128, 255])

@@ -52,12 +52,12 @@ def test_pow_of_a_negative_base_gives_nan_pixels_that_never_match(grade):
     nan_cases = [c for c in result.cases if c.nonfinite_pixels > 0]
     assert nan_cases
     assert any("NaN" in m for c in nan_cases for m in c.messages)
-    # the specular term's NaN shows in every term render (0 x NaN is NaN): it is not held against
-    # the ambient and diffuse terms, which are right; the full render and the reason carry it
+    # the specular term's NaN shows in every term render (0 x NaN is NaN), and counts in each: a
+    # NaN pixel is never worth more than a wrong colour there; the reason says what it is
     for c in nan_cases:
         assert c.status is not Status.PASS and "are NaN/Inf" in c.reason
         terms = {t.term: t for t in c.terms}
-        assert terms["ambient"].match_fraction == terms["diffuse"].match_fraction == 1.0, c.terms
+        assert terms["ambient"].match_fraction < 1.0 and terms["diffuse"].match_fraction < 1.0, c.terms
 
 
 def test_missing_specular_is_missing_and_wrong_specular_is_wrong(grade):

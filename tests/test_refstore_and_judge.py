@@ -208,7 +208,10 @@ def test_the_result_holds_what_its_json_holds():
     assert result.reason == "93.3 % of pixels match (within 4/255)"
 
 
-def test_a_nan_in_every_term_render_is_left_to_the_full_render_and_one_in_a_term_alone_is_its():
+def test_a_nan_counts_against_every_term_render_it_shows_in():
+    """0 x NaN is NaN, so one term's NaN shows in every term render: it is held against each of
+    them. Leaving such pixels out would let a NaN earn what a wrong colour there does not, and a
+    term check emptied by NaN earns nothing."""
     lit = disc((120, 120, 120))
     dark = disc((0, 0, 0))
 
@@ -217,15 +220,49 @@ def test_a_nan_in_every_term_render_is_left_to_the_full_render_and_one_in_a_term
         nan[rows] = frame.covered[rows]
         return Frame.from_planes(np.where(nan, 0, frame.planes).astype(np.uint8), frame.covered, nan)
 
+    terms3 = ("ambient", "diffuse", "specular")
     refs = [lit, lit, dark]  # ambient and diffuse light the disc; the specular term is dark there
     everywhere = [poisoned(lit, slice(0, 8)), poisoned(lit, slice(0, 8)), poisoned(dark, slice(0, 8))]
-    terms = judge.term_results(("ambient", "diffuse", "specular"), everywhere, refs, RULES)
-    assert [t.match_fraction for t in terms] == [1.0, 1.0, 1.0]  # nothing to say of any one term
-    full = judge.compare_full(everywhere[0], lit, RULES)
-    assert full.nonfinite > 0 and full.match_fraction < 0.6  # the full render counts them
-    highlight = Frame.from_planes(np.where(np.arange(SIZE)[:, None] >= 8, lit.planes, 0).astype(np.uint8),
-                                  lit.covered, lit.nonfinite)  # a specular term lit on the lower half
-    refs = [lit, lit, highlight]
-    alone = [lit, lit, poisoned(highlight, slice(0, 8))]  # NaN in the specular render only: the specular term's
-    terms = judge.term_results(("ambient", "diffuse", "specular"), alone, refs, RULES)
-    assert [t.status for t in terms] == [Status.PASS, Status.PASS, Status.FAIL]
+    terms = judge.term_results(terms3, everywhere, refs, RULES)
+    assert [t.status for t in terms[:2]] == [Status.FAIL, Status.FAIL]
+    assert terms[0].match_fraction == terms[1].match_fraction < 0.6
+    assert terms[2].match_fraction == 0.0  # only the NaN pixels are in the dark term's set: none matches
+    whole = [poisoned(f, slice(0, SIZE)) for f in (lit, lit, dark)]  # NaN everywhere: nothing left to match
+    emptied = judge.term_results(terms3, whole, refs, RULES)
+    assert [(t.exercised, t.credit) for t in emptied] == [(True, 0), (True, 0), (False, 1)]  # unlit: not counted
+    black_top = Frame.from_planes(np.where(np.arange(SIZE)[:, None] < 8, 0, lit.planes).astype(np.uint8),
+                                  lit.covered, lit.nonfinite)
+    honest = judge.term_results(terms3, [black_top, lit, dark], refs, RULES)
+    nan_instead = judge.term_results(terms3, [poisoned(lit, slice(0, 8)), lit, dark], refs, RULES)
+    assert [t.credit for t in nan_instead] == [t.credit for t in honest]  # NaN earns no more than black
+
+
+def test_term_renders_unlike_the_full_render_cap_the_case_at_the_full_renders_credit():
+    lit, dim = disc((120, 120, 120)), disc((40, 40, 40))
+    refs = [dim, dim, disc((0, 0, 0))]
+    reference = disc((80, 80, 80))
+    assert judge.unlike_terms(reference, refs, reference, refs, RULES) is None  # 40 + 40 + 0 = 80
+
+    nan = np.zeros_like(dim.nonfinite)
+    nan[:8] = dim.covered[:8]
+    nan_terms = [Frame.from_planes(dim.planes.copy(), dim.covered, nan), dim, refs[2]]
+    assert judge.unlike_terms(reference, nan_terms, reference, refs, RULES).kind == "nonfinite"
+    holed = dim.covered.copy()
+    holed[::2] = False
+    cut = [Frame.from_planes(dim.planes.copy(), holed, np.zeros_like(holed)), dim, refs[2]]
+    assert judge.unlike_terms(reference, cut, reference, refs, RULES).kind == "coverage"
+    brighter = judge.unlike_terms(lit, refs, reference, refs, RULES)  # 120 where the terms add up to 80
+    assert brighter is not None and brighter.kind == "brighter" and brighter.pixels == lit.covered_count
+    assert judge.unlike_terms(lit, refs, lit, refs, RULES) is None  # the reference's own renders do the same
+    assert judge.unlike_terms(disc((20, 20, 20)), refs, reference, refs, RULES) is None  # darker: a negative term
+
+    full = judge.compare_full(reference, reference, RULES)
+    wrong = judge.compare_full(lit, reference, RULES)  # 0 % of the full render matches
+    good_terms = judge.term_results(("ambient", "diffuse", "specular"), refs, refs, RULES)
+    assert judge.verdict(wrong, good_terms, RULES)[0] == 0.5  # trusted terms: half the credit
+    credit, status = judge.verdict(wrong, good_terms, RULES, brighter)
+    assert (credit, status) == (0.0, Status.FAIL)  # untrusted: only what the full render earns
+    assert judge.verdict(full, good_terms, RULES, brighter) == (1.0, Status.PASS)
+    why, details = judge.explanation(wrong, good_terms, Status.FAIL, BindingPlan((), ()), RULES, None, brighter,
+                                     places_with_matrices=True)
+    assert why.kind == "terms-unlike-reason" and details[0].kind == "terms-unlike"
