@@ -26,6 +26,7 @@ class Assignment:
     folder: Path
     mistakes: tuple[Mistake, ...] = ()  # the known mistakes it counts and its scenes can show
     blind_spots: tuple[BlindSpot, ...] = ()  # counted mistakes the set-up cannot show, and why
+    digest: str = ""  # SHA-256 of the files it was read from (a result records which assignment graded it)
 
     @property
     def id(self) -> str:
@@ -229,7 +230,13 @@ def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
     from . import validcache
 
     path = resolve(name_or_path)
-    return validcache.through("assignments", _cache_key(path), Assignment, lambda: _validate_assignment(path))
+    files = _files(path)
+    content = validcache.digest(files, path.parent) if files is not None else None
+    catalogue = validcache.digest([data_dir("reference_shaders") / "mistakes.yaml"])
+    # keyed on what the files hold (and where the folder is: its scenes' paths are in the data)
+    k = validcache.key((), known=f"{path.resolve()}\n{content}\n{catalogue}") if content and catalogue else None
+    assignment = validcache.through("assignments", k, Assignment, lambda: _validate_assignment(path))
+    return replace(assignment, digest=content or "")
 
 
 def _validate_assignment(path: Path) -> Assignment:
@@ -302,20 +309,19 @@ def _worded(mistake: Mistake, assignment_id: str) -> Mistake:
 # Keyed by every file the assignment reads (YAML and meshes) and the mistake catalogue.
 
 
-_READ_FILES = {".yaml", ".obj", ".png", ".jpg", ".jpeg", ".bmp", ".gif", ".tga", ".tif", ".tiff", ".webp"}
+_READ_FILES = {".yaml", ".yml", ".obj", ".png", ".jpg", ".jpeg", ".bmp", ".gif", ".tga", ".tif", ".tiff", ".webp"}
 
 
-def _cache_key(path: Path) -> str | None:
+def _files(path: Path) -> list[Path] | None:
+    """The files an assignment may read: its folder's YAML, meshes and images, and the scenes it
+    shares from another assignment's folder; None when the folder cannot be listed."""
     import re
 
-    from . import validcache
-
     try:
-        files = [path, *sorted(f for f in path.parent.rglob("*") if f.suffix.lower() in _READ_FILES)]
+        files = [path, *sorted(f for f in path.parent.rglob("*") if f.suffix.lower() in _READ_FILES and f != path)]
         text = path.read_text(encoding="utf-8", errors="replace")
         for pattern in re.findall(r"\.\./[\w./*-]+", text):  # scenes shared from another assignment
             files += sorted((path.parent / pattern).parent.glob(Path(pattern).name))
     except OSError:
         return None
-    return validcache.key([*files, data_dir("reference_shaders") / "mistakes.yaml"])
-
+    return files

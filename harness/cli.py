@@ -101,18 +101,39 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
     return EXIT_PASSED if result.passed else EXIT_BELOW
 
 
-def check(*, folder: Path = Path("."), junit: Path | None = None, fmt: str | None = None, output: Path | None = None,
-          out: Path | None = None, software: bool = False, verbose: bool = False) -> int:
-    """The student repository's check: the assignment named in shadergrade.yaml, student view."""
-    return grade(submission=folder, assignment=_checked_assignment(folder), fmt=fmt, output=output, junit=junit,
-                 out=out, student=True, software=software, verbose=verbose)
+PIN_VARIABLE = "SHADERGRADE_ASSIGNMENT"  # what a course's workflow sets to pin the assignment `check` grades
 
 
-def _checked_assignment(folder: Path) -> str:
-    """The assignment a student repository's shadergrade.yaml names (a folder relative to it)."""
-    from .assignment import looks_like_path
+def check(*, folder: Path = Path("."), assignment: str | None = None, junit: Path | None = None,
+          fmt: str | None = None, output: Path | None = None, out: Path | None = None, software: bool = False,
+          verbose: bool = False) -> int:
+    """The student repository's check, student view: the assignment the course's workflow pins
+    (--assignment, or SHADERGRADE_ASSIGNMENT), else the shipped one its shadergrade.yaml names."""
+    return grade(submission=folder, assignment=checked_assignment(folder, assignment), fmt=fmt, output=output,
+                 junit=junit, out=out, student=True, software=software, verbose=verbose)
+
+
+def checked_assignment(folder: Path, pinned: str | None = None) -> str:
+    """The assignment `check` grades `folder` against. Only what the student cannot change chooses
+    it: a pin (the flag or the variable, set by the course's workflow) naming a shipped assignment
+    or a folder outside the repository, or else a shipped name in the repository's
+    shadergrade.yaml. A folder the student could have written (anything inside the repository, or
+    a path in shadergrade.yaml) would let them grade themselves on scenes of their own."""
+    from .assignment import looks_like_path, resolve
     from .errors import InputError
 
+    pinned = pinned or os.environ.get(PIN_VARIABLE) or None
+    if pinned is not None:
+        if not looks_like_path(pinned):
+            return pinned
+        path = resolve(pinned).parent.resolve()
+        for repo in {folder.resolve(), *(Path(w).resolve() for w in (os.environ.get("GITHUB_WORKSPACE"),) if w)}:
+            if path == repo or repo in path.parents:
+                raise InputError(f"the pinned assignment {pinned} lies inside the repository being graded ({repo}), "
+                                 "where the student can change it",
+                                 hint="check out the course's assignment folder outside the repository (e.g. under "
+                                      "$RUNNER_TEMP) and pin that path, or pin a shipped assignment's name")
+        return str(path)
     config = folder / "shadergrade.yaml"
     if not config.is_file():
         raise InputError(f"{config}: not found", hint="a repository made from the student template has one; it "
@@ -121,13 +142,18 @@ def _checked_assignment(folder: Path) -> str:
 
     data, _ = read_yaml(config)
     if not isinstance(data, dict) or not isinstance(data.get("assignment"), str):
-        raise InputError(f"{config}: `assignment`: give the assignment's name (phong, gouraud, ...) or a folder")
-    assignment = data["assignment"]
-    # a folder relative to the file; absolute, since `./course` under folder `.` would lose its `./`
-    return str((folder / assignment).absolute()) if looks_like_path(assignment) else assignment
+        raise InputError(f"{config}: `assignment`: give the name of a shipped assignment (phong, gouraud, ...)")
+    name = data["assignment"]
+    if looks_like_path(name):
+        raise InputError(f"{config}: `assignment: {name}` is a folder; shadergrade.yaml may only name a shipped "
+                         "assignment (phong, gouraud, ...)",
+                         hint=f"a course with its own scenes pins them in its workflow: {PIN_VARIABLE}=PATH or "
+                              "`shadergrade check --assignment PATH`, with the folder outside the repository "
+                              "(docs/ci.md)")
+    return name
 
 
-def _check_failed(folder: Path, message: str) -> None:
+def _check_failed(folder: Path, message: str, pinned: str | None = None) -> None:
     """On GitHub Actions a check that cannot grade still leaves the Classroom a result (0 points,
     of the assignment's if it can be read), a summary and an annotation: never nothing."""
     if os.environ.get("GITHUB_ACTIONS") != "true":
@@ -137,7 +163,7 @@ def _check_failed(folder: Path, message: str) -> None:
     try:
         from .assignment import load_assignment
 
-        most = sum(s.points for s in load_assignment(_checked_assignment(folder)).scenes)
+        most = sum(s.points for s in load_assignment(checked_assignment(folder, pinned)).scenes)
     except Exception:  # whatever kept it from grading may keep this from reading too
         most = 0.0
     try:
@@ -349,6 +375,9 @@ def _parser() -> argparse.ArgumentParser:
 
     c = command("check", "grade this repository against the assignment its shadergrade.yaml names (student view)")
     c.add_argument("folder", nargs="?", type=Path, default=Path("."), help="the submission (default: here)")
+    c.add_argument("--assignment", "-a", default=None,
+                   help="the assignment, pinned by the course's workflow: a shipped name or a folder outside the "
+                        f"repository (also ${PIN_VARIABLE}); default: the shipped name in shadergrade.yaml")
     c.add_argument("--junit", type=Path, default=None, help="also write JUnit XML (a testcase per scene) here")
     c.add_argument("--format", dest="fmt", choices=FORMATS, default=None,
                    help="table (default), json, or gradescope")
@@ -452,7 +481,8 @@ def main(argv: list[str] | None = None) -> int:
             message = inert(message)
         sys.stderr.write(message)
         if command == "check":
-            _check_failed(args.get("folder") or Path("."), message.removeprefix("shadergrade: ").strip())
+            _check_failed(args.get("folder") or Path("."), message.removeprefix("shadergrade: ").strip(),
+                          args.get("assignment"))
     return code
 
 

@@ -153,6 +153,7 @@ class GradeResult:
     environment: dict[str, str] = field(default_factory=dict)  # versions of the GL stack and ours, notes
     elapsed_s: float = 0.0
     schema: str = SCHEMA
+    assignment_sha256: str = ""  # the content of the assignment that graded it (Assignment.digest)
 
     @property
     def points(self) -> float:
@@ -260,6 +261,7 @@ def to_dict(result: GradeResult, *, tool_version: str = "") -> dict[str, Any]:
         "schema": result.schema,
         "tool": {"name": "shadergrade", "version": tool_version},
         "assignment": result.assignment,
+        "assignment_sha256": result.assignment_sha256,
         "submission": result.submission,
         "score": round(result.score, 6),
         "points": result.points,
@@ -311,6 +313,7 @@ def from_dict(d: dict[str, Any]) -> GradeResult:
         errors=tuple(_problem_from(e) for e in d["errors"]), warnings=tuple(_problem_from(w) for w in d["warnings"]),
         bindings=tuple(BoundName(**b) for b in d["bindings"]), passing_score=d["passing_score"],
         environment=dict(d["environment"]), elapsed_s=d["elapsed_s"], schema=d["schema"],
+        assignment_sha256=d.get("assignment_sha256", ""),
     )
 
 
@@ -437,6 +440,7 @@ class GradeJSON(TypedDict):
     schema: Literal["shadergrade.grade/1"]
     tool: ToolJSON
     assignment: str
+    assignment_sha256: NotRequired[str]  # SHA-256 of the assignment's files (absent in older results)
     submission: str
     score: float
     points: float

@@ -1,8 +1,9 @@
 """Validated YAML kept as signed JSON data, so a re-run skips pydantic (its import and schema
 build cost more than a whole warm grade's rendering).
 
-A key hashes the path, size and modification time of every file the data was read from, and
-of shadergrade's own modules, so an edit anywhere means a fresh validation. Files are signed
+A key hashes the contents of every file the data was read from (an edit that keeps a file's size
+and modification time is still an edit), and the modification times of shadergrade's own
+modules, so an edit anywhere means a fresh validation. Files are signed
 like the reference cache's (refcache.seal) and rebuilt by dataio: data only, never code.
 """
 
@@ -10,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any, TypeVar, cast
@@ -19,6 +21,7 @@ from .refcache import cache_dir, seal, unseal, write
 from .safefile import read_regular
 
 MAX_BYTES = 16 * 2**20
+MAX_HASHED_BYTES = 64 * 2**20  # an assignment's file (meshes and textures have their own, lower caps)
 T = TypeVar("T")
 
 
@@ -34,12 +37,33 @@ def through(kind: str, k: str | None, tp: Any, validate: Callable[[], T]) -> T:
     return value
 
 
-def key(files: Iterable[Path]) -> str | None:
-    """The key of data read from `files` by this shadergrade; None when one cannot be stat'ed."""
-    code = Path(__file__).parent
+def digest(files: Iterable[Path], root: Path | None = None) -> str | None:
+    """SHA-256 of the files' contents and names (relative to `root` when under it, so the same
+    folder elsewhere hashes the same); None when one cannot be read. Read as student files are
+    (safefile.read_regular): a FIFO or a device among them never blocks, it fails."""
+    h = hashlib.sha256()
     try:
-        stamp = [f"{f.resolve()}:{f.stat().st_size}:{f.stat().st_mtime_ns}" for f in files]
-        stamp += [f"{m.name}:{m.stat().st_mtime_ns}" for m in sorted(code.glob("*.py"))]
+        for f in files:
+            data, _ = read_regular(f, MAX_HASHED_BYTES)
+            if len(data) > MAX_HASHED_BYTES:
+                return None
+            name = os.path.relpath(f, root) if root is not None else str(f.resolve())
+            h.update(f"{name}\0{len(data)}\0".encode())
+            h.update(data)
+    except (OSError, ValueError):
+        return None
+    return h.hexdigest()
+
+
+def key(files: Iterable[Path], *, known: str | None = None) -> str | None:
+    """The key of data read from `files` by this shadergrade (`known`: their digest, worked out
+    already); None when one cannot be read."""
+    code = Path(__file__).parent
+    content = known if known is not None else digest(files)
+    if content is None:
+        return None
+    try:
+        stamp = [content, *(f"{m.name}:{m.stat().st_mtime_ns}" for m in sorted(code.glob("*.py")))]
     except OSError:
         return None
     return hashlib.sha256("\n".join(stamp).encode()).hexdigest()[:40]

@@ -74,7 +74,7 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
         assignment=assignment.id, submission=submission.folder, cases=reconcile(tuple(cases)),
         errors=header.errors if header else (), warnings=header.warnings if header else (),
         bindings=header.bindings if header else (), passing_score=assignment.spec.passing_score,
-        environment=env, elapsed_s=round(elapsed_s, 3),
+        environment=env, elapsed_s=round(elapsed_s, 3), assignment_sha256=assignment.digest,
     )
     return result, images
 

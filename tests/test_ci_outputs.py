@@ -148,9 +148,10 @@ def test_hidden_scenes_show_students_only_hidden_n_points_on_every_channel(tmp_p
     scene.write_text(scene.read_text().replace("points: 10", "points: 10\nhidden: true"))
     secret = ("02-sphere", "05-torus")
     told = "hidden: 20 points (2 scenes)"
-    repo = student_repo(tmp_path, "reflect_sign_flipped", assignment=str(folder))
+    repo = student_repo(tmp_path, "reflect_sign_flipped")
     junit = tmp_path / "junit.xml"
-    proc = run("check", "--junit", str(junit), cwd=repo, env=actions_env(tmp_path, repo))
+    proc = run("check", "--junit", str(junit), cwd=repo,
+               env={**actions_env(tmp_path, repo), "SHADERGRADE_ASSIGNMENT": str(folder)})  # pinned by the workflow
     summary = (tmp_path / "summary.md").read_text()
     classroom_json = json.dumps(classroom(tmp_path)) + (tmp_path / "output.txt").read_text()
     shown_summary = re.sub(r"\\(.)", r"\1", summary)  # as Markdown shows it: escapes read as the character
@@ -221,6 +222,8 @@ def test_the_template_workflow_runs_the_check_and_reports_to_classroom():
     assert link["env"]["URL"] == "${{ steps.%s.outputs.artifact-url }}" % upload["id"]
     assert f"{folder}/index.html" in link["run"] and "${{" not in link["run"]  # no expression in the script
     assert (ROOT / "student_template/shadergrade.yaml").read_text().strip().endswith("assignment: phong")
+    # the workflow, not the student's own file, names the assignment (docs/ci.md, "What an instructor must pin")
+    assert wf["jobs"]["run-autograding-tests"]["env"]["SHADERGRADE_ASSIGNMENT"] == "phong"
 
 
 def test_gradescope_tests_carry_the_pictures_inline_and_their_words_escaped(tmp_path):

@@ -129,8 +129,8 @@ def classroom_sees(tmp_path, repo, env_extra: dict[str, str] | None = None):
     return proc, seen
 
 
-def our_points(repo) -> tuple[float, float]:
-    r = json.loads(run("check", "--format", "json", cwd=repo).stdout)
+def our_points(repo, env: dict[str, str] | None = None) -> tuple[float, float]:
+    r = json.loads(run("check", "--format", "json", cwd=repo, env=env).stdout)
     # the sum to the cases' own 4 decimals: the reporter's totals are made exact the same way
     return round(sum(c["points"] for c in r["cases"]), 4), sum(c["max_points"] for c in r["cases"])
 
@@ -216,13 +216,14 @@ def test_when_check_cannot_grade_classroom_still_gets_a_result_a_summary_and_an_
 
 def test_hidden_scenes_show_together_never_one_by_one(tmp_path):
     repo = student_repo(tmp_path)
-    folder = edited_phong(repo / "course", "08-flat-cube.yaml", "points: 10", "points: 10\nhidden: true")
-    (repo / "shadergrade.yaml").write_text("assignment: ./course\n")
-    _, seen = classroom_sees(tmp_path, repo)
+    # the course's own scenes, outside the repository, pinned by the workflow
+    folder = edited_phong(tmp_path / "course", "08-flat-cube.yaml", "points: 10", "points: 10\nhidden: true")
+    pin = {"SHADERGRADE_ASSIGNMENT": str(folder)}
+    _, seen = classroom_sees(tmp_path, repo, pin)
     assert (folder / "scenes" / "08-flat-cube.yaml").is_file()
     assert "08-flat-cube" not in seen["console"]
     assert "✅ hidden: 10 points" in seen["console"] and "hidden" not in seen["console"].split("missed")[-1]
-    points, _ = our_points(repo)
+    points, _ = our_points(repo, pin)
     assert seen["notice"] == f"Points {js(round(points, 4))}/80"
 
 

@@ -55,9 +55,9 @@ def test_a_compile_error_is_on_the_page_at_its_line_and_student_text_stays_text(
 def test_check_out_shows_students_hidden_scenes_only_as_hidden_n_points(renderer, tmp_path, chromium):
     folder = edited_phong(tmp_path / "assignment", "02-sphere-offaxis-camera.yaml", "points: 10",
                           "points: 10\nhidden: true")
-    repo = student_repo(tmp_path, "reflect_sign_flipped", assignment=str(folder))
+    repo = student_repo(tmp_path, "reflect_sign_flipped")
     out = tmp_path / "pictures"
-    proc = run("check", "--out", str(out), cwd=repo)
+    proc = run("check", "--assignment", str(folder), "--out", str(out), cwd=repo)  # pinned as a workflow would
     assert proc.returncode == 1 and (out / "index.html").is_file()
     seen = browse(chromium, out / "index.html", tmp_path, LOOK)
     assert "hidden: 10 points" in seen["text"] and "02-sphere" not in seen["text"]

@@ -76,6 +76,24 @@ def _flat(path: Path) -> tuple[str, LmsId, str, str] | None:
     return None
 
 
+def named_assignment(folder: Path) -> str | None:
+    """The assignment a student's repository names in its shadergrade.yaml (at the top, or one
+    folder down as an upload of the folder itself), read bounded; None when it names none."""
+    from ..errors import HarnessError
+    from ..yamlfile import read_yaml
+
+    for config in (folder / "shadergrade.yaml", *sorted(folder.glob("*/shadergrade.yaml"))[:1]):
+        try:
+            if not stat.S_ISREG(config.lstat().st_mode):
+                continue
+            data, _ = read_yaml(config)
+        except (OSError, HarnessError):
+            continue
+        if isinstance(data, dict) and isinstance(data.get("assignment"), str):
+            return data["assignment"]
+    return None
+
+
 def _safe_id(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]", "_", name)[:100].strip("._") or "student"
 

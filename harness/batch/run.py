@@ -23,7 +23,8 @@ from typing import TYPE_CHECKING, Any
 
 from ..children import as_helper
 from ..results import BatchRow, batch_row_from_dict, batch_row_to_dict
-from .intake import Entry, discover
+from ..safefile import shown
+from .intake import Entry, discover, named_assignment
 from .lock import lock
 from .progress import Progress
 from .rows import problem
@@ -164,6 +165,16 @@ def _copy(row: dict[str, Any], graded_as: str, entry: Entry, folder: str) -> dic
                              tool_version=tool_version())
 
 
+def _named_other(entry: Entry, assignment: Assignment) -> str:
+    """What to warn of when the student's repository names another assignment than the one the
+    batch grades (in its shadergrade.yaml): the batch's own stands. '' when it names none or this one."""
+    named = named_assignment(entry.folder) if entry.folder is not None else None
+    if named is None or named == assignment.id:
+        return ""
+    return (f"its shadergrade.yaml names the assignment `{shown(named)}`; graded against `{assignment.id}`, "
+            "the batch's")
+
+
 def identical(entries: list[Entry], assignment: Assignment) -> dict[str, list[tuple[Entry, str]]]:
     """Byte-identical submissions, read as grading reads them (the files the assignment's names
     pick, decoded, with every note that goes into the result): the first student of each group
@@ -251,9 +262,13 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
     from ..errors import OutputError
 
     entries, skipped = discover(submissions, out / ".work")
+    named = {e.student: _named_other(e, assignment) for e in entries}
+    entries = [replace(e, note="; ".join(filter(None, (e.note, named[e.student])))) for e in entries]
     if progress:  # what the instructor may not expect
         for e in entries:
-            if e.note:
+            if named[e.student]:
+                sys.stderr.write(f"warning: {e.student}: {named[e.student]}\n")
+            if e.note and e.note != named[e.student]:
                 sys.stderr.write(f"note: {e.note}\n")
         if skipped:
             sys.stderr.write(f"not graded (not a folder, a zip or an LMS file name): {', '.join(skipped)}\n")

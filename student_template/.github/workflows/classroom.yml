@@ -14,6 +14,9 @@ jobs:
     env:
       # Your course sets where shadergrade comes from: a PyPI name, a wheel URL or a git+https:// URL.
       SHADERGRADE_PACKAGE: shadergrade
+      # The assignment this repository is graded against, pinned here (docs/ci.md: make .github/ a
+      # protected path): a shipped name, or a folder checked out outside the repository.
+      SHADERGRADE_ASSIGNMENT: phong
     steps:
       - uses: actions/checkout@v4
       - uses: actions/setup-python@v5
