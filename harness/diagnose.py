@@ -105,11 +105,15 @@ def reconcile(cases: tuple[CaseResult, ...]) -> tuple[CaseResult, ...]:
     A missing highlight and a highlight mirrored off the visible surface look the same on one
     scene; the mistake that explains more scenes of the submission is the likelier one.
     """
+    # a visible case counts the visible cases' votes only: what a student reads of it says nothing
+    # of the hidden scenes
     votes = Counter(d.mistake for c in cases for d in _leaders(c))
+    shown = Counter(d.mistake for c in cases if not c.hidden for d in _leaders(c))
     out = []
     for case in cases:
         leaders = _leaders(case)
-        ordered = (tuple(sorted(leaders, key=lambda d: -votes[d.mistake])) + case.diagnosis[len(leaders):]
+        count = votes if case.hidden else shown
+        ordered = (tuple(sorted(leaders, key=lambda d: -count[d.mistake])) + case.diagnosis[len(leaders):]
                    )[:MAX_PER_CASE]
         out.append(case if ordered == case.diagnosis else replace(case, diagnosis=ordered))  # words follow
     return tuple(out)
@@ -129,7 +133,7 @@ class Finding:
 
 def summarise(cases: tuple[CaseResult, ...]) -> tuple[Finding, ...]:
     """Group the cases' first diagnoses by mistake, most scenes first (hidden scenes left out)."""
-    graded = sum(1 for c in cases if c.status is not Status.ERROR)
+    graded = sum(1 for c in cases if c.status is not Status.ERROR and not c.hidden)
     by_id: dict[str, list[tuple[CaseResult, Diagnosis]]] = {}
     for case in cases:
         if case.diagnosis and not case.hidden:

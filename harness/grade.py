@@ -106,7 +106,10 @@ def _fits(r: Renderer, assignment: Assignment, scene: SceneSpec, variant: Varian
     missing = fitting.ignored(r.reference(assignment, variant).plan.roles(), student.plan.roles(), terms)
     if not missing:
         return ()
-    cands = [c for role in missing for c in fitting.candidates(role, scene, assignment.scenes)]
+    # a visible scene's candidates are drawn from the visible scenes' values: a diagnosis a student
+    # reads never names a value only a hidden scene uses
+    pool = assignment.scenes if scene.hidden else tuple(s for s in assignment.scenes if not s.hidden)
+    cands = [c for role in missing for c in fitting.candidates(role, scene, pool)]
     return judge.fitted(frame, ref_frame, cands, r.reference_overridden(assignment, scene, variant, cands), scene,
                         assignment.mistakes, terms, rules)
 
@@ -133,11 +136,14 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             yield CaseDone(i, error_case(scene, "input", why), None)
         return
     assert submission.vertex and submission.fragment
+    # The hidden scenes are drawn last: a hang, a crash or the submission's time running out on
+    # one of them can then cost only hidden scenes, so nothing a student sees depends on them.
+    order = [i for i, s in enumerate(scenes) if not s.hidden] + [i for i, s in enumerate(scenes) if s.hidden]
     try:
         bound = bind(r.gl, submission.vertex, submission.fragment, assignment)
     except RenderFault as fault:
         yield Header((), (), (), env)
-        yield from _fault_cases(scenes, 0, fault)
+        yield from _fault_cases(scenes, order, fault)
         return
     if isinstance(bound, list):
         yield Header(tuple(bound), (), (), env)
@@ -147,8 +153,9 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         return
     plan = bound.plan
     warnings = list(plan.warnings)
+    shown = [s for s in scenes if not s.hidden]  # a student's warnings say nothing of a hidden scene's values
     for b in (b for b in plan.uniforms if b.glsl_type == "int"):  # an int exponent may lose a fraction
-        lossy = next(filter(None, (lossy_int_warning(b, s.uniform_values()) for s in scenes)), None)
+        lossy = next(filter(None, (lossy_int_warning(b, s.uniform_values()) for s in shown)), None)
         if lossy:
             warnings.append(SourceProblem(submission.fragment.file, None, lossy, "contract"))
     bindings = tuple(BoundName(b.role, b.name, b.glsl_type, b.alias, b.adapted)
@@ -166,19 +173,21 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         # first one at once (the student's program was sent ahead: Worker.grade). Each student
         # render is followed by its reference: if the driver dies on scene k, the scenes before
         # it have everything they need.
-        tickets: list[Rendered | None] = []
-        unset = []  # per scene, the parameters it cannot give
-        for scene in scenes:
-            unset.append(no_value(plan, scene))
-            if unset[-1]:
-                tickets.append(None)
+        tickets: dict[int, Rendered | None] = {}
+        unset: dict[int, list[str]] = {}  # per scene, the parameters it cannot give
+        for i in order:
+            scene = scenes[i]
+            unset[i] = no_value(plan, scene)
+            if unset[i]:
+                tickets[i] = None
                 continue
-            tickets.append(submit_student(r, assignment, scene, bound))
+            tickets[i] = submit_student(r, assignment, scene, bound)
             sp = r.scene_plan(assignment, scene)
-            if sum(t is not None for t in tickets) == 1 and _may_fit(r, assignment, plan):
+            if sum(t is not None for t in tickets.values()) == 1 and _may_fit(r, assignment, plan):
                 r.reference(assignment, sp.variants[0])  # fitting may need it: compiled after one draw, not all
             r.prefetch(assignment, scene, sp.variants[0], (None, *sp.terms))
-        for i, scene in enumerate(scenes):
+        for i in order:
+            scene = scenes[i]
             yield CaseStarted(i, scene.id)
             ticket = tickets[i]
             if ticket is None:
@@ -186,9 +195,9 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             else:
                 result, pictures = grade_case(r, assignment, scene, bound, ticket, images=images)
                 yield CaseDone(i, result, pictures)
-            done = i + 1
+            done += 1
     except RenderFault as fault:
-        yield from _fault_cases(scenes, done, fault)
+        yield from _fault_cases(scenes, order[done:], fault)
         return
     finally:
         r.gl.release(bound.program)
@@ -217,10 +226,11 @@ def no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
     return [b.name for b in plan.uniforms if b.role not in values and b.role not in DERIVED]
 
 
-def _fault_cases(scenes: tuple[SceneSpec, ...], done: int, fault: RenderFault) -> Iterator[Event]:
-    """Error results for the cases a hung or crashed render server did not finish."""
-    why = explain.fault_phrase(fault.message, scenes[done].id if done < len(scenes) else None,
+def _fault_cases(scenes: tuple[SceneSpec, ...], left: list[int], fault: RenderFault) -> Iterator[Event]:
+    """Error results for the cases a hung or crashed render server did not finish (`left`, in the
+    order they were drawn: the first is the one it stopped on)."""
+    why = explain.fault_phrase(fault.message, scenes[left[0]].id if left else None,
                                timeout=fault.kind == "timeout", scene=fault.scene)
     kind: ErrorKind = fault.kind if fault.kind in ("timeout", "crash", "memory") else "crash"  # type: ignore[assignment]
-    for i in range(done, len(scenes)):
-        yield CaseDone(i, error_case(scenes[i], kind, why if i == done else phrase("not-graded", because=why)), None)
+    for n, i in enumerate(left):
+        yield CaseDone(i, error_case(scenes[i], kind, why if n == 0 else phrase("not-graded", because=why)), None)

@@ -353,7 +353,7 @@ def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
         assert fault.value.kind == "timeout" and fault.value.scene
     finally:
         gl.close()
-    [done, *_] = list(_fault_cases(a.scenes, 0, fault.value))
+    [done, *_] = list(_fault_cases(a.scenes, list(range(len(a.scenes))), fault.value))
     assert "while rendering the reference: the scene is too heavy" in done.result.reason
     assert "loop" not in done.result.reason
 

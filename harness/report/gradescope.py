@@ -105,7 +105,7 @@ def results(result: GradeResult, *, execution_time: float | None = None,
     overview += [f"- note: {md(n)}" for n in notes(result)]
     return {
         "score": result.points,
-        "execution_time": round(execution_time if execution_time is not None else result.elapsed_s, 2),
+        "execution_time": round(execution_time if execution_time is not None else student.elapsed_s, 2),
         "output": "\n".join(overview),
         "output_format": "md",
         "visibility": "visible",
