@@ -11,7 +11,8 @@ from dataclasses import dataclass
 # -- the render server (renderserver.py) -----------------------------------------------------------
 REQUEST_CPU_S = 2.0  # one scene and its term passes at REFERENCE_WORK; a Phong shader needs 10-40 ms
 REFERENCE_WORK = 256 * 256 * 4  # pixels x passes the request limit is stated for; bigger requests scale it
-COMPILE_WORK = 2 * REFERENCE_WORK  # a compile may take twice a render's time
+COMPILE_CPU_S = 30.0  # compiling a program, llvmpipe's machine code included; not part of SUBMISSION_CPU_S
+RETRY_FACTOR = 2.0  # a render that runs out of its limit is drawn again, once, with this many times it
 SUBMISSION_CPU_S = 60.0  # all of one submission's requests
 SUBMISSION_WALL_S = 600.0  # the backstop for a whole submission
 REQUEST_WALL_MIN_S = 60.0  # the backstop for one request: this, or 30 x its CPU limit if more

@@ -78,6 +78,7 @@ class GLContext:
         self._pending_textures: dict[str, Texture] = {}
         self.generation = 0
         self._fbos: dict[tuple[int, int], Any] = {}
+        self._zeros = self.ctx.buffer(bytes(3 * 16))  # three vertices of zeros: the warm-up draw's
 
     @classmethod
     def get(cls, *, software: bool = False) -> GLContext:
@@ -127,7 +128,32 @@ class GLContext:
                 active.append(ActiveVar(name, _GL_TYPES.get(gl_type, f"type{gl_type}"), True))
             elif isinstance(member, self._mgl.Uniform) and "[" not in name:
                 active.append(ActiveVar(name, _GL_TYPES.get(gl_type, f"type{gl_type}"), False))
+        self._warm_up(prog, active)
         return Program(prog, active)
+
+    def _warm_up(self, prog: Any, active: list[ActiveVar]) -> None:
+        """Draw once where no fragment can land (three equal vertices), so that llvmpipe compiles
+        the program's machine code now, as part of the compile, not in the first render: that
+        costs up to a second for a long shader when Mesa's shader cache is cold, nothing when it
+        is warm, and a render's time limit must not depend on which (limits.COMPILE_CPU_S). The
+        state the compiled code depends on is the renders': the float target, depth test, the
+        attributes' formats, a texture of the same format on each sampler."""
+        formats = {"vec4": "4f", "vec3": "3f", "vec2": "2f", "float": "f"}
+        content = [(self._zeros, formats[v.glsl_type], v.name) for v in active
+                   if v.is_attribute and v.glsl_type in formats]
+        try:
+            for unit, v in enumerate(v for v in active if v.glsl_type in ("sampler2D", "samplerCube")):
+                self._gl_texture(WHITE, v.glsl_type == "samplerCube").use(location=unit)
+                prog[v.name].value = unit
+            self._fbo((1, 1)).use()
+            self.ctx.enable(self._mgl.DEPTH_TEST)
+            self.ctx.disable(self._mgl.BLEND)
+            vao = self.ctx.vertex_array(prog, content) if content else self.ctx.vertex_array(prog, [])
+            vao.render(self._mgl.TRIANGLES, vertices=3)
+            self.ctx.finish()
+            vao.release()
+        except (self._mgl.Error, KeyError, TypeError):  # an unusual program: its first render compiles it
+            pass
 
     def _problems(self, message: str, vertex: ShaderSource, fragment: ShaderSource) -> list[SourceProblem]:
         if message.startswith("GLSL Linker failed"):

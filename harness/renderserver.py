@@ -22,7 +22,7 @@ import threading
 import time
 import traceback
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
 from . import limits, protocol
@@ -187,6 +187,9 @@ class _Pending:
     rid: int
     cpu_limit: float
     whose: str  # "student" | "reference": whose fault a timeout is
+    message: Request | None = None  # what to send again after a restart (Compile and Render)
+    counted: bool = True  # its CPU time counts against the submission's (a compile's does not)
+    retried: bool = False  # drawn again already, with limits.RETRY_FACTOR times its limit
 
 
 class RemoteGL:
@@ -215,6 +218,11 @@ class RemoteGL:
         self._wall_end: float | None = None  # monotonic time the submission's backstop ends
         self._queue: deque[_Pending] = deque()  # sent, not answered, in order
         self._threads: list[threading.Thread] = []  # this server's reader and writer
+        # what a restart for a retry sends again (`_redraw`): the live programs, meshes and textures
+        self._programs: dict[int, Compile] = {}
+        self._mesh_data: dict[str, MeshData] = {}
+        self._texture_data: dict[str, TextureData] = {}
+        self._discard: set[int] = set()  # replies to requests sent again only to rebuild the child's state
 
     # -- process -----------------------------------------------------------------------------------
 
@@ -237,6 +245,7 @@ class RemoteGL:
         self._ahead = {}
         self._meshes = set()
         self._textures = set()
+        self._programs, self._mesh_data, self._texture_data, self._discard = {}, {}, {}, set()
         self._environment = None
         self._queue = deque()
         self._cpu_mark = None
@@ -333,8 +342,13 @@ class RemoteGL:
         spent = (cpu - self._cpu_mark) if cpu is not None and self._cpu_mark is not None else now - self._progress
         fault = None
         if spent > head.cpu_limit:
-            fault = RenderFault("timeout", f"stopped after {head.cpu_limit:g} s", scene=head.whose == "reference")
-        elif budget.total_cpu_s is not None and self._cpu_spent + spent > budget.total_cpu_s:
+            if isinstance(head.message, Render) and not head.retried:
+                self._redraw()  # near the limit, a verdict must not depend on the machine's luck: once more
+                return
+            tries = (f"{head.cpu_limit / limits.RETRY_FACTOR:g} s (and after {head.cpu_limit:g} s on a second try)"
+                     if head.retried else f"{head.cpu_limit:g} s")
+            fault = RenderFault("timeout", f"stopped after {tries}", scene=head.whose == "reference")
+        elif head.counted and budget.total_cpu_s is not None and self._cpu_spent + spent > budget.total_cpu_s:
             fault = RenderFault("timeout", f"stopped after {budget.total_cpu_s:g} s for the whole submission")
         elif now - self._progress > budget.request_wall_s(head.cpu_limit):
             fault = RenderFault("timeout", f"stopped after {now - self._progress:.0f} s without an answer")
@@ -347,14 +361,62 @@ class RemoteGL:
     # -- requests ----------------------------------------------------------------------------------
 
     def _send(self, message: Request, work: float = limits.REFERENCE_WORK, whose: str = "student") -> None:
-        """`work`: pixels x passes a render draws, which scales its CPU limit."""
+        """`work`: pixels x passes a render draws, which scales its CPU limit. A compile has a limit
+        of its own and does not count against the submission's time: how long the driver takes
+        depends on what its shader cache holds, which no verdict may."""
         if self._conn is None:
             raise RenderFault("crash", "the render process is gone")
-        if isinstance(message, (Compile, Render)):
-            if not self._queue:
-                self._progress = time.monotonic()  # an idle child starts on this one now
-            self._queue.append(_Pending(message.rid, self.budget.request_limit(work), whose))
+        if isinstance(message, Compile):
+            self._programs[message.rid] = message
+            self._enqueue(_Pending(message.rid, limits.COMPILE_CPU_S, whose, message, counted=False))
+        elif isinstance(message, Render):
+            self._enqueue(_Pending(message.rid, self.budget.request_limit(work), whose, message))
+        elif isinstance(message, MeshData):
+            self._mesh_data[message.key] = message
+        elif isinstance(message, TextureData):
+            self._texture_data[message.texture.key] = message
+        elif isinstance(message, Release):
+            self._programs.pop(message.program, None)
         self._outbox.put(message)
+
+    def _enqueue(self, pending: _Pending) -> None:
+        if not self._queue:
+            self._progress = time.monotonic()  # an idle child starts on this one now
+        self._queue.append(pending)
+
+    def _redraw(self) -> None:
+        """The render at the head of the queue ran out of its CPU limit: draw it again, once, on a
+        fresh child, with limits.RETRY_FACTOR times the limit, and everything queued after it, as
+        if nothing had happened (the same request ids, the same generation: every ticket and
+        program stays good). The first try's time does not count against the submission's. A
+        shader that needs somewhat more than the limit then passes on every run, whatever the
+        machine's load did to the first try; one that needs far more times out on every run."""
+        pending = list(self._queue)
+        head = pending[0]
+        programs, meshes, textures = dict(self._programs), dict(self._mesh_data), dict(self._texture_data)
+        early, ahead, generation = self._early, self._ahead, self.generation
+        self.kill()
+        self.start()
+        self.generation, self._early, self._ahead = generation, early, ahead
+        self._ready()
+        queued = {p.rid for p in pending}
+        for rid, compile_ in programs.items():  # the programs the old child had: rebuilt, their answers known
+            if rid not in queued:
+                self._discard.add(rid)
+                self._send(compile_, whose="reference")
+        for data in meshes.values():
+            self._send(data)
+        for texture in textures.values():
+            self._send(texture)
+        self._meshes, self._textures = set(meshes), set(textures)
+        for p in pending:
+            assert p.message is not None
+            if isinstance(p.message, Compile):
+                self._send(p.message, whose=p.whose)
+            else:
+                self._enqueue(replace(p, cpu_limit=p.cpu_limit * limits.RETRY_FACTOR, retried=True)
+                              if p is head else p)
+                self._outbox.put(p.message)
 
     def _wait(self, ticket: Ticket) -> Reply:
         if ticket.generation != self.generation:
@@ -367,7 +429,7 @@ class RemoteGL:
                 continue
             self._progress = time.monotonic()
             cpu = cpu_seconds(self._proc.pid) if self._proc is not None else None
-            if cpu is not None and self._cpu_mark is not None:
+            if cpu is not None and self._cpu_mark is not None and (not self._queue or self._queue[0].counted):
                 self._cpu_spent += cpu - self._cpu_mark
             self._cpu_mark = cpu
             if isinstance(reply, Closed):
@@ -382,7 +444,10 @@ class RemoteGL:
                 self.kill()
                 raise RenderFault(reply.kind, reply.message.splitlines()[0])
             if isinstance(reply, (Problems, Compiled, Frames)):
-                self._early[reply.rid] = reply
+                if reply.rid in self._discard:
+                    self._discard.discard(reply.rid)
+                else:
+                    self._early[reply.rid] = reply
         return self._early.pop(ticket.rid)
 
     def environment(self) -> dict[str, str]:
@@ -397,7 +462,7 @@ class RemoteGL:
         if self._conn is None:
             return
         rid = next(self._ids)
-        self._send(Compile(rid, vertex, fragment), work=limits.COMPILE_WORK)
+        self._send(Compile(rid, vertex, fragment))
         self._ahead[(vertex, fragment)] = Ticket(self, rid, self.generation)
 
     def drop_ahead(self) -> None:
@@ -414,7 +479,7 @@ class RemoteGL:
         ticket = self._ahead.pop((vertex, fragment), None)
         if ticket is None or ticket.generation != self.generation:
             ticket = Ticket(self, next(self._ids), self.generation)
-            self._send(Compile(ticket.rid, vertex, fragment), work=limits.COMPILE_WORK, whose=whose)
+            self._send(Compile(ticket.rid, vertex, fragment), whose=whose)
         reply = self._wait(ticket)
         if isinstance(reply, Problems):
             return reply.problems
@@ -426,8 +491,6 @@ class RemoteGL:
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
                       state: DrawState | None = None, whose: str = "student") -> Ticket:
-        from dataclasses import replace
-
         from .frame import DrawState
 
         if program.generation != self.generation:

@@ -42,7 +42,7 @@ def test_a_shader_that_runs_too_long_times_out_and_the_worker_grades_the_next_on
         assert threading.active_count() == threads
         first, *rest = result.cases
         assert first.status is Status.ERROR and first.error_kind == "timeout" and first.points == 0
-        assert first.reason.startswith("stopped after 2 s on case 01-sphere-front")
+        assert first.reason.startswith("stopped after 2 s (and after 4 s on a second try) on case 01-sphere-front")
         assert "loop" in first.reason
         assert all(c.error_kind == "timeout" and c.reason.startswith("not graded") for c in rest)
         assert result.score == 0.0 and not result.passed
