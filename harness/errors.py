@@ -43,3 +43,11 @@ class GLEnvironmentError(HarnessError):
     """No usable OpenGL: EGL or Mesa is missing or broken (exit code 3)."""
 
     exit_code = 3
+
+
+class MachineError(HarnessError):
+    """The machine failed, not the submission: a full disk while unpacking or writing, a render
+    process killed from outside. Never a student's grade: the student is left ungraded, and the
+    run says to retry (`--resume`) (exit code 3)."""
+
+    exit_code = 3

@@ -197,6 +197,7 @@ class BatchRow:
     error: str | None = None
     lms: LmsId | None = None
     same_as: str | None = None  # the student whose byte-identical submission was graded for this one
+    source: str = ""  # what in the submissions folder the student's files came from (batch/intake.py)
 
 
 # -- to JSON and back -----------------------------------------------------------------------------------
@@ -328,15 +329,17 @@ def batch_row_to_dict(row: BatchRow, *, tool_version: str = "") -> dict[str, Any
         out["error"] = row.error or ""
     if row.same_as is not None:
         out["same_as"] = row.same_as
+    if row.source:
+        out["source"] = row.source
     return out
 
 
 def batch_row_from_dict(d: dict[str, Any]) -> BatchRow:
     lms = LmsId(**d["lms"]) if d.get("lms") else None
-    same_as = d.get("same_as")
+    same_as, source = d.get("same_as"), d.get("source", "")
     if "result" in d:
-        return BatchRow(d["student"], from_dict(d["result"]), lms=lms, same_as=same_as)
-    return BatchRow(d["student"], None, d["error"], lms=lms, same_as=same_as)
+        return BatchRow(d["student"], from_dict(d["result"]), lms=lms, same_as=same_as, source=source)
+    return BatchRow(d["student"], None, d["error"], lms=lms, same_as=same_as, source=source)
 
 
 # -- the JSON's shape, for the schemas (schema.py) ----------------------------------------------------
@@ -472,6 +475,7 @@ class _BatchRowBase(TypedDict):
     # the student whose byte-identical submission was graded once for both: the result is theirs,
     # with this student's folder as its submission
     same_as: NotRequired[str]
+    source: NotRequired[str]  # the folder, zip or LMS files in the submissions folder the student's files came from
 
 
 class BatchGradedJSON(_BatchRowBase):

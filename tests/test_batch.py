@@ -6,6 +6,7 @@ import csv
 import io
 import json
 import os
+import re
 import shutil
 import signal
 import stat
@@ -74,7 +75,7 @@ def test_byte_identical_submissions_are_graded_once_and_marked_in_the_jsonl(tmp_
     alice, bob = rows["alice"]["result"], rows["bob"]["result"]
     assert bob["submission"].endswith("bob") and alice["submission"].endswith("alice")
     assert {**bob, "submission": "", "elapsed_s": 0} == {**alice, "submission": "", "elapsed_s": 0}
-    assert grades(out)["bob"] == {**grades(out)["alice"], "student": "bob"}
+    assert grades(out)["bob"] == {**grades(out)["alice"], "student": "bob", "source": "bob/"}
     # a comment of one's own is another submission: graded, the same score
     assert rows["dave"]["result"]["score"] == alice["score"]
     import jsonschema
@@ -95,11 +96,12 @@ def test_a_batch_grades_every_layout_and_writes_csv_html_and_jsonl(tmp_path):
     assert proc.returncode == 0, proc.stderr
     g = grades(out)
     assert set(g) == {"correct_gl120", "reflect_sign_flipped", "compile_error_vec4_to_vec3", "zipped_student",
-                      "doejane", "roesam"}
+                      "doejane_12345", "roesam_22222"}  # Canvas students by their user id
     assert g["correct_gl120"]["percent"] == "100.0" and g["correct_gl120"]["passed"] == "True"
     assert g["compile_error_vec4_to_vec3"]["status"] == "error" and g["compile_error_vec4_to_vec3"]["points"] == "0.0"
-    assert float(g["zipped_student"]["percent"]) > 0 and float(g["doejane"]["percent"]) > 0
-    assert "01-sphere-front" in g["roesam"]
+    assert float(g["zipped_student"]["percent"]) > 0 and float(g["doejane_12345"]["percent"]) > 0
+    assert "01-sphere-front" in g["roesam_22222"]
+    assert g["zipped_student"]["source"] == "zipped_student.zip" and g["correct_gl120"]["source"] == "correct_gl120/"
     lines = (out / "results.jsonl").read_text().splitlines()
     assert len(lines) == 6 and all(json.loads(x)["schema"] == "shadergrade.batch/1" for x in lines)
     html = (out / "index.html").read_text()
@@ -322,9 +324,9 @@ def test_shards_split_the_class_and_merge_gives_the_unsharded_report(tmp_path):
 def test_discover_names_students_by_folder_zip_and_prefix(tmp_path):
     entries, skipped = discover(a_class(tmp_path / "class"), tmp_path / "work")
     assert skipped == []
-    assert [e.student for e in entries] == sorted(["compile_error_vec4_to_vec3", "correct_gl120", "doejane",
-                                                   "reflect_sign_flipped", "roesam", "zipped_student"])
-    doe = next(e for e in entries if e.student == "doejane")
+    assert [e.student for e in entries] == sorted(["compile_error_vec4_to_vec3", "correct_gl120", "doejane_12345",
+                                                   "reflect_sign_flipped", "roesam_22222", "zipped_student"])
+    doe = next(e for e in entries if e.student == "doejane_12345")
     assert sorted(p.name for p in doe.folder.iterdir()) == ["phong.frag", "phong.vert"]
 
 
@@ -392,12 +394,38 @@ def test_submissions_that_come_to_the_same_id_are_all_graded_and_told_apart(tmp_
     proc = shadergrade("batch", str(root), "--out", str(out), "--jobs", "2", "--no-images")
     assert proc.returncode == 0, proc.stderr
     g = grades(out)
-    # in name order; ids compared without case, as the report's folders may be on a case-blind disk
-    assert sorted(g) == ["Doe_Jane", "doe_jane-2", "doe_jane-3", "doejane", "doejane-2"]
-    assert g["doe_jane-2"]["percent"] == "100.0"  # `doe jane/`, the correct one
+    # an id is the name where the name is one (folders first, then zips, then an LMS's files by user
+    # id); a name that is no plain id, or whose id is taken (compared without case, as the report's
+    # folders may be on a case-blind disk), gets a hash of its own source: the same on every run
+    by_source = {row["source"]: s for s, row in g.items()}
+    assert by_source["doe_jane/"] == "doe_jane" and by_source["doejane/"] == "doejane"
+    assert re.fullmatch(r"doe_jane-[0-9a-f]{6}", by_source["doe jane/"])
+    assert re.fullmatch(r"Doe_Jane-[0-9a-f]{6}", by_source["Doe_Jane.zip"])
+    assert by_source["doejane_12345_67890_phong.frag; doejane_12345_67890_phong.vert"] == "doejane_12345"
+    assert g[by_source["doe jane/"]]["percent"] == "100.0"  # the correct one
     assert len({row["percent"] for row in g.values()}) == 5  # five different submissions, none overwritten
-    assert "the folder doe_jane: the same id as another submission (doe_jane), graded as doe_jane-3" in proc.stderr
+    assert f"Doe_Jane.zip: the same id as another submission (Doe_Jane), graded as {by_source['Doe_Jane.zip']}" \
+        in proc.stderr
+    again, _ = discover(root, tmp_path / "again")  # the same ids on every run
+    assert sorted(e.student for e in again) == sorted(g)
     assert "notes.txt" in proc.stderr and "\\x1b[2Jclear.txt" in proc.stderr  # what is skipped is said, safely
     assert "\x1b" not in proc.stderr
     rows = {json.loads(x)["student"]: json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()}
-    assert "graded as doejane-2" in rows["doejane-2"]["result"]["environment"]["notes"]
+    assert f"graded as {by_source['doe jane/']}" in rows[by_source["doe jane/"]]["result"]["environment"]["notes"]
+
+
+def test_resume_after_a_late_clashing_folder_never_hands_a_student_anothers_result(tmp_path):
+    root = tmp_path / "class"
+    root.mkdir()
+    shutil.copytree(SUBMISSIONS / "correct_gl120", root / "doe_jane")
+    out = tmp_path / "out"
+    assert shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", "--no-images").returncode == 0
+    assert {s: r["points"] for s, r in grades(out).items()} == {"doe_jane": "80.0"}
+    # a late hand-in whose id clashes (without case) with the graded one: a broken shader
+    shutil.copytree(SUBMISSIONS / "compile_error_vec4_to_vec3", root / "Doe_Jane")
+    resumed = shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", "--no-images", "--resume")
+    assert resumed.returncode == 0, resumed.stderr
+    g = grades(out)
+    by_source = {row["source"]: row for row in g.values()}
+    assert set(by_source) == {"doe_jane/", "Doe_Jane/"} and len(g) == 2  # no stale row of the old id
+    assert by_source["Doe_Jane/"]["points"] == "0.0" and by_source["doe_jane/"]["points"] == "80.0"

@@ -9,6 +9,7 @@ import csv
 import io
 import json
 import os
+import re
 import resource
 import shutil
 import socket
@@ -431,8 +432,9 @@ def test_csv_cells_never_start_a_formula(tmp_path):
     shutil.copytree(SUBMISSIONS / "correct_gl120", root / "=cmd")
     out = tmp_path / "out"
     assert shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", "--no-images").returncode == 0
-    students = {r["student"] for r in grades(out)}
-    assert students == {"'-2_3", "cmd"}
+    rows = {r["source"]: r["student"] for r in grades(out)}
+    assert set(rows) == {"'-2+3/", "'=cmd/"}  # the source column neutralised too
+    assert re.fullmatch(r"'-2_3-[0-9a-f]{6}", rows["'-2+3/"]) and re.fullmatch(r"cmd-[0-9a-f]{6}", rows["'=cmd/"])
     assert not any(cell[:1] and cell[:1] in "=+-@" for row in csv.reader(io.StringIO((out / "grades.csv").read_text()))
                    for cell in row if not cell.replace(".", "").isdigit())  # empty cells (no LMS) start nothing
 

@@ -58,15 +58,16 @@ def test_each_lms_download_is_graded_and_grades_csv_says_who_is_who(tmp_path):
                "--feedback", str(feedback), cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     rows = {r["student"]: r for r in csv.DictReader(io.StringIO((out / "grades.csv").read_text()))}
-    assert set(rows) == {"doejane", "roesam", "Ann_Lee_1000001", "Bo_Chen_1000002", "kwu"}  # no online text student
+    # Canvas students by their user id; no online text student
+    assert set(rows) == {"doejane_12345", "roesam_22222", "Ann_Lee_1000001", "Bo_Chen_1000002", "kwu"}
     who = {s: (r["lms"], r["lms_user_id"], r["lms_submission_id"], r["late"], r["lms_name"]) for s, r in rows.items()}
-    assert who["doejane"] == ("canvas", "12345", "67890", "False", "doejane")
-    assert who["roesam"] == ("canvas", "22222", "33333", "True", "roesam")
+    assert who["doejane_12345"] == ("canvas", "12345", "67890", "False", "doejane")
+    assert who["roesam_22222"] == ("canvas", "22222", "33333", "True", "roesam")
     assert who["Ann_Lee_1000001"] == ("moodle", "1000001", "", "False", "Ann Lee")
     assert who["Bo_Chen_1000002"] == ("moodle", "1000002", "", "False", "Bo Chen")
     assert who["kwu"] == ("blackboard", "kwu", "2024-03-02-18-30-05", "False", "")
     assert rows["kwu"]["percent"] == "100.0"  # the latest attempt, not the broken first one
-    assert rows["Ann_Lee_1000001"]["percent"] == "100.0" and rows["roesam"]["status"] != "pass"
+    assert rows["Ann_Lee_1000001"]["percent"] == "100.0" and rows["roesam_22222"]["status"] != "pass"
     assert "graded the latest of 2 attempts" in proc.stderr
     lines = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
     assert {x["student"]: x["lms"]["lms"] for x in lines}["kwu"] == "blackboard"

@@ -21,33 +21,43 @@ oversized files are refused, and the refusal becomes that student's result.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import re
 import shutil
 import stat
+import struct
 import zipfile
-from dataclasses import dataclass
+import zlib
+from collections import Counter
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import BinaryIO
 
+from ..errors import MachineError
 from ..limits import MAX_ENTRY_BYTES, MAX_ZIP_BYTES, MAX_ZIP_ENTRIES
 from ..results import LmsId
 from ..safefile import read_regular, shown, special_kind
 
-# most specific first: a Blackboard or Moodle name would also pass for Canvas's
-_BLACKBOARD = re.compile(r"^(?P<assignment>.+)_(?P<user>[^_]+)_attempt_(?P<when>\d{4}(?:-\d{2}){5})(?:_(?P<file>.+))?$")
+# Each LMS's own form of a name, anchored at both ends: what a student controls (their file's own
+# name) comes last, so no form can be read out of it. Blackboard's assignment part is the
+# shortest that fits (the first `_USER_attempt_DATE`); its receipts end in `.txt`.
+_BLACKBOARD = re.compile(r"^(?P<assignment>.+?)_(?P<user>[^_]+)_attempt_(?P<when>\d{4}(?:-\d{2}){5})"
+                         r"(?:_(?P<file>.+)|(?P<receipt>\.txt))?$")
 _MOODLE = re.compile(r"^(?P<name>[^_]+)_(?P<uid>\d+)_assignsubmission_(?P<plugin>[a-z]+)_(?P<file>.*)$")
 _CANVAS = re.compile(r"^(?P<student>[A-Za-z0-9.-]+?)(?P<late>_late)?_(?P<uid>\d+)_(?:(?P<sub>\d+)_)?(?P<file>.+)$",
                      re.I)
+_LAYOUTS = (("blackboard", _BLACKBOARD), ("moodle", _MOODLE), ("canvas", _CANVAS))  # the tie's order
 
 
 @dataclass(frozen=True)
 class Entry:
-    student: str
+    student: str  # an id derived from the source alone: the same on every run over the same folder
     folder: Path | None  # the files to grade, or None when the submission could not be read
     problem: str = ""  # why not
     note: str = ""  # for the instructor: e.g. that the id was made unique
     lms: LmsId | None = None  # who it is in the LMS the download came from
+    source: str = ""  # what in the submissions folder it was made from (`doe_jane/`, `x.zip`, the flat files)
 
 
 @dataclass
@@ -59,21 +69,53 @@ class _Flat:
     attempts: dict[str, list[tuple[Path, str]]]  # Blackboard: by attempt time
 
 
-def _flat(path: Path) -> tuple[str, LmsId, str, str] | None:
-    """(the student's id, who they are, the file's own name ('' for what is no file of theirs),
-    Blackboard's attempt) of a file of a flat download; None for a file of none of them."""
-    if m := _BLACKBOARD.match(path.name):
+@dataclass(frozen=True)
+class _Named:
+    """What a flat file's name says under one LMS's form."""
+
+    key: str  # whose it is: the LMS's user id (Canvas, Moodle) or user name (Blackboard)
+    base: str  # the readable part of the student's id
+    lms: LmsId
+    own: str  # the file's own name ('' for a receipt or online text: nothing to grade)
+    attempt: str  # Blackboard's attempt time
+
+
+def _named(layout: str, name: str) -> _Named | None:
+    """A flat file's name read in `layout`'s form; None when it is not of that form."""
+    if layout == "blackboard" and (m := _BLACKBOARD.match(name)):
         user = m.group("user")
-        return _safe_id(user), LmsId("blackboard", user), m.group("file") or "", m.group("when")
-    if m := _MOODLE.match(path.name):
-        name, uid = m.group("name"), m.group("uid")
+        return _Named(user, user, LmsId("blackboard", user), m.group("file") or "", m.group("when"))
+    if layout == "moodle" and (m := _MOODLE.match(name)):
+        who, uid = m.group("name"), m.group("uid")
         own = m.group("file") if m.group("plugin") == "file" else ""
-        return _safe_id(f"{name}_{uid}"), LmsId("moodle", uid, name=name), own, ""
-    if m := _CANVAS.match(path.name):
-        who = LmsId("canvas", m.group("uid"), m.group("sub") or "", late=bool(m.group("late")),
-                    name=m.group("student"))
-        return _safe_id(m.group("student").lower()), who, m.group("file"), ""
+        return _Named(uid, f"{who}_{uid}", LmsId("moodle", uid, name=who), own, "")
+    if layout == "canvas" and (m := _CANVAS.match(name)):
+        uid, student = m.group("uid"), m.group("student")
+        who = LmsId("canvas", uid, m.group("sub") or "", late=bool(m.group("late")), name=student)
+        return _Named(uid, f"{student.lower()}_{uid}", who, m.group("file"), "")
     return None
+
+
+def layouts_of(names: list[str]) -> dict[str, str]:
+    """The LMS each flat file name is of. A name of one form only is of that form. A name several
+    forms read (a Canvas file whose own name mimics Blackboard's `..._victim_attempt_DATE_x`) is
+    of the form most of the download's unambiguous names have: a download is one LMS's, and a
+    student's own file name is one among many. Ties go to the more specific form."""
+    fits = {n: [layout for layout, pattern in _LAYOUTS if pattern.match(n)] for n in names}
+    # Blackboard names every file of a download after the one assignment: a name whose assignment
+    # part is another (`mallory_1001_5001` of a Canvas upload `jdoe_attempt_..._x`) is no Blackboard name
+    parts = Counter(m.group("assignment") for n, f in fits.items() if f == ["blackboard"]
+                    and (m := _BLACKBOARD.match(n)))
+    if parts:
+        common = parts.most_common(1)[0][0]
+        for n, f in fits.items():
+            m = _BLACKBOARD.match(n)
+            if "blackboard" in f and m and m.group("assignment") != common:
+                f.remove("blackboard")
+    plain = [f[0] for f in fits.values() if len(f) == 1]
+    counts = {layout: plain.count(layout) for layout, _ in _LAYOUTS}
+    order = sorted((layout for layout, _ in _LAYOUTS), key=lambda layout: -counts[layout])  # stable: ties keep order
+    return {n: next(layout for layout in order if layout in f) for n, f in fits.items() if f}
 
 
 def named_assignment(folder: Path) -> str | None:
@@ -98,9 +140,68 @@ def _safe_id(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]", "_", name)[:100].strip("._") or "student"
 
 
+def _hashed(base: str, source: str) -> str:
+    """`base` made unique by what it came from: the same source gives the same id on every run."""
+    return f"{_safe_id(base)[:92]}-{hashlib.sha256(source.encode('utf-8', 'surrogateescape')).hexdigest()[:6]}"
+
+
+def _unique(wanted: list[tuple[str, str, bool]]) -> list[tuple[str, str]]:
+    """Ids for (readable base, source, named by an LMS id) triples, in order of precedence
+    (folders, then zips, then an LMS's files). A student's id is the base, made safe, when that
+    loses nothing of the name (or the LMS's user id in it makes it unique); else, or when an
+    earlier source has the same id (compared without case: the report's student folders may
+    live on a case-blind disk), the base with a hash of its own source. So an id comes from its
+    source, never from a count of the others; and --resume keeps a line only when its source is
+    the entry's (run.kept), so no late arrival can hand one student another's result. Each id
+    comes with a note for the instructor when it is not the name itself."""
+    ids: list[tuple[str, str]] = []
+    taken: set[str] = set()
+    for base, source, by_lms in wanted:
+        sid = plain = _safe_id(base)
+        why = ""
+        if not by_lms and sid != base:
+            sid, why = _hashed(base, source), "its name is not a plain id"
+        salt = ""
+        while sid.lower() in taken:  # a hashed id could meet a folder named like it: hash again, salted
+            salt += "+"
+            sid, why = _hashed(base, source + salt), f"the same id as another submission ({plain})"
+        taken.add(sid.lower())
+        ids.append((sid, f"{shown(source)}: {why}, graded as {sid}" if why else ""))
+    return ids
+
+
+_EOCD = b"PK\x05\x06"
+_EOCD64_LOCATOR = b"PK\x06\x07"
+
+
+def _central_directory(fh: BinaryIO) -> tuple[int, int] | None:
+    """(entries, bytes) of a zip's central directory as its end record says, read from the last
+    64 KB only; None when there is no end record (not a zip). Read before zipfile parses the
+    directory, so a million-entry directory is refused for the cost of one read."""
+    fh.seek(0, os.SEEK_END)
+    size = fh.tell()
+    tail_start = max(0, size - (65535 + 22 + 20))
+    fh.seek(tail_start)
+    tail = fh.read()
+    at = tail.rfind(_EOCD)
+    if at < 0 or len(tail) - at < 22:
+        return None
+    entries, cd_bytes = struct.unpack("<HI", tail[at + 10:at + 16])
+    locator = tail.rfind(_EOCD64_LOCATOR, 0, at)
+    if (entries == 0xFFFF or cd_bytes == 0xFFFFFFFF) and locator >= 0 and at - locator >= 20:
+        (offset,) = struct.unpack("<Q", tail[locator + 8:locator + 16])
+        fh.seek(offset)
+        record = fh.read(56)
+        if len(record) == 56 and record[:4] == b"PK\x06\x06":
+            entries, cd_bytes = struct.unpack("<QQ", record[32:48])
+    fh.seek(0)
+    return entries, cd_bytes
+
+
 def extract_zip(archive: Path, target: Path) -> tuple[str, list[str]]:
     """Extract `archive` into `target`, refusing anything unsafe: ('' or the reason it was refused,
-    the special entries skipped)."""
+    the special entries skipped). A write that fails (a full disk) is the machine's fault, not the
+    zip's: MachineError."""
     skipped: list[str] = []
     try:
         fd = os.open(archive, os.O_RDONLY | os.O_NONBLOCK | os.O_NOFOLLOW)
@@ -110,10 +211,21 @@ def extract_zip(archive: Path, target: Path) -> tuple[str, list[str]]:
         kind = special_kind(os.fstat(fh.fileno()).st_mode)
         if kind:
             return f"{shown(archive.name)} is {kind}, not a zip file", skipped
-        return _extract(fh, target, skipped), skipped
+        return _extract(fh, target, skipped, archive), skipped
 
 
-def _extract(fh: BinaryIO, target: Path, skipped: list[str]) -> str:
+def _extract(fh: BinaryIO, target: Path, skipped: list[str], archive: Path) -> str:
+    try:
+        directory = _central_directory(fh)
+    except OSError as exc:
+        return f"the zip cannot be read ({exc.strerror or 'a read error'})"
+    if directory is None:
+        return "the file is not a zip archive (it has no zip directory at its end)"
+    entries, cd_bytes = directory
+    if entries > MAX_ZIP_ENTRIES:
+        return f"the zip holds {entries} entries (at most {MAX_ZIP_ENTRIES})"
+    if cd_bytes > MAX_ZIP_ENTRIES * 1024:  # 200 entries with names of 1 KB each, at most
+        return f"the zip's directory is {cd_bytes / 2**20:.1f} MB; a handful of shaders needs a few KB"
     try:
         with zipfile.ZipFile(fh) as z:
             infos = z.infolist()
@@ -122,63 +234,92 @@ def _extract(fh: BinaryIO, target: Path, skipped: list[str]) -> str:
             total = sum(i.file_size for i in infos)
             if total > MAX_ZIP_BYTES:
                 return f"the zip unpacks to {total / 2**20:.0f} MB (at most {MAX_ZIP_BYTES // 2**20} MB)"
-            target.mkdir(parents=True, exist_ok=True)
+            _make_folder(target, archive)
             root = target.resolve()
             for info in infos:
-                name = info.filename
-                mode = info.external_attr >> 16
-                if stat.S_ISLNK(mode):
-                    return f"the zip holds a link ({shown(name)}); submit the files themselves"
-                parts = Path(name).parts
-                if name.startswith(("/", "\\")) or ".." in parts or re.match(r"^[A-Za-z]:", name) or "\0" in name:
-                    return f"the zip holds a path outside its folder ({shown(name)})"
-                dest = (target / name).resolve()
-                if root not in dest.parents and dest != root:
-                    return f"the zip holds a path outside its folder ({shown(name)})"
-                if info.is_dir():
-                    dest.mkdir(parents=True, exist_ok=True)
-                    continue
-                kind = special_kind(mode) if stat.S_IFMT(mode) else None  # no mode: a plain file
-                if kind and kind != "a folder":  # a FIFO, device or socket entry: nothing to unpack
-                    skipped.append(f"{shown(name)} ({kind})")
-                    continue
-                if info.file_size > MAX_ENTRY_BYTES:
-                    return f"{shown(name)} is {info.file_size / 2**20:.1f} MB; a shader is a few KB"
-                dest.parent.mkdir(parents=True, exist_ok=True)
-                with z.open(info) as src, dest.open("wb") as out:
-                    # the declared size can lie: count what really comes out
-                    copied = 0
-                    while chunk := src.read(65536):
-                        copied += len(chunk)
-                        if copied > MAX_ENTRY_BYTES:
-                            return f"{shown(name)} unpacks to more than {MAX_ENTRY_BYTES // 2**20} MB"
-                        out.write(chunk)
-    except (zipfile.BadZipFile, OSError, RuntimeError, NotImplementedError) as exc:
-        return f"the zip cannot be read ({exc})"
+                refused = _entry(z, info, target, root, skipped, archive)
+                if refused:
+                    return refused
+    except (zipfile.BadZipFile, OSError, RuntimeError, NotImplementedError, ValueError, EOFError,
+            zlib.error) as exc:  # reading the zip: the zip's fault (a write's is MachineError, raised on)
+        return f"the zip cannot be read ({_plain(exc)})"
     return ""
+
+
+def _entry(z: zipfile.ZipFile, info: zipfile.ZipInfo, target: Path, root: Path, skipped: list[str],
+           archive: Path) -> str:
+    """Unpack one entry; '' or why the zip is refused."""
+    name = info.filename
+    mode = info.external_attr >> 16
+    if stat.S_ISLNK(mode):
+        return f"the zip holds a link ({shown(name)}); submit the files themselves"
+    parts = Path(name).parts
+    if name.startswith(("/", "\\")) or ".." in parts or re.match(r"^[A-Za-z]:", name) or "\0" in name:
+        return f"the zip holds a path outside its folder ({shown(name)})"
+    dest = (target / name).resolve()
+    if root not in dest.parents and dest != root:
+        return f"the zip holds a path outside its folder ({shown(name)})"
+    if info.is_dir():
+        _make_folder(dest, archive)
+        return ""
+    kind = special_kind(mode) if stat.S_IFMT(mode) else None  # no mode: a plain file
+    if kind and kind != "a folder":  # a FIFO, device or socket entry: nothing to unpack
+        skipped.append(f"{shown(name)} ({kind})")
+        return ""
+    if info.file_size > MAX_ENTRY_BYTES:
+        return f"{shown(name)} is {info.file_size / 2**20:.1f} MB; a shader is a few KB"
+    _make_folder(dest.parent, archive)
+    with z.open(info) as src:
+        try:
+            out = dest.open("wb")
+        except OSError as exc:
+            raise _machine(exc, archive) from None
+        with out:
+            copied = 0  # the declared size can lie: count what really comes out
+            while chunk := src.read(65536):
+                copied += len(chunk)
+                if copied > MAX_ENTRY_BYTES:
+                    return f"{shown(name)} unpacks to more than {MAX_ENTRY_BYTES // 2**20} MB"
+                try:
+                    out.write(chunk)
+                except OSError as exc:
+                    raise _machine(exc, archive) from None
+    return ""
+
+
+def _make_folder(folder: Path, archive: Path) -> None:
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise _machine(exc, archive) from None
+
+
+def _machine(exc: OSError, archive: Path) -> MachineError:
+    """A write to the work folder failed (ENOSPC, EFBIG, EDQUOT, EACCES): the machine's fault."""
+    return MachineError(f"cannot unpack {shown(archive.name)}: {exc.strerror or exc}",
+                        hint="free some space (or fix the work folder's permissions) and run the same command "
+                             "with --resume: no student is graded from a half-unpacked zip")
+
+
+def _plain(exc: BaseException) -> str:
+    """An error in words a TA can read: no absolute path of this machine, no Python repr."""
+    text = getattr(exc, "strerror", None) or (str(exc.args[0]) if exc.args else type(exc).__name__)
+    text = re.sub(r"(?:/[^\s'\"]+)+", "…", str(text))
+    return shown(text.strip("'\"") or type(exc).__name__)
 
 
 def discover(submissions: Path, work: Path) -> tuple[list[Entry], list[str]]:
     """The students in `submissions`, sorted by id (zips and flat files staged under `work`), and
-    the names of what is none of the three layouts and so not graded.
+    the names of what is none of the layouts and so not graded.
 
-    Two submissions that come to the same id (`doe_jane/` and `doe_jane.zip`, `Doe Jane/` and
-    `doe_jane/`) are both graded: the later one, in name order, gets `-2`, `-3`, ... and a note.
+    Who a student is comes from the LMS's user id where the layout has one (two Canvas students
+    named Jane Smith are two students), and each id from its source alone (`_unique`): the same
+    folder gets the same id on every run, whatever else arrives later.
     """
-    entries: list[Entry] = []
     skipped: list[str] = []
-    taken: set[str] = set()  # lower case: the report's student folders may live on a case-blind disk
-
-    def claim(name: str, what: str) -> tuple[str, str]:
-        sid = base = _safe_id(name)
-        n = 1
-        while sid.lower() in taken:
-            n += 1
-            sid = f"{base}-{n}"
-        taken.add(sid.lower())
-        return sid, (f"{what}: the same id as another submission ({base}), graded as {sid}" if n > 1 else "")
-
-    flat: dict[str, _Flat] = {}
+    folders: list[tuple[Path, LmsId | None, str]] = []  # (path, who, readable base)
+    zips: list[Path] = []
+    flat_paths: list[Path] = []
     for path in sorted(submissions.iterdir()):
         if path.name.startswith("."):
             continue
@@ -187,54 +328,106 @@ def discover(submissions: Path, work: Path) -> tuple[list[Entry], list[str]]:
             moodle = _MOODLE.match(path.name)
             if moodle and moodle.group("plugin") != "file":
                 continue  # Moodle's online text of a student: no shader in it
-            name = f"{moodle.group('name')}_{moodle.group('uid')}" if moodle else path.name
-            sid, note = claim(name, f"the folder {shown(path.name)}")
-            who = LmsId("moodle", moodle.group("uid"), name=moodle.group("name")) if moodle else None
-            entries.append(Entry(sid, path, note=note, lms=who))
+            if moodle:
+                uid, who = moodle.group("uid"), moodle.group("name")
+                folders.append((path, LmsId("moodle", uid, name=who), f"{who}_{uid}"))
+            else:
+                folders.append((path, None, path.name))
         elif kind:  # a link could point anywhere on the grading machine; a FIFO would block a read
             skipped.append(f"{shown(path.name)} ({kind})")
-        elif path.suffix.lower() == ".zip":
-            sid, note = claim(path.stem, f"the zip {shown(path.name)}")
-            target = work / "unzipped" / sid
-            if target.exists():
-                shutil.rmtree(target)
-            problem, special = extract_zip(path, target)
-            if special:
-                note = "; ".join(filter(None, (note, f"skipped in the zip: {', '.join(special)}")))
-            entries.append(Entry(sid, None if problem else target, problem, note))
-        elif found := _flat(path):
-            student, who, own, attempt = found
-            group = flat.setdefault(student, _Flat(who, [], {}))
-            if who.lms == "canvas" and who.submission_id and who.submission_id not in group.lms.submission_id.split():
-                ids = " ".join(filter(None, (group.lms.submission_id, who.submission_id)))  # one per file
-                group.lms = LmsId("canvas", who.user_id, ids, group.lms.late or who.late, who.name)
-            if own:  # not a receipt, not online text
-                (group.attempts.setdefault(attempt, []) if attempt else group.files).append((path, own))
         else:
-            skipped.append(shown(path.name))
-    for student, group in flat.items():
-        files, note = group.files, ""
-        if group.attempts:  # Blackboard: the latest attempt is the one handed in
-            latest = max(group.attempts)
-            files = group.attempts[latest]
-            group.lms = LmsId("blackboard", group.lms.user_id, latest)
-            if len(group.attempts) > 1:
-                note = f"graded the latest of {len(group.attempts)} attempts ({latest})"
-        if not files:  # only a receipt or online text: nothing handed in to grade
-            skipped.append(f"{shown(student)} (no file handed in)")
+            flat_paths.append(path)
+    layouts = layouts_of([p.name for p in flat_paths])
+    groups: dict[tuple[str, str], _Flat] = {}  # by (LMS, its user id): a name is no identity
+    bases: dict[tuple[str, str], str] = {}
+    for path in flat_paths:
+        layout = layouts.get(path.name)
+        named = _named(layout, path.name) if layout else None
+        if named is None:
+            if path.suffix.lower() == ".zip":
+                zips.append(path)  # a zip per student, named by the student
+            else:
+                skipped.append(shown(path.name))
             continue
-        sid, same = claim(student, f"the files {shown(files[0][0].name)}, ...")
-        note = "; ".join(filter(None, (same, note)))
-        target = work / "flat" / sid
-        if target.exists():  # staged by an earlier run: start again, so no file of then is left over
+        whose: tuple[str, str] = (named.lms.lms, named.key)
+        group = groups.setdefault(whose, _Flat(named.lms, [], {}))
+        bases.setdefault(whose, named.base)
+        who = named.lms
+        if who.lms == "canvas":  # one attachment id per file; LATE if any file was late
+            attachments = group.lms.submission_id.split()
+            if who.submission_id and who.submission_id not in attachments:
+                attachments.append(who.submission_id)
+            group.lms = LmsId("canvas", who.user_id, " ".join(attachments), group.lms.late or who.late, group.lms.name)
+        if named.own:  # not a receipt, not online text
+            (group.attempts.setdefault(named.attempt, []) if named.attempt else group.files).append((path, named.own))
+    wanted = [(base, f"{p.name}/", who is not None) for p, who, base in folders]
+    wanted += [(p.stem, p.name, False) for p in zips]
+    flat_keys = list(groups)
+    wanted += [(bases[k], f"{k[0]}:{k[1]}", True) for k in flat_keys]
+    ids = _unique(wanted)
+    entries: list[Entry] = []
+    for (path, who, _), (sid, note) in zip(folders, ids, strict=False):
+        entries.append(Entry(sid, path, note=note, lms=who, source=shown(f"{path.name}/")))
+    for path, (sid, note) in zip(zips, ids[len(folders):], strict=False):
+        target = work / "unzipped" / sid
+        _fresh(target)
+        problem, special = extract_zip(path, target)
+        notes = [note, f"skipped in the zip: {', '.join(special)}" if special else ""]
+        entries.append(Entry(sid, None if problem else target, problem, "; ".join(filter(None, notes)),
+                             source=shown(path.name)))
+    for whose, (sid, note) in zip(flat_keys, ids[len(folders) + len(zips):], strict=True):
+        entry = _staged(groups[whose], sid, work / "flat" / sid, skipped)
+        if entry is not None:
+            entries.append(replace(entry, note="; ".join(filter(None, (note, entry.note)))))
+    return sorted(entries, key=lambda e: e.student), skipped
+
+
+def _fresh(target: Path) -> None:
+    """An empty staging folder (one staged by an earlier run is emptied: no file of then is left)."""
+    try:
+        if target.exists():
             shutil.rmtree(target)
         target.mkdir(parents=True)
-        for src, name in files:
-            try:
-                data, _ = read_regular(src, MAX_ENTRY_BYTES)  # the cap while reading, whatever stat says
-            except OSError:  # NotRegular included: a file swapped for a FIFO since it was listed
-                continue
-            if len(data) <= MAX_ENTRY_BYTES:
-                (target / _safe_id(name)).write_bytes(data)
-        entries.append(Entry(sid, target, note=note, lms=group.lms))
-    return sorted(entries, key=lambda e: e.student), skipped
+    except OSError as exc:
+        raise MachineError(f"cannot prepare {target}: {exc.strerror or exc}",
+                           hint="free some space (or fix the folder's permissions) and run the same command "
+                                "with --resume") from None
+
+
+def _staged(group: _Flat, sid: str, target: Path, skipped: list[str]) -> Entry | None:
+    """One student's flat files, copied into `target` (a zip among them unpacked there)."""
+    files, notes = group.files, []
+    if group.attempts:  # Blackboard: the latest attempt is the one handed in
+        latest = max(group.attempts)
+        files = group.attempts[latest]
+        group.lms = replace(group.lms, submission_id=latest)
+        if len(group.attempts) > 1:
+            notes.append(f"graded the latest of {len(group.attempts)} attempts ({latest})")
+    if not files:  # only a receipt or online text: nothing handed in to grade
+        skipped.append(f"{shown(sid)} (no file handed in)")
+        return None
+    _fresh(target)
+    problem = ""
+    for src, name in files:
+        if name.lower().endswith(".zip"):
+            problem, special = extract_zip(src, target / _safe_id(Path(name).stem))
+            if special:
+                notes.append(f"skipped in the zip: {', '.join(special)}")
+            if problem:
+                break
+            continue
+        try:
+            data, _ = read_regular(src, MAX_ENTRY_BYTES)  # the cap while reading, whatever stat says
+        except OSError:  # NotRegular included: a file swapped for a FIFO since it was listed
+            notes.append(f"{shown(src.name)} could not be read as a regular file; left out")
+            continue
+        if len(data) > MAX_ENTRY_BYTES:
+            notes.append(f"{shown(name)} is more than {MAX_ENTRY_BYTES // 2**20} MB (a shader is a few KB); left out")
+            continue
+        try:
+            (target / _safe_id(name)).write_bytes(data)
+        except OSError as exc:
+            raise MachineError(f"cannot stage {shown(name)}: {exc.strerror or exc}",
+                               hint="free some space and run the same command with --resume") from None
+    source = "; ".join(sorted(src.name for src, _ in files))
+    return Entry(sid, None if problem else target, problem, "; ".join(notes), lms=group.lms, source=shown(source))

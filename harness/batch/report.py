@@ -20,10 +20,18 @@ from .run import read_jsonl
 
 
 def read_rows(jsonl: Path) -> list[BatchRow]:
-    """Each student's latest line of a results.jsonl, by student."""
+    """Each student's latest line of a results.jsonl, by student. A source graded later under
+    another id (its id changed: a folder that clashes with it arrived) is that id's alone: the
+    line of its old id goes."""
     latest: dict[str, BatchRow] = {}
+    owner: dict[str, str] = {}  # source -> the id its latest line has
     for row in read_jsonl(jsonl):
         latest[row.student] = row  # a student graded twice: the last line wins
+        if row.source:
+            before = owner.get(row.source)
+            if before is not None and before != row.student and latest.get(before, row).source == row.source:
+                del latest[before]
+            owner[row.source] = row.student
     return [latest[k] for k in sorted(latest)]
 
 
@@ -53,11 +61,11 @@ def write_csv(rows: list[BatchRow], path: Path) -> None:
                 case_ids.append(case.id)
     with path.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
-        w.writerow([_cell(x) for x in ("student", *LMS_COLUMNS, "points", "max_points", "percent", "passed", "status",
-                                       *case_ids)])
+        w.writerow([_cell(x) for x in ("student", "source", *LMS_COLUMNS, "points", "max_points", "percent", "passed",
+                                       "status", *case_ids)])
         for row in rows:
             r = row.result
-            who = _lms_cells(row)
+            who = [_cell(row.source), *_lms_cells(row)]
             if r is None:  # a fault of ours: no grade at all, --resume grades the student again
                 w.writerow([_cell(row.student), *who, "", "", "", "", "not graded"] + [""] * len(case_ids))
                 continue

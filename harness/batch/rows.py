@@ -63,6 +63,9 @@ def problem(row: Any) -> str | None:
         return f"not a line of {SCHEMA}"
     if not (_text(row.get("student")) and _ID.fullmatch(row["student"])):
         return "no valid `student`"
+    for key in ("source", "same_as"):
+        if key in row and not _text(row[key]):
+            return f"`{key}` is not text"
     lms = row.get("lms")
     if lms is not None and not _lms_id(lms):
         return "`lms` is not an LMS identity (lms, user_id, submission_id, late, name)"

@@ -74,6 +74,35 @@ def graded(rows: list[BatchRow]) -> set[str]:
     return {row.student for row in rows if row.result is not None}
 
 
+def _same_assignment(rows: list[BatchRow], assignment: Assignment, jsonl: Path) -> None:
+    """--resume adds to lines graded against this very assignment only: a class graded half against
+    one assignment and half against another (or an edited copy of it) would be one report of two."""
+    from ..errors import InputError
+
+    for row in rows:
+        r = row.result
+        if r is None:
+            continue
+        other = r.assignment != assignment.id or (r.assignment_sha256 and assignment.digest
+                                                  and r.assignment_sha256 != assignment.digest)
+        if other:
+            what = f"`{r.assignment}`" + (" with other files" if r.assignment == assignment.id else "")
+            raise InputError(f"--resume: {jsonl} holds results graded against {what} (student {row.student}), "
+                             f"not against this `{assignment.id}`",
+                             hint="resume with the assignment those were graded against, or grade into another "
+                                  "--out folder (or without --resume, which starts the folder afresh)")
+
+
+def kept(rows: list[BatchRow], entries: list[Entry]) -> set[str]:
+    """The students --resume keeps: their last line is a result, of the same source as now (an id
+    is derived from its source, but a line written by an older shadergrade, or one whose source
+    changed, is graded again rather than handed to whoever has that id now)."""
+    last = {row.student: row for row in rows}
+    source = {e.student: e.source for e in entries}
+    return {s for s, row in last.items() if row.result is not None and (not row.source or row.source == source.get(s))
+            and (row.source or s in source)}
+
+
 class NotSaved(Exception):
     """A student's pictures could not be written: a fault of the output folder, not a grade."""
 
@@ -114,7 +143,8 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
             result = write_artifacts(result, pictures, folder, prefix=f"students/{entry.student}/")
         except OSError as exc:  # a full disk is no grade: the batch stops, --resume grades this student again
             raise NotSaved(str(exc.filename or folder), exc.strerror or str(exc)) from None
-    return batch_row_to_dict(BatchRow(entry.student, result, lms=entry.lms), tool_version=json_report.tool_version())
+    return batch_row_to_dict(BatchRow(entry.student, result, lms=entry.lms, source=entry.source),
+                             tool_version=json_report.tool_version())
 
 
 def _end_last_line(jsonl: Path) -> None:
@@ -146,7 +176,8 @@ def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Pr
             raise OSError(28, exc.strerror, exc.filename) from None  # as a full disk: stop, --resume
         except Exception as exc:  # a fault of ours for one student: say so, keep going, --resume retries
             broken += 1 + len(copies)
-            row = batch_row_to_dict(BatchRow(entry.student, None, f"{type(exc).__name__}: {exc}", lms=entry.lms))
+            row = batch_row_to_dict(BatchRow(entry.student, None, f"{type(exc).__name__}: {exc}", lms=entry.lms,
+                                             source=entry.source))
         lines = [row, *(_copy(row, entry.student, e, folder) for e, folder in copies)]
         data = memoryview("".join(json.dumps(r) + "\n" for r in lines).encode())
         while data:  # unbuffered: in the OS's hands now, and nothing left over to fail again at close
@@ -161,8 +192,8 @@ def _copy(row: dict[str, Any], graded_as: str, entry: Entry, folder: str) -> dic
 
     other = batch_row_from_dict(row)
     result = replace(other.result, submission=folder) if other.result is not None else None
-    return batch_row_to_dict(BatchRow(entry.student, result, other.error, lms=entry.lms, same_as=graded_as),
-                             tool_version=tool_version())
+    return batch_row_to_dict(BatchRow(entry.student, result, other.error, lms=entry.lms, same_as=graded_as,
+                                      source=entry.source), tool_version=tool_version())
 
 
 def _named_other(entry: Entry, assignment: Assignment) -> str:
@@ -276,7 +307,9 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
         k, n = shard
         entries = [e for e in entries if shard_of(e.student, n) == k]
     jsonl = out / "results.jsonl"
-    done = graded(read_jsonl(jsonl)) if resume else set()
+    stored = read_jsonl(jsonl) if resume else []
+    _same_assignment(stored, assignment, jsonl)
+    done = kept(stored, entries)
     if not resume and jsonl.exists():
         jsonl.unlink()
     todo = [e for e in entries if e.student not in done]
