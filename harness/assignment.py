@@ -186,6 +186,60 @@ def _check_mesh_file(name: str, scene_path: Path, folder: Path, lines: dict[tupl
     if triangles > MAX_TRIANGLES:
         raise SceneError(f"{where}: `mesh.file`: {file.name} has {triangles:,} triangles; at most "
                          f"{MAX_TRIANGLES:,} (decimate it)")
+    problem = _obj_problem(data)
+    if problem:
+        raise SceneError(f"{where}: `mesh.file`: {file.name} {problem}")
+
+
+MAX_FACE_VERTICES = 64  # an OBJ polygon beyond this is no modelling tool's output; triangulate it first
+
+
+def _obj_problem(data: bytes) -> str:
+    """What in an OBJ's text would make every render of it meaningless, so that it is the
+    assignment's error, found when it is loaded, and never a student's 0 "while running your
+    shader": a coordinate or normal that is NaN or infinite (as a 32-bit float), a polygon too
+    big to triangulate, no triangle with an area."""
+    import math
+
+    has_area = False
+    verts: list[tuple[float, float, float]] = []
+    faces: list[list[int]] = []
+    for n, raw in enumerate(data.splitlines(), 1):
+        parts = raw.split()
+        if not parts:
+            continue
+        if parts[0] in (b"v", b"vn"):
+            try:
+                xyz = tuple(float(p) for p in parts[1:4])
+            except ValueError:
+                return f"line {n}: `{raw[:40].decode('utf-8', 'replace')}` is not numbers"
+            if len(xyz) < 3 or not all(math.isfinite(x) and abs(x) < 3.4e38 for x in xyz):
+                return f"line {n}: a {'normal' if parts[0] == b'vn' else 'vertex'} that is not finite: " \
+                       f"{' '.join(p.decode('utf-8', 'replace') for p in parts[1:4])}"
+            if parts[0] == b"v":
+                verts.append(xyz[:3])  # type: ignore[arg-type]
+        elif parts[0] == b"f":
+            if len(parts) - 1 > MAX_FACE_VERTICES:
+                return (f"line {n}: a polygon of {len(parts) - 1:,} vertices (at most {MAX_FACE_VERTICES}); "
+                        "triangulate the mesh")
+            try:
+                faces.append([int(p.split(b"/")[0]) for p in parts[1:]])
+            except ValueError:
+                return f"line {n}: a face that does not name vertices"
+    for face in faces:
+        for a, b in zip(face[1:-1], face[2:], strict=True):  # the fan a triangulation makes
+            try:
+                p, q, r = (verts[i - 1] if i > 0 else verts[i] for i in (face[0], a, b))
+            except IndexError:
+                continue
+            u, v = [q[k] - p[k] for k in range(3)], [r[k] - p[k] for k in range(3)]
+            cross = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+            if sum(c * c for c in cross) > 1e-24:
+                has_area = True
+                break
+        if has_area:
+            break
+    return "" if has_area else "has no triangle with an area: nothing would be drawn"
 
 
 

@@ -7,6 +7,7 @@ invalid scene); 3 environment error (no GL); 4 a bug of ours. Documented in READ
 from __future__ import annotations
 
 import argparse
+import errno
 import os
 import sys
 from collections.abc import Callable
@@ -56,46 +57,74 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
                    junit=junit, out=out, student=student, verbose=verbose)
 
 
+_classroom_written = False  # check on Actions: the Classroom results are out, and stand whatever fails after
+
+
 def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, output: Path | None,
             junit: Path | None, out: Path | None, student: bool, verbose: bool) -> int:
+    """Every output asked for, each written whatever became of the others (a full disk stops one,
+    not the grade's other readers); then, if one could not be written, a MachineError (exit 3):
+    the grade is not lost, but it has not reached all its readers."""
+    global _classroom_written
     from .report import json_report, terminal
     from .report.redact import for_students
+
+    failed: list[str] = []
+
+    def writing(what: str, write: Callable[[], object]) -> None:
+        try:
+            write()
+        except OSError as exc:
+            failed.append(f"{what} ({exc.strerror or exc})")
 
     full, all_images = result, images  # Gradescope's results.json hides the hidden scenes itself
     if student:  # hidden scenes: "hidden: N points" together, no images, reference or hints
         result = for_students(result)
         images = {k: v for k, v in images.items() if any(c.id == k for c in result.cases)}
+    on_actions = os.environ.get("GITHUB_ACTIONS") == "true"
+    if on_actions:  # the grade's way to Classroom first
+        from .report import github
+
+        lines, not_written = github.write_actions_outputs(result, folder=folder)
+        failed += not_written
+        _classroom_written = not any(f.startswith("$GITHUB_OUTPUT") for f in not_written)
+        for line in lines:
+            sys.stdout.write(line + "\n")
     if out is not None:
         from .report import page
         from .report.artifacts import write_artifacts
 
-        result = write_artifacts(result, images, out)
-        (out / "result.json").write_text(json_report.dumps(result) + "\n", encoding="utf-8")
-        page.write(result, out)
+        try:
+            result = write_artifacts(result, images, out)
+            (out / "result.json").write_text(json_report.dumps(result) + "\n", encoding="utf-8")
+            page.write(result, out)
+        except OSError as exc:
+            failed.append(f"{out}/ ({exc.strerror or exc})")
     if junit is not None:
         from .report import junit as junit_report
 
-        junit_report.write(result, junit)
-    on_actions = os.environ.get("GITHUB_ACTIONS") == "true"
-    if on_actions:
-        from .report import github
-
-        for line in github.write_actions_outputs(result, folder=folder):
-            sys.stdout.write(line + "\n")
+        writing(str(junit), lambda: junit_report.write(result, junit))
     if fmt == "gradescope":
         from .report import gradescope
 
-        gradescope.write(full, output or Path("results.json"), all_images)
+        target = output or Path("results.json")
+        writing(str(target), lambda: gradescope.write(full, target, all_images))
     if fmt == "json":
         text = json_report.dumps(result) + "\n"
         if output is not None:
-            output.write_text(text, encoding="utf-8")
+            writing(str(output), lambda: output.write_text(text, encoding="utf-8"))
         else:
             sys.stdout.write(text)
     if fmt in ("table", "gradescope"):  # results.json goes to a file; the person running it reads the table
         terminal.print_result(result, verbose=verbose, inert=on_actions)
         if out is not None:
             sys.stdout.write(f"the page, its images and result.json written to {out}/ (open {out}/index.html)\n")
+    if failed:
+        from .errors import MachineError
+
+        raise MachineError(f"graded ({result.points:g}/{result.max_points:g} points), but could not write "
+                           + ", ".join(failed),
+                           hint="free some space (or fix the paths) and run it again: the grade is the same")
     if any(e.kind == "input" for e in result.errors):
         return EXIT_INPUT
     return EXIT_PASSED if result.passed else EXIT_BELOW
@@ -159,6 +188,10 @@ def _check_failed(folder: Path, message: str, pinned: str | None = None) -> None
     if os.environ.get("GITHUB_ACTIONS") != "true":
         return
     from .report import github
+
+    if _classroom_written:  # the grade reached Classroom; only an output after it failed: say so, keep it
+        print(github.error_line("shadergrade", message), flush=True)
+        return
 
     try:
         from .assignment import load_assignment
@@ -229,6 +262,10 @@ def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path(
 
         n = write_feedback(report.read_rows(run.jsonl), out, feedback)
         sys.stdout.write(f"feedback: {n} pages in {feedback}/, one a student, to hand back\n")
+    if run.machine_faults:  # the machine's fault, not the input's: exit 3, as grade and check say it
+        from .errors import MachineError
+
+        return MachineError.exit_code
     return EXIT_INPUT if run.not_graded else EXIT_PASSED  # a run that lost a student never says "all done"
 
 
@@ -500,6 +537,12 @@ def _dispatch(command: str, args: dict[str, Any]) -> tuple[int, str | None]:
     except KeyboardInterrupt:
         return 130, None
     except OSError as exc:
+        if exc.errno in _MACHINE_ERRNOS:  # the disk, not the user's paths, and not our bug
+            from .errors import MachineError
+
+            fault = MachineError(f"cannot write {exc.filename or 'an output'}: {exc.strerror}",
+                                 hint="free some space and run it again")
+            return fault.exit_code, f"shadergrade: {fault}\n"
         if exc.filename is None:
             return EXIT_INTERNAL, _internal_error(exc)
         # the file system said no (a missing or read-only folder, a full disk): the user's to fix
@@ -509,6 +552,7 @@ def _dispatch(command: str, args: dict[str, Any]) -> tuple[int, str | None]:
         return EXIT_INTERNAL, _internal_error(exc)
 
 
+_MACHINE_ERRNOS = {errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EIO}
 _OS_HINT = "check that the folder exists and can be written, and that the disk is not full"
 
 

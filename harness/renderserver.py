@@ -17,6 +17,7 @@ import multiprocessing as mp
 import os
 import queue
 import resource
+import signal
 import sys
 import threading
 import time
@@ -26,7 +27,7 @@ from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
 from . import limits, protocol
-from .errors import GLEnvironmentError
+from .errors import GLEnvironmentError, MachineError
 from .limits import Budget
 from .protocol import (
     Closed,
@@ -436,6 +437,11 @@ class RemoteGL:
                 self._proc.join(1)
                 code = self._proc.exitcode
                 self.kill()
+                if code == -signal.SIGKILL:  # not ours (we never wait for a child we kill), nor the driver's
+                    raise MachineError("the render process was killed from outside (SIGKILL: the out-of-memory "
+                                       "killer, or an administrator)",
+                                       hint="this is no fault of the shader: grade again (batch: --resume) once the "
+                                            "machine has memory to spare")
                 how = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
                 raise RenderFault("crash", f"the GL driver crashed ({how})")
             if self._queue:

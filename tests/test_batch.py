@@ -343,7 +343,7 @@ def test_a_full_disk_stops_the_batch_with_a_message_and_resume_finishes_it(tmp_p
 
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300, preexec_fn=small_disk,
                           env={**os.environ, "SHADERGRADE_CACHE": "off"})
-    assert proc.returncode == 2, proc.stderr
+    assert proc.returncode == 3, proc.stderr  # a full disk is the machine's fault
     assert f"cannot write {out / 'results.jsonl'}" in proc.stderr and "--resume" in proc.stderr
     assert "Traceback" not in proc.stderr and "internal error" not in proc.stderr
     saved = (out / "results.jsonl").read_text().splitlines()

@@ -63,7 +63,7 @@ def test_a_picture_that_cannot_be_written_stops_the_batch_and_resume_gives_the_w
         resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
 
     failed = shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", preexec_fn=small_disk)
-    assert failed.returncode == 2, failed.stderr
+    assert failed.returncode == 3, failed.stderr  # the machine's fault (EFBIG), not the input's
     assert "cannot write" in failed.stderr and ".png" in failed.stderr and "--resume" in failed.stderr
     saved = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines() if x.strip()]
     assert all("result" in row for row in saved)  # no student was stored as an error or a zero

@@ -10,6 +10,7 @@ flushed when a student is done, so a batch killed half-way loses nothing, and
 from __future__ import annotations
 
 import concurrent.futures as cf
+import errno
 import hashlib
 import json
 import multiprocessing as mp
@@ -22,6 +23,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..children import as_helper
+from ..errors import MachineError
 from ..results import BatchRow, batch_row_from_dict, batch_row_to_dict
 from ..safefile import shown
 from .intake import Entry, discover, named_assignment
@@ -157,11 +159,11 @@ def _end_last_line(jsonl: Path) -> None:
 
 
 def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Progress,
-             same: dict[str, list[tuple[Entry, str]]]) -> int:
+             same: dict[str, list[tuple[Entry, str]]]) -> tuple[int, int]:
     """Write each student's line as it finishes, and the lines of the students whose submission is
     byte-identical to theirs (`same`); the number of students not graded (a dead worker, a fault
-    of ours), whom --resume grades again."""
-    broken = 0
+    of ours or of the machine), whom --resume grades again, and of those the machine's faults."""
+    broken = machine = 0
     for future in cf.as_completed(futures):
         entry = futures.pop(future)  # its result is written below, then freed: memory flat in the class size
         copies = same.get(entry.student, [])
@@ -174,15 +176,16 @@ def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Pr
             continue
         except NotSaved as exc:
             raise OSError(28, exc.strerror, exc.filename) from None  # as a full disk: stop, --resume
-        except Exception as exc:  # a fault of ours for one student: say so, keep going, --resume retries
+        except Exception as exc:  # a fault of ours (or the machine's) for one student: say so, go on, --resume retries
             broken += 1 + len(copies)
+            machine += isinstance(exc, MachineError)
             row = batch_row_to_dict(BatchRow(entry.student, None, f"{type(exc).__name__}: {exc}", lms=entry.lms,
                                              source=entry.source))
         lines = [row, *(_copy(row, entry.student, e, folder) for e, folder in copies)]
         data = memoryview("".join(json.dumps(r) + "\n" for r in lines).encode())
         while data:  # unbuffered: in the OS's hands now, and nothing left over to fail again at close
             data = data[sink.write(data):]
-    return broken
+    return broken, machine
 
 
 def _copy(row: dict[str, Any], graded_as: str, entry: Entry, folder: str) -> dict[str, Any]:
@@ -270,6 +273,7 @@ class BatchRun:
     skipped: int
     elapsed_s: float
     not_graded: int = 0  # students --resume must grade again
+    machine_faults: int = 0  # of those, the ones the machine failed (a full disk, a killed render process)
 
 
 def run_batch(*, submissions: Path, assignment: str, out: Path, jobs: int | None = None, resume: bool = False,
@@ -322,10 +326,12 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
     same = identical(todo, assignment)  # byte-identical submissions: graded once
     copies = {e.student for group in same.values() for e, _ in group}
 
-    def cannot_write(exc: OSError) -> OutputError:
-        return OutputError(f"cannot write {exc.filename or jsonl}: {exc.strerror}",
-                           hint="free some space (or fix the folder's permissions) and run the same command "
-                                "with --resume: the students already in it are kept")
+    def cannot_write(exc: OSError) -> OutputError | MachineError:
+        # a full disk is the machine's (exit 3); a folder one cannot write to, the user's (exit 2)
+        kind = MachineError if exc.errno in (errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EIO) else OutputError
+        return kind(f"cannot write {exc.filename or jsonl}: {exc.strerror}",
+                    hint="free some space (or fix the folder's permissions) and run the same command "
+                         "with --resume: the students already in it are kept")
 
     try:
         _end_last_line(jsonl)
@@ -341,7 +347,7 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
         bar = Progress(len(todo), enabled=progress)
         try:
             with bar:
-                broken = _collect(futures, sink, bar, same)
+                broken, machine = _collect(futures, sink, bar, same)
         except BaseException as exc:  # Ctrl-C, a full disk: stop now rather than grade students nobody saves
             # the pool's workers (their render servers die with them); the pool then fails the
             # students not done yet, which have no line and are graded again by --resume
@@ -362,4 +368,4 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
     if broken:
         sys.stderr.write(f"{broken} students were not graded (a worker process died, or a fault of shadergrade's "
                          "own, in results.jsonl). Run the same command with --resume to grade them.\n")
-    return BatchRun(jsonl, len(todo) - broken, len(done), time.monotonic() - t0, broken)
+    return BatchRun(jsonl, len(todo) - broken, len(done), time.monotonic() - t0, broken, machine)

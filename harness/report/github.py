@@ -102,14 +102,21 @@ def inert(text: str) -> str:
     return "\n".join(lines)
 
 
-def write_actions_outputs(result: GradeResult, *, folder: Path) -> list[str]:
-    """On GitHub Actions: append the summary and the Classroom results; return the annotations to print."""
+def write_actions_outputs(result: GradeResult, *, folder: Path) -> tuple[list[str], list[str]]:
+    """On GitHub Actions: append the Classroom results, then the summary; return the annotations
+    to print and what could not be written (a full disk): each is written whatever became of the
+    other, the grade first."""
     from . import classroom
 
-    _append("GITHUB_STEP_SUMMARY", summary(result))
-    _outputs(classroom.results(result))
+    failed = []
+    for variable, write in (("GITHUB_OUTPUT", lambda: _outputs(classroom.results(result))),
+                            ("GITHUB_STEP_SUMMARY", lambda: _append("GITHUB_STEP_SUMMARY", summary(result)))):
+        try:
+            write()
+        except OSError as exc:
+            failed.append(f"${variable} ({exc.strerror or exc})")
     workspace = Path(os.environ.get("GITHUB_WORKSPACE") or os.getcwd())
-    return annotations(result, folder=folder, workspace=workspace)
+    return annotations(result, folder=folder, workspace=workspace), failed
 
 
 def write_failure_outputs(message: str, *, max_points: float = 0.0) -> list[str]:
@@ -117,9 +124,16 @@ def write_failure_outputs(message: str, *, max_points: float = 0.0) -> list[str]
     to do (0 points), and the annotation to print."""
     from . import classroom
 
-    _append("GITHUB_STEP_SUMMARY", f"## shadergrade could not grade this repository\n\n{_md(message)}\n")
-    _outputs(classroom.failure(message, max_points=max_points))
+    try:
+        _outputs(classroom.failure(message, max_points=max_points))
+    finally:  # the summary, whatever became of the results
+        _append("GITHUB_STEP_SUMMARY", f"## shadergrade could not grade this repository\n\n{_md(message)}\n")
     return [f"::error title=shadergrade could not grade::{_data(message)}"]
+
+
+def error_line(title: str, message: str) -> str:
+    """An `::error` annotation of ours, its message in the workflow-command encoding."""
+    return f"::error title={_prop(title)}::{_data(message)}"
 
 
 def _append(variable: str, text: str) -> None:
