@@ -298,7 +298,6 @@ def _merge(out: Path, shards: list[Path]) -> int:
     import shutil
 
     from .batch import report
-    from .batch.run import read_jsonl
     from .errors import InputError
 
     lines = []
@@ -307,7 +306,7 @@ def _merge(out: Path, shards: list[Path]) -> int:
         jsonl = shard / "results.jsonl"
         if not jsonl.is_file():
             raise InputError(f"{shard}: has no results.jsonl; give the --out folders of the shard runs")
-        for row in read_jsonl(jsonl):
+        for row in report.read_rows(jsonl):  # a shard --resume repaired: its last line for a student, as report
             if row.student in where:  # the same folder twice, or shards of two different splits
                 raise InputError(f"{row.student} is in both {where[row.student]} and {shard}",
                                  hint="give each shard's --out folder once, all from the same --shard K/N split")

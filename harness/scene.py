@@ -93,6 +93,7 @@ FIELD_ROLES = {
 }
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
 MAX_TRIANGLES = limits.MAX_TRIANGLES
+MAX_POINTS = limits.MAX_SCENE_POINTS
 
 
 @dataclass(frozen=True)
@@ -227,7 +228,7 @@ class SceneSpec:
     light: LightSpec = field(default_factory=LightSpec)
     material: MaterialSpec = field(default_factory=MaterialSpec)
     background: Vec3 = (0.0, 0.0, 0.0)
-    points: Annotated[float, Gt(0)] = 10.0
+    points: Annotated[float, Gt(0), Le(MAX_POINTS)] = 10.0
     hidden: bool = False
     tolerance: ToleranceSpec | None = None
     term_checks: bool | None = None  # None: as the assignment says

@@ -8,6 +8,7 @@ report, --resume); a picture's path must stay inside the report's folder. Pure f
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 from typing import Any
 
 from ..results import BATCH_SCHEMA as SCHEMA
@@ -58,7 +59,15 @@ def _lms_id(lms: Any) -> bool:
 
 
 def problem(row: Any) -> str | None:
-    """None for a line the readers can use, else what is wrong with it."""
+    """None for a line the readers can use, else what is wrong with it (never an exception: a
+    forged line is that line's problem)."""
+    try:
+        return _problem(row)
+    except (TypeError, ValueError, KeyError, AttributeError, IndexError, RecursionError) as exc:
+        return f"not of the published shape ({type(exc).__name__})"
+
+
+def _problem(row: Any) -> str | None:
     if not isinstance(row, dict) or row.get("schema") != SCHEMA:
         return f"not a line of {SCHEMA}"
     if not (_text(row.get("student")) and _ID.fullmatch(row["student"])):
@@ -94,4 +103,30 @@ def problem(row: Any) -> str | None:
         why = _case(c)
         if why:
             return f"`result.cases`: {why}"
+    return _shape(row)
+
+
+@lru_cache(maxsize=1)
+def _adapter() -> Any:
+    from pydantic import TypeAdapter
+
+    from ..results import BatchRowJSON
+
+    return TypeAdapter(BatchRowJSON)
+
+
+def _shape(row: dict[str, Any]) -> str | None:
+    """Every field, however deep, of the type the published schema gives it (results.BatchRowJSON):
+    a line edited by hand or forged deep down (a term that is a list, a pixel that is text) is
+    skipped where it is read, never a crash of the report built from it."""
+    from pydantic import ValidationError
+
+    try:
+        _adapter().validate_python(row, strict=True)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        where = ".".join(str(p) for p in first["loc"][1:]) or "the line"  # the union's branch apart
+        return f"`{where}`: {first['msg'].lower()}"
+    except (RecursionError, ValueError, TypeError) as exc:
+        return f"not of the published shape ({type(exc).__name__})"
     return None

@@ -62,13 +62,30 @@ def read_jsonl(path: Path, *, warn: bool = True) -> list[BatchRow]:
             why = problem(row)
         if why is None:
             try:
-                rows.append(batch_row_from_dict(row))
+                rows.append(_read_back(row))
                 continue
-            except (KeyError, TypeError, ValueError, AttributeError, IndexError) as exc:
-                why = f"not a result ({type(exc).__name__}: {exc})"
+            except Exception as exc:  # whatever a forged line makes the model raise: that line's, not the run's
+                why = f"not a result ({type(exc).__name__}: {shown(str(exc))[:200]})"
         if warn:
             sys.stderr.write(f"warning: {path} line {n}: {why}; skipped\n")
     return rows
+
+
+def _read_back(row: dict[str, Any]) -> BatchRow:
+    """The model of a line, with everything the readers derive from it worked out once here (the
+    words of every reason and message, the totals, the summary), so that a value no reader can
+    use fails on its line rather than in the report."""
+    from ..diagnose import summarise
+    from ..results import to_dict
+
+    model = batch_row_from_dict(row)
+    if model.result is not None:
+        r = model.result
+        for case in r.cases:
+            _ = (case.reason, case.messages, case.status.label)
+        _ = (r.points, r.score, r.passed, r.status, summarise(r.cases))
+        to_dict(r)
+    return model
 
 
 def graded(rows: list[BatchRow]) -> set[str]:
