@@ -6,6 +6,7 @@ exception. Only a path that is not there at all is a tool-level input error.
 
 from __future__ import annotations
 
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -73,16 +74,41 @@ def load_submission(folder: Path, files: FilesSpec, _depth: int = 0) -> Submissi
     entries: list[Path] = []
     subfolders: list[Path] = []
     skipped: list[str] = []  # FIFOs, sockets, devices, links: never opened
+    named: dict[str, str] = {}  # an expected name that is no regular file: what it is
     try:
-        for p in sorted(folder.iterdir())[:MAX_FILES_SCANNED]:
-            kind = special_kind(p.lstat().st_mode)
+        # the expected names first, looked up directly: whatever else the folder holds (a build
+        # folder, thousands of images) cannot hide them
+        for name in (*files.vertex, *files.fragment):
+            p = folder / name
+            try:
+                kind = special_kind(p.lstat().st_mode)
+            except (FileNotFoundError, NotADirectoryError):
+                continue
             if kind is None:
                 entries.append(p)
-            elif kind == "a folder":
-                if not p.name.startswith((".", "__MACOSX")):
-                    subfolders.append(p)
             else:
-                skipped.append(f"{shown(p.name)} ({kind})")
+                named[name] = kind
+                if kind != "a folder":
+                    skipped.append(f"{shown(name)} ({kind})")
+        listed = 0
+        with os.scandir(folder) as it:  # the rest, bounded: never more than the cap is looked at
+            for d in it:
+                if listed >= MAX_FILES_SCANNED:
+                    break
+                listed += 1
+                p = Path(d.path)
+                if p in entries or d.name in named:
+                    continue
+                kind = special_kind(p.lstat().st_mode)
+                if kind is None:
+                    entries.append(p)
+                elif kind == "a folder":
+                    if not p.name.startswith((".", "__MACOSX")):
+                        subfolders.append(p)
+                else:
+                    skipped.append(f"{shown(p.name)} ({kind})")
+        entries.sort()
+        subfolders.sort()
     except OSError as exc:
         raise SubmissionError(f"{shown(str(folder))}: cannot list it ({exc.strerror})") from None
     if not any(f.name.lower().endswith(VERTEX_EXT + FRAGMENT_EXT + (".glsl",)) for f in entries) \
@@ -96,6 +122,9 @@ def load_submission(folder: Path, files: FilesSpec, _depth: int = 0) -> Submissi
         path, note = _find(entries, names, exts, stage)
         found[stage] = None
         if path is None:
+            odd = next(((n, named[n]) for n in names if n in named), None)
+            if odd is not None and note is None:  # the name is there, as no file one can read
+                note = f"{shown(odd[0])} is {odd[1]}, not a file: the {stage} shader must be a plain file"
             problems.append(SourceProblem(
                 names[0], None, note or f"no {stage} shader found: expected a file named {' or '.join(names)} "
                 f"in {shown(folder.name)}/", "input"))

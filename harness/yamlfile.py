@@ -28,10 +28,11 @@ MAX_VALUES = limits.MAX_YAML_VALUES  # every value the document stands for, alia
 MAX_DEPTH = limits.MAX_YAML_DEPTH
 
 
-def _expanded_size(root: yaml.Node) -> int:
-    """How many values the document stands for once its aliases are expanded (a "billion laughs"
-    file is a few lines that stand for billions), without expanding anything: a node's size is
-    worked out once, however many aliases point at it. A cycle (`&a [*a]`) is refused."""
+def _expanded_size(root: yaml.Node) -> tuple[int, int]:
+    """(how many values the document holds, how many it stands for once its aliases are expanded:
+    a "billion laughs" file is a few lines that stand for billions), without expanding anything:
+    a node's size is worked out once, however many aliases point at it. A cycle (`&a [*a]`) is
+    refused."""
     sizes: dict[int, int] = {}
     active: set[int] = set()
     stack: list[tuple[yaml.Node, int]] = [(root, 0)]
@@ -55,7 +56,7 @@ def _expanded_size(root: yaml.Node) -> int:
                 raise ValueError("an alias refers to a value that contains it (a recursive anchor)")
             if id(child) not in sizes:
                 stack.append((child, depth + 1))
-    return sizes[id(root)]
+    return len(sizes), sizes[id(root)]
 
 
 def _lines(node: yaml.Node, path: tuple[Any, ...], out: dict[tuple[Any, ...], int], seen: set[int]) -> None:
@@ -70,10 +71,13 @@ def _lines(node: yaml.Node, path: tuple[Any, ...], out: dict[tuple[Any, ...], in
         for key, value in node.value:
             k = key.value
             line = key.start_mark.line + 1
+            if not isinstance(key, yaml.ScalarNode):
+                where = ".".join(str(p) for p in path) or "the top level"
+                raise _BadKey(f"line {line}: a key of `{where}` is a list or a mapping; keys are plain names")
             if isinstance(key, yaml.ScalarNode) and k != "<<":
                 if k in first:
                     where = ".".join(str(p) for p in (*path, k))
-                    raise _Duplicate(f"line {line}: `{where}` is given twice (lines {first[k]} and {line}); keep one")
+                    raise _BadKey(f"line {line}: `{where}` is given twice (lines {first[k]} and {line}); keep one")
                 first[k] = line
             out[path + (k,)] = line
             _lines(value, path + (k,), out, seen)
@@ -82,8 +86,8 @@ def _lines(node: yaml.Node, path: tuple[Any, ...], out: dict[tuple[Any, ...], in
             _lines(item, path + (i,), out, seen)
 
 
-class _Duplicate(Exception):
-    pass
+class _BadKey(Exception):
+    """A key given twice, or one that is not a plain name."""
 
 
 def read_yaml(path: Path) -> tuple[Any, dict[tuple[Any, ...], int]]:
@@ -108,7 +112,11 @@ def read_yaml(path: Path) -> tuple[Any, dict[tuple[Any, ...], int]]:
         if node is None:
             raise SceneError(f"{path}: the file is empty")
         # before anything walks the values: aliases may stand for far more than the file holds
-        if _expanded_size(node) > MAX_VALUES:
+        held, expanded = _expanded_size(node)
+        if held > MAX_VALUES:
+            raise SceneError(f"{path}: it holds {held:,} values (at most {MAX_VALUES:,}); a scene needs a few "
+                             "hundred")
+        if expanded > MAX_VALUES:
             raise SceneError(f"{path}: its aliases (`*name`) expand to more than {MAX_VALUES:,} values; a scene "
                              "needs a few hundred (is this a \"billion laughs\" file?)")
         _lines(node, (), lines, set())
@@ -118,7 +126,7 @@ def read_yaml(path: Path) -> tuple[Any, dict[tuple[Any, ...], int]]:
         where = f" line {mark.line + 1}" if mark else ""
         problem = getattr(exc, "problem", None) or str(exc)
         raise SceneError(f"{path}{where}: not valid YAML: {problem}") from None
-    except _Duplicate as exc:
+    except _BadKey as exc:
         raise SceneError(f"{path} {exc}") from None
     except (ValueError, RecursionError) as exc:
         raise SceneError(f"{path}: not a file shadergrade reads: {exc}") from None

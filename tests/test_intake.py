@@ -191,3 +191,68 @@ def test_a_file_too_big_for_the_process_while_unpacking_stops_the_batch_with_exi
     assert proc.returncode == 3, proc.stderr
     assert "cannot unpack ann.zip: File too large" in proc.stderr and "--resume" in proc.stderr
     assert not (out / "results.jsonl").exists() or "ann" not in (out / "results.jsonl").read_text()
+
+
+# -- bounded and inert (issue 23, point 9) -----------------------------------------------------------
+
+def test_the_shaders_are_found_by_name_whatever_else_the_folder_holds(tmp_path):
+    from shadergrade.assignment import load_assignment
+    from shadergrade.submission import load_submission
+
+    files = load_assignment("phong").spec.files
+    folder = tmp_path / "s"
+    folder.mkdir()
+    for i in range(1000):  # a build folder's worth of other files, sorting before the shaders
+        (folder / f"a{i:04d}.png").write_bytes(b"")
+    (folder / "phong.vert").write_text(VS.format(who="x"))
+    (folder / "phong.frag").write_text(FS.format(who="x"))
+    sub = load_submission(folder, files)
+    assert sub.complete and not sub.problems
+
+
+def test_a_folder_named_like_a_shader_is_told_as_such(tmp_path):
+    from shadergrade.assignment import load_assignment
+    from shadergrade.submission import load_submission
+
+    folder = tmp_path / "s"
+    (folder / "phong.frag").mkdir(parents=True)
+    (folder / "phong.vert").write_text(VS.format(who="x"))
+    sub = load_submission(folder, load_assignment("phong").spec.files)
+    [problem] = sub.problems
+    assert problem.message == "phong.frag is a folder, not a file: the fragment shader must be a plain file"
+
+
+def test_a_fifo_at_the_cache_key_never_blocks_a_grade(tmp_path):
+    import os
+    import time
+
+    config = tmp_path / "config" / "shadergrade"
+    config.mkdir(parents=True)
+    os.mkfifo(config / "cache.key", 0o600)
+    script = ("import os, sys; os.environ['XDG_CONFIG_HOME'] = sys.argv[1]; "
+              "from shadergrade.refcache import _secret; print(_secret())")
+    t0 = time.monotonic()
+    proc = subprocess.run([sys.executable, "-c", script, str(tmp_path / "config")], capture_output=True, text=True,
+                          timeout=30)
+    assert proc.stdout.strip() == "None" and time.monotonic() - t0 < 10  # no key: no cache, and no hang
+
+
+@pytest.mark.parametrize("text, said", [
+    ("? [a, b]\n: 1\n", "line 1: a key of `the top level` is a list or a mapping; keys are plain names"),
+    ("light:\n  ? {x: 1}\n  : 2\n", "line 2: a key of `light` is a list or a mapping; keys are plain names"),
+    ("points: [" + ", ".join("1" for _ in range(30_000)) + "]\n", "it holds 30,003 values (at most 20,000)"),
+    ("a: &x [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\nb: &y [*x, *x, *x, *x, *x, *x, *x, *x, *x, *x]\n"
+     "c: &z [*y, *y, *y, *y, *y, *y, *y, *y, *y, *y]\nd: &w [*z, *z, *z, *z, *z, *z, *z, *z, *z, *z]\n"
+     "e: [*w, *w, *w, *w, *w, *w, *w, *w, *w, *w]\n",
+     "its aliases (`*name`) expand to more than 20,000 values"),
+])
+def test_yaml_a_reader_cannot_use_gets_the_right_message(tmp_path, text, said):
+    from shadergrade.errors import SceneError
+    from shadergrade.yamlfile import read_yaml
+
+    path = tmp_path / "scene.yaml"
+    path.write_text(text)
+    with pytest.raises(SceneError) as caught:
+        read_yaml(path)
+    assert said in str(caught.value)
+    assert ("billion laughs" in str(caught.value)) == ("aliases" in said)
