@@ -482,6 +482,10 @@ def _check_options(parser: argparse.ArgumentParser, args: dict[str, Any]) -> Non
                      "for the page and pictures, give --out DIR")
 
 
+# on GitHub Actions, the commands that print students' names and no annotation of ours: every line
+# of theirs is made inert (`grade` and `check` print their annotations apart, the rest inert)
+_INERT_COMMANDS = ("batch", "report", "merge", "validate")
+
 _exits_after = False  # run(): the process ends with the command (a render server is not waited for)
 
 
@@ -509,6 +513,21 @@ def main(argv: list[str] | None = None) -> int:
     args = vars(parser.parse_args(argv))
     _check_options(parser, args)
     command = args.pop("command")
+    streams = sys.stdout, sys.stderr
+    if os.environ.get("GITHUB_ACTIONS") == "true" and command in _INERT_COMMANDS:
+        from .report.github import InertStream
+
+        sys.stdout, sys.stderr = InertStream(sys.stdout), InertStream(sys.stderr)
+    try:
+        return _main(command, args)
+    finally:
+        if (sys.stdout, sys.stderr) != streams:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            sys.stdout, sys.stderr = streams
+
+
+def _main(command: str, args: dict[str, Any]) -> int:
     code, message = _dispatch(command, args)
     if message is not None:
         if os.environ.get("GITHUB_ACTIONS") == "true":  # a folder or file name is the student's text

@@ -73,7 +73,7 @@ def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None
             + (" (and the file is not UTF-8 text)" if notes else "") + ".",
             "input",
         )
-    if _LINE.search(strip_comments(text)):
+    if line_directives(text):
         notes += (f"{file}: `#line` directives are ignored, so that errors point at your own lines.",)
     control = re.search(r"[\x00-\x08\x0b\x0e-\x1f\x7f]", strip_comments(text))
     if control:  # an escape sequence would reach the terminal through the compiler's messages
@@ -84,7 +84,74 @@ def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None
 
 
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
-_LINE = re.compile(r"^[ \t]*#[ \t]*line\b[^\n]*", re.M)  # would renumber the driver's lines
+_NAME = re.compile(r"[A-Za-z_]\w*")
+
+
+def line_directives(text: str) -> list[tuple[int, int]]:
+    """The (start, end) of every `#line` directive in `text`, as the preprocessor reads them:
+    comments are white space and a backslash-newline joins two lines, so `#/**/line 1`,
+    `# \\` + newline + `line 1` and `#line` after a comment are all one. A directive would
+    renumber the driver's lines, and so move an error the student is told of."""
+    out: list[tuple[int, int]] = []
+    i, n, fresh = 0, len(text), True  # fresh: nothing but white space since the line began
+
+    def gap(j: int) -> int:  # past white space, comments and line continuations (never a newline)
+        while j < n:
+            if text.startswith("\\\n", j):
+                j += 2
+            elif text.startswith("/*", j):
+                end = text.find("*/", j + 2)
+                j = n if end < 0 else end + 2
+            elif text.startswith("//", j):
+                return j if (end := text.find("\n", j)) < 0 else end  # the rest of the line
+            elif text[j] in " \t\f\v":
+                j += 1
+            else:
+                return j
+        return j
+
+    def line_end(j: int) -> int:  # the newline that ends a directive: not escaped, not in a comment
+        while j < n:
+            if text.startswith("\\\n", j):
+                j += 2
+            elif text.startswith("/*", j):
+                end = text.find("*/", j + 2)
+                j = n if end < 0 else end + 2
+            elif text[j] == "\n":
+                return j
+            else:
+                j += 1
+        return n
+
+    while i < n:
+        j = gap(i)
+        if j > i:
+            i = j
+            continue
+        c = text[i]
+        if c == "\n":
+            fresh, i = True, i + 1
+        elif c == "#" and fresh:
+            name = _NAME.match(text, gap(i + 1))
+            end = line_end(i + 1)
+            if name is not None and name.group() == "line":
+                out.append((i, end))
+            fresh, i = False, end
+        else:
+            fresh, i = False, i + 1
+    return out
+
+
+def _without_line_directives(text: str) -> str:
+    """`text` with every `#line` directive blanked, each newline kept (lines stay where they are)."""
+    spans = line_directives(text)
+    if not spans:
+        return text
+    parts, at = [], 0
+    for start, end in spans:
+        parts += [text[at:start], re.sub(r"[^\n]", " ", text[start:end])]
+        at = end
+    return "".join(parts) + text[at:]
 
 
 def _wide_encoding(data: bytes) -> str | None:
@@ -126,7 +193,7 @@ def driver_text(source: ShaderSource) -> str:
     than asked, desktop GPUs (where WebGL students test) do, and Mesa's half floats would otherwise
     grade the driver's rounding of a highlight instead of the student's lighting."""
     text = strip_comments(source.text) if not source.text.isascii() else source.text
-    text = _LINE.sub("", text) if "line" in text else text
+    text = _without_line_directives(text) if "line" in text else text
     if _ES.search(strip_comments(source.header + source.text)):
         text = _LOW_PRECISION.sub(lambda m: "highp" if m.group(1) else m.group(0), text)
     return source.header + text

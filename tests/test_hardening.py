@@ -504,15 +504,24 @@ def test_an_oversized_uniform_array_is_reported_where_it_is_declared(tmp_path, g
     assert "`lights[100000]` is larger than the GL driver allows" in result.errors[0].message
 
 
-def test_a_line_directive_cannot_move_a_reported_error(tmp_path, grade):
+@pytest.mark.parametrize("directive", [
+    "#line 9000 7",
+    "#/**/line 9000 7",  # a comment is white space to the preprocessor
+    "#\\\nline 9000 7",  # a backslash-newline joins the two lines
+    "  # /* a\n long comment */ line 9000 7",
+    "/* before */ #line 9000 7",
+])
+def test_a_line_directive_cannot_move_a_reported_error(tmp_path, grade, directive):
     folder = copy_submission("correct_gl120", tmp_path / "s")
     frag = folder / "phong.frag"
-    text = frag.read_text().replace("#version 120\n", "#version 120\n#line 9000 7\n")
+    text = frag.read_text().replace("#version 120\n", f"#version 120\n{directive}\n")
     text = text.replace("vec3 N = normalize(vNorm);", "vec3 N = normalize(vNorm)")
     frag.write_text(text)
     result = grade(folder)
     bad = text.splitlines().index("    vec3 N = normalize(vNorm)") + 1
-    assert all(e.file == "phong.frag" and e.line in (bad, bad + 1) for e in result.errors), result.errors
+    assert result.errors and all(e.file == "phong.frag" and e.line in (bad, bad + 1) for e in result.errors), \
+        result.errors
+    assert any("`#line` directives are ignored" in n for n in result.environment.get("notes", "").split("; "))
 
 
 def test_run_autograder_grades_with_the_shipped_assignment_from_any_working_directory(tmp_path):

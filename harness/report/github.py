@@ -5,9 +5,11 @@ workflow-command encoding for annotations, HTML entities and table pipes for the
 """
 
 import base64
+import io
 import json
 import os
 from pathlib import Path
+from typing import TextIO
 
 from ..diagnose import summarise
 from ..results import GradeResult, Status
@@ -54,10 +56,16 @@ def _md(text: str) -> str:
     return markdown_text(text)
 
 
+def _code(text: str) -> str:
+    """Student text shown as code. Not a Markdown code span: a backtick in the text would end it,
+    and a code span shows backslash escapes as they are; `<code>` holds escaped text instead."""
+    return f"<code>{markdown_text(text)}</code>"
+
+
 def summary(result: GradeResult) -> str:
     icon = {Status.HIDDEN: "", Status.PASS: "✅", Status.PARTIAL: "🟡", Status.FAIL: "❌", Status.ERROR: "💥"}
     verdict = "passed" if result.passed else "not passed"
-    out = [f"## shadergrade: `{_md(result.assignment)}`: {_total(result)}, {verdict}", "",
+    out = [f"## shadergrade: {_code(result.assignment)}: {_total(result)}, {verdict}", "",
            "| scene | status | match | points | reason |", "| --- | --- | --- | --- | --- |"]
     for c in result.cases:
         if c.status is Status.HIDDEN:
@@ -72,10 +80,10 @@ def summary(result: GradeResult) -> str:
         out += [f"- **{_md(f.title)}** on {len(f.scenes)} of {f.graded} scenes: {_md(f.hint)}" for f in findings]
     if result.errors:
         out += ["", "### Errors", ""]
-        out += [f"- `{_md(e.file)}`{f' line {e.line}' if e.line else ''}: {_md(e.message)}" for e in result.errors]
+        out += [f"- {_code(e.file)}{f' line {e.line}' if e.line else ''}: {_md(e.message)}" for e in result.errors]
     if result.warnings:
         out += ["", "### Likely bugs", ""]
-        out += [f"- `{_md(w.file)}`{f' line {w.line}' if w.line else ''}: {_md(w.message)}" for w in result.warnings]
+        out += [f"- {_code(w.file)}{f' line {w.line}' if w.line else ''}: {_md(w.message)}" for w in result.warnings]
     if notes(result):
         out += ["", "### Notes", ""] + [f"- {_md(n)}" for n in notes(result)]
     passing = f"passing score {100 * result.passing_score:.0f} %"
@@ -100,6 +108,44 @@ def inert(text: str) -> str:
             line = line[: len(line) - len(stripped)] + ": :" + stripped[2:]
         lines.append(line)
     return "\n".join(lines)
+
+
+class InertStream(io.TextIOBase):
+    """A text stream that passes every line through `inert` on its way to the runner's log: for
+    the commands whose output holds students' names but no annotation of ours (`batch`, `report`,
+    `merge`), so that a folder named `::add-mask::x` or `##[error]x` is a name, not a command. A
+    line is written when it is complete (the runner reads whole lines); `flush` writes the rest."""
+
+    def __init__(self, inner: TextIO) -> None:
+        super().__init__()
+        self._inner = inner
+        self._partial = ""
+
+    def write(self, text: str) -> int:
+        lines = (self._partial + text).replace("\r\n", "\n").replace("\r", "\n").split("\n")
+        self._partial = lines.pop()
+        if lines:
+            self._inner.write("".join(inert(line) + "\n" for line in lines))
+        return len(text)
+
+    def flush(self) -> None:
+        if self._partial:
+            self._inner.write(inert(self._partial))
+            self._partial = ""
+        self._inner.flush()
+
+    def writable(self) -> bool:
+        return True
+
+    def isatty(self) -> bool:
+        return self._inner.isatty()
+
+    def fileno(self) -> int:
+        return self._inner.fileno()
+
+    @property
+    def encoding(self) -> str:  # type: ignore[override]
+        return getattr(self._inner, "encoding", "utf-8")
 
 
 def write_actions_outputs(result: GradeResult, *, folder: Path) -> tuple[list[str], list[str]]:
