@@ -73,7 +73,7 @@ def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None
             + (" (and the file is not UTF-8 text)" if notes else "") + ".",
             "input",
         )
-    if line_directives(text):
+    if "line" in text and line_directives(text):
         notes += (f"{file}: `#line` directives are ignored, so that errors point at your own lines.",)
     control = re.search(r"[\x00-\x08\x0b\x0e-\x1f\x7f]", strip_comments(text))
     if control:  # an escape sequence would reach the terminal through the compiler's messages
@@ -95,13 +95,18 @@ def line_directives(text: str) -> list[tuple[int, int]]:
     out: list[tuple[int, int]] = []
     i, n, fresh = 0, len(text), True  # fresh: nothing but white space since the line began
 
+    def skipped(j: int) -> int | None:  # past a line continuation or a block comment at j, if one is there
+        if text.startswith("\\\n", j):
+            return j + 2
+        if text.startswith("/*", j):
+            end = text.find("*/", j + 2)
+            return n if end < 0 else end + 2
+        return None
+
     def gap(j: int) -> int:  # past white space, comments and line continuations (never a newline)
         while j < n:
-            if text.startswith("\\\n", j):
-                j += 2
-            elif text.startswith("/*", j):
-                end = text.find("*/", j + 2)
-                j = n if end < 0 else end + 2
+            if (k := skipped(j)) is not None:
+                j = k
             elif text.startswith("//", j):
                 return j if (end := text.find("\n", j)) < 0 else end  # the rest of the line
             elif text[j] in " \t\f\v":
@@ -112,11 +117,8 @@ def line_directives(text: str) -> list[tuple[int, int]]:
 
     def line_end(j: int) -> int:  # the newline that ends a directive: not escaped, not in a comment
         while j < n:
-            if text.startswith("\\\n", j):
-                j += 2
-            elif text.startswith("/*", j):
-                end = text.find("*/", j + 2)
-                j = n if end < 0 else end + 2
+            if (k := skipped(j)) is not None:
+                j = k
             elif text[j] == "\n":
                 return j
             else:
