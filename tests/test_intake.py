@@ -256,3 +256,15 @@ def test_yaml_a_reader_cannot_use_gets_the_right_message(tmp_path, text, said):
         read_yaml(path)
     assert said in str(caught.value)
     assert ("billion laughs" in str(caught.value)) == ("aliases" in said)
+
+
+def test_a_zip_named_like_an_lms_file_in_a_class_of_zips_is_the_students_zip(tmp_path):
+    root = tmp_path / "class"
+    root.mkdir()
+    for name in ("ann.zip", "ben.zip", "jane_2024_lab3.zip"):
+        with zipfile.ZipFile(root / name, "w") as z:
+            z.writestr("phong.vert", VS.format(who=name))
+            z.writestr("phong.frag", FS.format(who=name))
+    entries, skipped = discover(root, tmp_path / "work")
+    assert skipped == [] and sorted(e.student for e in entries) == ["ann", "ben", "jane_2024_lab3"]
+    assert all(e.lms is None for e in entries)

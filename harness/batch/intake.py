@@ -338,10 +338,15 @@ def discover(submissions: Path, work: Path) -> tuple[list[Entry], list[str]]:
         else:
             flat_paths.append(path)
     layouts = layouts_of([p.name for p in flat_paths])
+    # a zip is an LMS's file only in an LMS's download (most of the flat files in its form): in a
+    # class of zips per student, `jane_2024_lab3.zip` is Jane's zip, not Canvas user 2024's
+    lms_download = 2 * len(layouts) > len(flat_paths)
     groups: dict[tuple[str, str], _Flat] = {}  # by (LMS, its user id): a name is no identity
     bases: dict[tuple[str, str], str] = {}
     for path in flat_paths:
         layout = layouts.get(path.name)
+        if path.suffix.lower() == ".zip" and not lms_download:
+            layout = None
         named = _named(layout, path.name) if layout else None
         if named is None:
             if path.suffix.lower() == ".zip":
