@@ -137,3 +137,10 @@ def test_a_correct_submission_is_never_told_its_term_renders_are_unlike(name, as
     result = grade(hostile(tmp_path / "correct", assignments[name], ""), name)
     assert result.score == 1.0
     assert not any("term renders" in m for c in result.cases for m in c.messages)
+
+
+@pytest.mark.parametrize("name", [n for n in ASSIGNMENTS if n.endswith("-diffuse")])
+def test_an_assignment_without_term_renders_has_none_to_trick(name, assignments, renderer):
+    """The diffuse-only stages grade the full render alone: a trick in term renders has none to use."""
+    a = assignments[name]
+    assert all(renderer.scene_plan(a, s).terms == () for s in a.scenes)
