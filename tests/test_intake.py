@@ -176,6 +176,7 @@ def test_a_full_disk_while_unpacking_is_the_machines_fault_not_the_zips(tmp_path
     assert caught.value.exit_code == 3 and "--resume" in str(caught.value)
 
 
+@pytest.mark.subprocess
 def test_a_file_too_big_for_the_process_while_unpacking_stops_the_batch_with_exit_3(tmp_path):
     """EFBIG (the process's file size limit), in a real batch: no student is given a grade for it."""
     root = tmp_path / "class"
@@ -222,6 +223,7 @@ def test_a_folder_named_like_a_shader_is_told_as_such(tmp_path):
     assert problem.message == "phong.frag is a folder, not a file: the fragment shader must be a plain file"
 
 
+@pytest.mark.subprocess
 def test_a_fifo_at_the_cache_key_never_blocks_a_grade(tmp_path):
     import os
     import time

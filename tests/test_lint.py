@@ -5,8 +5,11 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import pytest
+
 from conftest import ROOT
 
+pytestmark = pytest.mark.subprocess  # every test here starts a process
 
 def test_ruff_finds_nothing():
     proc = subprocess.run([sys.executable, "-m", "ruff", "check", "harness", "tests", "benchmarks", "hatch_build.py"],

@@ -9,6 +9,7 @@ from collections import Counter
 from dataclasses import replace
 
 import numpy as np
+import pytest
 
 from conftest import cli
 from shadergrade import mutate, probes
@@ -165,6 +166,8 @@ def test_a_survivor_comes_with_the_scene_change_that_shows_it(renderer, assignme
     assert "material.specular" in row.fix and "it scores" in row.fix and not analysis.ok
 
 
+@pytest.mark.gl  # the CLI's validate renders, in its own process
+@pytest.mark.subprocess
 def test_validate_mutants_prints_the_table_and_the_json(tmp_path):
     p = cli("validate", "course2013-gouraud-diffuse", "--mutants", cwd=tmp_path)
     assert p.returncode == 0, p.stderr

@@ -11,6 +11,8 @@ import pytest
 
 from conftest import ROOT
 
+pytestmark = pytest.mark.subprocess  # every test here starts a process
+
 ONE_COPY = """
 import sys, warnings, importlib.resources
 with warnings.catch_warnings(record=True) as caught:
@@ -23,7 +25,6 @@ print(harness is shadergrade, harness.results.Status is shadergrade.results.Stat
       shadergrade.results.__spec__.name, importlib.resources.files("shadergrade").name,
       [w.category.__name__ for w in caught])
 """
-
 
 def python(*args: str, cwd=ROOT) -> subprocess.CompletedProcess[str]:
     return subprocess.run([sys.executable, *args], cwd=cwd, capture_output=True, text=True, timeout=120)

@@ -117,6 +117,7 @@ def test_every_option_has_help_no_abbreviations_and_one_meaning_per_name():
     (["check", "--output", "r.json"], "--output needs --format json or --format gradescope"),
     (["grade", "x", "--json", "--format", "gradescope"], "--json and --format gradescope disagree"),
 ])
+@pytest.mark.subprocess
 def test_an_option_that_is_not_one_or_needs_another_is_an_error(tmp_path, argv, says):
     proc = run(*argv, cwd=tmp_path)
     assert proc.returncode == 2 and says in proc.stderr
