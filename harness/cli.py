@@ -515,7 +515,7 @@ def main(argv: list[str] | None = None) -> int:
     command = args.pop("command")
     streams = sys.stdout, sys.stderr
     if os.environ.get("GITHUB_ACTIONS") == "true" and command in _INERT_COMMANDS:
-        from .report.github import InertStream
+        from .report.runner import InertStream
 
         sys.stdout, sys.stderr = InertStream(sys.stdout), InertStream(sys.stderr)
     try:
@@ -531,7 +531,7 @@ def _main(command: str, args: dict[str, Any]) -> int:
     code, message = _dispatch(command, args)
     if message is not None:
         if os.environ.get("GITHUB_ACTIONS") == "true":  # a folder or file name is the student's text
-            from .report.github import inert
+            from .report.runner import inert
 
             message = inert(message)
         sys.stderr.write(message)

@@ -18,23 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import diagnose
-from .mistakes import Mistake
+from .mistakes import FITTED, Mistake
 from .results import Diagnosis, TermResult
 from .scene import SceneSpec
 
-# role -> (what a student calls it, the terms it feeds)
-FITTED: dict[str, tuple[str, tuple[str, ...]]] = {
-    "shininess": ("exponent", ("specular",)),
-    "specularColor": ("specular colour", ("specular",)),
-    "ks": ("ks", ("specular",)),
-    "diffuseColor": ("diffuse colour", ("diffuse",)),
-    "kd": ("kd", ("diffuse",)),
-    "ambientColor": ("ambient colour", ("ambient",)),
-    "ambientLight": ("ambient light", ("ambient",)),
-    "ka": ("ka", ("ambient",)),
-    "lightColor": ("light colour", ("diffuse", "specular")),
-    "lightPosition": ("light position", ("diffuse", "specular")),
-}
 EXPONENTS = (1, 2, 4, 5, 8, 10, 16, 20, 25, 30, 32, 40, 50, 64, 100, 128, 256)
 # fixed light directions in eye space: the axes and the diagonals a student types
 DIRECTIONS = tuple((x, y, z) for x in (-1, 0, 1) for y in (-1, 0, 1) for z in (0, 1) if (x, y, z) != (0, 0, 0))

@@ -20,6 +20,21 @@ from .reference import Model, Variant, reference_sources
 from .resources import data_dir
 from .scene import FORBID
 
+# The inputs a mistake can ignore (`ignores:`) and fitting can fit (fitting.py): role -> (what a
+# student calls it, the terms it feeds)
+FITTED: dict[str, tuple[str, tuple[str, ...]]] = {
+    "shininess": ("exponent", ("specular",)),
+    "specularColor": ("specular colour", ("specular",)),
+    "ks": ("ks", ("specular",)),
+    "diffuseColor": ("diffuse colour", ("diffuse",)),
+    "kd": ("kd", ("diffuse",)),
+    "ambientColor": ("ambient colour", ("ambient",)),
+    "ambientLight": ("ambient light", ("ambient",)),
+    "ka": ("ka", ("ambient",)),
+    "lightColor": ("light colour", ("diffuse", "specular")),
+    "lightPosition": ("light position", ("diffuse", "specular")),
+}
+
 
 @dataclass(frozen=True)
 class MistakeRender:
@@ -80,7 +95,6 @@ def _validated(path: Path) -> tuple[Mistake, ...]:
     mistakes = yamlfile.validate(tuple[Mistake, ...], data, lines, path)
     ids = [m.id for m in mistakes]
     from .errors import SceneError
-    from .fitting import FITTED
 
     if len(set(ids)) != len(ids):
         raise SceneError(f"{path}: mistake ids must be unique")

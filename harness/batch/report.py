@@ -16,7 +16,7 @@ from typing import Any
 
 from ..diagnose import summarise
 from ..results import BatchRow, GradeResult, Status
-from .run import read_jsonl
+from .lines import read_jsonl
 
 
 def read_rows(jsonl: Path) -> list[BatchRow]:

@@ -27,9 +27,9 @@ from ..errors import MachineError
 from ..results import BatchRow, batch_row_from_dict, batch_row_to_dict
 from ..safefile import shown
 from .intake import Entry, discover, named_assignment
+from .lines import read_jsonl
 from .lock import lock
 from .progress import Progress
-from .rows import problem
 
 if TYPE_CHECKING:
     from ..assignment import Assignment
@@ -41,51 +41,6 @@ _assignments: dict[str, Any] = {}  # loaded once per worker process
 def shard_of(student: str, n: int) -> int:
     """Deterministic 1..n: the same student lands in the same shard on every machine."""
     return int(hashlib.sha256(student.encode()).hexdigest(), 16) % n + 1
-
-
-def read_jsonl(path: Path, *, warn: bool = True) -> list[BatchRow]:
-    """Every line that is a student's result (or a student not graded), read into the model; any
-    other line, a line cut off by a crash or one that is valid JSON but no result, is skipped with
-    a warning (and graded again by --resume)."""
-    rows: list[BatchRow] = []
-    if not path.exists():
-        return rows
-    for n, line in enumerate(path.read_text(encoding="utf-8", errors="replace").splitlines(), 1):
-        if not line.strip():
-            continue
-        why: str | None
-        try:
-            row = json.loads(line)
-        except (json.JSONDecodeError, RecursionError):
-            row, why = None, "not complete JSON (cut off?)"
-        else:
-            why = problem(row)
-        if why is None:
-            try:
-                rows.append(_read_back(row))
-                continue
-            except Exception as exc:  # whatever a forged line makes the model raise: that line's, not the run's
-                why = f"not a result ({type(exc).__name__}: {shown(str(exc))[:200]})"
-        if warn:
-            sys.stderr.write(f"warning: {path} line {n}: {why}; skipped\n")
-    return rows
-
-
-def _read_back(row: dict[str, Any]) -> BatchRow:
-    """The model of a line, with everything the readers derive from it worked out once here (the
-    words of every reason and message, the totals, the summary), so that a value no reader can
-    use fails on its line rather than in the report."""
-    from ..diagnose import summarise
-    from ..results import to_dict
-
-    model = batch_row_from_dict(row)
-    if model.result is not None:
-        r = model.result
-        for case in r.cases:
-            _ = (case.reason, case.messages, case.status.label)
-        _ = (r.points, r.score, r.passed, r.status, summarise(r.cases))
-        to_dict(r)
-    return model
 
 
 def graded(rows: list[BatchRow]) -> set[str]:

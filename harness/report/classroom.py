@@ -12,7 +12,7 @@ Hidden scenes are one test of the first runner, "hidden: N points", whatever the
 The workflow template names both (`runners: shadergrade,missed`). The runner's own status is the
 verdict (pass at or above the passing score), so the job's colour agrees with `check`'s exit code.
 The reporter prints names, messages and test code into the job log as they are, so all student
-text goes through github.inert.
+text goes through runner.inert.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from typing import Any
 
 from ..results import CaseResult, GradeResult, Status
 from . import points
-from .github import inert
+from .runner import inert
 
 RUNNERS = ("shadergrade", "missed")  # the workflow's `runners:`, in this order
 

@@ -79,7 +79,7 @@ def print_result(result: GradeResult, stream: TextIO | None = None, *, verbose: 
     colour = stream.isatty() and os.environ.get("NO_COLOR") is None
     text = render(result, colour=colour, verbose=verbose)
     if inert:
-        from .github import inert as make_inert
+        from .runner import inert as make_inert
 
         text = make_inert(text)
     stream.write(text)
