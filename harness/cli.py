@@ -409,7 +409,8 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--verbose", "-v", action="store_true", help="show details of passing cases and bindings")
     g.add_argument("--no-isolation", dest="isolate", action="store_false", help=argparse.SUPPRESS)
 
-    c = command("check", "grade this repository against the assignment its shadergrade.yaml names (student view)")
+    c = command("check", "grade this repository against the assignment its workflow pins, or the shipped one its "
+                         "shadergrade.yaml names (student view)")
     c.add_argument("folder", nargs="?", type=Path, default=Path("."), help="the submission (default: here)")
     c.add_argument("--assignment", "-a", default=None,
                    help="the assignment, pinned by the course's workflow: a shipped name or a folder outside the "
