@@ -7,14 +7,13 @@ invalid scene); 3 environment error (no GL); 4 a bug of ours. Documented in READ
 from __future__ import annotations
 
 import argparse
-import errno
 import os
 import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from .errors import HarnessError, OutputError
+from .errors import MACHINE_ERRNOS, HarnessError, OutputError
 
 if TYPE_CHECKING:
     from .results import GradeResult
@@ -138,6 +137,8 @@ def check(*, folder: Path = Path("."), assignment: str | None = None, junit: Pat
           verbose: bool = False) -> int:
     """The student repository's check, student view: the assignment the course's workflow pins
     (--assignment, or SHADERGRADE_ASSIGNMENT), else the shipped one its shadergrade.yaml names."""
+    global _classroom_written
+    _classroom_written = False  # this check's own: set when its results reach Classroom
     return grade(submission=folder, assignment=checked_assignment(folder, assignment), fmt=fmt, output=output,
                  junit=junit, out=out, student=True, software=software, verbose=verbose)
 
@@ -556,7 +557,7 @@ def _dispatch(command: str, args: dict[str, Any]) -> tuple[int, str | None]:
     except KeyboardInterrupt:
         return 130, None
     except OSError as exc:
-        if exc.errno in _MACHINE_ERRNOS:  # the disk, not the user's paths, and not our bug
+        if exc.errno in MACHINE_ERRNOS:  # the disk, not the user's paths, and not our bug
             from .errors import MachineError
 
             fault = MachineError(f"cannot write {exc.filename or 'an output'}: {exc.strerror}",
@@ -571,7 +572,6 @@ def _dispatch(command: str, args: dict[str, Any]) -> tuple[int, str | None]:
         return EXIT_INTERNAL, _internal_error(exc)
 
 
-_MACHINE_ERRNOS = {errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EIO}
 _OS_HINT = "check that the folder exists and can be written, and that the disk is not full"
 
 

@@ -8,6 +8,8 @@ what to do.
 
 from __future__ import annotations
 
+import errno
+
 
 class HarnessError(Exception):
     """Base of every error the tool raises on purpose."""
@@ -43,6 +45,11 @@ class GLEnvironmentError(HarnessError):
     """No usable OpenGL: EGL or Mesa is missing or broken (exit code 3)."""
 
     exit_code = 3
+
+
+# what a write that fails for want of disk says (a full disk, a file too big, a quota, the device):
+# the machine's fault, where EACCES or ENOENT would be the user's paths
+MACHINE_ERRNOS = frozenset({errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EIO})
 
 
 class MachineError(HarnessError):

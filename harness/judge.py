@@ -8,7 +8,7 @@ step is tested on frames alone.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Literal
 
@@ -96,13 +96,12 @@ def unlike_terms(frame: Frame, term_frames: Sequence[Frame], reference: Frame, r
     if not term_frames:
         return None
     limit = max(8, int(0.002 * max(reference.covered_count, frame.covered_count)))
-    for kind, count in (("nonfinite", _nonfinite_only_in_terms), ("coverage", _coverage_unlike),
-                        ("brighter", _brighter_than_terms)):
+    for kind, count in _UNLIKE_COUNTS:
         excess = count(frame, term_frames, rules.tolerance)
         if excess > limit:  # then only: what the reference shows of the kind is the model's own
             excess -= count(reference, reference_terms, rules.tolerance)
         if excess > limit:
-            return Unlike(kind, excess)  # type: ignore[arg-type]
+            return Unlike(kind, excess)
     return None
 
 
@@ -131,6 +130,11 @@ def _brighter_than_terms(frame: Frame, terms: Sequence[Frame], tolerance: float)
     # each 8-bit value is rounded once: the terms' sum may fall short of the total by 1.5 steps
     over = frame.planes[(slice(None), *inside)] > np.minimum(total, 255) + (int(tolerance) + 2)
     return int(np.count_nonzero(valid & (over[0] | over[1] | over[2])))
+
+
+_Count = Callable[[Frame, Sequence[Frame], float], int]
+_UNLIKE_COUNTS: tuple[tuple[Literal["nonfinite", "coverage", "brighter"], _Count], ...] = (
+    ("nonfinite", _nonfinite_only_in_terms), ("coverage", _coverage_unlike), ("brighter", _brighter_than_terms))
 
 
 def verdict(full: Comparison, terms: tuple[TermResult, ...], rules: Rules, unlike: Unlike | None = None

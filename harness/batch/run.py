@@ -10,7 +10,6 @@ flushed when a student is done, so a batch killed half-way loses nothing, and
 from __future__ import annotations
 
 import concurrent.futures as cf
-import errno
 import hashlib
 import json
 import multiprocessing as mp
@@ -23,7 +22,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..children import as_helper
-from ..errors import MachineError
+from ..errors import MACHINE_ERRNOS, MachineError
 from ..results import BatchRow, batch_row_from_dict, batch_row_to_dict
 from ..safefile import shown
 from .intake import Entry, discover, named_assignment
@@ -72,9 +71,9 @@ def kept(rows: list[BatchRow], entries: list[Entry]) -> set[str]:
     is derived from its source, but a line written by an older shadergrade, or one whose source
     changed, is graded again rather than handed to whoever has that id now)."""
     last = {row.student: row for row in rows}
-    source = {e.student: e.source for e in entries}
-    return {s for s, row in last.items() if row.result is not None and (not row.source or row.source == source.get(s))
-            and (row.source or s in source)}
+    now = {e.student: e.source for e in entries}
+    # a line without a source (an older shadergrade's) is kept for the id alone, as it was then
+    return {s for s, row in last.items() if row.result is not None and s in now and row.source in ("", now[s])}
 
 
 class NotSaved(Exception):
@@ -270,15 +269,15 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
 
     entries, skipped = discover(submissions, out / ".work")
     named = {e.student: _named_other(e, assignment) for e in entries}
-    entries = [replace(e, note="; ".join(filter(None, (e.note, named[e.student])))) for e in entries]
     if progress:  # what the instructor may not expect
         for e in entries:
             if named[e.student]:
                 sys.stderr.write(f"warning: {e.student}: {named[e.student]}\n")
-            if e.note and e.note != named[e.student]:
+            if e.note:
                 sys.stderr.write(f"note: {e.note}\n")
         if skipped:
             sys.stderr.write(f"not graded (not a folder, a zip or an LMS file name): {', '.join(skipped)}\n")
+    entries = [replace(e, note="; ".join(filter(None, (e.note, named[e.student])))) for e in entries]
     if shard:
         k, n = shard
         entries = [e for e in entries if shard_of(e.student, n) == k]
@@ -300,7 +299,7 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
 
     def cannot_write(exc: OSError) -> OutputError | MachineError:
         # a full disk is the machine's (exit 3); a folder one cannot write to, the user's (exit 2)
-        kind = MachineError if exc.errno in (errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EIO) else OutputError
+        kind = MachineError if exc.errno in MACHINE_ERRNOS else OutputError
         return kind(f"cannot write {exc.filename or jsonl}: {exc.strerror}",
                     hint="free some space (or fix the folder's permissions) and run the same command "
                          "with --resume: the students already in it are kept")
