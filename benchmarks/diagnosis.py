@@ -14,13 +14,13 @@ import sys
 from collections import Counter
 from pathlib import Path
 
-from shadergrade import accuracy
 from shadergrade.assignment import load_assignment
-from shadergrade.render import GLContext
-from shadergrade.renderer import Renderer
+from shadergrade.gl.context import GLContext
+from shadergrade.grading.session import Renderer
+from shadergrade.grading.worker import grade_inline
+from shadergrade.quality import accuracy
 from shadergrade.resources import data_dir
 from shadergrade.submission import load_submission
-from shadergrade.worker import grade_inline
 
 FIXTURES = Path(__file__).resolve().parent.parent / "tests" / "fixtures" / "submissions"
 CORRECT = ("correct_gl120", "correct_gl110_aliases", "correct_double_sign_flip")

@@ -25,10 +25,10 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def hashes() -> None:
     from shadergrade.assignment import load_assignment
-    from shadergrade.grade import no_value
+    from shadergrade.gl.context import GLContext
+    from shadergrade.grading.run import no_value
+    from shadergrade.grading.session import Renderer, bind, submit_student
     from shadergrade.reference import variants
-    from shadergrade.render import GLContext
-    from shadergrade.renderer import Renderer, bind, submit_student
     from shadergrade.resources import shipped_assignments
     from shadergrade.submission import load_submission
 

@@ -12,10 +12,10 @@ import sys
 import time
 
 from shadergrade.assignment import load_assignment
-from shadergrade.render import GLContext
-from shadergrade.renderer import Renderer
+from shadergrade.gl.context import GLContext
+from shadergrade.grading.session import Renderer
+from shadergrade.quality.validate import KILL_TARGET, analyse_mutants
 from shadergrade.resources import data_dir
-from shadergrade.validate import KILL_TARGET, analyse_mutants
 
 
 def main(names: list[str]) -> int:

@@ -31,11 +31,11 @@ def passes(assignment_name: str) -> tuple[str, str, list[Scene]]:
 
     from shadergrade.assignment import load_assignment
     from shadergrade.contract import ActiveVar, adapt, plan_bindings
+    from shadergrade.gl.context import _GL_TYPES, GLContext
     from shadergrade.glsl import driver_text
+    from shadergrade.grading.session import Renderer
     from shadergrade.mesh import build_mesh
     from shadergrade.reference import Model, reference_sources, variants
-    from shadergrade.render import _GL_TYPES, GLContext
-    from shadergrade.renderer import Renderer
 
     a = load_assignment(assignment_name)
     ctx = GLContext.get().ctx  # the product's context, with its driver settings
@@ -90,7 +90,7 @@ def draw_all(ctx, vs: str, fs: str, scenes: list[Scene]):  # type: ignore[no-unt
 def main(assignment_name: str, students: int, repeat: int = 3) -> tuple[float, float]:
     import moderngl
 
-    from shadergrade.render import GLContext
+    from shadergrade.gl.context import GLContext
 
     vs, fs, scenes = passes(assignment_name)
     ctx = GLContext.get().ctx

@@ -8,9 +8,9 @@ from pathlib import Path
 from typing import Any
 
 from .blindspots import BlindSpot, split
+from .diagnosis.catalogue import Mistake
 from .errors import SceneError
 from .limits import MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE
-from .mistakes import Mistake
 from .resources import data_dir, shipped_assignments
 from .scene import FIELD_ROLES, AssignmentSpec, SceneSpec, ToleranceSpec
 
@@ -109,7 +109,7 @@ def resolve(name_or_path: str | Path | None) -> Path:
 
 def load_scene(path: Path, assignment: AssignmentSpec | None = None, folder: Path | None = None) -> SceneSpec:
     """A scene file, completed with its assignment's framework set-up (when one is given)."""
-    from . import yamlfile  # YAML and pydantic only when validating (a cache miss)
+    from . import yamlfile  # YAML and pydantic only when validating (a cache miss
 
     data, lines = yamlfile.read_yaml(path)
     if isinstance(data, dict):
@@ -281,15 +281,15 @@ def _texture_files(textures: dict[str, Any] | None, base: Path, folder: Path, pa
 
 def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
     """Load and validate an assignment, from the cache when none of its files changed."""
-    from . import validcache
+    from .cache import validated
 
     path = resolve(name_or_path)
     files = _files(path)
-    content = validcache.digest(files, path.parent) if files is not None else None
-    catalogue = validcache.digest([data_dir("reference_shaders") / "mistakes.yaml"])
+    content = validated.digest(files, path.parent) if files is not None else None
+    catalogue = validated.digest([data_dir("reference_shaders") / "mistakes.yaml"])
     # keyed on what the files hold (and where the folder is: its scenes' paths are in the data)
-    k = validcache.key((), known=f"{path.resolve()}\n{content}\n{catalogue}") if content and catalogue else None
-    assignment = validcache.through("assignments", k, Assignment, lambda: _validate_assignment(path))
+    k = validated.key((), known=f"{path.resolve()}\n{content}\n{catalogue}") if content and catalogue else None
+    assignment = validated.through("assignments", k, Assignment, lambda: _validate_assignment(path))
     return replace(assignment, digest=content or "")
 
 
@@ -329,7 +329,7 @@ def _validate_assignment(path: Path) -> Assignment:
 
 
 def _counted_mistakes(spec: AssignmentSpec, path: Path) -> tuple[Mistake, ...]:
-    from .mistakes import catalogue
+    from .diagnosis.catalogue import catalogue
 
     known = {m.id: m for m in catalogue()}
     if spec.mistakes is not None:

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .mistakes import Mistake
+from .diagnosis.catalogue import Mistake
 from .scene import SceneSpec
 
 

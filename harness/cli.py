@@ -16,8 +16,8 @@ from typing import TYPE_CHECKING, Any
 from .errors import MACHINE_ERRNOS, HarnessError, OutputError
 
 if TYPE_CHECKING:
+    from .grading.worker import Images
     from .results import GradeResult
-    from .worker import Images
 
 EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV, EXIT_INTERNAL = 0, 1, 2, 3, 4
 
@@ -31,8 +31,8 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
     """Grade one submission folder and report it: table, JSON or Gradescope, JUnit, PNGs in `out`."""
     # Fork the render server early: its EGL start-up overlaps with parsing the YAML here. numpy
     # and the GL module (without moderngl) are imported first, since both sides need them.
-    from . import render  # noqa: F401
-    from .worker import Worker, grade_inline
+    from .gl import context  # noqa: F401
+    from .grading.worker import Worker, grade_inline
 
     for folder in (out, output and output.parent, junit and junit.parent):
         if folder is not None:
@@ -213,11 +213,11 @@ def validate(*, assignment: str, json_out: bool = False, software: bool = False,
     import json
 
     from .assignment import load_assignment
-    from .render import GLContext
-    from .renderer import Renderer
+    from .gl.context import GLContext
+    from .grading.session import Renderer
+    from .quality.validate import analyse_mutants, validate_assignment
     from .report import mutants as mutants_report
     from .report import validation
-    from .validate import analyse_mutants, validate_assignment
 
     spec = load_assignment(assignment)
     # Only the shipped reference shaders run here (no student code), so no render server.

@@ -22,7 +22,7 @@ def run(*, software: bool = False) -> int:
     except ImportError as exc:
         print(f"moderngl    NOT IMPORTABLE ({exc}): pip install moderngl")
         return 3
-    from .render import GLContext
+    from .gl.context import GLContext
 
     try:
         gl = GLContext.get(software=software)

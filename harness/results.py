@@ -17,8 +17,8 @@ from typing import Any, Literal
 
 from typing_extensions import NotRequired, TypedDict  # pydantic makes the schemas from these on 3.11 too
 
-from .compare import WorstPixel
 from .glsl import SourceProblem
+from .grading.compare import WorstPixel
 
 SCHEMA = "shadergrade.grade/1"
 BATCH_SCHEMA = "shadergrade.batch/1"
@@ -130,13 +130,13 @@ class CaseResult:
     @property
     def reason(self) -> str:
         """One line for a table (with the diagnosed mistake, if any)."""
-        from .explain import reason_words
+        from .grading.phrases import reason_words
 
         return reason_words(self)
 
     @property
     def messages(self) -> tuple[str, ...]:
-        from .explain import detail_words
+        from .grading.phrases import detail_words
 
         return detail_words(self)
 
@@ -256,7 +256,7 @@ def case_to_dict(c: CaseResult) -> dict[str, Any]:
 def to_dict(result: GradeResult, *, tool_version: str = "") -> dict[str, Any]:
     """The JSON of schema shadergrade.grade/1: the model's fields, plus what is derived from them
     (score, passed, status, the diagnosis summary, the words of each case) for its readers."""
-    from .diagnose import summarise
+    from .diagnosis.rules import summarise
 
     return {
         "schema": result.schema,

@@ -20,7 +20,7 @@ import numpy as np
 from annotated_types import Ge, Gt, Le, Len, Lt
 
 from . import limits, transforms
-from .compare import TOLERANCE
+from .grading.compare import TOLERANCE
 
 Vec3 = tuple[float, float, float]
 Color = Annotated[tuple[float, ...], Len(3, 4)]

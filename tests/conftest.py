@@ -48,8 +48,8 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
 
 @pytest.fixture(scope="session")
 def renderer():
-    from shadergrade.render import GLContext
-    from shadergrade.renderer import Renderer
+    from shadergrade.gl.context import GLContext
+    from shadergrade.grading.session import Renderer
 
     try:
         gl = GLContext.get()
@@ -68,7 +68,7 @@ def assignments() -> dict[str, Assignment]:
 @pytest.fixture(scope="session")
 def grade(renderer, assignments) -> Callable[..., GradeResult]:
     """Grade a folder in this process, sharing one context and one reference cache."""
-    from shadergrade.worker import grade_inline
+    from shadergrade.grading.worker import grade_inline
 
     def run(folder: Path | str, assignment: str | Path = "phong") -> GradeResult:
         a = assignments[assignment] if assignment in assignments else load_assignment(assignment)

@@ -6,14 +6,14 @@ import numpy as np
 import pytest
 
 from conftest import SUBMISSIONS, edited_phong
-from shadergrade import refcache
 from shadergrade.assignment import load_assignment
-from shadergrade.compare import match_fractions
+from shadergrade.cache import frames as refcache
 from shadergrade.frame import Frame
-from shadergrade.refstore import footprint
-from shadergrade.renderer import Renderer
+from shadergrade.grading.compare import match_fractions
+from shadergrade.grading.session import Renderer
+from shadergrade.grading.store import footprint
+from shadergrade.grading.worker import grade_inline
 from shadergrade.submission import load_submission
-from shadergrade.worker import grade_inline
 
 
 def test_an_edited_scene_is_validated_again(tmp_path, monkeypatch):
@@ -53,7 +53,7 @@ def test_cache_off_writes_nothing(renderer, tmp_path, monkeypatch):
 def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(renderer, tmp_path, monkeypatch):
     # every reference, variant and mistake frame that gets rendered is stored right after: counting
     # the stores counts the renders
-    from shadergrade.worker import Worker
+    from shadergrade.grading.worker import Worker
 
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
     stored: list[str] = []
@@ -79,7 +79,7 @@ def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(ren
 
 def test_the_fitted_values_renders_are_stored_and_a_student_running_again_gets_them_from_disk(
         renderer, tmp_path, monkeypatch):
-    from shadergrade.worker import Worker
+    from shadergrade.grading.worker import Worker
 
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
     stored: list[str] = []
@@ -183,7 +183,7 @@ def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatc
 
 @pytest.mark.parametrize("disk", ["cache", "off"])
 def test_a_renderer_keeps_at_most_its_budget_of_frames_and_grades_the_same(renderer, tmp_path, monkeypatch, disk):
-    from shadergrade.refstore import ReferenceStore, footprint
+    from shadergrade.grading.store import ReferenceStore, footprint
 
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache") if disk == "cache" else "off")
     a = load_assignment("phong")

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shadergrade.compare import compare
 from shadergrade.frame import Frame
+from shadergrade.grading.compare import compare
+from shadergrade.grading.score import case_credit, curve, status_for, term_result
 from shadergrade.results import Status
 from shadergrade.scene import CreditSpec
-from shadergrade.score import case_credit, curve, status_for, term_result
 
 
 def frame(value=0.5, size=16, covered=None) -> Frame:
@@ -73,7 +73,7 @@ def test_a_shifted_outline_is_no_hole():
 
 
 def test_a_comparison_over_no_pixels_matches_nothing():
-    from shadergrade.compare import match_fractions
+    from shadergrade.grading.compare import match_fractions
 
     empty = frame(covered=np.zeros((16, 16), bool))
     assert compare(empty, empty).match_fraction == 0.0
@@ -136,7 +136,7 @@ def test_huge_finite_colours_are_not_nan_and_opposite_infinities_raise_no_warnin
 def test_frames_alike_to_the_bit_compare_as_the_full_search_would(active_only, stats, monkeypatch):
     """compare's shortcut for two NaN-free frames with the same pixels (most term renders of a
     batch) gives the Comparison the full search gives for the same frames, worst pixel included."""
-    import shadergrade.compare as cmp
+    import shadergrade.grading.compare as cmp
 
     rng = np.random.default_rng(7)
     planes = rng.integers(0, 256, (3, 30, 40)).astype(np.uint8)
@@ -160,7 +160,7 @@ def test_frames_alike_to_the_bit_compare_as_the_full_search_would(active_only, s
 def test_match_fractions_is_compare_without_the_silhouette_allowance(tolerance):
     """The ranking shortcut (one wrapped difference per channel) counts exactly what compare does,
     also where the tolerance band is cut off at 0 or 255."""
-    from shadergrade.compare import match_fractions
+    from shadergrade.grading.compare import match_fractions
 
     rng = np.random.default_rng(int(tolerance * 10))
     cov = rng.uniform(size=(24, 24)) > 0.2

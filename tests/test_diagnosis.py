@@ -7,8 +7,8 @@ from collections import Counter
 import pytest
 
 from conftest import ROOT
-from shadergrade import accuracy
-from shadergrade.diagnose import summarise
+from shadergrade.diagnosis.rules import summarise
+from shadergrade.quality import accuracy
 
 EXPECTED = accuracy.FIXTURE_MISTAKES  # fixture -> the mistake it makes (ids of mistakes.yaml)
 
@@ -120,7 +120,7 @@ def test_inputs_of_a_term_the_render_lacks_are_not_fitted(grade, assignments):
 
 
 def test_fitting_leaves_out_only_the_inputs_of_absent_terms():
-    from shadergrade.fitting import ignored
+    from shadergrade.diagnosis.fitting import ignored
     from shadergrade.results import Status, TermResult
 
     def term(name, present, exercised=True):

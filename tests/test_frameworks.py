@@ -215,8 +215,8 @@ def test_a_sampler_nothing_binds_gets_white_so_the_lighting_still_grades(grade, 
 def test_an_image_texture_reaches_the_sampler_through_the_meshs_uvs(tmp_path):
     from PIL import Image
 
+    from shadergrade.grading.worker import grade_isolated
     from shadergrade.submission import load_submission
-    from shadergrade.worker import grade_isolated
 
     folder = _copy(TEXTURED, tmp_path / "image")
     pixels = np.zeros((1, 4, 3), np.uint8)
@@ -309,10 +309,10 @@ def test_a_missing_output_the_linker_lets_through_is_still_told_in_both_files(gr
 
 def test_a_flat_render_with_nothing_unset_is_still_diagnosed(renderer):
     """A light used as a direction lights a plane evenly: flat, and the known mistake explains it."""
-    from shadergrade.mistakes import catalogue
+    from shadergrade.diagnosis.catalogue import catalogue
+    from shadergrade.grading.worker import grade_inline
     from shadergrade.reference import Model, variants
     from shadergrade.submission import Submission
-    from shadergrade.worker import grade_inline
 
     a = load_assignment("gouraud-diffuse")
     m = next(m for m in catalogue() if m.id == "light-position-as-direction")

@@ -15,8 +15,8 @@ from pathlib import Path
 import pytest
 
 from conftest import ASSIGNMENTS
+from shadergrade.grading.score import curve
 from shadergrade.reference import Model, reference_sources, variants
-from shadergrade.score import curve
 
 # the names the reference shaders give the terms' switches (every assignment binds its own names to these)
 SWITCHES = {"ka": "float", "kd": "float", "ks": "float", "ambientColor": "vec4", "ambientLight": "vec4",

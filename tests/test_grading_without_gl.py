@@ -12,14 +12,14 @@ import dataclasses
 import pytest
 
 from shadergrade.assignment import Assignment, load_assignment
-from shadergrade.backend import GLBackend
-from shadergrade.fakegl import FakeGL, fake_shader_source, lighting_shader
+from shadergrade.gl.fake import FakeGL, fake_shader_source, lighting_shader
+from shadergrade.gl.seam import GLBackend
+from shadergrade.grading.session import Renderer
+from shadergrade.grading.worker import grade_inline
 from shadergrade.reference import Model, reference_sources, variants
-from shadergrade.renderer import Renderer
 from shadergrade.results import Status
 from shadergrade.scene import CameraSpec, LightSpec, MaterialSpec, MeshSpec, SceneSpec, TransformSpec
 from shadergrade.submission import Submission
-from shadergrade.worker import grade_inline
 
 ROLES = {"modelMatrix": "mat4", "viewMatrix": "mat4", "projMatrix": "mat4", "normalMatrix": "mat3",
          "lightPosition": "vec4", "lightColor": "vec4", "ambientLight": "vec4", "ambientColor": "vec4",
@@ -148,7 +148,7 @@ def test_a_rigid_scene_renders_one_normal_matrix_variant_and_term_checks_four_pa
 
 def test_the_fake_renders_what_llvmpipe_renders(renderer, fake):
     """The fake is only worth testing with if its frames are GL's: the reference on both backends."""
-    from shadergrade.compare import compare
+    from shadergrade.grading.compare import compare
 
     a = small_phong()
     fake_renderer = Renderer(fake)

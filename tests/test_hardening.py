@@ -114,7 +114,7 @@ def _grades_json(cache: str) -> list[str]:
 
 
 def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
-    from shadergrade import refcache
+    from shadergrade.cache import frames as refcache
 
     uncached = _grades_json("off")
     cache = tmp_path / "cache"
@@ -166,7 +166,7 @@ def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
 
 
 def test_the_cache_is_off_when_its_signing_key_is_readable_by_others(tmp_path, monkeypatch):
-    from shadergrade import refcache
+    from shadergrade.cache import frames as refcache
 
     monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
     refcache._secret.cache_clear()
@@ -336,10 +336,10 @@ def test_a_mesh_outside_the_folder_or_too_heavy_is_a_clear_error(tmp_path, mesh,
 def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
     import dataclasses
 
-    from shadergrade.grade import _fault_cases
+    from shadergrade.gl.server import RemoteGL, RenderFault
+    from shadergrade.grading.run import _fault_cases
+    from shadergrade.grading.session import Renderer
     from shadergrade.limits import Budget
-    from shadergrade.renderer import Renderer
-    from shadergrade.renderserver import RemoteGL, RenderFault
 
     a = load_assignment("phong")
     gl = RemoteGL()
@@ -363,7 +363,7 @@ def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
 
 @pytest.mark.parametrize("fixture", ["infinite_loop", "endless_loop"])  # ends by itself after long; never ends
 def test_a_shader_that_takes_seconds_a_scene_is_a_timeout_on_every_run(fixture):
-    from shadergrade.worker import Worker
+    from shadergrade.grading.worker import Worker
 
     a = load_assignment("phong")
     sub = load_submission(SUBMISSIONS / fixture, a.spec.files)

@@ -16,10 +16,10 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, SUBMISSIONS, process_alive
-from shadergrade.renderserver import cpu_seconds
+from shadergrade.gl.server import cpu_seconds
+from shadergrade.grading.worker import Limits, Worker
 from shadergrade.results import Status
 from shadergrade.submission import load_submission
-from shadergrade.worker import Limits, Worker
 
 pytestmark = pytest.mark.usefixtures("renderer")
 
@@ -56,7 +56,7 @@ def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
     # student's and the reference's renders of scenes 1 and 2 come first, then scene 3's.
     script = textwrap.dedent(f"""
         import json, os, pathlib
-        import shadergrade.render as render
+        import shadergrade.gl.context as render
         real, calls = render.GLContext.render_passes, []
         def crashing(self, *args, **kw):
             calls.append(1)
@@ -66,7 +66,7 @@ def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
         render.GLContext.render_passes = crashing
         from shadergrade.assignment import load_assignment
         from shadergrade.submission import load_submission
-        from shadergrade.worker import grade_isolated
+        from shadergrade.grading.worker import grade_isolated
         a = load_assignment("phong")
         s = load_submission(pathlib.Path({str(SUBMISSIONS / 'correct_gl120')!r}), a.spec.files)
         r, _ = grade_isolated(a, s)
@@ -109,7 +109,7 @@ def test_a_render_server_stuck_in_a_shader_dies_with_the_process_that_started_it
         import pathlib
         from shadergrade.assignment import load_assignment
         from shadergrade.submission import load_submission
-        from shadergrade.worker import Limits, Worker
+        from shadergrade.grading.worker import Limits, Worker
         a = load_assignment("phong")
         slow = load_submission(pathlib.Path({str(endless)!r}), a.spec.files)
         worker = Worker(limits=Limits(case_timeout_s=300, total_timeout_s=300)).start()
@@ -187,8 +187,8 @@ def test_the_command_line_leaves_no_render_server_behind(tmp_path):
 def test_the_students_program_is_compiled_once_and_ahead_of_everything_else(assignments, monkeypatch):
     """Worker.grade sends the student's program before the grading modules load and the scenes
     are planned; binding takes that answer instead of compiling again."""
-    from shadergrade.protocol import Compile, Release, Render
-    from shadergrade.renderserver import RemoteGL
+    from shadergrade.gl.protocol import Compile, Release, Render
+    from shadergrade.gl.server import RemoteGL
 
     a = assignments["phong"]
     good = load_submission(SUBMISSIONS / "correct_gl120", a.spec.files)
@@ -196,7 +196,7 @@ def test_the_students_program_is_compiled_once_and_ahead_of_everything_else(assi
     real = RemoteGL._send
     monkeypatch.setattr(RemoteGL, "_send", lambda self, message, *args, **kw: (sent.append(message),
                                                                               real(self, message, *args, **kw))[1])
-    import shadergrade.grade
+    import shadergrade.grading.run
 
     planned = shadergrade.grade.iter_grade
 
@@ -205,7 +205,7 @@ def test_the_students_program_is_compiled_once_and_ahead_of_everything_else(assi
         yield from planned(*args, **kw)
 
     monkeypatch.setattr(shadergrade.grade, "iter_grade", iter_grade)
-    from shadergrade.renderer import Renderer
+    from shadergrade.grading.session import Renderer
 
     build = Renderer.mesh
     monkeypatch.setattr(Renderer, "mesh", lambda self, scene: (sent.append(("mesh", scene.id)), build(self, scene))[1])
@@ -242,7 +242,7 @@ def test_messages_carry_large_arrays_as_they_lie_and_small_ones_in_the_pickle():
 
     import numpy as np
 
-    from shadergrade import protocol
+    from shadergrade.gl import protocol
 
     def round_trip(message: object) -> tuple[object, list[int]]:
         parent, child = mp.Pipe()

@@ -50,7 +50,7 @@ LONG = "    if (shininess < -1.0) {{\n" + "\n".join(f"        spec += sin(spec *
 def cpu_of_one_scene(renderer, folder) -> float:
     """What the first scene's request costs this machine's render process (CPU s), measured here."""
     from shadergrade.assignment import load_assignment
-    from shadergrade.renderer import bind, submit_student
+    from shadergrade.grading.session import bind, submit_student
     from shadergrade.submission import load_submission
 
     a = load_assignment("phong")

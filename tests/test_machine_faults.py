@@ -29,8 +29,8 @@ pytestmark = pytest.mark.usefixtures("renderer")
 
 def test_a_render_process_killed_from_outside_is_the_machines_fault(assignments):
     from shadergrade.errors import MachineError
+    from shadergrade.grading.worker import Worker
     from shadergrade.submission import load_submission
-    from shadergrade.worker import Worker
 
     a = assignments["phong"]
     slow = load_submission(SUBMISSIONS / "endless_loop", a.spec.files)
@@ -61,7 +61,7 @@ def test_a_batch_whose_render_process_is_killed_leaves_the_student_ungraded_with
         real = run._grade_one
         def killed(entry, *args):
             if entry.student == "ben":  # the OOM killer takes ben's render server mid-grade
-                import shadergrade.renderserver as rs
+                import shadergrade.gl.server as rs
                 wait = rs.RemoteGL._wait
                 def dying(self, ticket):
                     os.kill(self._proc.pid, signal.SIGKILL)

@@ -9,8 +9,8 @@ import sys
 import pytest
 
 from conftest import ASSIGNMENTS, ROOT
-from shadergrade.mistakes import MINOR_COST, catalogue
-from shadergrade.validate import validate_assignment
+from shadergrade.diagnosis.catalogue import MINOR_COST, catalogue
+from shadergrade.quality.validate import validate_assignment
 
 
 def test_the_catalogue_covers_the_deviations_an_image_can_show():

@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 
 from conftest import cli
-from shadergrade import mutate, probes
 from shadergrade.assignment import ONE_LIGHT_COLOUR
 from shadergrade.glsl import ShaderSource
+from shadergrade.quality import mutate, probes
+from shadergrade.quality.validate import KILL_TARGET, analyse_mutants
 from shadergrade.reference import Model, Variant, reference_sources
-from shadergrade.validate import KILL_TARGET, analyse_mutants
 
 DEFAULT = Variant(True, False, "inverse_transpose")
 
@@ -109,8 +109,8 @@ def test_probes_vary_what_the_scenes_vary_and_hold_the_rest(assignments):
 
 
 def test_a_flattened_reference_renders_the_same_pixels(renderer, assignments, grade):
-    from shadergrade.validate import _as_submission
-    from shadergrade.worker import grade_inline
+    from shadergrade.grading.worker import grade_inline
+    from shadergrade.quality.validate import _as_submission
 
     a = assignments["phong"]
     vs, fs = _phong()

@@ -8,9 +8,9 @@ import pytest
 
 from conftest import SUBMISSIONS
 from shadergrade.assignment import load_assignment
-from shadergrade.compare import COVERAGE, MATCHED, NONFINITE
+from shadergrade.grading.compare import COVERAGE, MATCHED, NONFINITE
+from shadergrade.grading.worker import grade_inline
 from shadergrade.submission import load_submission
-from shadergrade.worker import grade_inline
 
 NEUTRAL = [(0, 0, 0), MATCHED]  # outside both renders, and matching
 
@@ -40,8 +40,8 @@ def test_the_difference_picture_colours_exactly_the_pixels_that_count_as_wrong(r
 
 
 def test_within_the_tolerance_is_not_coloured_and_just_beyond_it_is():
-    from shadergrade.compare import diff_heatmap
     from shadergrade.frame import Frame
+    from shadergrade.grading.compare import diff_heatmap
 
     covered = np.ones((4, 4), bool)
     reference = np.full((3, 4, 4), 100, np.uint8)

@@ -85,7 +85,7 @@ def test_a_drawn_frame_converted_in_its_box_is_the_frame_converted_whole(fixture
 
     from conftest import SUBMISSIONS
     from shadergrade.frame import Frame
-    from shadergrade.renderer import bind, submit_student
+    from shadergrade.grading.session import bind, submit_student
     from shadergrade.submission import load_submission
 
     a = assignments["phong"]
@@ -114,7 +114,7 @@ def test_a_reference_frame_is_the_same_whichever_passes_are_drawn_beside_it(rend
     reverse, the terms after the full render came from elsewhere (the disk, another worker) give
     the same bytes. Before, a frame missing alone was drawn first: 13,924 pixels of this ambient
     term one step off, and two workers sharing a new cache saved different frames."""
-    from shadergrade.renderer import Renderer
+    from shadergrade.grading.session import Renderer
 
     monkeypatch.setenv("SHADERGRADE_CACHE", "off")
     a = assignments["angel-gouraud"]
@@ -147,8 +147,8 @@ def test_a_fitting_candidates_render_is_the_same_whichever_candidates_are_drawn_
     """Each candidate of fitting.py is drawn where the student's full render is, one request each:
     the same bytes alone or among others (a candidate the disk already holds from another
     student's grade was drawn among other candidates)."""
-    from shadergrade import fitting
-    from shadergrade.renderer import Renderer
+    from shadergrade.diagnosis import fitting
+    from shadergrade.grading.session import Renderer
 
     monkeypatch.setenv("SHADERGRADE_CACHE", "off")
     a = assignments["phong"]

@@ -8,12 +8,12 @@ import dataclasses
 import numpy as np
 import pytest
 
-from shadergrade import judge
 from shadergrade.assignment import load_assignment
 from shadergrade.contract import BindingPlan
 from shadergrade.frame import Frame
+from shadergrade.grading import judge
+from shadergrade.grading.store import ReferenceStore, RefKey, footprint
 from shadergrade.reference import Variant, variants
-from shadergrade.refstore import ReferenceStore, RefKey, footprint
 from shadergrade.results import Status
 from shadergrade.scene import CreditSpec
 

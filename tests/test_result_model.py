@@ -42,8 +42,8 @@ def test_a_result_reads_back_from_its_json_unchanged(fixture, grade):
     result = grade(fixture, FIXTURES[fixture]) if fixture != "endless_loop" else None
     if result is None:  # a timeout through the render server, as `grade` runs it
         from shadergrade.assignment import load_assignment
+        from shadergrade.grading.worker import Limits, grade_isolated
         from shadergrade.submission import load_submission
-        from shadergrade.worker import Limits, grade_isolated
 
         a = load_assignment("phong")
         result, _ = grade_isolated(a, load_submission(SUBMISSIONS / fixture, a.spec.files),
@@ -92,7 +92,7 @@ def test_every_json_output_validates_against_its_schema(tmp_path):
 def test_every_phrase_the_harness_builds_has_words_and_no_words_are_dead():
     import re
 
-    from shadergrade.explain import _WORDS
+    from shadergrade.grading.phrases import _WORDS
 
     built = set()
     for path in (ROOT / "harness").rglob("*.py"):

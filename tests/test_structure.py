@@ -13,7 +13,7 @@ from pathlib import Path
 from conftest import ROOT
 
 PACKAGE = ROOT / "harness"
-KNOWN = {frozenset({"results", "diagnose", "explain"})}  # issue 24: the model's words move to the reporters
+KNOWN = {frozenset({"results", "diagnosis.rules", "grading.phrases"})}  # issue 24: the model's words move to the reporters
 
 
 def _module(path: Path) -> str:

@@ -9,9 +9,9 @@ import pytest
 
 from conftest import ROOT, SUBMISSIONS
 from shadergrade.contract import ActiveVar, AliasTable, Binding, adapt, plan_bindings, zero_terms
-from shadergrade.diagnose import summarise
+from shadergrade.diagnosis.catalogue import MINOR_COST, catalogue
+from shadergrade.diagnosis.rules import summarise
 from shadergrade.glsl import ES100, ShaderSource, declared_uniforms, driver_text, implied_es100
-from shadergrade.mistakes import MINOR_COST, catalogue
 from shadergrade.roles import UNIFORMS
 
 # fixture -> (assignment, the mistake it makes; None: correct)

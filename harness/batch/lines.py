@@ -46,7 +46,7 @@ def _read_back(row: dict[str, Any]) -> BatchRow:
     """The model of a line, with everything the readers derive from it worked out once here (the
     words of every reason and message, the totals, the summary), so that a value no reader can
     use fails on its line rather than in the report."""
-    from ..diagnose import summarise
+    from ..diagnosis.rules import summarise
     from ..results import to_dict
 
     model = batch_row_from_dict(row)

@@ -14,7 +14,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from ..diagnose import summarise
+from ..diagnosis.rules import summarise
 from ..results import BatchRow, GradeResult, Status
 from .lines import read_jsonl
 

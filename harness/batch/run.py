@@ -88,10 +88,10 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
     global _worker
     from ..assignment import load_assignment
     from ..glsl import SourceProblem
+    from ..grading.worker import Worker
     from ..report import json_report
     from ..report.artifacts import write_artifacts
     from ..submission import Submission, load_submission
-    from ..worker import Worker
 
     if _worker is None:
         _worker = Worker(software=software).start()

@@ -58,7 +58,7 @@ def strip(pics: dict[str, np.ndarray]) -> Any:
     """The three pictures side by side, each labelled, over the difference picture's legend."""
     from PIL import Image, ImageDraw, ImageFont
 
-    from ..compare import COVERAGE, HEAT_FULL, MATCHED, NONFINITE, heat
+    from ..grading.compare import COVERAGE, HEAT_FULL, MATCHED, NONFINITE, heat
 
     h, w, _ = pics["student"].shape
     font = ImageFont.load_default()

@@ -9,7 +9,7 @@ import json
 import os
 from pathlib import Path
 
-from ..diagnose import summarise
+from ..diagnosis.rules import summarise
 from ..results import GradeResult, Status
 from ..safefile import shown
 from . import markdown_text, notes, points

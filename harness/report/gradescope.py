@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from ..diagnose import summarise
+from ..diagnosis.rules import summarise
 from ..results import CaseResult, GradeResult, Status
 from . import markdown_text, notes, points
 from .redact import for_students

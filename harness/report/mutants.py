@@ -6,8 +6,8 @@ from __future__ import annotations
 from collections import Counter
 from typing import Any
 
-from ..probes import FIELDS
-from ..validate import KILL_TARGET, MutantRow, MutationAnalysis
+from ..quality.probes import FIELDS
+from ..quality.validate import KILL_TARGET, MutantRow, MutationAnalysis
 
 
 def _row(r: MutantRow) -> dict[str, Any]:

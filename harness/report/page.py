@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
-from ..diagnose import summarise
+from ..diagnosis.rules import summarise
 from ..results import Artifacts, BatchRow, GradeResult
 from . import notes, points
 
@@ -18,7 +18,7 @@ from . import notes, points
 def render(result: GradeResult) -> str:
     from jinja2 import Environment, PackageLoader, select_autoescape
 
-    from ..compare import HEAT_FULL
+    from ..grading.compare import HEAT_FULL
 
     package = __name__.rpartition(".")[0]  # shadergrade.report (harness.report by its old name)
     env = Environment(loader=PackageLoader(package, "templates"), autoescape=select_autoescape(["html"]))

@@ -6,8 +6,8 @@ import os
 import sys
 from typing import TextIO
 
-from ..diagnose import summarise
-from ..explain import detail_words
+from ..diagnosis.rules import summarise
+from ..grading.phrases import detail_words
 from ..results import GradeResult, Status
 from ..safefile import shown
 from . import notes, points

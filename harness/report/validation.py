@@ -5,8 +5,8 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from ..mistakes import MINOR_COST
-from ..validate import SCHEMA, Validation
+from ..diagnosis.catalogue import MINOR_COST
+from ..quality.validate import SCHEMA, Validation
 
 
 def as_dict(v: Validation) -> dict[str, Any]:

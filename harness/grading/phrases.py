@@ -11,13 +11,13 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
+from ..contract import BindingPlan
+from ..results import Phrase, Status, TermResult, phrase
 from .compare import Comparison, Look
-from .contract import BindingPlan
-from .results import Phrase, Status, TermResult, phrase
 
 if TYPE_CHECKING:
-    from .glsl import SourceProblem
-    from .results import CaseResult
+    from ..glsl import SourceProblem
+    from ..results import CaseResult
 
 # the roles a vertex shader can place the object with: matrices, or a framework's parameters
 MATRIX_ROLES = {"modelMatrix", "viewMatrix", "projMatrix", "modelViewMatrix", "mvpMatrix", "theta", "trans", "scale",
@@ -26,7 +26,7 @@ MATRIX_ROLES = {"modelMatrix", "viewMatrix", "projMatrix", "modelViewMatrix", "m
 
 
 def _points(x: float) -> str:
-    from .report import points
+    from ..report import points
 
     return points(x)
 

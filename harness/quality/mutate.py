@@ -26,7 +26,7 @@ import re
 from collections.abc import Iterator
 from dataclasses import dataclass
 
-from .glsl import ShaderSource, declared_io, declared_uniforms, strip_comments
+from ..glsl import ShaderSource, declared_io, declared_uniforms, strip_comments
 
 KINDS = ("input", "operator", "operand", "call", "sign", "w1", "swizzle", "literal", "stage")
 

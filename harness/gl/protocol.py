@@ -16,9 +16,9 @@ from typing import TYPE_CHECKING, Any, ClassVar
 if TYPE_CHECKING:
     import numpy as np
 
-    from .contract import ActiveVar, BindingPlan
-    from .frame import DrawState, Texture
-    from .glsl import ShaderSource, SourceProblem
+    from ..contract import ActiveVar, BindingPlan
+    from ..frame import DrawState, Texture
+    from ..glsl import ShaderSource, SourceProblem
 
 
 class Op(enum.Enum):

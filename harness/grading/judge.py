@@ -14,15 +14,17 @@ from typing import Literal
 
 import numpy as np
 
+from ..contract import BindingPlan
+from ..diagnosis import fitting
+from ..diagnosis import rules as diagnose_rules
+from ..diagnosis.catalogue import Mistake
+from ..frame import Frame, is_shared
+from ..reference import Variant
+from ..results import CaseResult, Diagnosis, Phrase, Status, TermResult
+from ..scene import CreditSpec, SceneSpec
 from . import compare as cmp
-from . import diagnose, explain, fitting, score
+from . import phrases, score
 from .compare import Comparison, Look
-from .contract import BindingPlan
-from .frame import Frame, is_shared
-from .mistakes import Mistake
-from .reference import Variant
-from .results import CaseResult, Diagnosis, Phrase, Status, TermResult
-from .scene import CreditSpec, SceneSpec
 
 
 @dataclass(frozen=True)
@@ -156,7 +158,7 @@ def no_lighting(frame: Frame, reference: Frame, status: Status, terms: tuple[Ter
     look = cmp.flat_look(frame, tolerance=rules.tolerance)
     ref_look = cmp.flat_look(reference, tolerance=rules.tolerance) if look else None
     shown = () if unlike is not None else terms
-    return Unlit(look) if diagnose.shows_no_lighting(look, ref_look, shown, plan) else None
+    return Unlit(look) if diagnose_rules.shows_no_lighting(look, ref_look, shown, plan) else None
 
 
 def suspects(mistakes: tuple[Mistake, ...], status: Status, terms: tuple[TermResult, ...],
@@ -165,7 +167,7 @@ def suspects(mistakes: tuple[Mistake, ...], status: Status, terms: tuple[TermRes
     shows no lighting (no known mistake is the story then)."""
     if status is Status.PASS or unlit is not None:
         return ()
-    return diagnose.candidates(mistakes, terms)
+    return diagnose_rules.candidates(mistakes, terms)
 
 
 def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mistake_frames: Sequence[Frame],
@@ -176,7 +178,7 @@ def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mi
     # like against like: exact matches for the reference and the mistakes alike
     m_ref, *m_mistakes = cmp.match_fractions(frame, [reference, *mistake_frames], tolerance=rules.tolerance,
                                              nan_matches_nan=True)
-    return diagnose.diagnose_case(m_ref, zip(suspected, m_mistakes, strict=True), terms)
+    return diagnose_rules.diagnose_case(m_ref, zip(suspected, m_mistakes, strict=True), terms)
 
 
 def fitted(frame: Frame, reference: Frame, candidates: Sequence[fitting.Candidate], candidate_frames: Sequence[Frame],
@@ -192,14 +194,14 @@ def explanation(full: Comparison, terms: tuple[TermResult, ...], status: Status,
                 rules: Rules, unlit: Unlit | None, unlike: Unlike | None = None, *, places_with_matrices: bool
                 ) -> tuple[Phrase, tuple[Phrase, ...]]:
     """(the reason, the further messages), as data."""
-    why, details = explain.case_phrases(full, terms, status, bound_roles=plan.roles(), tolerance=rules.tolerance)
-    if unlit is not None and not explain.mostly_nonfinite(full):  # say what keeps the lighting from showing
-        why, extra = explain.unlit_phrases(unlit.look, plan, places_with_matrices=places_with_matrices)
+    why, details = phrases.case_phrases(full, terms, status, bound_roles=plan.roles(), tolerance=rules.tolerance)
+    if unlit is not None and not phrases.mostly_nonfinite(full):  # say what keeps the lighting from showing
+        why, extra = phrases.unlit_phrases(unlit.look, plan, places_with_matrices=places_with_matrices)
         details = (*extra, *details)
     if unlike is not None:
-        if status is not Status.PASS and not explain.mostly_nonfinite(full):
-            why = explain.unlike_reason(unlike.kind, full.match_fraction)
-        details = (explain.unlike_phrase(unlike.kind, unlike.pixels), *details)
+        if status is not Status.PASS and not phrases.mostly_nonfinite(full):
+            why = phrases.unlike_reason(unlike.kind, full.match_fraction)
+        details = (phrases.unlike_phrase(unlike.kind, unlike.pixels), *details)
     return why, details
 
 

@@ -9,15 +9,15 @@ from collections import Counter
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from .assignment import Assignment
-from .diagnose import summarise
-from .glsl import ShaderSource
+from ..assignment import Assignment
+from ..diagnosis.rules import summarise
+from ..glsl import ShaderSource
+from ..grading.session import Renderer
+from ..grading.worker import grade_inline
+from ..reference import Model, reference_sources, variants
+from ..results import GradeResult
+from ..submission import Submission
 from .mutate import flatten
-from .reference import Model, reference_sources, variants
-from .renderer import Renderer
-from .results import GradeResult
-from .submission import Submission
-from .worker import grade_inline
 
 # (label, expected mistake id, (what the flattened reference says, what the student writes instead), ...)
 FIXED_INPUTS = (
@@ -95,7 +95,7 @@ def trials(assignment: Assignment, renderer: Renderer) -> list[Trial]:
 
 def fixture_trials(assignment: Assignment, renderer: Renderer, folder: Path) -> list[Trial]:
     """The buggy fixtures in `folder`, graded."""
-    from .submission import load_submission
+    from ..submission import load_submission
 
     return [Trial(f"fixture: {name}", expected,
                   grade_inline(assignment, load_submission(folder / name, assignment.spec.files), renderer=renderer)[0])

@@ -20,10 +20,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .backend import Done, Program
-from .contract import ActiveVar, BindingPlan, adapt, adapt_constant
-from .frame import DrawState, Frame, Mesh
-from .glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, reads
+from ..contract import ActiveVar, BindingPlan, adapt, adapt_constant
+from ..frame import DrawState, Frame, Mesh
+from ..glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, reads
+from .seam import Done, Program
 
 Values = dict[str, np.ndarray]  # uniform values by the program's own names, as GL would hold them
 
@@ -201,7 +201,7 @@ class FakeGL:
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
                       state: DrawState = DrawState(), whose: str = "student") -> Done | _Faulty:  # noqa: B008
-        from .renderserver import RenderFault
+        from .server import RenderFault
 
         if program.generation != self.generation:
             raise RenderFault("crash", "the render process was restarted")
@@ -236,7 +236,7 @@ class _Faulty:
     kind: str
 
     def result(self) -> list[Frame]:
-        from .renderserver import RenderFault
+        from .server import RenderFault
 
         self.gl.generation += 1  # as a render server is replaced after a fault
         raise RenderFault(self.kind, "stopped after 2 s" if self.kind == "timeout"

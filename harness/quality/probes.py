@@ -17,8 +17,8 @@ from typing import Any
 
 import numpy as np
 
-from . import transforms
-from .scene import PROBE_FIELDS, CameraSpec, MatricesSpec, SceneSpec, TransformSpec
+from .. import transforms
+from ..scene import PROBE_FIELDS, CameraSpec, MatricesSpec, SceneSpec, TransformSpec
 
 FIELDS = PROBE_FIELDS  # field -> its group
 FREE_PER_SCENE = 2

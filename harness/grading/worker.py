@@ -12,20 +12,20 @@ import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from . import limits
-from .limits import Budget
-from .renderserver import RemoteGL
+from .. import limits
+from ..gl.server import RemoteGL
+from ..limits import Budget
 
 # Kept light on purpose: the CLI starts a worker before the heavy modules are imported, so the
 # render server's start-up overlaps with parsing the assignment.
 if TYPE_CHECKING:
     import numpy as np
 
-    from .assignment import Assignment
-    from .grade import Event
-    from .renderer import Renderer
-    from .results import GradeResult
-    from .submission import Submission
+    from ..assignment import Assignment
+    from ..results import GradeResult
+    from ..submission import Submission
+    from .run import Event
+    from .session import Renderer
 
 Images = dict[str, dict[str, "np.ndarray"]]
 
@@ -48,9 +48,9 @@ class Limits:
 
 def assemble(assignment: Assignment, submission: Submission, events: list[Event],
              elapsed_s: float) -> tuple[GradeResult, Images]:
-    from .grade import CaseDone, Header, error_case
-    from .report.json_report import tool_version as shadergrade_version
-    from .results import GradeResult, phrase
+    from ..report.json_report import tool_version as shadergrade_version
+    from ..results import GradeResult, phrase
+    from .run import CaseDone, Header, error_case
 
     header = next((e for e in events if isinstance(e, Header)), None)
     done = {e.index: e for e in events if isinstance(e, CaseDone)}
@@ -64,7 +64,7 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
                 images[scene.id] = pictures
         else:
             cases.append(error_case(scene, "crash", phrase("stopped-early")))
-    from .diagnose import reconcile
+    from ..diagnosis.rules import reconcile
 
     env = dict(header.environment) if header else {}
     env["shadergrade_version"] = shadergrade_version()
@@ -82,7 +82,7 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
 def grade_inline(assignment: Assignment, submission: Submission, *, software: bool = False,
                  images: bool = False, renderer: Renderer | None = None) -> tuple[GradeResult, Images]:
     """No isolation (this process's GL context): for trusted input, tests and debugging."""
-    from .grade import iter_grade
+    from .run import iter_grade
 
     t0 = time.perf_counter()
     events = list(iter_grade(assignment, submission, software=software, images=images, renderer=renderer))
@@ -117,8 +117,8 @@ class Worker:
         if submission.complete and not submission.problems:  # compiled while the grader's modules load
             assert submission.vertex and submission.fragment
             self.gl.compile_ahead(submission.vertex, submission.fragment)
-        from .grade import iter_grade
-        from .renderer import Renderer
+        from .run import iter_grade
+        from .session import Renderer
 
         if self._renderer is None:
             self._renderer = Renderer(self.gl)

@@ -15,11 +15,10 @@ from typing import Any
 
 import numpy as np
 
-from .backend import Done, Program
-from .contract import ActiveVar, BindingPlan, adapt, adapt_constant
-from .errors import GLEnvironmentError
-from .frame import WHITE, DrawState, Frame, Mesh, Texture
-from .glsl import (
+from ..contract import ActiveVar, BindingPlan, adapt, adapt_constant
+from ..errors import GLEnvironmentError
+from ..frame import WHITE, DrawState, Frame, Mesh, Texture
+from ..glsl import (
     ShaderSource,
     SourceProblem,
     driver_text,
@@ -28,6 +27,7 @@ from .glsl import (
     link_problems,
     parse_compile_log,
 )
+from .seam import Done, Program
 
 _GL_TYPES = {
     5126: "float", 35664: "vec2", 35665: "vec3", 35666: "vec4", 5124: "int", 35667: "ivec2", 35668: "ivec3",
@@ -64,7 +64,7 @@ class GLContext:
         try:
             self.ctx = moderngl.create_standalone_context(backend="egl")  # type: ignore[arg-type]  # stubs say dict
         except Exception as exc:  # glcontext raises bare Exceptions with the EGL reason
-            from .resources import mesa_packages
+            from ..resources import mesa_packages
 
             raise GLEnvironmentError(
                 f"cannot create a headless OpenGL context through EGL: {exc}",

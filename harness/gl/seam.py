@@ -14,9 +14,9 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 if TYPE_CHECKING:
     import numpy as np
 
-    from .contract import ActiveVar, BindingPlan
-    from .frame import DrawState, Frame, Mesh
-    from .glsl import ShaderSource, SourceProblem
+    from ..contract import ActiveVar, BindingPlan
+    from ..frame import DrawState, Frame, Mesh
+    from ..glsl import ShaderSource, SourceProblem
 
 
 @dataclass

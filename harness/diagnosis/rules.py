@@ -17,10 +17,10 @@ from collections import Counter
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
-from .compare import Look
-from .contract import BindingPlan
-from .mistakes import Mistake
-from .results import CaseResult, Diagnosis, Status, TermResult
+from ..contract import BindingPlan
+from ..grading.compare import Look
+from ..results import CaseResult, Diagnosis, Status, TermResult
+from .catalogue import Mistake
 
 MIN_MATCH = 0.90
 MARGIN = 0.01

@@ -29,9 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import limits
-from .frame import Frame
-from .safefile import read_regular_stat
+from .. import limits
+from ..frame import Frame
+from ..safefile import read_regular_stat
 
 _VERSION = "6"  # the file format or what a key leaves out changed (6: masks as bits)
 MAX_BYTES = limits.MAX_CACHE_BYTES  # about 3000 frames of 256 x 256

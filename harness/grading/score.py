@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+from ..results import Status, TermResult
+from ..scene import CreditSpec
 from .compare import Comparison
-from .results import Status, TermResult
-from .scene import CreditSpec
 
 FULL = 1.0 - 1e-9
 

@@ -16,9 +16,9 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any, TypeVar, cast
 
-from . import dataio
-from .refcache import cache_dir, seal, unseal, write
-from .safefile import read_regular
+from .. import dataio
+from ..safefile import read_regular
+from .frames import cache_dir, seal, unseal, write
 
 MAX_BYTES = 16 * 2**20
 MAX_HASHED_BYTES = 64 * 2**20  # an assignment's file (meshes and textures have their own, lower caps)

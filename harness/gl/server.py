@@ -26,9 +26,10 @@ from collections import deque
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
-from . import limits, protocol
-from .errors import GLEnvironmentError, MachineError
-from .limits import Budget
+from .. import limits
+from ..errors import GLEnvironmentError, MachineError
+from ..limits import Budget
+from . import protocol
 from .protocol import (
     Closed,
     Compile,
@@ -51,10 +52,10 @@ from .protocol import (
 if TYPE_CHECKING:
     import numpy as np
 
-    from .backend import Program
-    from .contract import BindingPlan
-    from .frame import DrawState, Frame, Mesh
-    from .glsl import ShaderSource, SourceProblem
+    from ..contract import BindingPlan
+    from ..frame import DrawState, Frame, Mesh
+    from ..glsl import ShaderSource, SourceProblem
+    from .seam import Program
 
 class RenderFault(Exception):
     """The student's program hung or took the driver down. A result, not a tool error."""
@@ -85,7 +86,7 @@ def cpu_seconds(pid: int) -> float | None:
 
 def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
     """The child's loop. Never returns: exits through os._exit, skipping teardown."""
-    from .children import as_helper
+    from ..children import as_helper
 
     as_helper()
     parent_end.close()  # else the parent's death never reads as end-of-file here
@@ -96,8 +97,8 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
         pass
     import numpy as np
 
-    from .frame import Mesh, is_shared
-    from .render import GLContext
+    from ..frame import Mesh, is_shared
+    from .context import GLContext
 
     GLContext._instance = None  # a context inherited through fork would be unusable
 
@@ -173,7 +174,7 @@ class Ticket:
     def result(self) -> list[Frame]:
         """The frames; the first call waits, later ones return the same frames."""
         if self._frames is None:
-            from .frame import Frame
+            from ..frame import Frame
 
             reply = self.client._wait(self)
             assert isinstance(reply, Frames)
@@ -490,14 +491,14 @@ class RemoteGL:
         if isinstance(reply, Problems):
             return reply.problems
         assert isinstance(reply, Compiled)
-        from .backend import Program
+        from .seam import Program
 
         return Program(ticket.rid, reply.active, generation=self.generation)
 
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
                       state: DrawState | None = None, whose: str = "student") -> Ticket:
-        from .frame import DrawState
+        from ..frame import DrawState
 
         if program.generation != self.generation:
             raise RenderFault("crash", "the render process was restarted")

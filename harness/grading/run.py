@@ -19,20 +19,22 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import explain, fitting, judge, reference
-from .assignment import Assignment
-from .backend import Rendered
-from .contract import BindingPlan, lossy_int_warning
-from .frame import Frame
-from .glsl import SourceProblem, declared_uniforms
-from .mistakes import Mistake
-from .reference import Variant
-from .renderer import Bound, Renderer, bind, submit_student
-from .renderserver import RenderFault
-from .results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
-from .roles import DERIVED
-from .scene import SceneSpec
-from .submission import Submission
+from .. import reference
+from ..assignment import Assignment
+from ..contract import BindingPlan, lossy_int_warning
+from ..diagnosis import fitting
+from ..diagnosis.catalogue import Mistake
+from ..frame import Frame
+from ..gl.seam import Rendered
+from ..gl.server import RenderFault
+from ..glsl import SourceProblem, declared_uniforms
+from ..reference import Variant
+from ..results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
+from ..roles import DERIVED
+from ..scene import SceneSpec
+from ..submission import Submission
+from . import judge, phrases
+from .session import Bound, Renderer, bind, submit_student
 
 
 @dataclass(frozen=True)
@@ -122,7 +124,7 @@ def error_case(scene: SceneSpec, kind: ErrorKind, why: Phrase) -> CaseResult:
 def iter_grade(assignment: Assignment, submission: Submission, *, software: bool = False,
                images: bool = False, renderer: Renderer | None = None) -> Iterator[Event]:
     if renderer is None:
-        from .render import GLContext
+        from ..gl.context import GLContext
 
         renderer = Renderer(GLContext.get(software=software))
     r = renderer
@@ -131,7 +133,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
     if not submission.complete or submission.problems:
         problems = tuple(submission.problems)
         yield Header(problems, (), (), env)
-        why = explain.problem_phrase("input", problems)
+        why = phrases.problem_phrase("input", problems)
         for i, scene in enumerate(scenes):
             yield CaseDone(i, error_case(scene, "input", why), None)
         return
@@ -147,7 +149,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         return
     if isinstance(bound, list):
         yield Header(tuple(bound), (), (), env)
-        why = explain.problem_phrase("link" if all(p.kind == "link" for p in bound) else "compile", bound)
+        why = phrases.problem_phrase("link" if all(p.kind == "link" for p in bound) else "compile", bound)
         for i, scene in enumerate(scenes):
             yield CaseDone(i, error_case(scene, "compile", why), None)
         return
@@ -162,7 +164,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
                      for b in (*plan.attributes, *plan.uniforms))
     yield Header(tuple(plan.problems), tuple(warnings), bindings, env)
     if not plan.ok:
-        why = explain.problem_phrase("contract", plan.problems)
+        why = phrases.problem_phrase("contract", plan.problems)
         for i, scene in enumerate(scenes):
             yield CaseDone(i, error_case(scene, "contract", why), None)
         return
@@ -229,7 +231,7 @@ def no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
 def _fault_cases(scenes: tuple[SceneSpec, ...], left: list[int], fault: RenderFault) -> Iterator[Event]:
     """Error results for the cases a hung or crashed render server did not finish (`left`, in the
     order they were drawn: the first is the one it stopped on)."""
-    why = explain.fault_phrase(fault.message, scenes[left[0]].id if left else None,
+    why = phrases.fault_phrase(fault.message, scenes[left[0]].id if left else None,
                                timeout=fault.kind == "timeout", scene=fault.scene)
     kind: ErrorKind = fault.kind if fault.kind in ("timeout", "crash", "memory") else "crash"  # type: ignore[assignment]
     for n, i in enumerate(left):

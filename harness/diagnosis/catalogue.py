@@ -15,10 +15,10 @@ from typing import Annotated, Literal
 
 from annotated_types import Len
 
-from .glsl import ShaderSource
-from .reference import Model, Variant, reference_sources
-from .resources import data_dir
-from .scene import FORBID
+from ..glsl import ShaderSource
+from ..reference import Model, Variant, reference_sources
+from ..resources import data_dir
+from ..scene import FORBID
 
 # The inputs a mistake can ignore (`ignores:`) and fitting can fit (fitting.py): role -> (what a
 # student calls it, the terms it feeds)
@@ -82,19 +82,19 @@ class Mistake:
 def catalogue(path: Path | None = None) -> tuple[Mistake, ...]:
     """The shipped catalogue (or another file of the same form), validated once per change of it
     (validcache.py): pydantic is imported only then."""
-    from . import validcache
+    from ..cache import validated
 
     path = path or data_dir("reference_shaders") / "mistakes.yaml"
-    return validcache.through("mistakes", validcache.key([path]), tuple[Mistake, ...], lambda: _validated(path))
+    return validated.through("mistakes", validated.key([path]), tuple[Mistake, ...], lambda: _validated(path))
 
 
 def _validated(path: Path) -> tuple[Mistake, ...]:
-    from . import yamlfile
+    from .. import yamlfile
 
     data, lines = yamlfile.read_yaml(path)
     mistakes = yamlfile.validate(tuple[Mistake, ...], data, lines, path)
     ids = [m.id for m in mistakes]
-    from .errors import SceneError
+    from ..errors import SceneError
 
     if len(set(ids)) != len(ids):
         raise SceneError(f"{path}: mistake ids must be unique")

@@ -17,10 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import diagnose
-from .mistakes import FITTED, Mistake
-from .results import Diagnosis, TermResult
-from .scene import SceneSpec
+from ..results import Diagnosis, TermResult
+from ..scene import SceneSpec
+from . import rules
+from .catalogue import FITTED, Mistake
 
 EXPONENTS = (1, 2, 4, 5, 8, 10, 16, 20, 25, 30, 32, 40, 50, 64, 100, 128, 256)
 # fixed light directions in eye space: the axes and the diagonals a student types
@@ -111,10 +111,10 @@ def diagnose_fits(m_ref: float, fits: Sequence[tuple[Candidate, float]], scene: 
     for c, m in fits:
         if c.role not in best or m > best[c.role][1]:
             best[c.role] = (c, m)
-    wrong = diagnose.wrong_terms(terms)
+    wrong = rules.wrong_terms(terms)
     out = []
     for role, (c, m) in best.items():
-        confidence = diagnose.confidence(m_ref, m, FITTED[role][1], wrong)
+        confidence = rules.confidence(m_ref, m, FITTED[role][1], wrong)
         if confidence is None:
             continue
         known = next((k for k in catalogue if k.ignores == role), None)
@@ -132,4 +132,4 @@ def merge(found: tuple[Diagnosis, ...], fitted: tuple[Diagnosis, ...]) -> tuple[
     ids = {d.mistake for d in fitted}
     merged = [*fitted, *(d for d in found if d.mistake not in ids)]
     merged.sort(key=lambda d: (-round(d.match_fraction, 3), d.mistake not in ids))
-    return diagnose.keep(merged)
+    return rules.keep(merged)

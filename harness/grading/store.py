@@ -16,15 +16,16 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from . import limits, refcache
-from .frame import Frame, is_shared
-from .reference import Model, Variant
+from .. import limits
+from ..cache import frames as refcache
+from ..frame import Frame, is_shared
+from ..reference import Model, Variant
 
 if TYPE_CHECKING:
-    from .assignment import Assignment
-    from .backend import Rendered
-    from .mistakes import Mistake
-    from .scene import SceneSpec
+    from ..assignment import Assignment
+    from ..diagnosis.catalogue import Mistake
+    from ..gl.seam import Rendered
+    from ..scene import SceneSpec
 
 
 @dataclass(frozen=True)

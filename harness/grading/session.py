@@ -9,17 +9,20 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from . import fitting, judge, refcache, reference
-from .assignment import Assignment
-from .backend import GLBackend, Program, Rendered
-from .contract import BindingPlan, plan_bindings, zero_terms
-from .frame import DrawState, Frame, Mesh, Texture
-from .glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, unwritten_varyings
-from .mesh import build_mesh
-from .mistakes import Mistake, catalogue
-from .reference import Variant
-from .refstore import ReferenceStore, RefKey
-from .scene import SceneSpec
+from .. import reference
+from ..assignment import Assignment
+from ..cache import frames as refcache
+from ..contract import BindingPlan, plan_bindings, zero_terms
+from ..diagnosis import fitting
+from ..diagnosis.catalogue import Mistake, catalogue
+from ..frame import DrawState, Frame, Mesh, Texture
+from ..gl.seam import GLBackend, Program, Rendered
+from ..glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, unwritten_varyings
+from ..mesh import build_mesh
+from ..reference import Variant
+from ..scene import SceneSpec
+from . import judge
+from .store import ReferenceStore, RefKey
 
 
 @dataclass
@@ -68,7 +71,7 @@ class Renderer:
         return entry[2]
 
     def draw_state(self, scene: SceneSpec, normal_w: float = 1.0) -> DrawState:
-        from .texture import build_texture
+        from ..texture import build_texture
 
         textures = []
         for name, value in (scene.textures or {}).items():

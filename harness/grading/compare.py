@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .frame import Frame, is_shared
+from ..frame import Frame, is_shared
 
 _DY, _DX = (np.array(d)[:, None] for d in zip(*[(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1)
                                                    if (dy, dx) != (0, 0)], strict=True))  # (8, 1) each

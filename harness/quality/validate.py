@@ -15,21 +15,21 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Literal
 
+from ..assignment import Assignment
+from ..diagnosis.catalogue import MINOR_COST, Mistake
+from ..grading.run import grade_case, no_value
+from ..grading.session import Bound, Renderer, bind, submit_student
+from ..grading.worker import grade_inline
+from ..reference import Model, reference_sources, variants
+from ..results import CaseResult, GradeResult
+from ..scene import SceneSpec
+from ..submission import Submission
 from . import mutate
-from .assignment import Assignment
-from .grade import grade_case, no_value
-from .mistakes import MINOR_COST, Mistake
 from .mutate import Mutant
 from .probes import Probe
 from .probes import constant as probes_constant
 from .probes import describe as probes_describe
 from .probes import probes as probe_scenes
-from .reference import Model, reference_sources, variants
-from .renderer import Bound, Renderer, bind, submit_student
-from .results import CaseResult, GradeResult
-from .scene import SceneSpec
-from .submission import Submission
-from .worker import grade_inline
 
 SCHEMA = "shadergrade.validate/1"
 
