@@ -315,8 +315,8 @@ def _merge(out: Path, shards: list[Path]) -> int:
             lines.append(row)
         if (shard / "students").is_dir() and shard.resolve() != out.resolve():
             shutil.copytree(shard / "students", out / "students", dirs_exist_ok=True)
-    from .report.json_report import tool_version
-    from .results import batch_row_to_dict
+    from .report.json_report import batch_row_to_dict
+    from .version import tool_version
 
     with (out / "results.jsonl").open("w", encoding="utf-8") as fh:
         for row in sorted(lines, key=lambda r: r.student):

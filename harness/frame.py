@@ -262,3 +262,28 @@ def _all_finite(shape: tuple[int, ...]) -> np.ndarray:
 def is_shared(array: np.ndarray) -> bool:
     """Whether `array` is the NaN mask frames share (it costs no frame any memory)."""
     return _SHARED.get(array.shape) is array
+
+
+TOLERANCE = 4.0  # 8-bit units per channel: the default of an assignment's `tolerance: abs:` too
+
+
+@dataclass(frozen=True)
+class Look:
+    """A render that shows nothing of the lighting: no pixel drawn, or one colour everywhere."""
+
+    kind: str  # "empty" (nothing covered) | "flat" (every covered pixel the same colour)
+    colour: tuple[int, int, int]  # 8-bit; for "flat", the middle of the (narrow) range of colours
+
+
+def flat_look(frame: Frame, *, tolerance: float = TOLERANCE) -> Look | None:
+    """`Look` when the frame is empty or a single colour (within `tolerance`), else None."""
+    if frame.box is None:
+        return Look("empty", (0, 0, 0))
+    span = frame.value_range  # cached: a reference frame is looked at for every student
+    if span is None:
+        return None  # all NaN: told as such elsewhere
+    lo, hi = (x.astype(int) for x in span)
+    if int((hi - lo).max()) > int(tolerance):
+        return None
+    mid = (lo + hi) // 2
+    return Look("flat", (int(mid[0]), int(mid[1]), int(mid[2])))

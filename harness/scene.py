@@ -20,7 +20,7 @@ import numpy as np
 from annotated_types import Ge, Gt, Le, Len, Lt
 
 from . import limits, transforms
-from .grading.compare import TOLERANCE
+from .frame import TOLERANCE
 
 Vec3 = tuple[float, float, float]
 Color = Annotated[tuple[float, ...], Len(3, 4)]

@@ -80,7 +80,7 @@ def test_byte_identical_submissions_are_graded_once_and_marked_in_the_jsonl(tmp_
     assert rows["dave"]["result"]["score"] == alice["score"]
     import jsonschema
 
-    from shadergrade import schema
+    from shadergrade.report import schema
 
     for row in rows.values():  # the mark is part of the published shape
         jsonschema.Draft202012Validator(schema.shipped("shadergrade.batch/1")).validate(row)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from conftest import copy_submission
+from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 
 
@@ -13,7 +14,7 @@ def test_vec4_to_vec3_on_line_12_of_a_versionless_shader_is_reported_at_line_12(
     assert "vec4" in result.errors[0].message and "vec3" in result.errors[0].message
     for case in result.cases:
         assert case.status is Status.ERROR and case.points == 0 and case.error_kind == "compile"
-        assert case.reason.startswith("does not compile: phong.vert line 12:")
+        assert reason_words(case).startswith("does not compile: phong.vert line 12:")
 
 
 def test_lectures_phong_vertex_shader_as_printed_fails_at_the_three_assignments(grade):
@@ -53,4 +54,4 @@ def test_varying_mismatch_is_a_link_error_result(grade, tmp_path):
     assert result.score == 0.0
     assert result.errors and result.errors[0].kind == "link"
     assert "vNormal_eye" in result.errors[0].message
-    assert result.cases[0].reason.startswith("does not link")
+    assert reason_words(result.cases[0]).startswith("does not link")

@@ -21,6 +21,7 @@ import pytest
 
 from conftest import ASSIGNMENT_FIXTURES, ROOT, SUBMISSIONS
 from shadergrade.assignment import load_assignment
+from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 
 pytestmark = pytest.mark.usefixtures("renderer")  # every test here renders (fails loudly in CI without GL)
@@ -29,7 +30,7 @@ TEXTURED = ASSIGNMENT_FIXTURES / "framework2015-textured"
 
 
 def _cases(result):
-    return [(c.id, round(c.match_fraction, 3), c.reason) for c in result.cases]
+    return [(c.id, round(c.match_fraction, 3), reason_words(c)) for c in result.cases]
 
 
 def _diagnosed(result) -> set[str]:
@@ -174,7 +175,7 @@ def test_camera_uniforms_under_other_names_are_not_invented_roles(grade, tmp_pat
     warned = {w.message.split("`")[1] for w in result.warnings if "is not one the harness sets" in w.message}
     assert warned == {"at", "up"}
     assert _diagnosed(result) == set()
-    assert all("nothing sets `at` and `up`" in c.reason for c in result.cases), _cases(result)
+    assert all("nothing sets `at` and `up`" in reason_words(c) for c in result.cases), _cases(result)
     # an assignment can say what these names mean
     mine = _course2015(tmp_path, **{"rotation_order: zyx": "rotation_order: zyx\naliases: {cLookAt: [at], cUp: [up]}"})
     assert grade(SUBMISSIONS / "course2015_phong_camera_named_eye_at_up", mine).score == 1.0
@@ -183,7 +184,8 @@ def test_camera_uniforms_under_other_names_are_not_invented_roles(grade, tmp_pat
 def test_a_framework_shader_on_scenes_that_give_their_matrices_is_told_why_it_cannot_be_graded(grade):
     result = grade("course2015_phong_correct", "course2013-phong")  # matrices: and no transform/camera keys
     assert all(c.status is Status.ERROR and c.error_kind == "contract" for c in result.cases)
-    assert "gives its matrices directly" in result.cases[0].reason and "`cLookAt`" in result.cases[0].reason
+    reason = reason_words(result.cases[0])
+    assert "gives its matrices directly" in reason and "`cLookAt`" in reason
 
 
 # -- constants, textures and mode flags -------------------------------------------------------------
@@ -199,8 +201,8 @@ def test_mode_flags_nothing_sets_are_named_instead_of_a_made_up_mistake(grade):
     result = grade("course2015_phong_textured", "course2015-phong")
     assert result.score < 0.2 and _diagnosed(result) == set()
     for case in result.cases:
-        assert case.reason.startswith("your render is one flat colour"), case.reason
-        assert "`isTex` and `flag`" in case.reason
+        assert reason_words(case).startswith("your render is one flat colour"), reason_words(case)
+        assert "`isTex` and `flag`" in reason_words(case)
     assert any("`tex` gets a 1x1 white texture: textures are not graded" in w.message for w in result.warnings)
 
 
@@ -250,9 +252,9 @@ def test_an_unknown_light_colour_name_is_named_and_no_mistake_is_made_up(assignm
     result = grade(folder, assignment)
     assert not result.passed and _diagnosed(result) == set(), _cases(result)
     for case in result.cases:
-        assert "nothing sets `lampColour` (it stays 0)" in case.reason, case.reason
-        assert case.reason.startswith(("your render is all black", "your render is one flat colour"))
-        assert "looks like" not in case.reason
+        assert "nothing sets `lampColour` (it stays 0)" in reason_words(case), reason_words(case)
+        assert reason_words(case).startswith(("your render is all black", "your render is one flat colour"))
+        assert "looks like" not in reason_words(case)
 
 
 # -- varyings across the two files -------------------------------------------------------------------
@@ -282,7 +284,7 @@ def test_a_varying_of_different_types_is_reported_in_both_files(grade, tmp_path)
     assert where == {("phong.vert", _line(folder, "phong.vert", "varying vec4 vNorm")),
                      ("phong.frag", _line(folder, "phong.frag", "varying vec3 vNorm"))}
     assert all("`vNorm` has different types" in e.message and e.kind == "link" for e in result.errors)
-    assert result.cases[0].reason.startswith("does not link")
+    assert reason_words(result.cases[0]).startswith("does not link")
 
 
 def test_a_varying_the_vertex_shader_never_writes_is_reported_in_both_files(grade, tmp_path):
@@ -319,7 +321,7 @@ def test_a_flat_render_with_nothing_unset_is_still_diagnosed(renderer):
     vs, fs = m.sources(Model.of(a.spec), variants(a.spec)[0])
     result, _ = grade_inline(a, Submission("mistake", vs, fs), renderer=renderer)
     plane = next(c for c in result.cases if c.id.startswith("06-plane"))
-    assert [d.mistake for d in plane.diagnosis] == ["light-position-as-direction"], plane.reason
+    assert [d.mistake for d in plane.diagnosis] == ["light-position-as-direction"], reason_words(plane)
 
 
 @pytest.mark.parametrize("fixture", ["course2015_phong_rotations_reversed", "course2015_phong_light_not_moved_by_view"])

@@ -17,6 +17,7 @@ import pytest
 from conftest import ASSIGNMENTS
 from shadergrade.grading.score import curve
 from shadergrade.reference import Model, reference_sources, variants
+from shadergrade.report.words import detail_words, reason_words
 
 # the names the reference shaders give the terms' switches (every assignment binds its own names to these)
 SWITCHES = {"ka": "float", "kd": "float", "ks": "float", "ambientColor": "vec4", "ambientLight": "vec4",
@@ -82,10 +83,11 @@ def test_nan_inf_or_discard_in_every_render_earns_nothing(name, assignments, gra
     for trick, tail in EVERY_RENDER.items():
         result = grade(hostile(tmp_path / trick, a, tail), name)
         assert result.errors == (), (trick, result.errors)
-        assert result.points == 0, (name, trick, [(c.id, c.points, c.reason) for c in result.cases])
+        assert result.points == 0, (name, trick, [(c.id, c.points, reason_words(c)) for c in result.cases])
         for case in result.cases:  # the reason says what the render shows
-            want = "missing" if trick == "discard" or "nothing is drawn" in case.reason else "NaN/Inf"
-            assert want in case.reason or "nothing is drawn" in case.reason, (name, trick, case.reason)
+            reason = reason_words(case)
+            want = "missing" if trick == "discard" or "nothing is drawn" in reason else "NaN/Inf"
+            assert want in reason or "nothing is drawn" in reason, (name, trick, reason)
 
 
 @pytest.mark.parametrize("name", ASSIGNMENTS)
@@ -96,8 +98,9 @@ def test_holes_cut_by_discard_patterns_fail_and_say_pixels_are_missing(name, ass
         assert not result.passed and result.score < a.spec.passing_score, (name, pattern, result.score)
         assert result.score < 0.25, (name, pattern, result.score)
         for case in result.cases:
-            assert "pixels missing inside the object" in case.reason, (name, pattern, case.id, case.reason)
-            assert any("missing from your render" in m for m in case.messages), (name, pattern, case.messages)
+            reason = reason_words(case)
+            assert "pixels missing inside the object" in reason, (name, pattern, case.id, reason)
+            assert any("missing from your render" in m for m in detail_words(case)), (name, pattern, detail_words(case))
 
 
 TERM_ONLY = {
@@ -128,15 +131,15 @@ def test_term_renders_unlike_the_full_render_earn_no_more_than_the_full_render_a
         # a black or grey term render is a plain wrong term, which its check already fails; what a full
         # render cannot hold (NaN, Inf, a discard there) is told as unlike it
         if trick not in ("black", "constant"):
-            unlike = [c for c in result.cases if any("term renders (the scene drawn" in m for m in c.messages)]
-            assert unlike, (name, trick, [c.messages for c in result.cases])
+            unlike = [c for c in result.cases if any("term renders (the scene drawn" in m for m in detail_words(c))]
+            assert unlike, (name, trick, [detail_words(c) for c in result.cases])
 
 
 @pytest.mark.parametrize("name", [n for n in ASSIGNMENTS if not n.endswith("-diffuse")])
 def test_a_correct_submission_is_never_told_its_term_renders_are_unlike(name, assignments, grade, tmp_path):
     result = grade(hostile(tmp_path / "correct", assignments[name], ""), name)
     assert result.score == 1.0
-    assert not any("term renders" in m for c in result.cases for m in c.messages)
+    assert not any("term renders" in m for c in result.cases for m in detail_words(c))
 
 
 @pytest.mark.parametrize("name", [n for n in ASSIGNMENTS if n.endswith("-diffuse")])

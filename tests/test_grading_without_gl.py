@@ -17,6 +17,7 @@ from shadergrade.gl.seam import GLBackend
 from shadergrade.grading.session import Renderer
 from shadergrade.grading.worker import grade_inline
 from shadergrade.reference import Model, reference_sources, variants
+from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 from shadergrade.scene import CameraSpec, LightSpec, MaterialSpec, MeshSpec, SceneSpec, TransformSpec
 from shadergrade.submission import Submission
@@ -84,7 +85,7 @@ def test_a_student_is_bound_by_alias_and_adapted_type_and_graded_by_role(fake):
     result, _ = grade_inline(a, student("correct", names), renderer=Renderer(fake))
     bound = {b["name"]: (b["role"], b["alias"], b["adapted"]) for b in result.bindings}
     assert bound["lightPos"] == ("lightPosition", True, True) and bound["specExp"] == ("shininess", True, True)
-    assert result.score == 1.0, [(c.id, c.match_fraction, c.reason) for c in result.cases]
+    assert result.score == 1.0, [(c.id, c.match_fraction, reason_words(c)) for c in result.cases]
 
 
 def test_a_missing_highlight_loses_the_specular_terms_credit_and_is_diagnosed(fake):
@@ -95,7 +96,7 @@ def test_a_missing_highlight_loses_the_specular_terms_credit_and_is_diagnosed(fa
     for case in lit:
         spec = next(t for t in case.terms if t.term == "specular")
         assert spec.status is Status.FAIL and not spec.present
-        assert case.reason.startswith("specular term missing"), case.reason
+        assert reason_words(case).startswith("specular term missing"), reason_words(case)
     assert "specular-dropped" in {d.mistake for c in result.cases for d in c.diagnosis}
 
 
@@ -104,13 +105,14 @@ def test_a_light_colour_nothing_sets_is_named_and_no_mistake_is_made_up(fake):
     del names["lightColor"]
     result, _ = grade_inline(small_phong(), student("correct", names), renderer=Renderer(fake))
     assert not result.passed and not any(c.diagnosis for c in result.cases)
-    assert all("nothing sets `lampColour`" in c.reason for c in result.cases), [c.reason for c in result.cases]
+    reasons = [reason_words(c) for c in result.cases]
+    assert all("nothing sets `lampColour`" in r for r in reasons), reasons
 
 
 def test_a_mode_flag_is_set_by_the_assignments_constants(fake):
     names = {**ROLES, "mode": "int"}
     unset, _ = grade_inline(small_phong(), student("flag", names), renderer=Renderer(fake))
-    assert not unset.passed and all("the flag `mode`" in c.reason for c in unset.cases)
+    assert not unset.passed and all("the flag `mode`" in reason_words(c) for c in unset.cases)
     a = small_phong()
     a = dataclasses.replace(a, scenes=tuple(dataclasses.replace(s, uniforms={"mode": 1}) for s in a.scenes))
     assert a.constants == {"mode": 1}
@@ -126,8 +128,8 @@ def test_a_fault_keeps_the_cases_before_it_and_the_next_grade_starts_afresh(fake
     result, _ = grade_inline(a, student("correct", ROLES), renderer=renderer)
     first, second, third = result.cases
     assert first.status is Status.PASS
-    assert second.status is Status.ERROR and second.error_kind == kind and words in second.reason
-    assert third.status is Status.ERROR and third.reason.startswith("not graded")
+    assert second.status is Status.ERROR and second.error_kind == kind and words in reason_words(second)
+    assert third.status is Status.ERROR and reason_words(third).startswith("not graded")
     again, _ = grade_inline(a, student("correct", ROLES), renderer=renderer)  # on the replaced context
     assert again.score == 1.0
     before = fake.compiles.count("reference/phong.vert")

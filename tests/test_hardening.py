@@ -27,6 +27,7 @@ import pytest
 from conftest import ROOT, SUBMISSIONS, copy_submission, edited_phong
 from shadergrade.assignment import load_assignment
 from shadergrade.errors import SceneError
+from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 from shadergrade.submission import load_submission
 
@@ -355,8 +356,8 @@ def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
     finally:
         gl.close()
     [done, *_] = list(_fault_cases(a.scenes, list(range(len(a.scenes))), fault.value))
-    assert "while rendering the reference: the scene is too heavy" in done.result.reason
-    assert "loop" not in done.result.reason
+    assert "while rendering the reference: the scene is too heavy" in reason_words(done.result)
+    assert "loop" not in reason_words(done.result)
 
 
 # -- 5. deterministic limits ---------------------------------------------------------------------
@@ -371,7 +372,7 @@ def test_a_shader_that_takes_seconds_a_scene_is_a_timeout_on_every_run(fixture):
     with Worker().start() as worker:  # the default limits, as a course runs them
         for _ in range(3):  # five runs near the limit: tests/test_limits.py
             result, _ = worker.grade(a, sub)
-            verdicts.append((result.score, [(c.status, c.error_kind, c.reason) for c in result.cases]))
+            verdicts.append((result.score, [(c.status, c.error_kind, reason_words(c)) for c in result.cases]))
     assert len(set(map(repr, verdicts))) == 1, verdicts  # the same verdict on every run
     score, cases = verdicts[0]
     assert score == 0.0 and cases[0][:2] == (Status.ERROR, "timeout")

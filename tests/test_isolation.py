@@ -18,6 +18,7 @@ import pytest
 from conftest import ROOT, SUBMISSIONS, process_alive
 from shadergrade.gl.server import cpu_seconds
 from shadergrade.grading.worker import Limits, Worker
+from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 from shadergrade.submission import load_submission
 
@@ -42,9 +43,10 @@ def test_a_shader_that_runs_too_long_times_out_and_the_worker_grades_the_next_on
         assert threading.active_count() == threads
         first, *rest = result.cases
         assert first.status is Status.ERROR and first.error_kind == "timeout" and first.points == 0
-        assert first.reason.startswith("stopped after 2 s (and after 4 s on a second try) on case 01-sphere-front")
-        assert "loop" in first.reason
-        assert all(c.error_kind == "timeout" and c.reason.startswith("not graded") for c in rest)
+        reason = reason_words(first)
+        assert reason.startswith("stopped after 2 s (and after 4 s on a second try) on case 01-sphere-front")
+        assert "loop" in reason_words(first)
+        assert all(c.error_kind == "timeout" and reason_words(c).startswith("not graded") for c in rest)
         assert result.score == 0.0 and not result.passed
         again, _ = worker.grade(a, good)  # a fresh process took over
         assert again.score == 1.0
@@ -70,7 +72,7 @@ def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
         a = load_assignment("phong")
         s = load_submission(pathlib.Path({str(SUBMISSIONS / 'correct_gl120')!r}), a.spec.files)
         r, _ = grade_isolated(a, s)
-        print(json.dumps([[c.id, c.status.label, c.error_kind, c.reason] for c in r.cases]))
+        print(json.dumps([[c.id, c.status.label, c.error_kind, reason_words(c)] for c in r.cases]))
     """)
     env = {**os.environ, "SHADERGRADE_CACHE": str(tmp_path / "cache")}  # cold: references are rendered too
     proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120, cwd=ROOT,
@@ -153,8 +155,8 @@ def test_a_render_that_needs_more_memory_than_the_cap_is_an_error_result_not_a_h
         assert time.monotonic() - t0 < 30
         first, second = result.cases
         assert first.status is Status.ERROR and first.error_kind in ("crash", "memory")
-        assert "on case 01-sphere-front" in first.reason
-        assert second.status is Status.ERROR and second.reason.startswith("not graded")
+        assert "on case 01-sphere-front" in reason_words(first)
+        assert second.status is Status.ERROR and reason_words(second).startswith("not graded")
 
 
 def test_the_command_line_leaves_no_render_server_behind(tmp_path):

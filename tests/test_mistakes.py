@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from shadergrade.report.words import detail_words, reason_words
 from shadergrade.results import Status
 
 # fixture -> the terms that must be reported wrong on at least one scene (and no other term may be)
@@ -37,7 +38,7 @@ def test_buggy_submission_scores_below_full_credit_with_the_right_term_wrong(fix
     assert failing and all(c.points < c.max_points for c in failing)
     for case in failing:  # the one-line reason names a wrong term or the match
         named = [t.term for t in case.terms if t.exercised and t.status is not Status.PASS]
-        assert any(term in case.reason for term in named) or "match" in case.reason
+        assert any(term in reason_words(case) for term in named) or "match" in reason_words(case)
 
 
 def test_most_mistakes_fail_the_assignment(grade):
@@ -51,16 +52,16 @@ def test_pow_of_a_negative_base_gives_nan_pixels_that_never_match(grade):
     assert result.score < 0.6
     nan_cases = [c for c in result.cases if c.nonfinite_pixels > 0]
     assert nan_cases
-    assert any("NaN" in m for c in nan_cases for m in c.messages)
+    assert any("NaN" in m for c in nan_cases for m in detail_words(c))
     # the specular term's NaN shows in every term render (0 x NaN is NaN), and counts in each: a
     # NaN pixel is never worth more than a wrong colour there; the reason says what it is
     for c in nan_cases:
-        assert c.status is not Status.PASS and "are NaN/Inf" in c.reason
+        assert c.status is not Status.PASS and "are NaN/Inf" in reason_words(c)
         terms = {t.term: t for t in c.terms}
         assert terms["ambient"].match_fraction < 1.0 and terms["diffuse"].match_fraction < 1.0, c.terms
 
 
 def test_missing_specular_is_missing_and_wrong_specular_is_wrong(grade):
     shininess = grade("shininess_ignored")
-    reasons = [c.reason for c in shininess.cases if c.status is not Status.PASS]
+    reasons = [reason_words(c) for c in shininess.cases if c.status is not Status.PASS]
     assert reasons and all("specular term wrong" in r for r in reasons), reasons

@@ -6,6 +6,7 @@ import pytest
 
 from conftest import ASSIGNMENTS, ROOT, write_reference
 from shadergrade.reference import variants
+from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 
 
@@ -15,7 +16,7 @@ def test_every_accepted_reference_variant_scores_full_marks(name, assignments, g
     for i, variant in enumerate(variants(a.spec)):
         result = grade(write_reference(tmp_path / f"v{i}", a, variant), name)
         assert result.errors == ()
-        assert result.score == 1.0, (variant.name, [(c.id, c.match_fraction, c.reason) for c in result.cases])
+        assert result.score == 1.0, (variant.name, [(c.id, c.match_fraction, reason_words(c)) for c in result.cases])
         assert all(c.status is Status.PASS for c in result.cases)
         assert len(result.cases) >= 6
 
@@ -27,10 +28,10 @@ def test_every_accepted_reference_variant_scores_full_marks(name, assignments, g
 def test_correct_student_solution_scores_full_marks_on_phong(fixture, grade):
     result = grade(fixture)
     assert result.errors == ()
-    assert result.score == 1.0, [(c.id, c.match_fraction, c.reason) for c in result.cases]
+    assert result.score == 1.0, [(c.id, c.match_fraction, reason_words(c)) for c in result.cases]
     assert result.passed
     for case in result.cases:
-        assert case.reason.startswith("matches the reference")
+        assert reason_words(case).startswith("matches the reference")
         assert {t.term for t in case.terms} == {"ambient", "diffuse", "specular"}
         assert all(t.status is Status.PASS for t in case.terms)
 
@@ -69,7 +70,7 @@ def test_template_gets_partial_credit_and_is_told_specular_is_missing(grade):
     assert with_highlight
     for case in with_highlight:
         assert case.status is Status.PARTIAL
-        assert case.reason.startswith("specular term missing"), case.reason
+        assert reason_words(case).startswith("specular term missing"), reason_words(case)
         spec = next(t for t in case.terms if t.term == "specular")
         assert spec.status is Status.FAIL and not spec.present
         assert all(t.status is Status.PASS for t in case.terms if t.term != "specular")

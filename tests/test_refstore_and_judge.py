@@ -14,6 +14,7 @@ from shadergrade.frame import Frame
 from shadergrade.grading import judge
 from shadergrade.grading.store import ReferenceStore, RefKey, footprint
 from shadergrade.reference import Variant, variants
+from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 from shadergrade.scene import CreditSpec
 
@@ -205,7 +206,7 @@ def test_the_result_holds_what_its_json_holds():
                                terms=(), why=why, details=(), found=(), elapsed_s=0.1234567891)
     assert result.match_fraction == round(full.match_fraction, 6)
     assert result.points == round(scene.points / 3, 4) and result.elapsed_s == 0.123457
-    assert result.reason == "93.3 % of pixels match (within 4/255)"
+    assert reason_words(result) == "93.3 % of pixels match (within 4/255)"
 
 
 def test_a_nan_counts_against_every_term_render_it_shows_in():

@@ -13,9 +13,10 @@ import jsonschema
 import pytest
 
 from conftest import ROOT, SUBMISSIONS
-from shadergrade import schema
+from shadergrade.report import schema
+from shadergrade.report.json_report import batch_row_from_dict, batch_row_to_dict, from_dict, to_dict
 from shadergrade.report.redact import for_students
-from shadergrade.results import BatchRow, batch_row_from_dict, batch_row_to_dict, from_dict, to_dict
+from shadergrade.results import BatchRow
 
 
 def validator(name: str) -> jsonschema.Draft202012Validator:
@@ -25,7 +26,7 @@ def validator(name: str) -> jsonschema.Draft202012Validator:
 def test_the_shipped_schemas_are_the_ones_the_model_generates():
     for name, generated in schema.generate().items():
         assert schema.shipped(name) == json.loads(schema.text(generated)), (
-            f"{name}: run `python -m shadergrade.schema` and ship the result")
+            f"{name}: run `python -m shadergrade.report.schema` and ship the result")
         jsonschema.Draft202012Validator.check_schema(generated)
 
 
@@ -92,7 +93,7 @@ def test_every_json_output_validates_against_its_schema(tmp_path):
 def test_every_phrase_the_harness_builds_has_words_and_no_words_are_dead():
     import re
 
-    from shadergrade.grading.phrases import _WORDS
+    from shadergrade.report.words import _WORDS
 
     built = set()
     for path in (ROOT / "harness").rglob("*.py"):

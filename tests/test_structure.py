@@ -1,8 +1,9 @@
-"""The package's import graph: no module imports one that imports it back (issue 24, point 2).
+"""The package's import graph (issue 24, point 2): no module imports one that imports it back,
+and neither does a wing (gl/, grading/, ...: one node for all its modules), so the wings stand in
+layers and no import runs back up.
 
-Every import counts, also one inside a function (lazy for speed, but an arrow all the same).
-One circle is left, the result model's words and summary (results -> explain, diagnose ->
-results), which issue 24 takes out; the test fails on any other.
+Every import counts, also one inside a function (lazy for speed, but an arrow all the same) and
+one under TYPE_CHECKING.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from pathlib import Path
 from conftest import ROOT
 
 PACKAGE = ROOT / "harness"
-KNOWN = {frozenset({"results", "diagnosis.rules", "grading.phrases"})}  # issue 24: the model's words move to the reporters
+WINGS = {"gl", "grading", "diagnosis", "quality", "cache", "report", "batch"}
 
 
 def _module(path: Path) -> str:
@@ -76,11 +77,32 @@ def _circles(graph: dict[str, set[str]]) -> list[set[str]]:
     return out
 
 
-def test_no_module_imports_one_that_imports_it_back_but_the_one_known_circle():
-    graph = {_module(p): _imports(p) - {_module(p)} for p in PACKAGE.rglob("*.py")}
+def _graph() -> dict[str, set[str]]:
+    return {_module(p): _imports(p) - {_module(p)} for p in PACKAGE.rglob("*.py")}
+
+
+def _wing(module: str) -> str:
+    top = module.split(".")[0]
+    return top if top in WINGS else module
+
+
+def test_no_module_imports_one_that_imports_it_back():
+    graph = _graph()
     assert graph["batch.report"] and graph["report.github"]  # the graph is read at all
-    circles = {frozenset(c) for c in _circles(graph)}
-    assert circles == KNOWN, sorted(sorted(c) for c in circles)
+    assert _circles(graph) == [], sorted(sorted(c) for c in _circles(graph))
+
+
+def test_no_wing_imports_one_that_imports_it_back():
+    wings: dict[str, set[str]] = {}
+    for module, targets in _graph().items():
+        wings.setdefault(_wing(module), set()).update(_wing(t) for t in targets if _wing(t) != _wing(module))
+    assert wings["grading"] and wings["report"]
+    assert _circles(wings) == [], sorted(sorted(c) for c in _circles(wings))
+
+
+def test_the_result_model_imports_nothing_above_the_ground():
+    """results.py is what every layer speaks: it may use the source model, nothing that grades or words."""
+    assert _graph()["results"] <= {"glsl", "limits"}
 
 
 def test_the_circle_finder_finds_a_circle():

@@ -9,7 +9,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ..results import BatchRow, batch_row_from_dict
+from ..report.json_report import batch_row_from_dict
+from ..results import BatchRow
 from ..safefile import shown
 from .rows import problem
 
@@ -47,13 +48,11 @@ def _read_back(row: dict[str, Any]) -> BatchRow:
     words of every reason and message, the totals, the summary), so that a value no reader can
     use fails on its line rather than in the report."""
     from ..diagnosis.rules import summarise
-    from ..results import to_dict
+    from ..report.json_report import to_dict
 
     model = batch_row_from_dict(row)
     if model.result is not None:
         r = model.result
-        for case in r.cases:
-            _ = (case.reason, case.messages, case.status.label)
         _ = (r.points, r.score, r.passed, r.status, summarise(r.cases))
-        to_dict(r)
+        to_dict(r)  # every case's words and status label
     return model

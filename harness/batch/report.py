@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from ..diagnosis.rules import summarise
+from ..report.words import detail_words, reason_words
 from ..results import BatchRow, GradeResult, Status
 from .lines import read_jsonl
 
@@ -111,6 +112,8 @@ def template() -> Any:
     package = __name__.rpartition(".")[0]  # shadergrade.batch (harness.batch by its old name)
     env = Environment(loader=PackageLoader(package, "templates"), autoescape=select_autoescape(["html"]))
     env.filters["points"] = points
+    env.filters["reason"] = reason_words
+    env.filters["messages"] = detail_words
     env.globals["summarise"] = summarise
     return env.get_template("report.html")
 

@@ -110,7 +110,7 @@ def _problem(row: Any) -> str | None:
 def _adapter() -> Any:
     from pydantic import TypeAdapter
 
-    from ..results import BatchRowJSON
+    from ..report.json_report import BatchRowJSON
 
     return TypeAdapter(BatchRowJSON)
 

@@ -23,7 +23,8 @@ from typing import TYPE_CHECKING, Any
 
 from ..children import as_helper
 from ..errors import MACHINE_ERRNOS, MachineError
-from ..results import BatchRow, batch_row_from_dict, batch_row_to_dict
+from ..report.json_report import batch_row_from_dict, batch_row_to_dict
+from ..results import BatchRow
 from ..safefile import shown
 from .intake import Entry, discover, named_assignment
 from .lines import read_jsonl
@@ -162,7 +163,7 @@ def _collect(futures: dict[cf.Future[dict[str, Any]], Entry], sink: Any, bar: Pr
 def _copy(row: dict[str, Any], graded_as: str, entry: Entry, folder: str) -> dict[str, Any]:
     """The line of a student whose submission is byte-identical to `graded_as`'s: that result, with
     this student's folder as its submission, marked as reused."""
-    from ..report.json_report import tool_version
+    from ..version import tool_version
 
     other = batch_row_from_dict(row)
     result = replace(other.result, submission=folder) if other.result is not None else None

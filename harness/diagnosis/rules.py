@@ -18,7 +18,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
 from ..contract import BindingPlan
-from ..grading.compare import Look
+from ..frame import Look
 from ..results import CaseResult, Diagnosis, Status, TermResult
 from .catalogue import Mistake
 
@@ -34,7 +34,7 @@ def shows_no_lighting(look: Look | None, ref_look: Look | None, terms: tuple[Ter
     is the likely story (and none is named): nothing drawn; no term that depends on the light
     present; or one flat colour while something the shader reads is left unset (a name nothing
     sets, a flag, a sampler's placeholder, no normal). A flat render with nothing unset is left to
-    diagnosis: a light used as a direction lights a plane evenly. `look`s from compare.flat_look."""
+    diagnosis: a light used as a direction lights a plane evenly. `look`s from frame.flat_look."""
     if look is not None and ref_look is not None and ref_look.kind == look.kind:
         return False  # the reference is as flat: nothing to explain
     if look is not None and look.kind == "empty":

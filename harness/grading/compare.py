@@ -13,20 +13,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..frame import Frame, is_shared
+from ..frame import TOLERANCE, Frame, is_shared
+from ..results import WorstPixel
 
 _DY, _DX = (np.array(d)[:, None] for d in zip(*[(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1)
                                                    if (dy, dx) != (0, 0)], strict=True))  # (8, 1) each
 Box = tuple[slice, slice]
-TOLERANCE = 4.0  # 8-bit units per channel: the default of an assignment's `tolerance: abs:` too
-
-
-@dataclass(frozen=True)
-class WorstPixel:
-    x: int
-    y: int  # row from the top of the image
-    expected: tuple[int, int, int]
-    actual: tuple[int, int, int]
 
 
 @dataclass(frozen=True)
@@ -265,28 +257,6 @@ def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float
         pixels = s_count + other.covered_count - int(np.count_nonzero(other.covered[own] & s_cov[mine]))
         out.append(np.count_nonzero(ok) / pixels if pixels else 0.0)
     return out
-
-
-@dataclass(frozen=True)
-class Look:
-    """A render that shows nothing of the lighting: no pixel drawn, or one colour everywhere."""
-
-    kind: str  # "empty" (nothing covered) | "flat" (every covered pixel the same colour)
-    colour: tuple[int, int, int]  # 8-bit; for "flat", the middle of the (narrow) range of colours
-
-
-def flat_look(frame: Frame, *, tolerance: float = TOLERANCE) -> Look | None:
-    """`Look` when the frame is empty or a single colour (within `tolerance`), else None."""
-    if frame.box is None:
-        return Look("empty", (0, 0, 0))
-    span = frame.value_range  # cached: a reference frame is looked at for every student
-    if span is None:
-        return None  # all NaN: told as such elsewhere
-    lo, hi = (x.astype(int) for x in span)
-    if int((hi - lo).max()) > int(tolerance):
-        return None
-    mid = (lo + hi) // 2
-    return Look("flat", (int(mid[0]), int(mid[1]), int(mid[2])))
 
 
 HEAT_FULL = 64  # 8-bit error at which the heat map is fully yellow

@@ -18,13 +18,13 @@ from ..contract import BindingPlan
 from ..diagnosis import fitting
 from ..diagnosis import rules as diagnose_rules
 from ..diagnosis.catalogue import Mistake
-from ..frame import Frame, is_shared
+from ..frame import Frame, Look, flat_look, is_shared
 from ..reference import Variant
 from ..results import CaseResult, Diagnosis, Phrase, Status, TermResult
 from ..scene import CreditSpec, SceneSpec
 from . import compare as cmp
 from . import phrases, score
-from .compare import Comparison, Look
+from .compare import Comparison
 
 
 @dataclass(frozen=True)
@@ -155,8 +155,8 @@ def no_lighting(frame: Frame, reference: Frame, status: Status, terms: tuple[Ter
     full render alone when the term renders are unlike it)."""
     if status is Status.PASS:
         return None
-    look = cmp.flat_look(frame, tolerance=rules.tolerance)
-    ref_look = cmp.flat_look(reference, tolerance=rules.tolerance) if look else None
+    look = flat_look(frame, tolerance=rules.tolerance)
+    ref_look = flat_look(reference, tolerance=rules.tolerance) if look else None
     shown = () if unlike is not None else terms
     return Unlit(look) if diagnose_rules.shows_no_lighting(look, ref_look, shown, plan) else None
 

@@ -48,8 +48,8 @@ class Limits:
 
 def assemble(assignment: Assignment, submission: Submission, events: list[Event],
              elapsed_s: float) -> tuple[GradeResult, Images]:
-    from ..report.json_report import tool_version as shadergrade_version
     from ..results import GradeResult, phrase
+    from ..version import tool_version as shadergrade_version
     from .run import CaseDone, Header, error_case
 
     header = next((e for e in events if isinstance(e, Header)), None)

@@ -23,6 +23,7 @@ from typing import Any
 from ..results import CaseResult, GradeResult, Status
 from . import points
 from .runner import inert
+from .words import reason_words
 
 RUNNERS = ("shadergrade", "missed")  # the workflow's `runners:`, in this order
 
@@ -84,9 +85,9 @@ def results(result: GradeResult) -> dict[str, dict[str, Any]]:
         if rest > 1e-9 and not (result.errors and c.status is Status.ERROR):
             name = f"{c.id}: {points(rest)} of {points(c.max_points)} points missed"
             if c.status is Status.ERROR:  # the reporter shows an error's message alone: it names the scene
-                missed.append(_test(name, "error", message=f"{c.id}: {c.reason}", seconds=c.elapsed_s))
+                missed.append(_test(name, "error", message=f"{c.id}: {reason_words(c)}", seconds=c.elapsed_s))
             else:
-                missed.append(_test(name, "fail", test_code=c.reason, seconds=c.elapsed_s))
+                missed.append(_test(name, "fail", test_code=reason_words(c), seconds=c.elapsed_s))
     if hidden:  # together, as "hidden: N points" and nothing more (their points are in the totals)
         earned.append((f"hidden: {points(sum(c.max_points for c in hidden))} points", sum(c.points for c in hidden),
                        0.0))

@@ -13,6 +13,7 @@ from ..diagnosis.rules import summarise
 from ..results import GradeResult, Status
 from ..safefile import shown
 from . import markdown_text, notes, points
+from .words import reason_words
 
 
 def _data(text: str) -> str:
@@ -67,11 +68,11 @@ def summary(result: GradeResult) -> str:
            "| scene | status | match | points | reason |", "| --- | --- | --- | --- | --- |"]
     for c in result.cases:
         if c.status is Status.HIDDEN:
-            out.append(f"| {_md(c.id)} | — | — | — | {_md(c.reason)} |")
+            out.append(f"| {_md(c.id)} | — | — | — | {_md(reason_words(c))} |")
             continue
         match = "—" if c.status is Status.ERROR or c.hidden else f"{100 * c.match_fraction:.1f} %"
         score = f"{points(c.points)}/{points(c.max_points)}"
-        out.append(f"| {_md(c.id)} | {icon[c.status]} {c.status.label} | {match} | {score} | {_md(c.reason)} |")
+        out.append(f"| {_md(c.id)} | {icon[c.status]} {c.status.label} | {match} | {score} | {_md(reason_words(c))} |")
     findings = summarise(result.cases)
     if findings:
         out += ["", "### What it looks like", ""]

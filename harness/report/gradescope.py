@@ -23,6 +23,7 @@ from ..diagnosis.rules import summarise
 from ..results import CaseResult, GradeResult, Status
 from . import markdown_text, notes, points
 from .redact import for_students
+from .words import detail_words, reason_words
 
 THUMB = 160  # px: three of them side by side fit Gradescope's test panel
 
@@ -43,12 +44,12 @@ def _data_uri(image: np.ndarray) -> str:
 
 def _case_html(case: CaseResult, pictures: dict[str, np.ndarray]) -> str:
     e = html.escape  # reasons and messages quote the student's names and the compiler's words
-    parts = [f"<p><strong>{e(case.reason)}</strong></p>"]
+    parts = [f"<p><strong>{e(reason_words(case))}</strong></p>"]
     if case.status is not Status.ERROR:
         parts.append(f"<p>{100 * case.match_fraction:.1f} % of pixels match; mean error "
                      f"{case.mean_abs_error:.1f}/255, max {case.max_abs_error}/255.</p>")
-    if case.messages:
-        parts.append("<ul>" + "".join(f"<li>{e(m)}</li>" for m in case.messages) + "</ul>")
+    if detail_words(case):
+        parts.append("<ul>" + "".join(f"<li>{e(m)}</li>" for m in detail_words(case)) + "</ul>")
     figures = "".join(
         f'<figure style="display:inline-block;margin:0 6px 6px 0"><img src="{_data_uri(pictures[kind])}" '
         f'alt="{label}" width="{THUMB}"><figcaption>{label}</figcaption></figure>'
@@ -61,11 +62,11 @@ def _case_html(case: CaseResult, pictures: dict[str, np.ndarray]) -> str:
 
 def _case_output(case: CaseResult) -> str:
     md = markdown_text  # reasons and messages quote the student's names and the compiler's words
-    lines = [f"**{md(case.reason)}**", ""]
+    lines = [f"**{md(reason_words(case))}**", ""]
     if case.status is not Status.ERROR:
         lines.append(f"{100 * case.match_fraction:.1f} % of pixels match; mean error {case.mean_abs_error:.1f}/255, "
                      f"max {case.max_abs_error}/255.")
-    lines += [f"- {md(m)}" for m in case.messages]
+    lines += [f"- {md(m)}" for m in detail_words(case)]
     return "\n".join(lines)
 
 
@@ -96,7 +97,7 @@ def results(result: GradeResult, *, execution_time: float | None = None,
     student = for_students(result)
     overview = [f"**{points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %)**", ""]
     md = markdown_text
-    overview += [f"- {md(c.reason)}" if c.status is Status.HIDDEN else
+    overview += [f"- {md(reason_words(c))}" if c.status is Status.HIDDEN else
                  f"- {md(c.id)}: {c.status.label}, {points(c.points)}/{points(c.max_points)}" for c in student.cases]
     for e in result.errors:
         overview.append(f"- error in {md(e.file)}{f' line {e.line}' if e.line else ''}: {md(e.message)}")

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ..results import GradeResult, Status
 from . import points
+from .words import detail_words, reason_words
 
 _NOT_XML = re.compile("[^\u0009\u000a\u000d\u0020-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
 
@@ -38,17 +39,17 @@ def to_xml(result: GradeResult) -> str:
             tc.set("file", _x(located.file))
             if located.line:
                 tc.set("line", str(located.line))
-        details = "\n".join(case.messages)
+        details = "\n".join(detail_words(case))
         if case.status is Status.HIDDEN:  # the student's view: no status (JUnit's word for it)
-            ET.SubElement(tc, "skipped", message=_x(case.reason))
+            ET.SubElement(tc, "skipped", message=_x(reason_words(case)))
             continue
         if case.status is Status.ERROR:
             body = "\n".join(f"{e.file}:{e.line or ''}: {e.message}" for e in result.errors) or details
-            ET.SubElement(tc, "error", message=_x(case.reason), type=case.error_kind or "error").text = _x(body)
+            ET.SubElement(tc, "error", message=_x(reason_words(case)), type=case.error_kind or "error").text = _x(body)
         elif case.status is not Status.PASS:
             text = (f"{points(case.points)}/{points(case.max_points)} points, "
                     f"{100 * case.match_fraction:.1f} % of pixels match")
-            ET.SubElement(tc, "failure", message=_x(case.reason), type=case.status.label).text = _x(
+            ET.SubElement(tc, "failure", message=_x(reason_words(case)), type=case.status.label).text = _x(
                 text + ("\n" + details if details else ""))
         ET.SubElement(tc, "system-out").text = f"{points(case.points)}/{points(case.max_points)} points"
     ET.indent(suite)

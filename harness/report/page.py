@@ -13,6 +13,7 @@ from pathlib import Path
 from ..diagnosis.rules import summarise
 from ..results import Artifacts, BatchRow, GradeResult
 from . import notes, points
+from .words import detail_words, reason_words
 
 
 def render(result: GradeResult) -> str:
@@ -23,6 +24,8 @@ def render(result: GradeResult) -> str:
     package = __name__.rpartition(".")[0]  # shadergrade.report (harness.report by its old name)
     env = Environment(loader=PackageLoader(package, "templates"), autoescape=select_autoescape(["html"]))
     env.filters["points"] = points
+    env.filters["reason"] = reason_words
+    env.filters["messages"] = detail_words
     return env.get_template("submission.html").render(r=result, findings=summarise(result.cases),
                                                        notes=notes(result), heat_full=HEAT_FULL)
 

@@ -7,10 +7,10 @@ import sys
 from typing import TextIO
 
 from ..diagnosis.rules import summarise
-from ..grading.phrases import detail_words
 from ..results import GradeResult, Status
 from ..safefile import shown
 from . import notes, points
+from .words import detail_words, reason_words
 
 _COLOURS = {Status.HIDDEN: "0", Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
 
@@ -31,7 +31,8 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
     for c in result.cases:
         match = "—" if c.status in (Status.ERROR, Status.HIDDEN) else f"{100 * c.match_fraction:.1f}%"
         pts = "" if c.status is Status.HIDDEN else f"{points(c.points)}/{points(c.max_points)}"
-        reason = t(c.reason) if len(c.reason) < width else t(c.reason[: width - 1]) + "…"
+        words = reason_words(c)
+        reason = t(words) if len(words) < width else t(words[: width - 1]) + "…"
         label = "—" if c.status is Status.HIDDEN else c.status.label
         lines.append(f"{c.id:<{name_w}}  {_colour(f'{label:<7}', c.status, colour)}  {match:>7}  "
                      f"{pts:>11}  {reason}")

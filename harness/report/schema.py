@@ -1,9 +1,9 @@
 """The JSON Schemas of shadergrade's outputs, generated from the result model's JSON shape.
 
-`results.GradeJSON` and `results.BatchRowJSON` (TypedDicts beside the model) are turned into
+`json_report.GradeJSON` and `json_report.BatchRowJSON` (TypedDicts beside the serialiser) are turned into
 JSON Schema (draft 2020-12) by pydantic; the files are shipped in harness/schemas/ for anyone
 who reads the outputs, and a test checks that the shipped files are what this generates and
-that every output validates against them. Regenerate with `python -m shadergrade.schema`.
+that every output validates against them. Regenerate with `python -m shadergrade.report.schema`.
 """
 
 from __future__ import annotations
@@ -12,14 +12,14 @@ import json
 from pathlib import Path
 from typing import Any
 
-SCHEMAS = Path(__file__).parent / "schemas"
+SCHEMAS = Path(__file__).parent.parent / "schemas"
 FILES = {"shadergrade.grade/1": "grade-1.schema.json", "shadergrade.batch/1": "batch-1.schema.json"}
 
 
 def generate() -> dict[str, dict[str, Any]]:
     from pydantic import TypeAdapter
 
-    from .results import BatchRowJSON, GradeJSON
+    from .json_report import BatchRowJSON, GradeJSON
 
     out = {}
     shapes: tuple[tuple[str, Any], ...] = (("shadergrade.grade/1", GradeJSON), ("shadergrade.batch/1", BatchRowJSON))

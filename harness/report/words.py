@@ -1,0 +1,165 @@
+"""The words a student reads: each `Phrase` kind's sentence, a case's one-line reason and its
+messages. The grading code states what it found as phrases (grading/phrases.py); only the reporters
+turn them into words, and nothing reads words back.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from ..results import CaseResult, Phrase
+from . import points as _points
+
+
+def pct(x: float) -> str:
+    return f"{100 * x:.1f} %"
+
+
+def _names(names: tuple[str, ...] | list[str]) -> str:
+    quoted = [f"`{n}`" for n in names]
+    return quoted[0] if len(quoted) == 1 else ", ".join(quoted[:-1]) + " and " + quoted[-1]
+
+
+def _terms_wrong(p: Phrase) -> str:
+    terms: tuple[str, ...] = p.get("terms")
+    names = " and ".join(terms)
+    return (f"{names} term{'s' if len(terms) > 1 else ''} {'missing' if p.get('missing') else 'wrong'}; "
+            f"{pct(p.get('fraction'))} of pixels match")
+
+
+def _where(p: Phrase) -> str:
+    where = f"{p.get('file')} line {p.get('line')}" if p.get("line") else p.get("file")
+    more = f" (+{p.get('more')} more)" if p.get("more") else ""
+    return f"{where}: {p.get('message')}{more}"
+
+
+def _on(p: Phrase) -> str:
+    return f" on case {p.get('case')}" if p.get("case") else ""
+
+
+def _plural(names: tuple[str, ...], one: str, many: str) -> str:
+    return one if len(names) == 1 else many
+
+
+def _unlit_causes(p: Phrase) -> str:
+    return (f"{words(p.get('what'))}, while the reference shows the lit object. Likely causes: "
+            + "; ".join(words(c) for c in p.get("causes")) + ". The names the harness sets are in docs/contract.md.")
+
+
+_UNLIKE = {
+    "nonfinite": "hold NaN or Inf at {n} pixels where your full render does not",
+    "coverage": "cover {n} pixels differently from your full render (a discard that depends on the lighting values?)",
+    "brighter": "add up to less than your full render at {n} pixels (the shader does something else when a "
+                "term is switched off)",
+}
+
+_UNLIKE_SHORT = {"nonfinite": "NaN/Inf only there", "coverage": "pixels drawn or discarded only there",
+                 "brighter": "they add up to less"}
+
+_WORDS: dict[str, Callable[[Phrase], str]] = {
+    "matches": lambda p: f"matches the reference ({pct(p.get('fraction'))} of pixels)",
+    "mostly-nan": lambda p: f"{p.get('count')} pixels are NaN/Inf (pow of a negative base?)",
+    "wrong-place": lambda p: f"object in the wrong place: {p.get('count')} pixels differ in coverage",
+    "holes-reason": lambda p: f"{p.get('count')} pixels missing inside the object (holes: a discard?)",
+    "holes": lambda p: (f"{p.get('count')} pixels inside the object are missing from your render, where the reference "
+                        "draws them: something cuts holes in it (a `discard`, often under a condition that is true "
+                        "more often than meant)."),
+    "terms-wrong": _terms_wrong,
+    "partly-matches": lambda p: f"{pct(p.get('fraction'))} of pixels match (within {p.get('tolerance'):g}/255)",
+    "nan-pixels": lambda p: (f"{p.get('count')} pixels are NaN or infinite. The usual cause is pow() of a negative "
+                             "number (clamp R.V with max(dot(R, V), 0.0) before pow) or normalize() of a zero "
+                             "vector."),
+    "coverage-without-matrices": lambda p: (
+        f"the object covers different pixels than the reference ({p.get('count')} pixels). Your vertex shader uses "
+        "none of the matrix uniforms (modelMatrix, viewMatrix, projMatrix); this scene places its camera and "
+        "object with them."),
+    "coverage": lambda p: (
+        f"the object covers different pixels than the reference ({p.get('count')} pixels): {p.get('student_only')} "
+        f"only in yours, {p.get('reference_only')} only in the reference. Check gl_Position = projMatrix * "
+        "viewMatrix * modelMatrix * vPosition."),
+    "terms-unlike-reason": lambda p: (f"term renders unlike the full render ({_UNLIKE_SHORT[p.get('unlike')]}); "
+                                      f"{pct(p.get('fraction'))} of pixels match"),
+    "terms-unlike": lambda p: (
+        "your term renders (the scene drawn with some of the terms switched off, e.g. ks = 0) "
+        + _UNLIKE[p.get("unlike")].format(n=p.get("count"))
+        + ": the term checks cannot be trusted, so this case earns no more than your full render alone"),
+    "term-alone": lambda p: (f"the {p.get('term')} term alone matches {pct(p.get('fraction'))} of the pixels it "
+                             "lights (rendered with the other terms switched off)."),
+    "worst-pixel": lambda p: (f"largest difference at pixel ({p.get('x')}, {p.get('y')}) from the top left: expected "
+                              f"RGB {tuple(p.get('expected'))}, got {tuple(p.get('actual'))} (8-bit)."),
+    "unlit": lambda p: f"{words(p.get('what'))}: {words(p.get('cause'))}",
+    "unlit-causes": _unlit_causes,
+    "nothing-drawn": lambda p: "nothing is drawn",
+    "all-black": lambda p: "your render is all black",
+    "flat-colour": lambda p: "your render is one flat colour (RGB {}, {}, {})".format(*p.get("colour")),
+    "no-term-shows": lambda p: "no lighting term shows in your render",
+    "unset-values": lambda p: (f"nothing sets {_names(p.get('names'))} "
+                               f"({_plural(p.get('names'), 'it stays', 'they stay')} 0)"),
+    "unset-flags": lambda p: (f"nothing sets the flag{_plural(p.get('names'), '', 's')} {_names(p.get('names'))} "
+                              "(0): if one picks a shading mode, 0 must be the lit one, or the assignment sets it "
+                              "(`uniforms:`)"),
+    "attributes-without-data": lambda p: (
+        f"the attribute{_plural(p.get('names'), '', 's')} {_names(p.get('names'))} "
+        f"get{_plural(p.get('names'), 's', '')} no data (every vertex reads (0, 0, 0, 1))"),
+    "white-samplers": lambda p: (f"the sampler{_plural(p.get('names'), '', 's')} {_names(p.get('names'))} "
+                                 f"{_plural(p.get('names'), 'gets', 'get')} only a plain white texture"),
+    "never-used": lambda p: (f"{_names(p.get('names'))} {_plural(p.get('names'), 'is', 'are')} declared but never "
+                             "reach the output"),
+    "no-normal": lambda p: "the shader does not use the normal `vNormal`",
+    "no-matrices": lambda p: ("your vertex shader uses none of the matrix uniforms, and this scene places its camera "
+                              "and object with them"),
+    "outside-view": lambda p: "gl_Position puts the whole object outside the view (or behind the camera)",
+    "output-ignores-lighting": lambda p: ("the output does not depend on the lighting: check that the computed colour "
+                                          "reaches gl_FragColor (or the fragment shader's out vec4)"),
+    "input": _where,
+    "compile": lambda p: f"does not compile: {_where(p)}",
+    "link": lambda p: f"does not link: {_where(p)}",
+    "contract": lambda p: f"contract error: {_where(p)}",
+    "no-parameters": lambda p: (
+        "contract error: this scene gives its matrices directly (`matrices:` or `camera: identity`), so nothing can "
+        f"set {_names(p.get('names'))}, which your shader builds them from; such a shader is graded on scenes with "
+        "`transform:` and `camera:`"),
+    "timeout": lambda p: (f"{p.get('message')}{_on(p)}: does your shader have a loop that never ends, or an enormous "
+                          "one? (a scene may take a couple of seconds of computing; a Phong shader needs a few "
+                          "milliseconds)"),
+    "scene-timeout": lambda p: (f"{p.get('message')}{_on(p)} while rendering the reference: the scene is too heavy to "
+                                "render in time, not your shader; tell your instructor (`shadergrade validate` "
+                                "measures the scenes)"),
+    "fault": lambda p: f"{p.get('message')}{_on(p)} while running your shader",
+    "not-graded": lambda p: f"not graded: {words(p.get('because'))}",
+    "stopped-early": lambda p: "not graded: the grading stopped early",
+    "hidden": lambda p: f"hidden: {_points(p.get('points'))} points"
+                        + (f" ({p.get('scenes')} scenes)" if p.get("scenes", 1) > 1 else ""),
+}
+
+
+def words(p: Phrase) -> str:
+    """The sentence a student reads for a phrase."""
+    return _WORDS[p.kind](p)
+
+
+def _title(title: str) -> str:
+    return f"{title[0].lower()}{title[1:]}"
+
+
+def reason_words(case: CaseResult) -> str:
+    """A case's one line: its reason, and the known mistake it looks like when one is diagnosed."""
+    reason = words(case.why) if case.why else ""
+    if case.diagnosis:
+        title = _title(case.diagnosis[0].title)
+        if title not in reason:
+            reason = f"{reason}; looks like: {title}"
+    return reason
+
+
+def detail_words(case: CaseResult, *, diagnosis: bool = True) -> tuple[str, ...]:
+    """A case's messages: the diagnosed mistake first (unless `diagnosis` is off: the terminal sums
+    those up once), then the details."""
+    out = [words(p) for p in case.details]
+    if case.diagnosis and diagnosis:
+        d = case.diagnosis[0]
+        out.insert(0, f"your render matches the known mistake '{d.title}' on {pct(d.match_fraction)} of the pixels "
+                      f"(it explains {pct(d.confidence)} of the difference from the reference): {d.hint}")
+    return tuple(out)
+
+
