@@ -27,7 +27,7 @@ def hashes() -> None:
     from shadergrade.assignment import load_assignment
     from shadergrade.gl.context import GLContext
     from shadergrade.grading.run import no_value
-    from shadergrade.grading.session import Renderer, bind, submit_student
+    from shadergrade.grading.session import Session, bind, submit_student
     from shadergrade.reference import variants
     from shadergrade.resources import shipped_assignments
     from shadergrade.submission import load_submission
@@ -37,7 +37,7 @@ def hashes() -> None:
                       if p.is_dir() and "loop" not in p.name)  # the endless loops only time out
     for name in shipped_assignments():
         a, h, count = load_assignment(name), hashlib.sha256(), 0
-        r = Renderer(gl)
+        r = Session(gl)
         for scene in a.scenes:
             terms = (None, *r.scene_plan(a, scene).terms)
             for v in variants(a.spec):

@@ -13,20 +13,20 @@ import time
 
 from shadergrade.assignment import load_assignment
 from shadergrade.gl.context import GLContext
-from shadergrade.grading.session import Renderer
+from shadergrade.grading.session import Session
 from shadergrade.quality.validate import KILL_TARGET, analyse_mutants
 from shadergrade.resources import data_dir
 
 
 def main(names: list[str]) -> int:
     names = names or sorted(p.name for p in data_dir("cases").iterdir() if (p / "assignment.yaml").is_file())
-    renderer = Renderer(GLContext.get())
+    session = Session(GLContext.get())
     print(f"{'assignment':<28} {'mutants':>7} {'no GLSL':>7} {'equiv.':>6} {'blind':>5} {'killed':>6} "
           f"{'survived':>8} {'kill rate':>9} {'s':>5}")
     ok, survivors = True, []
     for name in names:
         t0 = time.perf_counter()
-        m = analyse_mutants(load_assignment(name), renderer)
+        m = analyse_mutants(load_assignment(name), session)
         ok &= m.ok
         survivors += [(name, r) for r in m.of("survived")]
         print(f"{name:<28} {len(m.rows):>7} {m.count('stillborn'):>7} {m.count('equivalent'):>6} "

@@ -33,7 +33,7 @@ def passes(assignment_name: str) -> tuple[str, str, list[Scene]]:
     from shadergrade.contract import ActiveVar, adapt, plan_bindings
     from shadergrade.gl.context import _GL_TYPES, GLContext
     from shadergrade.glsl import driver_text
-    from shadergrade.grading.session import Renderer
+    from shadergrade.grading.session import Session
     from shadergrade.mesh import build_mesh
     from shadergrade.reference import Model, reference_sources, variants
 
@@ -41,7 +41,7 @@ def passes(assignment_name: str) -> tuple[str, str, list[Scene]]:
     ctx = GLContext.get().ctx  # the product's context, with its driver settings
     vs, fs = (driver_text(x) for x in reference_sources(Model.of(a.spec), variants(a.spec)[0]))
     prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
-    plan_source = Renderer(GLContext.get())  # for its scene plans
+    plan_source = Session(GLContext.get())  # for its scene plans
     active = [n for n in prog if isinstance(prog[n], moderngl.Uniform)]
     plan = plan_bindings([ActiveVar(n, _GL_TYPES[prog[n].gl_type], False) for n in active]
                          + [ActiveVar("vPosition", "vec4", True), ActiveVar("vNormal", "vec3", True)], {})

@@ -359,7 +359,7 @@ def _worded(mistake: Mistake, assignment_id: str) -> Mistake:
     return replace(mistake, hint=hint) if hint else mistake
 
 
-# -- the cache of validated assignments (validcache.py) ---------------------------------------------
+# -- the cache of validated assignments (cache/validated.py) ---------------------------------------------
 # Keyed by every file the assignment reads (YAML and meshes) and the mistake catalogue.
 
 

@@ -214,16 +214,16 @@ def validate(*, assignment: str, json_out: bool = False, software: bool = False,
 
     from .assignment import load_assignment
     from .gl.context import GLContext
-    from .grading.session import Renderer
+    from .grading.session import Session
     from .quality.validate import analyse_mutants, validate_assignment
     from .report import mutants as mutants_report
     from .report import validation
 
     spec = load_assignment(assignment)
     # Only the shipped reference shaders run here (no student code), so no render server.
-    renderer = Renderer(GLContext.get(software=software))
-    result = validate_assignment(spec, renderer)
-    analysis = analyse_mutants(spec, renderer) if mutants else None
+    session = Session(GLContext.get(software=software))
+    result = validate_assignment(spec, session)
+    analysis = analyse_mutants(spec, session) if mutants else None
     if json_out:
         data = validation.as_dict(result)
         if analysis is not None:

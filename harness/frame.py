@@ -61,7 +61,7 @@ class Frame:
         """(3, h, w) uint8, as a UNORM8 window would show it (clamped, rounded).
 
         Channel-first so that per-channel work runs on contiguous memory. Unsigned: differences
-        are taken as max - min (compare.py), never a - b.
+        are taken as max - min (grading/compare.py), never a - b.
         """
         window = self.__dict__.pop("_window", None)  # made whole, the crop (the file's bytes) is let go
         if window is not None:  # a frame from the cache, whole only when asked for

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-# -- the render server (renderserver.py) -----------------------------------------------------------
+# -- the render server (gl/server.py) -----------------------------------------------------------
 REQUEST_CPU_S = 2.0  # one scene and its term passes at REFERENCE_WORK; a Phong shader needs 10-40 ms
 REFERENCE_WORK = 256 * 256 * 4  # pixels x passes the request limit is stated for; bigger requests scale it
 COMPILE_CPU_S = 30.0  # compiling a program, llvmpipe's machine code included; not part of SUBMISSION_CPU_S
@@ -40,7 +40,7 @@ MAX_TEXTURE_SIDE = 4096
 
 # -- caches ------------------------------------------------------------------------------------------
 MAX_CACHE_BYTES = 1 << 30  # the reference frames on disk, pruned least recently used first
-MAX_FRAME_BYTES = 112 * 2**20  # reference frames one Renderer keeps in memory (beyond: from disk again)
+MAX_FRAME_BYTES = 112 * 2**20  # reference frames one Session keeps in memory (beyond: from disk again)
 
 
 @dataclass(frozen=True)

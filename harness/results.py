@@ -41,7 +41,7 @@ class Status(enum.IntEnum):
 
 @dataclass(frozen=True)
 class Phrase:
-    """One statement about a case, as data: explain.words renders it. `params` hold numbers,
+    """One statement about a case, as data: report/words.py renders it. `params` hold numbers,
     text, tuples of them, or other phrases (the causes of an unlit render)."""
 
     kind: str

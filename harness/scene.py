@@ -73,7 +73,7 @@ def check_textures(textures: dict[str, Any] | None) -> None:
             raise ValueError(f"`textures.{name}`: colour components must be between 0 and 1")
 
 
-# What a scene can vary, for mutation analysis's probes (probes.py) and an assignment's `fixed:`:
+# What a scene can vary, for mutation analysis's probes (quality/probes.py) and an assignment's `fixed:`:
 # field -> the group a probe of what is fixed varies together (ka without an ambient light shows nothing)
 PROBE_FIELDS = {
     "light.position": "light position", "light.color": "light colour", "light.specular": "specular light",

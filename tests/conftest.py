@@ -23,7 +23,7 @@ from shadergrade.submission import load_submission
 
 # Caches live in a fresh folder per test run, so no test depends on what an earlier run left.
 os.environ.setdefault("SHADERGRADE_CACHE", tempfile.mkdtemp(prefix="shadergrade-cache-"))
-# ... and the key that signs them (refcache._secret) too, not the user's own
+# ... and the key that signs them (cache/store.py's _secret) too, not the user's own
 os.environ.setdefault("XDG_CONFIG_HOME", tempfile.mkdtemp(prefix="shadergrade-config-"))
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -35,7 +35,7 @@ ASSIGNMENTS = ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse", "course20
 ASSIGNMENT_FIXTURES = FIXTURES / "assignments"
 
 
-GL_FIXTURES = {"renderer", "grade"}
+GL_FIXTURES = {"session", "grade"}
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
@@ -47,9 +47,9 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
 
 
 @pytest.fixture(scope="session")
-def renderer():
+def session():
     from shadergrade.gl.context import GLContext
-    from shadergrade.grading.session import Renderer
+    from shadergrade.grading.session import Session
 
     try:
         gl = GLContext.get()
@@ -57,7 +57,7 @@ def renderer():
         if os.environ.get("CI"):
             pytest.fail(f"CI is set but headless GL is unavailable: {exc}", pytrace=False)
         pytest.skip(f"no headless GL here: {exc}")
-    return Renderer(gl)
+    return Session(gl)
 
 
 @pytest.fixture(scope="session")
@@ -66,7 +66,7 @@ def assignments() -> dict[str, Assignment]:
 
 
 @pytest.fixture(scope="session")
-def grade(renderer, assignments) -> Callable[..., GradeResult]:
+def grade(session, assignments) -> Callable[..., GradeResult]:
     """Grade a folder in this process, sharing one context and one reference cache."""
     from shadergrade.grading.worker import grade_inline
 
@@ -75,7 +75,7 @@ def grade(renderer, assignments) -> Callable[..., GradeResult]:
         folder = Path(folder)
         if not folder.is_absolute():
             folder = SUBMISSIONS / folder
-        result, _ = grade_inline(a, load_submission(folder, a.spec.files), renderer=renderer)
+        result, _ = grade_inline(a, load_submission(folder, a.spec.files), session=session)
         return result
 
     return run

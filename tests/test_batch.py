@@ -21,7 +21,7 @@ import pytest
 from conftest import ROOT, SUBMISSIONS, process_alive
 from shadergrade.batch.intake import discover, extract_zip
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 
 def shadergrade(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:

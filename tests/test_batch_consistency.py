@@ -13,7 +13,7 @@ import pytest
 
 from conftest import SUBMISSIONS, cli, edited_phong
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 
 def two_students(root):

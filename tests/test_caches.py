@@ -10,7 +10,7 @@ from shadergrade.assignment import load_assignment
 from shadergrade.cache import frames as refcache
 from shadergrade.frame import Frame
 from shadergrade.grading.compare import match_fractions
-from shadergrade.grading.session import Renderer
+from shadergrade.grading.session import Session
 from shadergrade.grading.store import footprint
 from shadergrade.grading.worker import grade_inline
 from shadergrade.report.words import reason_words
@@ -27,31 +27,31 @@ def test_an_edited_scene_is_validated_again(tmp_path, monkeypatch):
     assert load_assignment(folder).scenes[0].points == 12.5
 
 
-def test_reference_frames_are_reused_and_a_damaged_file_is_rendered_again(renderer, tmp_path, monkeypatch):
+def test_reference_frames_are_reused_and_a_damaged_file_is_rendered_again(session, tmp_path, monkeypatch):
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
     a = load_assignment("phong")
     sub = load_submission(SUBMISSIONS / "correct_gl120", a.spec.files)
-    first, _ = grade_inline(a, sub, renderer=Renderer(renderer.gl))
+    first, _ = grade_inline(a, sub, session=Session(session.gl))
     files = sorted((tmp_path / "cache" / "references").glob("*.frame"))
     assert len(files) == 4 * len(a.scenes)  # full render + three terms, default variant
     for f in files[:5]:
         f.write_bytes(b"garbage")
-    again, _ = grade_inline(a, sub, renderer=Renderer(renderer.gl))
+    again, _ = grade_inline(a, sub, session=Session(session.gl))
     assert first.score == again.score == 1.0
     assert refcache.load(files[0].stem) is not None  # rewritten
 
 
-def test_cache_off_writes_nothing(renderer, tmp_path, monkeypatch):
+def test_cache_off_writes_nothing(session, tmp_path, monkeypatch):
     monkeypatch.setenv("SHADERGRADE_CACHE", "off")
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     a = load_assignment("gouraud-diffuse")
     sub = load_submission(SUBMISSIONS / "lecture_gouraud_diffuse", a.spec.files)
-    result, _ = grade_inline(a, sub, renderer=Renderer(renderer.gl))
+    result, _ = grade_inline(a, sub, session=Session(session.gl))
     assert result.score == 1.0
     assert not any(tmp_path.iterdir())
 
 
-def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(renderer, tmp_path, monkeypatch):
+def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(session, tmp_path, monkeypatch):
     # every reference, variant and mistake frame that gets rendered is stored right after: counting
     # the stores counts the renders
     from shadergrade.grading.worker import Worker
@@ -79,7 +79,7 @@ def test_a_worker_renders_each_reference_once_for_all_the_students_it_grades(ren
 
 
 def test_the_fitted_values_renders_are_stored_and_a_student_running_again_gets_them_from_disk(
-        renderer, tmp_path, monkeypatch):
+        session, tmp_path, monkeypatch):
     from shadergrade.grading.worker import Worker
 
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
@@ -176,27 +176,27 @@ def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatc
     os.utime(folder / "left-over.tmp", (1000, 1000))  # an interrupted write
     assert refcache.load("k0") is not None  # a hit: now the most recently used
     size = (folder / "k0.frame").stat().st_size
-    refcache.prune(folder, limit=6 * size)
+    refcache.prune(folder, 6 * size, ".frame")
     assert sorted(p.name for p in folder.iterdir()) == ["k0.frame", "k7.frame", "k8.frame", "k9.frame"]
-    refcache.prune(folder, limit=6 * size)  # below the limit: nothing more goes
+    refcache.prune(folder, 6 * size, ".frame")  # below the limit: nothing more goes
     assert len(list(folder.iterdir())) == 4
 
 
 @pytest.mark.parametrize("disk", ["cache", "off"])
-def test_a_renderer_keeps_at_most_its_budget_of_frames_and_grades_the_same(renderer, tmp_path, monkeypatch, disk):
+def test_a_renderer_keeps_at_most_its_budget_of_frames_and_grades_the_same(session, tmp_path, monkeypatch, disk):
     from shadergrade.grading.store import ReferenceStore, footprint
 
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache") if disk == "cache" else "off")
     a = load_assignment("phong")
     subs = [load_submission(SUBMISSIONS / name, a.spec.files) for name in ("blinn_instead_of_phong", "correct_gl120")]
-    big = Renderer(renderer.gl)
-    unbounded = [grade_inline(a, s, renderer=big)[0] for s in subs]
+    big = Session(session.gl)
+    unbounded = [grade_inline(a, s, session=big)[0] for s in subs]
     w, h = a.scenes[0].size  # every phong scene is 256 x 256
     frame_bytes = footprint(Frame.from_planes(np.zeros((3, h, w), np.uint8), *np.zeros((2, h, w), bool)))
     assert frame_bytes == 5 * h * w  # planes, coverage, its own NaN mask
     assert footprint(Frame.from_planes(np.zeros((3, h, w), np.uint8), np.zeros((h, w), bool))) == 4 * h * w  # shared
-    small = Renderer(renderer.gl, store=ReferenceStore(max_bytes=6 * frame_bytes))
-    bounded = [grade_inline(a, s, renderer=small)[0] for s in subs]
+    small = Session(session.gl, store=ReferenceStore(max_bytes=6 * frame_bytes))
+    bounded = [grade_inline(a, s, session=small)[0] for s in subs]
     # a frame holds 1 byte a pixel at least (its coverage; one read from disk, only its crop besides)
     assert small.store.nbytes <= 6 * frame_bytes and len(small.store.frames) <= 6 * 5
     assert len(big.store.frames) > 3 * len(small.store.frames)

@@ -17,7 +17,7 @@ import pytest
 
 from conftest import ROOT, SUBMISSIONS, cli, edited_phong, student_repo
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 MAGENTA = ("#version 120\nvarying vec3 lPos;\nvarying vec3 vPos;\nvarying vec3 vNorm;\n"
            "void main() { gl_FragColor = vec4(1.0, 0.0, 1.0, 1.0); }\n")

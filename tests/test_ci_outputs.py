@@ -24,7 +24,7 @@ import yaml
 from conftest import ROOT, SUBMISSIONS, actions_env, edited_phong, student_repo
 from conftest import cli as run
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 
 def classroom(tmp_path: Path) -> dict:

@@ -38,7 +38,7 @@ from conftest import ROOT, actions_env, edited_phong, student_repo
 from conftest import cli as run
 from shadergrade.report.classroom import _completing, _exact_sum
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 UNDEFINED = object()
 

@@ -13,7 +13,7 @@ import pytest
 
 from conftest import ROOT, SUBMISSIONS, copy_submission, edited_phong
 
-pytestmark = pytest.mark.usefixtures("renderer")  # needs GL: fail loudly in CI without it
+pytestmark = pytest.mark.usefixtures("session")  # needs GL: fail loudly in CI without it
 
 
 def run(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:

@@ -67,11 +67,11 @@ def test_two_mistakes_at_once_never_get_a_confident_wrong_diagnosis(grade):
 
 
 @pytest.mark.parametrize("assignment", ["phong", "gouraud-diffuse"])
-def test_generated_single_mistake_submissions_get_their_own_diagnosis(assignment, renderer, assignments):
+def test_generated_single_mistake_submissions_get_their_own_diagnosis(assignment, session, assignments):
     """Every counted catalogue mistake as a submission, and the fixed inputs (an exponent of 10
     or 50, a white light, a white highlight, a fixed light direction): the submission's top
     diagnosis is the mistake it makes. The table is printed (pytest -s) and in the failure."""
-    rows = accuracy.trials(assignments[assignment], renderer)
+    rows = accuracy.trials(assignments[assignment], session)
     text = accuracy.table(rows)
     print(text)
     verdicts = Counter(t.verdict for t in rows)

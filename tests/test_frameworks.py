@@ -24,7 +24,7 @@ from shadergrade.assignment import load_assignment
 from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 
-pytestmark = pytest.mark.usefixtures("renderer")  # every test here renders (fails loudly in CI without GL)
+pytestmark = pytest.mark.usefixtures("session")  # every test here renders (fails loudly in CI without GL)
 
 TEXTURED = ASSIGNMENT_FIXTURES / "framework2015-textured"
 
@@ -101,13 +101,13 @@ def test_a_hard_coded_white_highlight_falls_below_on_the_2013_skeleton(grade):
     assert all(c.status is not Status.PASS for c in tinted)
 
 
-def test_culling_is_what_makes_the_2013_skeleton_show_the_near_side(renderer):
+def test_culling_is_what_makes_the_2013_skeleton_show_the_near_side(session):
     """Its projection has no perspective divide and no z flip: the depth test alone keeps the far
     side of the sphere, which is what culling the front faces shows."""
     a = load_assignment("course2013-gouraud-diffuse")
     scene = a.scenes[0]
-    variant = renderer.scene_plan(a, scene).variants[0]
-    frames = {cull: renderer.reference_frames(a, dataclasses.replace(scene, cull=cull), variant, (None,))[0].planes
+    variant = session.scene_plan(a, scene).variants[0]
+    frames = {cull: session.reference_frames(a, dataclasses.replace(scene, cull=cull), variant, (None,))[0].planes
               for cull in ("back", "none", "front")}
     assert not np.array_equal(frames["back"], frames["none"])
     assert np.array_equal(frames["none"], frames["front"])
@@ -309,7 +309,7 @@ def test_a_missing_output_the_linker_lets_through_is_still_told_in_both_files(gr
     assert not result.passed
 
 
-def test_a_flat_render_with_nothing_unset_is_still_diagnosed(renderer):
+def test_a_flat_render_with_nothing_unset_is_still_diagnosed(session):
     """A light used as a direction lights a plane evenly: flat, and the known mistake explains it."""
     from shadergrade.diagnosis.catalogue import catalogue
     from shadergrade.grading.worker import grade_inline
@@ -319,7 +319,7 @@ def test_a_flat_render_with_nothing_unset_is_still_diagnosed(renderer):
     a = load_assignment("gouraud-diffuse")
     m = next(m for m in catalogue() if m.id == "light-position-as-direction")
     vs, fs = m.sources(Model.of(a.spec), variants(a.spec)[0])
-    result, _ = grade_inline(a, Submission("mistake", vs, fs), renderer=renderer)
+    result, _ = grade_inline(a, Submission("mistake", vs, fs), session=session)
     plane = next(c for c in result.cases if c.id.startswith("06-plane"))
     assert [d.mistake for d in plane.diagnosis] == ["light-position-as-direction"], reason_words(plane)
 

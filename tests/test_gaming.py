@@ -143,7 +143,7 @@ def test_a_correct_submission_is_never_told_its_term_renders_are_unlike(name, as
 
 
 @pytest.mark.parametrize("name", [n for n in ASSIGNMENTS if n.endswith("-diffuse")])
-def test_an_assignment_without_term_renders_has_none_to_trick(name, assignments, renderer):
+def test_an_assignment_without_term_renders_has_none_to_trick(name, assignments, session):
     """The diffuse-only stages grade the full render alone: a trick in term renders has none to use."""
     a = assignments[name]
-    assert all(renderer.scene_plan(a, s).terms == () for s in a.scenes)
+    assert all(session.scene_plan(a, s).terms == () for s in a.scenes)

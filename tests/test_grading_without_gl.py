@@ -14,7 +14,7 @@ import pytest
 from shadergrade.assignment import Assignment, load_assignment
 from shadergrade.gl.fake import FakeGL, fake_shader_source, lighting_shader
 from shadergrade.gl.seam import GLBackend
-from shadergrade.grading.session import Renderer
+from shadergrade.grading.session import Session
 from shadergrade.grading.worker import grade_inline
 from shadergrade.reference import Model, reference_sources, variants
 from shadergrade.report.words import reason_words
@@ -72,7 +72,7 @@ def test_fakegl_is_a_gl_backend():
 
 def test_the_reference_graded_against_itself_scores_full_marks(fake):
     a = small_phong()
-    result, _ = grade_inline(a, reference_submission(a), renderer=Renderer(fake))
+    result, _ = grade_inline(a, reference_submission(a), session=Session(fake))
     assert result.score == 1.0 and all(c.status is Status.PASS for c in result.cases)
     assert all({t.term for t in c.terms} == {"ambient", "diffuse", "specular"} for c in result.cases)
 
@@ -82,7 +82,7 @@ def test_a_student_is_bound_by_alias_and_adapted_type_and_graded_by_role(fake):
     for role in ("lightPosition", "specularColor", "shininess"):
         del names[role]
     a = small_phong()
-    result, _ = grade_inline(a, student("correct", names), renderer=Renderer(fake))
+    result, _ = grade_inline(a, student("correct", names), session=Session(fake))
     bound = {b["name"]: (b["role"], b["alias"], b["adapted"]) for b in result.bindings}
     assert bound["lightPos"] == ("lightPosition", True, True) and bound["specExp"] == ("shininess", True, True)
     assert result.score == 1.0, [(c.id, c.match_fraction, reason_words(c)) for c in result.cases]
@@ -90,7 +90,7 @@ def test_a_student_is_bound_by_alias_and_adapted_type_and_graded_by_role(fake):
 
 def test_a_missing_highlight_loses_the_specular_terms_credit_and_is_diagnosed(fake):
     a = small_phong()
-    result, _ = grade_inline(a, student("no-specular", ROLES), renderer=Renderer(fake))
+    result, _ = grade_inline(a, student("no-specular", ROLES), session=Session(fake))
     lit = [c for c in result.cases if any(t.term == "specular" and t.exercised for t in c.terms)]
     assert lit and not result.passed
     for case in lit:
@@ -103,7 +103,7 @@ def test_a_missing_highlight_loses_the_specular_terms_credit_and_is_diagnosed(fa
 def test_a_light_colour_nothing_sets_is_named_and_no_mistake_is_made_up(fake):
     names = {**ROLES, "lampColour": "vec4"}
     del names["lightColor"]
-    result, _ = grade_inline(small_phong(), student("correct", names), renderer=Renderer(fake))
+    result, _ = grade_inline(small_phong(), student("correct", names), session=Session(fake))
     assert not result.passed and not any(c.diagnosis for c in result.cases)
     reasons = [reason_words(c) for c in result.cases]
     assert all("nothing sets `lampColour`" in r for r in reasons), reasons
@@ -111,52 +111,52 @@ def test_a_light_colour_nothing_sets_is_named_and_no_mistake_is_made_up(fake):
 
 def test_a_mode_flag_is_set_by_the_assignments_constants(fake):
     names = {**ROLES, "mode": "int"}
-    unset, _ = grade_inline(small_phong(), student("flag", names), renderer=Renderer(fake))
+    unset, _ = grade_inline(small_phong(), student("flag", names), session=Session(fake))
     assert not unset.passed and all("the flag `mode`" in reason_words(c) for c in unset.cases)
     a = small_phong()
     a = dataclasses.replace(a, scenes=tuple(dataclasses.replace(s, uniforms={"mode": 1}) for s in a.scenes))
     assert a.constants == {"mode": 1}
-    set_, _ = grade_inline(a, student("flag", names), renderer=Renderer(fake))
+    set_, _ = grade_inline(a, student("flag", names), session=Session(fake))
     assert set_.score == 1.0
 
 
 @pytest.mark.parametrize("kind, words", [("crash", "while running your shader"), ("timeout", "loop")])
 def test_a_fault_keeps_the_cases_before_it_and_the_next_grade_starts_afresh(fake, kind, words):
     a = small_phong()
-    renderer = Renderer(fake)
+    session = Session(fake)
     fake.fail_on = (2, kind)  # the second scene's render fails
-    result, _ = grade_inline(a, student("correct", ROLES), renderer=renderer)
+    result, _ = grade_inline(a, student("correct", ROLES), session=session)
     first, second, third = result.cases
     assert first.status is Status.PASS
     assert second.status is Status.ERROR and second.error_kind == kind and words in reason_words(second)
     assert third.status is Status.ERROR and reason_words(third).startswith("not graded")
-    again, _ = grade_inline(a, student("correct", ROLES), renderer=renderer)  # on the replaced context
+    again, _ = grade_inline(a, student("correct", ROLES), session=session)  # on the replaced context
     assert again.score == 1.0
     before = fake.compiles.count("reference/phong.vert")
-    renderer.reference(a, renderer.scene_plan(a, a.scenes[0]).variants[0])
+    session.reference(a, session.scene_plan(a, a.scenes[0]).variants[0])
     assert fake.compiles.count("reference/phong.vert") == before + 1  # built again: the old one died with it
 
 
 def test_a_rigid_scene_renders_one_normal_matrix_variant_and_term_checks_four_passes(fake):
     a = small_phong()
-    renderer = Renderer(fake)
+    session = Session(fake)
     sphere, ellipsoid, _ = a.scenes
-    assert len(renderer.scene_plan(a, sphere).variants) == 4  # clamp x gate; normals cannot differ here
-    assert len(renderer.scene_plan(a, ellipsoid).variants) == 8
-    assert len(renderer.scene_plan(a, sphere).passes) == 4  # the full render and one a term
+    assert len(session.scene_plan(a, sphere).variants) == 4  # clamp x gate; normals cannot differ here
+    assert len(session.scene_plan(a, ellipsoid).variants) == 8
+    assert len(session.scene_plan(a, sphere).passes) == 4  # the full render and one a term
     off = small_phong(term_checks=False)
-    assert len(Renderer(fake).scene_plan(off, off.scenes[0]).passes) == 1
+    assert len(Session(fake).scene_plan(off, off.scenes[0]).passes) == 1
 
 
-def test_the_fake_renders_what_llvmpipe_renders(renderer, fake):
+def test_the_fake_renders_what_llvmpipe_renders(session, fake):
     """The fake is only worth testing with if its frames are GL's: the reference on both backends."""
     from shadergrade.grading.compare import compare
 
     a = small_phong()
-    fake_renderer = Renderer(fake)
+    fake_renderer = Session(fake)
     for scene in a.scenes:
-        variant = renderer.scene_plan(a, scene).variants[0]
-        real = renderer.reference_frames(a, scene, variant, (None,))[0]
+        variant = session.scene_plan(a, scene).variants[0]
+        real = session.reference_frames(a, scene, variant, (None,))[0]
         faked = fake_renderer.reference_frames(a, scene, variant, (None,))[0]
         c = compare(faked, real, tolerance=4)
         assert c.match_fraction > 0.97 and c.coverage_errors < 0.03 * c.pixels, (scene.id, c)

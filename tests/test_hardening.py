@@ -31,7 +31,7 @@ from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 from shadergrade.submission import load_submission
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 
 def shadergrade(*args: str, cwd: Path = ROOT, env: dict[str, str] | None = None, timeout: float = 300,
@@ -115,7 +115,7 @@ def _grades_json(cache: str) -> list[str]:
 
 
 def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
-    from shadergrade.cache import frames as refcache
+    from shadergrade.cache import store as signed
 
     uncached = _grades_json("off")
     cache = tmp_path / "cache"
@@ -136,7 +136,7 @@ def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
             import hashlib
             import hmac
 
-            head = len(refcache.MAGIC) + 64
+            head = len(signed.MAGIC) + 64
             body = bytearray(data[head:-32])
             body[0:8] = (70000).to_bytes(4, "little") * 2
             signed = bytes(data[:head]) + bytes(body)
@@ -147,7 +147,7 @@ def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
             import hashlib
             import hmac
 
-            head = bytes(data[:len(refcache.MAGIC) + 64])
+            head = bytes(data[:len(signed.MAGIC) + 64])
             body = bytearray(data[len(head):-32])
             body[8:8 + 3 * 256 * 256] = b"\xff" * (3 * 256 * 256)
             data = bytearray(head + bytes(body) + hmac.new(other_key, head + bytes(body), hashlib.sha256).digest())
@@ -167,7 +167,7 @@ def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
 
 
 def test_the_cache_is_off_when_its_signing_key_is_readable_by_others(tmp_path, monkeypatch):
-    from shadergrade.cache import frames as refcache
+    from shadergrade.cache import store as refcache
 
     monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
     refcache._secret.cache_clear()
@@ -339,13 +339,13 @@ def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
 
     from shadergrade.gl.server import RemoteGL, RenderFault
     from shadergrade.grading.run import _fault_cases
-    from shadergrade.grading.session import Renderer
+    from shadergrade.grading.session import Session
     from shadergrade.limits import Budget
 
     a = load_assignment("phong")
     gl = RemoteGL()
     try:
-        r = Renderer(gl)
+        r = Session(gl)
         scene = dataclasses.replace(a.scenes[0], size=(2048, 2048))  # a scene far heavier than its limit
         sp = r.scene_plan(a, scene)
         r.reference(a, sp.variants[0])  # compiled under the ordinary limit

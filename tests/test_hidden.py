@@ -18,7 +18,7 @@ import pytest
 
 from conftest import SUBMISSIONS, actions_env, cli, edited_phong, student_repo
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 SECRET_X = "1.4321"  # the hidden scene's light, x
 ON_HIDDEN = f"(abs(lightPosition.x - {SECRET_X}) < 0.0001)"

@@ -20,7 +20,7 @@ from markdown_it import MarkdownIt
 
 from conftest import SUBMISSIONS, cli
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 
 def runner_reads_as_command(line: str) -> bool:

@@ -232,7 +232,7 @@ def test_a_fifo_at_the_cache_key_never_blocks_a_grade(tmp_path):
     config.mkdir(parents=True)
     os.mkfifo(config / "cache.key", 0o600)
     script = ("import os, sys; os.environ['XDG_CONFIG_HOME'] = sys.argv[1]; "
-              "from shadergrade.refcache import _secret; print(_secret())")
+              "from shadergrade.cache.store import _secret; print(_secret())")
     t0 = time.monotonic()
     proc = subprocess.run([sys.executable, "-c", script, str(tmp_path / "config")], capture_output=True, text=True,
                           timeout=30)

@@ -22,7 +22,7 @@ from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 from shadergrade.submission import load_submission
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 
 def test_a_shader_that_runs_too_long_times_out_and_the_worker_grades_the_next_one(assignments, tmp_path,
@@ -207,10 +207,10 @@ def test_the_students_program_is_compiled_once_and_ahead_of_everything_else(assi
         yield from planned(*args, **kw)
 
     monkeypatch.setattr(shadergrade.grade, "iter_grade", iter_grade)
-    from shadergrade.grading.session import Renderer
+    from shadergrade.grading.session import Session
 
-    build = Renderer.mesh
-    monkeypatch.setattr(Renderer, "mesh", lambda self, scene: (sent.append(("mesh", scene.id)), build(self, scene))[1])
+    build = Session.mesh
+    monkeypatch.setattr(Session, "mesh", lambda self, scene: (sent.append(("mesh", scene.id)), build(self, scene))[1])
     with Worker().start() as worker:
         result, _ = worker.grade(a, good)
         assert result.score == 1.0

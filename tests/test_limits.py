@@ -18,7 +18,7 @@ import pytest
 
 from conftest import ROOT, SUBMISSIONS, cli
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 
 def one_scene_course(folder, case_timeout_s: float):
@@ -47,7 +47,7 @@ LONG = "    if (shininess < -1.0) {{\n" + "\n".join(f"        spec += sin(spec *
                                             for i in range(400)) + "\n    }}"
 
 
-def cpu_of_one_scene(renderer, folder) -> float:
+def cpu_of_one_scene(session, folder) -> float:
     """What the first scene's request costs this machine's render process (CPU s), measured here."""
     from shadergrade.assignment import load_assignment
     from shadergrade.grading.session import bind, submit_student
@@ -55,14 +55,14 @@ def cpu_of_one_scene(renderer, folder) -> float:
 
     a = load_assignment("phong")
     sub = load_submission(folder, a.spec.files)
-    bound = bind(renderer.gl, sub.vertex, sub.fragment, a)
-    submit_student(renderer, a, a.scenes[0], bound).result()  # the first draw may still compile a little
+    bound = bind(session.gl, sub.vertex, sub.fragment, a)
+    submit_student(session, a, a.scenes[0], bound).result()  # the first draw may still compile a little
     times = []
     for _ in range(3):
         t = time.process_time()
-        submit_student(renderer, a, a.scenes[0], bound).result()
+        submit_student(session, a, a.scenes[0], bound).result()
         times.append(time.process_time() - t)
-    renderer.gl.release(bound.program)
+    session.gl.release(bound.program)
     return sorted(times)[1]
 
 
@@ -80,9 +80,9 @@ def verdicts(folder, course, runs: int, env: dict[str, str] | None = None) -> li
     return out
 
 
-def test_a_shader_near_the_limit_gets_one_verdict_on_a_busy_machine(renderer, tmp_path):
+def test_a_shader_near_the_limit_gets_one_verdict_on_a_busy_machine(session, tmp_path):
     folder = shader(tmp_path / "near", LOOP.format(n=1500))
-    cost = cpu_of_one_scene(renderer, folder)
+    cost = cpu_of_one_scene(session, folder)
     stop = mp.Event()
     burners = [mp.Process(target=_burn, args=(stop,), daemon=True) for _ in range(2)]
     for b in burners:
@@ -100,7 +100,7 @@ def test_a_shader_near_the_limit_gets_one_verdict_on_a_busy_machine(renderer, tm
     assert len(set(far)) == 1 and far[0][0][2] == "timeout", (cost, far)
 
 
-def test_what_mesas_shader_cache_holds_changes_no_verdict(renderer, tmp_path):
+def test_what_mesas_shader_cache_holds_changes_no_verdict(session, tmp_path):
     folder = shader(tmp_path / "long", LONG)
     course = one_scene_course(tmp_path / "course", 0.3)  # well under a cold compile of this shader
     seen = []

@@ -25,7 +25,7 @@ import pytest
 from conftest import CHROMIUM, ROOT, SUBMISSIONS, browse
 from conftest import cli as run
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 
 def lms_class(root):

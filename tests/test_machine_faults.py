@@ -24,7 +24,7 @@ import pytest
 
 from conftest import ROOT, SUBMISSIONS, cli, student_repo
 
-pytestmark = pytest.mark.usefixtures("renderer")
+pytestmark = pytest.mark.usefixtures("session")
 
 
 def test_a_render_process_killed_from_outside_is_the_machines_fault(assignments):

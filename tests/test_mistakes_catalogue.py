@@ -27,8 +27,8 @@ def test_the_catalogue_covers_the_deviations_an_image_can_show():
 
 
 @pytest.mark.parametrize("name", ASSIGNMENTS)
-def test_reference_scores_full_marks_and_every_counted_mistake_fails(name, assignments, renderer):
-    v = validate_assignment(assignments[name], renderer)
+def test_reference_scores_full_marks_and_every_counted_mistake_fails(name, assignments, session):
+    v = validate_assignment(assignments[name], session)
     assert v.reference.score == 1.0
     assert v.rows, "an assignment that counts no mistakes proves nothing"
     passing = assignments[name].spec.passing_score
@@ -41,7 +41,7 @@ def test_reference_scores_full_marks_and_every_counted_mistake_fails(name, assig
         assert r.result.errors == (), (r.mistake.id, r.result.errors)
 
 
-@pytest.mark.usefixtures("renderer")
+@pytest.mark.usefixtures("session")
 def test_validate_prints_the_matrix_and_json(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "shadergrade", "validate", "gouraud-diffuse"], capture_output=True,
                           text=True, cwd=ROOT, timeout=300)

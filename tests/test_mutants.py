@@ -108,19 +108,19 @@ def test_probes_vary_what_the_scenes_vary_and_hold_the_rest(assignments):
         assert same == (p.held_group != "camera")
 
 
-def test_a_flattened_reference_renders_the_same_pixels(renderer, assignments, grade):
+def test_a_flattened_reference_renders_the_same_pixels(session, assignments, grade):
     from shadergrade.grading.worker import grade_inline
     from shadergrade.quality.validate import _as_submission
 
     a = assignments["phong"]
     vs, fs = _phong()
     flat = (replace(vs, text=mutate.flatten(vs.text)), replace(fs, text=mutate.flatten(fs.text)))
-    result, _ = grade_inline(a, _as_submission("flat", flat), renderer=renderer)
+    result, _ = grade_inline(a, _as_submission("flat", flat), session=session)
     assert result.score == 1.0 and all(c.match_fraction == 1.0 for c in result.cases)
 
 
-def test_an_assignment_kills_its_mutants_and_names_the_blind_spots_of_its_framework(renderer, assignments):
-    analysis = analyse_mutants(assignments["course2013-gouraud-diffuse"], renderer)
+def test_an_assignment_kills_its_mutants_and_names_the_blind_spots_of_its_framework(session, assignments):
+    analysis = analyse_mutants(assignments["course2013-gouraud-diffuse"], session)
     counts = Counter(r.outcome for r in analysis.rows)
     assert counts["killed"] >= 50 and counts["survived"] == 0 and analysis.ok
     assert sum(counts.values()) == len(analysis.rows)
@@ -132,9 +132,9 @@ def test_an_assignment_kills_its_mutants_and_names_the_blind_spots_of_its_framew
     assert all(r.score is not None and r.score >= 0.8 for r in analysis.of("blind"))
 
 
-def test_the_lecture_scenes_kill_a_hard_coded_white_highlight_and_every_ignored_input(renderer, assignments):
+def test_the_lecture_scenes_kill_a_hard_coded_white_highlight_and_every_ignored_input(session, assignments):
     """The issue's example: a white specular colour used to pass `phong` with 83 %."""
-    analysis = analyse_mutants(assignments["phong"], renderer,  # each input replaced by a constant
+    analysis = analyse_mutants(assignments["phong"], session,  # each input replaced by a constant
                                only=lambda m: m.kind == "input" and (m.after[0].isdigit()
                                                                      or m.after.startswith(("vec", "mat"))))
     rows = {(r.mutant.before, r.mutant.after): r for r in analysis.rows}
@@ -145,7 +145,7 @@ def test_the_lecture_scenes_kill_a_hard_coded_white_highlight_and_every_ignored_
         assert r.outcome == ("blind" if r.mutant.before == "attenuation" else "killed"), r.mutant.description
 
 
-def test_a_survivor_comes_with_the_scene_change_that_shows_it(renderer, assignments, tmp_path):
+def test_a_survivor_comes_with_the_scene_change_that_shows_it(session, assignments, tmp_path):
     """Scenes with a white highlight only: the white specular mutant passes, and the suggestion
     is a coloured specular material."""
     from shadergrade.assignment import load_assignment
@@ -160,7 +160,7 @@ def test_a_survivor_comes_with_the_scene_change_that_shows_it(renderer, assignme
         text = re.sub(r"specular: \[[^\]]*\]", "specular: [1, 1, 1, 1]", text)
         (folder / "scenes" / f.name).write_text(text)
     a = load_assignment(folder)
-    analysis = analyse_mutants(a, renderer, only=lambda m: (m.before, m.after) == ("specularColor", "vec4(1.0)"))
+    analysis = analyse_mutants(a, session, only=lambda m: (m.before, m.after) == ("specularColor", "vec4(1.0)"))
     (row,) = analysis.rows
     assert row.outcome == "survived" and row.score == 1.0
     assert "material.specular" in row.fix and "it scores" in row.fix and not analysis.ok

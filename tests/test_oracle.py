@@ -95,10 +95,10 @@ def eye_and_rays(scene: SceneSpec) -> tuple[np.ndarray, np.ndarray]:
 
 
 @pytest.mark.parametrize("scene", SCENES, ids=lambda s: s.id)
-def test_reference_phong_matches_the_formula_on_an_analytic_sphere(scene, renderer):
+def test_reference_phong_matches_the_formula_on_an_analytic_sphere(scene, session):
     fine = replace(scene, mesh=MeshSpec(shape="sphere", segments=256, rings=128))
     a = assignment("phong")
-    [frame] = renderer.reference_frames(a, fine, variants(a.spec)[0], (None,))
+    [frame] = session.reference_frames(a, fine, variants(a.spec)[0], (None,))
 
     centre = np.array(scene.transform.translate)
     radius = scene.transform.scale[0]
@@ -121,10 +121,10 @@ def test_reference_phong_matches_the_formula_on_an_analytic_sphere(scene, render
 
 
 @pytest.mark.parametrize("scene", SCENES, ids=lambda s: s.id)
-def test_reference_gouraud_matches_the_formula_interpolated_from_the_vertices(scene, renderer):
+def test_reference_gouraud_matches_the_formula_interpolated_from_the_vertices(scene, session):
     coarse = replace(scene, mesh=MeshSpec(shape="icosphere", subdivisions=2))
     a = assignment("gouraud")
-    [frame] = renderer.reference_frames(a, coarse, variants(a.spec)[0], (None,))
+    [frame] = session.reference_frames(a, coarse, variants(a.spec)[0], (None,))
 
     mesh = build_mesh(coarse.mesh)
     model, view, proj = coarse.matrices_rowmajor()

@@ -25,7 +25,7 @@ LOOK = """
 """
 
 
-def test_grade_out_writes_one_page_that_shows_every_picture_labelled_with_its_legend(renderer, tmp_path, chromium):
+def test_grade_out_writes_one_page_that_shows_every_picture_labelled_with_its_legend(session, tmp_path, chromium):
     out = tmp_path / "out"
     proc = run("grade", str(ROOT / "student_template"), "--out", str(out), cwd=tmp_path)
     assert proc.returncode == 1 and f"open {out}/index.html" in proc.stdout
@@ -40,7 +40,7 @@ def test_grade_out_writes_one_page_that_shows_every_picture_labelled_with_its_le
     assert "Specular term missing" in text  # what it looks like
 
 
-def test_a_compile_error_is_on_the_page_at_its_line_and_student_text_stays_text(renderer, tmp_path, chromium):
+def test_a_compile_error_is_on_the_page_at_its_line_and_student_text_stays_text(session, tmp_path, chromium):
     folder = copy_submission("compile_error_vec4_to_vec3", tmp_path / "s")
     vert = folder / "phong.vert"
     vert.write_text(vert.read_text().replace("void main()", "#error <script>alert(1)</script> <img src=x "
@@ -52,7 +52,7 @@ def test_a_compile_error_is_on_the_page_at_its_line_and_student_text_stays_text(
     assert "phong.vert:" in seen["text"] and "<script>alert(1)</script>" in seen["text"]  # shown, as text
 
 
-def test_check_out_shows_students_hidden_scenes_only_as_hidden_n_points(renderer, tmp_path, chromium):
+def test_check_out_shows_students_hidden_scenes_only_as_hidden_n_points(session, tmp_path, chromium):
     folder = edited_phong(tmp_path / "assignment", "02-sphere-offaxis-camera.yaml", "points: 10",
                           "points: 10\nhidden: true")
     repo = student_repo(tmp_path, "reflect_sign_flipped")
@@ -65,7 +65,7 @@ def test_check_out_shows_students_hidden_scenes_only_as_hidden_n_points(renderer
     assert not list(out.glob("02-*"))
 
 
-def test_a_misnamed_file_is_noted_on_every_channel(renderer, tmp_path):
+def test_a_misnamed_file_is_noted_on_every_channel(session, tmp_path):
     folder = copy_submission("correct_gl120", tmp_path / "s")
     (folder / "phong.vert").rename(folder / "my_shader.vert")
     note = "used my_shader.vert as the vertex shader"

@@ -25,9 +25,9 @@ def coloured(diff: np.ndarray) -> np.ndarray:
 
 @pytest.mark.parametrize("fixture", ["reflect_sign_flipped", "pow_of_negative_base", "light_moved_by_model_matrix",
                                      "correct_gl120"])
-def test_the_difference_picture_colours_exactly_the_pixels_that_count_as_wrong(renderer, fixture):
+def test_the_difference_picture_colours_exactly_the_pixels_that_count_as_wrong(session, fixture):
     a = load_assignment("phong")
-    result, images = grade_inline(a, load_submission(SUBMISSIONS / fixture, a.spec.files), renderer=renderer,
+    result, images = grade_inline(a, load_submission(SUBMISSIONS / fixture, a.spec.files), session=session,
                                   images=True)
     for case in result.cases:
         diff = images[case.id]["diff"]

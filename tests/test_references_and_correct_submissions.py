@@ -79,7 +79,7 @@ def test_template_gets_partial_credit_and_is_told_specular_is_missing(grade):
 
 
 @pytest.mark.parametrize("fixture", ["correct_gl120", "pow_of_negative_base"])  # the second draws NaNs
-def test_a_drawn_frame_converted_in_its_box_is_the_frame_converted_whole(fixture, renderer, assignments):
+def test_a_drawn_frame_converted_in_its_box_is_the_frame_converted_whole(fixture, session, assignments):
     """render_passes converts only the covered box to 8-bit (Frame.drawn); on real renders, with
     and without NaN, that is what converting the whole float frame gives."""
     import numpy as np
@@ -91,16 +91,16 @@ def test_a_drawn_frame_converted_in_its_box_is_the_frame_converted_whole(fixture
 
     a = assignments["phong"]
     sub = load_submission(SUBMISSIONS / fixture, a.spec.files)
-    bound = bind(renderer.gl, sub.vertex, sub.fragment, a)
+    bound = bind(session.gl, sub.vertex, sub.fragment, a)
     nan = 0
     for scene in a.scenes:
-        for f in submit_student(renderer, a, scene, bound).result():
+        for f in submit_student(session, a, scene, bound).result():
             whole = Frame.from_rgb(f.rgb, f.covered)
             for x, y in ((f.planes, whole.planes), (f.nonfinite, whole.nonfinite), (f.valid, whole.valid)):
                 assert x.dtype == y.dtype and (x == y).all()
             assert f.box == whole.box
             nan += int(np.count_nonzero(f.nonfinite))
-    renderer.gl.release(bound.program)
+    session.gl.release(bound.program)
     assert (nan > 0) == (fixture == "pow_of_negative_base")
 
 
@@ -108,31 +108,31 @@ def _bytes(frames):
     return [(f.planes.tobytes(), f.covered.tobytes(), f.nonfinite.tobytes()) for f in frames]
 
 
-def test_a_reference_frame_is_the_same_whichever_passes_are_drawn_beside_it(renderer, assignments, monkeypatch):
+def test_a_reference_frame_is_the_same_whichever_passes_are_drawn_beside_it(session, assignments, monkeypatch):
     """llvmpipe's interpolation differs by an 8-bit step here and there from one place of the
     side-by-side framebuffer to the next, so each reference pass is drawn where the student's same
     pass is, whatever else the store lacked: all of a scene's frames at once, each alone, in
     reverse, the terms after the full render came from elsewhere (the disk, another worker) give
     the same bytes. Before, a frame missing alone was drawn first: 13,924 pixels of this ambient
     term one step off, and two workers sharing a new cache saved different frames."""
-    from shadergrade.grading.session import Renderer
+    from shadergrade.grading.session import Session
 
     monkeypatch.setenv("SHADERGRADE_CACHE", "off")
     a = assignments["angel-gouraud"]
     scene, variant = a.scenes[0], variants(a.spec)[0]
     mistake = next(m for m in a.mistakes if m.id == "shininess-ignored")
-    terms = (None, *renderer.scene_plan(a, scene).terms)
+    terms = (None, *session.scene_plan(a, scene).terms)
     assert terms == (None, "ambient", "diffuse", "specular")
     for m in (None, mistake):
-        together = _bytes(Renderer(renderer.gl).reference_frames(a, scene, variant, terms, m))
-        alone = [_bytes(Renderer(renderer.gl).reference_frames(a, scene, variant, (t,), m))[0] for t in terms]
-        backwards = _bytes(Renderer(renderer.gl).reference_frames(a, scene, variant, terms[::-1], m))[::-1]
-        later = Renderer(renderer.gl)
+        together = _bytes(Session(session.gl).reference_frames(a, scene, variant, terms, m))
+        alone = [_bytes(Session(session.gl).reference_frames(a, scene, variant, (t,), m))[0] for t in terms]
+        backwards = _bytes(Session(session.gl).reference_frames(a, scene, variant, terms[::-1], m))[::-1]
+        later = Session(session.gl)
         later.reference_frames(a, scene, variant, (None,), m)  # the full render first, the terms missing
         assert together == alone == backwards == _bytes(later.reference_frames(a, scene, variant, terms, m))
 
     # why: the ambient pass drawn first is not the ambient pass drawn second
-    r = Renderer(renderer.gl)
+    r = Session(session.gl)
     sp, ref = r.scene_plan(a, scene), r.reference(a, variant, mistake)
     first = r.gl.submit_passes(ref.program, ref.plan, r.mesh(scene), [sp.passes[1]], scene.size, scene.background,
                                sp.state).result()[0]
@@ -143,21 +143,21 @@ def test_a_reference_frame_is_the_same_whichever_passes_are_drawn_beside_it(rend
         "this driver draws a pass alike at every place of the framebuffer: the checks above prove nothing here"
 
 
-def test_a_fitting_candidates_render_is_the_same_whichever_candidates_are_drawn_with_it(renderer, assignments,
+def test_a_fitting_candidates_render_is_the_same_whichever_candidates_are_drawn_with_it(session, assignments,
                                                                                          monkeypatch):
     """Each candidate of fitting.py is drawn where the student's full render is, one request each:
     the same bytes alone or among others (a candidate the disk already holds from another
     student's grade was drawn among other candidates)."""
     from shadergrade.diagnosis import fitting
-    from shadergrade.grading.session import Renderer
+    from shadergrade.grading.session import Session
 
     monkeypatch.setenv("SHADERGRADE_CACHE", "off")
     a = assignments["phong"]
     scene, variant = a.scenes[0], variants(a.spec)[0]
     cands = list(fitting.candidates("shininess", scene, a.scenes))[:5]
     assert len(cands) == 5
-    together = _bytes(Renderer(renderer.gl).reference_overridden(a, scene, variant, cands))
-    alone = [_bytes(Renderer(renderer.gl).reference_overridden(a, scene, variant, [c]))[0] for c in cands]
+    together = _bytes(Session(session.gl).reference_overridden(a, scene, variant, cands))
+    alone = [_bytes(Session(session.gl).reference_overridden(a, scene, variant, [c]))[0] for c in cands]
     assert together == alone and len(set(together)) == 5  # five renders, each its own
-    full = _bytes(Renderer(renderer.gl).reference_frames(a, scene, variant, (None,)))[0]
+    full = _bytes(Session(session.gl).reference_frames(a, scene, variant, (None,)))[0]
     assert full not in together

@@ -104,7 +104,7 @@ def test_memory_holds_at_most_its_budget_least_recently_used_dropped_first(cache
     store.keep(k[3], frame)
     store.keep(k[4], frame)
     assert list(store.frames) == [k[0], k[3], k[4]] and store.nbytes == 3 * footprint(frame)
-    assert store.get(k[1]) is None  # dropped: the Renderer asks `missing` again, which reads the disk
+    assert store.get(k[1]) is None  # dropped: the Session asks `missing` again, which reads the disk
 
 
 def test_memory_counts_the_masks_a_frame_works_out_after_it_was_kept(cache):

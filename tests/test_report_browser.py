@@ -21,7 +21,7 @@ SORT_AND_LOAD = """
 """
 
 
-def test_the_report_loads_sorts_and_shows_its_images_in_chromium(chromium, renderer, tmp_path):
+def test_the_report_loads_sorts_and_shows_its_images_in_chromium(chromium, session, tmp_path):
     root = tmp_path / "class"
     for fixture in ("correct_gl120", "reflect_sign_flipped", "compile_error_vec4_to_vec3"):
         shutil.copytree(SUBMISSIONS / fixture, root / fixture)
@@ -36,7 +36,7 @@ def test_the_report_loads_sorts_and_shows_its_images_in_chromium(chromium, rende
     assert probe["lazy"] == probe["images"]  # a class of hundreds does not load thousands of pictures at once
 
 
-def test_rebuilt_and_merged_reports_show_their_images_wherever_out_is(chromium, renderer, tmp_path):
+def test_rebuilt_and_merged_reports_show_their_images_wherever_out_is(chromium, session, tmp_path):
     root = tmp_path / "class"
     for fixture in ("correct_gl120", "reflect_sign_flipped", "light_moved_by_model_matrix"):
         shutil.copytree(SUBMISSIONS / fixture, root / fixture)

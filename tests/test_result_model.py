@@ -67,7 +67,7 @@ def run(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
                           timeout=300)
 
 
-@pytest.mark.usefixtures("renderer")
+@pytest.mark.usefixtures("session")
 def test_every_json_output_validates_against_its_schema(tmp_path):
     grade_v, batch_v = validator("shadergrade.grade/1"), validator("shadergrade.batch/1")
     for fixture in ("correct_gl120", "compile_error_vec4_to_vec3", "shininess_ignored"):

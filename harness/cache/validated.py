@@ -4,7 +4,7 @@ build cost more than a whole warm grade's rendering).
 A key hashes the contents of every file the data was read from (an edit that keeps a file's size
 and modification time is still an edit), and the modification times of shadergrade's own
 modules, so an edit anywhere means a fresh validation. Files are signed
-like the reference cache's (refcache.seal) and rebuilt by dataio: data only, never code.
+by the signed-file store (cache/store.py) and rebuilt by dataio: data only, never code.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from typing import Any, TypeVar, cast
 
 from .. import dataio
 from ..safefile import read_regular
-from .frames import cache_dir, seal, unseal, write
+from .store import cache_dir, seal, unseal, write
 
 MAX_BYTES = 16 * 2**20
 MAX_HASHED_BYTES = 64 * 2**20  # an assignment's file (meshes and textures have their own, lower caps)

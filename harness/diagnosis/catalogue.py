@@ -2,7 +2,7 @@
 
 A mistake is rendered by the reference shaders with MISTAKE_* defines, or by the other
 reference model (lighting in the wrong stage). What uses it: diagnosis of a failing case
-(diagnose.py), `shadergrade validate`, and the tests that prove every shipped assignment catches
+(diagnosis/rules.py), `shadergrade validate`, and the tests that prove every shipped assignment catches
 every mistake it counts.
 """
 
@@ -20,7 +20,7 @@ from ..reference import Model, Variant, reference_sources
 from ..resources import data_dir
 from ..scene import FORBID
 
-# The inputs a mistake can ignore (`ignores:`) and fitting can fit (fitting.py): role -> (what a
+# The inputs a mistake can ignore (`ignores:`) and fitting can fit (diagnosis/fitting.py): role -> (what a
 # student calls it, the terms it feeds)
 FITTED: dict[str, tuple[str, tuple[str, ...]]] = {
     "shininess": ("exponent", ("specular",)),
@@ -81,7 +81,7 @@ class Mistake:
 @lru_cache(maxsize=None)
 def catalogue(path: Path | None = None) -> tuple[Mistake, ...]:
     """The shipped catalogue (or another file of the same form), validated once per change of it
-    (validcache.py): pydantic is imported only then."""
+    (cache/validated.py): pydantic is imported only then."""
     from ..cache import validated
 
     path = path or data_dir("reference_shaders") / "mistakes.yaml"

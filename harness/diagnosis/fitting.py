@@ -6,7 +6,7 @@ fixed at plausible constants: the framework's usual values, a grid for the expon
 scene's value (a constant copied from the scene a student tried first), and for the light a
 fixed direction. A candidate that matches the student's render much better than the reference
 names the input and the number: "your exponent behaves like a fixed 10; this scene uses 32".
-Pure: grade.py renders the candidates, `diagnose_fits` judges them.
+Pure: grading/run.py renders the candidates, `diagnose_fits` judges them.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The render server's messages: one frozen dataclass per request and per reply.
 
-The parent (renderserver.RemoteGL) sends requests; the child (renderserver.serve) answers
+The parent (server.RemoteGL) sends requests; the child (server.serve) answers
 `Compile` and `Render` with exactly one reply each, in order, and answers nothing else. Every
 message travels pickled over a pipe between two of our own processes (`send`, `receive`);
 nothing here is ever read from a file.

@@ -1,9 +1,9 @@
 """The seam between grading and GL: what every GL backend offers, and the values they share.
 
 Three backends satisfy `GLBackend`: render.GLContext (this process's EGL context),
-renderserver.RemoteGL (a render server in a child process, for student code) and
+server.RemoteGL (a render server in a child process, for student code) and
 fakegl.FakeGL (a rasteriser in numpy, for testing the grading logic without EGL). The grading
-code (grade.py) only ever talks to this protocol.
+code (grading/run.py) only ever talks to this protocol.
 """
 
 from __future__ import annotations

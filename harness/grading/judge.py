@@ -184,7 +184,7 @@ def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mi
 def fitted(frame: Frame, reference: Frame, candidates: Sequence[fitting.Candidate], candidate_frames: Sequence[Frame],
            scene: SceneSpec, mistakes: tuple[Mistake, ...], terms: tuple[TermResult, ...], rules: Rules
            ) -> tuple[Diagnosis, ...]:
-    """The inputs the student's render behaves as if fixed, with the value (fitting.py)."""
+    """The inputs the student's render behaves as if fixed, with the value (diagnosis/fitting.py)."""
     m_ref, *ms = cmp.match_fractions(frame, [reference, *candidate_frames], tolerance=rules.tolerance,
                                      nan_matches_nan=True)
     return fitting.diagnose_fits(m_ref, list(zip(candidates, ms, strict=True)), scene, mistakes, terms)

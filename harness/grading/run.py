@@ -2,12 +2,12 @@
 
 `iter_grade` yields events as cases finish, so a caller keeps every case already graded even if
 the driver later hangs or dies. The GL side is either the local context (tests, trusted code) or
-a render server (renderserver.py) that runs the student's shaders in a child process; then all
+a render server (gl/server.py) that runs the student's shaders in a child process; then all
 renders are queued first and each case is compared while the next one renders.
 
-The Renderer (renderer.py) keeps what no student changes (meshes, reference programs, scene plans) and a
-ReferenceStore (refstore.py) of reference frames, in memory and on disk; grade_case fetches the
-frames a case needs and judges them with the pure steps of judge.py.
+The Session (grading/session.py) keeps what no student changes (meshes, reference programs, scene plans) and a
+ReferenceStore (grading/store.py) of reference frames, in memory and on disk; grade_case fetches the
+frames a case needs and judges them with the pure steps of grading/judge.py.
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ from ..roles import DERIVED
 from ..scene import SceneSpec
 from ..submission import Submission
 from . import judge, phrases
-from .session import Bound, Renderer, bind, submit_student
+from .session import Bound, Session, bind, submit_student
 
 
 @dataclass(frozen=True)
@@ -63,10 +63,10 @@ class CaseDone:
 Event = Header | CaseStarted | CaseDone
 
 
-def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: Bound, rendered: Rendered, *,
+def grade_case(r: Session, assignment: Assignment, scene: SceneSpec, student: Bound, rendered: Rendered, *,
                images: bool) -> tuple[CaseResult, dict[str, np.ndarray] | None]:
     """The student's frames for a scene, judged: the references each step needs are fetched here,
-    the steps themselves (judge.py) are pure."""
+    the steps themselves (grading/judge.py) are pure."""
     t0 = time.perf_counter()
     sp = r.scene_plan(assignment, scene)
     rules = sp.rules
@@ -101,9 +101,9 @@ def grade_case(r: Renderer, assignment: Assignment, scene: SceneSpec, student: B
     return result, judge.pictures(frame, ref_frame, rules) if images else None
 
 
-def _fits(r: Renderer, assignment: Assignment, scene: SceneSpec, variant: Variant, student: Bound, frame: Frame,
+def _fits(r: Session, assignment: Assignment, scene: SceneSpec, variant: Variant, student: Bound, frame: Frame,
           ref_frame: Frame, terms: tuple[TermResult, ...], rules: judge.Rules) -> tuple[Diagnosis, ...]:
-    """Diagnoses of the lighting inputs the student's program does not read (fitting.py): the
+    """Diagnoses of the lighting inputs the student's program does not read (diagnosis/fitting.py): the
     candidate renders are made only when such an input exists."""
     missing = fitting.ignored(r.reference(assignment, variant).plan.roles(), student.plan.roles(), terms)
     if not missing:
@@ -122,12 +122,12 @@ def error_case(scene: SceneSpec, kind: ErrorKind, why: Phrase) -> CaseResult:
 
 
 def iter_grade(assignment: Assignment, submission: Submission, *, software: bool = False,
-               images: bool = False, renderer: Renderer | None = None) -> Iterator[Event]:
-    if renderer is None:
+               images: bool = False, session: Session | None = None) -> Iterator[Event]:
+    if session is None:
         from ..gl.context import GLContext
 
-        renderer = Renderer(GLContext.get(software=software))
-    r = renderer
+        session = Session(GLContext.get(software=software))
+    r = session
     scenes = assignment.scenes
     env = r.gl.environment()
     if not submission.complete or submission.problems:
@@ -205,7 +205,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         r.gl.release(bound.program)
 
 
-def _may_fit(r: Renderer, assignment: Assignment, plan: BindingPlan) -> bool:
+def _may_fit(r: Session, assignment: Assignment, plan: BindingPlan) -> bool:
     """Whether the student's program leaves out an input the reference declares: fitting may then
     ask for the reference program's roles (`_fits`)."""
     if not assignment.mistakes or not assignment.scenes:

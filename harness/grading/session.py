@@ -1,5 +1,5 @@
 """What grading a submission keeps for as long as it lives: meshes, textures, scene plans, the
-reference programs and the reference store (refstore.py). It asks the GL side (backend.py) for
+reference programs and the reference store (grading/store.py). It asks the GL side (gl/seam.py) for
 the renders the store lacks, and binds a program's names to the roles the framework sets.
 """
 
@@ -35,7 +35,7 @@ class Bound:
 
 @dataclass(frozen=True)
 class ScenePlan:
-    """What grading a scene needs that no student changes: worked out once per Renderer."""
+    """What grading a scene needs that no student changes: worked out once per Session."""
 
     variants: tuple[Variant, ...]  # accepted, the default first, none that cannot differ here
     terms: tuple[str, ...]  # the term checks, () when off
@@ -45,11 +45,11 @@ class ScenePlan:
 
 
 @dataclass
-class Renderer:
+class Session:
     """Meshes, reference programs and the reference store, kept for as long as it lives; it asks
     the GL side for the renders the store lacks."""
 
-    gl: GLBackend  # render.GLContext, renderserver.RemoteGL or fakegl.FakeGL
+    gl: GLBackend  # render.GLContext, server.RemoteGL or fakegl.FakeGL
     store: ReferenceStore = field(default_factory=ReferenceStore)
     meshes: dict[tuple[str, str], Mesh] = field(default_factory=dict)
     programs: dict[RefKey, Bound] = field(default_factory=dict)  # by RefKey.program
@@ -225,7 +225,7 @@ def _term_checks(assignment: Assignment, scene: SceneSpec) -> tuple[str, ...]:
     return spec.terms if assignment.term_checks(scene) and len(spec.terms) > 1 else ()
 
 
-def submit_student(r: Renderer, assignment: Assignment, scene: SceneSpec, student: Bound) -> Rendered:
+def submit_student(r: Session, assignment: Assignment, scene: SceneSpec, student: Bound) -> Rendered:
     """Queue the student's full render and its term renders for one scene (one request)."""
     sp = r.scene_plan(assignment, scene)
     return r.gl.submit_passes(student.program, student.plan, r.mesh(scene), list(sp.passes), scene.size,

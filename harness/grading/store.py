@@ -1,9 +1,9 @@
-"""Reference frames by one key: in memory, on disk (refcache.py), or still being rendered.
+"""Reference frames by one key: in memory, on disk (cache/frames.py), or still being rendered.
 
 A batch worker's store lives for the whole class, so each scene, variant, term and known
 mistake is rendered once. Memory holds up to `max_bytes` of frames (the least recently used are
 dropped and come back from disk when needed again); every frame rendered is written to disk.
-The store renders nothing: the Renderer asks it which keys are `missing`, renders those, and
+The store renders nothing: the Session asks it which keys are `missing`, renders those, and
 tells it what is on its way (`expect`).
 """
 

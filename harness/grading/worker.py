@@ -1,8 +1,8 @@
 """One grading worker: a render server for the student's code, plus the caches that outlive a grade.
 
-The render server (renderserver.py) is the isolation: the student's shaders run only there,
+The render server (gl/server.py) is the isolation: the student's shaders run only there,
 with a per-request timeout, a total timeout per submission and a memory cap. This class ties it
-to a Renderer, so a batch of submissions shares the reference renders, and assembles each
+to a Session, so a batch of submissions shares the reference renders, and assembles each
 grade's events into a GradeResult.
 """
 
@@ -25,7 +25,7 @@ if TYPE_CHECKING:
     from ..results import GradeResult
     from ..submission import Submission
     from .run import Event
-    from .session import Renderer
+    from .session import Session
 
 Images = dict[str, dict[str, "np.ndarray"]]
 
@@ -80,12 +80,12 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
 
 
 def grade_inline(assignment: Assignment, submission: Submission, *, software: bool = False,
-                 images: bool = False, renderer: Renderer | None = None) -> tuple[GradeResult, Images]:
+                 images: bool = False, session: Session | None = None) -> tuple[GradeResult, Images]:
     """No isolation (this process's GL context): for trusted input, tests and debugging."""
     from .run import iter_grade
 
     t0 = time.perf_counter()
-    events = list(iter_grade(assignment, submission, software=software, images=images, renderer=renderer))
+    events = list(iter_grade(assignment, submission, software=software, images=images, session=session))
     return assemble(assignment, submission, events, time.perf_counter() - t0)
 
 
@@ -96,7 +96,7 @@ class Worker:
         self.limits = limits or Limits()
         self.gl = RemoteGL(software=software, memory_mb=self.limits.memory_mb,
                            start_timeout_s=self.limits.start_timeout_s)
-        self._renderer: Renderer | None = None
+        self._session: Session | None = None
 
     def start(self) -> Worker:
         self.gl.start()
@@ -118,13 +118,13 @@ class Worker:
             assert submission.vertex and submission.fragment
             self.gl.compile_ahead(submission.vertex, submission.fragment)
         from .run import iter_grade
-        from .session import Renderer
+        from .session import Session
 
-        if self._renderer is None:
-            self._renderer = Renderer(self.gl)
+        if self._session is None:
+            self._session = Session(self.gl)
         t0 = time.perf_counter()
         try:
-            events = list(iter_grade(assignment, submission, images=images, renderer=self._renderer))
+            events = list(iter_grade(assignment, submission, images=images, session=self._session))
         finally:
             self.gl.drop_ahead()
             self.gl.begin(Budget(total_cpu_s=None, wall_s=None))  # between submissions: only per request

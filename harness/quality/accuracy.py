@@ -12,7 +12,7 @@ from pathlib import Path
 from ..assignment import Assignment
 from ..diagnosis.rules import summarise
 from ..glsl import ShaderSource
-from ..grading.session import Renderer
+from ..grading.session import Session
 from ..grading.worker import grade_inline
 from ..reference import Model, reference_sources, variants
 from ..results import GradeResult
@@ -85,20 +85,20 @@ def submissions(assignment: Assignment) -> list[tuple[str, str, ShaderSource, Sh
     return out
 
 
-def trials(assignment: Assignment, renderer: Renderer) -> list[Trial]:
+def trials(assignment: Assignment, session: Session) -> list[Trial]:
     out = []
     for label, expected, vs, fs in submissions(assignment):
         sub = Submission(folder=label, vertex=vs, fragment=fs)
-        out.append(Trial(label, expected, grade_inline(assignment, sub, renderer=renderer)[0]))
+        out.append(Trial(label, expected, grade_inline(assignment, sub, session=session)[0]))
     return out
 
 
-def fixture_trials(assignment: Assignment, renderer: Renderer, folder: Path) -> list[Trial]:
+def fixture_trials(assignment: Assignment, session: Session, folder: Path) -> list[Trial]:
     """The buggy fixtures in `folder`, graded."""
     from ..submission import load_submission
 
     return [Trial(f"fixture: {name}", expected,
-                  grade_inline(assignment, load_submission(folder / name, assignment.spec.files), renderer=renderer)[0])
+                  grade_inline(assignment, load_submission(folder / name, assignment.spec.files), session=session)[0])
             for name, expected in FIXTURE_MISTAKES.items()]
 
 

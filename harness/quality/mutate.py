@@ -17,7 +17,7 @@ mutation operator rewrites one spot of it, or every use of one input:
   literal   0.0 <-> 1.0
   stage     the lighting computed in the other stage (the other reference model)
 
-A mutant that does not compile is stillborn; validate.py renders the rest.
+A mutant that does not compile is stillborn; quality/validate.py renders the rest.
 """
 
 from __future__ import annotations

@@ -5,8 +5,8 @@ Each mistake the assignment counts is rendered by the reference shaders with its
 switches, then graded like a student's submission. A mistake is *caught* when it scores below
 the assignment's passing score. The reference itself must score 100 %.
 
-With `--mutants`, the same is done for every mutant of the reference (mutate.py), and those that
-pass are rendered on probe scenes (probes.py) to tell survivors from equivalents.
+With `--mutants`, the same is done for every mutant of the reference (quality/mutate.py), and those that
+pass are rendered on probe scenes (quality/probes.py) to tell survivors from equivalents.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from typing import Literal
 from ..assignment import Assignment
 from ..diagnosis.catalogue import MINOR_COST, Mistake
 from ..grading.run import grade_case, no_value
-from ..grading.session import Bound, Renderer, bind, submit_student
+from ..grading.session import Bound, Session, bind, submit_student
 from ..grading.worker import grade_inline
 from ..reference import Model, reference_sources, variants
 from ..results import CaseResult, GradeResult
@@ -67,17 +67,17 @@ def _as_submission(label: str, sources: tuple[object, object]) -> Submission:
     return Submission(folder=label, vertex=vs, fragment=fs)  # type: ignore[arg-type]
 
 
-def validate_assignment(assignment: Assignment, renderer: Renderer) -> Validation:
+def validate_assignment(assignment: Assignment, session: Session) -> Validation:
     spec = assignment.spec
     default = variants(spec)[0]
     # graded without the catalogue: the matrix needs the credits, not what diagnosis would name
     plain = replace(assignment, mistakes=())
     ref = _as_submission("reference", reference_sources(Model.of(spec), default))
-    reference, _ = grade_inline(plain, ref, renderer=renderer)
+    reference, _ = grade_inline(plain, ref, session=session)
     rows = []
     for mistake in assignment.mistakes:
         sub = _as_submission(f"mistake:{mistake.id}", mistake.sources(Model.of(spec), default))
-        result, _ = grade_inline(plain, sub, renderer=renderer)
+        result, _ = grade_inline(plain, sub, session=session)
         rows.append(MistakeRow(mistake, result))
     return Validation(assignment, reference, tuple(rows))
 
@@ -133,13 +133,13 @@ class MutationAnalysis:
 MIN_COVER = 0.02  # a probe whose reference covers less of the frame shows nothing (turned out of view)
 
 
-def _draws(r: Renderer, assignment: Assignment, scene: SceneSpec) -> bool:
+def _draws(r: Session, assignment: Assignment, scene: SceneSpec) -> bool:
     sp = r.scene_plan(assignment, scene)
     frame = r.reference_frames(assignment, scene, sp.variants[0], (None,))[0]
     return bool(frame.covered.mean() >= MIN_COVER)
 
 
-def _grade_on(r: Renderer, assignment: Assignment, bound: Bound, scenes: list[SceneSpec]) -> list[CaseResult]:
+def _grade_on(r: Session, assignment: Assignment, bound: Bound, scenes: list[SceneSpec]) -> list[CaseResult]:
     tickets = [submit_student(r, assignment, s, bound) for s in scenes]
     return [grade_case(r, assignment, s, bound, t, images=False)[0] for s, t in zip(scenes, tickets, strict=True)]
 
@@ -154,7 +154,7 @@ def _identical(case: CaseResult, baseline: CaseResult) -> bool:
     return case.match_fraction >= baseline.match_fraction - 1e-9 and _credit(case) >= _credit(baseline) - 1e-9
 
 
-def analyse_mutants(assignment: Assignment, renderer: Renderer,
+def analyse_mutants(assignment: Assignment, session: Session,
                     only: Callable[[Mutant], bool] | None = None) -> MutationAnalysis:
     """Grade every mutant of the assignment's reference on its scenes; probe those that pass.
 
@@ -170,21 +170,21 @@ def analyse_mutants(assignment: Assignment, renderer: Renderer,
     if only is not None:
         found = tuple(m for m in found if only(m))
     all_probes = [p for p in probe_scenes(spec.id, assignment.scenes, tuple(assignment.held))
-                  if _draws(renderer, assignment, p.scene)]
+                  if _draws(session, assignment, p.scene)]
     free = [p for p in all_probes if p.held_group is None]
     held_probes = [p for p in all_probes if p.held_group is not None]
-    ref = bind(renderer.gl, *reference_sources(model, default), assignment)
+    ref = bind(session.gl, *reference_sources(model, default), assignment)
     assert not isinstance(ref, list)
     try:
-        cases = _grade_on(renderer, assignment, ref, [p.scene for p in all_probes])
+        cases = _grade_on(session, assignment, ref, [p.scene for p in all_probes])
     finally:
-        renderer.gl.release(ref.program)
+        session.gl.release(ref.program)
     baseline = {p.scene.id: c for p, c in zip(all_probes, cases, strict=True)}
-    rows = [_row(renderer, assignment, m, free, held_probes, baseline) for m in found]
+    rows = [_row(session, assignment, m, free, held_probes, baseline) for m in found]
     return MutationAnalysis(assignment, tuple(rows), len(all_probes))
 
 
-def _row(r: Renderer, assignment: Assignment, m: Mutant, free: list[Probe], held_probes: list[Probe],
+def _row(r: Session, assignment: Assignment, m: Mutant, free: list[Probe], held_probes: list[Probe],
          baseline: dict[str, CaseResult]) -> MutantRow:
     bound = bind(r.gl, m.vertex, m.fragment, assignment)
     if isinstance(bound, list):
@@ -200,7 +200,7 @@ def _row(r: Renderer, assignment: Assignment, m: Mutant, free: list[Probe], held
         r.gl.release(bound.program)
 
 
-def _score_unless_failing(r: Renderer, assignment: Assignment, bound: Bound) -> float | None:
+def _score_unless_failing(r: Session, assignment: Assignment, bound: Bound) -> float | None:
     """The mutant's score on the assignment's scenes, as grading a submission gives it; None as
     soon as the points lost so far keep it below the passing score (most mutants: two scenes)."""
     total = assignment.max_points
@@ -219,7 +219,7 @@ def _score_unless_failing(r: Renderer, assignment: Assignment, bound: Bound) -> 
     return earned / total if total else 1.0
 
 
-def _probe(r: Renderer, assignment: Assignment, m: Mutant, score: float, bound: Bound, free: list[Probe],
+def _probe(r: Session, assignment: Assignment, m: Mutant, score: float, bound: Bound, free: list[Probe],
            held_probes: list[Probe], baseline: dict[str, CaseResult]) -> MutantRow:
     cases = _grade_on(r, assignment, bound, [p.scene for p in free])
     worst = min(range(len(cases)), key=lambda i: (_credit(cases[i]), cases[i].match_fraction))
@@ -232,7 +232,7 @@ def _probe(r: Renderer, assignment: Assignment, m: Mutant, score: float, bound: 
     return MutantRow(m, "equivalent", score)
 
 
-def _fix(r: Renderer, assignment: Assignment, bound: Bound, probe: Probe, case: CaseResult) -> str:
+def _fix(r: Session, assignment: Assignment, bound: Bound, probe: Probe, case: CaseResult) -> str:
     """The one-field change of the probe's base scene that shows the mutant most, in words."""
     names = [f for f, _ in probe.changes]
     singles = _grade_on(r, assignment, bound, [probe.one(f) for f in names])

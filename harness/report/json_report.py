@@ -186,7 +186,7 @@ def batch_row_from_dict(d: dict[str, Any]) -> BatchRow:
     return BatchRow(d["student"], None, d["error"], lms=lms, same_as=same_as, source=source)
 
 
-# -- the JSON's shape, for the schemas (schema.py) ----------------------------------------------------
+# -- the JSON's shape, for the schemas (report/schema.py) ----------------------------------------------------
 
 StatusLabel = Literal["hidden", "pass", "partial", "fail", "error"]
 
