@@ -11,10 +11,9 @@ from .blindspots import BlindSpot, split
 from .diagnosis.catalogue import Mistake
 from .errors import SceneError
 from .limits import MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE
-from .resources import data_dir, shipped_assignments
+from .resources import DEFAULT_ASSIGNMENT, data_dir, shipped_assignments
 from .scene import FIELD_ROLES, AssignmentSpec, SceneSpec, ToleranceSpec
 
-DEFAULT_ASSIGNMENT = "phong"
 ONE_LIGHT_COLOUR = ("no scene gives the light a specular colour of its own (light.specular), so the highlight's "
                     "light is the light colour")
 

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from .errors import MACHINE_ERRNOS, HarnessError, OutputError
+from .resources import DEFAULT_ASSIGNMENT
 
 if TYPE_CHECKING:
     from .grading.worker import Images
@@ -253,8 +254,8 @@ def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path(
         except (ValueError, AssertionError):
             raise InputError(f"--shard {shard}: give K/N with 1 <= K <= N, e.g. 2/4") from None
         parts = (k, n)
-    run = run_batch(submissions=submissions, assignment=assignment or "phong", out=out, jobs=jobs, resume=resume,
-                    shard=parts, images=images, software=software)
+    run = run_batch(submissions=submissions, assignment=assignment or DEFAULT_ASSIGNMENT, out=out, jobs=jobs,
+                    resume=resume, shard=parts, images=images, software=software)
     html, csv_path = report.build(run.jsonl, out)
     sys.stdout.write(f"graded {run.graded} students ({run.skipped} already done) in {run.elapsed_s:.1f} s\n"
                      f"report: {html}\ngrades: {csv_path}\nresults: {run.jsonl}\n")
@@ -396,7 +397,7 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("submission", type=Path, help="folder with the vertex and fragment shader")
     g.add_argument("--assignment", "-a", default=None,
                    help="shipped assignment name (phong, phong-diffuse, gouraud, gouraud-diffuse, course2013-phong, "
-                        "course2013-gouraud-diffuse, course2015-phong) or a folder; default: phong")
+                        "course2013-gouraud-diffuse, course2015-phong) or a folder; default: " + DEFAULT_ASSIGNMENT)
     g.add_argument("--json", dest="json_out", action="store_true", help="print the JSON result instead of a table "
                                                                         "(the same as --format json)")
     g.add_argument("--format", dest="fmt", choices=FORMATS, default=None,
@@ -433,7 +434,8 @@ def _parser() -> argparse.ArgumentParser:
 
     b = command("batch", "grade a whole class: JSONL, CSV and an HTML report")
     b.add_argument("submissions", type=Path, help="folder of student folders, zips, or an LMS bulk download")
-    b.add_argument("--assignment", "-a", default=None, help="shipped assignment name or a folder; default: phong")
+    b.add_argument("--assignment", "-a", default=None,
+                   help="shipped assignment name or a folder; default: " + DEFAULT_ASSIGNMENT)
     b.add_argument("--out", "-o", type=Path, default=Path("report"), help="the report folder (default: report)")
     b.add_argument("--jobs", "-j", type=int, default=None, help="worker processes (default: the CPU count)")
     b.add_argument("--resume", action="store_true", help="grade only students not yet in results.jsonl")
@@ -455,7 +457,7 @@ def _parser() -> argparse.ArgumentParser:
     gs_sub = gs.add_subparsers(dest="gradescope_command", required=True)
     gb = gs_sub.add_parser("build", help="write the autograder zip (setup.sh, run_autograder, the wheel)",
                            allow_abbrev=False)
-    gb.add_argument("--assignment", "-a", default="phong", help="shipped assignment name or a folder")
+    gb.add_argument("--assignment", "-a", default=DEFAULT_ASSIGNMENT, help="shipped assignment name or a folder")
     gb.add_argument("--output", type=Path, default=Path("autograder.zip"),
                     help="the zip to write (default: autograder.zip)")
     gb.add_argument("--wheel", type=Path, default=None,

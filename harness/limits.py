@@ -6,7 +6,7 @@ machine is; wall-clock time is only a backstop for a process that hangs without 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 # -- the render server (gl/server.py) -----------------------------------------------------------
 REQUEST_CPU_S = 2.0  # one scene and its term passes at REFERENCE_WORK; a Phong shader needs 10-40 ms
@@ -45,15 +45,23 @@ MAX_FRAME_BYTES = 112 * 2**20  # reference frames one Session keeps in memory (b
 
 @dataclass(frozen=True)
 class Budget:
-    """What one submission's renders may take: the deadline object of the render server."""
+    """What one submission's renders may take, in CPU time of the render server (so that a verdict
+    never depends on how busy the machine is), and the render server's own limits: the one limits
+    type, handed to a Worker and, per submission, to the render server (its deadlines)."""
 
-    request_cpu_s: float = REQUEST_CPU_S
-    total_cpu_s: float | None = SUBMISSION_CPU_S
-    wall_s: float | None = SUBMISSION_WALL_S
+    request_cpu_s: float | None = None  # one scene at REFERENCE_WORK; None: the assignment's case_timeout_s
+    total_cpu_s: float | None = SUBMISSION_CPU_S  # all of a submission's requests; None: no such limit
+    wall_s: float | None = SUBMISSION_WALL_S  # the backstop for a whole submission; None: no such limit
+    memory_mb: int = MEMORY_MB  # the render server's address space
+    start_timeout_s: float = START_TIMEOUT_S  # creating the GL context
+
+    def of(self, case_timeout_s: float) -> Budget:
+        """This budget for an assignment whose scenes may each take `case_timeout_s`, unless set here."""
+        return replace(self, request_cpu_s=self.request_cpu_s or case_timeout_s)
 
     def request_limit(self, work: float) -> float:
         """The CPU seconds a request that draws `work` pixels x passes may take."""
-        return self.request_cpu_s * max(1.0, work / REFERENCE_WORK)
+        return (self.request_cpu_s or REQUEST_CPU_S) * max(1.0, work / REFERENCE_WORK)
 
     def request_wall_s(self, limit: float) -> float:
         return max(REQUEST_WALL_MIN_S, 30 * limit)

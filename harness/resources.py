@@ -6,6 +6,8 @@ from pathlib import Path
 
 from .errors import InputError
 
+DEFAULT_ASSIGNMENT = "phong"  # the lecture's: what every command grades against unless told otherwise
+
 
 def data_dir(name: str) -> Path:
     """`reference_shaders`, `cases` or `student_template`: packaged under shadergrade/_data, else the

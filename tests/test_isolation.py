@@ -17,7 +17,8 @@ import pytest
 
 from conftest import ROOT, SUBMISSIONS, process_alive
 from shadergrade.gl.server import cpu_seconds
-from shadergrade.grading.worker import Limits, Worker
+from shadergrade.grading.worker import Worker
+from shadergrade.limits import Budget
 from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 from shadergrade.submission import load_submission
@@ -34,7 +35,7 @@ def test_a_shader_that_runs_too_long_times_out_and_the_worker_grades_the_next_on
     slow = load_submission(SUBMISSIONS / "infinite_loop", a.spec.files)
     good = load_submission(SUBMISSIONS / "correct_gl120", a.spec.files)
     threads = threading.active_count()
-    with Worker(limits=Limits(case_timeout_s=2.0, total_timeout_s=30.0)).start() as worker:
+    with Worker(limits=Budget(request_cpu_s=2.0, total_cpu_s=30.0)).start() as worker:
         t0 = time.monotonic()
         result, _ = worker.grade(a, slow)
         assert time.monotonic() - t0 < 20
@@ -87,7 +88,7 @@ def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
 
 
 def test_the_render_server_runs_under_the_memory_cap():
-    with Worker(limits=Limits(memory_mb=1536)).start() as worker:
+    with Worker(limits=Budget(memory_mb=1536)).start() as worker:
         env = worker.gl.environment()  # waits until the server has made its GL context
         assert env["renderer"]
         limits = Path(f"/proc/{worker.gl._proc.pid}/limits").read_text()
@@ -111,10 +112,11 @@ def test_a_render_server_stuck_in_a_shader_dies_with_the_process_that_started_it
         import pathlib
         from shadergrade.assignment import load_assignment
         from shadergrade.submission import load_submission
-        from shadergrade.grading.worker import Limits, Worker
+        from shadergrade.grading.worker import Worker
+        from shadergrade.limits import Budget
         a = load_assignment("phong")
         slow = load_submission(pathlib.Path({str(endless)!r}), a.spec.files)
-        worker = Worker(limits=Limits(case_timeout_s=300, total_timeout_s=300)).start()
+        worker = Worker(limits=Budget(request_cpu_s=300, total_cpu_s=300)).start()
         worker.gl.environment()
         print(worker.gl._proc.pid, flush=True)
         worker.grade(a, slow)
@@ -149,7 +151,7 @@ def test_a_render_that_needs_more_memory_than_the_cap_is_an_error_result_not_a_h
     a = assignments["phong"]
     huge = replace(a, scenes=(replace(a.scenes[0], size=(2048, 2048)), a.scenes[1]))
     good = load_submission(SUBMISSIONS / "correct_gl120", a.spec.files)
-    with Worker(limits=Limits(memory_mb=900)).start() as worker:
+    with Worker(limits=Budget(memory_mb=900)).start() as worker:
         t0 = time.monotonic()
         result, _ = worker.grade(huge, good)
         assert time.monotonic() - t0 < 30

@@ -43,12 +43,13 @@ def test_a_result_reads_back_from_its_json_unchanged(fixture, grade):
     result = grade(fixture, FIXTURES[fixture]) if fixture != "endless_loop" else None
     if result is None:  # a timeout through the render server, as `grade` runs it
         from shadergrade.assignment import load_assignment
-        from shadergrade.grading.worker import Limits, grade_isolated
+        from shadergrade.grading.worker import grade_isolated
+        from shadergrade.limits import Budget
         from shadergrade.submission import load_submission
 
         a = load_assignment("phong")
         result, _ = grade_isolated(a, load_submission(SUBMISSIONS / fixture, a.spec.files),
-                                   limits=Limits(case_timeout_s=0.5))
+                                   limits=Budget(request_cpu_s=0.5))
     for r in (result, for_students(result)):
         data = json.loads(json.dumps(to_dict(r, tool_version="t")))
         back = from_dict(data)

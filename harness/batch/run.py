@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..children import as_helper
 from ..errors import MACHINE_ERRNOS, MachineError
+from ..gl.server import process_context
 from ..report.json_report import batch_row_from_dict, batch_row_to_dict
 from ..results import BatchRow
 from ..safefile import shown
@@ -310,7 +311,7 @@ def _run(submissions: Path, assignment_ref: str, out: Path, jobs: int | None, re
     except OSError as exc:
         raise cannot_write(exc) from None
     with jsonl.open("ab", buffering=0) as sink, cf.ProcessPoolExecutor(
-            max_workers=jobs, mp_context=mp.get_context("fork"), initializer=as_helper) as pool:
+            max_workers=jobs, mp_context=process_context(), initializer=as_helper) as pool:
         # with fork, the first submit starts every worker: before the progress bar's thread runs,
         # so no worker inherits a lock that thread held
         futures = {pool.submit(_grade_one, e, assignment_ref, str(out), images, software): e for e in todo

@@ -58,12 +58,12 @@ def digest(files: Iterable[Path], root: Path | None = None) -> str | None:
 def key(files: Iterable[Path], *, known: str | None = None) -> str | None:
     """The key of data read from `files` by this shadergrade (`known`: their digest, worked out
     already); None when one cannot be read."""
-    code = Path(__file__).parent
+    code = Path(__file__).parent.parent  # the package: the model and its validation live in several wings
     content = known if known is not None else digest(files)
     if content is None:
         return None
     try:
-        stamp = [content, *(f"{m.name}:{m.stat().st_mtime_ns}" for m in sorted(code.glob("*.py")))]
+        stamp = [content, *(f"{m.relative_to(code)}:{m.stat().st_mtime_ns}" for m in sorted(code.rglob("*.py")))]
     except OSError:
         return None
     return hashlib.sha256("\n".join(stamp).encode()).hexdigest()[:40]

@@ -84,6 +84,15 @@ def cpu_seconds(pid: int) -> float | None:
         return None
 
 
+def process_context() -> Any:
+    """How to start a helper process (a render server, a batch worker) from this one: fork is
+    cheap, but a child forked from a process with a live EGL context hangs in the driver, so then
+    pay for a clean interpreter (forkserver)."""
+    context = sys.modules.get(__name__.rpartition(".")[0] + ".context")  # gl/context.py, by either package name
+    has_gl = context is not None and context.GLContext._instance is not None
+    return mp.get_context("forkserver" if has_gl else "fork")
+
+
 def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
     """The child's loop. Never returns: exits through os._exit, skipping teardown."""
     from ..children import as_helper
@@ -231,13 +240,9 @@ class RemoteGL:
     def start(self) -> RemoteGL:
         if self._proc is not None:
             return self
-        render = sys.modules.get(__name__.rpartition(".")[0] + ".render")  # the package, by either name
-        has_gl = render is not None and render.GLContext._instance is not None
-        # fork is cheap, but a child forked from a process with a live EGL context hangs in the
-        # driver: then pay for a clean interpreter.
-        ctx = mp.get_context("forkserver" if has_gl else "fork")
+        ctx = process_context()
         self._conn, child = ctx.Pipe()
-        process = ctx.Process  # type: ignore[attr-defined]  # typeshed's BaseContext lacks it
+        process = ctx.Process
         self._proc = process(target=serve, args=(child, self._conn, self.software, self.memory_mb), daemon=True)
         self._proc.start()
         child.close()

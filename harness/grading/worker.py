@@ -9,10 +9,8 @@ grade's events into a GradeResult.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from .. import limits
 from ..gl.server import RemoteGL
 from ..limits import Budget
 
@@ -28,22 +26,6 @@ if TYPE_CHECKING:
     from .session import Session
 
 Images = dict[str, dict[str, "np.ndarray"]]
-
-
-@dataclass(frozen=True)
-class Limits:
-    """A worker's limits (defaults and reasons in limits.py): CPU time of the render server, so
-    that a verdict never depends on how busy the machine is."""
-
-    case_timeout_s: float | None = None  # CPU s one scene may take at 256x256; None: the assignment's
-    total_timeout_s: float = limits.SUBMISSION_CPU_S  # CPU s for all of a submission's renders
-    wall_timeout_s: float = limits.SUBMISSION_WALL_S  # the backstop for a whole submission
-    memory_mb: int = limits.MEMORY_MB  # address-space cap of the render server
-    start_timeout_s: float = limits.START_TIMEOUT_S  # creating the GL context
-
-    def budget(self, assignment: Assignment) -> Budget:
-        return Budget(self.case_timeout_s or assignment.spec.case_timeout_s, self.total_timeout_s,
-                      self.wall_timeout_s)
 
 
 def assemble(assignment: Assignment, submission: Submission, events: list[Event],
@@ -92,8 +74,8 @@ def grade_inline(assignment: Assignment, submission: Submission, *, software: bo
 class Worker:
     """Grades submissions one after another through one isolated render server."""
 
-    def __init__(self, *, software: bool = False, limits: Limits | None = None) -> None:
-        self.limits = limits or Limits()
+    def __init__(self, *, software: bool = False, limits: Budget | None = None) -> None:
+        self.limits = limits or Budget()
         self.gl = RemoteGL(software=software, memory_mb=self.limits.memory_mb,
                            start_timeout_s=self.limits.start_timeout_s)
         self._session: Session | None = None
@@ -113,7 +95,7 @@ class Worker:
 
     def grade(self, assignment: Assignment, submission: Submission, *,
               images: bool = False) -> tuple[GradeResult, Images]:
-        self.gl.begin(self.limits.budget(assignment))
+        self.gl.begin(self.limits.of(assignment.spec.case_timeout_s))
         if submission.complete and not submission.problems:  # compiled while the grader's modules load
             assert submission.vertex and submission.fragment
             self.gl.compile_ahead(submission.vertex, submission.fragment)
@@ -132,6 +114,6 @@ class Worker:
 
 
 def grade_isolated(assignment: Assignment, submission: Submission, *, software: bool = False,
-                   images: bool = False, limits: Limits | None = None) -> tuple[GradeResult, Images]:
+                   images: bool = False, limits: Budget | None = None) -> tuple[GradeResult, Images]:
     with Worker(software=software, limits=limits).start() as worker:
         return worker.grade(assignment, submission, images=images)
