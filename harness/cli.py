@@ -172,9 +172,9 @@ def checked_assignment(folder: Path, pinned: str | None = None) -> str:
     from .yamlfile import read_yaml  # bounded: no alias bomb, no duplicate keys
 
     data, _ = read_yaml(config)
-    if not isinstance(data, dict) or not isinstance(data.get("assignment"), str):
+    name = data.get("assignment") if isinstance(data, dict) else None
+    if not isinstance(name, str):
         raise InputError(f"{config}: `assignment`: give the name of a shipped assignment (phong, gouraud, ...)")
-    name = data["assignment"]
     if looks_like_path(name):
         raise InputError(f"{config}: `assignment: {name}` is a folder; shadergrade.yaml may only name a shipped "
                          "assignment (phong, gouraud, ...)",

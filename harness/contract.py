@@ -337,7 +337,8 @@ def adapt_constant(binding: Binding, value: np.ndarray | None) -> np.ndarray:
         return np.zeros(COMPONENTS[t], dtype=dtype)
     v = np.asarray(value, dtype="f8").reshape(-1)
     if t.startswith(("bool", "bvec")):
-        return (v != 0).astype(dtype)
+        out: np.ndarray = (v != 0).astype(dtype)
+        return out
     return (v if dtype == "f4" else np.rint(v)).astype(dtype)
 
 

@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import cached_property
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -49,60 +48,112 @@ class DrawState:
     normal_w: float = 1.0  # a vec4 normal attribute's w (GL gives 1 for three numbers)
 
 
-@dataclass(frozen=True)
+Box = tuple[int, int, int, int]  # (top, bottom, left, right), end-exclusive
+Window = tuple[Box, np.ndarray, np.ndarray]  # a box, the (3, ...) uint8 planes in it, the colour around it
+
+
+@dataclass(eq=False)
+class _Derived:
+    """What a Frame has worked out from its arrays so far (or was made with): each None until
+    known. Kept apart from the frame's three arrays so the frame stays immutable to its users and
+    a reference frame, compared with every student of a batch, works each out once."""
+
+    planes: np.ndarray | None = None
+    window: Window | None = None  # the planes known in a box only (a frame from the cache), until `planes`
+    box: Box | None = None
+    box_known: bool = False  # box None means "nothing covered" only once this is True
+    valid: np.ndarray | None = None
+    brightest: np.ndarray | None = None
+    edge: np.ndarray | None = None
+    value_range: tuple[np.ndarray, np.ndarray] | None = None
+    value_range_known: bool = False
+    covered_count: int | None = None
+    lights: dict[float, bool] = field(default_factory=dict)  # by tolerance
+
+
+@dataclass(frozen=True, eq=False)
 class Frame:
-    rgb: np.ndarray | None  # (h, w, 3) float32 as the shader wrote it (not clamped), row 0 at the top;
-    # None for a frame known only in 8-bit units (the reference cache)
+    """One render as grading sees it.
+
+    It holds `covered` and `nonfinite`, and `rgb` when it was drawn in this process; everything
+    else is derived from them, worked out when first asked for and kept (`_Derived`), or given by
+    the constructor that knew it already. The invariants, whichever constructor made it:
+    - `covered`, `nonfinite`: (h, w) bool; `nonfinite` is within `covered`; a frame without NaN
+      holds the one read-only all-False mask frames of its size share (`is_shared`).
+    - `planes`: (3, h, w) uint8, `rgb` as a UNORM8 window shows it (clamped, rounded); a frame
+      known only in 8-bit units (the reference cache) has no `rgb`.
+    - `box`: the rows and columns with covered pixels, None when none is; outside it every pixel
+      holds one colour (the clear colour), which is what lets the cache keep the box alone.
+    - `valid` is `covered & ~nonfinite` (the same array as `covered` when there is no NaN).
+    - Nothing derived ever changes once known; the arrays are never written after construction.
+    """
+
+    rgb: np.ndarray | None  # (h, w, 3) float32 as the shader wrote it (not clamped), row 0 at the top
     covered: np.ndarray  # (h, w) bool: some fragment passed the depth test
     nonfinite: np.ndarray  # (h, w) bool: a covered pixel holding NaN or Inf
+    _known: _Derived = field(default_factory=_Derived, repr=False)
 
-    @cached_property
+    @property
     def planes(self) -> np.ndarray:
         """(3, h, w) uint8, as a UNORM8 window would show it (clamped, rounded).
 
         Channel-first so that per-channel work runs on contiguous memory. Unsigned: differences
         are taken as max - min (grading/compare.py), never a - b.
         """
-        window = self.__dict__.pop("_window", None)  # made whole, the crop (the file's bytes) is let go
-        if window is not None:  # a frame from the cache, whole only when asked for
-            (top, bottom, left, right), crop, fill = window
-            out = np.empty((3, *self.covered.shape), np.uint8)
-            out[:] = fill[:, None, None]
-            out[:, top:bottom, left:right] = crop
-            return out
-        assert self.rgb is not None  # a frame from 8-bit planes has them cached from the start
-        return np.ascontiguousarray(np.moveaxis(_unorm8(self.rgb), -1, 0))  # one plane after another
+        k = self._known
+        if k.planes is None:
+            if k.window is not None:  # a frame from the cache, whole only when asked for
+                (top, bottom, left, right), crop, fill = k.window
+                out = np.empty((3, *self.covered.shape), np.uint8)
+                out[:] = fill[:, None, None]
+                out[:, top:bottom, left:right] = crop
+                k.window = None  # made whole, the crop (the file's bytes) is let go
+                k.planes = out
+            else:
+                assert self.rgb is not None  # a frame from 8-bit planes has them from the start
+                k.planes = np.ascontiguousarray(np.moveaxis(_unorm8(self.rgb), -1, 0))  # one plane after another
+        return k.planes
 
     def planes_in(self, top: int, bottom: int, left: int, right: int) -> np.ndarray:
         """planes[:, top:bottom, left:right], read from the cached crop when it holds them (no
         whole frame made for a mistake's render that is only matched against)."""
-        window = self.__dict__.get("_window")
-        if window is not None and "planes" not in self.__dict__:
+        window = self._known.window
+        if window is not None and self._known.planes is None:
             (t, b, lft, r), crop, _ = window
             if t <= top and bottom <= b and lft <= left and right <= r:
-                return crop[:, top - t:bottom - t, left - lft:right - lft]
+                out: np.ndarray = crop[:, top - t:bottom - t, left - lft:right - lft]
+                return out
         return self.planes[:, top:bottom, left:right]
 
-    @cached_property
+    @property
     def brightest(self) -> np.ndarray:
         """(h, w) the largest channel, 8-bit units."""
-        p = self.planes
-        return np.maximum(np.maximum(p[0], p[1]), p[2])
+        k = self._known
+        if k.brightest is None:
+            p = self.planes
+            k.brightest = np.maximum(np.maximum(p[0], p[1]), p[2])
+        return k.brightest
 
     def lights(self, tolerance: float) -> bool:
         """Whether a covered pixel is brighter than `tolerance` (8-bit units): a term render that
         shows its term. Looked at in the box; remembered per tolerance, since a reference frame
         is asked for every student of a batch."""
-        known: dict[float, bool] = self.__dict__.setdefault("_lights", {})
+        known = self._known.lights
         if tolerance not in known:
             top, bottom, left, right = self.box or (0, 0, 0, 0)
             inside = (slice(top, bottom), slice(left, right))
             known[tolerance] = bool((self.covered[inside] & (self.brightest[inside] > tolerance)).any())
         return known[tolerance]
 
-    @cached_property
+    @property
     def value_range(self) -> tuple[np.ndarray, np.ndarray] | None:
         """(lowest, highest) 8-bit value of each channel over the valid pixels; None if there are none."""
+        k = self._known
+        if not k.value_range_known:
+            k.value_range, k.value_range_known = self._value_range(), True
+        return k.value_range
+
+    def _value_range(self) -> tuple[np.ndarray, np.ndarray] | None:
         if self.box is None:
             return None
         top, bottom, left, right = self.box
@@ -113,30 +164,42 @@ class Frame:
         return (np.min(planes, axis=(1, 2), where=valid, initial=255),
                 np.max(planes, axis=(1, 2), where=valid, initial=0))
 
-    @cached_property
-    def box(self) -> tuple[int, int, int, int] | None:
+    @property
+    def box(self) -> Box | None:
         """(top, bottom, left, right), end-exclusive: the rows and columns with covered pixels."""
-        rows, cols = np.flatnonzero(self.covered.any(axis=1)), np.flatnonzero(self.covered.any(axis=0))
-        if len(rows) == 0:
-            return None
-        return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
+        k = self._known
+        if not k.box_known:
+            k.box, k.box_known = _covered_box(self.covered), True
+        return k.box
 
-    @cached_property
+    @property
     def covered_count(self) -> int:
-        return int(np.count_nonzero(self.covered))
+        k = self._known
+        if k.covered_count is None:
+            k.covered_count = int(np.count_nonzero(self.covered))
+        return k.covered_count
 
-    @cached_property
+    @property
     def valid(self) -> np.ndarray:
         """(h, w) bool: covered and finite, the pixels that can match."""
-        return self.covered & ~self.nonfinite
+        k = self._known
+        if k.valid is None:
+            k.valid = self.covered & ~self.nonfinite
+        return k.valid
 
-    @cached_property
+    @property
     def edge(self) -> np.ndarray:
         """(h, w) bool: pixels whose 3x3 neighbourhood is partly covered and partly not.
 
         Worked out only around the covered box (elsewhere every neighbourhood is empty), as two
-        1-D passes. Cached: a reference frame is compared with every student of a batch.
+        1-D passes. Kept: a reference frame is compared with every student of a batch.
         """
+        k = self._known
+        if k.edge is None:
+            k.edge = self._edge()
+        return k.edge
+
+    def _edge(self) -> np.ndarray:
         h, w = self.covered.shape
         out = np.zeros((h, w), bool)
         if self.box is None:
@@ -152,10 +215,22 @@ class Frame:
         out[top:bottom, left:right] = any_ & ~all_
         return out
 
+    def arrays(self) -> list[np.ndarray]:
+        """Every array the frame holds now, given or worked out (the crop it was loaded with
+        included), each once: what it costs in memory is theirs (grading/store.py)."""
+        k = self._known
+        held = [self.rgb, self.covered, self.nonfinite, k.planes, k.window[1] if k.window else None, k.valid,
+                k.brightest, k.edge]
+        out: list[np.ndarray] = []
+        for a in held:
+            if a is not None and all(a is not b for b in out):
+                out.append(a)
+        return out
+
     @classmethod
     def from_rgb(cls, rgb: np.ndarray, covered: np.ndarray) -> Frame:
         """A frame as the shader wrote it (`_nonfinite` says what counts as NaN)."""
-        return cls._known(covered, _nonfinite(rgb, covered), {}, rgb)
+        return cls._made(covered, _nonfinite(rgb, covered), _Derived(), rgb)
 
     @classmethod
     def drawn(cls, rgb: np.ndarray, covered: np.ndarray) -> Frame:
@@ -165,8 +240,7 @@ class Frame:
         one such pixel. The same planes and masks, for less work (benchmarks/frames_identical.py
         --hashes gives the same hashes either way)."""
         h, w = covered.shape
-        rows, cols = np.flatnonzero(covered.any(axis=1)), np.flatnonzero(covered.any(axis=0))
-        box = (int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1) if len(rows) else None
+        box = _covered_box(covered)
         top, bottom, left, right = box or (0, 0, 0, 0)
         inside = (slice(top, bottom), slice(left, right))
         planes = np.empty((3, h, w), np.uint8)
@@ -179,40 +253,39 @@ class Frame:
         if nan is not None:
             nonfinite = np.zeros((h, w), bool)
             nonfinite[inside] = nan
-        return cls._known(covered, nonfinite, {"planes": planes, "box": box}, rgb)
+        return cls._made(covered, nonfinite, _Derived(planes=planes, box=box, box_known=True), rgb)
 
     @classmethod
     def from_planes(cls, planes: np.ndarray, covered: np.ndarray, nonfinite: np.ndarray | None = None,
-                    box: tuple[int, int, int, int] | None | bool = False) -> Frame:
+                    box: Box | None | bool = False) -> Frame:
         """A frame known only in 8-bit units (from the reference cache). nonfinite None: all
         finite (a shared read-only mask, and `valid` is `covered`). `box`, when the caller knows
         it (False: worked out when asked)."""
-        known: dict[str, object] = {"planes": planes}
+        known = _Derived(planes=planes)
         if box is not False:
-            known["box"] = box
-        return cls._known(covered, nonfinite, known)
+            known.box, known.box_known = (None if box is None or box is True else box), True
+        return cls._made(covered, nonfinite, known)
 
     @classmethod
-    def from_window(cls, covered: np.ndarray, nonfinite: np.ndarray | None, window: tuple[int, int, int, int],
+    def from_window(cls, covered: np.ndarray, nonfinite: np.ndarray | None, window: Box,
                     crop: np.ndarray, fill: np.ndarray, *, exact: bool) -> Frame:
         """A frame from the reference cache: its planes known in `window` only (`crop`, read-only,
         often a view of the file read), `fill` around it. The whole planes are made when first
         asked for (`planes_in` reads the crop). `exact`: the window is the covered box."""
-        known: dict[str, object] = {"_window": (window, crop, fill)}
+        known = _Derived(window=(window, crop, fill))
         if exact:
-            known["box"] = window if window[0] < window[1] and window[2] < window[3] else None
-        return cls._known(covered, nonfinite, known)
+            known.box = window if window[0] < window[1] and window[2] < window[3] else None
+            known.box_known = True
+        return cls._made(covered, nonfinite, known)
 
     @classmethod
-    def _known(cls, covered: np.ndarray, nonfinite: np.ndarray | None, known: dict[str, object],
-               rgb: np.ndarray | None = None) -> Frame:
-        """A frame with what is `known` of it cached; nonfinite None: the NaN mask all frames
-        without NaN share, and `valid` is `covered`."""
+    def _made(cls, covered: np.ndarray, nonfinite: np.ndarray | None, known: _Derived,
+              rgb: np.ndarray | None = None) -> Frame:
+        """A frame with what is `known` of it; nonfinite None: the NaN mask all frames without
+        NaN share, and `valid` is `covered`."""
         if nonfinite is None:
-            nonfinite, known["valid"] = _all_finite(covered.shape), covered
-        frame = cls(rgb, covered, nonfinite)
-        frame.__dict__.update(known)
-        return frame
+            nonfinite, known.valid = _all_finite(covered.shape), covered
+        return cls(rgb, covered, nonfinite, known)
 
     def to_u8(self) -> np.ndarray:
         """(h, w, 3) uint8 for pictures; NaN/Inf shown as magenta."""
@@ -230,7 +303,15 @@ def _nonfinite(rgb: np.ndarray, covered: np.ndarray) -> np.ndarray | None:
     finite = np.isfinite(rgb)
     if finite.all():
         return None
-    return covered & ~(finite[..., 0] & finite[..., 1] & finite[..., 2])
+    out: np.ndarray = covered & ~(finite[..., 0] & finite[..., 1] & finite[..., 2])
+    return out
+
+
+def _covered_box(covered: np.ndarray) -> Box | None:
+    rows, cols = np.flatnonzero(covered.any(axis=1)), np.flatnonzero(covered.any(axis=0))
+    if len(rows) == 0:
+        return None
+    return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
 
 
 def _unorm8(rgb: np.ndarray, *, finite: bool = False) -> np.ndarray:
@@ -244,7 +325,8 @@ def _unorm8(rgb: np.ndarray, *, finite: bool = False) -> np.ndarray:
         else:
             np.fmax(x, 0.0, out=x)  # fmax, not clip: NaN becomes 0 as well, in the same pass
             np.fmin(x, 255.0, out=x)
-    return x.astype(np.uint8)
+    out: np.ndarray = x.astype(np.uint8)
+    return out
 
 
 _SHARED: dict[tuple[int, ...], np.ndarray] = {}

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -95,8 +96,8 @@ def cube(size: float) -> Indexed:
     return np.array(verts), np.array(faces, dtype=np.int64), None, np.array(uvs, float)
 
 
-def _cap(verts: list, faces: list, normals: list, uvs: list, y: float, radius: float, phi: np.ndarray,
-         up: bool) -> None:
+def _cap(verts: list[Any], faces: list[Any], normals: list[Any], uvs: list[Any], y: float, radius: float,
+         phi: np.ndarray, up: bool) -> None:
     centre = len(verts)
     verts.append((0, y, 0))
     normals.append((0, 1 if up else -1, 0))
@@ -114,10 +115,10 @@ def _cap(verts: list, faces: list, normals: list, uvs: list, y: float, radius: f
 def cylinder(radius: float, height: float, segments: int, cone: bool = False) -> Indexed:
     phi = np.linspace(0, 2 * np.pi, segments, endpoint=False)
     y0, y1 = -height / 2, height / 2
-    verts: list = []
-    normals: list = []
-    faces: list = []
-    uvs: list = []
+    verts: list[Any] = []
+    normals: list[Any] = []
+    faces: list[Any] = []
+    uvs: list[Any] = []
     top_r = 0.0 if cone else radius
     slope = radius / height if cone else 0.0  # the side normal leans up on a cone
     for y, r in ((y1, top_r), (y0, radius)):
@@ -179,7 +180,8 @@ def averaged_normals(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
     for k in range(3):
         np.add.at(acc, inverse[faces[:, k]], fn)
     n = acc[inverse]
-    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+    out: np.ndarray = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+    return out
 
 
 def load_obj(path: Path) -> Indexed:

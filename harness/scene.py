@@ -122,8 +122,9 @@ class MeshSpec:
     def triangles(self) -> int:
         """How many triangles the shape has (0 for a file: counted when the file is checked)."""
         seg, rings, sub = self.segments, self.rings, self.subdivisions
-        return {"sphere": 2 * seg * rings, "icosphere": 20 * 4 ** sub, "cube": 12, "cylinder": 4 * seg,
-                "cone": 2 * seg, "torus": 2 * seg * rings, "plane": 2 * 4 ** sub}.get(self.shape or "", 0)
+        counts: dict[str, int] = {"sphere": 2 * seg * rings, "icosphere": 20 * 4 ** sub, "cube": 12,
+                                  "cylinder": 4 * seg, "cone": 2 * seg, "torus": 2 * seg * rings, "plane": 2 * 4 ** sub}
+        return counts.get(self.shape or "", 0)
 
 
 @dataclass(frozen=True)
@@ -139,8 +140,9 @@ class TransformSpec:
             raise ValueError("`scale` components must be non-zero")
 
     def matrix(self, rotation_order: str = "xyz") -> np.ndarray:
-        return (transforms.translate(self.translate) @ transforms.rotate_deg(self.rotate_deg, rotation_order)
-                @ transforms.scale(self.scale))
+        m: np.ndarray = (transforms.translate(self.translate) @ transforms.rotate_deg(self.rotate_deg, rotation_order)
+                         @ transforms.scale(self.scale))
+        return m
 
 
 @dataclass(frozen=True)

@@ -12,8 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .errors import SubmissionError
-from .glsl import MAX_SOURCE_BYTES, ShaderSource, SourceProblem, decode_source, implied_es100, strip_comments
-from .limits import MAX_FILES_SCANNED, MAX_NESTING
+from .glsl import ShaderSource, SourceProblem, decode_source, implied_es100, strip_comments
+from .limits import MAX_FILES_SCANNED, MAX_NESTING, MAX_SOURCE_BYTES
 from .safefile import NotRegular, read_regular, shown, special_kind
 from .scene import FilesSpec
 

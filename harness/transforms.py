@@ -31,7 +31,8 @@ def rotate_deg(r: tuple[float, float, float], order: str = "xyz") -> np.ndarray:
     """The rotations applied in `order`, first letter first: "xyz" is R = Rz @ Ry @ Rx (about x
     first), "zyx" is R = Rx @ Ry @ Rz (about z first, as the course's later framework composes)."""
     rx, ry, rz = rotations_deg(r)
-    return rz @ ry @ rx if order == "xyz" else rx @ ry @ rz
+    out: np.ndarray = rz @ ry @ rx if order == "xyz" else rx @ ry @ rz
+    return out
 
 
 def rotate_xyz_deg(r: tuple[float, float, float]) -> np.ndarray:

@@ -193,7 +193,8 @@ def validate(model: type[M], data: Any, lines: dict[tuple[Any, ...], int], path:
     from pydantic import ValidationError
 
     try:
-        return _adapter(model).validate_python(data)  # type: ignore[arg-type]
+        valid: M = _adapter(model).validate_python(data)  # type: ignore[arg-type]
+        return valid
     except ValidationError as exc:
         messages = []
         for err in exc.errors():

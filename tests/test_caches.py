@@ -122,7 +122,7 @@ def test_a_frame_comes_back_from_disk_exactly_though_stored_cropped_to_its_box(c
     refcache.store("k", frame)
     back = refcache.load("k")
     assert back is not None
-    assert ("box" in back.__dict__) == (case != "stray-pixel")  # told by the file, or worked out when asked
+    assert back._known.box_known == (case != "stray-pixel")  # told by the file, or worked out when asked
     # matched against (diagnosis), it is read in its crop and never made whole; the student's box
     # starts elsewhere, so that the crop's place in it counts
     seen = np.zeros((h, w), bool)
@@ -132,10 +132,10 @@ def test_a_frame_comes_back_from_disk_exactly_though_stored_cropped_to_its_box(c
     assert fractions == match_fractions(student, [frame], nan_matches_nan=True)
     top, bottom, left, right = frame.box or (0, 0, 0, 0)
     assert (back.planes_in(top, bottom, left, right) == frame.planes[:, top:bottom, left:right]).all()
-    assert "planes" not in back.__dict__ and footprint(back) >= 3 * (bottom - top) * (right - left)  # the crop counts
+    assert back._known.planes is None and footprint(back) >= 3 * (bottom - top) * (right - left)  # the crop counts
     assert (back.planes_in(0, h, 0, w) == frame.planes).all()  # beyond the crop: made whole
     back.planes  # noqa: B018  # once whole, the crop is let go (the store counts it no more)
-    assert "_window" not in back.__dict__
+    assert back._known.window is None
     for a, b in ((back.planes, frame.planes), (back.covered, frame.covered), (back.nonfinite, frame.nonfinite),
                  (back.valid, frame.valid)):
         assert a.shape == b.shape and a.dtype == b.dtype and (a == b).all()

@@ -337,7 +337,8 @@ def test_a_mesh_outside_the_folder_or_too_heavy_is_a_clear_error(tmp_path, mesh,
 def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
     import dataclasses
 
-    from shadergrade.gl.server import RemoteGL, RenderFault
+    from shadergrade.gl.seam import RenderFault
+    from shadergrade.gl.server import RemoteGL
     from shadergrade.grading.run import _fault_cases
     from shadergrade.grading.session import Session
     from shadergrade.limits import Budget

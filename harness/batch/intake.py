@@ -131,8 +131,9 @@ def named_assignment(folder: Path) -> str | None:
             data, _ = read_yaml(config)
         except (OSError, HarnessError):
             continue
-        if isinstance(data, dict) and isinstance(data.get("assignment"), str):
-            return data["assignment"]
+        named = data.get("assignment") if isinstance(data, dict) else None
+        if isinstance(named, str):
+            return named
     return None
 
 

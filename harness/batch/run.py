@@ -91,9 +91,9 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
     from ..assignment import load_assignment
     from ..glsl import SourceProblem
     from ..grading.worker import Worker
-    from ..report import json_report
     from ..report.artifacts import write_artifacts
     from ..submission import Submission, load_submission
+    from ..version import tool_version
 
     if _worker is None:
         _worker = Worker(software=software).start()
@@ -119,7 +119,7 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
         except OSError as exc:  # a full disk is no grade: the batch stops, --resume grades this student again
             raise NotSaved(str(exc.filename or folder), exc.strerror or str(exc)) from None
     return batch_row_to_dict(BatchRow(entry.student, result, lms=entry.lms, source=entry.source),
-                             tool_version=json_report.tool_version())
+                             tool_version=tool_version())
 
 
 def _end_last_line(jsonl: Path) -> None:

@@ -23,7 +23,7 @@ import numpy as np
 from ..contract import ActiveVar, BindingPlan, adapt, adapt_constant
 from ..frame import DrawState, Frame, Mesh
 from ..glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, reads
-from .seam import Done, Program
+from .seam import Done, FaultKind, Program
 
 Values = dict[str, np.ndarray]  # uniform values by the program's own names, as GL would hold them
 
@@ -43,7 +43,8 @@ class FakeShader:
 
 
 def _n(v: np.ndarray) -> np.ndarray:
-    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)
+    out: np.ndarray = v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)
+    return out
 
 
 def _mat(values: Values, name: str) -> np.ndarray:
@@ -80,7 +81,8 @@ def lighting_shader(model: str, defines: dict[str, int]) -> FakeShader:
         if d("MISTAKE_NO_DIFFUSE"):
             diffuse = diffuse * 0
         if d("DIFFUSE_ONLY"):
-            return fatt * c("lightColor") * diffuse
+            out: np.ndarray = fatt * c("lightColor") * diffuse
+            return out
         H = _n(L + V)
         rdotv = np.maximum(np.sum((N * H) if d("HALFWAY") else (R * V), axis=-1, keepdims=True), 0.0)
         specular = f("ks") * c("specularColor") * rdotv ** f("shininess")
@@ -92,7 +94,8 @@ def lighting_shader(model: str, defines: dict[str, int]) -> FakeShader:
         if d("MISTAKE_NO_AMBIENT"):
             ambient = ambient * 0
         light_spec = c("lightSpecular" if "lightSpecular" in values else "lightColor")  # a student's: one colour
-        return ambient + fatt * (c("lightColor") * diffuse + light_spec * specular)
+        total: np.ndarray = ambient + fatt * (c("lightColor") * diffuse + light_spec * specular)
+        return total
 
     def eye_space(values: Values, mesh: Mesh) -> tuple[np.ndarray, Varyings]:
         model_m, view = _mat(values, "modelMatrix"), _mat(values, "viewMatrix")
@@ -176,7 +179,7 @@ class FakeGL:
     `// fakegl: NAME` line; `fail_on`: (the n-th student render, fault kind) to inject."""
 
     shaders: dict[str, FakeShader] = field(default_factory=dict)
-    fail_on: tuple[int, str] | None = None
+    fail_on: tuple[int, FaultKind] | None = None
     generation: int = 1
     renders: int = 0  # student renders so far
     compiles: list[str] = field(default_factory=list)  # the vertex files compiled, in order
@@ -201,7 +204,7 @@ class FakeGL:
     def submit_passes(self, program: Program, plan: BindingPlan, mesh: Mesh, passes: list[dict[str, np.ndarray]],
                       size: tuple[int, int], background: tuple[float, float, float],
                       state: DrawState = DrawState(), whose: str = "student") -> Done | _Faulty:  # noqa: B008
-        from .server import RenderFault
+        from .seam import RenderFault
 
         if program.generation != self.generation:
             raise RenderFault("crash", "the render process was restarted")
@@ -233,10 +236,10 @@ class _Faulty:
     """A render that hangs or crashes: waiting for it raises, and the context is replaced."""
 
     gl: FakeGL
-    kind: str
+    kind: FaultKind
 
     def result(self) -> list[Frame]:
-        from .server import RenderFault
+        from .seam import RenderFault
 
         self.gl.generation += 1  # as a render server is replaced after a fault
         raise RenderFault(self.kind, "stopped after 2 s" if self.kind == "timeout"

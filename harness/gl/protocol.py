@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from ..contract import ActiveVar, BindingPlan
     from ..frame import DrawState, Texture
     from ..glsl import ShaderSource, SourceProblem
+    from .seam import FaultKind
 
 
 class Op(enum.Enum):
@@ -117,7 +118,7 @@ class Frames:
 @dataclass(frozen=True)
 class Fault:
     rid: int
-    kind: str  # "crash" | "memory"
+    kind: FaultKind  # "crash" | "memory"
     message: str
 
 

@@ -46,6 +46,7 @@ from .protocol import (
     Request,
     TextureData,
 )
+from .seam import RenderFault
 
 # Nothing heavy at import time: the CLI imports this module before forking the server, and every
 # millisecond spent here delays the fork (numpy and the GL module are imported where used).
@@ -56,16 +57,6 @@ if TYPE_CHECKING:
     from ..frame import DrawState, Frame, Mesh
     from ..glsl import ShaderSource, SourceProblem
     from .seam import Program
-
-class RenderFault(Exception):
-    """The student's program hung or took the driver down. A result, not a tool error."""
-
-    def __init__(self, kind: str, message: str, *, scene: bool = False) -> None:
-        super().__init__(message)
-        self.kind = kind  # "timeout" | "crash" | "memory"
-        self.message = message
-        self.scene = scene  # the reference's own render of the scene ran out of time: the scene's fault
-
 
 _TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
 

@@ -56,7 +56,8 @@ def _channel_max_abs(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Largest per-channel |a - b| of (3, ...) uint8 arrays."""
     d = np.maximum(a, b)
     d -= np.minimum(a, b)
-    return np.maximum(np.maximum(d[0], d[1]), d[2])
+    out: np.ndarray = np.maximum(np.maximum(d[0], d[1]), d[2])
+    return out
 
 
 def _judged(student: Frame, reference: Frame, box: Box, *, tolerance: float, silhouette: bool,
@@ -141,7 +142,7 @@ def _enclosed(covered: np.ndarray) -> np.ndarray:
     outline, which leaves the missing pixels on one side. The diagonals find the holes of a
     stipple, whose missing rows and columns hold nothing."""
     h, w = covered.shape
-    out = _between(covered, 0) | _between(covered, 1)
+    out: np.ndarray = _between(covered, 0) | _between(covered, 1)
     rows, cols = np.mgrid[:h, :w]
     for shear in (cols + rows, cols - rows + h - 1):  # each diagonal becomes a column
         sheared = np.zeros((h, w + h), bool)

@@ -25,8 +25,7 @@ from ..contract import BindingPlan, lossy_int_warning
 from ..diagnosis import fitting
 from ..diagnosis.catalogue import Mistake
 from ..frame import Frame
-from ..gl.seam import Rendered
-from ..gl.server import RenderFault
+from ..gl.seam import Rendered, RenderFault
 from ..glsl import SourceProblem, declared_uniforms
 from ..reference import Variant
 from ..results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
@@ -233,6 +232,6 @@ def _fault_cases(scenes: tuple[SceneSpec, ...], left: list[int], fault: RenderFa
     order they were drawn: the first is the one it stopped on)."""
     why = phrases.fault_phrase(fault.message, scenes[left[0]].id if left else None,
                                timeout=fault.kind == "timeout", scene=fault.scene)
-    kind: ErrorKind = fault.kind if fault.kind in ("timeout", "crash", "memory") else "crash"  # type: ignore[assignment]
+    kind: ErrorKind = fault.kind
     for n, i in enumerate(left):
         yield CaseDone(i, error_case(scenes[i], kind, why if n == 0 else phrase("not-graded", because=why)), None)

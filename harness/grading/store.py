@@ -14,8 +14,6 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
-import numpy as np
-
 from .. import limits
 from ..cache import frames as refcache
 from ..frame import Frame, is_shared
@@ -64,14 +62,7 @@ def footprint(frame: Frame) -> int:
     with) and masks (and the float colours of a frame drawn in this process), and the masks worked
     out from them so far (edge, brightest, valid). The NaN mask all frames without NaN share
     counts nothing; `valid` that is `covered` counts once."""
-    seen: set[int] = set()
-    window = frame.__dict__.get("_window")  # a cached frame's crop (Frame.from_window), a view of the file read
-    total = window[1].nbytes if window is not None else 0
-    for value in frame.__dict__.values():
-        if isinstance(value, np.ndarray) and not is_shared(value) and id(value) not in seen:
-            seen.add(id(value))
-            total += value.nbytes
-    return total
+    return sum(a.nbytes for a in frame.arrays() if not is_shared(a))
 
 
 @dataclass

@@ -7,6 +7,7 @@ workflow-command encoding for annotations, HTML entities and table pipes for the
 import base64
 import json
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 from ..diagnosis.rules import summarise
@@ -98,8 +99,10 @@ def write_actions_outputs(result: GradeResult, *, folder: Path) -> tuple[list[st
     from . import classroom
 
     failed = []
-    for variable, write in (("GITHUB_OUTPUT", lambda: _outputs(classroom.results(result))),
-                            ("GITHUB_STEP_SUMMARY", lambda: _append("GITHUB_STEP_SUMMARY", summary(result)))):
+    writes: tuple[tuple[str, Callable[[], object]], ...] = (
+        ("GITHUB_OUTPUT", lambda: _outputs(classroom.results(result))),
+        ("GITHUB_STEP_SUMMARY", lambda: _append("GITHUB_STEP_SUMMARY", summary(result))))
+    for variable, write in writes:
         try:
             write()
         except OSError as exc:
