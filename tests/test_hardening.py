@@ -115,7 +115,7 @@ def _grades_json(cache: str) -> list[str]:
 
 
 def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
-    from shadergrade.cache import store as signed
+    from shadergrade.cache import store as cache_store
 
     uncached = _grades_json("off")
     cache = tmp_path / "cache"
@@ -136,7 +136,7 @@ def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
             import hashlib
             import hmac
 
-            head = len(signed.MAGIC) + 64
+            head = len(cache_store.MAGIC) + 64
             body = bytearray(data[head:-32])
             body[0:8] = (70000).to_bytes(4, "little") * 2
             signed = bytes(data[:head]) + bytes(body)
@@ -147,7 +147,7 @@ def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
             import hashlib
             import hmac
 
-            head = bytes(data[:len(signed.MAGIC) + 64])
+            head = bytes(data[:len(cache_store.MAGIC) + 64])
             body = bytearray(data[len(head):-32])
             body[8:8 + 3 * 256 * 256] = b"\xff" * (3 * 256 * 256)
             data = bytearray(head + bytes(body) + hmac.new(other_key, head + bytes(body), hashlib.sha256).digest())

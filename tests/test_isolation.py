@@ -70,6 +70,7 @@ def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
         from shadergrade.assignment import load_assignment
         from shadergrade.submission import load_submission
         from shadergrade.grading.worker import grade_isolated
+        from shadergrade.report.words import reason_words
         a = load_assignment("phong")
         s = load_submission(pathlib.Path({str(SUBMISSIONS / 'correct_gl120')!r}), a.spec.files)
         r, _ = grade_isolated(a, s)
@@ -202,13 +203,13 @@ def test_the_students_program_is_compiled_once_and_ahead_of_everything_else(assi
                                                                               real(self, message, *args, **kw))[1])
     import shadergrade.grading.run
 
-    planned = shadergrade.grade.iter_grade
+    planned = shadergrade.grading.run.iter_grade
 
     def iter_grade(*args, **kw):
         sent.append("grading")
         yield from planned(*args, **kw)
 
-    monkeypatch.setattr(shadergrade.grade, "iter_grade", iter_grade)
+    monkeypatch.setattr(shadergrade.grading.run, "iter_grade", iter_grade)
     from shadergrade.grading.session import Session
 
     build = Session.mesh

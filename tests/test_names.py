@@ -52,7 +52,7 @@ def test_a_source_tree_never_installed_runs_as_harness():
     # without the install's finder the folder is only `harness`, as before the rename
     bare = ("import sys\n"
             "sys.meta_path[:] = [f for f in sys.meta_path if type(f).__name__ != '_Names']\n"
-            "import harness.worker, harness.results, harness.report.terminal\n"
+            "import harness.grading.worker, harness.results, harness.report.terminal\n"
             "print(harness.results.__name__, 'shadergrade' in sys.modules)\n")
     run = python("-c", bare)
     assert run.stdout.split() == ["harness.results", "False"], run.stderr
