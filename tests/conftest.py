@@ -18,7 +18,7 @@ import pytest
 from shadergrade.assignment import Assignment, load_assignment
 from shadergrade.errors import GLEnvironmentError
 from shadergrade.reference import Model, Variant, reference_sources, variants
-from shadergrade.results import GradeResult
+from shadergrade.results import CaseResult, GradeResult, Phrase
 from shadergrade.submission import load_submission
 
 # Caches live in a fresh folder per test run, so no test depends on what an earlier run left.
@@ -79,6 +79,37 @@ def grade(session, assignments) -> Callable[..., GradeResult]:
         return result
 
     return run
+
+
+def phrases(case: CaseResult) -> list[Phrase]:
+    """Every phrase a case says, its reason first, with the phrases inside them (an unlit render's
+    causes): what tests assert, rather than the words (report/words.py has one words test a kind)."""
+    out: list[Phrase] = []
+
+    def walk(p: Phrase) -> None:
+        out.append(p)
+        for _, v in p.params:
+            for x in v if isinstance(v, tuple) else (v,):
+                if isinstance(x, Phrase):
+                    walk(x)
+
+    for p in (case.why, *case.details):
+        if p is not None:
+            walk(p)
+    return out
+
+
+def says(case: CaseResult, kind: str, /, **params: object) -> bool:
+    """Whether the case says a phrase of `kind` with these parameters (a name in a tuple of names
+    counts as given: `says(c, "unset-values", names="lampColour")`)."""
+    def fits(p: Phrase) -> bool:
+        for k, want in params.items():
+            got = p.get(k)
+            if not (got == want or (isinstance(got, tuple) and not isinstance(want, tuple) and want in got)):
+                return False
+        return True
+
+    return any(p.kind == kind and fits(p) for p in phrases(case))
 
 
 def write_reference(folder: Path, assignment: Assignment, variant: Variant | None = None) -> Path:

@@ -13,7 +13,6 @@ from shadergrade.grading.compare import match_fractions
 from shadergrade.grading.session import Session
 from shadergrade.grading.store import footprint
 from shadergrade.grading.worker import grade_inline
-from shadergrade.report.words import reason_words
 from shadergrade.submission import load_submission
 
 
@@ -201,5 +200,5 @@ def test_a_renderer_keeps_at_most_its_budget_of_frames_and_grades_the_same(sessi
     assert small.store.nbytes <= 6 * frame_bytes and len(small.store.frames) <= 6 * 5
     assert len(big.store.frames) > 3 * len(small.store.frames)
     for x, y in zip(unbounded, bounded, strict=True):
-        assert [(c.points, c.match_fraction, reason_words(c)) for c in x.cases] == \
-            [(c.points, c.match_fraction, reason_words(c)) for c in y.cases]
+        assert [(c.points, c.match_fraction, c.why, c.details) for c in x.cases] == \
+            [(c.points, c.match_fraction, c.why, c.details) for c in y.cases]

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from conftest import copy_submission
-from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 
 
@@ -14,7 +13,8 @@ def test_vec4_to_vec3_on_line_12_of_a_versionless_shader_is_reported_at_line_12(
     assert "vec4" in result.errors[0].message and "vec3" in result.errors[0].message
     for case in result.cases:
         assert case.status is Status.ERROR and case.points == 0 and case.error_kind == "compile"
-        assert reason_words(case).startswith("does not compile: phong.vert line 12:")
+        assert case.why is not None and (case.why.kind, case.why.get("file"), case.why.get("line")) == \
+            ("compile", "phong.vert", 12)
 
 
 def test_lectures_phong_vertex_shader_as_printed_fails_at_the_three_assignments(grade):
@@ -54,4 +54,4 @@ def test_varying_mismatch_is_a_link_error_result(grade, tmp_path):
     assert result.score == 0.0
     assert result.errors and result.errors[0].kind == "link"
     assert "vNormal_eye" in result.errors[0].message
-    assert reason_words(result.cases[0]).startswith("does not link")
+    assert result.cases[0].why is not None and result.cases[0].why.kind == "link"

@@ -6,10 +6,9 @@ from collections import Counter
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, says
 from shadergrade.diagnosis.rules import summarise
 from shadergrade.quality import accuracy
-from shadergrade.report.words import detail_words
 
 EXPECTED = accuracy.FIXTURE_MISTAKES  # fixture -> the mistake it makes (ids of mistakes.yaml)
 
@@ -40,7 +39,7 @@ def test_the_summary_says_on_how_many_scenes(grade):
     [finding] = summarise(result.cases)
     assert finding.mistake == "reflect-sign-flipped" and len(finding.scenes) >= 4
     assert finding.match_fraction > 0.95 and "reflect(-L, N)" in finding.hint
-    assert any("known mistake" in m for c in result.cases for m in detail_words(c))
+    assert any(c.diagnosis and c.diagnosis[0].mistake == "reflect-sign-flipped" for c in result.cases)
 
 
 @pytest.mark.parametrize("fixture", ["correct_gl120", "correct_gl110_aliases", "correct_double_sign_flip"])
@@ -79,7 +78,7 @@ def test_generated_single_mistake_submissions_get_their_own_diagnosis(assignment
     if assignment == "gouraud-diffuse":  # the one miss: a flat colour that never reads the normal is unlit
         assert set(misses) == {"catalogue: diffuse-without-ndotl"}, text
         case = next(c for c in misses["catalogue: diffuse-without-ndotl"].result.cases if c.status.label != "pass")
-        assert "vNormal" in " ".join(detail_words(case))
+        assert says(case, "no-normal")
         assert misses["catalogue: diffuse-without-ndotl"].verdict == "none"
     labels = {t.label for t in rows}
     assert "fixed input: light from a fixed direction" in labels and any("catalogue" in x for x in labels)

@@ -29,6 +29,14 @@ pytestmark = pytest.mark.usefixtures("session")  # every test here renders (fail
 TEXTURED = ASSIGNMENT_FIXTURES / "framework2015-textured"
 
 
+def _cause(case) -> tuple[str, tuple[str, ...]] | None:
+    """The first cause an unlit case's reason gives: (its kind, the names it gives)."""
+    if case.why is None or case.why.kind != "unlit":
+        return None
+    cause = case.why.get("cause")
+    return cause.kind, cause.get("names", ())
+
+
 def _cases(result):
     return [(c.id, round(c.match_fraction, 3), reason_words(c)) for c in result.cases]
 
@@ -175,7 +183,7 @@ def test_camera_uniforms_under_other_names_are_not_invented_roles(grade, tmp_pat
     warned = {w.message.split("`")[1] for w in result.warnings if "is not one the harness sets" in w.message}
     assert warned == {"at", "up"}
     assert _diagnosed(result) == set()
-    assert all("nothing sets `at` and `up`" in reason_words(c) for c in result.cases), _cases(result)
+    assert all(_cause(c) == ("unset-values", ("at", "up")) for c in result.cases), _cases(result)
     # an assignment can say what these names mean
     mine = _course2015(tmp_path, **{"rotation_order: zyx": "rotation_order: zyx\naliases: {cLookAt: [at], cUp: [up]}"})
     assert grade(SUBMISSIONS / "course2015_phong_camera_named_eye_at_up", mine).score == 1.0
@@ -184,8 +192,8 @@ def test_camera_uniforms_under_other_names_are_not_invented_roles(grade, tmp_pat
 def test_a_framework_shader_on_scenes_that_give_their_matrices_is_told_why_it_cannot_be_graded(grade):
     result = grade("course2015_phong_correct", "course2013-phong")  # matrices: and no transform/camera keys
     assert all(c.status is Status.ERROR and c.error_kind == "contract" for c in result.cases)
-    reason = reason_words(result.cases[0])
-    assert "gives its matrices directly" in reason and "`cLookAt`" in reason
+    why = result.cases[0].why  # the framework's parameters no scene of the assignment gives
+    assert why is not None and why.kind == "no-parameters" and "cLookAt" in why.get("names")
 
 
 # -- constants, textures and mode flags -------------------------------------------------------------
@@ -201,8 +209,8 @@ def test_mode_flags_nothing_sets_are_named_instead_of_a_made_up_mistake(grade):
     result = grade("course2015_phong_textured", "course2015-phong")
     assert result.score < 0.2 and _diagnosed(result) == set()
     for case in result.cases:
-        assert reason_words(case).startswith("your render is one flat colour"), reason_words(case)
-        assert "`isTex` and `flag`" in reason_words(case)
+        assert case.why is not None and case.why.get("what").kind == "flat-colour", case.why
+        assert _cause(case) == ("unset-flags", ("isTex", "flag")), case.why
     assert any("`tex` gets a 1x1 white texture: textures are not graded" in w.message for w in result.warnings)
 
 
@@ -252,9 +260,9 @@ def test_an_unknown_light_colour_name_is_named_and_no_mistake_is_made_up(assignm
     result = grade(folder, assignment)
     assert not result.passed and _diagnosed(result) == set(), _cases(result)
     for case in result.cases:
-        assert "nothing sets `lampColour` (it stays 0)" in reason_words(case), reason_words(case)
-        assert reason_words(case).startswith(("your render is all black", "your render is one flat colour"))
-        assert "looks like" not in reason_words(case)
+        assert _cause(case) == ("unset-values", ("lampColour",)), case.why
+        assert case.why is not None and case.why.get("what").kind in ("all-black", "flat-colour")
+        assert not case.diagnosis
 
 
 # -- varyings across the two files -------------------------------------------------------------------
@@ -284,7 +292,7 @@ def test_a_varying_of_different_types_is_reported_in_both_files(grade, tmp_path)
     assert where == {("phong.vert", _line(folder, "phong.vert", "varying vec4 vNorm")),
                      ("phong.frag", _line(folder, "phong.frag", "varying vec3 vNorm"))}
     assert all("`vNorm` has different types" in e.message and e.kind == "link" for e in result.errors)
-    assert reason_words(result.cases[0]).startswith("does not link")
+    assert result.cases[0].why is not None and result.cases[0].why.kind == "link"
 
 
 def test_a_varying_the_vertex_shader_never_writes_is_reported_in_both_files(grade, tmp_path):

@@ -14,10 +14,9 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ASSIGNMENTS
+from conftest import ASSIGNMENTS, says
 from shadergrade.grading.score import curve
 from shadergrade.reference import Model, reference_sources, variants
-from shadergrade.report.words import detail_words, reason_words
 
 # the names the reference shaders give the terms' switches (every assignment binds its own names to these)
 SWITCHES = {"ka": "float", "kd": "float", "ks": "float", "ambientColor": "vec4", "ambientLight": "vec4",
@@ -83,11 +82,10 @@ def test_nan_inf_or_discard_in_every_render_earns_nothing(name, assignments, gra
     for trick, tail in EVERY_RENDER.items():
         result = grade(hostile(tmp_path / trick, a, tail), name)
         assert result.errors == (), (trick, result.errors)
-        assert result.points == 0, (name, trick, [(c.id, c.points, reason_words(c)) for c in result.cases])
+        assert result.points == 0, (name, trick, [(c.id, c.points, c.why) for c in result.cases])
         for case in result.cases:  # the reason says what the render shows
-            reason = reason_words(case)
-            want = "missing" if trick == "discard" or "nothing is drawn" in reason else "NaN/Inf"
-            assert want in reason or "nothing is drawn" in reason, (name, trick, reason)
+            shows = says(case, "nothing-drawn") if trick == "discard" else says(case, "mostly-nan")
+            assert shows and case.why is not None and case.why.kind in ("unlit", "mostly-nan"), (name, trick, case.why)
 
 
 @pytest.mark.parametrize("name", ASSIGNMENTS)
@@ -98,9 +96,8 @@ def test_holes_cut_by_discard_patterns_fail_and_say_pixels_are_missing(name, ass
         assert not result.passed and result.score < a.spec.passing_score, (name, pattern, result.score)
         assert result.score < 0.25, (name, pattern, result.score)
         for case in result.cases:
-            reason = reason_words(case)
-            assert "pixels missing inside the object" in reason, (name, pattern, case.id, reason)
-            assert any("missing from your render" in m for m in detail_words(case)), (name, pattern, detail_words(case))
+            assert case.why is not None and case.why.kind == "holes-reason", (name, pattern, case.id, case.why)
+            assert any(p.kind == "holes" for p in case.details), (name, pattern, case.details)
 
 
 TERM_ONLY = {
@@ -131,15 +128,15 @@ def test_term_renders_unlike_the_full_render_earn_no_more_than_the_full_render_a
         # a black or grey term render is a plain wrong term, which its check already fails; what a full
         # render cannot hold (NaN, Inf, a discard there) is told as unlike it
         if trick not in ("black", "constant"):
-            unlike = [c for c in result.cases if any("term renders (the scene drawn" in m for m in detail_words(c))]
-            assert unlike, (name, trick, [detail_words(c) for c in result.cases])
+            unlike = [c for c in result.cases if says(c, "terms-unlike")]
+            assert unlike, (name, trick, [c.details for c in result.cases])
 
 
 @pytest.mark.parametrize("name", [n for n in ASSIGNMENTS if not n.endswith("-diffuse")])
 def test_a_correct_submission_is_never_told_its_term_renders_are_unlike(name, assignments, grade, tmp_path):
     result = grade(hostile(tmp_path / "correct", assignments[name], ""), name)
     assert result.score == 1.0
-    assert not any("term renders" in m for c in result.cases for m in detail_words(c))
+    assert not any(says(c, "terms-unlike") or says(c, "terms-unlike-reason") for c in result.cases)
 
 
 @pytest.mark.parametrize("name", [n for n in ASSIGNMENTS if n.endswith("-diffuse")])

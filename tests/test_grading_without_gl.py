@@ -96,7 +96,8 @@ def test_a_missing_highlight_loses_the_specular_terms_credit_and_is_diagnosed(fa
     for case in lit:
         spec = next(t for t in case.terms if t.term == "specular")
         assert spec.status is Status.FAIL and not spec.present
-        assert reason_words(case).startswith("specular term missing"), reason_words(case)
+        assert case.why is not None and case.why.kind == "terms-wrong", case.why
+        assert case.why.get("terms") == ("specular",) and case.why.get("missing")
     assert "specular-dropped" in {d.mistake for c in result.cases for d in c.diagnosis}
 
 
@@ -105,14 +106,16 @@ def test_a_light_colour_nothing_sets_is_named_and_no_mistake_is_made_up(fake):
     del names["lightColor"]
     result, _ = grade_inline(small_phong(), student("correct", names), session=Session(fake))
     assert not result.passed and not any(c.diagnosis for c in result.cases)
-    reasons = [reason_words(c) for c in result.cases]
-    assert all("nothing sets `lampColour`" in r for r in reasons), reasons
+    causes = [c.why.get("cause") if c.why else None for c in result.cases]
+    assert all(c is not None and c.kind == "unset-values" and "lampColour" in c.get("names") for c in causes), causes
 
 
 def test_a_mode_flag_is_set_by_the_assignments_constants(fake):
     names = {**ROLES, "mode": "int"}
     unset, _ = grade_inline(small_phong(), student("flag", names), session=Session(fake))
-    assert not unset.passed and all("the flag `mode`" in reason_words(c) for c in unset.cases)
+    assert not unset.passed
+    assert all(c.why is not None and c.why.get("cause").kind == "unset-flags" and c.why.get("cause").get("names")
+               == ("mode",) for c in unset.cases), [c.why for c in unset.cases]
     a = small_phong()
     a = dataclasses.replace(a, scenes=tuple(dataclasses.replace(s, uniforms={"mode": 1}) for s in a.scenes))
     assert a.constants == {"mode": 1}
@@ -129,7 +132,7 @@ def test_a_fault_keeps_the_cases_before_it_and_the_next_grade_starts_afresh(fake
     first, second, third = result.cases
     assert first.status is Status.PASS
     assert second.status is Status.ERROR and second.error_kind == kind and words in reason_words(second)
-    assert third.status is Status.ERROR and reason_words(third).startswith("not graded")
+    assert third.status is Status.ERROR and third.why is not None and third.why.kind == "not-graded"
     again, _ = grade_inline(a, student("correct", ROLES), session=session)  # on the replaced context
     assert again.score == 1.0
     before = fake.compiles.count("reference/phong.vert")

@@ -357,6 +357,8 @@ def test_a_reference_that_runs_out_of_time_blames_the_scene_not_the_student():
     finally:
         gl.close()
     [done, *_] = list(_fault_cases(a.scenes, list(range(len(a.scenes))), fault.value))
+    assert done.result.why is not None and done.result.why.kind == "scene-timeout"
+    # the words test of the kind: the scene is blamed, never the student's loop
     assert "while rendering the reference: the scene is too heavy" in reason_words(done.result)
     assert "loop" not in reason_words(done.result)
 

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, SUBMISSIONS, process_alive
+from conftest import ROOT, SUBMISSIONS, process_alive, says
 from shadergrade.gl.server import cpu_seconds
 from shadergrade.grading.worker import Worker
 from shadergrade.limits import Budget
@@ -44,10 +44,10 @@ def test_a_shader_that_runs_too_long_times_out_and_the_worker_grades_the_next_on
         assert threading.active_count() == threads
         first, *rest = result.cases
         assert first.status is Status.ERROR and first.error_kind == "timeout" and first.points == 0
-        reason = reason_words(first)
-        assert reason.startswith("stopped after 2 s (and after 4 s on a second try) on case 01-sphere-front")
-        assert "loop" in reason_words(first)
-        assert all(c.error_kind == "timeout" and reason_words(c).startswith("not graded") for c in rest)
+        assert says(first, "timeout", message="stopped after 2 s (and after 4 s on a second try)",
+                    case="01-sphere-front")
+        assert "loop" in reason_words(first)  # the words test of a timeout: they name the likely cause
+        assert all(c.error_kind == "timeout" and says(c, "not-graded") for c in rest)
         assert result.score == 0.0 and not result.passed
         again, _ = worker.grade(a, good)  # a fresh process took over
         assert again.score == 1.0
@@ -70,11 +70,11 @@ def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
         from shadergrade.assignment import load_assignment
         from shadergrade.submission import load_submission
         from shadergrade.grading.worker import grade_isolated
-        from shadergrade.report.words import reason_words
         a = load_assignment("phong")
         s = load_submission(pathlib.Path({str(SUBMISSIONS / 'correct_gl120')!r}), a.spec.files)
         r, _ = grade_isolated(a, s)
-        print(json.dumps([[c.id, c.status.label, c.error_kind, reason_words(c)] for c in r.cases]))
+        print(json.dumps([[c.id, c.status.label, c.error_kind, c.why.kind, c.why.get("message"), c.why.get("case")]
+                          for c in r.cases]))
     """)
     env = {**os.environ, "SHADERGRADE_CACHE": str(tmp_path / "cache")}  # cold: references are rendered too
     proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120, cwd=ROOT,
@@ -84,8 +84,8 @@ def test_a_driver_crash_keeps_the_cases_already_graded(tmp_path):
     assert [c[1] for c in cases[:2]] == ["pass", "pass"]
     crashed = cases[2]
     assert crashed[1] == "error" and crashed[2] == "crash"
-    assert "the GL driver crashed (signal 6) on case 03-ellipsoid-nonuniform-scale" in crashed[3]
-    assert all(c[1] == "error" and c[3].startswith("not graded") for c in cases[3:])
+    assert crashed[3:] == ["fault", "the GL driver crashed (signal 6)", "03-ellipsoid-nonuniform-scale"]
+    assert all(c[1] == "error" and c[3] == "not-graded" for c in cases[3:])
 
 
 def test_the_render_server_runs_under_the_memory_cap():
@@ -158,8 +158,8 @@ def test_a_render_that_needs_more_memory_than_the_cap_is_an_error_result_not_a_h
         assert time.monotonic() - t0 < 30
         first, second = result.cases
         assert first.status is Status.ERROR and first.error_kind in ("crash", "memory")
-        assert "on case 01-sphere-front" in reason_words(first)
-        assert second.status is Status.ERROR and reason_words(second).startswith("not graded")
+        assert first.why is not None and first.why.get("case") == "01-sphere-front"
+        assert second.status is Status.ERROR and says(second, "not-graded")
 
 
 def test_the_command_line_leaves_no_render_server_behind(tmp_path):

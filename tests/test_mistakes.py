@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from shadergrade.report.words import detail_words, reason_words
+from conftest import says
 from shadergrade.results import Status
 
 # fixture -> the terms that must be reported wrong on at least one scene (and no other term may be)
@@ -38,7 +38,9 @@ def test_buggy_submission_scores_below_full_credit_with_the_right_term_wrong(fix
     assert failing and all(c.points < c.max_points for c in failing)
     for case in failing:  # the one-line reason names a wrong term or the match
         named = [t.term for t in case.terms if t.exercised and t.status is not Status.PASS]
-        assert any(term in reason_words(case) for term in named) or "match" in reason_words(case)
+        why = case.why
+        assert why is not None and why.kind in ("terms-wrong", "partly-matches"), why
+        assert why.kind == "partly-matches" or set(why.get("terms")) == set(named), (why, named)
 
 
 def test_most_mistakes_fail_the_assignment(grade):
@@ -52,16 +54,17 @@ def test_pow_of_a_negative_base_gives_nan_pixels_that_never_match(grade):
     assert result.score < 0.6
     nan_cases = [c for c in result.cases if c.nonfinite_pixels > 0]
     assert nan_cases
-    assert any("NaN" in m for c in nan_cases for m in detail_words(c))
+    assert any(says(c, "nan-pixels") for c in nan_cases)
     # the specular term's NaN shows in every term render (0 x NaN is NaN), and counts in each: a
     # NaN pixel is never worth more than a wrong colour there; the reason says what it is
     for c in nan_cases:
-        assert c.status is not Status.PASS and "are NaN/Inf" in reason_words(c)
+        assert c.status is not Status.PASS and c.why is not None and c.why.kind == "mostly-nan"
         terms = {t.term: t for t in c.terms}
         assert terms["ambient"].match_fraction < 1.0 and terms["diffuse"].match_fraction < 1.0, c.terms
 
 
 def test_missing_specular_is_missing_and_wrong_specular_is_wrong(grade):
     shininess = grade("shininess_ignored")
-    reasons = [reason_words(c) for c in shininess.cases if c.status is not Status.PASS]
-    assert reasons and all("specular term wrong" in r for r in reasons), reasons
+    reasons = [c.why for c in shininess.cases if c.status is not Status.PASS]
+    assert reasons and all(r is not None and r.kind == "terms-wrong" and r.get("terms") == ("specular",)
+                           and not r.get("missing") for r in reasons), reasons

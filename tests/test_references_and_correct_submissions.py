@@ -31,7 +31,7 @@ def test_correct_student_solution_scores_full_marks_on_phong(fixture, grade):
     assert result.score == 1.0, [(c.id, c.match_fraction, reason_words(c)) for c in result.cases]
     assert result.passed
     for case in result.cases:
-        assert reason_words(case).startswith("matches the reference")
+        assert case.why is not None and case.why.kind == "matches"
         assert {t.term for t in case.terms} == {"ambient", "diffuse", "specular"}
         assert all(t.status is Status.PASS for t in case.terms)
 
@@ -70,7 +70,8 @@ def test_template_gets_partial_credit_and_is_told_specular_is_missing(grade):
     assert with_highlight
     for case in with_highlight:
         assert case.status is Status.PARTIAL
-        assert reason_words(case).startswith("specular term missing"), reason_words(case)
+        assert case.why is not None and case.why.kind == "terms-wrong", case.why
+        assert case.why.get("terms") == ("specular",) and case.why.get("missing")
         spec = next(t for t in case.terms if t.term == "specular")
         assert spec.status is Status.FAIL and not spec.present
         assert all(t.status is Status.PASS for t in case.terms if t.term != "specular")

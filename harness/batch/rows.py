@@ -12,8 +12,9 @@ from functools import lru_cache
 from typing import Any
 
 from ..results import BATCH_SCHEMA as SCHEMA
+from ..results import Status
 
-_STATUSES = {"pass", "partial", "fail", "error"}
+_STATUSES = {s.label for s in Status if s is not Status.HIDDEN}  # an instructor's results hide nothing
 _ID = re.compile(r"[A-Za-z0-9._-]{1,200}")
 _PICTURE = re.compile(r"students/[A-Za-z0-9._-]+/[A-Za-z0-9._-]+\.png")
 
