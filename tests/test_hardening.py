@@ -28,7 +28,7 @@ from conftest import ROOT, SUBMISSIONS, copy_submission, edited_phong
 from shadergrade.assignment import load_assignment
 from shadergrade.errors import SceneError
 from shadergrade.report.words import reason_words
-from shadergrade.results import Status
+from shadergrade.results import Status, phrase
 from shadergrade.submission import load_submission
 
 pytestmark = pytest.mark.usefixtures("session")
@@ -373,13 +373,14 @@ def test_a_shader_that_takes_seconds_a_scene_is_a_timeout_on_every_run(fixture):
     sub = load_submission(SUBMISSIONS / fixture, a.spec.files)
     verdicts = []
     with Worker().start() as worker:  # the default limits, as a course runs them
-        for _ in range(3):  # five runs near the limit: tests/test_limits.py
+        for _ in range(2):  # the same verdict again; five runs near the limit: tests/test_limits.py
             result, _ = worker.grade(a, sub)
-            verdicts.append((result.score, [(c.status, c.error_kind, reason_words(c)) for c in result.cases]))
+            verdicts.append((result.score, [(c.status, c.error_kind, c.why) for c in result.cases]))
     assert len(set(map(repr, verdicts))) == 1, verdicts  # the same verdict on every run
     score, cases = verdicts[0]
     assert score == 0.0 and cases[0][:2] == (Status.ERROR, "timeout")
-    assert cases[0][2].startswith("stopped after 2 s (and after 4 s on a second try) on case 01-sphere-front")
+    assert cases[0][2] == phrase("timeout", message="stopped after 2 s (and after 4 s on a second try)",
+                                 case="01-sphere-front")
 
 
 # -- 6. names mean what they say ---------------------------------------------------------------------

@@ -33,6 +33,10 @@ TRAPS = {
 
 def course(tmp_path):
     folder = edited_phong(tmp_path / "course", "05-torus-light-behind.yaml", "points: 10", "points: 10\nhidden: true")
+    # the endless trap waits for its scene's limit, twice (the retry): a short one keeps the test
+    # short, and stays far above what a Phong scene takes (10-40 ms)
+    yaml = folder / "assignment.yaml"
+    yaml.write_text(yaml.read_text() + "case_timeout_s: 0.5\n")
     scene = folder / "scenes" / "05-torus-light-behind.yaml"
     text = scene.read_text().replace("position: [1.5, -1.0, -2.0, 1]", f"position: [{SECRET_X}, -1.0, -2.0, 1]")
     scene.write_text(text)
@@ -108,6 +112,8 @@ def test_an_honest_submission_differs_only_by_the_points_it_earns_on_the_hidden_
 def test_a_hidden_scene_is_drawn_after_every_visible_one(tmp_path):
     """A hang there cannot cost a visible scene: the visible ones are done before it starts."""
     folder = edited_phong(tmp_path / "course", "01-sphere-front.yaml", "points: 10", "points: 10\nhidden: true")
+    yaml = folder / "assignment.yaml"
+    yaml.write_text(yaml.read_text() + "case_timeout_s: 0.5\n")  # the loop's wait, short (see course())
     repo = student_repo(tmp_path, "endless_loop")
     shutil.copy(SUBMISSIONS / "endless_loop" / "phong.frag", repo / "phong.frag")
     r = json.loads(cli("grade", str(repo), "--assignment", str(folder), "--json", cwd=tmp_path).stdout)
