@@ -103,7 +103,11 @@ def grade_case(r: Session, assignment: Assignment, scene: SceneSpec, student: Bo
 def _fits(r: Session, assignment: Assignment, scene: SceneSpec, variant: Variant, student: Bound, frame: Frame,
           ref_frame: Frame, terms: tuple[TermResult, ...], rules: judge.Rules) -> tuple[Diagnosis, ...]:
     """Diagnoses of the lighting inputs the student's program does not read (diagnosis/fitting.py): the
-    candidate renders are made only when such an input exists."""
+    candidate renders are made only when such an input exists, and only when one could be named:
+    a fit must match MIN_MATCH (90 %) of the student's pixels, and a NaN/Inf pixel matches no
+    pixel of a reference render (finite), so a render more than half NaN/Inf gets none."""
+    if 2 * int(np.count_nonzero(frame.nonfinite)) > frame.covered_count:
+        return ()
     missing = fitting.ignored(r.reference(assignment, variant).plan.roles(), student.plan.roles(), terms)
     if not missing:
         return ()

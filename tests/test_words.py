@@ -1,0 +1,83 @@
+"""The words of every phrase kind (report/words.py), one test a kind: the other tests assert the
+phrases a case says (kind and parameters, conftest.says), so a wording changes here alone.
+
+Each row: a phrase as the grading code builds it, and what its words must say (the numbers and
+names it carries, and the advice that makes it actionable)."""
+
+from __future__ import annotations
+
+import pytest
+
+from shadergrade.report.words import _WORDS, words
+from shadergrade.results import phrase
+
+where = {"file": "phong.frag", "line": 12, "message": "'vec3' : undeclared identifier", "more": 2}
+nothing = phrase("nothing-drawn")
+unset = phrase("unset-values", names=["lampColour"])
+
+KINDS = [
+    (phrase("matches", fraction=0.9987), ["matches the reference", "99.9 %"]),
+    (phrase("mostly-nan", count=512), ["512 pixels", "NaN/Inf", "pow of a negative base"]),
+    (phrase("wrong-place", count=901), ["wrong place", "901 pixels"]),
+    (phrase("holes-reason", count=77), ["77 pixels missing inside the object", "discard"]),
+    (phrase("holes", count=77), ["77 pixels", "missing from your render", "`discard`"]),
+    (phrase("terms-wrong", terms=["specular"], missing=True, fraction=0.5), ["specular term missing", "50.0 %"]),
+    (phrase("terms-wrong", terms=["diffuse", "specular"], missing=False, fraction=0.25),
+     ["diffuse and specular terms wrong", "25.0 %"]),
+    (phrase("partly-matches", fraction=0.933, tolerance=4.0), ["93.3 % of pixels match (within 4/255)"]),
+    (phrase("nan-pixels", count=3), ["3 pixels are NaN or infinite", "max(dot(R, V), 0.0)"]),
+    (phrase("coverage-without-matrices", count=40), ["40 pixels", "none of the matrix uniforms"]),
+    (phrase("coverage", count=40, student_only=30, reference_only=10),
+     ["40 pixels", "30 only in yours", "10 only in the reference", "gl_Position"]),
+    (phrase("terms-unlike-reason", unlike="nonfinite", fraction=0.5), ["term renders unlike", "NaN/Inf only there"]),
+    (phrase("terms-unlike", unlike="coverage", count=12), ["cover 12 pixels differently", "no more than your full"]),
+    (phrase("term-alone", term="diffuse", fraction=0.42), ["the diffuse term alone matches 42.0 %"]),
+    (phrase("worst-pixel", x=3, y=4, expected=[1, 2, 3], actual=[4, 5, 6]),
+     ["pixel (3, 4)", "expected RGB (1, 2, 3), got (4, 5, 6)"]),
+    (phrase("unlit", what=nothing, cause=unset), ["nothing is drawn: nothing sets `lampColour` (it stays 0)"]),
+    (phrase("unlit-causes", what=nothing, causes=[unset, phrase("no-normal")]),
+     ["nothing is drawn, while the reference shows the lit object", "`lampColour`", "`vNormal`", "docs/contract.md"]),
+    (nothing, ["nothing is drawn"]),
+    (phrase("all-black"), ["all black"]),
+    (phrase("flat-colour", colour=(10, 20, 30)), ["one flat colour (RGB 10, 20, 30)"]),
+    (phrase("no-term-shows"), ["no lighting term shows"]),
+    (phrase("unset-values", names=["at", "up"]), ["nothing sets `at` and `up` (they stay 0)"]),
+    (phrase("unset-flags", names=["isTex", "flag"]), ["the flags `isTex` and `flag`", "`uniforms:`"]),
+    (phrase("attributes-without-data", names=["vColor"]), ["the attribute `vColor` gets no data"]),
+    (phrase("white-samplers", names=["tex"]), ["the sampler `tex` gets only a plain white texture"]),
+    (phrase("never-used", names=["a", "b"]), ["`a` and `b` are declared but never reach the output"]),
+    (phrase("no-normal"), ["does not use the normal `vNormal`"]),
+    (phrase("no-matrices"), ["none of the matrix uniforms"]),
+    (phrase("outside-view"), ["outside the view"]),
+    (phrase("output-ignores-lighting"), ["does not depend on the lighting", "gl_FragColor"]),
+    (phrase("input", **where), ["phong.frag line 12: 'vec3' : undeclared identifier (+2 more)"]),
+    (phrase("compile", **where), ["does not compile: phong.frag line 12:"]),
+    (phrase("link", **{**where, "line": None}), ["does not link: phong.frag: "]),
+    (phrase("contract", **where), ["contract error: phong.frag line 12"]),
+    (phrase("no-parameters", names=["cLookAt"]), ["gives its matrices directly", "`cLookAt`", "`transform:`"]),
+    (phrase("timeout", message="stopped after 2 s", case="01-sphere"),
+     ["stopped after 2 s on case 01-sphere", "a loop that never ends"]),
+    (phrase("scene-timeout", message="stopped after 2 s", case="01-sphere"),
+     ["stopped after 2 s on case 01-sphere while rendering the reference", "not your shader"]),
+    (phrase("fault", message="the GL driver crashed (signal 11)", case=None),
+     ["the GL driver crashed (signal 11) while running your shader"]),
+    (phrase("not-graded", because=phrase("fault", message="the render process is gone", case="02-x")),
+     ["not graded: the render process is gone on case 02-x"]),
+    (phrase("stopped-early"), ["not graded: the grading stopped early"]),
+    (phrase("hidden", points=20.0, scenes=2), ["hidden: 20 points (2 scenes)"]),
+]
+
+
+@pytest.mark.parametrize("p, says", KINDS, ids=[f"{p.kind}-{i}" for i, (p, _) in enumerate(KINDS)])
+def test_each_phrase_kind_says_its_numbers_names_and_advice(p, says):
+    text = words(p)
+    for part in says:
+        assert part in text, (p.kind, part, text)
+
+
+def test_every_phrase_kind_has_its_words_test():
+    assert {p.kind for p, _ in KINDS} == set(_WORDS)
+
+
+def test_a_timeout_never_blames_a_loop_when_the_scene_is_too_heavy():
+    assert "loop" not in words(phrase("scene-timeout", message="stopped after 2 s", case="01"))
