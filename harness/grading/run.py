@@ -171,6 +171,19 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         for i, scene in enumerate(scenes):
             yield CaseDone(i, error_case(scene, "contract", why), None)
         return
+    try:
+        yield from grade_scenes(r, assignment, bound, scenes, order, images=images)
+    finally:
+        r.gl.release(bound.program)
+
+
+def grade_scenes(r: Session, assignment: Assignment, bound: Bound, scenes: tuple[SceneSpec, ...],
+                 order: list[int] | None = None, *, images: bool = False) -> Iterator[Event]:
+    """The per-scene loop that `grade` (iter_grade) and `validate` (its probes) share: a linked
+    program's renders of `scenes`, in `order` (their indices; default: as given), each judged as
+    it finishes. A hung or crashed render ends the loop with error cases for the scenes left."""
+    order = list(range(len(scenes))) if order is None else order
+    plan = bound.plan
     done = 0
     try:
         # Queue everything first, so a render server renders scene k+1 while we compare scene k;
@@ -203,9 +216,6 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             done += 1
     except RenderFault as fault:
         yield from _fault_cases(scenes, order[done:], fault)
-        return
-    finally:
-        r.gl.release(bound.program)
 
 
 def _may_fit(r: Session, assignment: Assignment, plan: BindingPlan) -> bool:

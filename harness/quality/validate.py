@@ -17,7 +17,7 @@ from typing import Literal
 
 from ..assignment import Assignment
 from ..diagnosis.catalogue import MINOR_COST, Mistake
-from ..grading.run import grade_case, no_value
+from ..grading.run import CaseDone, grade_case, grade_scenes, no_value
 from ..grading.session import Bound, Session, bind, submit_student
 from ..grading.worker import grade_inline
 from ..reference import Model, reference_sources, variants
@@ -140,8 +140,9 @@ def _draws(r: Session, assignment: Assignment, scene: SceneSpec) -> bool:
 
 
 def _grade_on(r: Session, assignment: Assignment, bound: Bound, scenes: list[SceneSpec]) -> list[CaseResult]:
-    tickets = [submit_student(r, assignment, s, bound) for s in scenes]
-    return [grade_case(r, assignment, s, bound, t, images=False)[0] for s, t in zip(scenes, tickets, strict=True)]
+    """A linked program graded on `scenes` (probes), by grade's own per-scene loop."""
+    done = {e.index: e.result for e in grade_scenes(r, assignment, bound, tuple(scenes)) if isinstance(e, CaseDone)}
+    return [done[i] for i in range(len(scenes))]
 
 
 def _credit(case: CaseResult) -> float:
@@ -202,7 +203,8 @@ def _row(r: Session, assignment: Assignment, m: Mutant, free: list[Probe], held_
 
 def _score_unless_failing(r: Session, assignment: Assignment, bound: Bound) -> float | None:
     """The mutant's score on the assignment's scenes, as grading a submission gives it; None as
-    soon as the points lost so far keep it below the passing score (most mutants: two scenes)."""
+    soon as the points lost so far keep it below the passing score (most mutants: two scenes).
+    Scene by scene, not by grade_scenes, which queues every scene first: most mutants stop early."""
     total = assignment.max_points
     need = assignment.spec.passing_score * total - 1e-9
     earned = lost = 0.0
