@@ -24,10 +24,13 @@ MAGENTA = ("#version 120\nvarying vec3 lPos;\nvarying vec3 vPos;\nvarying vec3 v
 
 
 def rigged(folder):
-    """A copy of phong that passes anything: every camera looks away, and no points are needed."""
+    """A copy of phong that passes anything: every camera looks away, and no points are needed.
+    Two of its scenes: the one test that grades on it renders every known mistake there."""
     import yaml
 
     shutil.copytree(ROOT / "cases" / "phong", folder)
+    for extra in sorted((folder / "scenes").glob("*.yaml"))[2:]:
+        extra.unlink()
     spec = folder / "assignment.yaml"
     spec.write_text(spec.read_text().replace("passing_score: 0.8", "passing_score: 0.0"))
     for scene in (folder / "scenes").glob("*.yaml"):

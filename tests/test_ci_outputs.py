@@ -93,7 +93,7 @@ def test_gradescope_gives_a_timeout_zero_and_a_message(tmp_path):
     shutil.copy(ROOT / "cases/phong/scenes/01-sphere-front.yaml", folder / "scenes")
     shutil.copy(ROOT / "cases/phong/scenes/08-flat-cube.yaml", folder / "scenes")
     text = (ROOT / "cases/phong/assignment.yaml").read_text()
-    text = text.replace('scenes: "scenes/*.yaml"', 'scenes: "scenes/*.yaml"\ncase_timeout_s: 2')
+    text = text.replace('scenes: "scenes/*.yaml"', 'scenes: "scenes/*.yaml"\ncase_timeout_s: 0.5')  # short: a loop
     (folder / "assignment.yaml").write_text(text)
     out = tmp_path / "results.json"
     run("grade", str(SUBMISSIONS / "infinite_loop"), "--assignment", str(folder), "--format", "gradescope",
@@ -102,7 +102,7 @@ def test_gradescope_gives_a_timeout_zero_and_a_message(tmp_path):
     assert r["score"] == 0
     scenes = [t for t in r["tests"] if t["max_score"] > 0]
     assert all(t["status"] == "failed" and t["score"] == 0 for t in scenes)
-    assert "stopped after 2 s" in scenes[0]["output"]
+    assert "stopped after 0.5 s" in scenes[0]["output"]
 
 
 def test_gradescope_build_makes_a_zip_whose_run_autograder_grades_a_submission(tmp_path):

@@ -101,7 +101,7 @@ def test_a_fault_of_ours_leaves_the_student_not_graded_and_resume_grades_them(tm
 
 # -- 2. caches are data, verified ------------------------------------------------------------------
 
-FIXTURES = ("correct_gl120", "reflect_sign_flipped", "light_not_in_eye_space")
+FIXTURES = ("correct_gl120", "reflect_sign_flipped")  # a pass, and a fail with its diagnosis
 
 
 def _grades_json(cache: str) -> list[str]:
