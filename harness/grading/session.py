@@ -49,7 +49,7 @@ class Session:
     """Meshes, reference programs and the reference store, kept for as long as it lives; it asks
     the GL side for the renders the store lacks."""
 
-    gl: GLBackend  # render.GLContext, server.RemoteGL or fakegl.FakeGL
+    gl: GLBackend  # gl/context.GLContext, gl/server.RemoteGL or gl/fake.FakeGL
     store: ReferenceStore = field(default_factory=ReferenceStore)
     meshes: dict[tuple[str, str], Mesh] = field(default_factory=dict)
     programs: dict[RefKey, Bound] = field(default_factory=dict)  # by RefKey.program
