@@ -67,15 +67,24 @@ def assignments() -> dict[str, Assignment]:
 
 @pytest.fixture(scope="session")
 def grade(session, assignments) -> Callable[..., GradeResult]:
-    """Grade a folder in this process, sharing one context and one reference cache."""
+    """Grade a folder in this process, sharing one context and one reference cache. A fixture
+    submission on a shipped assignment is graded once a session: both are read-only, and the
+    result is frozen (the tests that grade a fixture again would only render it again)."""
     from shadergrade.grading.worker import grade_inline
+
+    graded: dict[tuple[str, str], GradeResult] = {}
 
     def run(folder: Path | str, assignment: str | Path = "phong") -> GradeResult:
         a = assignments[assignment] if assignment in assignments else load_assignment(assignment)
         folder = Path(folder)
         if not folder.is_absolute():
             folder = SUBMISSIONS / folder
+        key = (str(folder), str(assignment))
+        if key in graded:
+            return graded[key]
         result, _ = grade_inline(a, load_submission(folder, a.spec.files), session=session)
+        if folder.parent == SUBMISSIONS and assignment in assignments:
+            graded[key] = result
         return result
 
     return run

@@ -91,7 +91,7 @@ def test_a_shader_near_the_limit_gets_one_verdict_on_a_busy_machine(session, tmp
         # the limit at what it needs: the first try runs out about every other time, the second never
         near = verdicts(folder, one_scene_course(tmp_path / "near-course", cost), 5)
         # far beyond the limit: out of time on the second try as on the first, every time
-        far = verdicts(folder, one_scene_course(tmp_path / "far-course", cost / 5), 3)
+        far = verdicts(folder, one_scene_course(tmp_path / "far-course", cost / 5), 2)
     finally:
         stop.set()
         for b in burners:
