@@ -63,5 +63,6 @@ def grade_class(submissions: PathLike, assignment: PathLike | None = None, *, ou
         name = assignment
     run = run_batch(submissions=Path(submissions), assignment=name, out=Path(out), jobs=jobs, resume=resume,
                     images=images, software=software, progress=False)
-    report.build(run.jsonl, Path(out))
-    return report.read_rows(run.jsonl)
+    rows = report.read_rows(run.jsonl)
+    report.build(run.jsonl, Path(out), rows)
+    return rows

@@ -256,13 +256,14 @@ def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path(
         parts = (k, n)
     run = run_batch(submissions=submissions, assignment=assignment or DEFAULT_ASSIGNMENT, out=out, jobs=jobs,
                     resume=resume, shard=parts, images=images, software=software)
-    html, csv_path = report.build(run.jsonl, out)
+    rows = report.read_rows(run.jsonl)
+    html, csv_path = report.build(run.jsonl, out, rows)
     sys.stdout.write(f"graded {run.graded} students ({run.skipped} already done) in {run.elapsed_s:.1f} s\n"
                      f"report: {html}\ngrades: {csv_path}\nresults: {run.jsonl}\n")
     if feedback is not None:
         from .report.page import write_feedback
 
-        n = write_feedback(report.read_rows(run.jsonl), out, feedback)
+        n = write_feedback(rows, out, feedback)
         sys.stdout.write(f"feedback: {n} pages in {feedback}/, one a student, to hand back\n")
     if run.machine_faults:  # the machine's fault, not the input's: exit 3, as grade and check say it
         from .errors import MachineError

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 
@@ -257,13 +258,13 @@ class Frame:
 
     @classmethod
     def from_planes(cls, planes: np.ndarray, covered: np.ndarray, nonfinite: np.ndarray | None = None,
-                    box: Box | None | bool = False) -> Frame:
+                    box: Box | None | Literal[False] = False) -> Frame:
         """A frame known only in 8-bit units (from the reference cache). nonfinite None: all
         finite (a shared read-only mask, and `valid` is `covered`). `box`, when the caller knows
         it (False: worked out when asked)."""
         known = _Derived(planes=planes)
         if box is not False:
-            known.box, known.box_known = (None if box is None or box is True else box), True
+            known.box, known.box_known = box, True
         return cls._made(covered, nonfinite, known)
 
     @classmethod

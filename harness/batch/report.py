@@ -145,10 +145,12 @@ def bring_pictures(rows: list[BatchRow], source: Path, out: Path) -> int:
     return copied
 
 
-def build(jsonl: Path, out: Path) -> tuple[Path, Path]:
+def build(jsonl: Path, out: Path, rows: list[BatchRow] | None = None) -> tuple[Path, Path]:
+    """grades.csv and index.html in `out` from `jsonl` (`rows`: its rows, when the caller has read
+    them already: a class's lines are read and checked once)."""
     from . import similarity
 
-    rows = read_rows(jsonl)
+    rows = read_rows(jsonl) if rows is None else rows
     out.mkdir(parents=True, exist_ok=True)
     bring_pictures(rows, jsonl.parent, out)
     fingerprints, reference, template = similarity.read(jsonl.parent / "similarity.json")
