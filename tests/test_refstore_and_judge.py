@@ -267,3 +267,53 @@ def test_term_renders_unlike_the_full_render_cap_the_case_at_the_full_renders_cr
     why, details = judge.explanation(wrong, good_terms, Status.FAIL, BindingPlan((), ()), RULES, None, brighter,
                                      places_with_matrices=True)
     assert why.kind == "terms-unlike-reason" and details[0].kind == "terms-unlike"
+
+
+class DictReferences:
+    """judge.References from a dict of frames, counting what the judge asks for."""
+
+    def __init__(self, full: dict, terms: dict, mistakes: dict) -> None:
+        self._full, self._terms, self._mistakes = full, terms, mistakes
+        self.asked: list[str] = []
+
+    def full(self, variant):
+        self.asked.append(f"full:{variant.name}")
+        return self._full[variant]
+
+    def terms(self, variant):
+        self.asked.append(f"terms:{variant.name}")
+        return self._terms[variant]
+
+    def mistakes(self, variant, mistakes):
+        self.asked.append(f"mistakes:{','.join(m.id for m in mistakes)}")
+        return [self._mistakes[m.id] for m in mistakes]
+
+
+def test_one_case_is_judged_from_its_inputs_alone_and_asks_only_for_what_it_needs():
+    """judge_case on hand-made frames, no session: a passing case asks for the default's renders
+    only; a failing one for the variants, the best one's terms and the suspected mistakes' renders,
+    and is named as the mistake whose render it is."""
+    a = load_assignment("phong")
+    scene = a.scenes[0]
+    default, other = variants(a.spec)[:2]
+    ref, lit_other = disc((150, 90, 30)), disc((150, 90, 30), radius=5.0)
+    plan = BindingPlan(attributes=(), uniforms=())
+    mistake = a.mistakes[0]
+    wrong = disc((60, 160, 200), noise=20, seed=3)
+
+    def inputs(student: Frame, refs: DictReferences) -> judge.CaseInputs:
+        return judge.CaseInputs(scene, student, (student,), (default, other), ("diffuse",), plan, a.mistakes, refs)
+
+    refs = DictReferences({default: ref, other: lit_other}, {default: [ref], other: [lit_other]},
+                          {m.id: (wrong if m is mistake else disc((0, 0, 200))) for m in a.mistakes})
+    passing = judge.judge_case(inputs(ref, refs), RULES)
+    assert passing.result.status is Status.PASS and passing.result.points == scene.points
+    assert refs.asked == [f"full:{default.name}", f"terms:{default.name}"] and not passing.suspected
+
+    refs.asked.clear()
+    failing = judge.judge_case(inputs(wrong, refs), RULES)
+    assert failing.result.status is Status.FAIL and failing.suspected
+    assert refs.asked[:3] == [f"full:{default.name}", f"full:{other.name}", f"terms:{default.name}"]
+    assert refs.asked[3].startswith("mistakes:") and mistake.id in refs.asked[3]
+    assert [d.mistake for d in failing.result.diagnosis] == [mistake.id]
+    assert failing.result.elapsed_s == 0.0  # timing is the caller's

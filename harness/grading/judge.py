@@ -1,16 +1,20 @@
-"""What a case's frames say: pure steps from the student's and the references' frames to a result.
+"""What a case's frames say: from the student's and the references' frames to a result.
 
-grade.grade_case fetches the frames each step needs and runs the steps in order: the accepted
-variant the student matches best, the terms, the verdict, the story (no lighting shows, or a
-known mistake), the explanation, the result. Nothing here renders, caches or touches GL, so each
-step is tested on frames alone.
+`judge_case(inputs, rules)` runs the steps in order: the accepted variant the student matches
+best, the terms, the verdict, the story (no lighting shows, or a known mistake), the explanation,
+the result. Its `CaseInputs` come from the session (grading/session.py `Session.case_inputs`):
+the student's frames, and the references as a `References`, which hands out the default's and
+the variants' renders, their term renders and the known mistakes' renders, each made the first
+time a step asks for it (a passing case never makes a mistake's). Nothing here renders, caches,
+times or touches GL: a test hands `judge_case` frames in a dict, and each step is tested alone.
+Fitting (diagnosis/fitting.py) is the optional second fetch, grading/run.py's.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
-from typing import Literal
+from typing import Literal, Protocol
 
 import numpy as np
 
@@ -34,6 +38,70 @@ class Rules:
     tolerance: float  # 8-bit units, per channel
     silhouette: bool  # excuse coverage differences along the outline
     credit: CreditSpec
+
+
+class References(Protocol):
+    """A case's reference renders, each fetched on first ask (then kept)."""
+
+    def full(self, variant: Variant) -> Frame:
+        """The variant's full render (the default's comes with its term renders)."""
+
+    def terms(self, variant: Variant) -> Sequence[Frame]:
+        """The variant's term renders, in the order of `CaseInputs.terms`."""
+
+    def mistakes(self, variant: Variant, mistakes: Sequence[Mistake]) -> Sequence[Frame]:
+        """The known mistakes' full renders (all asked for at once)."""
+
+
+@dataclass(frozen=True)
+class CaseInputs:
+    """Everything judging one case reads: what the session resolved for it."""
+
+    scene: SceneSpec
+    frame: Frame  # the student's full render
+    term_frames: tuple[Frame, ...]  # the student's term renders, in the order of `terms`
+    variants: tuple[Variant, ...]  # accepted, the default first
+    terms: tuple[str, ...]  # the term checks, () when off
+    plan: BindingPlan  # how the student's names bind
+    mistakes: tuple[Mistake, ...]  # the assignment's catalogue
+    references: References
+
+
+@dataclass(frozen=True)
+class Judged:
+    """A case's result (no timing), and what fitting, the optional second step, starts from."""
+
+    result: CaseResult
+    variant: Variant  # the accepted variant the student matched best
+    reference: Frame  # its full render
+    terms: tuple[TermResult, ...]
+    suspected: bool  # a failing case some known story may explain: worth fitting
+
+
+def judge_case(inputs: CaseInputs, rules: Rules) -> Judged:
+    """The case's verdict, story and explanation from its frames."""
+    frame, term_frames, refs = inputs.frame, inputs.term_frames, inputs.references
+    ref_frame = refs.full(inputs.variants[0])
+    full, k = compare_full(frame, ref_frame, rules), 0
+    if full.matched < full.pixels and len(inputs.variants) > 1:
+        candidates = [ref_frame, *(refs.full(v) for v in inputs.variants[1:])]
+        k, full = best_variant(frame, full, candidates, rules)
+        ref_frame = candidates[k]
+    variant = inputs.variants[k]
+    ref_terms = refs.terms(variant)
+    terms = term_results(inputs.terms, term_frames, ref_terms, rules)
+    unlike = unlike_terms(frame, term_frames, ref_frame, ref_terms, rules)
+    credit, status = verdict(full, terms, rules, unlike)
+    unlit = no_lighting(frame, ref_frame, status, terms, inputs.plan, rules, unlike)
+    suspected = suspects(inputs.mistakes, status, terms, unlit)
+    found = diagnosis(frame, ref_frame, suspected, refs.mistakes(variant, suspected) if suspected else (), terms,
+                      rules)
+    scene = inputs.scene
+    why, details = explanation(full, terms, status, inputs.plan, rules, unlit, unlike,
+                               places_with_matrices=unlit is not None and not scene.matrices_are_identity())
+    result = case_result(scene, credit=credit, status=status, full=full, variant=variant, terms=terms, why=why,
+                         details=details, found=found)
+    return Judged(result, variant, ref_frame, terms, bool(suspected))
 
 
 @dataclass(frozen=True)
@@ -207,7 +275,7 @@ def explanation(full: Comparison, terms: tuple[TermResult, ...], status: Status,
 
 def case_result(scene: SceneSpec, *, credit: float, status: Status, full: Comparison, variant: Variant,
                 terms: tuple[TermResult, ...], why: Phrase, details: tuple[Phrase, ...],
-                found: tuple[Diagnosis, ...], elapsed_s: float) -> CaseResult:
+                found: tuple[Diagnosis, ...], elapsed_s: float = 0.0) -> CaseResult:
     # what is reported is what the JSON holds (6 digits), so the model reads back from it unchanged
     return CaseResult(
         id=scene.id, title=scene.title, status=status, points=round(scene.points * credit, 4),

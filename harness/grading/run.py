@@ -6,15 +6,15 @@ a render server (gl/server.py) that runs the student's shaders in a child proces
 renders are queued first and each case is compared while the next one renders.
 
 The Session (grading/session.py) keeps what no student changes (meshes, reference programs, scene plans) and a
-ReferenceStore (grading/store.py) of reference frames, in memory and on disk; grade_case fetches the
-frames a case needs and judges them with the pure steps of grading/judge.py.
+ReferenceStore (grading/store.py) of reference frames, in memory and on disk; grade_case has the
+session resolve a case's inputs and judges them with grading/judge.py's `judge_case` (pure).
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
@@ -23,7 +23,6 @@ from .. import reference
 from ..assignment import Assignment
 from ..contract import BindingPlan, lossy_int_warning
 from ..diagnosis import fitting
-from ..diagnosis.catalogue import Mistake
 from ..frame import Frame
 from ..gl.seam import Rendered, RenderFault
 from ..glsl import SourceProblem, declared_uniforms
@@ -64,40 +63,18 @@ Event = Header | CaseStarted | CaseDone
 
 def grade_case(r: Session, assignment: Assignment, scene: SceneSpec, student: Bound, rendered: Rendered, *,
                images: bool) -> tuple[CaseResult, dict[str, np.ndarray] | None]:
-    """The student's frames for a scene, judged: the references each step needs are fetched here,
-    the steps themselves (grading/judge.py) are pure."""
+    """The student's frames for a scene, judged (grading/judge.py `judge_case`, pure, on the
+    inputs the session resolves), then fitted where a known story may explain a failing case."""
     t0 = time.perf_counter()
-    sp = r.scene_plan(assignment, scene)
-    rules = sp.rules
-    frame, *term_frames = rendered.result()
-
-    def references(variant: Variant, terms: tuple[str | None, ...] = (None,),
-                   mistake: Mistake | None = None) -> list[Frame]:
-        return r.reference_frames(assignment, scene, variant, terms, mistake)
-
-    # the default variant comes with its term renders in the same pass; the others only if needed
-    ref_frame = references(sp.variants[0], (None, *sp.terms))[0]
-    full, k = judge.compare_full(frame, ref_frame, rules), 0
-    if full.matched < full.pixels and len(sp.variants) > 1:
-        candidates = [ref_frame, *(references(v)[0] for v in sp.variants[1:])]
-        k, full = judge.best_variant(frame, full, candidates, rules)
-        ref_frame = candidates[k]
-    variant = sp.variants[k]
-    ref_terms = references(variant, sp.terms)
-    terms = judge.term_results(sp.terms, term_frames, ref_terms, rules)
-    unlike = judge.unlike_terms(frame, term_frames, ref_frame, ref_terms, rules)
-    credit, status = judge.verdict(full, terms, rules, unlike)
-    unlit = judge.no_lighting(frame, ref_frame, status, terms, student.plan, rules, unlike)
-    suspected = judge.suspects(assignment.mistakes, status, terms, unlit)
-    found = judge.diagnosis(frame, ref_frame, suspected, [references(variant, (None,), m)[0] for m in suspected],
-                            terms, rules)
-    if suspected:  # a failing case some known story may explain: an input the student never reads?
-        found = fitting.merge(found, _fits(r, assignment, scene, variant, student, frame, ref_frame, terms, rules))
-    why, details = judge.explanation(full, terms, status, student.plan, rules, unlit, unlike,
-                                     places_with_matrices=unlit is not None and not scene.matrices_are_identity())
-    result = judge.case_result(scene, credit=credit, status=status, full=full, variant=variant, terms=terms,
-                               why=why, details=details, found=found, elapsed_s=time.perf_counter() - t0)
-    return result, judge.pictures(frame, ref_frame, rules) if images else None
+    inputs = r.case_inputs(assignment, scene, student, rendered)
+    rules = r.scene_plan(assignment, scene).rules
+    judged = judge.judge_case(inputs, rules)
+    found = judged.result.diagnosis
+    if judged.suspected:  # an input the student never reads? (the second, optional fetch)
+        found = fitting.merge(found, _fits(r, assignment, scene, judged.variant, student, inputs.frame,
+                                           judged.reference, judged.terms, rules))
+    result = replace(judged.result, diagnosis=found, elapsed_s=round(time.perf_counter() - t0, 6))
+    return result, judge.pictures(inputs.frame, judged.reference, rules) if images else None
 
 
 def _fits(r: Session, assignment: Assignment, scene: SceneSpec, variant: Variant, student: Bound, frame: Frame,

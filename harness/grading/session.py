@@ -5,6 +5,7 @@ the renders the store lacks, and binds a program's names to the roles the framew
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -118,6 +119,15 @@ class Session:
                                            scene.size, scene.background, sp.state, whose="reference")
             self.store.expect(todo, ticket, places)
 
+    def case_inputs(self, assignment: Assignment, scene: SceneSpec, student: Bound, rendered: Rendered
+                    ) -> judge.CaseInputs:
+        """What judging one case reads: the student's frames (waited for) and the case's references."""
+        sp = self.scene_plan(assignment, scene)
+        frame, *term_frames = rendered.result()
+        refs = _SceneReferences(self, assignment, scene, sp.variants[0], sp.terms)
+        return judge.CaseInputs(scene, frame, tuple(term_frames), sp.variants, sp.terms, student.plan,
+                                assignment.mistakes, refs)
+
     def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                          terms: tuple[str | None, ...], mistake: Mistake | None = None) -> list[Frame]:
         """The reference's full render (term None) and term renders, or a known mistake's."""
@@ -176,6 +186,30 @@ class Session:
             mesh_file = f"{p}:{st.st_size}:{st.st_mtime_ns}" if st else str(p)
         env = self.gl.environment()
         return refcache.key(vs.text, fs.text, scene.render_key, mesh_file, env["renderer"], env["gl_version"])
+
+
+@dataclass(frozen=True)
+class _SceneReferences:
+    """judge.References for one scene: each frame from the session's store, rendered on first ask."""
+
+    session: Session
+    assignment: Assignment
+    scene: SceneSpec
+    default: Variant
+    term_names: tuple[str, ...]
+
+    def full(self, variant: Variant) -> Frame:
+        # the default's term renders are asked for with it: one request, most cases need them
+        terms = (None, *self.term_names) if variant == self.default else (None,)
+        return self.session.reference_frames(self.assignment, self.scene, variant, terms)[0]
+
+    def terms(self, variant: Variant) -> list[Frame]:
+        return self.session.reference_frames(self.assignment, self.scene, variant, self.term_names)
+
+    def mistakes(self, variant: Variant, mistakes: Sequence[Mistake]) -> list[Frame]:
+        for m in mistakes:  # all asked for first: a render server draws them one after the other
+            self.session.prefetch(self.assignment, self.scene, variant, (None,), m)
+        return [self.session.reference_frames(self.assignment, self.scene, variant, (None,), m)[0] for m in mistakes]
 
 
 def _sources(assignment: Assignment, variant: Variant,
