@@ -2,20 +2,26 @@
 
 It imports nothing of the grading above it. Explanations are structured: a case's `why` and
 `details` are `Phrase`s (a kind and its parameters); the words a student reads are rendered from
-them by the reporters (report/words.py). The JSON of schema `shadergrade.grade/1` and
-`shadergrade.batch/1`, and reading it back, is report/json_report.py's.
+them by the reporters (report/words.py). What is worked out from the cases (points, score,
+status, the findings) are fields with `init=False`: set once when a result is made, again by
+`dataclasses.replace`, so never stale. These classes are also the one description of their JSON
+(schema `shadergrade.grade/1` and `shadergrade.batch/1`): jsonshape.py writes it, reads it back
+and makes its JSON Schema from the fields and their `shape()` marks; report/json_report.py adds
+the words.
 """
 
 from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any, Final, Literal
 
+from . import jsonshape
 from .glsl import SourceProblem
+from .jsonshape import shape
 
-SCHEMA = "shadergrade.grade/1"
-BATCH_SCHEMA = "shadergrade.batch/1"
+SCHEMA: Final = "shadergrade.grade/1"
+BATCH_SCHEMA: Final = "shadergrade.batch/1"
 
 ErrorKind = Literal["compile", "link", "contract", "input", "timeout", "crash", "memory"]
 
@@ -53,6 +59,38 @@ class Phrase:
 
 def phrase(kind: str, **params: Any) -> Phrase:
     return Phrase(kind, tuple((k, tuple(v) if isinstance(v, list) else v) for k, v in params.items()))
+
+
+def _phrase_json(p: Phrase) -> dict[str, Any]:
+    def value(v: Any) -> Any:
+        if isinstance(v, Phrase):
+            return _phrase_json(v)
+        if isinstance(v, tuple):
+            return [value(x) for x in v]
+        return v
+
+    return {"kind": p.kind, "params": {k: value(v) for k, v in p.params}}
+
+
+def _phrase_read(d: Any) -> Phrase:
+    def value(v: Any) -> Any:
+        if isinstance(v, dict) and set(v) == {"kind", "params"}:
+            return _phrase_read(v)
+        if isinstance(v, list):
+            return tuple(value(x) for x in v)
+        if isinstance(v, dict):
+            raise ValueError("a phrase's parameter is an object but no phrase")
+        return v
+
+    if not (isinstance(d, dict) and isinstance(d.get("kind"), str) and isinstance(d.get("params"), dict)):
+        raise ValueError("not a phrase (kind and params)")
+    return Phrase(d["kind"], tuple((str(k), value(v)) for k, v in d["params"].items()))
+
+
+# a phrase's parameters are open (numbers, text, lists of them, phrases): its own codec
+jsonshape.register(Phrase, jsonshape.Codec(_phrase_json, _phrase_read, {
+    "title": "Phrase", "type": "object", "required": ["kind", "params"],
+    "properties": {"kind": {"type": "string"}, "params": {"type": "object"}}}))
 
 
 @dataclass(frozen=True)
@@ -121,49 +159,81 @@ class CaseResult:
     rmse: float = 0.0
     worst_pixel: WorstPixel | None = None
     variant: str = ""  # the accepted reference variant that scored best
-    terms: tuple[TermResult, ...] = ()
+    terms: tuple[TermResult, ...] = field(default=(), metadata=shape(keyed_by="term"))
     why: Phrase | None = None  # the one-line reason, as data
     details: tuple[Phrase, ...] = ()  # the further messages, as data
     diagnosis: tuple[Diagnosis, ...] = ()
     error_kind: ErrorKind | None = None
-    artifacts: Artifacts | None = None
+    artifacts: Artifacts | None = field(default=None, metadata=shape(none_as={}))
     elapsed_s: float = 0.0
-
 
 
 @dataclass(frozen=True)
+class Finding:
+    """A known mistake, with the scenes whose (first) diagnosis it is: the submission's story."""
+
+    mistake: str
+    title: str
+    hint: str
+    scenes: tuple[str, ...]  # where it is the case's first diagnosis
+    graded: int  # cases graded (not errors), hidden ones left out
+    match_fraction: float  # mean over those scenes (4 digits)
+
+
+def findings(cases: tuple[CaseResult, ...]) -> tuple[Finding, ...]:
+    """The cases' first diagnoses grouped by mistake, most scenes first (hidden scenes left out)."""
+    graded = sum(1 for c in cases if c.status is not Status.ERROR and not c.hidden)
+    by_id: dict[str, list[tuple[CaseResult, Diagnosis]]] = {}
+    for case in cases:
+        if case.diagnosis and not case.hidden:
+            by_id.setdefault(case.diagnosis[0].mistake, []).append((case, case.diagnosis[0]))
+    found = [
+        Finding(hits[0][1].mistake, hits[0][1].title, hits[0][1].hint, tuple(c.id for c, _ in hits), graded,
+                sum(d.match_fraction for _, d in hits) / len(hits))
+        for hits in by_id.values()
+    ]
+    ranked = sorted(found, key=lambda f: (-len(f.scenes), -f.match_fraction))
+    return tuple(Finding(f.mistake, f.title, f.hint, f.scenes, f.graded, round(f.match_fraction, 4)) for f in ranked)
+
+
+@dataclass(frozen=True, kw_only=True)
 class GradeResult:
+    """One submission's grade. The fields are in the order its JSON has them."""
+
+    schema: Literal["shadergrade.grade/1"] = SCHEMA
     assignment: str
+    assignment_sha256: str = field(default="", metadata=shape(optional=True))  # Assignment.digest (absent before)
     submission: str
-    cases: tuple[CaseResult, ...]
+    score: float = field(init=False)  # points / max_points (6 digits)
+    points: float = field(init=False)
+    max_points: float = field(init=False)
+    passed: bool = field(init=False)
+    passing_score: float
+    status: Status = field(init=False)  # the worst case's
+    environment: dict[str, str] = field(default_factory=dict)  # versions of the GL stack and ours, notes
+    elapsed_s: float = 0.0
     errors: tuple[SourceProblem, ...]  # compile, link, contract and input problems
     warnings: tuple[SourceProblem, ...]  # likely bugs: unused uniforms, unknown names
     bindings: tuple[BoundName, ...]  # which alias was bound
-    passing_score: float
-    environment: dict[str, str] = field(default_factory=dict)  # versions of the GL stack and ours, notes
-    elapsed_s: float = 0.0
-    schema: str = SCHEMA
-    assignment_sha256: str = ""  # the content of the assignment that graded it (Assignment.digest)
+    findings: tuple[Finding, ...] = field(init=False, metadata=shape(name="diagnosis"))
+    cases: tuple[CaseResult, ...]
+
+    def __post_init__(self) -> None:
+        points = round(sum(c.points for c in self.cases), 4)
+        max_points = round(sum(c.max_points for c in self.cases), 4)
+        score = points / max_points if max_points else 0.0
+        derived = {"points": points, "max_points": max_points, "score": round(score, 6),
+                   "passed": score + 1e-9 >= self.passing_score,
+                   "status": max((c.status for c in self.cases), default=Status.ERROR),
+                   "findings": findings(self.cases)}
+        for name, value in derived.items():
+            object.__setattr__(self, name, value)
 
     @property
-    def points(self) -> float:
-        return round(sum(c.points for c in self.cases), 4)
-
-    @property
-    def max_points(self) -> float:
-        return round(sum(c.max_points for c in self.cases), 4)
-
-    @property
-    def score(self) -> float:
-        return self.points / self.max_points if self.max_points else 0.0
-
-    @property
-    def passed(self) -> bool:
-        return self.score + 1e-9 >= self.passing_score
-
-    @property
-    def status(self) -> Status:
-        return max((c.status for c in self.cases), default=Status.ERROR)
+    def notes(self) -> tuple[str, ...]:
+        """How the submission was read (a file used under another name, an encoding fixed up):
+        every channel that shows the result shows these too."""
+        return tuple(n for n in self.environment.get("notes", "").split("; ") if n)
 
 
 @dataclass(frozen=True)
@@ -182,9 +252,12 @@ class LmsId:
 class BatchRow:
     """A line of results.jsonl: a student's result, or why they were not graded (a fault of ours)."""
 
+    schema: Literal["shadergrade.batch/1"] = field(default=BATCH_SCHEMA, init=False)
     student: str
-    result: GradeResult | None = None
-    error: str | None = None
-    lms: LmsId | None = None
-    same_as: str | None = None  # the student whose byte-identical submission was graded for this one
-    source: str = ""  # what in the submissions folder the student's files came from (batch/intake.py)
+    result: GradeResult | None = field(default=None, metadata=shape(omit=None))
+    error: str | None = field(default=None, metadata=shape(omit=None))
+    lms: LmsId | None = field(default=None, metadata=shape(omit=None))  # from an LMS's download
+    # the student whose byte-identical submission was graded for this one: the result is theirs,
+    # with this student's folder as its submission
+    same_as: str | None = field(default=None, metadata=shape(omit=None))
+    source: str = field(default="", metadata=shape(omit=""))  # what in the submissions folder it came from

@@ -7,7 +7,6 @@ from collections import Counter
 import pytest
 
 from conftest import ROOT, says
-from shadergrade.diagnosis.rules import summarise
 from shadergrade.quality import accuracy
 
 EXPECTED = accuracy.FIXTURE_MISTAKES  # fixture -> the mistake it makes (ids of mistakes.yaml)
@@ -36,7 +35,7 @@ def test_each_buggy_fixture_is_diagnosed_as_its_own_mistake(grade):
 
 def test_the_summary_says_on_how_many_scenes(grade):
     result = grade("reflect_sign_flipped")
-    [finding] = summarise(result.cases)
+    [finding] = result.findings
     assert finding.mistake == "reflect-sign-flipped" and len(finding.scenes) >= 4
     assert finding.match_fraction > 0.95 and "reflect(-L, N)" in finding.hint
     assert any(c.diagnosis and c.diagnosis[0].mistake == "reflect-sign-flipped" for c in result.cases)
@@ -49,7 +48,7 @@ def test_correct_submissions_get_no_diagnosis(fixture, grade):
 
 def test_the_template_is_told_its_specular_term_is_missing(grade):
     result = grade(ROOT / "student_template")
-    findings = summarise(result.cases)
+    findings = result.findings
     assert findings[0].mistake == "specular-dropped"
     assert len(findings[0].scenes) == len([c for c in result.cases if c.status.label != "pass"])
 

@@ -95,7 +95,9 @@ def test_a_line_with_a_forged_lms_identity_is_skipped_with_a_warning(tmp_path):
     from shadergrade.batch.rows import problem
 
     line = {"schema": "shadergrade.batch/1", "student": "x", "error": "e", "lms": {"lms": "evil", "user_id": "1"}}
-    assert "`lms`" in problem(line)
+    assert problem(line) == "`lms.lms`: 'evil' is not 'canvas' or 'moodle' or 'blackboard'"
+    line["lms"] = {"lms": "canvas", "user_id": 1, "submission_id": "", "late": False, "name": "x"}
+    assert problem(line) == "`lms.user_id`: 1 is not text"
     line["lms"] = {"lms": "canvas", "user_id": "1", "submission_id": "", "late": False, "name": "x"}
     assert problem(line) is None
 

@@ -101,8 +101,11 @@ def test_no_wing_imports_one_that_imports_it_back():
 
 
 def test_the_result_model_imports_nothing_above_the_ground():
-    """results.py is what every layer speaks: it may use the source model, nothing that grades or words."""
-    assert _graph()["results"] <= {"glsl", "limits"}
+    """results.py is what every layer speaks: it may use the source model and the JSON description
+    (jsonshape, which imports nothing of ours), nothing that grades or words."""
+    graph = _graph()
+    assert graph["results"] <= {"glsl", "limits", "jsonshape"}
+    assert graph["jsonshape"] == set()
 
 
 def test_the_circle_finder_finds_a_circle():

@@ -10,7 +10,6 @@ import pytest
 from conftest import ROOT, SUBMISSIONS
 from shadergrade.contract import ActiveVar, AliasTable, Binding, adapt, plan_bindings, zero_terms
 from shadergrade.diagnosis.catalogue import MINOR_COST, catalogue
-from shadergrade.diagnosis.rules import summarise
 from shadergrade.glsl import ES100, ShaderSource, declared_uniforms, driver_text, implied_es100
 from shadergrade.roles import UNIFORMS
 
@@ -48,7 +47,7 @@ def test_textbook_style_fixtures_grade_as_a_ta_would(fixture, grade, assignments
         assert 1 - 3 * MINOR_COST < result.score <= 1 - MINOR_COST and result.passed
     else:
         assert result.score < assignments[assignment].spec.passing_score
-    findings = summarise(result.cases)
+    findings = result.findings
     assert findings[0].mistake == mistake, [(f.mistake, f.scenes) for f in findings]
     assert findings[0].match_fraction > 0.99
 
@@ -184,7 +183,7 @@ def test_each_textbook_template_is_told_its_specular_term_is_missing_in_its_book
     assert (folder / "shadergrade.yaml").read_text().strip().endswith(f"assignment: {name}")
     result = grade(folder, name)
     assert 0.3 < result.score < 0.8 and not result.errors
-    finding = summarise(result.cases)[0]
+    finding = result.findings[0]
     assert finding.mistake == "specular-dropped" and words in finding.hint and "ks * Os" not in finding.hint
 
 

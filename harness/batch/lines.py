@@ -45,14 +45,12 @@ def read_jsonl(path: Path, *, warn: bool = True) -> list[BatchRow]:
 
 def _read_back(row: dict[str, Any]) -> BatchRow:
     """The model of a line, with everything the readers derive from it worked out once here (the
-    words of every reason and message, the totals, the summary), so that a value no reader can
+    words of every reason and message; the totals and the summary are the model's own), so that a value no reader can
     use fails on its line rather than in the report."""
-    from ..diagnosis.rules import summarise
     from ..report.json_report import to_dict
 
     model = batch_row_from_dict(row)
     if model.result is not None:
         r = model.result
-        _ = (r.points, r.score, r.passed, r.status, summarise(r.cases))
         to_dict(r)  # every case's words and status label
     return model

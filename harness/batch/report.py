@@ -14,7 +14,6 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from ..diagnosis.rules import summarise
 from ..report.words import detail_words, reason_words
 from ..results import BatchRow, GradeResult, Status
 from .lines import read_jsonl
@@ -86,7 +85,7 @@ def overview(rows: list[BatchRow]) -> dict[str, Any]:
     who: dict[str, list[str]] = {}
     titles: dict[str, str] = {}
     for row in rows:
-        for f in summarise(row.result.cases) if row.result else ():
+        for f in row.result.findings if row.result else ():
             who.setdefault(f.mistake, []).append(row.student)
             titles[f.mistake] = f.title
     mistakes = sorted(who.items(), key=lambda kv: -len(kv[1]))
@@ -114,7 +113,6 @@ def template() -> Any:
     env.filters["points"] = points
     env.filters["reason"] = reason_words
     env.filters["messages"] = detail_words
-    env.globals["summarise"] = summarise
     return env.get_template("report.html")
 
 

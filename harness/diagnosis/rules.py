@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Iterable
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 from ..contract import BindingPlan
 from ..frame import Look
@@ -118,29 +118,3 @@ def reconcile(cases: tuple[CaseResult, ...]) -> tuple[CaseResult, ...]:
         out.append(case if ordered == case.diagnosis else replace(case, diagnosis=ordered))  # words follow
     return tuple(out)
 
-
-@dataclass(frozen=True)
-class Finding:
-    """One mistake across a whole submission, for the summary a student reads."""
-
-    mistake: str
-    title: str
-    hint: str
-    scenes: tuple[str, ...]  # where it is the case's (first) diagnosis
-    graded: int  # cases graded (not errors)
-    match_fraction: float  # mean over those scenes
-
-
-def summarise(cases: tuple[CaseResult, ...]) -> tuple[Finding, ...]:
-    """Group the cases' first diagnoses by mistake, most scenes first (hidden scenes left out)."""
-    graded = sum(1 for c in cases if c.status is not Status.ERROR and not c.hidden)
-    by_id: dict[str, list[tuple[CaseResult, Diagnosis]]] = {}
-    for case in cases:
-        if case.diagnosis and not case.hidden:
-            by_id.setdefault(case.diagnosis[0].mistake, []).append((case, case.diagnosis[0]))
-    findings = [
-        Finding(hits[0][1].mistake, hits[0][1].title, hits[0][1].hint, tuple(c.id for c, _ in hits), graded,
-                sum(d.match_fraction for _, d in hits) / len(hits))
-        for hits in by_id.values()
-    ]
-    return tuple(sorted(findings, key=lambda f: (-len(f.scenes), -f.match_fraction)))

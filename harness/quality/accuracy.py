@@ -10,7 +10,6 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from ..assignment import Assignment
-from ..diagnosis.rules import summarise
 from ..glsl import ShaderSource
 from ..grading.session import Session
 from ..grading.worker import grade_inline
@@ -57,7 +56,7 @@ class Trial:
     @property
     def top(self) -> str:
         """The submission's first finding (the mistake on most scenes), or "-"."""
-        findings = summarise(self.result.cases)
+        findings = self.result.findings
         return findings[0].mistake if findings else "-"
 
     @property

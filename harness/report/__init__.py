@@ -6,13 +6,6 @@ def points(x: float) -> str:
     return f"{x:.2f}".rstrip("0").rstrip(".")
 
 
-def notes(result: object) -> list[str]:
-    """How the submission was read (a file used under another name, an encoding fixed up): every
-    channel that shows the result shows these too."""
-    text = getattr(result, "environment", {}).get("notes", "")
-    return [n for n in text.split("; ") if n]
-
-
 _MD_PUNCTUATION = set("\\`*_[]()!|~:@{}$")  # what opens a link, image, code, emphasis, math or autolink inline
 
 

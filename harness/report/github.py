@@ -10,10 +10,9 @@ import os
 from collections.abc import Callable
 from pathlib import Path
 
-from ..diagnosis.rules import summarise
 from ..results import GradeResult, Status
 from ..safefile import shown
-from . import markdown_text, notes, points
+from . import markdown_text, points
 from .words import reason_words
 
 
@@ -74,7 +73,7 @@ def summary(result: GradeResult) -> str:
         match = "—" if c.status is Status.ERROR or c.hidden else f"{100 * c.match_fraction:.1f} %"
         score = f"{points(c.points)}/{points(c.max_points)}"
         out.append(f"| {_md(c.id)} | {icon[c.status]} {c.status.label} | {match} | {score} | {_md(reason_words(c))} |")
-    findings = summarise(result.cases)
+    findings = result.findings
     if findings:
         out += ["", "### What it looks like", ""]
         out += [f"- **{_md(f.title)}** on {len(f.scenes)} of {f.graded} scenes: {_md(f.hint)}" for f in findings]
@@ -84,8 +83,8 @@ def summary(result: GradeResult) -> str:
     if result.warnings:
         out += ["", "### Likely bugs", ""]
         out += [f"- {_code(w.file)}{f' line {w.line}' if w.line else ''}: {_md(w.message)}" for w in result.warnings]
-    if notes(result):
-        out += ["", "### Notes", ""] + [f"- {_md(n)}" for n in notes(result)]
+    if result.notes:
+        out += ["", "### Notes", ""] + [f"- {_md(n)}" for n in result.notes]
     passing = f"passing score {100 * result.passing_score:.0f} %"
     total = f"{points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %)"
     out += ["", f"**Total: {total}, {passing}.**", ""]

@@ -19,9 +19,8 @@ from typing import Any
 
 import numpy as np
 
-from ..diagnosis.rules import summarise
 from ..results import CaseResult, GradeResult, Status
-from . import markdown_text, notes, points
+from . import markdown_text, points
 from .redact import for_students
 from .words import detail_words, reason_words
 
@@ -101,9 +100,9 @@ def results(result: GradeResult, *, execution_time: float | None = None,
                  f"- {md(c.id)}: {c.status.label}, {points(c.points)}/{points(c.max_points)}" for c in student.cases]
     for e in result.errors:
         overview.append(f"- error in {md(e.file)}{f' line {e.line}' if e.line else ''}: {md(e.message)}")
-    for f in summarise(student.cases):
+    for f in student.findings:
         overview.append(f"- looks like **{md(f.title)}** on {len(f.scenes)} scenes: {md(f.hint)}")
-    overview += [f"- note: {md(n)}" for n in notes(result)]
+    overview += [f"- note: {md(n)}" for n in result.notes]
     return {
         "score": result.points,
         "execution_time": round(execution_time if execution_time is not None else student.elapsed_s, 2),

@@ -10,9 +10,8 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
-from ..diagnosis.rules import summarise
 from ..results import Artifacts, BatchRow, GradeResult
-from . import notes, points
+from . import points
 from .words import detail_words, reason_words
 
 
@@ -26,8 +25,8 @@ def render(result: GradeResult) -> str:
     env.filters["points"] = points
     env.filters["reason"] = reason_words
     env.filters["messages"] = detail_words
-    return env.get_template("submission.html").render(r=result, findings=summarise(result.cases),
-                                                       notes=notes(result), heat_full=HEAT_FULL)
+    return env.get_template("submission.html").render(r=result, findings=result.findings,
+                                                       notes=result.notes, heat_full=HEAT_FULL)
 
 
 def write(result: GradeResult, out: Path) -> Path:

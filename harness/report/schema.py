@@ -1,9 +1,10 @@
-"""The JSON Schemas of shadergrade's outputs, generated from the result model's JSON shape.
+"""The JSON Schemas of shadergrade's outputs, generated from the result model itself.
 
-`json_report.GradeJSON` and `json_report.BatchRowJSON` (TypedDicts beside the serialiser) are turned into
-JSON Schema (draft 2020-12) by pydantic; the files are shipped in harness/schemas/ for anyone
-who reads the outputs, and a test checks that the shipped files are what this generates and
-that every output validates against them. Regenerate with `python -m shadergrade.report.schema`.
+jsonshape.py makes JSON Schema (draft 2020-12) from the result model's classes (results.py), the
+same description it writes and reads the JSON by, plus the reporters' words (json_report.py). The
+files are shipped in harness/schemas/ for anyone who reads the outputs; a test checks that the
+shipped files are what this generates and that every output validates against them. Regenerate
+with `python -m shadergrade.report.schema`.
 """
 
 from __future__ import annotations
@@ -17,16 +18,15 @@ FILES = {"shadergrade.grade/1": "grade-1.schema.json", "shadergrade.batch/1": "b
 
 
 def generate() -> dict[str, dict[str, Any]]:
-    from pydantic import TypeAdapter
-
-    from .json_report import BatchRowJSON, GradeJSON
+    from .. import jsonshape
+    from ..results import BatchRow, GradeResult
+    from .json_report import WORDS_SCHEMA
 
     out = {}
-    shapes: tuple[tuple[str, Any], ...] = (("shadergrade.grade/1", GradeJSON), ("shadergrade.batch/1", BatchRowJSON))
-    for name, shape in shapes:
-        schema = TypeAdapter(shape).json_schema()
-        out[name] = {"$schema": "https://json-schema.org/draft/2020-12/schema", "$id": name,
-                     "title": name, **schema}
+    for name, cls in (("shadergrade.grade/1", GradeResult), ("shadergrade.batch/1", BatchRow)):
+        schema = jsonshape.json_schema(cls, WORDS_SCHEMA, any_of={BatchRow: ("result", "error")})
+        out[name] = {"$schema": "https://json-schema.org/draft/2020-12/schema", "$id": name, **schema,
+                     "title": name}
     return out
 
 

@@ -6,10 +6,9 @@ import os
 import sys
 from typing import TextIO
 
-from ..diagnosis.rules import summarise
 from ..results import GradeResult, Status
 from ..safefile import shown
-from . import notes, points
+from . import points
 from .words import detail_words, reason_words
 
 _COLOURS = {Status.HIDDEN: "0", Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
@@ -40,7 +39,7 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
     verdict = "PASSED" if result.passed else "NOT PASSED"
     lines.append(f"total: {points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %), "
                  f"{verdict} (passing score {100 * result.passing_score:.0f} %)")
-    findings = summarise(result.cases)
+    findings = result.findings
     if findings:
         lines.append("")
         lines.append("what it looks like:")
@@ -64,8 +63,8 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
             for m in dict.fromkeys(detail_words(c, diagnosis=False))]  # the mistakes are summed up above
     if told:  # a section is printed only with something in it
         lines += ["", "details:", *told]
-    if notes(result):
-        lines += ["", "notes:"] + [f"  {t(n)}" for n in notes(result)]
+    if result.notes:
+        lines += ["", "notes:"] + [f"  {t(n)}" for n in result.notes]
     if result.bindings and verbose:
         renamed = ", ".join(f"{b.role}={t(b.name)}" + (f" ({b.type})" if b.adapted else "")
                             for b in result.bindings if b.alias or b.adapted)
