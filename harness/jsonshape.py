@@ -147,86 +147,172 @@ def _write_object(obj: Any, extra: Extra | None) -> dict[str, Any]:
 
 def from_json(tp: Any, data: Any) -> Any:
     """The value of type `tp` that `to_json` wrote as `data`; ShapeError (a ValueError) where it does not fit."""
+    return _reader(tp)(data)
+
+
+Reader = Callable[[Any], Any]
+
+
+@lru_cache(maxsize=None)
+def _reader(tp: Any) -> Reader:
+    """The function that reads a `tp`, worked out once per type (a class of results is read
+    thousands of times by a report)."""
     tp = _strip(tp)
+    origin = typing.get_origin(tp)
     codec = _CODECS.get(tp) if isinstance(tp, type) else None
     if codec is not None:
+        return _codec_reader(codec)
+    if _is_union(tp):
+        return _union_reader(tp)
+    if tp is Any:
+        return _identity
+    if tp is type(None):
+        return _checker(lambda d: d is None, "null")
+    if origin is Literal:
+        allowed = typing.get_args(tp)
+        return _checker(lambda d: d in allowed, " or ".join(map(repr, allowed)))
+    if tp is bool:
+        return _checker(lambda d: isinstance(d, bool), "true or false")
+    if tp is int:
+        return _checker(lambda d: isinstance(d, int) and not isinstance(d, bool), "an integer")
+    if tp is float:
+        number = _checker(lambda d: isinstance(d, (int, float)) and not isinstance(d, bool) and d == d, "a number")
+        return lambda d: float(number(d))
+    if tp is str:
+        return _checker(lambda d: isinstance(d, str), "text")
+    if isinstance(tp, type) and issubclass(tp, enum.Enum):
+        return _enum_reader(tp)
+    if origin is tuple:
+        args = typing.get_args(tp)
+        if len(args) == 2 and args[1] is Ellipsis:
+            return _array_reader(args[0])
+        return _fixed_array_reader(args)
+    if origin is dict:
+        return _dict_reader(*typing.get_args(tp))
+    if isinstance(tp, type) and dataclasses.is_dataclass(tp):
+        return _object_reader(tp)
+    raise TypeError(f"cannot read a {tp}")  # a type of ours no rule covers: a bug
+
+
+def _identity(data: Any) -> Any:
+    return data
+
+
+def _checker(ok: Callable[[Any], bool], what: str) -> Reader:
+    def read(data: Any) -> Any:
+        if not ok(data):
+            raise ShapeError(f"{_show(data)} is not {what}")
+        return data
+
+    return read
+
+
+def _codec_reader(codec: Codec) -> Reader:
+    def read(data: Any) -> Any:
         try:
             return codec.read(data)
         except ShapeError:
             raise
         except ValueError as exc:
             raise ShapeError(str(exc)) from None
-    origin = typing.get_origin(tp)
-    if _is_union(tp):
-        members = typing.get_args(tp)
-        if data is None and type(None) in members:
+
+    return read
+
+
+def _union_reader(tp: Any) -> Reader:
+    members = typing.get_args(tp)
+    nullable = type(None) in members
+    others = [m for m in members if m is not type(None)]
+
+    def read(data: Any) -> Any:
+        if data is None and nullable:
             return None
         errors = []
-        for member in (m for m in members if m is not type(None)):
+        for member in others:
             try:
-                return from_json(member, data)
+                return _reader(member)(data)
             except ShapeError as exc:
                 errors.append(exc)
         if len(errors) == 1:
             raise errors[0]
         raise ShapeError(f"{_show(data)} fits none of {len(members)} shapes")
-    if tp is Any:
-        return data
-    if tp is type(None):
-        return _check(data is None, data, "null")
-    if origin is Literal:
-        return _check(data in typing.get_args(tp), data, " or ".join(map(repr, typing.get_args(tp))))
-    if tp is bool:
-        return _check(isinstance(data, bool), data, "true or false")
-    if tp is int:
-        return _check(isinstance(data, int) and not isinstance(data, bool), data, "an integer")
-    if tp is float:
-        ok = isinstance(data, (int, float)) and not isinstance(data, bool) and data == data
-        return float(_check(ok, data, "a number"))
-    if tp is str:
-        return _check(isinstance(data, str), data, "text")
-    if isinstance(tp, type) and issubclass(tp, enum.Enum):
-        names = {m.name.lower(): m for m in tp}
+
+    return read
+
+
+def _enum_reader(tp: type[enum.Enum]) -> Reader:
+    names = {m.name.lower(): m for m in tp}
+
+    def read(data: Any) -> Any:
         if isinstance(data, str) and data in names:
             return names[data]
         raise ShapeError(f"{_show(data)} is not one of {', '.join(names)}")
-    if origin is tuple:
+
+    return read
+
+
+def _array_reader(item: Any) -> Reader:
+    def read(data: Any) -> Any:
         _check(isinstance(data, list), data, "a list")
-        args = typing.get_args(tp)
-        if len(args) == 2 and args[1] is Ellipsis:
-            return tuple(_at(i, args[0], x) for i, x in enumerate(data))
-        _check(len(args) == len(data), data, f"a list of {len(args)}")
-        return tuple(_at(i, a, x) for i, (a, x) in enumerate(zip(args, data, strict=True)))
-    if origin is dict:
+        one = _reader(item)
+        return tuple(_at(i, one, x) for i, x in enumerate(data))
+
+    return read
+
+
+def _fixed_array_reader(args: tuple[Any, ...]) -> Reader:
+    def read(data: Any) -> Any:
+        _check(isinstance(data, list) and len(data) == len(args), data, f"a list of {len(args)}")
+        return tuple(_at(i, _reader(a), x) for i, (a, x) in enumerate(zip(args, data, strict=True)))
+
+    return read
+
+
+def _dict_reader(key_type: Any, value_type: Any) -> Reader:
+    def read(data: Any) -> Any:
         _check(isinstance(data, dict), data, "an object")
-        key_type, value_type = typing.get_args(tp)
-        return {from_json(key_type, k): _at(k, value_type, v) for k, v in data.items()}
-    if dataclasses.is_dataclass(tp):
-        return _read_object(tp, data)
-    raise TypeError(f"cannot read a {tp}")  # a type of ours no rule covers: a bug
+        key, value = _reader(key_type), _reader(value_type)
+        return {key(k): _at(k, value, v) for k, v in data.items()}
+
+    return read
 
 
-def _read_object(cls: Any, data: Any) -> Any:
-    _check(isinstance(data, dict), data, "an object")
-    kwargs: dict[str, Any] = {}
-    for f in _fields(cls):
-        if not f.init:
-            continue
-        if f.key not in data:
-            if f.default is _MISSING or not (f.optional or f.omit is not _MISSING):
-                raise ShapeError("missing", (f.key,))
-            continue
-        value = data[f.key]
-        if f.none_as is not _MISSING and value == f.none_as:
-            kwargs[f.attr] = None
-        elif f.keyed_by is not None:
-            kwargs[f.attr] = _at(f.key, _Keyed(_item(f.hint)), value)
-        else:
-            kwargs[f.attr] = _at(f.key, f.hint, value)
-    try:
-        return cls(**kwargs)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(f"not a {cls.__name__}: {exc}") from None
+def _keyed_reader(item: Any) -> Reader:
+    """A tuple written as an object of its items (`shape(keyed_by=...)`)."""
+    def read(data: Any) -> Any:
+        _check(isinstance(data, dict), data, "an object")
+        one = _reader(item)
+        return tuple(_at(k, one, v) for k, v in data.items())
+
+    return read
+
+
+def _object_reader(cls: Any) -> Reader:
+    read_fields: list[tuple[_Field, Reader]] | None = None  # worked out on first use: a class may hold itself
+
+    def read(data: Any) -> Any:
+        nonlocal read_fields
+        if read_fields is None:
+            read_fields = [(f, _keyed_reader(_item(f.hint)) if f.keyed_by is not None else _reader(f.hint))
+                           for f in _fields(cls) if f.init]
+        _check(isinstance(data, dict), data, "an object")
+        kwargs: dict[str, Any] = {}
+        for f, field_reader in read_fields:
+            if f.key not in data:
+                if f.default is _MISSING or not (f.optional or f.omit is not _MISSING):
+                    raise ShapeError("missing", (f.key,))
+                continue
+            value = data[f.key]
+            if f.none_as is not _MISSING and value == f.none_as:
+                kwargs[f.attr] = None
+            else:
+                kwargs[f.attr] = _at(f.key, field_reader, value)
+        try:
+            return cls(**kwargs)
+        except (TypeError, ValueError) as exc:
+            raise ShapeError(f"not a {cls.__name__}: {exc}") from None
+
+    return read
 
 
 class ShapeError(ValueError):
@@ -240,20 +326,10 @@ class ShapeError(ValueError):
         return f"`{'.'.join(self.path)}`: {self.reason}" if self.path else self.reason
 
 
-@dataclass(frozen=True)
-class _Keyed:
-    """The type of a tuple written as an object of its items (`shape(keyed_by=...)`)."""
-
-    item: Any
-
-
-def _at(where: Any, tp: Any, value: Any) -> Any:
-    """`value` read as a `tp`, its error placed at `where`."""
+def _at(where: Any, read: Reader, value: Any) -> Any:
+    """`read(value)`, its error placed at `where`."""
     try:
-        if isinstance(tp, _Keyed):
-            _check(isinstance(value, dict), value, "an object")
-            return tuple(_at(k, tp.item, v) for k, v in value.items())
-        return from_json(tp, value)
+        return read(value)
     except ShapeError as exc:
         raise ShapeError(exc.reason, (str(where), *exc.path)) from None
 
