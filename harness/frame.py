@@ -70,6 +70,12 @@ class _Derived:
     value_range_known: bool = False
     covered_count: int | None = None
     lights: dict[float, bool] = field(default_factory=dict)  # by tolerance
+    changes: int = 0  # how many times a field was set: what holds memory may have grown since
+
+    def __setattr__(self, name: str, value: object) -> None:
+        object.__setattr__(self, name, value)
+        if name != "changes":
+            object.__setattr__(self, "changes", getattr(self, "changes", 0) + 1)
 
 
 @dataclass(frozen=True, eq=False)
@@ -215,6 +221,11 @@ class Frame:
         all_ = rows_all[:, :-2] & rows_all[:, 1:-1] & rows_all[:, 2:]
         out[top:bottom, left:right] = any_ & ~all_
         return out
+
+    @property
+    def derived_version(self) -> int:
+        """Changes whenever the frame works out something more (what `arrays` holds may have grown)."""
+        return self._known.changes
 
     def arrays(self) -> list[np.ndarray]:
         """Every array the frame holds now, given or worked out (the crop it was loaded with

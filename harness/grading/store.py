@@ -71,7 +71,7 @@ class ReferenceStore:
     frames: OrderedDict[RefKey, Frame] = field(default_factory=OrderedDict)  # least recently used first
     pending: dict[RefKey, tuple[Rendered, int]] = field(default_factory=dict)  # a ticket and the pass's index
     nbytes: int = 0  # of the frames, as counted when each was kept (or since recounted)
-    _sizes: dict[RefKey, int] = field(default_factory=dict)
+    _sizes: dict[RefKey, tuple[int, int]] = field(default_factory=dict)  # footprint, at Frame.derived_version
     _disk_bases: dict[RefKey, str] = field(default_factory=dict)  # by RefKey.render
 
     def missing(self, keys: Iterable[RefKey], *, generation: int, disk_base: Callable[[], str]) -> list[RefKey]:
@@ -119,14 +119,18 @@ class ReferenceStore:
         if key in self.frames:
             return
         self.frames[key] = frame
-        self._sizes[key] = size = footprint(frame)
+        size = footprint(frame)
+        self._sizes[key] = (size, frame.derived_version)
         self.nbytes += size
-        if self.nbytes > self.max_bytes:  # frames grow as their masks are worked out: count again
-            self._sizes = {k: footprint(f) for k, f in self.frames.items()}
-            self.nbytes = sum(self._sizes.values())
+        if self.nbytes > self.max_bytes:  # frames grow as their masks are worked out: count those again
+            for k, f in self.frames.items():
+                counted, version = self._sizes[k]
+                if version != f.derived_version:
+                    self._sizes[k] = (now := footprint(f), f.derived_version)
+                    self.nbytes += now - counted
         while self.nbytes > self.max_bytes and len(self.frames) > 1:
             dropped, _ = self.frames.popitem(last=False)
-            self.nbytes -= self._sizes.pop(dropped)
+            self.nbytes -= self._sizes.pop(dropped)[0]
 
     def _disk_key(self, key: RefKey, disk_base: Callable[[], str] | None = None) -> str:
         base = self._disk_bases.get(key.render)
