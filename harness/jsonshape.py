@@ -5,6 +5,7 @@ The rules, the same in all three:
 - a field is a key of its name (or `shape(name=...)`), in the order the fields are declared;
 - an enum is its member's name in lower case (`Status.PASS` is "pass");
 - a tuple is an array, or with `shape(keyed_by=attr)` an object of its items by that attribute;
+- `shape(older=k)` reads key k where the field's own is missing (a file of an earlier version);
 - `shape(none_as=x)` writes None as x (and reads x as None); `shape(omit=x)` leaves the key out
   when the value is x; `shape(optional=True)` may be missing (older files), read as the default;
 - a field with `init=False` is derived: written and in the schema, never read (its class works it
@@ -33,9 +34,10 @@ _KEY = "jsonshape"
 
 
 def shape(*, name: str | None = None, keyed_by: str | None = None, none_as: Any = _MISSING, omit: Any = _MISSING,
-          optional: bool = False) -> dict[str, Any]:
+          optional: bool = False, older: str | None = None) -> dict[str, Any]:
     """A field's JSON marks, for `dataclasses.field(metadata=...)`."""
-    return {_KEY: {"name": name, "keyed_by": keyed_by, "none_as": none_as, "omit": omit, "optional": optional}}
+    return {_KEY: {"name": name, "keyed_by": keyed_by, "none_as": none_as, "omit": omit, "optional": optional,
+                   "older": older}}
 
 
 @dataclass(frozen=True)
@@ -67,6 +69,7 @@ class _Field:
     none_as: Any
     omit: Any
     optional: bool
+    older: str | None
     default: Any  # _MISSING when the field has none
 
 
@@ -80,7 +83,7 @@ def _fields(cls: type) -> tuple[_Field, ...]:
         default = f.default if f.default is not _MISSING else (factory() if factory is not _MISSING else _MISSING)
         out.append(_Field(f.name, marks.get("name") or f.name, hints[f.name], f.init, marks.get("keyed_by"),
                           marks.get("none_as", _MISSING), marks.get("omit", _MISSING), marks.get("optional", False),
-                          default))
+                          marks.get("older"), default))
     return tuple(out)
 
 
@@ -298,15 +301,16 @@ def _object_reader(cls: Any) -> Reader:
         _check(isinstance(data, dict), data, "an object")
         kwargs: dict[str, Any] = {}
         for f, field_reader in read_fields:
-            if f.key not in data:
+            key = f.key if f.key in data or f.older is None else f.older
+            if key not in data:
                 if f.default is _MISSING or not (f.optional or f.omit is not _MISSING):
                     raise ShapeError("missing", (f.key,))
                 continue
-            value = data[f.key]
+            value = data[key]
             if f.none_as is not _MISSING and value == f.none_as:
                 kwargs[f.attr] = None
             else:
-                kwargs[f.attr] = _at(f.key, field_reader, value)
+                kwargs[f.attr] = _at(key, field_reader, value)
         try:
             return cls(**kwargs)
         except (TypeError, ValueError) as exc:

@@ -13,7 +13,7 @@ the words.
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Final, Literal
 
 from . import jsonshape
@@ -113,11 +113,18 @@ class TermResult:
 
 @dataclass(frozen=True)
 class Diagnosis:
-    mistake: str  # id in reference_shaders/mistakes.yaml
+    """A known mistake the student's render looks like. The catalogue's title and advice are its
+    text; an input the student's program ignores, fitted (diagnosis/fitting.py), adds the value it
+    behaves as if fixed at, as a phrase (`fit`). The JSON's `hint` is the words of both
+    (report/words.py `hint_words`); the advice alone is its `advice`."""
+
+    mistake: str  # id in reference_shaders/mistakes.yaml, or ignored-ROLE
     title: str
-    hint: str
+    # the catalogue's advice; before `fit`, results held the whole sentence as `hint` (its words the same)
+    hint: str = field(metadata=shape(name="advice", older="hint"))
     confidence: float  # share of the pixels that differ from the reference which the mistake explains
     match_fraction: float  # how much of the student's render matches the mistake's render
+    fit: Phrase | None = field(default=None, metadata=shape(omit=None))  # the fitted value
 
 
 @dataclass(frozen=True)
@@ -174,7 +181,8 @@ class Finding:
 
     mistake: str
     title: str
-    hint: str
+    hint: str = field(metadata=shape(name="advice", older="hint"))  # the catalogue's advice (as Diagnosis)
+    fit: Phrase | None = field(metadata=shape(omit=None))  # the first scene's fitted value (as Diagnosis)
     scenes: tuple[str, ...]  # where it is the case's first diagnosis
     graded: int  # cases graded (not errors), hidden ones left out
     match_fraction: float  # mean over those scenes (4 digits)
@@ -188,12 +196,12 @@ def findings(cases: tuple[CaseResult, ...]) -> tuple[Finding, ...]:
         if case.diagnosis and not case.hidden:
             by_id.setdefault(case.diagnosis[0].mistake, []).append((case, case.diagnosis[0]))
     found = [
-        Finding(hits[0][1].mistake, hits[0][1].title, hits[0][1].hint, tuple(c.id for c, _ in hits), graded,
-                sum(d.match_fraction for _, d in hits) / len(hits))
+        Finding(hits[0][1].mistake, hits[0][1].title, hits[0][1].hint, hits[0][1].fit, tuple(c.id for c, _ in hits),
+                graded, sum(d.match_fraction for _, d in hits) / len(hits))
         for hits in by_id.values()
     ]
     ranked = sorted(found, key=lambda f: (-len(f.scenes), -f.match_fraction))
-    return tuple(Finding(f.mistake, f.title, f.hint, f.scenes, f.graded, round(f.match_fraction, 4)) for f in ranked)
+    return tuple(replace(f, match_fraction=round(f.match_fraction, 4)) for f in ranked)
 
 
 @dataclass(frozen=True, kw_only=True)

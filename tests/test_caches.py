@@ -90,7 +90,7 @@ def test_the_fitted_values_renders_are_stored_and_a_student_running_again_gets_t
     with Worker().start() as worker:
         first, _ = worker.grade(a, fixed)
     fitted = [d for c in first.cases for d in c.diagnosis if d.mistake == "shininess-ignored"]
-    assert fitted and any("behaves like a fixed" in d.hint for d in fitted)
+    assert fitted and any(d.fit is not None and d.fit.kind == "fixed-value" for d in fitted)
     candidates = [k for k in stored if len(k.split("-")) == 3]  # base-pass-digest of the values replaced
     assert len(candidates) > len(a.scenes) and len(set(stored)) == len(stored)
     before = len(stored)

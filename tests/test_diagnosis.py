@@ -8,6 +8,7 @@ import pytest
 
 from conftest import ROOT, says
 from shadergrade.quality import accuracy
+from shadergrade.results import phrase
 
 EXPECTED = accuracy.FIXTURE_MISTAKES  # fixture -> the mistake it makes (ids of mistakes.yaml)
 
@@ -84,8 +85,8 @@ def test_generated_single_mistake_submissions_get_their_own_diagnosis(assignment
     if assignment == "phong":  # every catalogue mistake and every fixed input, all named right
         assert verdicts == Counter(right=len(rows)) and len(rows) >= 26, text
         exp10 = next(t for t in rows if t.label == "fixed input: exponent hard-coded to 10")
-        hints = {c.diagnosis[0].hint for c in exp10.result.cases if c.diagnosis}
-        assert any("it behaves like a fixed 10; this scene uses 32." in h for h in hints), hints
+        fits = {c.diagnosis[0].fit for c in exp10.result.cases if c.diagnosis}
+        assert phrase("fixed-value", role="shininess", what="exponent", value="10", actual="32") in fits, fits
 
 
 def test_an_ignored_input_is_named_with_the_value_it_behaves_like(grade, tmp_path):
@@ -102,8 +103,9 @@ def test_an_ignored_input_is_named_with_the_value_it_behaves_like(grade, tmp_pat
     assert not result.passed
     tops = Counter(c.diagnosis[0].mistake for c in result.cases if c.diagnosis)
     assert tops.most_common(1)[0][0] == "specular-colour-ignored", tops
-    hint = next(c.diagnosis[0].hint for c in result.cases if c.diagnosis)
-    assert "does not read the specular colour (`specularColor`): it behaves like a fixed (1, 1, 1, 1)" in hint
+    fit = next(c.diagnosis[0].fit for c in result.cases if c.diagnosis)
+    assert fit is not None and (fit.kind, fit.get("role"), fit.get("value")) == ("fixed-value", "specularColor",
+                                                                               "(1, 1, 1, 1)")
 
 
 def test_inputs_of_a_term_the_render_lacks_are_not_fitted(grade, assignments):
@@ -115,8 +117,8 @@ def test_inputs_of_a_term_the_render_lacks_are_not_fitted(grade, assignments):
     result = grade(ROOT / "student_template")
     assert not result.passed
     assert all(c.diagnosis and c.diagnosis[0].mistake == "specular-dropped" for c in result.cases)
-    hints = [d.hint for c in result.cases for d in c.diagnosis]
-    assert not [h for h in hints if "behaves like a fixed" in h], hints
+    fits = [d.fit for c in result.cases for d in c.diagnosis if d.fit is not None]
+    assert fits == [], fits
 
 
 def test_fitting_leaves_out_only_the_inputs_of_absent_terms():

@@ -103,3 +103,19 @@ def test_every_phrase_the_harness_builds_has_words_and_no_words_are_dead():
     built |= {"compile", "link", "contract", "input", "timeout", "fault"}
     assert built - set(_WORDS) == set()
     assert set(_WORDS) - built == set()
+
+
+def test_a_result_written_before_fits_were_phrases_reads_back_with_the_same_words(grade):
+    """Results of an earlier version held a fitted diagnosis's whole sentence as `hint`, with no
+    `advice` or `fit`: read back, the advice is that sentence and every word a reader shows stays."""
+    result = grade("shininess_ignored", "phong")
+    new = to_dict(result, tool_version="t")
+    fitted = [d for c in new["cases"] for d in c["diagnosis"] if "fit" in d]
+    assert fitted and all(d["hint"].startswith("your shader does not read the exponent") for d in fitted)
+    old = json.loads(json.dumps(new))
+    for entry in [d for c in old["cases"] for d in c["diagnosis"]] + old["diagnosis"]:
+        del entry["advice"]
+        entry.pop("fit", None)
+    back = to_dict(from_dict(old), tool_version="t")
+    assert [c["messages"] for c in back["cases"]] == [c["messages"] for c in new["cases"]]
+    assert [d["hint"] for d in back["diagnosis"]] == [d["hint"] for d in new["diagnosis"]]

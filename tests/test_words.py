@@ -65,6 +65,11 @@ KINDS = [
      ["not graded: the render process is gone on case 02-x"]),
     (phrase("stopped-early"), ["not graded: the grading stopped early"]),
     (phrase("hidden", points=20.0, scenes=2), ["hidden: 20 points (2 scenes)"]),
+    (phrase("fixed-value", role="shininess", what="exponent", value="10", actual="32"),
+     ["your shader does not read the exponent (`shininess`): it behaves like a fixed 10; this scene uses 32."]),
+    (phrase("fixed-direction", direction="(0, 0, 1)", space="eye", actual="(1, 2, 3, 1)", sent="world"),
+     ["does not read the light position", "fixed direction (0, 0, 1) in eye space",
+      "this scene's light is at (1, 2, 3, 1) (world space, as sent)"]),
 ]
 
 

@@ -36,6 +36,12 @@ FITTED: dict[str, tuple[str, tuple[str, ...]]] = {
 }
 
 
+def ignored_input(role: str) -> tuple[str, str, str]:
+    """The id, title and advice of ignoring a fitted input that no catalogue entry describes."""
+    return (f"ignored-{role}", f"Input ignored: {FITTED[role][0]} (`{role}`)",
+            f"Read `{role}` where the model uses it instead of a constant.")
+
+
 @dataclass(frozen=True)
 class MistakeRender:
     __pydantic_config__ = FORBID

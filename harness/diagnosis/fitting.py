@@ -5,7 +5,8 @@ or declared and removed by the compiler as unused), the reference is rendered wi
 fixed at plausible constants: the framework's usual values, a grid for the exponent, every other
 scene's value (a constant copied from the scene a student tried first), and for the light a
 fixed direction. A candidate that matches the student's render much better than the reference
-names the input and the number: "your exponent behaves like a fixed 10; this scene uses 32".
+names the input and the number, as a phrase (report/words.py: "your shader does not read the
+exponent (`shininess`): it behaves like a fixed 10; this scene uses 32").
 Pure: grading/run.py renders the candidates, `diagnose_fits` judges them.
 """
 
@@ -17,10 +18,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..results import Diagnosis, TermResult
+from ..results import Diagnosis, Phrase, TermResult, phrase
 from ..scene import SceneSpec
 from . import rules
-from .catalogue import FITTED, Mistake
+from .catalogue import FITTED, Mistake, ignored_input
 
 EXPONENTS = (1, 2, 4, 5, 8, 10, 16, 20, 25, 30, 32, 40, 50, 64, 100, 128, 256)
 # fixed light directions in eye space: the axes and the diagonals a student types
@@ -92,15 +93,14 @@ def _direct(scene: SceneSpec) -> bool:
     return scene.light_space == "eye" or scene.lighting_space == "world"
 
 
-def _sentence(c: Candidate, scene: SceneSpec) -> str:
-    what = FITTED[c.role][0]
+def _fit(c: Candidate, scene: SceneSpec) -> Phrase:
+    """What the student's render behaves as if fixed at, against what the scene uses."""
     actual = _fmt(scene.uniform_values()[c.role])
     if c.as_direction:
-        space = "world" if scene.lighting_space == "world" else "eye"
-        return (f"your shader does not read the light position: it lights as if from the fixed direction {c.label} "
-                f"in {space} space; this scene's light is at {actual} ({scene.light_space} space, as sent).")
-    return f"your shader does not read the {what} (`{c.role}`): it behaves like a fixed {c.label}; this scene " \
-           f"uses {actual}."
+        return phrase("fixed-direction", direction=c.label,
+                      space="world" if scene.lighting_space == "world" else "eye", actual=actual,
+                      sent=scene.light_space)
+    return phrase("fixed-value", role=c.role, what=FITTED[c.role][0], value=c.label, actual=actual)
 
 
 def diagnose_fits(m_ref: float, fits: Sequence[tuple[Candidate, float]], scene: SceneSpec,
@@ -118,11 +118,8 @@ def diagnose_fits(m_ref: float, fits: Sequence[tuple[Candidate, float]], scene: 
         if confidence is None:
             continue
         known = next((k for k in catalogue if k.ignores == role), None)
-        ident = known.id if known else f"ignored-{role}"
-        title = known.title if known else f"Input ignored: {FITTED[role][0]} (`{role}`)"
-        hint = _sentence(c, scene) + (f" {known.hint}" if known else
-                                      f" Read `{role}` where the model uses it instead of a constant.")
-        out.append(Diagnosis(ident, title, hint, round(float(confidence), 3), round(float(m), 4)))
+        ident, title, advice = (known.id, known.title, known.hint) if known else ignored_input(role)
+        out.append(Diagnosis(ident, title, advice, round(float(confidence), 3), round(float(m), 4), _fit(c, scene)))
     return tuple(out)
 
 

@@ -13,7 +13,7 @@ from pathlib import Path
 from ..results import GradeResult, Status
 from ..safefile import shown
 from . import markdown_text, points
-from .words import reason_words
+from .words import hint_words, reason_words
 
 
 def _data(text: str) -> str:
@@ -76,7 +76,7 @@ def summary(result: GradeResult) -> str:
     findings = result.findings
     if findings:
         out += ["", "### What it looks like", ""]
-        out += [f"- **{_md(f.title)}** on {len(f.scenes)} of {f.graded} scenes: {_md(f.hint)}" for f in findings]
+        out += [f"- **{_md(f.title)}** on {len(f.scenes)} of {f.graded} scenes: {_md(hint_words(f))}" for f in findings]
     if result.errors:
         out += ["", "### Errors", ""]
         out += [f"- {_code(e.file)}{f' line {e.line}' if e.line else ''}: {_md(e.message)}" for e in result.errors]

@@ -3,9 +3,10 @@ shadergrade.batch/1 (a line of results.jsonl), reading them back, and their JSON
 
 The result model's classes (results.py) are the one description of the JSON: jsonshape.py
 writes their fields, reads them back and makes the schema. This module adds what the reporters'
-layer owns, the words: the tool's name and version on a result, and each case's `reason` and
-`messages`, rendered from its phrases. Reading ignores the words and works out what is derived
-again, so a report rebuilt from results.jsonl is built from the model, never from raw dicts.
+layer owns, the words: the tool's name and version on a result, each case's `reason` and
+`messages`, and each diagnosis's `hint`, rendered from their phrases. Reading ignores the words
+and works out what is derived again, so a report rebuilt from results.jsonl is built from the
+model, never from raw dicts.
 """
 
 from __future__ import annotations
@@ -14,9 +15,9 @@ import json
 from typing import Any
 
 from .. import jsonshape
-from ..results import BATCH_SCHEMA, SCHEMA, BatchRow, CaseResult, GradeResult
+from ..results import BATCH_SCHEMA, SCHEMA, BatchRow, CaseResult, Diagnosis, Finding, GradeResult
 from ..version import tool_version
-from .words import detail_words, reason_words
+from .words import detail_words, hint_words, reason_words
 
 
 def as_dict(result: GradeResult) -> dict[str, Any]:
@@ -32,6 +33,8 @@ def _words(version: str) -> jsonshape.Extra:
     return {
         GradeResult: ("schema", lambda r: {"tool": {"name": "shadergrade", "version": version}}),
         CaseResult: ("terms", lambda c: {"reason": reason_words(c), "messages": list(detail_words(c))}),
+        Diagnosis: ("title", lambda d: {"hint": hint_words(d)}),
+        Finding: ("title", lambda f: {"hint": hint_words(f)}),
     }
 
 
@@ -40,6 +43,8 @@ WORDS_SCHEMA: dict[type, dict[str, dict[str, Any]]] = {  # the schemas of the ke
     GradeResult: {"tool": {"type": "object", "required": ["name", "version"],
                            "properties": {"name": _STRING, "version": _STRING}}},
     CaseResult: {"reason": _STRING, "messages": {"type": "array", "items": _STRING}},
+    Diagnosis: {"hint": _STRING},  # the advice, after the fitted value's words
+    Finding: {"hint": _STRING},
 }
 
 

@@ -9,7 +9,7 @@ from typing import TextIO
 from ..results import GradeResult, Status
 from ..safefile import shown
 from . import points
-from .words import detail_words, reason_words
+from .words import detail_words, hint_words, reason_words
 
 _COLOURS = {Status.HIDDEN: "0", Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
 
@@ -46,7 +46,7 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
         for f in findings:
             lines.append(f"  your render matches the known mistake '{f.title}' on {len(f.scenes)} of {f.graded} "
                          f"scenes ({100 * f.match_fraction:.0f} % of pixels):")
-            lines.append(f"    {f.hint}")
+            lines.append(f"    {hint_words(f)}")
     if result.errors:
         lines.append("")
         lines.append("errors:")

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ..results import CaseResult, Phrase
+from ..results import CaseResult, Diagnosis, Finding, Phrase
 from . import points as _points
 
 
@@ -57,6 +57,11 @@ _UNLIKE_SHORT = {"nonfinite": "NaN/Inf only there", "coverage": "pixels drawn or
                  "brighter": "they add up to less"}
 
 _WORDS: dict[str, Callable[[Phrase], str]] = {
+    "fixed-value": lambda p: (f"your shader does not read the {p.get('what')} (`{p.get('role')}`): it behaves like a "
+                              f"fixed {p.get('value')}; this scene uses {p.get('actual')}."),
+    "fixed-direction": lambda p: (f"your shader does not read the light position: it lights as if from the fixed "
+                                  f"direction {p.get('direction')} in {p.get('space')} space; this scene's light is "
+                                  f"at {p.get('actual')} ({p.get('sent')} space, as sent)."),
     "matches": lambda p: f"matches the reference ({pct(p.get('fraction'))} of pixels)",
     "mostly-nan": lambda p: f"{p.get('count')} pixels are NaN/Inf (pow of a negative base?)",
     "wrong-place": lambda p: f"object in the wrong place: {p.get('count')} pixels differ in coverage",
@@ -142,6 +147,11 @@ def _title(title: str) -> str:
     return f"{title[0].lower()}{title[1:]}"
 
 
+def hint_words(d: Diagnosis | Finding) -> str:
+    """A diagnosis's advice, after the value fitted when an input is ignored."""
+    return f"{words(d.fit)} {d.hint}" if d.fit is not None else d.hint
+
+
 def reason_words(case: CaseResult) -> str:
     """A case's one line: its reason, and the known mistake it looks like when one is diagnosed."""
     reason = words(case.why) if case.why else ""
@@ -159,7 +169,7 @@ def detail_words(case: CaseResult, *, diagnosis: bool = True) -> tuple[str, ...]
     if case.diagnosis and diagnosis:
         d = case.diagnosis[0]
         out.insert(0, f"your render matches the known mistake '{d.title}' on {pct(d.match_fraction)} of the pixels "
-                      f"(it explains {pct(d.confidence)} of the difference from the reference): {d.hint}")
+                      f"(it explains {pct(d.confidence)} of the difference from the reference): {hint_words(d)}")
     return tuple(out)
 
 
