@@ -9,7 +9,8 @@ The rules, the same in all three:
 - `shape(none_as=x)` writes None as x (and reads x as None); `shape(omit=x)` leaves the key out
   when the value is x; `shape(optional=True)` may be missing (older files), read as the default;
 - a field with `init=False` is derived: written and in the schema, never read (its class works it
-  out again from the others);
+  out again from the others); `shape(written=False)` keeps one out of the JSON (it is there
+  already in another form);
 - a class with its own `Codec` (`register`) is written, read and described by it (Phrase);
 - `extra` adds keys worked out by a caller (the reporters' words); reading ignores them, and any
   other key it does not know.
@@ -34,10 +35,10 @@ _KEY = "jsonshape"
 
 
 def shape(*, name: str | None = None, keyed_by: str | None = None, none_as: Any = _MISSING, omit: Any = _MISSING,
-          optional: bool = False, older: str | None = None) -> dict[str, Any]:
+          optional: bool = False, older: str | None = None, written: bool = True) -> dict[str, Any]:
     """A field's JSON marks, for `dataclasses.field(metadata=...)`."""
     return {_KEY: {"name": name, "keyed_by": keyed_by, "none_as": none_as, "omit": omit, "optional": optional,
-                   "older": older}}
+                   "older": older, "written": written}}
 
 
 @dataclass(frozen=True)
@@ -79,6 +80,8 @@ def _fields(cls: type) -> tuple[_Field, ...]:
     out = []
     for f in dataclasses.fields(cls):
         marks = f.metadata.get(_KEY, {})
+        if not marks.get("written", True):
+            continue
         factory: Any = f.default_factory
         default = f.default if f.default is not _MISSING else (factory() if factory is not _MISSING else _MISSING)
         out.append(_Field(f.name, marks.get("name") or f.name, hints[f.name], f.init, marks.get("keyed_by"),

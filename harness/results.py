@@ -225,6 +225,9 @@ class GradeResult:
     bindings: tuple[BoundName, ...]  # which alias was bound
     findings: tuple[Finding, ...] = field(init=False, metadata=shape(name="diagnosis"))
     cases: tuple[CaseResult, ...]
+    # how the submission was read (a file used under another name, an encoding fixed up): every
+    # channel that shows the result shows these too; the JSON holds them in `environment`
+    notes: tuple[str, ...] = field(init=False, metadata=shape(written=False))
 
     def __post_init__(self) -> None:
         points = round(sum(c.points for c in self.cases), 4)
@@ -233,15 +236,10 @@ class GradeResult:
         derived = {"points": points, "max_points": max_points, "score": round(score, 6),
                    "passed": score + 1e-9 >= self.passing_score,
                    "status": max((c.status for c in self.cases), default=Status.ERROR),
-                   "findings": findings(self.cases)}
+                   "findings": findings(self.cases),
+                   "notes": tuple(n for n in self.environment.get("notes", "").split("; ") if n)}
         for name, value in derived.items():
             object.__setattr__(self, name, value)
-
-    @property
-    def notes(self) -> tuple[str, ...]:
-        """How the submission was read (a file used under another name, an encoding fixed up):
-        every channel that shows the result shows these too."""
-        return tuple(n for n in self.environment.get("notes", "").split("; ") if n)
 
 
 @dataclass(frozen=True)

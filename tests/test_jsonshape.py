@@ -87,3 +87,19 @@ def test_the_schema_is_made_from_the_same_description_and_holds_what_is_written(
     assert set(schema["required"]) == {"label", "colour", "items", "lid", "count"}  # note: omitted; old: optional
     for bad in ({"colour": "green"}, {"items": {"x": {"name": "x"}}}, {"lid": {"size": 1}}):
         assert not v.is_valid({**jsonshape.to_json(BOX), **bad}), bad
+
+
+@dataclass(frozen=True)
+class Tagged:
+    text: str
+    words: tuple[str, ...] = field(init=False, metadata=shape(written=False))  # held in `text` already
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "words", tuple(self.text.split()))
+
+
+def test_a_field_kept_out_of_the_json_is_neither_written_read_nor_in_the_schema():
+    t = Tagged("a b")
+    assert jsonshape.to_json(t) == {"text": "a b"}
+    assert jsonshape.from_json(Tagged, {"text": "a b", "words": 3}) == t and t.words == ("a", "b")
+    assert set(jsonshape.json_schema(Tagged)["properties"]) == {"text"}
