@@ -65,14 +65,12 @@ def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None
         text = data.decode("latin-1")
         notes = (f"{file} is not UTF-8 (byte 0x{data[exc.start]:02x} on line {line}); save it as UTF-8.",)
     text = text.replace("\r\n", "\n").replace("\r", "\n")
-    if not strip_comments(text).isascii():
-        n = next(i for i, line in enumerate(strip_comments(text).splitlines(), 1) if not line.isascii())
-        return SourceProblem(
-            file, n,
-            f"line {n} of {file} has non-ASCII characters outside comments; GLSL code must be plain ASCII"
-            + (" (and the file is not UTF-8 text)" if notes else "") + ".",
-            "input",
-        )
+    code = strip_comments(text)
+    if not code.isascii():  # the compiler's error, at its line: a typo the student fixes, graded as one
+        at = next(i for i, c in enumerate(code) if not c.isascii())
+        n = code.count("\n", 0, at) + 1
+        return SourceProblem(file, n, f"{non_ascii(code[at])} outside comments; GLSL code is plain ASCII"
+                             + (" (and the file is not UTF-8 text)" if notes else "") + ".", "compile")
     if "line" in text and line_directives(text):
         notes += (f"{file}: `#line` directives are ignored, so that errors point at your own lines.",)
     control = re.search(r"[\x00-\x08\x0b\x0e-\x1f\x7f]", strip_comments(text))
@@ -81,6 +79,26 @@ def decode_source(data: bytes, *, file: str, stage: str, size: int | None = None
         return SourceProblem(file, n, f"line {n} of {file} has a control character (0x{ord(control.group()):02x}); "
                              "GLSL code is plain text.", "input")
     return ShaderSource(stage=stage, file=file, text=text, notes=notes)
+
+
+# what a word processor, a PDF or a web page puts where a student meant an ASCII character
+_LOOKALIKES = {"\u2212": "-", "\u2013": "-", "\u2014": "-", "\u2010": "-", "\u2011": "-", "\u00a0": " ",
+               "\u2009": " ", "\u200b": "nothing", "\ufeff": "nothing", "\u2018": "'", "\u2019": "'",
+               "\u201c": '"', "\u201d": '"', "\u00d7": "*", "\u2217": "*", "\u2044": "/", "\u2215": "/"}
+
+
+def non_ascii(c: str) -> str:
+    """A character GLSL cannot read, named: shown itself only when it is a visible letter, digit,
+    mark of punctuation or symbol (never a control, format or space character, which would
+    garble a terminal or hide), with the ASCII one it stands for where it is a lookalike."""
+    import unicodedata
+
+    name = unicodedata.name(c, "an unnamed character")
+    shown = f"`{c}` " if unicodedata.category(c)[0] in "LNPS" else ""
+    plain = _LOOKALIKES.get(c)
+    instead = "" if plain is None else (" (delete it)" if plain == "nothing" else
+                                        f" (type `{plain}` instead)" if plain != " " else " (type a space instead)")
+    return f"{shown}(U+{ord(c):04X} {name}){instead}"
 
 
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)

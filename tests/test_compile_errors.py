@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+import json
+
+import pytest
+
 from conftest import copy_submission
+from shadergrade.glsl import SourceProblem, decode_source
 from shadergrade.results import Status
 
 
@@ -55,3 +60,36 @@ def test_varying_mismatch_is_a_link_error_result(grade, tmp_path):
     assert result.errors and result.errors[0].kind == "link"
     assert "vNormal_eye" in result.errors[0].message
     assert result.cases[0].why is not None and result.cases[0].why.kind == "link"
+
+
+@pytest.mark.parametrize(("char", "says", "hides"), [
+    ("\u2212", "`\u2212` (U+2212 MINUS SIGN) (type `-` instead)", False),  # pasted from a PDF or a slide
+    ("\u201c", "`\u201c` (U+201C LEFT DOUBLE QUOTATION MARK) (type `\"` instead)", False),
+    ("\u00a0", "(U+00A0 NO-BREAK SPACE) (type a space instead)", True),  # invisible: named, never shown
+    ("\u202e", "(U+202E RIGHT-TO-LEFT OVERRIDE)", True),  # would turn the terminal's line around
+    ("\u00e9", "`\u00e9` (U+00E9 LATIN SMALL LETTER E WITH ACUTE)", False),  # a name typed in French
+])
+def test_a_character_glsl_cannot_read_is_a_compile_error_at_its_line_named(char, says, hides):
+    text = ("// caf\u00e9 \u2212 in a comment is fine\nvoid main() {\n    float x = 1.0;\n    x = x " + char
+            + " 1.0;\n}\n")
+    problem = decode_source(text.encode(), file="phong.frag", stage="fragment")
+    assert isinstance(problem, SourceProblem)
+    assert (problem.file, problem.line, problem.kind) == ("phong.frag", 4, "compile")
+    assert problem.message == f"{says} outside comments; GLSL code is plain ASCII."
+    assert (char not in problem.message) == hides
+
+
+def test_a_unicode_minus_grades_as_the_students_compile_error_exit_1(tmp_path):
+    from conftest import cli
+
+    folder = copy_submission("correct_gl120", tmp_path / "s")
+    frag = folder / "phong.frag"
+    text = frag.read_text()
+    assert "max(dot(N, L), 0.0)" in text
+    frag.write_text(text.replace("max(dot(N, L), 0.0)", "max(dot(N, L), \u22120.0)"), encoding="utf-8")
+    line = next(i for i, t in enumerate(frag.read_text().splitlines(), 1) if "\u2212" in t)
+    proc = cli("grade", str(folder), "--json", cwd=tmp_path)
+    assert proc.returncode == 1, proc.stderr
+    r = json.loads(proc.stdout)
+    assert [(e["file"], e["line"], e["kind"]) for e in r["errors"]] == [("phong.frag", line, "compile")]
+    assert {c["error_kind"] for c in r["cases"]} == {"compile"} and r["points"] == 0

@@ -113,9 +113,11 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
     if not submission.complete or submission.problems:
         problems = tuple(submission.problems)
         yield Header(problems, (), (), env)
-        why = phrases.problem_phrase("input", problems)
+        # a character no compiler reads is the student's compile error; a missing or unreadable file is input
+        kind: ErrorKind = "compile" if problems and all(p.kind == "compile" for p in problems) else "input"
+        why = phrases.problem_phrase(kind, problems)
         for i, scene in enumerate(scenes):
-            yield CaseDone(i, error_case(scene, "input", why), None)
+            yield CaseDone(i, error_case(scene, kind, why), None)
         return
     assert submission.vertex and submission.fragment
     # The hidden scenes are drawn last: a hang, a crash or the submission's time running out on
