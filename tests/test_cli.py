@@ -72,15 +72,16 @@ def test_a_compile_error_is_a_graded_result_with_file_and_line():
     assert all(c["status"] == "error" and c["points"] == 0 for c in r["cases"])
 
 
-@pytest.mark.parametrize("content, expect", [
-    (b"", "is empty"),
-    (bytes(range(256)) * 40, "binary data"),
-    (b"// \xe9t\xe9\nvoid main() { gl_FragColor = vec4(1.0) }\n", None),  # latin-1 in a comment: graded
-    (b"void main() { float caf\xe9 = 1.0; }\n", "not UTF-8"),
-    (b"// x\n" * (10 * 1024 * 1024 // 5), "10.0 MB"),
-    (b"void main() { gl_FragColor = vec4(1.0); }\x1b[2J\n", "control character"),
+@pytest.mark.parametrize("content, expect, code", [
+    (b"", "is empty", 2),
+    (bytes(range(256)) * 40, "binary data", 2),
+    (b"// \xe9t\xe9\nvoid main() { gl_FragColor = vec4(1.0) }\n", None, 1),  # latin-1 in a comment: graded
+    # a letter GLSL cannot read, in code: the student's compile error, as the compiler would say it
+    (b"void main() { float caf\xe9 = 1.0; }\n", "(U+00E9 LATIN SMALL LETTER E WITH ACUTE)", 1),
+    (b"// x\n" * (10 * 1024 * 1024 // 5), "10.0 MB", 2),
+    (b"void main() { gl_FragColor = vec4(1.0); }\x1b[2J\n", "control character", 2),
 ])
-def test_bad_fragment_files_get_a_clear_message(tmp_path, content, expect):
+def test_bad_fragment_files_get_a_clear_message(tmp_path, content, expect, code):
     folder = copy_submission("correct_gl120", tmp_path / "s")
     (folder / "phong.frag").write_bytes(content)
     proc = run("grade", str(folder), "--json")
@@ -89,7 +90,7 @@ def test_bad_fragment_files_get_a_clear_message(tmp_path, content, expect):
         assert proc.returncode == 1 and r["errors"][0]["kind"] == "compile"
         assert "not UTF-8" in r["environment"].get("notes", "")
         return
-    assert proc.returncode == 2
+    assert proc.returncode == code
     assert r["errors"] and expect in r["errors"][0]["message"], r["errors"]
     assert all(c["status"] == "error" for c in r["cases"])
 
