@@ -47,6 +47,11 @@ class GLEnvironmentError(HarnessError):
     exit_code = 3
 
 
+class DriverLimitError(GLEnvironmentError):
+    """The student's shader needs a newer GLSL than the grading machine's driver compiles: the
+    machine's limit, never the student's error (exit code 3)."""
+
+
 # what a write that fails for want of disk says (a full disk, a file too big, a quota, the device):
 # the machine's fault, where EACCES or ENOENT would be the user's paths
 MACHINE_ERRNOS = frozenset({errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EIO})

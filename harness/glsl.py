@@ -304,6 +304,37 @@ def declared_io(text: str) -> dict[str, tuple[str, str, int]]:
     return out
 
 
+_DESKTOP_VERSION = re.compile(r"^(\s*#\s*version\s+)(\d+)\b(?!\s+es\b)", re.M)
+
+
+def lowered_version(source: ShaderSource, highest: int) -> tuple[ShaderSource, str | None]:
+    """The source with a desktop `#version` above what the driver compiles (`highest`, e.g. 450)
+    set to it, in its own line (no line moves), and a note saying so; as it is otherwise. A
+    #version 460 shader that uses nothing 4.60 adds is then graded as the student wrote it."""
+    code = strip_comments(source.text)
+    m = _DESKTOP_VERSION.search(code)
+    if not m or int(m.group(2)) <= highest:
+        return source, None
+    start, end = m.span(2)  # strip_comments keeps every offset: the same place in the text
+    text = source.text[:start] + str(highest) + source.text[end:]
+    note = (f"{source.file} asks for GLSL {_dotted(int(m.group(2)))} and was compiled as {_dotted(highest)}, "
+            "the highest the grading machine's driver has")
+    return replace(source, text=text), note
+
+
+def _dotted(version: int) -> str:
+    return f"{version // 100}.{version % 100:02d}"
+
+
+# what a driver says of code that needs a newer GLSL than it compiles (Mesa: "... requires GLSL 4.60",
+# "... not supported in GLSL 4.50", "extension ... unsupported"), and the built-ins GLSL 4.60 added
+# (undeclared in 4.50): a shader's own mistakes say none of these
+NEEDS_NEWER = re.compile(r"requires (?:GLSL|GL_|#?extension)|not supported in GLSL"
+                         r"|\bextension\b.*\b(?:un|not )supported"
+                         r"|\bgl_(?:BaseVertex|BaseInstance|DrawID)\b|\b(?:anyInvocation|allInvocations(?:Equal)?)\b",
+                         re.I)
+
+
 def glsl_version(text: str, header: str = "") -> str:
     m = re.search(r"^\s*#\s*version\s+(\d+)(\s+es)?", strip_comments(header + text), re.M)
     if not m:

@@ -93,3 +93,60 @@ def test_a_unicode_minus_grades_as_the_students_compile_error_exit_1(tmp_path):
     r = json.loads(proc.stdout)
     assert [(e["file"], e["line"], e["kind"]) for e in r["errors"]] == [("phong.frag", line, "compile")]
     assert {c["error_kind"] for c in r["cases"]} == {"compile"} and r["points"] == 0
+
+
+# -- a #version above the driver's -------------------------------------------------------------------
+
+def test_a_version_above_the_drivers_is_lowered_in_its_own_line_and_only_a_desktop_one():
+    from shadergrade.glsl import ShaderSource, lowered_version
+
+    text = "// by me\n/* 2026 */ #version 460 core\nin vec3 vNormal;\nvoid main() {}\n"
+    lowered, note = lowered_version(ShaderSource("vertex", "phong.vert", text), 450)
+    assert lowered.text == text.replace("460", "450") and lowered.text.count("\n") == text.count("\n")
+    assert note == ("phong.vert asks for GLSL 4.60 and was compiled as 4.50, the highest the grading machine's "
+                    "driver has")
+    for kept in ("#version 300 es\nvoid main() {}\n", "#version 450\nvoid main() {}\n", "void main() {}\n",
+                 "// #version 460\nvoid main() {}\n"):
+        assert lowered_version(ShaderSource("vertex", "v.vert", kept), 450) == (ShaderSource("vertex", "v.vert", kept),
+                                                                              None)
+
+
+def _at_460(tmp_path, edit=None):
+    folder = copy_submission("correct_gl330", tmp_path / "s")
+    for f in folder.glob("phong.*"):
+        text = f.read_text()
+        assert text.startswith("#version 330")
+        f.write_text(text.replace("#version 330", "#version 460", 1))
+    if edit:
+        vert = folder / "phong.vert"
+        assert "gl_Position = projMatrix * p;" in vert.read_text()
+        vert.write_text(vert.read_text().replace("gl_Position = projMatrix * p;", edit))
+    return folder
+
+
+def test_a_460_shader_that_uses_nothing_new_is_graded_as_written_with_a_note(grade, tmp_path):
+    result = grade(_at_460(tmp_path))
+    assert result.errors == () and result.score == 1.0
+    assert "phong.frag asks for GLSL 4.60 and was compiled as 4.50" in "; ".join(result.notes)
+
+
+def test_a_460_shader_with_its_own_mistake_is_the_students_compile_error(grade, tmp_path):
+    result = grade(_at_460(tmp_path, "gl_Position = projMatrix * p"))  # the semicolon missing
+    assert result.errors and {e.kind for e in result.errors} == {"compile"} and result.score == 0.0
+    assert any("asks for GLSL 4.60" in n for n in result.notes)
+
+
+def test_a_shader_that_needs_what_the_driver_lacks_is_the_machines_limit_never_a_grade(grade, tmp_path):
+    from conftest import cli
+    from shadergrade.errors import DriverLimitError
+
+    folder = _at_460(tmp_path, "gl_Position = projMatrix * p + vec4(float(gl_DrawID) * 0.0);")  # 4.60's own
+    with pytest.raises(DriverLimitError, match=r"phong.vert line \d+: .*gl_DrawID.*newer GLSL than 4.50"):
+        grade(folder)
+    proc = cli("grade", str(folder), cwd=tmp_path)
+    assert proc.returncode == 3 and "the grading machine's driver" in proc.stderr and "hint:" in proc.stderr
+    (tmp_path / "class").mkdir()
+    folder.rename(tmp_path / "class" / "ann")
+    proc = cli("batch", str(tmp_path / "class"), "--out", str(tmp_path / "out"), "--jobs", "1", cwd=tmp_path)
+    row = json.loads((tmp_path / "out" / "results.jsonl").read_text())
+    assert "result" not in row and "DriverLimitError" in row["error"] and "gl_DrawID" in row["error"]

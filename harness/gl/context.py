@@ -41,6 +41,12 @@ _GL_TYPES = {
 NO_STATE = DrawState()  # no culling, counter-clockwise front faces, no textures
 
 
+def _glsl_of(gl_version: int) -> str:
+    """The highest desktop GLSL a GL version compiles (GL 3.3 on: the same number)."""
+    glsl = {200: 110, 210: 120, 300: 130, 310: 140, 320: 150}.get(gl_version, gl_version)
+    return f"{glsl // 100}.{glsl % 100:02d}" if glsl else ""
+
+
 class GLContext:
     """The process's only GL context. Create it once with `GLContext.get()` and reuse it."""
 
@@ -99,6 +105,7 @@ class GLContext:
             "renderer": str(info.get("GL_RENDERER", "")),
             "vendor": str(info.get("GL_VENDOR", "")),
             "gl_version": version,
+            "glsl_version": _glsl_of(int(getattr(self.ctx, "version_code", 0))),
             "mesa_version": mesa.group(1) if mesa else "",
             "moderngl_version": str(getattr(self._mgl, "__version__", "")),
             "numpy_version": np.__version__,

@@ -12,6 +12,7 @@ session resolve a case's inputs and judges them with grading/judge.py's `judge_c
 
 from __future__ import annotations
 
+import re
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
@@ -23,9 +24,10 @@ from .. import reference
 from ..assignment import Assignment
 from ..contract import BindingPlan, lossy_int_warning
 from ..diagnosis import fitting
+from ..errors import DriverLimitError
 from ..frame import Frame
 from ..gl.seam import Rendered, RenderFault
-from ..glsl import SourceProblem, declared_uniforms
+from ..glsl import NEEDS_NEWER, ShaderSource, SourceProblem, declared_uniforms, lowered_version
 from ..reference import Variant
 from ..results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
 from ..roles import DERIVED
@@ -43,6 +45,7 @@ class Header:
     warnings: tuple[SourceProblem, ...]
     bindings: tuple[BoundName, ...]
     environment: dict[str, str]
+    notes: tuple[str, ...] = ()  # how the sources were compiled (a #version above the driver's)
 
 
 @dataclass(frozen=True)
@@ -120,17 +123,25 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             yield CaseDone(i, error_case(scene, kind, why), None)
         return
     assert submission.vertex and submission.fragment
+    vertex, fragment, notes = _within_driver(submission.vertex, submission.fragment, env)
     # The hidden scenes are drawn last: a hang, a crash or the submission's time running out on
     # one of them can then cost only hidden scenes, so nothing a student sees depends on them.
     order = [i for i, s in enumerate(scenes) if not s.hidden] + [i for i, s in enumerate(scenes) if s.hidden]
     try:
-        bound = bind(r.gl, submission.vertex, submission.fragment, assignment)
+        bound = bind(r.gl, vertex, fragment, assignment)
     except RenderFault as fault:
-        yield Header((), (), (), env)
+        yield Header((), (), (), env, notes)
         yield from _fault_cases(scenes, order, fault)
         return
     if isinstance(bound, list):
-        yield Header(tuple(bound), (), (), env)
+        newer = next((p for p in bound if NEEDS_NEWER.search(p.message)), None) if notes else None
+        if newer is not None:  # the machine's limit, not the student's error: no grade at all
+            raise DriverLimitError(
+                f"{newer.file} line {newer.line}: {newer.message}: the shader asks for a newer GLSL than "
+                f"{env['glsl_version']}, the highest the grading machine's driver compiles",
+                hint="grade it where the driver has the GLSL it asks for (a GPU's driver, a newer Mesa), "
+                     "or ask the student for the #version the course uses")
+        yield Header(tuple(bound), (), (), env, notes)
         why = phrases.problem_phrase("link" if all(p.kind == "link" for p in bound) else "compile", bound)
         for i, scene in enumerate(scenes):
             yield CaseDone(i, error_case(scene, "compile", why), None)
@@ -144,7 +155,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             warnings.append(SourceProblem(submission.fragment.file, None, lossy, "contract"))
     bindings = tuple(BoundName(b.role, b.name, b.glsl_type, b.alias, b.adapted)
                      for b in (*plan.attributes, *plan.uniforms))
-    yield Header(tuple(plan.problems), tuple(warnings), bindings, env)
+    yield Header(tuple(plan.problems), tuple(warnings), bindings, env, notes)
     if not plan.ok:
         why = phrases.problem_phrase("contract", plan.problems)
         for i, scene in enumerate(scenes):
@@ -218,6 +229,17 @@ def no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
     scene that gives its matrices directly)."""
     values = scene.uniform_values()
     return [b.name for b in plan.uniforms if b.role not in values and b.role not in DERIVED]
+
+
+def _within_driver(vertex: ShaderSource, fragment: ShaderSource, env: dict[str, str]
+                   ) -> tuple[ShaderSource, ShaderSource, tuple[str, ...]]:
+    """Both stages with a #version above the driver's highest GLSL lowered to it, and the notes."""
+    found = re.fullmatch(r"(\d+)\.(\d+)\b.*", env.get("glsl_version", ""))
+    if not found:  # a backend that does not say (the fake): as written
+        return vertex, fragment, ()
+    highest = int(found.group(1)) * 100 + int(found.group(2)[:2].ljust(2, "0"))
+    (vertex, a), (fragment, b) = lowered_version(vertex, highest), lowered_version(fragment, highest)
+    return vertex, fragment, tuple(n for n in (a, b) if n)
 
 
 def _fault_cases(scenes: tuple[SceneSpec, ...], left: list[int], fault: RenderFault) -> Iterator[Event]:

@@ -50,8 +50,9 @@ def assemble(assignment: Assignment, submission: Submission, events: list[Event]
 
     env = dict(header.environment) if header else {}
     env["shadergrade_version"] = shadergrade_version()
-    if submission.notes:
-        env["notes"] = "; ".join(submission.notes)
+    notes = (*submission.notes, *(header.notes if header else ()))
+    if notes:
+        env["notes"] = "; ".join(notes)
     result = GradeResult(
         assignment=assignment.id, submission=submission.folder, cases=reconcile(tuple(cases)),
         errors=header.errors if header else (), warnings=header.warnings if header else (),
