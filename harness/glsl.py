@@ -237,8 +237,9 @@ def implied_es100(vertex: ShaderSource, fragment: ShaderSource) -> tuple[ShaderS
         return vertex, fragment, None
     if not any(_PRECISION.search(strip_comments(s.text)) for s in (vertex, fragment)):
         return vertex, fragment, None
-    note = (f"{vertex.file} and {fragment.file} have no #version and use precision qualifiers: read as GLSL ES "
-            "1.00, as WebGL 1 reads them (`#version 100`)")
+    files = f"{vertex.file} and {fragment.file}" if vertex.file != fragment.file else f"the shaders in {vertex.file}"
+    note = (f"{files} have no #version and use precision qualifiers: read as GLSL ES 1.00, as WebGL 1 reads them "
+            "(`#version 100`)")
     return replace(vertex, header=ES100), replace(fragment, header=ES100), note
 
 

@@ -22,6 +22,8 @@ POLL_S = 0.1  # how often a wait looks at the render server's CPU clock
 
 # -- student files ----------------------------------------------------------------------------------
 MAX_SOURCE_BYTES = 256 * 1024  # a shader (a real one is a few KB)
+MAX_PAGE_BYTES = 1024 * 1024  # a web page or script a WebGL submission keeps its shaders in
+MAX_PAGES_READ = 20  # of those, in one submission folder
 MAX_FILES_SCANNED = 200  # entries of a submission folder looked at
 MAX_NESTING = 3  # an upload of the folder itself, perhaps zipped with its parent: no deeper
 MAX_ZIP_BYTES = 20 * 2**20  # a student's zip, unpacked

@@ -11,9 +11,10 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from . import webpage
 from .errors import SubmissionError
 from .glsl import ShaderSource, SourceProblem, decode_source, implied_es100, strip_comments
-from .limits import MAX_FILES_SCANNED, MAX_NESTING, MAX_SOURCE_BYTES
+from .limits import MAX_FILES_SCANNED, MAX_NESTING, MAX_PAGE_BYTES, MAX_PAGES_READ, MAX_SOURCE_BYTES
 from .safefile import NotRegular, read_regular, shown, special_kind
 from .scene import FilesSpec
 
@@ -66,6 +67,20 @@ def _find(files: list[Path], names: tuple[str, ...], exts: tuple[str, ...],
 
 
 
+def _embedded(files: list[Path]) -> list[tuple[str, webpage.Embedded]]:
+    """The shaders in the folder's web pages and scripts (WebGL hand-ins), with the file's shown name."""
+    out = []
+    pages = [f for f in files if f.name.lower().endswith(webpage.PAGE_EXT + webpage.SCRIPT_EXT)]
+    for f in pages[:MAX_PAGES_READ]:
+        try:
+            data, _ = read_regular(f, MAX_PAGE_BYTES)
+        except OSError:
+            continue
+        text = data.decode("utf-8", "replace").replace("\r\n", "\n").replace("\r", "\n")
+        out += [(shown(f.name), e) for e in webpage.shaders_in(f.name, text)]
+    return out
+
+
 def load_submission(folder: Path, files: FilesSpec, _depth: int = 0) -> Submission:
     if not folder.exists():
         raise SubmissionError(f"{shown(str(folder))}: no such folder")
@@ -111,16 +126,30 @@ def load_submission(folder: Path, files: FilesSpec, _depth: int = 0) -> Submissi
         subfolders.sort()
     except OSError as exc:
         raise SubmissionError(f"{shown(str(folder))}: cannot list it ({exc.strerror})") from None
-    if not any(f.name.lower().endswith(VERTEX_EXT + FRAGMENT_EXT + (".glsl",)) for f in entries) \
+    if not any(f.name.lower().endswith(VERTEX_EXT + FRAGMENT_EXT + webpage.PAGE_EXT + webpage.SCRIPT_EXT + (".glsl",))
+               for f in entries) \
             and len(subfolders) == 1 and _depth < MAX_NESTING:
         # an upload of the folder itself (Gradescope, a zip made from the folder): look inside
         return load_submission(subfolders[0], files, _depth + 1)
     problems: list[SourceProblem] = []
     notes: list[str] = [f"skipped {', '.join(skipped)}: only regular files are read"] if skipped else []
     found: dict[str, ShaderSource | None] = {}
+    embedded: list[tuple[str, webpage.Embedded]] | None = None  # read only when a stage has no file of its own
     for stage, names, exts in (("vertex", files.vertex, VERTEX_EXT), ("fragment", files.fragment, FRAGMENT_EXT)):
         path, note = _find(entries, names, exts, stage)
         found[stage] = None
+        if path is None and note is None:  # a WebGL page or script that holds it?
+            embedded = _embedded(entries) if embedded is None else embedded
+            chosen, note = webpage.choose(embedded, stage, names)
+            if chosen is not None:
+                page, e = chosen
+                decoded = decode_source(webpage.as_file_text(e).encode("utf-8"), file=page, stage=stage)
+                if isinstance(decoded, SourceProblem):
+                    problems.append(decoded)
+                else:
+                    found[stage] = decoded
+                    notes += [note or "", *decoded.notes]
+                continue
         if path is None:
             odd = next(((n, named[n]) for n in names if n in named), None)
             if odd is not None and note is None:  # the name is there, as no file one can read
