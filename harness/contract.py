@@ -174,6 +174,7 @@ def plan_bindings(
     textures: frozenset[str] = frozenset(),
     attributes: Where | None = None,
     vertex_file: str = "vertex shader",
+    read: set[str] | None = None,
 ) -> BindingPlan:
     """Bind a linked program's active variables to roles.
 
@@ -181,7 +182,10 @@ def plan_bindings(
     role-bound uniform that is not active was optimised away, which nearly always means the
     student computed something and never used it. `constants` are the assignment's `uniforms:`
     (name -> number of components), set by their exact name before any role; `textures` the
-    samplers every scene gives a texture; `attributes` where the attributes are declared.
+    samplers every scene gives a texture; `attributes` where the attributes are declared. `read`
+    are the active names the code reads (glsl.read_names; None: all of them): of two names for one
+    role, one the code never reads is no second name (a struct's unread member, which Mesa keeps
+    active with the members read), and only two that are both read are an error.
     """
     attr_table = AliasTable.build(ATTRIBUTES, extra_aliases)
     uni_table = AliasTable.build(UNIFORMS, extra_aliases)
@@ -228,6 +232,11 @@ def plan_bindings(
             return
         if role.name in seen:
             other = seen[role.name].name
+            if read is not None and (var.name not in read or other not in read):
+                if var.name in read:  # the one the code reads is the student's name for the role
+                    seen[role.name] = Binding(role.name, var.name, var.glsl_type, var.name != role.name,
+                                              var.glsl_type != role.glsl_type)
+                return
             problems.append(SourceProblem(
                 file, line,
                 f"both `{other}` and `{var.name}` mean {role.name} ({role.meaning}); keep one of them.", "contract"))

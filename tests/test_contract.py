@@ -214,3 +214,36 @@ def test_the_alias_table_in_docs_is_the_contracts():
     from shadergrade.roles import alias_table_markdown
 
     assert alias_table_markdown() in (ROOT / "docs" / "contract.md").read_text(encoding="utf-8")
+
+
+def _struct_light(tmp_path, *, reads_member_position: bool):
+    """correct_gl120 with the light colour read from a struct `light`, which also declares a
+    position: read from the struct, or left unread beside the shader's own `lightPosition`."""
+    from conftest import copy_submission
+
+    folder = copy_submission("correct_gl120", tmp_path / "s")
+    frag = folder / "phong.frag"
+    text = frag.read_text()
+    assert "uniform vec4 lightColor;" in text
+    text = text.replace("uniform vec4 lightColor;", "struct Light { vec4 position; vec4 color; };\nuniform Light light;")
+    text = text.replace("lightColor *", "light.color *")
+    if reads_member_position:  # and the shader's own lightPosition besides: two names read for one role
+        text = text.replace("void main()", "vec4 unusedLight() { return light.position; }\nvoid main()")
+        text = text.replace("gl_FragColor = ", "gl_FragColor = 0.0 * unusedLight() + ")
+    frag.write_text(text)
+    return folder
+
+
+def test_a_structs_unread_member_is_no_second_name_for_a_role(grade, tmp_path):
+    """Mesa keeps every member of a used struct active: `light.position` is active although only
+    `light.color` is read, and the shader's own `lightPosition` is the light's position."""
+    result = grade(_struct_light(tmp_path, reads_member_position=False))
+    assert result.errors == () and result.score == 1.0, [e.message for e in result.errors]
+    bound = {b.role: b.name for b in result.bindings}
+    assert bound["lightPosition"] == "lightPosition" and bound["lightColor"] == "light.color"
+
+
+def test_two_names_read_for_one_role_are_still_an_error(grade, tmp_path):
+    result = grade(_struct_light(tmp_path, reads_member_position=True))
+    assert [e.kind for e in result.errors] == ["contract"] and result.score == 0.0
+    assert "both `lightPosition` and `light.position` mean lightPosition" in result.errors[0].message
