@@ -8,6 +8,7 @@ gets a `BindingPlan` back.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -128,6 +129,7 @@ class Unbound:
     file: str
     line: int | None
     why: str  # "unknown" | "type" (a role's name, another type) | "texture" (a sampler with no texture)
+    # | "array" (a later element of an array of lights: the scenes light with the first)
 
 
 @dataclass(frozen=True)
@@ -212,6 +214,10 @@ def plan_bindings(
     def bind(var: ActiveVar, table: AliasTable, kind: str, seen: dict[str, Binding]) -> None:
         role = table.lookup(var.name)
         file, line = where(var)
+        later = re.search(r"\[([1-9]\d*)\]", var.name)
+        if later:  # lights[1].colour: the scenes light with one, the first; the others stay off (the first is told)
+            unbound.append(Unbound(var.name, var.glsl_type, var.is_attribute, file, line, "array"))
+            return
         if role is None:
             hint = table.suggest(var.name)
             verb = "feeds" if var.is_attribute else "sets"

@@ -271,7 +271,8 @@ def _struct_members(clean: str) -> dict[str, list[tuple[str, str]]]:
 
 def declared_uniforms(text: str) -> dict[str, tuple[str, int]]:
     """name -> (type, line) for every `uniform T a, b;` outside comments (blocks are not parsed); a
-    uniform of a struct type also gives its members, as the driver names them (`material.diffuse`)."""
+    uniform of a struct type also gives its members, as the driver names them (`material.diffuse`,
+    and in an array of structs `lights[0].colour`, `lights[1].colour`, ...)."""
     clean = strip_comments(text)
     structs = _struct_members(clean)
     out: dict[str, tuple[str, int]] = {}
@@ -281,8 +282,13 @@ def declared_uniforms(text: str) -> dict[str, tuple[str, int]]:
             name = part.split("=")[0].split("[")[0].strip()
             if re.fullmatch(r"[A-Za-z_]\w*", name):
                 out[name] = (m.group(1), line)
+                size = re.search(r"\[\s*(\d*)\s*\]", part.split("=")[0])
+                count = min(int(size.group(1)), 16) if size and size.group(1) else 1
                 for member_type, member in structs.get(m.group(1), ()):
-                    out[f"{name}.{member}"] = (member_type, line)
+                    if size is None:
+                        out[f"{name}.{member}"] = (member_type, line)
+                    for k in range(count if size else 0):
+                        out[f"{name}[{k}].{member}"] = (member_type, line)
     return out
 
 

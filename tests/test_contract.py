@@ -225,7 +225,8 @@ def _struct_light(tmp_path, *, reads_member_position: bool):
     frag = folder / "phong.frag"
     text = frag.read_text()
     assert "uniform vec4 lightColor;" in text
-    text = text.replace("uniform vec4 lightColor;", "struct Light { vec4 position; vec4 color; };\nuniform Light light;")
+    text = text.replace("uniform vec4 lightColor;",
+                        "struct Light { vec4 position; vec4 color; };\nuniform Light light;")
     text = text.replace("lightColor *", "light.color *")
     if reads_member_position:  # and the shader's own lightPosition besides: two names read for one role
         text = text.replace("void main()", "vec4 unusedLight() { return light.position; }\nvoid main()")
@@ -247,3 +248,26 @@ def test_two_names_read_for_one_role_are_still_an_error(grade, tmp_path):
     result = grade(_struct_light(tmp_path, reads_member_position=True))
     assert [e.kind for e in result.errors] == ["contract"] and result.score == 0.0
     assert "both `lightPosition` and `light.position` mean lightPosition" in result.errors[0].message
+
+
+def test_an_array_of_lights_is_lit_by_its_first_light_and_told_right(grade, tmp_path):
+    """`uniform Light lights[3]` read in a loop: the scenes' one light is the first, the others
+    stay 0 (off), and no message calls a member that is read unused."""
+    from conftest import copy_submission
+    from shadergrade.glsl import declared_uniforms
+
+    folder = copy_submission("correct_gl120", tmp_path / "s")
+    frag = folder / "phong.frag"
+    text = frag.read_text()
+    text = text.replace("uniform vec4 lightColor;", "struct Light { vec4 color; float on; };\nuniform Light lights[3];")
+    text = text.replace("lightColor *", "lit *")
+    text = text.replace("void main()\n{", "void main()\n{\n    vec4 lit = vec4(0.0);\n"
+                        "    for (int i = 0; i < 3; i++) lit += lights[i].color;")
+    assert "lights[i].color" in text and "lit *" in text
+    frag.write_text(text)
+    assert {n for n in declared_uniforms(text) if n.startswith("lights")} == {
+        "lights", *(f"lights[{k}].{m}" for k in range(3) for m in ("color", "on"))}
+    result = grade(folder)
+    assert result.errors == () and result.score == 1.0, [e.message for e in result.errors]
+    assert {b.role: b.name for b in result.bindings}["lightColor"] == "lights[0].color"
+    assert not [w for w in result.warnings if "lights[1]" in w.message or "lights[2]" in w.message], result.warnings

@@ -133,7 +133,7 @@ class GLContext:
             gl_type = getattr(member, "gl_type", 0)  # moderngl's stubs do not declare it
             if isinstance(member, self._mgl.Attribute):
                 active.append(ActiveVar(name, _GL_TYPES.get(gl_type, f"type{gl_type}"), True))
-            elif isinstance(member, self._mgl.Uniform) and "[" not in name:
+            elif isinstance(member, self._mgl.Uniform) and ("[" not in name or "]." in name):  # lights[0].colour
                 active.append(ActiveVar(name, _GL_TYPES.get(gl_type, f"type{gl_type}"), False))
         self._warm_up(prog, active)
         return Program(prog, active)
