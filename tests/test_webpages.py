@@ -115,3 +115,19 @@ def test_a_page_without_shaders_says_what_was_looked_for(tmp_path):
     sub = load_submission(folder, load_assignment("angel-phong").spec.files)
     assert not sub.complete and {p.kind for p in sub.problems} == {"input"}
     assert Path(sub.problems[0].file).name in ("vshader.glsl",)
+
+
+def test_a_class_of_pages_and_files_is_batch_graded_alike(tmp_path):
+    import csv
+    import io
+    import shutil
+
+    root = tmp_path / "class"
+    (root / "ann").mkdir(parents=True)
+    (root / "ann" / "index.html").write_text(angel_page(*sources("angel_phong_webgl1")))
+    shutil.copytree(SUBMISSIONS / "angel_phong_webgl1", root / "ben")
+    proc = cli("batch", str(root), "--assignment", "angel-phong", "--out", str(tmp_path / "out"), "--jobs", "1",
+               "--no-images", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    rows = {r["student"]: r for r in csv.DictReader(io.StringIO((tmp_path / "out" / "grades.csv").read_text()))}
+    assert rows["ann"]["points"] == rows["ben"]["points"] == rows["ben"]["max_points"]
