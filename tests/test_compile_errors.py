@@ -79,6 +79,8 @@ def test_a_character_glsl_cannot_read_is_a_compile_error_at_its_line_named(char,
     assert (char not in problem.message) == hides
 
 
+@pytest.mark.gl  # the CLI renders, in its own process
+@pytest.mark.subprocess
 def test_a_unicode_minus_grades_as_the_students_compile_error_exit_1(tmp_path):
     from conftest import cli
 
@@ -136,6 +138,8 @@ def test_a_460_shader_with_its_own_mistake_is_the_students_compile_error(grade, 
     assert any("asks for GLSL 4.60" in n for n in result.notes)
 
 
+@pytest.mark.gl  # the CLI renders, in its own process
+@pytest.mark.subprocess
 def test_a_shader_that_needs_what_the_driver_lacks_is_the_machines_limit_never_a_grade(grade, tmp_path):
     from conftest import cli
     from shadergrade.errors import DriverLimitError

@@ -52,6 +52,8 @@ def test_shaders_in_javascript_template_literals_are_graded_with_the_files_lines
     assert "used the template literal `vsSource` in main.js (line 3) as the vertex shader" in result.notes
 
 
+@pytest.mark.gl  # the CLI renders, in its own process
+@pytest.mark.subprocess
 def test_an_error_in_a_page_is_told_at_the_pages_own_line(tmp_path):
     vs, fs = sources("angel_phong_webgl1")
     assert "E = -pos;" in vs
@@ -117,6 +119,8 @@ def test_a_page_without_shaders_says_what_was_looked_for(tmp_path):
     assert Path(sub.problems[0].file).name in ("vshader.glsl",)
 
 
+@pytest.mark.gl  # the CLI renders, in its own process
+@pytest.mark.subprocess
 def test_a_class_of_pages_and_files_is_batch_graded_alike(tmp_path):
     import csv
     import io
