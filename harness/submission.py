@@ -7,7 +7,6 @@ exception. Only a path that is not there at all is a tool-level input error.
 from __future__ import annotations
 
 import os
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,11 +39,7 @@ def _looks_like(path: Path) -> str | None:
         text = strip_comments(read_regular(path, MAX_SOURCE_BYTES)[0].decode("utf-8", "replace"))
     except OSError:
         return None
-    if re.search(r"\bgl_Position\b", text):
-        return "vertex"
-    if re.search(r"\bgl_FragColor\b|\bout\s+(?:\w+\s+)?vec4\b", text):
-        return "fragment"
-    return None
+    return webpage.code_stage(text)
 
 
 def _find(files: list[Path], names: tuple[str, ...], exts: tuple[str, ...],

@@ -14,6 +14,7 @@ import re
 from dataclasses import dataclass
 from html.parser import HTMLParser
 
+from .glsl import strip_comments
 from .safefile import shown
 
 PAGE_EXT = (".html", ".htm", ".xhtml")
@@ -36,12 +37,15 @@ def stage_of(type_: str, ident: str, text: str) -> str | None:
             return "vertex"
         if "frag" in hint or re.search(r"(?:^|[^a-z])fs(?:$|[^a-z])|fshader|pixel", hint):
             return "fragment"
-    code = re.sub(r"//[^\n]*|/\*.*?\*/", " ", text, flags=re.S)
-    if not re.search(r"\bvoid\s+main\s*\(", code):
-        return None
+    code = strip_comments(text)
+    return code_stage(code) if re.search(r"\bvoid\s+main\s*\(", code) else None
+
+
+def code_stage(code: str) -> str | None:
+    """Vertex or fragment by what code (comments left out) writes: gl_Position, or a colour."""
     if re.search(r"\bgl_Position\b", code):
         return "vertex"
-    if re.search(r"\bgl_FragColor\b|\bgl_FragData\b|\bout\s+(?:(?:high|medium|low)p\s+)?vec4\b", code):
+    if re.search(r"\bgl_FragColor\b|\bgl_FragData\b|\bout\s+(?:(?:high|medium|low)p\s+)?(?:\w+\s+)?vec4\b", code):
         return "fragment"
     return None
 
