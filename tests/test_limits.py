@@ -21,11 +21,15 @@ from conftest import ROOT, SUBMISSIONS, cli
 pytestmark = pytest.mark.usefixtures("session")
 
 
-def one_scene_course(folder, case_timeout_s: float):
-    """phong with only its first scene, and a CPU limit of `case_timeout_s` a scene."""
+def one_scene_course(folder, case_timeout_s: float, size: int | None = None):
+    """phong with only its first scene (drawn `size` pixels square, if given), and a CPU limit of
+    `case_timeout_s` a scene."""
     shutil.copytree(ROOT / "cases" / "phong", folder)
-    for scene in sorted((folder / "scenes").glob("*.yaml"))[1:]:
+    scenes = sorted((folder / "scenes").glob("*.yaml"))
+    for scene in scenes[1:]:
         scene.unlink()
+    if size is not None:
+        scenes[0].write_text(scenes[0].read_text() + f"size: [{size}, {size}]\n")
     spec = folder / "assignment.yaml"
     spec.write_text(spec.read_text() + f"case_timeout_s: {case_timeout_s:.4f}\n")
     return folder
@@ -102,7 +106,11 @@ def test_a_shader_near_the_limit_gets_one_verdict_on_a_busy_machine(session, tmp
 
 def test_what_mesas_shader_cache_holds_changes_no_verdict(session, tmp_path):
     folder = shader(tmp_path / "long", LONG)
-    course = one_scene_course(tmp_path / "course", 0.3)  # well under a cold compile of this shader
+    # A limit well under a cold compile of this shader (0.8 to 0.9 s of CPU here), on a scene
+    # small enough that its render is well under the limit (at 256 x 256 it costs about 0.6 s of
+    # CPU, so the verdict depended on how busy the machine was): only a compile counted against
+    # the render's limit could then run out of time.
+    course = one_scene_course(tmp_path / "course", 0.3, size=64)
     seen = []
     for pair in range(2):
         cache = {"MESA_SHADER_CACHE_DIR": str(tmp_path / f"mesa-{pair}"), "MESA_SHADER_CACHE_DISABLE": "false"}
