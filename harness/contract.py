@@ -9,6 +9,7 @@ gets a `BindingPlan` back.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -176,7 +177,7 @@ def plan_bindings(
     textures: frozenset[str] = frozenset(),
     attributes: Where | None = None,
     vertex_file: str = "vertex shader",
-    read: set[str] | None = None,
+    read: Callable[[str], bool] | None = None,
 ) -> BindingPlan:
     """Bind a linked program's active variables to roles.
 
@@ -185,7 +186,7 @@ def plan_bindings(
     student computed something and never used it. `constants` are the assignment's `uniforms:`
     (name -> number of components), set by their exact name before any role; `textures` the
     samplers every scene gives a texture; `attributes` where the attributes are declared. `read`
-    are the active names the code reads (glsl.read_names; None: all of them): of two names for one
+    tells whether the code reads an active name (glsl.Reads; None: all are read): of two names for one
     role, one the code never reads is no second name (a struct's unread member, which Mesa keeps
     active with the members read), and only two that are both read are an error.
     """
@@ -238,8 +239,8 @@ def plan_bindings(
             return
         if role.name in seen:
             other = seen[role.name].name
-            if read is not None and (var.name not in read or other not in read):
-                if var.name in read:  # the one the code reads is the student's name for the role
+            if read is not None and not (read(var.name) and read(other)):
+                if read(var.name):  # the one the code reads is the student's name for the role
                     seen[role.name] = Binding(role.name, var.name, var.glsl_type, var.name != role.name,
                                               var.glsl_type != role.glsl_type)
                 return

@@ -342,27 +342,28 @@ NEEDS_NEWER = re.compile(r"requires (?:GLSL|GL_|#?extension)|not supported in GL
                          re.I)
 
 
-def read_names(texts: tuple[str, ...], names: set[str]) -> set[str]:
-    """Those of `names` (a uniform, or a struct's member as GL names it: `light.position`,
-    `lights[0].colour`) the code reads: written outside its declaration, comments left out. A
-    used struct keeps every member active in Mesa, so whether the code reads a member tells
-    the name the student meant from one they declared and never used."""
-    code = "\n".join(strip_comments(t) for t in texts)
-    out = set()
-    for name in names:
+class Reads:
+    """Whether the code reads a uniform, or a struct's member as GL names it (`light.position`,
+    `lights[0].colour`): written outside its declaration, comments left out. A used struct keeps
+    every member active in Mesa, so whether the code reads a member tells the name the student
+    meant from one they declared and never used. Asked only of the names in question (two for
+    one role), so a shader with a thousand members costs no more."""
+
+    def __init__(self, texts: tuple[str, ...]) -> None:
+        self._code = "\n".join(strip_comments(t) for t in texts)
+
+    def __call__(self, name: str) -> bool:
+        code = self._code
         parts = [re.escape(p) for p in re.split(r"\[\d+\]|\.", name) if p]
         if not parts:
-            continue
+            return False
         # light.position, light . position, lights[i].position, lights[ 0 ].position
-        pattern = r"\b" + r"\s*(?:\[[^\]]*\]\s*)?\.\s*".join(parts) + r"\b"
-        uses = len(re.findall(pattern, code))
+        uses = len(re.findall(r"\b" + r"\s*(?:\[[^\]]*\]\s*)?\.\s*".join(parts) + r"\b", code))
         if len(parts) > 1:  # the struct itself, handed on whole (`shade(light)`, `Light l = light;`): all of it
             whole = r"\b" + parts[0] + r"\b(?!\s*(?:\[[^\]]*\]\s*)?\.)"
             uses += max(0, len(re.findall(whole, code)) - len(re.findall(r"\buniform\b[^;]*" + whole, code)))
-        declarations = len(re.findall(r"\buniform\b[^;]*\b" + parts[0] + r"\b", code)) if len(parts) == 1 else 0
-        if uses > declarations:
-            out.add(name)
-    return out
+            return uses > 0
+        return uses > len(re.findall(r"\buniform\b[^;]*\b" + parts[0] + r"\b", code))
 
 
 def glsl_version(text: str, header: str = "") -> str:

@@ -18,7 +18,7 @@ from ..diagnosis import fitting
 from ..diagnosis.catalogue import Mistake, catalogue
 from ..frame import DrawState, Frame, Mesh, Texture
 from ..gl.seam import GLBackend, Program, Rendered
-from ..glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, read_names, unwritten_varyings
+from ..glsl import Reads, ShaderSource, SourceProblem, declared_io, declared_uniforms, unwritten_varyings
 from ..mesh import build_mesh
 from ..reference import Variant
 from ..scene import SceneSpec
@@ -231,9 +231,8 @@ def bind(gl: GLBackend, vs: ShaderSource, fs: ShaderSource, assignment: Assignme
     declared.update({n: (t, fs.file, line) for n, (t, line) in declared_uniforms(fs.text).items()
                      if n not in declared})
     attributes = {n: (t, vs.file, line) for n, (q, t, line) in declared_io(vs.text).items() if q in ("attribute", "in")}
-    members = {v.name for v in program.active if not v.is_attribute}
     plan = plan_bindings(program.active, declared, attributes=attributes, vertex_file=vs.file,
-                         read=read_names((vs.text, fs.text), members) if assignment is not None else None,
+                         read=Reads((vs.text, fs.text)) if assignment is not None else None,
                          extra_aliases=assignment.spec.aliases if assignment else None,
                          constants=assignment.constants if assignment else None,
                          textures=assignment.textured if assignment else frozenset())
