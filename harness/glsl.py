@@ -350,9 +350,11 @@ class Reads:
     one role), so a shader with a thousand members costs no more."""
 
     def __init__(self, texts: tuple[str, ...]) -> None:
-        self._code = "\n".join(strip_comments(t) for t in texts)
+        self._texts, self._code = texts, ""
 
     def __call__(self, name: str) -> bool:
+        if not self._code:  # comments stripped on the first question only: most programs ask none
+            self._code = "\n".join(strip_comments(t) for t in self._texts)
         code = self._code
         parts = [re.escape(p) for p in re.split(r"\[\d+\]|\.", name) if p]
         if not parts:

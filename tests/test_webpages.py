@@ -5,7 +5,6 @@ in files, every line number the page's own."""
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import pytest
 
@@ -116,7 +115,8 @@ def test_a_page_without_shaders_says_what_was_looked_for(tmp_path):
     (folder / "index.html").write_text("<html><body><p>my report</p></body></html>")
     sub = load_submission(folder, load_assignment("angel-phong").spec.files)
     assert not sub.complete and {p.kind for p in sub.problems} == {"input"}
-    assert Path(sub.problems[0].file).name in ("vshader.glsl",)
+    assert [(p.file, p.message.split(":")[0]) for p in sub.problems] == [
+        ("vshader.glsl", "no vertex shader found"), ("fshader.glsl", "no fragment shader found")]
 
 
 @pytest.mark.gl  # the CLI renders, in its own process
