@@ -117,6 +117,9 @@ def load_scene(path: Path, assignment: AssignmentSpec | None = None, folder: Pat
         if "rotation_order" in data:
             raise SceneError(f"{path} line {lines.get(('rotation_order',), '?')}: `rotation_order`: an assignment "
                              "setting (assignment.yaml), the same for every scene")
+        if "light" in data and "lights" in data:
+            raise SceneError(f"{path} line {lines.get(('lights',), '?')}: give `light:` (one light) or `lights:` "
+                             "(a list of them), not both")
     scene = yamlfile.validate(SceneSpec, data, lines, path)
     if scene.mesh.file is not None:
         _check_mesh_file(scene.mesh.file, path, folder or path.parent, lines)
@@ -296,6 +299,9 @@ def _validate_assignment(path: Path) -> Assignment:
     from . import yamlfile
 
     data, lines = yamlfile.read_yaml(path)
+    if isinstance(data, dict) and "light_slots" in data:
+        raise SceneError(f"{path} line {lines.get(('light_slots',), '?')}: `light_slots` is worked out from the "
+                         "scenes' lights; leave it out")
     spec = yamlfile.validate(AssignmentSpec, data, lines, path)
     _check_constants(spec.uniforms, spec, path, lines)
     spec = replace(spec, textures=_texture_files(spec.textures, path.parent, path.parent, path, lines) or {})
@@ -319,6 +325,7 @@ def _validate_assignment(path: Path) -> Assignment:
             raise SceneError(f"{where}: `scenes`: the pattern `{pattern}` matches no .yaml file in {folder}")
         scene_paths += [f for f in found if f not in scene_paths]
     scenes = tuple(load_scene(p, spec, folder) for p in scene_paths)
+    spec = replace(spec, light_slots=max((s.light_slots for s in scenes), default=0))
     seen: dict[str, Path] = {}
     for scene, p in zip(scenes, scene_paths, strict=True):
         if scene.id in seen:

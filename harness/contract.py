@@ -15,7 +15,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from .glsl import SourceProblem
-from .roles import ATTRIBUTES, COMPONENTS, DERIVED, SAMPLER_TYPES, STRUCT_GROUPS, UNIFORMS, Role
+from .roles import (
+    ATTRIBUTES,
+    COMPONENTS,
+    DERIVED,
+    LIGHT_ROLES,
+    SAMPLER_TYPES,
+    STRUCT_GROUPS,
+    UNIFORMS,
+    Role,
+    base_role,
+    slot_key,
+)
+from .scene import value_of
 
 
 def _norm(name: str) -> str:
@@ -83,6 +95,64 @@ class AliasTable:
                 return joined
         return self.lookup(member) if member else None
 
+    def locate(self, name: str, first_number: int = 1) -> tuple[Role, str] | None:
+        """A role and the light it belongs to (its slot: "" the first light, "2" the third, "point1"
+        the second point light): `lights[2].position`, `pointLights[1].diffuse`, `spotLight.cutOff`,
+        `lightPosition2` and `light2Color` (numbered from `first_number`), `spotLightColor`. A name of no
+        light is its role's, slot ""; a later element of a struct array of no light's role is None."""
+        if "." in name:
+            struct, member = name.rsplit(".", 1)
+            role = self._member(struct, member)
+            if role is None:
+                return None
+            index = re.search(r"\[(\d+)\]", struct)
+            head = struct.split("[")[0].split(".")[-1]
+            k = int(index.group(1)) if index else None
+            if k is None:
+                numbered = re.fullmatch(r"(.*?)_?(\d+)", head)
+                if numbered and _norm(numbered.group(1)) and role.name in LIGHT_ROLES:
+                    k, head = int(numbered.group(2)) - first_number, numbered.group(1)
+            if role.name not in LIGHT_ROLES:
+                return (role, "") if not k else None
+            return role, _slot(_kind_of(head), k or 0)
+        role = self.lookup(name)
+        if role is not None:
+            kind = _kind_of(name) if role.name in LIGHT_ROLES else None
+            return role, _slot(kind, 0)
+        for rest, k in _numbered(name):
+            role = self.lookup(rest)
+            if role is not None and role.name in LIGHT_ROLES and k >= first_number:
+                return role, _slot(_kind_of(rest), k - first_number)
+        kind = _kind_of(name)
+        if kind is not None:
+            word = next(w for w, _ in _KIND_WORDS if _norm(name).startswith(w))
+            role = self.lookup(name[len(word):]) if len(name) > len(word) else None
+            if role is not None and role.name in LIGHT_ROLES:
+                return role, _slot(kind, 0)
+        return None
+
+    def first_number(self, names: list[str]) -> int:
+        """Whether a program numbers its lights from 0 or from 1 (`light0Position`, `lightPosition1`): from 0
+        where a light's name has the number 0 outside brackets."""
+        for name in names:
+            head, _, member = name.partition(".")
+            for rest, k in _numbered(head.split("[")[0]):
+                role = self._member(rest, member.rsplit(".", 1)[-1]) if member else self.lookup(rest)
+                if k == 0 and role is not None and role.name in LIGHT_ROLES:
+                    return 0
+        return 1
+
+    def locate_array(self, name: str) -> tuple[Role, str | None] | None:
+        """An array of one role's values, one per light (`lightPositions[4]`, `pointLightColors[4]`):
+        the role and the kind of light its elements are (None: the lights in order)."""
+        singular = re.sub(r"(?i)lights", lambda m: m.group(0)[:-1], name, count=1)
+        for candidate in dict.fromkeys((name, name[:-1] if name.endswith("s") else name, singular,
+                                        singular[:-1] if singular.endswith("s") else singular)):
+            found = self.locate(candidate)
+            if found is not None and found[0].name in LIGHT_ROLES:
+                return found[0], _kind_of(candidate)
+        return None
+
     def suggest(self, name: str) -> str | None:
         """A role whose name or alias is a typo away from `name` (none for short names)."""
         key = _norm(name)
@@ -94,6 +164,32 @@ class AliasTable:
         return best[1] if best else None
 
 
+# words that make a light's name say its kind (LearnOpenGL's `dirLight`, `pointLights`, `spotLight`)
+_KIND_WORDS = (("directional", "directional"), ("dir", "directional"), ("sun", "directional"),
+               ("point", "point"), ("spot", "spot"), ("flash", "spot"), ("torch", "spot"))
+
+
+def _kind_of(name: str) -> str | None:
+    key = _norm(name)
+    return next((kind for word, kind in _KIND_WORDS if key.startswith(word) and len(key) > len(word)), None)
+
+
+def _slot(kind: str | None, k: int) -> str:
+    return f"{kind}{k}" if kind else ("" if k == 0 else str(k))
+
+
+def _numbered(name: str) -> list[tuple[str, int]]:
+    """`lightPosition2` -> ("lightPosition", 2); `light_1_color` -> ("light_color", 1): each run of digits
+    taken out, the last first."""
+    out = []
+    for m in reversed(list(re.finditer(r"_?(\d+)_?", name))):
+        joiner = "_" if m.group(0).startswith("_") and m.group(0).endswith("_") and m.end() < len(name) else ""
+        rest = name[:m.start()] + joiner + name[m.end():]
+        if rest and len(m.group(1)) <= 2:
+            out.append((rest, int(m.group(1))))
+    return out
+
+
 @dataclass(frozen=True)
 class ActiveVar:
     """One active uniform or attribute of a linked program, as the driver reports it."""
@@ -101,15 +197,17 @@ class ActiveVar:
     name: str
     glsl_type: str
     is_attribute: bool
+    length: int = 1  # an array's active elements (`uniform vec4 lightPositions[4]` is one name)
 
 
 @dataclass(frozen=True)
 class Binding:
-    role: str  # the role; for an assignment's constant (`uniforms:`), its name
+    role: str  # the role (roles.slot_key: `lightColor@2` for the third light's); a constant's name
     name: str  # the student's name for it
-    glsl_type: str  # as declared
+    glsl_type: str  # as declared (of each element, for an array)
     alias: bool  # bound through an alias rather than the canonical name
     adapted: bool  # declared type differs from the canonical one
+    elements: tuple[str, ...] = ()  # an array's: each element's role, one light each
 
 
 @dataclass(frozen=True)
@@ -150,7 +248,7 @@ class BindingPlan:
 
     def roles(self) -> set[str]:
         """The roles the program reads, a derived one's parts included (a product reads the light)."""
-        bound = {b.role for b in self.uniforms}
+        bound = {base_role(k) for b in self.uniforms for k in (b.elements or (b.role,))}
         return bound.union(*(DERIVED.get(r, ()) for r in bound))
 
 
@@ -212,13 +310,29 @@ def plan_bindings(
         return ("every vertex reads (0, 0, 0, 1) there, as GL defines for an attribute with no data"
                 if var.is_attribute else "it stays 0")
 
+    numbers_from = uni_table.first_number([v.name for v in active if not v.is_attribute])
+
     def bind(var: ActiveVar, table: AliasTable, kind: str, seen: dict[str, Binding]) -> None:
-        role = table.lookup(var.name)
         file, line = where(var)
-        later = re.search(r"\[([1-9]\d*)\]", var.name)
-        if later:  # lights[1].colour: the scenes light with one, the first; the others stay off (the first is told)
-            unbound.append(Unbound(var.name, var.glsl_type, var.is_attribute, file, line, "array"))
-            return
+        elements: tuple[str, ...] = ()
+        if var.is_attribute:
+            role, slot = table.lookup(var.name), ""
+        elif var.length > 1:  # vec4 lightPositions[4]: one element per light
+            found = table.locate_array(var.name)
+            role = found[0] if found else table.lookup(var.name)
+            if found:
+                elements = tuple(slot_key(found[0].name, _slot(found[1], i)) for i in range(var.length))
+            slot = ""
+        else:
+            located = table.locate(var.name, numbers_from)
+            if located is None and "." not in var.name:  # an array of lights with one element in use
+                array = table.locate_array(var.name)
+                located = (array[0], _slot(array[1], 0)) if array else None
+            if located is None and re.search(r"\[([1-9]\d*)\]", var.name):
+                # a later element of an array of something else than lights (lights[1].shininess): off
+                unbound.append(Unbound(var.name, var.glsl_type, var.is_attribute, file, line, "array"))
+                return
+            role, slot = located if located else (None, "")
         if role is None:
             hint = table.suggest(var.name)
             verb = "feeds" if var.is_attribute else "sets"
@@ -237,19 +351,32 @@ def plan_bindings(
                             f"{role.name} ({role.meaning}, a {accepted}), and nothing else the harness provides "
                             f"has that name: {unset_words(var)}")
             return
-        if role.name in seen:
-            other = seen[role.name].name
+        key = elements[0] if elements else slot_key(role.name, slot)
+        binding = Binding(key, var.name, var.glsl_type, var.name != role.name, var.glsl_type != role.glsl_type,
+                          elements)
+        clash = next((seen[claimed[k]] for k in (elements or (key,)) if k in claimed), None)
+        if clash is not None:
+            other = clash.name
             if read is not None and not (read(var.name) and read(other)):
                 if read(var.name):  # the one the code reads is the student's name for the role
-                    seen[role.name] = Binding(role.name, var.name, var.glsl_type, var.name != role.name,
-                                              var.glsl_type != role.glsl_type)
+                    del seen[clash.role]
+                    for k in clash.elements or (clash.role,):
+                        del claimed[k]
+                    claim(seen, binding)
                 return
+            meaning = role.meaning + ("" if key == role.name else f", of light {_light_words(key)}")
             problems.append(SourceProblem(
                 file, line,
-                f"both `{other}` and `{var.name}` mean {role.name} ({role.meaning}); keep one of them.", "contract"))
+                f"both `{other}` and `{var.name}` mean {role.name} ({meaning}); keep one of them.", "contract"))
             return
-        seen[role.name] = Binding(role.name, var.name, var.glsl_type, var.name != role.name,
-                                  var.glsl_type != role.glsl_type)
+        claim(seen, binding)
+
+    claimed: dict[str, str] = {}  # each light's role -> the binding that sets it (an array sets several)
+
+    def claim(seen: dict[str, Binding], binding: Binding) -> None:
+        seen[binding.role] = binding
+        for k in binding.elements or (binding.role,):
+            claimed[k] = binding.role
 
     attrs: dict[str, Binding] = {}
     unis: dict[str, Binding] = {}
@@ -304,29 +431,46 @@ def plan_bindings(
                        tuple(consts), tuple(samplers), tuple(unbound), tuple(dropped))
 
 
+def _light_words(key: str) -> str:
+    """`lightColor@2` -> "3"; `lightColor@point1` -> "point 2" (as a student counts them)."""
+    slot = key.split("@", 1)[1] if "@" in key else "0"
+    m = re.fullmatch(r"([a-z]*)(\d+)", slot)
+    return f"{m.group(1)} {int(m.group(2)) + 1}".strip() if m else slot
+
+
 def zero_terms(values: dict[str, np.ndarray], keep: str, held: frozenset[str] = frozenset()) -> dict[str, np.ndarray]:
     """Canonical values with every term but `keep` switched off (term checks). The `held` roles, which
     the framework fixes, stay: where kd = ks = 1 always, a program may read either for the other,
     and the colours switch the terms off all the same."""
     out = dict(values)
-    for role in UNIFORMS:
-        if role.term and role.name not in DERIVED and role.name not in held and keep not in role.term.split() \
-                and role.name in values:
-            out[role.name] = np.zeros_like(values[role.name])
+    for key, value in values.items():
+        role = _BY_NAME.get(base_role(key))
+        if role is not None and role.term and role.name not in DERIVED and role.name not in held \
+                and keep not in role.term.split():
+            out[key] = np.zeros_like(value)
     return out
+
+
+_BY_NAME = {r.name: r for r in UNIFORMS}
 
 
 def adapt(binding: Binding, values: dict[str, np.ndarray]) -> np.ndarray:
     """The bytes-ready value for one binding, converted losslessly to the declared type."""
+    if binding.elements:  # an array: each element as its own binding, one after the other
+        return np.concatenate([adapt(Binding(k, binding.name, binding.glsl_type, binding.alias, binding.adapted),
+                                     values) for k in binding.elements])
     t = binding.glsl_type
     if binding.role == "kCoeff":
         v = np.array([values["ka"], values["kd"], values["ks"], 0.0], dtype="f4")
         return v[:4 if t == "vec4" else 3]
-    if binding.role in DERIVED:  # a product light x coefficient x material, alpha 1 as Angel's code makes it
-        light, k, material = (np.asarray(values[r], dtype="f4") for r in DERIVED[binding.role])
+    role = base_role(binding.role)
+    if role in DERIVED:  # a product light x coefficient x material, alpha 1 as Angel's code makes it
+        slot = binding.role[len(role):]  # the light's (`diffuseProduct@2` is the third light's)
+        parts = [r + slot if r in LIGHT_ROLES else r for r in DERIVED[role]]
+        light, k, material = (np.asarray(value_of(values, r), dtype="f4") for r in parts)
         rgb = light.reshape(-1)[:3] * float(k) * material.reshape(-1)[:3]
         return np.append(rgb, 1.0).astype("f4")[:4 if t == "vec4" else 3]
-    v = np.asarray(values[binding.role], dtype="f4")
+    v = np.asarray(value_of(values, binding.role), dtype="f4")
     if binding.role == "normalMatrix" and t == "mat4":
         m = np.eye(4, dtype="f4")
         m[:3, :3] = v
@@ -359,8 +503,8 @@ def adapt_constant(binding: Binding, value: np.ndarray | None) -> np.ndarray:
 
 
 def lossy_int_warning(binding: Binding, values: dict[str, np.ndarray]) -> str | None:
-    if binding.glsl_type == "int":
-        v = float(values[binding.role])
+    if binding.glsl_type == "int" and not binding.elements:
+        v = float(value_of(values, binding.role))
         if abs(v - round(v)) > 1e-6:
             return f"`{binding.name}` is an int, so the exponent {v:g} was rounded to {round(v)}"
     return None

@@ -275,6 +275,7 @@ def declared_uniforms(text: str) -> dict[str, tuple[str, int]]:
     and in an array of structs `lights[0].colour`, `lights[1].colour`, ...)."""
     clean = strip_comments(text)
     structs = _struct_members(clean)
+    defined = dict(re.findall(r"^[ \t]*#[ \t]*define[ \t]+([A-Za-z_]\w*)[ \t]+(\d+)[ \t]*$", clean, re.M))
     out: dict[str, tuple[str, int]] = {}
     for m in _DECL.finditer(clean):
         line = clean.count("\n", 0, m.start()) + 1
@@ -282,8 +283,11 @@ def declared_uniforms(text: str) -> dict[str, tuple[str, int]]:
             name = part.split("=")[0].split("[")[0].strip()
             if re.fullmatch(r"[A-Za-z_]\w*", name):
                 out[name] = (m.group(1), line)
-                size = re.search(r"\[\s*(\d*)\s*\]", part.split("=")[0])
-                count = min(int(size.group(1)), 16) if size and size.group(1) else 1
+                size = re.search(r"\[\s*(\w*)\s*\]", part.split("=")[0])
+                given: str = size.group(1) if size else ""
+                given = defined.get(given, given)  # [NR_POINT_LIGHTS], as LearnOpenGL sizes its arrays
+                # an array sized by something else is left unnamed: no member to call unused by mistake
+                count = min(int(given), 16) if given.isdigit() else 0
                 for member_type, member in structs.get(m.group(1), ()):
                     if size is None:
                         out[f"{name}.{member}"] = (member_type, line)

@@ -36,6 +36,7 @@ MAX_YAML_VALUES = 20_000  # every value a YAML document stands for, aliases expa
 MAX_YAML_DEPTH = 40
 MAX_OBJ_BYTES = 32 * 2**20
 MAX_TRIANGLES = 200_000  # a scene's mesh
+MAX_LIGHTS = 8  # a scene's lights (OpenGL's fixed function had 8; the textbooks' chapters use up to 6)
 MAX_SCENE_POINTS = 1_000_000  # a scene's points: what results.jsonl's readers accept (batch/rows.py) stays far above
 MAX_TEXTURE_BYTES = 16 * 2**20
 MAX_TEXTURE_SIDE = 4096

@@ -21,14 +21,22 @@ class Model:
     specular: str = "phong"  # "phong": (R.V)^n | "blinn": (N.H)^n
     light_space: str = "world"  # the space of the light position the framework sends: "world" | "eye"
     lighting_space: str = "eye"  # where the reference lights: "eye" (eye at the origin) | "world" (eye sent)
+    lights: int = 0  # how many lights (0: the lecture's one point light, its own code)
+    attenuate_ambient: bool = False  # each light's ambient dimmed like its other terms
 
     @classmethod
     def of(cls, spec: AssignmentSpec) -> Model:
-        return cls(spec.model, spec.diffuse_only, spec.specular_model, spec.light_space, spec.lighting_space)
+        return cls(spec.model, spec.diffuse_only, spec.specular_model, spec.light_space, spec.lighting_space,
+                   spec.light_slots, spec.attenuate_ambient)
 
     def defines(self) -> dict[str, int]:
-        return {"DIFFUSE_ONLY": int(self.diffuse_only), "HALFWAY": int(self.specular == "blinn"),
-                "LIGHT_IN_EYE": int(self.light_space == "eye"), "LIGHTING_WORLD": int(self.lighting_space == "world")}
+        out = {"DIFFUSE_ONLY": int(self.diffuse_only), "HALFWAY": int(self.specular == "blinn"),
+               "LIGHT_IN_EYE": int(self.light_space == "eye"), "LIGHTING_WORLD": int(self.lighting_space == "world")}
+        if self.lights:  # only then: the one-light sources stay as they were, and so their cache keys
+            out["LIGHTS"] = self.lights
+        if self.attenuate_ambient:
+            out["ATTENUATE_AMBIENT"] = 1
+        return out
 
 
 @dataclass(frozen=True)

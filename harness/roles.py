@@ -99,6 +99,23 @@ UNIFORMS: tuple[Role, ...] = (
     _r("attenuationLinear", "float", "the linear term of the attenuation", "lightLinear linearAttenuation"),
     _r("attenuationQuadratic", "float", "the quadratic term of the attenuation",
        "lightQuadratic quadraticAttenuation"),
+    # a light's direction and cone (directional and spot lights), and the light that lights no surface
+    _r("lightDirection", "vec3", "where a directional light's rays go, or a spot light's axis (WORLD space, eye "
+       "space where the assignment sends the light so)",
+       "light_direction lightDirection_world spotDirection spotDir spot_direction lightSpotDirection "
+       "lightAxis", "vec4"),
+    _r("spotCutoff", "float", "cosine of a spot light's cut-off half-angle (LearnOpenGL's cutOff; -1: no spot)",
+       "lightCutOff cutOff cut_off spotCosCutoff cosCutoff lightCosCutoff spotCutOff lightSpotCosCutoff "
+       "lightInnerCutOff innerCutOff"),
+    _r("spotOuterCutoff", "float", "cosine of where a spot light's soft edge reaches 0 (LearnOpenGL's outerCutOff)",
+       "lightOuterCutOff outerCutOff outer_cut_off spotOuterCutOff spotCosOuterCutoff cosOuterCutoff"),
+    _r("spotCutoffDegrees", "float", "a spot light's cut-off half-angle in degrees (OpenGL's spotCutoff; 180: no spot)",
+       "lightSpotCutoff spotAngle spotCutoffAngle cutoffAngle lightCutoffAngle lightSpotAngle"),
+    _r("spotExponent", "float", "a spot light's fall-off exponent (OpenGL's and Angel's; 0: none)",
+       "lightSpotExponent spotExp spot_exponent lightSpotExp spotlightExponent lightExponent"),
+    _r("globalAmbient", "vec4", "global ambient light I_ga, lit by no light (OpenGL's light model ambient)",
+       "globalAmbientLight global_ambient sceneAmbient ambientGlobal lightModelAmbient worldAmbient",
+       "vec3", term="ambient"),
     _r("cameraPosition", "vec4", "eye position in WORLD space, w = 1",
        "eyePosition cameraPos eyePos viewPosition viewPos camPos eye camera_position cPosition", "vec3"),
     # The course's later framework builds its matrices in the vertex shader from parameters
@@ -129,6 +146,25 @@ DERIVED: dict[str, tuple[str, ...]] = {
     "specularProduct": ("lightSpecular", "ks", "specularColor"),
     "kCoeff": ("ka", "kd", "ks"),
 }
+
+# what each light of a scene has its own of: light k's value of role r is r@k (k = 1, 2, ...; the
+# first light's is r itself), and the j-th light of a kind's r@point0, r@directional1, ... (LearnOpenGL's
+# `pointLights[j]`, `dirLight`, `spotLight`); a slot the scene has no light for reads as a light that is off
+LIGHT_ROLES = frozenset((
+    "lightPosition", "lightDirection", "lightColor", "lightSpecular", "ambientLight", "attenuation",
+    "attenuationConstant", "attenuationLinear", "attenuationQuadratic", "spotCutoff", "spotOuterCutoff",
+    "spotCutoffDegrees", "spotExponent", "ambientProduct", "diffuseProduct", "specularProduct"))
+LIGHT_KINDS = ("point", "directional", "spot")
+
+
+def slot_key(role: str, slot: str) -> str:
+    """The key of one light's value of a role ("" and "0" are the first light)."""
+    return role if slot in ("", "0") else f"{role}@{slot}"
+
+
+def base_role(key: str) -> str:
+    return key.split("@", 1)[0]
+
 
 # a uniform struct's members (`material.diffuse`, `light.position`): a struct variable whose name
 # holds one of these words is that group, and its members are looked up as group + member

@@ -21,6 +21,7 @@ from annotated_types import Ge, Gt, Le, Len, Lt
 
 from . import limits, transforms
 from .frame import TOLERANCE
+from .roles import DERIVED, LIGHT_ROLES, base_role, slot_key
 
 Vec3 = tuple[float, float, float]
 Color = Annotated[tuple[float, ...], Len(3, 4)]
@@ -35,6 +36,8 @@ FrontFace = Literal["ccw", "cw"]
 RotationOrder = Literal["xyz", "zyx"]  # which axis the model transform rotates about first
 Space = Literal["world", "eye"]
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+# a sampler as the driver names it: `tex`, and a struct's (`material.diffuse`, LearnOpenGL's lighting maps)
+_SAMPLER = re.compile(r"[A-Za-z_]\w*(?:\[\d+\])?(?:\.[A-Za-z_]\w*)?")
 
 
 def _rgba(v: tuple[float, ...], w: float = 1.0) -> tuple[float, float, float, float]:
@@ -64,8 +67,9 @@ def check_uniforms(uniforms: dict[str, Any] | None) -> None:
 
 def check_textures(textures: dict[str, Any] | None) -> None:
     for name, value in (textures or {}).items():
-        if not _IDENTIFIER.fullmatch(name):
-            raise ValueError(f"`textures`: `{name}` is not a GLSL sampler name")
+        if not _SAMPLER.fullmatch(name):
+            raise ValueError(f"`textures`: `{name}` is not a GLSL sampler name (`tex`, or a struct's: "
+                             "`material.diffuse`)")
         if isinstance(value, str):
             if not value.strip():
                 raise ValueError(f"`textures.{name}`: give a colour [r, g, b] or an image file")
@@ -94,6 +98,7 @@ FIELD_ROLES = {
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
 MAX_TRIANGLES = limits.MAX_TRIANGLES
 MAX_POINTS = limits.MAX_SCENE_POINTS
+MAX_LIGHTS = limits.MAX_LIGHTS
 
 
 @dataclass(frozen=True)
@@ -177,19 +182,126 @@ class MatricesSpec:
         _finite(self)
 
 
+LightKind = Literal["point", "directional", "spot"]
+
+
 @dataclass(frozen=True)
 class LightSpec:
+    """One light. A point light shines from `position`; a directional one along `direction` (or, as
+    Angel's code has it, from a `position` with w = 0, the direction towards it); a spot light is a
+    point light with an axis (`direction`) and a cut-off: hard (`cutoff_deg`, OpenGL's and Angel's,
+    with `spot_exponent` for the fall-off towards it) or soft between `cutoff_deg` and
+    `outer_cutoff_deg` (LearnOpenGL's)."""
+
     __pydantic_config__ = FORBID
+    kind: LightKind | None = None  # None: directional where position's w is 0, otherwise point
     position: Color = (2.0, 2.0, 2.0, 1.0)
+    direction: Vec3 | None = None  # world space: where a directional light's rays go, a spot light's axis
     color: Color = (1.0, 1.0, 1.0, 1.0)
     ambient: Color = (0.2, 0.2, 0.2, 1.0)
     specular: Color | None = None  # I_s apart from I_d (LearnOpenGL's light.specular); None: `color`
     attenuation: Vec3 = (1.0, 0.0, 0.0)
+    cutoff_deg: Annotated[float, Gt(0), Le(90)] | None = None  # spot: the half-angle of the cone
+    outer_cutoff_deg: Annotated[float, Gt(0), Le(90)] | None = None  # spot: where a soft edge reaches 0
+    spot_exponent: Annotated[float, Ge(0), Le(1000)] = 0.0  # spot: (cos angle)^e inside the cone
 
     def __post_init__(self) -> None:
         _finite(self)
         if min(self.attenuation) < 0 or max(self.attenuation) <= 0:
             raise ValueError("`attenuation` (constant, linear, quadratic) must be >= 0 and not all zero")
+        kind = self.resolved_kind
+        if self.direction is not None and float(np.linalg.norm(self.direction)) < 1e-9:
+            raise ValueError("`direction` must not be zero")
+        if kind == "directional" and self.direction is None and (
+                len(self.position) < 4 or self.position[3] != 0 or float(np.linalg.norm(self.position[:3])) < 1e-9):
+            raise ValueError("a directional light needs a `direction` (where its rays go), or a position with w = 0 "
+                             "(the direction towards it)")
+        if kind == "point" and len(self.position) == 4 and self.position[3] == 0:
+            raise ValueError("a point light's position has w = 1 (w = 0 is a directional light: `kind: directional`)")
+        if kind == "spot":
+            if self.direction is None or self.cutoff_deg is None:
+                raise ValueError("a spot light needs a `direction` (its axis) and a `cutoff_deg`")
+            if self.outer_cutoff_deg is not None and self.outer_cutoff_deg <= self.cutoff_deg:
+                raise ValueError("`outer_cutoff_deg` must be wider than `cutoff_deg` (the soft edge lies outside it)")
+        elif self.cutoff_deg is not None or self.outer_cutoff_deg is not None or self.spot_exponent:
+            raise ValueError("`cutoff_deg`, `outer_cutoff_deg` and `spot_exponent` are a spot light's "
+                             "(`kind: spot`)")
+
+    @property
+    def resolved_kind(self) -> LightKind:
+        if self.kind is not None:
+            return self.kind
+        return "directional" if len(self.position) == 4 and self.position[3] == 0 else "point"
+
+    @property
+    def towards(self) -> tuple[float, float, float]:
+        """A directional light's direction towards it (world space), normalised."""
+        d = -np.asarray(self.direction, float) if self.direction is not None else np.asarray(self.position[:3], float)
+        u = d / np.linalg.norm(d)
+        return (float(u[0]), float(u[1]), float(u[2]))
+
+    @property
+    def classic(self) -> bool:
+        """The lecture's light: a point light (what the single-light reference computes)."""
+        return self.resolved_kind == "point"
+
+
+def light_values(light: LightSpec, view: np.ndarray, space: str) -> dict[str, np.ndarray]:
+    """One light's value of each light role (roles.LIGHT_ROLES but the products), in the space the
+    framework sends it: position and direction as 4 numbers (w = 1 and 0), the cone as cosines and
+    degrees, OpenGL's 180 degrees (cosine -1) for a light that is no spot."""
+    f = np.float32
+    kind = light.resolved_kind
+    if kind == "directional":
+        position = np.array((*light.towards, 0.0))
+        axis = -position
+    else:
+        position = np.array(_rgba(light.position), np.float64)
+        axis = np.array((*(light.direction or (0.0, 0.0, -1.0)), 0.0))
+        axis[:3] /= np.linalg.norm(axis[:3])
+    if space == "eye":
+        position, axis = view @ position, view @ axis
+    spot = kind == "spot" and light.cutoff_deg is not None
+    cutoff = float(light.cutoff_deg) if spot and light.cutoff_deg is not None else 180.0
+    outer = float(light.outer_cutoff_deg or cutoff) if spot else 180.0
+    c = light.attenuation
+    return {
+        "lightPosition": position.astype(f), "lightDirection": axis.astype(f),
+        "lightColor": np.array(_rgba(light.color), f),
+        "lightSpecular": np.array(_rgba(light.specular or light.color), f),
+        "ambientLight": np.array(_rgba(light.ambient), f), "attenuation": np.array(c, f),
+        "attenuationConstant": np.array(c[0], f), "attenuationLinear": np.array(c[1], f),
+        "attenuationQuadratic": np.array(c[2], f),
+        "spotCutoff": np.array(math.cos(math.radians(cutoff)), f),
+        "spotOuterCutoff": np.array(math.cos(math.radians(outer)), f),
+        "spotCutoffDegrees": np.array(cutoff, f), "spotExponent": np.array(light.spot_exponent, f),
+    }
+
+
+OFF_LIGHT = LightSpec(color=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0), specular=(0.0, 0.0, 0.0, 1.0))
+# what a light slot the scene has no light for reads (a framework's unused array element: black)
+OFF_VALUES = light_values(OFF_LIGHT, np.eye(4), "world")
+for _v in OFF_VALUES.values():
+    _v.flags.writeable = False
+
+
+def has_value(values: dict[str, np.ndarray], key: str) -> bool:
+    """Whether a scene gives a role a value: its own, a light's that is off, or one made of those
+    (Angel's products)."""
+    role = base_role(key)
+    if role in DERIVED:
+        return all(has_value(values, r) for r in DERIVED[role] if r not in LIGHT_ROLES)
+    return key in values or ("@" in key and role in OFF_VALUES)
+
+
+def value_of(values: dict[str, np.ndarray], key: str) -> np.ndarray:
+    """A role's value for one light slot or none; a slot without a light is a light that is off."""
+    v = values.get(key)
+    if v is None and "@" in key and base_role(key) in OFF_VALUES:
+        return OFF_VALUES[base_role(key)]
+    if v is None:
+        raise KeyError(key)
+    return v
 
 
 @dataclass(frozen=True)
@@ -227,7 +339,9 @@ class SceneSpec:
     transform: TransformSpec = field(default_factory=TransformSpec)
     camera: CameraSpec | Literal["identity"] = field(default_factory=CameraSpec)
     matrices: MatricesSpec | None = None
-    light: LightSpec = field(default_factory=LightSpec)
+    light: LightSpec = field(default_factory=LightSpec)  # the first light (of `lights`, where given)
+    lights: Annotated[tuple[LightSpec, ...], Len(0, MAX_LIGHTS)] = ()  # all of them; (): `light` alone
+    global_ambient: Color | None = None  # I_ga, lit by no light (OpenGL's light model ambient): ka Oa I_ga
     material: MaterialSpec = field(default_factory=MaterialSpec)
     background: Vec3 = (0.0, 0.0, 0.0)
     points: Annotated[float, Gt(0), Le(MAX_POINTS)] = 10.0
@@ -251,6 +365,24 @@ class SceneSpec:
         _finite(self)
         check_uniforms(self.uniforms)
         check_textures(self.textures)
+        if self.lights:  # `light` is the first of them: made so, or changed (replace(scene, light=...))
+            if self.light == LightSpec() and self.lights[0] != self.light:
+                object.__setattr__(self, "light", self.lights[0])
+            elif self.light != self.lights[0]:
+                object.__setattr__(self, "lights", (self.light, *self.lights[1:]))
+
+    @property
+    def all_lights(self) -> tuple[LightSpec, ...]:
+        return self.lights or (self.light,)
+
+    @property
+    def light_slots(self) -> int:
+        """How many lights the reference must light with: 0 for the lecture's one point light and no
+        global ambient (its own single-light code), otherwise how many the scene has."""
+        lights = self.all_lights
+        if len(lights) == 1 and lights[0].classic and self.global_ambient is None:
+            return 0
+        return len(lights)
 
     def __hash__(self) -> int:  # the dict fields are not hashable; what renders is
         return hash((self.render_key, str(self.base_dir)))
@@ -286,23 +418,25 @@ class SceneSpec:
         model, view, proj = self.matrices_rowmajor()
         mv = view @ model
         eye_world = np.linalg.inv(view) @ np.array([0.0, 0.0, 0.0, 1.0])
-        L, M = self.light, self.material
+        M = self.material
         f = np.float32
-        light = np.array(_rgba(L.position), np.float64)
         values = {
             "modelMatrix": model.astype(f), "viewMatrix": view.astype(f), "projMatrix": proj.astype(f),
             "modelViewMatrix": mv.astype(f), "mvpMatrix": (proj @ mv).astype(f),
             "normalMatrix": transforms.normal_matrix(model if self.lighting_space == "world" else mv).astype(f),
-            "lightPosition": (view @ light if self.light_space == "eye" else light).astype(f),
-            "lightColor": np.array(_rgba(L.color), f), "lightSpecular": np.array(_rgba(L.specular or L.color), f),
-            "ambientLight": np.array(_rgba(L.ambient), f), "attenuation": np.array(L.attenuation, f),
-            "attenuationConstant": np.array(L.attenuation[0], f), "attenuationLinear": np.array(L.attenuation[1], f),
-            "attenuationQuadratic": np.array(L.attenuation[2], f),
             "ambientColor": np.array(_rgba(M.ambient), f), "diffuseColor": np.array(_rgba(M.diffuse), f),
             "specularColor": np.array(_rgba(M.specular), f), "shininess": np.array(M.shininess, f),
             "ka": np.array(M.ka, f), "kd": np.array(M.kd, f), "ks": np.array(M.ks, f),
             "cameraPosition": (eye_world / eye_world[3]).astype(f),
+            "globalAmbient": np.array(_rgba(self.global_ambient or (0.0, 0.0, 0.0), 1.0), f),
         }
+        counts: dict[str, int] = {}
+        for k, light in enumerate(self.all_lights):
+            kind = light.resolved_kind
+            j = counts[kind] = counts.get(kind, -1) + 1
+            for role, array in light_values(light, view, self.light_space).items():
+                values[slot_key(role, str(k))] = array
+                values[slot_key(role, f"{kind}{j}")] = array
         values.update({k: v.astype(f) for k, v in self._framework_parameters().items()})
         for name, value in (self.uniforms or {}).items():
             values[name] = np.array(value, np.float64)  # converted to the declared type when sent
@@ -401,6 +535,10 @@ class AssignmentSpec:
     # position sent as viewPos, normals by the model matrix's inverse transpose)
     lighting_space: Space = "eye"
     normal_w: Literal[0, 1] = 1  # a vec4 normal attribute's w: GL's 1 for 3 numbers, or 0 (Angel's WebGL code)
+    attenuate_ambient: bool = False  # each light's ambient dimmed by its attenuation and cone (LearnOpenGL's)
+    # how many lights the reference lights with, the most any scene has (0: the lecture's one point
+    # light and no global ambient, its own code); the loader works it out from the scenes
+    light_slots: Annotated[int, Ge(0), Le(MAX_LIGHTS)] = 0
     variants: VariantsSpec = field(default_factory=VariantsSpec)
     scenes: str | tuple[str, ...] = "scenes/*.yaml"
     tolerance: ToleranceSpec = field(default_factory=ToleranceSpec)

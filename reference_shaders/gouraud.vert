@@ -77,6 +77,17 @@ void main()
     point = vPosition.xyz;
 #endif
 
+#if LIGHTS
+#if LIGHTING_WORLD || LIGHT_IN_EYE || defined(MISTAKE_LIGHT_WORLD)
+    mat4 toSpace = mat4(1.0);
+#elif defined(MISTAKE_LIGHT_MODEL)
+    mat4 toSpace = modelViewMatrix;
+#else
+    mat4 toSpace = viewMatrix;
+#endif
+    color = vec4(illuminate_all(toSpace, point, normalInEye, eye), 1.0);
+#else
     color = vec4(illuminate(lightInEye, point, normalInEye, eye), 1.0);
+#endif
     gl_Position = projMatrix * vertexInEye;
 }

@@ -20,13 +20,50 @@
 #ifndef HALFWAY
 #define HALFWAY 0             // 1: Blinn-Phong, (N.H)^n
 #endif
+#ifndef LIGHTS
+#define LIGHTS 0              // 0: the lecture's one point light; N: the scenes' N lights (illuminate_all)
+#endif
+#ifndef ATTENUATE_AMBIENT
+#define ATTENUATE_AMBIENT 0   // 1: each light's ambient dimmed with its distance and cone (LearnOpenGL's)
+#endif
+//
+// With N lights, I = Iga ka Oa + the sum over the lights of the terms above, each light with its
+// own colours and attenuation, and: a directional light (position w = 0, the direction towards it)
+// is not attenuated; a spot light is scaled by its cone: 1 inside cosCutoff and 0 outside
+// (OpenGL's, Angel's), or from 1 at cosCutoff down to 0 at cosOuter (LearnOpenGL's soft edge),
+// times (cos angle)^exponent (OpenGL's fall-off). The one light's code below is the lecture's with
+// those additions under `#if LIGHTS`, so the lecture's assignments compile what they always did.
 //
 // MISTAKE_* switches reproduce the known student mistakes of reference_shaders/mistakes.yaml,
 // for diagnosis and `shadergrade validate`. With none defined this is the model solution.
 
+#if LIGHTS
+// each light's values, an array each (roles.LIGHT_ROLES: `lightPositions` is each light's lightPosition)
+uniform vec4 lightPositions[LIGHTS];      // world space (eye space with LIGHT_IN_EYE); w = 0: directional
+uniform vec3 lightDirections[LIGHTS];     // a spot light's axis, same space
+uniform vec4 lightColors[LIGHTS];
+uniform vec4 lightSpeculars[LIGHTS];
+uniform vec4 ambientLights[LIGHTS];
+uniform vec3 lightAttenuations[LIGHTS];
+uniform float lightCutoffs[LIGHTS];       // cosines; -1: no spot light
+uniform float lightOuterCutoffs[LIGHTS];
+uniform float lightSpotExponents[LIGHTS];
+uniform vec4 globalAmbient;               // Iga
+// the light being lit (illuminate_all sets them one light after the other)
+vec4 lightColor;
+vec4 lightSpecular;
+vec4 ambientLight;
+vec3 attenuation;
+float lightW;                             // 0: directional
+vec3 spotAxis;
+float spotCos;
+float spotOuterCos;
+float spotExponent;
+#else
 uniform vec4 lightColor;      // Id
 uniform vec4 lightSpecular;   // Is
 uniform vec4 ambientLight;    // Ia
+#endif
 uniform vec4 ambientColor;    // Oa
 uniform vec4 diffuseColor;    // Od
 uniform vec4 specularColor;   // Os
@@ -34,12 +71,17 @@ uniform float shininess;      // n
 uniform float ka;
 uniform float kd;
 uniform float ks;
+#if !LIGHTS
 uniform vec3 attenuation;     // (constant, linear, quadratic)
+#endif
 
 vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye, vec3 eye)
 {
     vec3 N = normalize(normalInEye);
     vec3 L = normalize(lightInEye - pointInEye);   // surface -> light
+#if LIGHTS
+    if (lightW == 0.0) L = normalize(lightInEye);  // a directional light: the direction towards it
+#endif
     vec3 V = normalize(eye - pointInEye);          // surface -> eye
     vec3 R = reflect(-L, N);                       // L mirrored about N
 #if defined(MISTAKE_NO_RENORMALIZE)
@@ -69,6 +111,16 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye, vec3 eye)
 
     float d = length(lightInEye - pointInEye);
     float fatt = 1.0 / (attenuation.x + attenuation.y * d + attenuation.z * d * d);
+#if LIGHTS
+    if (lightW == 0.0) fatt = 1.0;
+    if (spotCos > -1.0) {
+        float c = dot(-L, normalize(spotAxis));
+        float spot = spotOuterCos < spotCos ? clamp((c - spotOuterCos) / (spotCos - spotOuterCos), 0.0, 1.0)
+                                            : step(spotCos, c);
+        if (spotExponent > 0.0) spot *= pow(max(c, 0.0), spotExponent);
+        fatt *= spot;
+    }
+#endif
 
     float NdotL = dot(N, L);
 #if CLAMP_DIFFUSE
@@ -125,6 +177,9 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye, vec3 eye)
     specular = vec3(0.0);
 #endif
     vec3 ambient = ambientLight.rgb * ka * ambientColor.rgb;
+#if ATTENUATE_AMBIENT
+    ambient *= fatt;
+#endif
 #if defined(MISTAKE_AMBIENT_TIMES_NDOTL) || defined(MISTAKE_NDOTL_ON_AMBIENT)
     ambient *= max(dot(N, L), 0.0);
 #endif
@@ -146,3 +201,28 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye, vec3 eye)
     return ambient + fatt * (light * diffuse + lightSpec * specular);
 #endif
 }
+
+#if LIGHTS
+// Every light, `toSpace` taking the positions sent to the lighting space
+vec3 illuminate_all(mat4 toSpace, vec3 pointInEye, vec3 normalInEye, vec3 eye)
+{
+#if DIFFUSE_ONLY || defined(MISTAKE_NO_AMBIENT)
+    vec3 c = vec3(0.0);
+#else
+    vec3 c = globalAmbient.rgb * ka * ambientColor.rgb;
+#endif
+    for (int i = 0; i < LIGHTS; i++) {
+        lightColor = lightColors[i];
+        lightSpecular = lightSpeculars[i];
+        ambientLight = ambientLights[i];
+        attenuation = lightAttenuations[i];
+        lightW = lightPositions[i].w;
+        spotAxis = (toSpace * vec4(lightDirections[i], 0.0)).xyz;
+        spotCos = lightCutoffs[i];
+        spotOuterCos = lightOuterCutoffs[i];
+        spotExponent = lightSpotExponents[i];
+        c += illuminate((toSpace * lightPositions[i]).xyz, pointInEye, normalInEye, eye);
+    }
+    return c;
+}
+#endif

@@ -5,11 +5,18 @@
 #ifndef LIGHTING_WORLD
 #define LIGHTING_WORLD 0
 #endif
+#ifndef LIGHT_IN_EYE
+#define LIGHT_IN_EYE 0
+#endif
 
 #include "lighting.glsl"
 
 #if LIGHTING_WORLD
 uniform vec4 cameraPosition;  // world space
+#endif
+#if LIGHTS
+uniform mat4 viewMatrix;
+uniform mat4 modelMatrix;
 #endif
 
 varying vec3 lPos;
@@ -23,5 +30,17 @@ void main()
 #else
     vec3 eye = vec3(0.0);
 #endif
+#if LIGHTS
+    // the lights' positions to the lighting space, as the vertex stage takes the lecture's one
+#if LIGHTING_WORLD || LIGHT_IN_EYE || defined(MISTAKE_LIGHT_WORLD)
+    mat4 toSpace = mat4(1.0);
+#elif defined(MISTAKE_LIGHT_MODEL)
+    mat4 toSpace = viewMatrix * modelMatrix;
+#else
+    mat4 toSpace = viewMatrix;
+#endif
+    gl_FragColor = vec4(illuminate_all(toSpace, vPos, vNorm, eye), 1.0);
+#else
     gl_FragColor = vec4(illuminate(lPos, vPos, vNorm, eye), 1.0);
+#endif
 }

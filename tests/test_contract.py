@@ -7,7 +7,7 @@ import pytest
 
 from shadergrade.contract import ActiveVar, AliasTable, adapt, plan_bindings, zero_terms
 from shadergrade.roles import ATTRIBUTES, UNIFORMS
-from shadergrade.scene import SceneSpec, TransformSpec
+from shadergrade.scene import LightSpec, SceneSpec, TransformSpec
 
 POS = ActiveVar("vPosition", "vec4", True)
 NRM = ActiveVar("vNormal", "vec3", True)
@@ -271,3 +271,88 @@ def test_an_array_of_lights_is_lit_by_its_first_light_and_told_right(grade, tmp_
     assert result.errors == () and result.score == 1.0, [e.message for e in result.errors]
     assert {b.role: b.name for b in result.bindings}["lightColor"] == "lights[0].color"
     assert not [w for w in result.warnings if "lights[1]" in w.message or "lights[2]" in w.message], result.warnings
+
+
+# -- several lights (issue 25): each light's values by slot, `lightColor@2` the third light's -----
+
+@pytest.mark.parametrize("names, keys", [
+    # numbered from 1 (LightPosition1, LightPosition2), or from 0 where a 0 appears
+    (["LightPosition1", "LightPosition2", "lightColor1"], ["lightPosition", "lightPosition@1", "lightColor"]),
+    (["light0Position", "light1Position", "light1_color"], ["lightPosition", "lightPosition@1", "lightColor@1"]),
+    (["uLightPos_2", "uLightPos_3"], ["lightPosition@1", "lightPosition@2"]),
+    # an array of structs, by index; numbered structs
+    (["lights[0].position", "lights[2].diffuse", "lights[1].constant"],
+     ["lightPosition", "lightColor@2", "attenuationConstant@1"]),
+    (["light1.position", "light2.position", "light2.specular"],
+     ["lightPosition", "lightPosition@1", "lightSpecular@1"]),
+    # LearnOpenGL's Multiple lights: the j-th light of a kind
+    (["dirLight.direction", "pointLights[3].position", "pointLights[0].quadratic", "spotLight.cutOff",
+      "spotLight.outerCutOff", "spotLight.direction"],
+     ["lightDirection@directional0", "lightPosition@point3", "attenuationQuadratic@point0", "spotCutoff@spot0",
+      "spotOuterCutoff@spot0", "lightDirection@spot0"]),
+    # a kind in a plain name
+    (["spotLightPosition", "spotCutoff", "spotExponent", "pointLightColor", "lightDirection"],
+     ["lightPosition@spot0", "spotCutoff@spot0", "spotExponent@spot0", "lightColor@point0", "lightDirection"]),
+])
+def test_each_light_is_bound_by_number_index_or_kind(names, keys):
+    p = plan(*((n, "float" if n.lower().endswith(("constant", "quadratic", "cutoff", "exponent")) else "vec3")
+               for n in names))
+    assert p.ok, p.problems
+    assert [b.role for b in p.uniforms] == keys
+    assert not p.unbound, p.unbound
+
+
+def test_an_array_of_vectors_is_one_value_per_light_sent_together():
+    scene = SceneSpec(id="s", lights=(LightSpec(position=(1, 2, 3, 1)), LightSpec(position=(4, 5, 6, 1)),
+                                      LightSpec(kind="directional", direction=(0, -1, 0), color=(0.5, 0.5, 0.5, 1))))
+    active = [POS, NRM, ActiveVar("lightPositions", "vec3", False, 4), ActiveVar("pointLightColors", "vec3", False, 2)]
+    p = plan_bindings(active, {}, vertex_file="v.vert")
+    assert p.ok and not p.unbound
+    by_name = {b.name: b for b in p.uniforms}
+    assert by_name["lightPositions"].elements == ("lightPosition", "lightPosition@1", "lightPosition@2",
+                                                  "lightPosition@3")
+    assert by_name["pointLightColors"].elements == ("lightColor@point0", "lightColor@point1")
+    sent = adapt(by_name["lightPositions"], scene.uniform_values()).reshape(4, 3)
+    # a directional light's position is the direction towards it, w = 0; a slot with no light is a
+    # black light at the default place (never at the origin, where a surface point could be)
+    np.testing.assert_allclose(sent, [[1, 2, 3], [4, 5, 6], [0, 1, 0], [2, 2, 2]], atol=1e-6)
+    colours = adapt(by_name["pointLightColors"], scene.uniform_values()).reshape(2, 3)
+    np.testing.assert_allclose(colours, [[1, 1, 1], [1, 1, 1]])
+
+
+def test_a_light_the_scene_does_not_have_is_off_and_never_a_nan():
+    """A framework's unused array element is black: colours 0, attenuation (1, 0, 0), no cone."""
+    values = SceneSpec(id="s").uniform_values()
+    p = plan(("pointLights[3].diffuse", "vec3"), ("pointLights[3].constant", "float"),
+             ("pointLights[3].linear", "float"), ("pointLights[3].quadratic", "float"))
+    sent = {b.name.split(".")[1]: adapt(b, values).tolist() for b in p.uniforms}
+    assert sent == {"diffuse": [0, 0, 0], "constant": [1], "linear": [0], "quadratic": [0]}
+
+
+def test_two_names_for_one_light_are_an_error_that_says_which_light():
+    p = plan(("lightColor2", "vec3"), ("lights[1].color", "vec3"))
+    assert not p.ok
+    assert "both `lightColor2` and `lights[1].color` mean lightColor" in p.problems[0].message
+    assert "of light 2" in p.problems[0].message
+
+
+def test_term_checks_switch_off_every_lights_term():
+    scene = SceneSpec(id="s", lights=(LightSpec(), LightSpec(color=(0.3, 0.3, 0.3, 1))), global_ambient=(0.2, 0.2, 0.2))
+    only_diffuse = zero_terms(scene.uniform_values(), "diffuse")
+    assert only_diffuse["lightColor@1"].tolist() == pytest.approx([0.3, 0.3, 0.3, 1])  # it feeds the diffuse term
+    assert not only_diffuse["ambientLight@1"].any() and not only_diffuse["ambientLight@point1"].any()
+    assert not only_diffuse["lightSpecular@1"].any() and not only_diffuse["globalAmbient"].any()
+    only_ambient = zero_terms(scene.uniform_values(), "ambient")
+    assert only_ambient["globalAmbient"].tolist() == pytest.approx([0.2, 0.2, 0.2, 1])
+    assert not only_ambient["lightColor@1"].any()
+
+
+def test_a_products_light_is_the_light_its_name_says():
+    """Angel's multi-light code sends a product per light (`AmbientProduct[i]`, `DiffuseProduct2`)."""
+    scene = SceneSpec(id="s", lights=(LightSpec(), LightSpec(color=(0.5, 0.25, 1.0, 1))))
+    p = plan(("DiffuseProduct2", "vec4"))
+    [b] = p.uniforms
+    assert b.role == "diffuseProduct@1"
+    m = scene.material
+    assert adapt(b, scene.uniform_values()).tolist() == pytest.approx(
+        [0.5 * m.kd * m.diffuse[0], 0.25 * m.kd * m.diffuse[1], 1.0 * m.kd * m.diffuse[2], 1.0])

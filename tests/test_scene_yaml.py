@@ -208,3 +208,67 @@ def test_a_generic_framework_name_can_be_another_courses_constant(tmp_path):
     folder = framework_assignment(tmp_path, "uniforms: {scale: 2.5}\n")
     [s] = load_assignment(folder).scenes
     assert s.uniform_values()["scale"].tolist() == 2.5
+
+
+# -- lights (issue 25) ------------------------------------------------------------------------------
+
+LIGHTS_SCENE = """\
+lights:
+  - {position: [2, 2, 2, 1], color: [1, 0.8, 0.6]}
+  - {kind: directional, direction: [0, -1, -0.5], color: [0.3, 0.3, 0.3], ambient: [0, 0, 0]}
+  - {position: [0.5, 1, 0, 0]}                          # w = 0: Angel's directional light
+  - {kind: spot, position: [0, 0, 3, 1], direction: [0, 0, -1], cutoff_deg: 12.5, outer_cutoff_deg: 17.5,
+     attenuation: [1, 0.09, 0.032]}
+global_ambient: [0.1, 0.1, 0.1]
+"""
+
+
+def test_a_scene_places_several_lights_of_each_kind(tmp_path):
+    scene = load_scene(write(tmp_path, LIGHTS_SCENE))
+    assert [light.resolved_kind for light in scene.all_lights] == ["point", "directional", "directional", "spot"]
+    assert scene.light == scene.lights[0] and scene.light_slots == 4
+    values = scene.uniform_values()
+    assert values["lightPosition@2"].tolist() == pytest.approx([0.5 / np.sqrt(1.25), 1 / np.sqrt(1.25), 0, 0])
+    assert values["lightDirection@directional0"].tolist()[:3] == pytest.approx([0, -1 / np.sqrt(1.25),
+                                                                                -0.5 / np.sqrt(1.25)])
+    assert float(values["spotCutoff@spot0"]) == pytest.approx(np.cos(np.radians(12.5)))
+    assert float(values["spotOuterCutoff@3"]) == pytest.approx(np.cos(np.radians(17.5)))
+    assert float(values["spotCutoffDegrees"]) == 180  # the first light is no spot: OpenGL's 180
+    assert values["globalAmbient"].tolist() == pytest.approx([0.1, 0.1, 0.1, 1])
+
+
+def test_one_point_light_is_the_lectures_and_a_global_ambient_is_not(tmp_path):
+    assert load_scene(write(tmp_path, "light: {position: [1, 2, 3, 1]}\n")).light_slots == 0
+    assert load_scene(write(tmp_path, "lights: [{position: [1, 2, 3, 1]}]\n")).light_slots == 0
+    assert load_scene(write(tmp_path, "global_ambient: [0.1, 0.1, 0.1]\n")).light_slots == 1
+
+
+@pytest.mark.parametrize("text, words", [
+    ("light: {position: [1, 1, 1, 1]}\nlights: [{position: [1, 1, 1, 1]}]\n", "not both"),
+    ("lights: [{kind: spot, position: [0, 0, 3, 1], cutoff_deg: 10}]\n", "needs a `direction`"),
+    ("lights: [{kind: spot, position: [0, 0, 3, 1], direction: [0, 0, -1], cutoff_deg: 20, outer_cutoff_deg: 15}]\n",
+     "wider than `cutoff_deg`"),
+    ("lights: [{kind: spot, position: [0, 0, 3, 1], direction: [0, 0, -1], cutoff_deg: 95}]\n", "cutoff_deg"),
+    ("lights: [{kind: directional}]\n", "needs a `direction`"),
+    ("lights: [{kind: point, position: [1, 1, 1, 0]}]\n", "w = 1"),
+    ("lights: [{position: [1, 1, 1, 1], cutoff_deg: 10}]\n", "spot light's"),
+    ("lights: [{kind: spot, position: [0, 0, 3, 1], direction: [0, 0, 0], cutoff_deg: 10}]\n", "must not be zero"),
+    ("lights: [" + ", ".join(["{position: [1, 1, 1, 1]}"] * 9) + "]\n", "lights"),
+])
+def test_a_light_that_cannot_be_is_named_with_its_key(tmp_path, text, words):
+    with pytest.raises(SceneError) as err:
+        load_scene(write(tmp_path, text))
+    assert words in str(err.value), str(err.value)
+    assert "line" in str(err.value)
+
+
+def test_an_assignment_gets_its_light_count_from_its_scenes(tmp_path):
+    folder = edited_phong(tmp_path / "a")
+    assert load_assignment(folder).spec.light_slots == 0
+    (folder / "scenes" / "99-lights.yaml").write_text(LIGHTS_SCENE)
+    assert load_assignment(folder).spec.light_slots == 4
+    yaml = folder / "assignment.yaml"
+    yaml.write_text(yaml.read_text() + "light_slots: 2\n")
+    with pytest.raises(SceneError) as err:
+        load_assignment(folder)
+    assert "worked out from the scenes" in str(err.value)

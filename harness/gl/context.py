@@ -134,7 +134,8 @@ class GLContext:
             if isinstance(member, self._mgl.Attribute):
                 active.append(ActiveVar(name, _GL_TYPES.get(gl_type, f"type{gl_type}"), True))
             elif isinstance(member, self._mgl.Uniform) and ("[" not in name or "]." in name):  # lights[0].colour
-                active.append(ActiveVar(name, _GL_TYPES.get(gl_type, f"type{gl_type}"), False))
+                active.append(ActiveVar(name, _GL_TYPES.get(gl_type, f"type{gl_type}"), False,
+                                        max(1, int(getattr(member, "array_length", 1)))))
         self._warm_up(prog, active)
         return Program(prog, active)
 

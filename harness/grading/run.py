@@ -30,8 +30,7 @@ from ..gl.seam import Rendered, RenderFault
 from ..glsl import NEEDS_NEWER, ShaderSource, SourceProblem, declared_uniforms, lowered_version
 from ..reference import Variant
 from ..results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
-from ..roles import DERIVED
-from ..scene import SceneSpec
+from ..scene import SceneSpec, has_value
 from ..submission import Submission
 from . import judge, phrases
 from .session import Bound, Session, bind, submit_student
@@ -228,7 +227,7 @@ def no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:
     """The student's names for roles this scene has no value for (framework parameters of a
     scene that gives its matrices directly)."""
     values = scene.uniform_values()
-    return [b.name for b in plan.uniforms if b.role not in values and b.role not in DERIVED]
+    return [b.name for b in plan.uniforms if not has_value(values, b.role)]
 
 
 def _within_driver(vertex: ShaderSource, fragment: ShaderSource, env: dict[str, str]
