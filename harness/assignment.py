@@ -7,6 +7,8 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from .blindspots import BlindSpot, split
 from .diagnosis.catalogue import Mistake
 from .errors import SceneError
@@ -326,6 +328,12 @@ def _validate_assignment(path: Path) -> Assignment:
         scene_paths += [f for f in found if f not in scene_paths]
     scenes = tuple(load_scene(p, spec, folder) for p in scene_paths)
     spec = replace(spec, light_slots=max((s.light_slots for s in scenes), default=0))
+    for sampler, roles in spec.map_roles.items():  # one map, one colour: the roles it stands for agree
+        for scene, p in zip(scenes, scene_paths, strict=True):
+            values = scene.uniform_values()
+            if any(not np.allclose(values[r][:3], values[roles[0]][:3]) for r in roles[1:]):
+                raise SceneError(f"{p}: `material`: the map `{sampler}` stands for {' and '.join(roles)} "
+                                 f"(assignment.yaml `maps:`), so they must be the same colour in every scene")
     seen: dict[str, Path] = {}
     for scene, p in zip(scenes, scene_paths, strict=True):
         if scene.id in seen:

@@ -38,9 +38,14 @@ def _normals_turn(scene: SceneSpec) -> bool:
 
 
 def _ambient(scene: SceneSpec) -> bool:
-    light, material = scene.light, scene.material
-    product = np.multiply(light.ambient[:3], material.ambient[:3]) * material.ka
+    material = scene.material
+    lights = [light.ambient[:3] for light in scene.all_lights] + [(scene.global_ambient or (0.0, 0.0, 0.0))[:3]]
+    product = np.multiply(lights, material.ambient[:3]) * material.ka
     return bool(np.max(product) > 0.5 / 255)
+
+
+def _one_light(scene: SceneSpec) -> bool:
+    return scene.light_slots == 0
 
 
 def _smooth(scene: SceneSpec) -> bool:
@@ -56,6 +61,8 @@ FEATURES: dict[str, tuple[Callable[[SceneSpec], bool], str]] = {
                                         "keeps every normal's direction: a normal left in model space is right"),
     "ambient-term": (_ambient, "no scene has an ambient term (ambient light x ka x ambient colour is 0), so a "
                                "mistake in it leaves no trace"),
+    "one-light": (_one_light, "every scene has several lights or one of another kind, and shadergrade's version of "
+                              "this mistake is the lecture's one point light's"),
     "smooth-normals": (_smooth, "every mesh has flat (per-face) normals, so an interpolated normal is the face's "
                                 "own and stays unit length"),
 }

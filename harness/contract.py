@@ -215,7 +215,8 @@ class SamplerBinding:
     name: str
     glsl_type: str
     unit: int  # texture unit
-    textured: bool  # every scene gives it a texture; otherwise it gets a 1x1 white one
+    textured: bool  # every scene gives it a texture (or it is a map); otherwise it gets a 1x1 white one
+    roles: tuple[str, ...] = ()  # a lighting map's: the material colours it stands for (map_colour)
 
 
 @dataclass(frozen=True)
@@ -247,8 +248,10 @@ class BindingPlan:
         return not self.problems
 
     def roles(self) -> set[str]:
-        """The roles the program reads, a derived one's parts included (a product reads the light)."""
+        """The roles the program reads, a derived one's parts included (a product reads the light),
+        and the material colours its lighting maps stand for."""
         bound = {base_role(k) for b in self.uniforms for k in (b.elements or (b.role,))}
+        bound |= {r for s in self.samplers for r in s.roles}
         return bound.union(*(DERIVED.get(r, ()) for r in bound))
 
 
@@ -273,6 +276,7 @@ def plan_bindings(
     extra_aliases: dict[str, list[str]] | None = None,
     constants: dict[str, int] | None = None,
     textures: frozenset[str] = frozenset(),
+    maps: dict[str, tuple[str, ...]] | None = None,
     attributes: Where | None = None,
     vertex_file: str = "vertex shader",
     read: Callable[[str], bool] | None = None,
@@ -283,7 +287,8 @@ def plan_bindings(
     role-bound uniform that is not active was optimised away, which nearly always means the
     student computed something and never used it. `constants` are the assignment's `uniforms:`
     (name -> number of components), set by their exact name before any role; `textures` the
-    samplers every scene gives a texture; `attributes` where the attributes are declared. `read`
+    samplers every scene gives a texture; `maps` the samplers that stand for a material colour
+    (sampler -> role); `attributes` where the attributes are declared. `read`
     tells whether the code reads an active name (glsl.Reads; None: all are read): of two names for one
     role, one the code never reads is no second name (a struct's unread member, which Mesa keeps
     active with the members read), and only two that are both read are an error.
@@ -393,8 +398,9 @@ def plan_bindings(
                 leave_unset(var, "type", f"uniform `{var.name}` is declared `{var.glsl_type}`, but the assignment "
                             f"sets it to {'one number' if n == 1 else f'{n} numbers'}, so it stays 0")
         elif var.glsl_type.startswith(("sampler", "isampler", "usampler")):
-            textured = var.name in textures
-            samplers.append(SamplerBinding(var.name, var.glsl_type, len(samplers), textured))
+            stands = (maps or {}).get(var.name, ()) if var.glsl_type == "sampler2D" else ()
+            textured = var.name in textures or bool(stands)
+            samplers.append(SamplerBinding(var.name, var.glsl_type, len(samplers), textured, stands))
             if var.glsl_type not in SAMPLER_TYPES:
                 leave_unset(var, "texture", f"sampler `{var.name}` ({var.glsl_type}) gets no texture, so it reads 0: "
                             "the harness binds only sampler2D and samplerCube")
@@ -436,6 +442,16 @@ def _light_words(key: str) -> str:
     slot = key.split("@", 1)[1] if "@" in key else "0"
     m = re.fullmatch(r"([a-z]*)(\d+)", slot)
     return f"{m.group(1)} {int(m.group(2)) + 1}".strip() if m else slot
+
+
+def map_colour(sampler: SamplerBinding, values: dict[str, np.ndarray]) -> np.ndarray:
+    """A lighting map's colour in one render: the first of its material colours that render has on
+    (the diffuse map is the ambient colour in the ambient term's render), or black."""
+    for role in sampler.roles:
+        v = np.asarray(values[role], dtype="f4").reshape(-1)[:3]
+        if v.any():
+            return v
+    return np.zeros(3, dtype="f4")
 
 
 def zero_terms(values: dict[str, np.ndarray], keep: str, held: frozenset[str] = frozenset()) -> dict[str, np.ndarray]:

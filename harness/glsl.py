@@ -196,6 +196,71 @@ def _wide_encoding(data: bytes) -> str | None:
     return None
 
 
+DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(.*?)\s*$")
+
+
+def _truth(expr: str, defines: dict[str, str], strict: bool) -> bool:
+    """An `#if` condition: numbers and `#define`d names, `defined(X)`, `!`, `&&` and `||` (no brackets
+    beyond defined's). An unknown name is 0, as the preprocessor reads it; `strict` (our own
+    reference shaders) makes it an error, as it is sure to be a typo there."""
+    expr = expr.strip()
+    if "||" in expr:
+        return any(_truth(part, defines, strict) for part in expr.split("||"))
+    if "&&" in expr:
+        return all(_truth(part, defines, strict) for part in expr.split("&&"))
+    m = re.fullmatch(r"defined\s*\(\s*(\w+)\s*\)|defined\s+(\w+)", expr)
+    if m:
+        return (m.group(1) or m.group(2)) in defines
+    if expr.startswith("!"):
+        return not _truth(expr[1:], defines, strict)
+    value = defines.get(expr, expr)
+    try:
+        return int(value) != 0
+    except ValueError:
+        if strict:
+            raise ValueError(f"cannot evaluate `#if {expr}` in a reference shader") from None
+        return False
+
+
+def resolve_conditionals(text: str, *, strict: bool = False) -> str:
+    """The lines a GLSL preprocessor keeps: `#if`/`#ifdef`/`#ifndef`/`#elif`/`#else`/`#endif` resolved
+    with the text's own `#define`s; the lines left out (and those directives) become empty lines, so
+    line numbers stay. Other directives (`#version`, `#define`, ...) stay where they are live."""
+    defines: dict[str, str] = {}
+    live: list[bool] = []  # per open conditional: is its current branch live
+    done: list[bool] = []  # per open conditional: has one of its branches been live
+    out: list[str] = []
+    for line in text.split("\n"):
+        m = DIRECTIVE.match(line)
+        word, rest = (m.group(1), m.group(2)) if m else ("", "")
+        outer = all(live)
+        if word in ("if", "ifdef", "ifndef"):
+            cond = outer and (_truth(rest, defines, strict) if word == "if" else
+                              (rest in defines) == (word == "ifdef"))
+            live.append(cond)
+            done.append(cond)
+        elif word == "elif" and live:
+            live.pop()
+            cond = all(live) and not done[-1] and _truth(rest, defines, strict)
+            live.append(cond)
+            done[-1] = done[-1] or cond
+        elif word == "else" and live:
+            live.pop()
+            live.append(all(live) and not done[-1])
+            done[-1] = True
+        elif word == "endif" and live:
+            live.pop()
+            done.pop()
+        else:
+            if outer and word == "define":
+                name, _, value = rest.partition(" ")
+                defines[name] = value.strip() or "1"
+            out.append(line if outer else "")
+            continue
+        out.append("")
+    return "\n".join(out)
+
+
 def strip_comments(text: str) -> str:
     """Blank out comments but keep every newline, so line numbers stay true."""
     return _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group(0)), text)

@@ -35,6 +35,7 @@ Cull = Literal["none", "back", "front"]
 FrontFace = Literal["ccw", "cw"]
 RotationOrder = Literal["xyz", "zyx"]  # which axis the model transform rotates about first
 Space = Literal["world", "eye"]
+MapRole = Literal["ambientColor", "diffuseColor", "specularColor"]  # what a lighting map may stand for
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 # a sampler as the driver names it: `tex`, and a struct's (`material.diffuse`, LearnOpenGL's lighting maps)
 _SAMPLER = re.compile(r"[A-Za-z_]\w*(?:\[\d+\])?(?:\.[A-Za-z_]\w*)?")
@@ -555,6 +556,10 @@ class AssignmentSpec:
     # its `cull:`/`front_face:` replace them)
     uniforms: dict[str, UniformValue] = field(default_factory=dict)
     textures: dict[str, TextureValue] = field(default_factory=dict)
+    # samplers that stand for a material colour (LearnOpenGL's lighting maps, `material.diffuse`):
+    # every render gives them a 1x1 texture of that colour, the term checks' renders their own; a
+    # map for several (the diffuse map, also the ambient colour) is the first the render has on
+    maps: dict[str, MapRole | tuple[MapRole, ...]] = field(default_factory=dict)
     cull: Cull = "none"
     front_face: FrontFace = "ccw"
     rotation_order: RotationOrder = "xyz"
@@ -566,12 +571,23 @@ class AssignmentSpec:
     def __post_init__(self) -> None:
         check_uniforms(self.uniforms)
         check_textures(self.textures)
+        for name in self.maps:
+            if not _SAMPLER.fullmatch(name):
+                raise ValueError(f"`maps`: `{name}` is not a GLSL sampler name (`material.diffuse`, `diffuseMap`)")
+            if name in self.textures:
+                raise ValueError(f"`maps.{name}`: the sampler has a texture of its own (`textures.{name}`); "
+                                 "give one of them")
         if self.lighting_space == "world" and self.light_space == "eye":
             raise ValueError("`light_space: eye` with `lighting_space: world`: a framework that lights in world "
                              "space sends the light in world space")
         unknown = sorted(set(self.fixed) - set(PROBE_FIELDS))
         if unknown:
             raise ValueError(f"`fixed`: {', '.join(unknown)} not among {', '.join(PROBE_FIELDS)}")
+
+    @property
+    def map_roles(self) -> dict[str, tuple[str, ...]]:
+        """Each lighting map's material colours (maps:), as a tuple."""
+        return {k: (v,) if isinstance(v, str) else tuple(v) for k, v in self.maps.items()}
 
     @property
     def terms(self) -> tuple[str, ...]:

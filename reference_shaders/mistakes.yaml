@@ -401,4 +401,5 @@
   terms: [diffuse, specular]
   assignments: [angel-phong, learnopengl-phong]
   render: {defines: [MISTAKE_L_PER_VERTEX]}
+  needs: [one-light]   # the reference reproduces it for the lecture's one point light
   minor: true   # it shows only near a point light; the book's own examples use a directional one

@@ -31,7 +31,8 @@ CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")  # for t
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 SUBMISSIONS = FIXTURES / "submissions"
 ASSIGNMENTS = ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse", "course2013-phong", "course2013-gouraud-diffuse",
-               "course2015-phong", "angel-phong", "angel-gouraud", "learnopengl-phong")
+               "course2015-phong", "angel-phong", "angel-gouraud", "learnopengl-phong",
+               "learnopengl-multiple-lights")
 ASSIGNMENT_FIXTURES = FIXTURES / "assignments"
 
 

@@ -30,6 +30,7 @@ FIXTURES = {
     "learnopengl_fragpos_in_model_space": ("learnopengl-phong", "fragment-position-in-model-space"),
     "learnopengl_view_from_origin": ("learnopengl-phong", "view-vector-from-origin"),
     "learnopengl_specular_with_diffuse_light": ("learnopengl-phong", "specular-with-diffuse-light"),
+    "learnopengl_multiple_lights": ("learnopengl-multiple-lights", None),  # the chapter: sun, 4 points, flashlight
 }
 
 

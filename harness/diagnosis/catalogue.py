@@ -71,7 +71,7 @@ class Mistake:
     # what a set-up must have for the mistake to show (blindspots.FEATURES); without it the
     # mistake's render equals the reference's
     needs: tuple[Literal["view-transform", "model-transform", "normal-transform", "ambient-term",
-                         "smooth-normals"], ...] = ()
+                         "smooth-normals", "one-light"], ...] = ()
     ignores: str | None = None  # the role the mistake leaves unused (a constant in its place)
     # a small error a careful TA takes points off for without failing the work: scenes catch it when
     # it costs at least MINOR_COST of the points, not only below the passing score

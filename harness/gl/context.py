@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from ..contract import ActiveVar, BindingPlan, adapt, adapt_constant
+from ..contract import ActiveVar, BindingPlan, adapt, adapt_constant, map_colour
 from ..errors import GLEnvironmentError
 from ..frame import WHITE, DrawState, Frame, Mesh, Texture
 from ..glsl import (
@@ -82,6 +82,7 @@ class GLContext:
         self._normals4: dict[tuple[str, float], Any] = {}
         self._textures: dict[tuple[str, bool], Any] = {}  # (key, cube) -> GL texture
         self._pending_textures: dict[str, Texture] = {}
+        self._colours: dict[bytes, Any] = {}  # RGBA float32 bytes -> a 1x1 texture of that colour
         self.generation = 0
         self._fbos: dict[tuple[int, int], Any] = {}
         self._zeros = self.ctx.buffer(bytes(3 * 16))  # three vertices of zeros: the warm-up draw's
@@ -246,6 +247,15 @@ class GLContext:
                 self._textures[slot] = self.ctx.texture((w, h), 4, np.ascontiguousarray(pixels).tobytes())
         return self._textures[slot]
 
+    def _colour_texture(self, colour: np.ndarray) -> Any:
+        """A 1x1 float texture of one colour (exact: a lighting map stands for the material's colour)."""
+        rgba = np.ones(4, dtype="f4")
+        rgba[:3] = np.asarray(colour, dtype="f4").reshape(-1)[:3]
+        key = rgba.tobytes()
+        if key not in self._colours:
+            self._colours[key] = self.ctx.texture((1, 1), 4, key, dtype="f4")
+        return self._colours[key]
+
     def _apply(self, program: Program, plan: BindingPlan, state: DrawState) -> None:
         """The framework's GL state for this draw: culling, winding, textures on their units."""
         mgl = self._mgl
@@ -292,7 +302,10 @@ class GLContext:
         self.ctx.disable(self._mgl.BLEND)
         self._apply(program, plan, state)
         vao = self._vao(program, plan, mesh, state.normal_w)
+        maps = [s for s in plan.samplers if s.roles]
         for i, values in enumerate(passes):
+            for s in maps:  # a lighting map: this pass's colour of the material (0 where a term check zeroes it)
+                self._colour_texture(map_colour(s, values)).use(location=s.unit)
             for b in plan.uniforms:
                 program.gl[b.name].write(adapt(b, values).tobytes())
             for b in plan.constants:

@@ -22,7 +22,7 @@ import numpy as np
 
 from ..contract import ActiveVar, BindingPlan, adapt, adapt_constant
 from ..frame import DrawState, Frame, Mesh
-from ..glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, reads
+from ..glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, reads, resolve_conditionals
 from .seam import Done, FaultKind, Program
 
 Values = dict[str, np.ndarray]  # uniform values by the program's own names, as GL would hold them
@@ -246,55 +246,10 @@ class _Faulty:
                           else "the GL driver crashed (signal 11)")
 
 
-def _preprocessed(text: str) -> str:
-    """The lines a GLSL preprocessor keeps: `#if`/`#ifdef`/`#ifndef`/`#elif`/`#else`/`#endif` over
-    `#define`d numbers, `defined(X)`, `!`, `&&` and `||` (what the reference shaders use)."""
-    defined: dict[str, str] = {}
-    keep: list[str] = []
-    stack: list[tuple[bool, bool]] = []  # (this branch is taken, one of the chain was)
-
-    def value(expr: str) -> bool:
-        expr = re.sub(r"defined\s*\(\s*(\w+)\s*\)", lambda m: "1" if m.group(1) in defined else "0", expr)
-        expr = re.sub(r"[A-Za-z_]\w*", lambda m: n if (n := defined.get(m.group(0), "0")).isdigit() else "0", expr)
-        if not re.fullmatch(r"[\d\s()!<>=&|]*", expr):
-            return False
-        expr = expr.replace("&&", " and ").replace("||", " or ").replace("!=", " <> ").replace("!", " not ")
-        try:  # only digits, brackets and comparisons are left
-            return bool(eval(expr.replace("<>", "!="), {"__builtins__": {}}))  # noqa: S307
-        except (SyntaxError, TypeError, ValueError):
-            return False
-
-    for line in text.split("\n"):
-        d = re.match(r"\s*#\s*(\w+)\s*(.*?)\s*(?://.*)?$", line)
-        live = all(taken for taken, _ in stack)
-        word, rest = (d.group(1), d.group(2)) if d else ("", "")
-        if word in ("if", "ifdef", "ifndef"):
-            taken = live and (value(rest) if word == "if" else (rest in defined) == (word == "ifdef"))
-            stack.append((taken, taken))
-        elif word == "elif" and stack:
-            _, done = stack.pop()
-            outer = all(t for t, _ in stack)
-            taken = outer and not done and value(rest)
-            stack.append((taken, done or taken))
-        elif word == "else" and stack:
-            _, done = stack.pop()
-            stack.append((all(t for t, _ in stack) and not done, True))
-        elif word == "endif" and stack:
-            stack.pop()
-        elif live:
-            if word == "define":
-                name, _, body = rest.partition(" ")
-                defined[name] = body.strip()
-            keep.append(line)
-            continue
-        keep.append("")  # line numbers stay
-    return "\n".join(keep)
-
-
 def _active(vertex: ShaderSource, fragment: ShaderSource) -> list[ActiveVar]:
     """What a linker would keep: every declared uniform and attribute the code uses."""
-    vertex = ShaderSource(vertex.stage, vertex.file, _preprocessed(vertex.text))
-    fragment = ShaderSource(fragment.stage, fragment.file, _preprocessed(fragment.text))
+    vertex = ShaderSource(vertex.stage, vertex.file, resolve_conditionals(vertex.text))  # as a driver reads it
+    fragment = ShaderSource(fragment.stage, fragment.file, resolve_conditionals(fragment.text))
     out: dict[str, ActiveVar] = {}
     for source in (vertex, fragment):
         for name, (t, _) in declared_uniforms(source.text).items():

@@ -235,7 +235,8 @@ def bind(gl: GLBackend, vs: ShaderSource, fs: ShaderSource, assignment: Assignme
                          read=Reads((vs.text, fs.text)) if assignment is not None else None,
                          extra_aliases=assignment.spec.aliases if assignment else None,
                          constants=assignment.constants if assignment else None,
-                         textures=assignment.textured if assignment else frozenset())
+                         textures=assignment.textured if assignment else frozenset(),
+                         maps=assignment.spec.map_roles if assignment else None)
     if assignment is not None:  # what the linker lets through in GLSL 1.30+, told in both files
         plan = replace(plan, warnings=(*plan.warnings, *unwritten_varyings(vs, fs)))
     return Bound(program, plan)

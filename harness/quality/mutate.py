@@ -26,7 +26,7 @@ import re
 from collections.abc import Iterator
 from dataclasses import dataclass
 
-from ..glsl import ShaderSource, declared_io, declared_uniforms, strip_comments
+from ..glsl import DIRECTIVE, ShaderSource, declared_io, declared_uniforms, resolve_conditionals, strip_comments
 
 KINDS = ("input", "operator", "operand", "call", "sign", "w1", "swizzle", "literal", "stage")
 
@@ -51,57 +51,28 @@ class Mutant:
 
 # -- flattening ----------------------------------------------------------------------------------
 
-_DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(.*)$")
-
-
-def _truth(expr: str, defines: dict[str, str]) -> bool:
-    expr = expr.strip()
-    if "||" in expr:
-        return any(_truth(part, defines) for part in expr.split("||"))
-    m = re.fullmatch(r"defined\s*\(\s*(\w+)\s*\)|defined\s+(\w+)", expr)
-    if m:
-        return (m.group(1) or m.group(2)) in defines
-    if expr.startswith("!"):
-        return not _truth(expr[1:], defines)
-    value = defines.get(expr, expr)
-    try:
-        return int(value) != 0
-    except ValueError:
-        raise ValueError(f"cannot evaluate `#if {expr}` in a reference shader") from None
 
 
 def flatten(text: str) -> str:
     """The code a reference source compiles to: conditionals resolved with its own `#define`s,
-    directives other than #version and comments dropped, blank lines squeezed. Only the forms
-    the reference shaders use (#define, #if with defined() and ||, #ifdef, #ifndef, #else, #endif)."""
-    defines: dict[str, str] = {}
-    active = [True]
-    taken: list[bool] = []
+    directives other than #version and comments dropped, blank lines squeezed."""
     out: list[str] = []
-    for line in strip_comments(text).split("\n"):
-        m = _DIRECTIVE.match(line)
+    numbers: dict[str, str] = {}  # a #define'd number the code itself uses (an array's size, LIGHTS)
+    for line in resolve_conditionals(strip_comments(text), strict=True).split("\n"):
+        m = DIRECTIVE.match(line)
         if not m:
-            if all(active) and (line.strip() or (out and out[-1].strip())):
+            if numbers:
+                line = re.sub(r"\b[A-Z_][A-Z0-9_]*\b", lambda w: numbers.get(w.group(0), w.group(0)), line)
+            if line.strip() or (out and out[-1].strip()):
                 out.append(line.rstrip())
-            continue
-        word, rest = m.group(1), m.group(2).strip()
-        if word == "version":
+        elif m.group(1) == "version":
             out.append(line.strip())
-        elif word in ("if", "ifdef", "ifndef"):
-            cond = (_truth(rest, defines) if word == "if" else
-                    (rest in defines) if word == "ifdef" else rest not in defines)
-            active.append(cond)
-            taken.append(cond)
-        elif word == "else":
-            active[-1] = not taken[-1]
-        elif word == "endif":
-            active.pop()
-            taken.pop()
-        elif word == "define" and all(active):
-            name, _, value = rest.partition(" ")
-            defines[name] = value.strip() or "1"
-        elif all(active):
-            raise ValueError(f"unexpected `#{word}` in a reference shader")
+        elif m.group(1) == "define":
+            name, _, value = m.group(2).partition(" ")
+            if value.strip().isdigit():
+                numbers[name] = value.strip()
+        else:
+            raise ValueError(f"unexpected `#{m.group(1)}` in a reference shader")
     return "\n".join(out).strip() + "\n"
 
 
