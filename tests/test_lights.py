@@ -48,7 +48,8 @@ def two_lights(tmp_path: Path, shipped: str) -> Path:
     folder = tmp_path / f"{shipped}-two-lights"
     folder.mkdir()
     text = (ROOT / "cases" / shipped / "assignment.yaml").read_text()
-    text = "\n".join(line for line in text.splitlines() if not line.startswith("scenes:")) + "\nscenes: 'scenes/*.yaml'\n"
+    text = "\n".join(line for line in text.splitlines() if not line.startswith("scenes:"))
+    text += "\nscenes: 'scenes/*.yaml'\n"
     (folder / "assignment.yaml").write_text(text)
     (folder / "scenes").mkdir()
     angel = shipped.startswith("angel")
@@ -136,7 +137,8 @@ def test_a_map_for_two_colours_needs_them_equal_in_every_scene(tmp_path):
     folder = tmp_path / "a"
     shutil.copytree(ROOT / "cases" / "learnopengl-multiple-lights", folder)
     scene = folder / "scenes" / "05-cube-flat-faces.yaml"
-    scene.write_text(scene.read_text().replace("material: {ambient: [0.75, 0.6, 0.4, 1]", "material: {ambient: [0.1, 0.6, 0.4, 1]"))
+    text = scene.read_text()
+    scene.write_text(text.replace("material: {ambient: [0.75, 0.6, 0.4, 1]", "material: {ambient: [0.1, 0.6, 0.4, 1]"))
     with pytest.raises(SceneError) as err:
         load_assignment(folder)
     assert "05-cube-flat-faces.yaml" in str(err.value) and "material.diffuse" in str(err.value)
