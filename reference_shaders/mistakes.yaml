@@ -50,11 +50,14 @@
     angel-phong: >-
       Transform the normal into eye coordinates too: N = normalize((ModelView * vec4(vNormal,
       0.0)).xyz), or NormalMatrix * vNormal, then normalise it.
+    angel-phong-reflect: >-
+      Transform the normal into eye coordinates too: N = normalize((ModelView * vec4(vNormal,
+      0.0)).xyz), or NormalMatrix * vNormal, then normalise it.
     angel-gouraud: >-
       Transform the normal into eye coordinates too: N = normalize((ModelView * vec4(vNormal,
       0.0)).xyz), or NormalMatrix * vNormal.
   terms: [diffuse, specular]
-  assignments: [phong, gouraud, phong-diffuse, angel-phong, angel-gouraud]
+  assignments: [phong, gouraud, phong-diffuse, angel-phong, angel-gouraud, angel-phong-reflect]
   render: {defines: [MISTAKE_NORMAL_UNTRANSFORMED]}
   needs: [normal-transform]
 
@@ -64,7 +67,7 @@
     Interpolation across a triangle shortens the normal: normalise it again in the fragment
     shader (N = normalize(vNorm)), even if the vertex shader already did.
   terms: [diffuse, specular]
-  assignments: [phong, phong-diffuse, angel-phong, learnopengl-phong]
+  assignments: [phong, phong-diffuse, angel-phong, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_NO_RENORMALIZE]}
   needs: [smooth-normals]
 
@@ -75,7 +78,7 @@
     to the light, L = normalize(lightInEye - positionInEye) in eye space (LearnOpenGL's
     lightDir = normalize(light.position - FragPos) in world space).
   terms: [diffuse, specular]
-  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_LIGHT_AS_DIRECTION]}
 
 - id: reflect-sign-flipped
@@ -85,7 +88,7 @@
     light, compute R = reflect(-L, N) (LearnOpenGL's reflect(-lightDir, norm)), and V from the
     surface to the eye.
   terms: [specular]
-  assignments: [phong, gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_REFLECT_SIGN]}
 
 - id: blinn-half-vector
@@ -94,7 +97,7 @@
     The assignment asks for Phong's specular term, max(R . V, 0)^n with R = reflect(-L, N);
     Blinn's N . H (H = normalize(L + V)) gives a wider highlight in another place.
   terms: [specular]
-  assignments: [phong, gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_BLINN]}
 
 - id: no-clamp-before-pow
@@ -103,7 +106,7 @@
     Clamp R . V (or N . H) before raising it to the power: pow(max(dot(R, V), 0.0), shininess).
     pow() of a negative number is undefined and shows as black or NaN speckles.
   terms: [ambient, diffuse, specular]   # the NaN shows in every term's render: 0 * NaN is NaN
-  assignments: [phong, gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_NO_CLAMP_POW]}
 
 - id: specular-without-light-colour
@@ -133,6 +136,9 @@
     angel-phong: >-
       Ambient light comes from no direction: AmbientProduct is added as it is, not multiplied by
       max(dot(L, N), 0.0).
+    angel-phong-reflect: >-
+      Ambient light comes from no direction: AmbientProduct is added as it is, not multiplied by
+      max(dot(L, N), 0.0).
     angel-gouraud: >-
       Ambient light comes from no direction: AmbientProduct is added as it is, not multiplied by
       max(dot(L, N), 0.0).
@@ -140,7 +146,7 @@
       Ambient light comes from no direction: light.ambient * material.ambient is not multiplied by
       diff.
   terms: [ambient]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_AMBIENT_TIMES_NDOTL]}
   needs: [ambient-term]
 
@@ -151,7 +157,7 @@
     Shininess, LearnOpenGL's material.shininess); a fixed number is right only for the scenes
     that happen to use it.
   terms: [specular]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_FIXED_SHININESS]}
   ignores: shininess
 
@@ -164,6 +170,9 @@
     angel-phong: >-
       The highlight is missing: specular = pow(max(dot(N, H), 0.0), Shininess) * SpecularProduct,
       with H = normalize(L + E).
+    angel-phong-reflect: >-
+      The highlight is missing: specular = pow(max(dot(R, E), 0.0), Shininess) * SpecularProduct,
+      with R = reflect(-L, N).
     angel-gouraud: >-
       The highlight is missing: specular = pow(max(dot(N, H), 0.0), Shininess) * SpecularProduct,
       with H = normalize(L + E).
@@ -171,7 +180,7 @@
       The highlight is missing: specular = light.specular * (spec * material.specular), with spec
       = pow(max(dot(viewDir, reflectDir), 0.0), material.shininess).
   terms: [specular]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_NO_SPECULAR]}
 
 - id: diffuse-dropped
@@ -182,13 +191,15 @@
   hints:   # this assignment's own words
     angel-phong: >-
       The diffuse term is missing from the colour: diffuse = max(dot(L, N), 0.0) * DiffuseProduct.
+    angel-phong-reflect: >-
+      The diffuse term is missing from the colour: diffuse = max(dot(L, N), 0.0) * DiffuseProduct.
     angel-gouraud: >-
       The diffuse term is missing from the colour: diffuse = max(dot(L, N), 0.0) * DiffuseProduct.
     learnopengl-phong: >-
       The diffuse term is missing from the result: diffuse = light.diffuse * (max(dot(norm,
       lightDir), 0.0) * material.diffuse).
   terms: [diffuse]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_NO_DIFFUSE]}
 
 - id: ambient-dropped
@@ -200,6 +211,9 @@
     angel-phong: >-
       Add the ambient product to the colour (ambient = AmbientProduct); without it the side facing
       away from the light is black.
+    angel-phong-reflect: >-
+      Add the ambient product to the colour (ambient = AmbientProduct); without it the side facing
+      away from the light is black.
     angel-gouraud: >-
       Add the ambient product to the colour (ambient = AmbientProduct); without it the side facing
       away from the light is black.
@@ -207,7 +221,7 @@
       Add the ambient term, light.ambient * material.ambient, to the result; without it the side
       facing away from the light is black.
   terms: [ambient]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_NO_AMBIENT]}
   needs: [ambient-term]
 
@@ -220,11 +234,14 @@
     angel-phong: >-
       Phong shading lights every fragment: pass fN, fL and fE from the vertex shader and compute
       the colour in the fragment shader.
+    angel-phong-reflect: >-
+      Phong shading lights every fragment: pass fN, fL and fE from the vertex shader and compute
+      the colour in the fragment shader.
     learnopengl-phong: >-
       Phong shading lights every fragment: pass FragPos and Normal from the vertex shader and
       light in the fragment shader.
   terms: [diffuse, specular]
-  assignments: [phong, phong-diffuse, angel-phong, learnopengl-phong]
+  assignments: [phong, phong-diffuse, angel-phong, learnopengl-phong, angel-phong-reflect]
   render: {model: gouraud}
 
 - id: per-fragment-lighting-in-gouraud
@@ -245,6 +262,9 @@
     angel-phong: >-
       The diffuse term is Kd * DiffuseProduct with Kd = max(dot(L, N), 0.0): without it every side
       is equally bright.
+    angel-phong-reflect: >-
+      The diffuse term is Kd * DiffuseProduct with Kd = max(dot(L, N), 0.0): without it every side
+      is equally bright.
     angel-gouraud: >-
       The diffuse term is Kd * DiffuseProduct with Kd = max(dot(L, N), 0.0): without it every side
       is equally bright.
@@ -252,7 +272,7 @@
       The diffuse term is light.diffuse * (diff * material.diffuse) with diff = max(dot(norm,
       lightDir), 0.0): without it every side is equally bright.
   terms: [diffuse]
-  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_DIFFUSE_NO_NDOTL]}
 
 - id: ndotl-on-ambient
@@ -264,6 +284,9 @@
     angel-phong: >-
       max(dot(L, N), 0.0) belongs to the diffuse term (Kd * DiffuseProduct); AmbientProduct has no
       direction.
+    angel-phong-reflect: >-
+      max(dot(L, N), 0.0) belongs to the diffuse term (Kd * DiffuseProduct); AmbientProduct has no
+      direction.
     angel-gouraud: >-
       max(dot(L, N), 0.0) belongs to the diffuse term (Kd * DiffuseProduct); AmbientProduct has no
       direction.
@@ -271,7 +294,7 @@
       diff = max(dot(norm, lightDir), 0.0) belongs to the diffuse term; light.ambient *
       material.ambient has no direction.
   terms: [ambient, diffuse]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_NDOTL_ON_AMBIENT]}
 
 - id: light-vector-w1
@@ -280,7 +303,7 @@
     normalize() of a vec4 counts its w: a direction made from a point (w = 1) comes out too
     short. Compute L from vec3s, L = normalize(lightInEye.xyz - positionInEye.xyz), or set w to 0.
   terms: [diffuse, specular]
-  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, angel-phong-reflect]
   render: {defines: [MISTAKE_LIGHT_W1]}
 
 - id: view-vector-w1
@@ -289,7 +312,7 @@
     normalize(-vertexInEye) on a vec4 counts its w = 1, so V comes out too short and the highlight
     too dim: use V = normalize(-vertexInEye.xyz).
   terms: [specular]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, angel-phong-reflect]
   render: {defines: [MISTAKE_VIEW_W1]}
 
 - id: specular-colour-ignored
@@ -311,7 +334,7 @@
     LightPosition.xyz as it is (L = normalize(LightPosition.xyz - pos)). Multiplying it by
     ModelView moves the light with the object.
   terms: [diffuse, specular]
-  assignments: [angel-phong, angel-gouraud]
+  assignments: [angel-phong, angel-gouraud, angel-phong-reflect]
   render: {defines: [MISTAKE_LIGHT_MODEL]}
 
 - id: phong-reflection-instead-of-halfway
@@ -341,7 +364,7 @@
     the highlight land where no mirror would put them.
   terms: [specular]
   # not for Phong's R . V: -V there gives the very image of reflect(L, N) (reflect-sign-flipped)
-  assignments: [angel-phong, angel-gouraud]
+  assignments: [angel-phong, angel-gouraud, angel-phong-reflect]
   render: {defines: [MISTAKE_VIEW_SIGN]}
 
 - id: normal-not-in-world-space
@@ -399,7 +422,7 @@
     shader and normalise it there: L = normalize(fL). A unit vector interpolated across a
     triangle is neither unit length nor the right direction when the point light is close.
   terms: [diffuse, specular]
-  assignments: [angel-phong, learnopengl-phong]
+  assignments: [angel-phong, learnopengl-phong, angel-phong-reflect]
   render: {defines: [MISTAKE_L_PER_VERTEX]}
   needs: [one-light]   # the reference reproduces it for the lecture's one point light
   minor: true   # it shows only near a point light; the book's own examples use a directional one

@@ -148,6 +148,20 @@ def test_later_framework_hand_ins_score_full_marks_unchanged(fixture, grade):
     assert result.errors == () and result.score == 1.0, _cases(result)
 
 
+def test_the_frameworks_gouraud_hand_ins_grade_on_its_own_gouraud_assignment(grade):
+    """The 2015-2021 framework's full-model Gouraud hand-in (issue 25): right on course2015-gouraud;
+    on the lecture's `gouraud` its rotations about several axes go the wrong way round, and on
+    course2015-phong it is lighting per vertex in a Phong assignment."""
+    result = grade("course2015_gouraud_correct", "course2015-gouraud")
+    assert result.errors == () and result.score == 1.0, _cases(result)
+    assert all(c.diagnosis == () for c in result.cases)
+    lecture = grade("course2015_gouraud_correct", "gouraud")
+    several_axes = [c for c in lecture.cases if c.id.startswith(("05", "06", "08"))]
+    assert not lecture.passed and all(c.status is not Status.PASS for c in several_axes), _cases(lecture)
+    phong = grade("course2015_gouraud_correct", "course2015-phong")
+    assert not phong.passed and "per-vertex-lighting-in-phong" in _diagnosed(phong), _cases(phong)
+
+
 def test_the_2021_editions_matrices_and_names_bind_as_roles(grade):
     result = grade("course2021_phong_matrices", "course2015-phong")
     bound = {b["name"]: b["role"] for b in result.bindings}

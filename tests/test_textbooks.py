@@ -31,6 +31,7 @@ FIXTURES = {
     "learnopengl_view_from_origin": ("learnopengl-phong", "view-vector-from-origin"),
     "learnopengl_specular_with_diffuse_light": ("learnopengl-phong", "specular-with-diffuse-light"),
     "learnopengl_multiple_lights": ("learnopengl-multiple-lights", None),  # the chapter: sun, 4 points, flashlight
+    "angel_phong_reflect_correct": ("angel-phong-reflect", None),  # the book's set-up with the lecture's R.V
 }
 
 
@@ -51,6 +52,16 @@ def test_textbook_style_fixtures_grade_as_a_ta_would(fixture, grade, assignments
     findings = result.findings
     assert findings[0].mistake == mistake, [(f.mistake, f.scenes) for f in findings]
     assert findings[0].match_fraction > 0.99
+
+
+@pytest.mark.parametrize("fixture, assignment, mistake", [
+    ("angel_phong_es300", "angel-phong-reflect", "blinn-half-vector"),  # the book's own code, where R.V is taught
+    ("angel_phong_reflect_correct", "angel-phong", "phong-reflection-instead-of-halfway"),
+])
+def test_the_highlight_angel_courses_teach_is_a_policy_and_the_other_one_the_mistake(fixture, assignment, mistake,
+                                                                                    grade):
+    result = grade(fixture, assignment)
+    assert not result.passed and result.findings[0].mistake == mistake, [(f.mistake, f.scenes) for f in result.findings]
 
 
 def test_a_webgl1_pair_is_read_as_glsl_es_100_and_told_so(grade):
@@ -178,6 +189,7 @@ def test_the_light_sent_in_eye_space_cannot_go_with_world_space_lighting(tmp_pat
 
 
 @pytest.mark.parametrize(("name", "words"), [("angel-phong", "SpecularProduct"), ("angel-gouraud", "SpecularProduct"),
+                                             ("angel-phong-reflect", "SpecularProduct"),
                                              ("learnopengl-phong", "material.specular")])
 def test_each_textbook_template_is_told_its_specular_term_is_missing_in_its_books_names(name, words, grade):
     folder = ROOT / "cases" / name / "template"
