@@ -59,7 +59,8 @@ def fixture_prints():
 @pytest.mark.parametrize("seed", range(3))
 def test_a_class_of_near_copies_is_flagged_as_comparing_every_pair_flags_it(fixture_prints, seed):
     rng = random.Random(seed)
-    prints = {f"s{i:03d}": " ".join(perturbed(rng, rng.choice(fixture_prints).split(), rng.randint(0, 14)))
+    bases = rng.sample(fixture_prints, 10)  # a dozen students each, so there are near copies whatever the fixtures
+    prints = {f"s{i:03d}": " ".join(perturbed(rng, rng.choice(bases).split(), rng.randint(0, 14)))
               for i in range(120)}
     runs = {s: sim._runs(fp) for s, fp in prints.items()}
     for threshold in (sim.SAME, sim.LIKE_TEMPLATE, 0.6):
