@@ -328,6 +328,12 @@ def _validate_assignment(path: Path) -> Assignment:
         scene_paths += [f for f in found if f not in scene_paths]
     scenes = tuple(load_scene(p, spec, folder) for p in scene_paths)
     spec = replace(spec, light_slots=max((s.light_slots for s in scenes), default=0))
+    for group in spec.same:  # what the framework sends as one value is one value in every scene
+        for scene, p in zip(scenes, scene_paths, strict=True):
+            given = {_field_value(scene, f) for f in group}
+            if len(given) > 1:
+                raise SceneError(f"{p}: {', '.join(f'`{f}`' for f in group)} differ; the framework sends them as "
+                                 "one value (assignment.yaml `same:`), so give them the same")
     for sampler, roles in spec.map_roles.items():  # one map, one colour: the roles it stands for agree
         for scene, p in zip(scenes, scene_paths, strict=True):
             values = scene.uniform_values()
@@ -342,7 +348,24 @@ def _validate_assignment(path: Path) -> Assignment:
     return Assignment(spec, scenes, folder, *split(_counted_mistakes(spec, path), scenes))
 
 
+def _field_value(scene: SceneSpec, name: str) -> Any:
+    """A scene field's value (`light.color`), a colour as RGBA."""
+    part, attr = name.split(".")
+    v = getattr(getattr(scene, part), attr)
+    if attr == "specular" and v is None:  # the light's specular colour is its colour unless given
+        v = scene.light.color
+    return tuple(v) + (1.0,) * (4 - len(v)) if isinstance(v, tuple) and len(v) == 3 else v
+
+
 def _counted_mistakes(spec: AssignmentSpec, path: Path) -> tuple[Mistake, ...]:
+    """The known mistakes the assignment counts, less one that an accepted variant draws (lighting
+    per vertex where the assignment accepts Gouraud shading as well)."""
+    stages = set(spec.variants.stage or ())
+    return tuple(m for m in _listed_mistakes(spec, path)
+                 if not (m.render.model in stages and not m.render.defines))
+
+
+def _listed_mistakes(spec: AssignmentSpec, path: Path) -> tuple[Mistake, ...]:
     from .diagnosis.catalogue import catalogue
 
     known = {m.id: m for m in catalogue()}

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import itertools
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 from .glsl import ShaderSource
@@ -46,14 +46,17 @@ class Variant:
     clamp_diffuse: bool
     gate_specular: bool
     normal_matrix: str  # "inverse_transpose" | "model_view"
+    stage: str | None = None  # lit per vertex ("gouraud") or per fragment ("phong"); None: the model's
 
     @property
     def name(self) -> str:
-        return "+".join((
+        parts = (
             "clamped N.L" if self.clamp_diffuse else "unclamped N.L",
             "gated specular" if self.gate_specular else "ungated specular",
             "inverse-transpose normals" if self.normal_matrix == "inverse_transpose" else "model-view normals",
-        ))
+        )
+        stage = {"gouraud": ("lit per vertex",), "phong": ("lit per fragment",)}.get(self.stage or "", ())
+        return "+".join((*parts, *stage))
 
     def defines(self) -> dict[str, int]:
         return {"CLAMP_DIFFUSE": int(self.clamp_diffuse), "GATE_SPECULAR": int(self.gate_specular),
@@ -63,8 +66,9 @@ class Variant:
 def variants(spec: AssignmentSpec) -> tuple[Variant, ...]:
     """Every accepted combination; the first is the default the student is compared with first."""
     v = spec.variants
-    combos = itertools.product(v.clamp_diffuse, v.gate_specular, v.normal_matrix)
-    return tuple(Variant(c, g, n) for c, g, n in combos)
+    stages = [None if s == spec.model else s for s in (v.stage or (spec.model,))]
+    combos = itertools.product(stages, v.clamp_diffuse, v.gate_specular, v.normal_matrix)
+    return tuple(Variant(c, g, n, s) for s, c, g, n in combos)
 
 
 @lru_cache(maxsize=None)
@@ -86,6 +90,8 @@ def with_defines(text: str, defines: dict[str, int]) -> str:
 @lru_cache(maxsize=None)
 def reference_sources(model: Model, variant: Variant,
                       extra_defines: tuple[tuple[str, int], ...] = ()) -> tuple[ShaderSource, ShaderSource]:
+    if variant.stage is not None and variant.stage != model.stage:  # a variant lit in the other stage
+        model = replace(model, stage=variant.stage)
     defines = {**variant.defines(), **model.defines(), **dict(extra_defines)}
     vs = with_defines(_read(f"{model.stage}.vert"), defines)
     fs = with_defines(_read(f"{model.stage}.frag"), defines)

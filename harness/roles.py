@@ -66,7 +66,8 @@ UNIFORMS: tuple[Role, ...] = (
        "ambMatColor", "vec3", term="ambient"),
     _r("diffuseColor", "vec4", "material diffuse colour O_d",
        "diffuse diffuse_color diffuseColour Od m_diffuse materialDiffuse diffuseMaterial arrayDiffuseColor "
-       "diffuseMatCol diffMatColor", "vec3", term="diffuse"),
+       "diffuseMatCol diffMatColor objectColor objectColour object_color objColor surfaceColor", "vec3",
+       term="diffuse"),
     _r("specularColor", "vec4", "material specular colour O_s",
        "specColor specular specular_color specularColour specColour Os m_specular materialSpecular "
        "specularMaterial specMatCol specMatColor spec_color Is", "vec3", term="specular"),

@@ -96,6 +96,8 @@ FIELD_ROLES = {
     "material.kd": ("kd",), "material.specular": ("specularColor",), "material.ks": ("ks",),
     "material.shininess": ("shininess",),
 }
+_COLOURS = {"light.color", "light.specular", "light.ambient", "material.ambient", "material.diffuse",
+            "material.specular"}
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
 MAX_TRIANGLES = limits.MAX_TRIANGLES
 MAX_POINTS = limits.MAX_SCENE_POINTS
@@ -506,6 +508,9 @@ class VariantsSpec:
     gate_specular: Annotated[tuple[bool, ...], Len(1)] = (False, True)
     normal_matrix: Annotated[tuple[Literal["inverse_transpose", "model_view"], ...], Len(1)] = (
         "inverse_transpose", "model_view")
+    # where it is lit: per fragment (phong) and/or per vertex (gouraud); None: the assignment's model
+    # (LearnOpenGL's Basic lighting has students light per vertex as an exercise)
+    stage: Annotated[tuple[Literal["phong", "gouraud"], ...], Len(1)] | None = None
 
 
 @dataclass(frozen=True)
@@ -567,8 +572,17 @@ class AssignmentSpec:
     # --mutants`: probes keep these as the scenes give them, and mutants only they would show are
     # reported as blind spots with this reason
     fixed: dict[str, str] = field(default_factory=dict)
+    # groups of those fields the framework sends as one value (LearnOpenGL's Basic lighting: one
+    # light colour, one object colour): every scene gives them one value, and probes vary them together
+    same: tuple[Annotated[tuple[str, ...], Len(2)], ...] = ()
 
     def __post_init__(self) -> None:
+        for group in self.same:
+            unknown = [f for f in group if f not in PROBE_FIELDS]
+            if unknown:
+                raise ValueError(f"`same`: {', '.join(unknown)} not among {', '.join(PROBE_FIELDS)}")
+            if len({f in _COLOURS for f in group}) > 1:
+                raise ValueError(f"`same`: {', '.join(group)} are not all colours, or not all numbers")
         check_uniforms(self.uniforms)
         check_textures(self.textures)
         for name in self.maps:

@@ -67,7 +67,7 @@
     Interpolation across a triangle shortens the normal: normalise it again in the fragment
     shader (N = normalize(vNorm)), even if the vertex shader already did.
   terms: [diffuse, specular]
-  assignments: [phong, phong-diffuse, angel-phong, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, phong-diffuse, angel-phong, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_NO_RENORMALIZE]}
   needs: [smooth-normals]
 
@@ -78,7 +78,7 @@
     to the light, L = normalize(lightInEye - positionInEye) in eye space (LearnOpenGL's
     lightDir = normalize(light.position - FragPos) in world space).
   terms: [diffuse, specular]
-  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_LIGHT_AS_DIRECTION]}
 
 - id: reflect-sign-flipped
@@ -88,7 +88,7 @@
     light, compute R = reflect(-L, N) (LearnOpenGL's reflect(-lightDir, norm)), and V from the
     surface to the eye.
   terms: [specular]
-  assignments: [phong, gouraud, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, gouraud, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_REFLECT_SIGN]}
 
 - id: blinn-half-vector
@@ -97,7 +97,7 @@
     The assignment asks for Phong's specular term, max(R . V, 0)^n with R = reflect(-L, N);
     Blinn's N . H (H = normalize(L + V)) gives a wider highlight in another place.
   terms: [specular]
-  assignments: [phong, gouraud, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, gouraud, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_BLINN]}
 
 - id: no-clamp-before-pow
@@ -106,7 +106,7 @@
     Clamp R . V (or N . H) before raising it to the power: pow(max(dot(R, V), 0.0), shininess).
     pow() of a negative number is undefined and shows as black or NaN speckles.
   terms: [ambient, diffuse, specular]   # the NaN shows in every term's render: 0 * NaN is NaN
-  assignments: [phong, gouraud, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, gouraud, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_NO_CLAMP_POW]}
 
 - id: specular-without-light-colour
@@ -133,6 +133,9 @@
     Ambient light comes from no direction: the ambient term Ia ka Oa is not multiplied by N . L,
     so the side facing away from the light keeps the ambient colour.
   hints:   # this assignment's own words
+    learnopengl-basic: >-
+      Ambient light comes from no direction: ambientStrength * lightColor is not multiplied by
+      diff.
     angel-phong: >-
       Ambient light comes from no direction: AmbientProduct is added as it is, not multiplied by
       max(dot(L, N), 0.0).
@@ -146,7 +149,7 @@
       Ambient light comes from no direction: light.ambient * material.ambient is not multiplied by
       diff.
   terms: [ambient]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_AMBIENT_TIMES_NDOTL]}
   needs: [ambient-term]
 
@@ -167,6 +170,10 @@
     The specular highlight is missing: add ks * Os * max(R . V, 0)^n, times the light colour, to
     the output.
   hints:   # this assignment's own words
+    learnopengl-basic: >-
+      The highlight is missing: specular = specularStrength * spec * lightColor, with spec =
+      pow(max(dot(viewDir, reflectDir), 0.0), 32), added before the sum is multiplied by
+      objectColor.
     angel-phong: >-
       The highlight is missing: specular = pow(max(dot(N, H), 0.0), Shininess) * SpecularProduct,
       with H = normalize(L + E).
@@ -180,7 +187,7 @@
       The highlight is missing: specular = light.specular * (spec * material.specular), with spec
       = pow(max(dot(viewDir, reflectDir), 0.0), material.shininess).
   terms: [specular]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_NO_SPECULAR]}
 
 - id: diffuse-dropped
@@ -189,6 +196,9 @@
     The diffuse term is computed but not in the output (or not computed): add
     kd * Od * max(N . L, 0), times the light colour.
   hints:   # this assignment's own words
+    learnopengl-basic: >-
+      The diffuse term is missing from the result: diffuse = max(dot(norm, lightDir), 0.0) *
+      lightColor.
     angel-phong: >-
       The diffuse term is missing from the colour: diffuse = max(dot(L, N), 0.0) * DiffuseProduct.
     angel-phong-reflect: >-
@@ -199,7 +209,7 @@
       The diffuse term is missing from the result: diffuse = light.diffuse * (max(dot(norm,
       lightDir), 0.0) * material.diffuse).
   terms: [diffuse]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_NO_DIFFUSE]}
 
 - id: ambient-dropped
@@ -208,6 +218,9 @@
     Add the ambient term Ia * ka * Oa (ambientLight * ka * ambientColor) to the output; without
     it the side facing away from the light is black.
   hints:   # this assignment's own words
+    learnopengl-basic: >-
+      Add the ambient term, ambientStrength * lightColor, to the result; without it the side
+      facing away from the light is black.
     angel-phong: >-
       Add the ambient product to the colour (ambient = AmbientProduct); without it the side facing
       away from the light is black.
@@ -221,7 +234,7 @@
       Add the ambient term, light.ambient * material.ambient, to the result; without it the side
       facing away from the light is black.
   terms: [ambient]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_NO_AMBIENT]}
   needs: [ambient-term]
 
@@ -259,6 +272,9 @@
     The diffuse term is kd * Od * max(N . L, 0): without the N . L factor every side of the object
     is equally bright, as if it were lit from everywhere.
   hints:   # this assignment's own words
+    learnopengl-basic: >-
+      The diffuse term is diff * lightColor with diff = max(dot(norm, lightDir), 0.0): without
+      it every side is equally bright.
     angel-phong: >-
       The diffuse term is Kd * DiffuseProduct with Kd = max(dot(L, N), 0.0): without it every side
       is equally bright.
@@ -272,7 +288,7 @@
       The diffuse term is light.diffuse * (diff * material.diffuse) with diff = max(dot(norm,
       lightDir), 0.0): without it every side is equally bright.
   terms: [diffuse]
-  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, gouraud, phong-diffuse, gouraud-diffuse, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_DIFFUSE_NO_NDOTL]}
 
 - id: ndotl-on-ambient
@@ -281,6 +297,9 @@
     N . L belongs to the diffuse term, kd * Od * max(N . L, 0); the ambient term Ia * ka * Oa has
     no direction. Check which of the two your max(dot(N, L), 0.0) multiplies.
   hints:   # this assignment's own words
+    learnopengl-basic: >-
+      diff = max(dot(norm, lightDir), 0.0) belongs to the diffuse term; ambientStrength *
+      lightColor has no direction.
     angel-phong: >-
       max(dot(L, N), 0.0) belongs to the diffuse term (Kd * DiffuseProduct); AmbientProduct has no
       direction.
@@ -294,7 +313,7 @@
       diff = max(dot(norm, lightDir), 0.0) belongs to the diffuse term; light.ambient *
       material.ambient has no direction.
   terms: [ambient, diffuse]
-  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect]
+  assignments: [phong, gouraud, angel-phong, angel-gouraud, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_NDOTL_ON_AMBIENT]}
 
 - id: light-vector-w1
@@ -320,8 +339,12 @@
   hint: >-
     The highlight takes the material's specular colour: ks * Os * max(R . V, 0)^n, with Os the
     specularColor uniform, not a fixed white.
+  hints:   # this assignment's own words
+    learnopengl-basic: >-
+      The highlight is part of the object's colour in this chapter: (ambient + diffuse +
+      specular) * objectColor, not specular added after the multiplication.
   terms: [specular]
-  assignments: [phong, gouraud, learnopengl-phong]
+  assignments: [phong, gouraud, learnopengl-phong, learnopengl-basic]
   render: {defines: [MISTAKE_NO_SPECULAR_COLOR]}
   ignores: specularColor
 
@@ -373,7 +396,7 @@
     Lighting is in world space, so the normal must be too: Normal = mat3(transpose(inverse(model)))
     * aNormal in the vertex shader. aNormal as it is ignores the object's rotation and scale.
   terms: [diffuse, specular]
-  assignments: [learnopengl-phong]
+  assignments: [learnopengl-phong, learnopengl-basic]
   render: {defines: [MISTAKE_NORMAL_UNTRANSFORMED]}
   needs: [normal-transform]
 
@@ -384,7 +407,7 @@
     transpose, Normal = mat3(transpose(inverse(model))) * aNormal (or a normal matrix sent by the
     application).
   terms: [diffuse, specular]
-  assignments: [learnopengl-phong]
+  assignments: [learnopengl-phong, learnopengl-basic]
   render: {defines: [MISTAKE_NORMAL_NOT_INVERSE]}
 
 - id: fragment-position-in-model-space
@@ -393,7 +416,7 @@
     FragPos must be the fragment's world position, FragPos = vec3(model * vec4(aPos, 1.0)): the
     light and viewPos are in world space, aPos is not.
   terms: [diffuse, specular]
-  assignments: [learnopengl-phong]
+  assignments: [learnopengl-phong, learnopengl-basic]
   render: {defines: [MISTAKE_POSITION_MODEL]}
   needs: [model-transform]
 
@@ -403,7 +426,7 @@
     In world space the eye is not at the origin: viewDir = normalize(viewPos - FragPos).
     normalize(-FragPos) is right only in view space, where the camera sits at (0, 0, 0).
   terms: [specular]
-  assignments: [learnopengl-phong]
+  assignments: [learnopengl-phong, learnopengl-basic]
   render: {defines: [MISTAKE_VIEW_FROM_ORIGIN]}
 
 - id: specular-with-diffuse-light
@@ -422,7 +445,7 @@
     shader and normalise it there: L = normalize(fL). A unit vector interpolated across a
     triangle is neither unit length nor the right direction when the point light is close.
   terms: [diffuse, specular]
-  assignments: [angel-phong, learnopengl-phong, angel-phong-reflect]
+  assignments: [angel-phong, learnopengl-phong, angel-phong-reflect, learnopengl-basic]
   render: {defines: [MISTAKE_L_PER_VERTEX]}
   needs: [one-light]   # the reference reproduces it for the lecture's one point light
   minor: true   # it shows only near a point light; the book's own examples use a directional one

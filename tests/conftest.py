@@ -32,7 +32,7 @@ FIXTURES = Path(__file__).resolve().parent / "fixtures"
 SUBMISSIONS = FIXTURES / "submissions"
 ASSIGNMENTS = ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse", "course2013-phong", "course2013-gouraud-diffuse",
                "course2015-phong", "angel-phong", "angel-gouraud", "learnopengl-phong",
-               "learnopengl-multiple-lights", "course2015-gouraud", "angel-phong-reflect")
+               "learnopengl-multiple-lights", "course2015-gouraud", "angel-phong-reflect", "learnopengl-basic")
 ASSIGNMENT_FIXTURES = FIXTURES / "assignments"
 
 

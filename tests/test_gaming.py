@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ASSIGNMENTS, says
+from conftest import ASSIGNMENTS, ROOT, says
 from shadergrade.grading.score import curve
 from shadergrade.reference import Model, reference_sources, variants
 
@@ -112,7 +112,13 @@ TERM_ONLY = {
 }
 
 
-@pytest.mark.parametrize("name", [n for n in ASSIGNMENTS if not n.endswith("-diffuse")])
+def _term_checked(name: str) -> bool:
+    """Whether the assignment has term renders at all (LearnOpenGL's Basic lighting has none)."""
+    text = (ROOT / "cases" / name / "assignment.yaml").read_text()
+    return not name.endswith("-diffuse") and "\nterm_checks: false" not in text
+
+
+@pytest.mark.parametrize("name", [n for n in ASSIGNMENTS if _term_checked(n)])
 def test_term_renders_unlike_the_full_render_earn_no_more_than_the_full_render_alone(name, assignments, grade,
                                                                                      tmp_path):
     a = assignments[name]

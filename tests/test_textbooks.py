@@ -32,6 +32,10 @@ FIXTURES = {
     "learnopengl_specular_with_diffuse_light": ("learnopengl-phong", "specular-with-diffuse-light"),
     "learnopengl_multiple_lights": ("learnopengl-multiple-lights", None),  # the chapter: sun, 4 points, flashlight
     "angel_phong_reflect_correct": ("angel-phong-reflect", None),  # the book's set-up with the lecture's R.V
+    "learnopengl_basic_lighting": ("learnopengl-basic", None),  # Basic lighting: objectColor, strengths in the shader
+    "learnopengl_basic_view_space": ("learnopengl-basic", None),  # its exercise: lighting in view space
+    "learnopengl_basic_gouraud": ("learnopengl-basic", None),  # its exercise: Gouraud shading, a variant
+    "learnopengl_basic_normal_untransformed": ("learnopengl-basic", "normal-not-in-world-space"),  # Normal = aNormal
 }
 
 
@@ -62,6 +66,43 @@ def test_the_highlight_angel_courses_teach_is_a_policy_and_the_other_one_the_mis
                                                                                     grade):
     result = grade(fixture, assignment)
     assert not result.passed and result.findings[0].mistake == mistake, [(f.mistake, f.scenes) for f in result.findings]
+
+
+def test_the_basic_lighting_gouraud_exercise_is_graded_as_the_per_vertex_variant(grade):
+    per_vertex = grade("learnopengl_basic_gouraud", "learnopengl-basic")
+    assert {c.variant for c in per_vertex.cases} == {
+        "clamped N.L+ungated specular+inverse-transpose normals+lit per vertex"}
+    per_fragment = grade("learnopengl_basic_lighting", "learnopengl-basic")
+    assert all(not c.variant.endswith("lit per vertex") for c in per_fragment.cases)
+    # where Gouraud shading is accepted, lighting per vertex is no mistake to look for
+    from shadergrade.assignment import load_assignment
+
+    assert "per-vertex-lighting-in-phong" not in {m.id for m in load_assignment("learnopengl-basic").mistakes}
+    assert "per-vertex-lighting-in-phong" in {m.id for m in load_assignment("learnopengl-phong").mistakes}
+
+
+def test_fields_the_framework_sends_as_one_value_are_one_in_every_scene_and_probe(tmp_path):
+    """LearnOpenGL's Basic lighting has one light colour and one object colour (`same:`): a scene
+    that gives the light's ambient another colour is an error, and mutation analysis's probes
+    change the three together."""
+    import shutil
+
+    from shadergrade.assignment import load_assignment
+    from shadergrade.errors import SceneError
+    from shadergrade.quality.probes import probes
+
+    a = load_assignment("learnopengl-basic")
+    for p in probes(a.id, a.scenes, tuple(a.held), a.spec.same):
+        light, material = p.scene.light, p.scene.material
+        assert light.color == light.ambient == (light.specular or light.color), p.scene.id
+        assert material.diffuse == material.ambient == material.specular, p.scene.id
+    folder = tmp_path / "basic"
+    shutil.copytree(ROOT / "cases" / "learnopengl-basic", folder)
+    scene = folder / "scenes" / "01-sphere-front.yaml"
+    scene.write_text(scene.read_text().replace("ambient: [1.0, 1.0, 1.0, 1]", "ambient: [0.2, 0.2, 0.2, 1]"))
+    with pytest.raises(SceneError) as err:
+        load_assignment(folder)
+    assert "01-sphere-front.yaml" in str(err.value) and "`light.ambient`" in str(err.value)
 
 
 def test_a_webgl1_pair_is_read_as_glsl_es_100_and_told_so(grade):
@@ -190,6 +231,7 @@ def test_the_light_sent_in_eye_space_cannot_go_with_world_space_lighting(tmp_pat
 
 @pytest.mark.parametrize(("name", "words"), [("angel-phong", "SpecularProduct"), ("angel-gouraud", "SpecularProduct"),
                                              ("angel-phong-reflect", "SpecularProduct"),
+                                             ("learnopengl-basic", "specularStrength"),
                                              ("learnopengl-phong", "material.specular")])
 def test_each_textbook_template_is_told_its_specular_term_is_missing_in_its_books_names(name, words, grade):
     folder = ROOT / "cases" / name / "template"

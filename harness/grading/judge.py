@@ -94,8 +94,8 @@ def judge_case(inputs: CaseInputs, rules: Rules) -> Judged:
     credit, status = verdict(full, terms, rules, unlike)
     unlit = no_lighting(frame, ref_frame, status, terms, inputs.plan, rules, unlike)
     suspected = suspects(inputs.mistakes, status, terms, unlit)
-    found = diagnosis(frame, ref_frame, suspected, refs.mistakes(variant, suspected) if suspected else (), terms,
-                      rules)
+    found = diagnosis(frame, ref_frame, suspected, _mistake_frames(frame, refs, variant, inputs.variants, suspected,
+                                                                   rules), terms, rules)
     scene = inputs.scene
     why, details = explanation(full, terms, status, inputs.plan, rules, unlit, unlike,
                                places_with_matrices=unlit is not None and not scene.matrices_are_identity())
@@ -236,6 +236,22 @@ def suspects(mistakes: tuple[Mistake, ...], status: Status, terms: tuple[TermRes
     if status is Status.PASS or unlit is not None:
         return ()
     return diagnose_rules.candidates(mistakes, terms)
+
+
+def _mistake_frames(frame: Frame, refs: References, variant: Variant, variants: Sequence[Variant],
+                    suspected: tuple[Mistake, ...], rules: Rules) -> Sequence[Frame]:
+    """The suspected mistakes' renders with the variant's open choices. Where the assignment accepts
+    both stages (LearnOpenGL's Gouraud exercise), each mistake as lit in either, the one nearer the
+    student's render: a wrong render is no evidence of where it was lit."""
+    if not suspected:
+        return ()
+    frames = list(refs.mistakes(variant, suspected))
+    for stage in dict.fromkeys(v.stage for v in variants if v.stage != variant.stage):
+        other = refs.mistakes(replace(variant, stage=stage), suspected)
+        near = cmp.match_fractions(frame, [*frames, *other], tolerance=rules.tolerance, nan_matches_nan=True)
+        n = len(frames)
+        frames = [b if near[n + i] > near[i] else a for i, (a, b) in enumerate(zip(frames, other, strict=True))]
+    return frames
 
 
 def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mistake_frames: Sequence[Frame],

@@ -248,9 +248,9 @@ def _variants_for(assignment: Assignment, scene: SceneSpec) -> list[Variant]:
     rigid = scene.normal_matrix_is_rigid()
     for v in reference.variants(assignment.spec):
         if rigid:  # model-view and inverse-transpose normals agree after normalising
-            v = Variant(v.clamp_diffuse, v.gate_specular, "inverse_transpose")
+            v = replace(v, normal_matrix="inverse_transpose")
         if assignment.spec.diffuse_only:
-            v = Variant(v.clamp_diffuse, False, v.normal_matrix)
+            v = replace(v, gate_specular=False)
         if v not in out:
             out.append(v)
     return out

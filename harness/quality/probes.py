@@ -114,16 +114,26 @@ def _orbit(scene: SceneSpec, yaw: float, pitch: float) -> SceneSpec:
     return replace(scene, matrices=replace(matrices, view=tuple(float(c) for c in new_view.T.ravel())))
 
 
-def probes(assignment_id: str, scenes: tuple[SceneSpec, ...], held: tuple[str, ...]) -> tuple[Probe, ...]:
+def probes(assignment_id: str, scenes: tuple[SceneSpec, ...], held: tuple[str, ...],
+           same: tuple[tuple[str, ...], ...] = ()) -> tuple[Probe, ...]:
     """FREE_PER_SCENE free probes per scene, then one held probe per group of `held` fields
-    (seeded by the assignment's id, so the same every run)."""
+    (seeded by the assignment's id, so the same every run). Fields the framework sends as one
+    value (`same`) change together: the first of a group that changes gives the others its value."""
     rng = np.random.default_rng(zlib.crc32(assignment_id.encode()))
     fixed = set(held)
     free = [f for f in FIELDS if f not in fixed]
+
+    def tied(changes: dict[str, Any]) -> dict[str, Any]:
+        for group in same:
+            first = next((f for f in group if f in changes), None)
+            if first is not None:
+                changes.update({f: changes[first] for f in group})
+        return changes
+
     out = []
     for scene in scenes:
         for k in range(FREE_PER_SCENE):
-            changes = {f: _draw(rng, scene, f) for f in free}
+            changes = tied({f: _draw(rng, scene, f) for f in free})
             out.append(Probe(replace(_with(scene, changes), id=f"probe{k}-{scene.id}", hidden=False),
                              scene, tuple(changes.items()), None))
     groups: dict[str, list[str]] = {}
@@ -132,7 +142,7 @@ def probes(assignment_id: str, scenes: tuple[SceneSpec, ...], held: tuple[str, .
             groups.setdefault(FIELDS[f], []).append(f)
     base = scenes[0]
     for group, names in groups.items():
-        changes = {f: _draw(rng, base, f) for f in names}
+        changes = tied({f: _draw(rng, base, f) for f in names})
         out.append(Probe(replace(_with(base, changes), id=f"held-{group.replace(' ', '-')}", hidden=False),
                          base, tuple(changes.items()), group))
     return tuple(out)

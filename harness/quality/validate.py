@@ -170,7 +170,7 @@ def analyse_mutants(assignment: Assignment, session: Session,
     found = mutate.mutants(*reference_sources(model, default), reference_sources(other, default))
     if only is not None:
         found = tuple(m for m in found if only(m))
-    all_probes = [p for p in probe_scenes(spec.id, assignment.scenes, tuple(assignment.held))
+    all_probes = [p for p in probe_scenes(spec.id, assignment.scenes, tuple(assignment.held), spec.same)
                   if _draws(session, assignment, p.scene)]
     free = [p for p in all_probes if p.held_group is None]
     held_probes = [p for p in all_probes if p.held_group is not None]

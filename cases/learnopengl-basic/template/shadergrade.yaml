@@ -1,0 +1,2 @@
+# Which assignment `shadergrade check` grades this repository against.
+assignment: learnopengl-basic
