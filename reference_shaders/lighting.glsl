@@ -102,6 +102,11 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye, vec3 eye)
 #if defined(MISTAKE_VIEW_W1)
     V = normalize(vec4(eye - pointInEye, 1.0)).xyz;          // -vertexInEye with its w kept
 #endif
+#if defined(MISTAKE_POSITION_NEGATED)
+    L = normalize(lightInEye + pointInEye);                  // pos = -(ModelView * v): L = light - pos
+    R = reflect(-L, N);
+    V = normalize(pointInEye - eye);                         // E = normalize(-pos): away from the eye
+#endif
 #if defined(MISTAKE_VIEW_SIGN)
     V = normalize(pointInEye - eye);                         // eye -> surface
 #endif
@@ -132,6 +137,9 @@ vec3 illuminate(vec3 lightInEye, vec3 pointInEye, vec3 normalInEye, vec3 eye)
 #endif
 #if defined(MISTAKE_NO_DIFFUSE)
     diffuse = vec3(0.0);
+#endif
+#if defined(MISTAKE_DIFFUSE_SPECULAR_COLOR)
+    diffuse = kd * specularColor.rgb * NdotL;                // the highlight's colour on the diffuse term
 #endif
 
 #if DIFFUSE_ONLY

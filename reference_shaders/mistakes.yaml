@@ -387,7 +387,7 @@
     the highlight land where no mirror would put them.
   terms: [specular]
   # not for Phong's R . V: -V there gives the very image of reflect(L, N) (reflect-sign-flipped)
-  assignments: [angel-phong, angel-gouraud, angel-phong-reflect]
+  assignments: [angel-phong, angel-gouraud]
   render: {defines: [MISTAKE_VIEW_SIGN]}
 
 - id: normal-not-in-world-space
@@ -449,3 +449,39 @@
   render: {defines: [MISTAKE_L_PER_VERTEX]}
   needs: [one-light]   # the reference reproduces it for the lecture's one point light
   minor: true   # it shows only near a point light; the book's own examples use a directional one
+
+- id: lighting-in-object-coordinates
+  title: Lighting in object coordinates, as the book's 6th-edition per-fragment example
+  hint: >-
+    fN = vNormal, fE = vPosition.xyz and fL = LightPosition.xyz - vPosition.xyz light the object
+    in its own coordinates, while LightPosition is in eye coordinates: move the position and the
+    normal to eye coordinates first (pos = (ModelView * vPosition).xyz, fN = (ModelView *
+    vec4(vNormal, 0.0)).xyz), then fL = LightPosition.xyz - pos and fE = -pos.
+  terms: [diffuse, specular]
+  assignments: [angel-phong, angel-gouraud, angel-phong-reflect]
+  # the distributed example's code: position, normal and eye vector all in model space
+  render: {defines: [MISTAKE_POSITION_MODEL, MISTAKE_NORMAL_UNTRANSFORMED, MISTAKE_VIEW_SIGN]}
+  needs: [model-transform]
+
+- id: eye-position-negated
+  title: The eye-space position negated, as the book's 7th to 9th editions write it
+  hint: >-
+    pos = -(ModelView * vPosition).xyz flips the point through the eye: L = normalize(LightPosition.xyz
+    - pos) then points at the light's mirror image, and E = normalize(-pos) away from the eye. Use
+    pos = (ModelView * vPosition).xyz, L = normalize(LightPosition.xyz - pos), E = normalize(-pos).
+  terms: [diffuse, specular]
+  assignments: [angel-phong, angel-gouraud, angel-phong-reflect]
+  render: {defines: [MISTAKE_POSITION_NEGATED]}
+
+- id: diffuse-with-specular-colour
+  title: Diffuse term with the specular colour
+  hint: >-
+    The diffuse term reflects the material's diffuse colour: kd * Od * max(N . L, 0), not the
+    specular colour Os, which belongs to the highlight alone.
+  hints:   # this assignment's own words
+    learnopengl-phong: >-
+      The diffuse term reflects material.diffuse: diffuse = light.diffuse * (diff *
+      material.diffuse), not material.specular, which belongs to the highlight alone.
+  terms: [diffuse]
+  assignments: [phong, gouraud, learnopengl-phong]   # and those that count the lecture's (course2015-*)
+  render: {defines: [MISTAKE_DIFFUSE_SPECULAR_COLOR]}

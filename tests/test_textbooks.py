@@ -24,6 +24,9 @@ FIXTURES = {
     "angel_phong_eye_vector_flipped": ("angel-phong", "view-vector-flipped"),
     "angel_phong_light_normalised_per_vertex": ("angel-phong", "light-vector-normalised-per-vertex"),
     "angel_gouraud_half_vector_unnormalised": ("angel-gouraud", "half-vector-not-normalised"),
+    "angel_phong_object_coordinates": ("angel-phong", "lighting-in-object-coordinates"),  # the 6th edition's example
+    "angel_gouraud_position_negated": ("angel-gouraud", "eye-position-negated"),  # pos = -(ModelView * vPosition)
+    "diffuse_with_specular_colour": ("phong", "diffuse-with-specular-colour"),  # kd * Os * N.L
     "learnopengl_materials": ("learnopengl-phong", None),  # the Materials chapter as printed
     "learnopengl_point_light_attenuated": ("learnopengl-phong", None),  # Light casters: light.constant, ...
     "learnopengl_normal_by_model_matrix": ("learnopengl-phong", "normal-by-model-matrix"),
