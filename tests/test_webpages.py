@@ -135,3 +135,37 @@ def test_a_class_of_pages_and_files_is_batch_graded_alike(tmp_path):
     assert proc.returncode == 0, proc.stderr[-2000:]
     rows = {r["student"]: r for r in csv.DictReader(io.StringIO((tmp_path / "out" / "grades.csv").read_text()))}
     assert rows["ann"]["points"] == rows["ben"]["points"] == rows["ben"]["max_points"]
+
+
+@pytest.mark.gl  # the CLI renders, in its own process
+@pytest.mark.subprocess
+def test_check_and_gradescope_take_a_page_as_they_take_files(tmp_path):
+    """The student repository's `check` annotates the page's own line; Gradescope's results give
+    the page's shaders full marks (issue 25, point 1: batch, Gradescope and check alike)."""
+    from conftest import actions_env
+
+    vs, fs = sources("angel_phong_webgl1")
+    good = tmp_path / "upload"
+    good.mkdir()
+    (good / "index.html").write_text(angel_page(vs, fs))
+    out = tmp_path / "results.json"
+    proc = cli("grade", str(good), "--assignment", "angel-phong", "--format", "gradescope", "--output", str(out),
+               cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    r = json.loads(out.read_text())
+    scenes = [t for t in r["tests"] if t["max_score"] > 0]
+    assert scenes and r["score"] == sum(t["max_score"] for t in scenes)
+
+    repo = tmp_path / "repo"
+    repo.mkdir()
+    (repo / "shadergrade.yaml").write_text("assignment: angel-phong\n")
+    page = angel_page(vs, fs.replace("fColor.a = 1.0;", "fColor.a = 1.0"))  # a semicolon missing
+    (repo / "index.html").write_text(page)
+    lines = page.splitlines()
+    line = next(i for i, t in enumerate(lines, 1) if "fColor.a = 1.0" in t)
+    after = next(i for i in range(line + 1, len(lines) + 1) if lines[i - 1].strip())  # where the parser stops
+    proc = cli("check", cwd=repo, env=actions_env(tmp_path, repo))
+    assert proc.returncode == 1
+    errors = [x for x in proc.stdout.splitlines() if x.startswith("::error file=index.html,line=")]
+    assert errors, proc.stdout[-2000:]
+    assert int(errors[0].split("line=")[1].split(",")[0]) in (line, after)
