@@ -281,8 +281,10 @@ def light_values(light: LightSpec, view: np.ndarray, space: str) -> dict[str, np
     }
 
 
-OFF_LIGHT = LightSpec(color=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0), specular=(0.0, 0.0, 0.0, 1.0))
-# what a light slot the scene has no light for reads (a framework's unused array element: black)
+# what a light slot the scene has no light for reads (a framework's unused array element): black,
+# with a cone whose edge is no division by zero for a spot light's code (cutOff - outerCutOff)
+OFF_LIGHT = LightSpec(kind="spot", direction=(0.0, 0.0, -1.0), cutoff_deg=12.5, outer_cutoff_deg=17.5,
+                      color=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0), specular=(0.0, 0.0, 0.0, 1.0))
 OFF_VALUES = light_values(OFF_LIGHT, np.eye(4), "world")
 for _v in OFF_VALUES.values():
     _v.flags.writeable = False

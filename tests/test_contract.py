@@ -321,12 +321,16 @@ def test_an_array_of_vectors_is_one_value_per_light_sent_together():
 
 
 def test_a_light_the_scene_does_not_have_is_off_and_never_a_nan():
-    """A framework's unused array element is black: colours 0, attenuation (1, 0, 0), no cone."""
+    """A framework's unused array element is black: colours 0, attenuation (1, 0, 0), and a cone
+    whose soft edge is no division by zero (LearnOpenGL's intensity divides by cutOff - outerCutOff)."""
     values = SceneSpec(id="s").uniform_values()
     p = plan(("pointLights[3].diffuse", "vec3"), ("pointLights[3].constant", "float"),
-             ("pointLights[3].linear", "float"), ("pointLights[3].quadratic", "float"))
+             ("pointLights[3].linear", "float"), ("pointLights[3].quadratic", "float"),
+             ("spotLight.cutOff", "float"), ("spotLight.outerCutOff", "float"))
     sent = {b.name.split(".")[1]: adapt(b, values).tolist() for b in p.uniforms}
-    assert sent == {"diffuse": [0, 0, 0], "constant": [1], "linear": [0], "quadratic": [0]}
+    assert {k: sent[k] for k in ("diffuse", "constant", "linear", "quadratic")} == {
+        "diffuse": [0, 0, 0], "constant": [1], "linear": [0], "quadratic": [0]}
+    assert sent["cutOff"][0] - sent["outerCutOff"][0] > 0.01
 
 
 def test_two_names_for_one_light_are_an_error_that_says_which_light():
