@@ -327,6 +327,8 @@ def plan_bindings(
             role = found[0] if found else table.lookup(var.name)
             if found:
                 elements = tuple(slot_key(found[0].name, _slot(found[1], i)) for i in range(var.length))
+            elif role is not None:  # an array of another role (vec4 diffuseColor[2]): each element its value
+                elements = (role.name,) * var.length
             slot = ""
         else:
             located = table.locate(var.name, numbers_from)
@@ -391,8 +393,9 @@ def plan_bindings(
         if var.is_attribute:
             bind(var, attr_table, "attribute", attrs)
         elif var.name in constants:
-            if fits_constant(var.glsl_type, constants[var.name]):
-                consts.append(Binding(var.name, var.name, var.glsl_type, False, False))
+            if fits_constant(var.glsl_type, constants[var.name]):  # an array's elements each the constant
+                consts.append(Binding(var.name, var.name, var.glsl_type, False, False,
+                                      (var.name,) * var.length if var.length > 1 else ()))
             else:
                 n = constants[var.name]
                 leave_unset(var, "type", f"uniform `{var.name}` is declared `{var.glsl_type}`, but the assignment "
@@ -509,13 +512,14 @@ def adapt_constant(binding: Binding, value: np.ndarray | None) -> np.ndarray:
     """
     t = binding.glsl_type
     dtype = "f4" if t.startswith(("float", "vec", "mat")) else "u4" if t.startswith("u") else "i4"
+    copies = max(1, len(binding.elements))  # an array: every element the constant
     if value is None:
-        return np.zeros(COMPONENTS[t], dtype=dtype)
+        return np.zeros(COMPONENTS[t] * copies, dtype=dtype)
     v = np.asarray(value, dtype="f8").reshape(-1)
     if t.startswith(("bool", "bvec")):
-        out: np.ndarray = (v != 0).astype(dtype)
+        out: np.ndarray = np.tile((v != 0).astype(dtype), copies)
         return out
-    return (v if dtype == "f4" else np.rint(v)).astype(dtype)
+    return np.tile((v if dtype == "f4" else np.rint(v)).astype(dtype), copies)
 
 
 def lossy_int_warning(binding: Binding, values: dict[str, np.ndarray]) -> str | None:

@@ -360,3 +360,30 @@ def test_a_products_light_is_the_light_its_name_says():
     m = scene.material
     assert adapt(b, scene.uniform_values()).tolist() == pytest.approx(
         [0.5 * m.kd * m.diffuse[0], 0.25 * m.kd * m.diffuse[1], 1.0 * m.kd * m.diffuse[2], 1.0])
+
+
+def test_an_array_of_a_role_or_a_constant_sends_every_element_its_value():
+    """`uniform vec4 diffuseColor[2];` read by index: GL takes an array's values all at once, so
+    each element gets the role's (a shorter write was "invalid uniform size", blamed on the shader)."""
+    from shadergrade.contract import adapt_constant
+
+    values = SceneSpec(id="s").uniform_values()
+    active = [POS, NRM, ActiveVar("diffuseColor", "vec4", False, 2), ActiveVar("flags", "int", False, 3)]
+    p = plan_bindings(active, {}, vertex_file="v.vert", constants={"flags": 1})
+    [colour] = p.uniforms
+    np.testing.assert_allclose(adapt(colour, values).reshape(2, 4), [values["diffuseColor"]] * 2)
+    [flags] = p.constants
+    assert adapt_constant(flags, np.array(1.0)).tolist() == [1, 1, 1]
+
+
+def test_a_shader_reading_an_array_of_a_role_is_graded_not_failed_on_the_upload(grade, tmp_path):
+    from conftest import copy_submission
+
+    folder = copy_submission("correct_gl120", tmp_path / "s")
+    frag = folder / "phong.frag"
+    text = frag.read_text()
+    assert "uniform vec4 diffuseColor;" in text and "kd * diffuseColor * diff" in text
+    frag.write_text(text.replace("uniform vec4 diffuseColor;", "uniform vec4 diffuseColor[2];")
+                    .replace("kd * diffuseColor * diff", "kd * (diffuseColor[0] * 0.5 + diffuseColor[1] * 0.5) * diff"))
+    result = grade(folder)
+    assert result.errors == () and result.score == 1.0, [(c.id, c.why) for c in result.cases]
