@@ -208,6 +208,7 @@ class Binding:
     alias: bool  # bound through an alias rather than the canonical name
     adapted: bool  # declared type differs from the canonical one
     elements: tuple[str, ...] = ()  # an array's: each element's role, one light each
+    value: float | None = None  # a constant inferred from the render (grading/infer.py), not the assignment's
 
 
 @dataclass(frozen=True)
@@ -520,6 +521,12 @@ def adapt_constant(binding: Binding, value: np.ndarray | None) -> np.ndarray:
         out: np.ndarray = np.tile((v != 0).astype(dtype), copies)
         return out
     return np.tile((v if dtype == "f4" else np.rint(v)).astype(dtype), copies)
+
+
+def constant_of(binding: Binding, values: dict[str, np.ndarray]) -> np.ndarray:
+    """A constant's bytes-ready value in one render: the assignment's (by its name), or the one
+    inferred for this submission."""
+    return adapt_constant(binding, np.array(binding.value) if binding.value is not None else values.get(binding.name))
 
 
 def lossy_int_warning(binding: Binding, values: dict[str, np.ndarray]) -> str | None:

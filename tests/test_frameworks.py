@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -219,13 +220,29 @@ def test_a_textured_shader_with_mode_flags_scores_full_marks_when_the_assignment
     assert {b["role"] for b in result.bindings} >= {"vTexCoord"}
 
 
-def test_mode_flags_nothing_sets_are_named_instead_of_a_made_up_mistake(grade):
+def test_a_mode_flag_nothing_sets_is_found_by_the_render_and_told(grade):
+    """`uniform int flag;` (0: unlit preview, 1: Phong), set by no assignment: the value that lights
+    the render is found (grading/infer.py); `isTex` stays 0, which draws no texture, as it should."""
     result = grade("course2015_phong_textured", "course2015-phong")
+    assert result.score == 1.0, _cases(result)
+    [told] = [w for w in result.warnings if "inferred from your render" in w.message]
+    assert "`flag`" in told.message and "bound to 1" in told.message and told.line == 17
+    assert any("`isTex` is not one the harness sets" in w.message for w in result.warnings)
+    assert any("`tex` gets a 1x1 white texture: textures are not graded" in w.message for w in result.warnings)
+
+
+def test_mode_flags_no_render_explains_are_named_instead_of_a_made_up_mistake(grade, tmp_path):
+    """A mode the probes' small values (0 to 3) do not reach (`flag == 5`) stays 0, and is named."""
+    folder = shutil.copytree(SUBMISSIONS / "course2015_phong_textured", tmp_path / "s")
+    frag = folder / "fshader.glsl"
+    text = frag.read_text()
+    assert "if (flag == 0) {" in text
+    frag.write_text(text.replace("if (flag == 0) {", "if (flag != 5) {"))
+    result = grade(folder, "course2015-phong")
     assert result.score < 0.2 and _diagnosed(result) == set()
     for case in result.cases:
         assert case.why is not None and case.why.get("what").kind == "flat-colour", case.why
         assert _cause(case) == ("unset-flags", ("isTex", "flag")), case.why
-    assert any("`tex` gets a 1x1 white texture: textures are not graded" in w.message for w in result.warnings)
 
 
 def test_a_sampler_nothing_binds_gets_white_so_the_lighting_still_grades(grade, tmp_path):
@@ -264,17 +281,37 @@ def test_an_image_texture_reaches_the_sampler_through_the_meshs_uvs(tmp_path):
 # -- black renders are explained, not diagnosed ------------------------------------------------------
 
 @pytest.mark.parametrize("assignment", ["course2013-phong", "phong"])
-def test_an_unknown_light_colour_name_is_named_and_no_mistake_is_made_up(assignment, grade, tmp_path):
-    if assignment == "phong":  # the lecture's names, with ambient on: a flat ambient colour
+def test_an_unknown_light_colour_name_is_bound_by_the_render_and_told(assignment, grade, tmp_path):
+    if assignment == "phong":  # the lecture's names, the light colour under a name of its own
         folder = shutil.copytree(SUBMISSIONS / "correct_gl120", tmp_path / "s")
         frag = folder / "phong.frag"
         frag.write_text(frag.read_text().replace("lightColor", "lampColour"))
     else:
         folder = SUBMISSIONS / "course2013_phong_unknown_light_colour_name"
     result = grade(folder, assignment)
+    assert result.score == 1.0 and _diagnosed(result) == set(), _cases(result)
+    [told] = [w.message for w in result.warnings if "inferred from your render" in w.message]
+    assert "`lampColour`" in told and "lightColor" in told
+
+
+@pytest.mark.parametrize("assignment", ["course2013-phong", "phong"])
+def test_a_light_colour_name_no_role_fits_is_named_and_no_mistake_is_made_up(assignment, grade, tmp_path):
+    """Declared as a mat2, the light colour fits no role: it stays 0, and each case names it."""
+    if assignment == "phong":
+        folder = shutil.copytree(SUBMISSIONS / "correct_gl120", tmp_path / "s")
+        frag = folder / "phong.frag"
+        frag.write_text(frag.read_text().replace("lightColor", "lampColour"))
+    else:
+        folder = shutil.copytree(SUBMISSIONS / "course2013_phong_unknown_light_colour_name", tmp_path / "s")
+        frag = folder / "fshader.glsl"
+    text = frag.read_text()
+    assert "uniform vec4 lampColour;" in text
+    text = text.replace("uniform vec4 lampColour;", "uniform mat2 lampColourMatrix;")
+    frag.write_text(re.sub(r"\blampColour\b", "vec4(lampColourMatrix[0], lampColourMatrix[1])", text))
+    result = grade(folder, assignment)
     assert not result.passed and _diagnosed(result) == set(), _cases(result)
     for case in result.cases:
-        assert _cause(case) == ("unset-values", ("lampColour",)), case.why
+        assert _cause(case) == ("unset-values", ("lampColourMatrix",)), case.why
         assert case.why is not None and case.why.get("what").kind in ("all-black", "flat-colour")
         assert not case.diagnosis
 

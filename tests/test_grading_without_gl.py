@@ -101,9 +101,14 @@ def test_a_missing_highlight_loses_the_specular_terms_credit_and_is_diagnosed(fa
     assert "specular-dropped" in {d.mistake for c in result.cases for d in c.diagnosis}
 
 
-def test_a_light_colour_nothing_sets_is_named_and_no_mistake_is_made_up(fake):
+def test_a_light_colour_nothing_sets_is_bound_by_the_render_or_named(fake):
+    """`lampColour` is like lightColour: the probe renders bind it (grading/infer.py). As a mat2 it
+    fits no role, stays 0, and is named as the cause; no mistake is made up."""
     names = {**ROLES, "lampColour": "vec4"}
     del names["lightColor"]
+    result, _ = grade_inline(small_phong(), student("correct", names), session=Session(fake))
+    assert result.score == 1.0 and any("inferred from your render" in w.message for w in result.warnings)
+    names["lampColour"] = "mat2"
     result, _ = grade_inline(small_phong(), student("correct", names), session=Session(fake))
     assert not result.passed and not any(c.diagnosis for c in result.cases)
     causes = [c.why.get("cause") if c.why else None for c in result.cases]
@@ -113,9 +118,8 @@ def test_a_light_colour_nothing_sets_is_named_and_no_mistake_is_made_up(fake):
 def test_a_mode_flag_is_set_by_the_assignments_constants(fake):
     names = {**ROLES, "mode": "int"}
     unset, _ = grade_inline(small_phong(), student("flag", names), session=Session(fake))
-    assert not unset.passed
-    assert all(c.why is not None and c.why.get("cause").kind == "unset-flags" and c.why.get("cause").get("names")
-               == ("mode",) for c in unset.cases), [c.why for c in unset.cases]
+    # found by the probe renders (the value that lights it), and said so
+    assert unset.score == 1.0 and any("`mode`" in w.message and "bound to" in w.message for w in unset.warnings)
     a = small_phong()
     a = dataclasses.replace(a, scenes=tuple(dataclasses.replace(s, uniforms={"mode": 1}) for s in a.scenes))
     assert a.constants == {"mode": 1}

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from ..contract import ActiveVar, BindingPlan, adapt, adapt_constant, map_colour
+from ..contract import ActiveVar, BindingPlan, adapt, constant_of, map_colour
 from ..errors import GLEnvironmentError
 from ..frame import WHITE, DrawState, Frame, Mesh, Texture
 from ..glsl import (
@@ -309,7 +309,7 @@ class GLContext:
             for b in plan.uniforms:
                 program.gl[b.name].write(adapt(b, values).tobytes())
             for b in plan.constants:
-                program.gl[b.name].write(adapt_constant(b, values.get(b.name)).tobytes())
+                program.gl[b.name].write(constant_of(b, values).tobytes())
             self.ctx.viewport = (i * w, 0, w, h)
             vao.render(self._mgl.TRIANGLES)
         self.ctx.viewport = (0, 0, w * n, h)

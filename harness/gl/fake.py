@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..contract import ActiveVar, BindingPlan, adapt, adapt_constant
+from ..contract import ActiveVar, BindingPlan, adapt, constant_of
 from ..frame import DrawState, Frame, Mesh
 from ..glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, reads, resolve_conditionals
 from .seam import Done, FaultKind, Program
@@ -216,7 +216,7 @@ class FakeGL:
         frames = []
         for values in passes:
             named = _Uniforms({b.name: adapt(b, values) for b in plan.uniforms})  # as GL is sent them
-            named |= {b.name: adapt_constant(b, values.get(b.name)) for b in plan.constants}
+            named |= {b.name: constant_of(b, values) for b in plan.constants}
             named |= {b.role: named[b.name] for b in plan.uniforms}  # lighting_shader reads the canonical names
             clip, varyings = shader.vertex(named, mesh)
             covered, (ys, xs), at_pixels = rasterise(clip, varyings, size, state)

@@ -32,7 +32,7 @@ from ..reference import Variant
 from ..results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
 from ..scene import SceneSpec, has_value
 from ..submission import Submission
-from . import judge, phrases
+from . import infer, judge, phrases
 from .session import Bound, Session, bind, submit_student
 
 
@@ -145,6 +145,16 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         for i, scene in enumerate(scenes):
             yield CaseDone(i, error_case(scene, "compile", why), None)
         return
+    if bound.plan.ok:
+        try:  # names nothing sets, bound by what the render shows (infer.py)
+            bound, _ = infer.infer(r, assignment, bound)
+        except RenderFault:  # a shader that hangs or crashes on the probes: graded, and told, as it is
+            again = _rebound(r, vertex, fragment, assignment)
+            if again is None:
+                yield Header((), (), (), env, notes)
+                yield from _fault_cases(scenes, order, RenderFault("crash", "the render process was restarted"))
+                return
+            bound = again
     plan = bound.plan
     warnings = list(plan.warnings)
     shown = [s for s in scenes if not s.hidden]  # a student's warnings say nothing of a hidden scene's values
@@ -164,6 +174,15 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         yield from grade_scenes(r, assignment, bound, scenes, order, images=images)
     finally:
         r.gl.release(bound.program)
+
+
+def _rebound(r: Session, vertex: ShaderSource, fragment: ShaderSource, assignment: Assignment) -> Bound | None:
+    """The program linked again after its render server was replaced (None if that fails too)."""
+    try:
+        again = bind(r.gl, vertex, fragment, assignment)
+    except RenderFault:
+        return None
+    return again if not isinstance(again, list) else None
 
 
 def grade_scenes(r: Session, assignment: Assignment, bound: Bound, scenes: tuple[SceneSpec, ...],
