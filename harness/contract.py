@@ -209,6 +209,7 @@ class Binding:
     adapted: bool  # declared type differs from the canonical one
     elements: tuple[str, ...] = ()  # an array's: each element's role, one light each
     value: float | None = None  # a constant inferred from the render (grading/infer.py), not the assignment's
+    inferred: bool = False  # bound by the render (grading/infer.py), not by its name
 
 
 @dataclass(frozen=True)

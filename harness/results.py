@@ -144,6 +144,7 @@ class BoundName:
     type: str
     alias: bool
     adapted: bool
+    inferred: bool = field(default=False, metadata=shape(omit=False))  # bound by the render (grading/infer.py)
 
     def __getitem__(self, key: str) -> Any:  # the mapping view earlier releases gave
         return getattr(self, key)

@@ -80,3 +80,55 @@ def test_a_name_no_role_fits_is_still_named_as_what_nothing_sets(grade, tmp_path
     result = grade(folder)
     assert not result.passed and not [w for w in result.warnings if INFERRED in w.message]
     assert any("`lampColour`" in w.message for w in result.warnings)
+
+
+@pytest.mark.gl  # the CLI renders, in its own process
+@pytest.mark.subprocess
+def test_the_class_report_lists_the_names_bound_by_the_renders_for_the_assignments_aliases(tmp_path):
+    import json
+    from html.parser import HTMLParser
+
+    from conftest import cli
+
+    root = tmp_path / "class"
+    shutil.copytree(SUBMISSIONS / "course2015_phong_students_own_names", root / "ann")
+    shutil.copytree(SUBMISSIONS / "course2015_phong_students_own_names", root / "ben")
+    shutil.copytree(SUBMISSIONS / "course2015_phong_correct", root / "cy")
+    proc = cli("batch", str(root), "--assignment", "course2015-phong", "--out", str(tmp_path / "out"), "--jobs", "1",
+               "--no-images", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    rows = {json.loads(x)["student"]: json.loads(x)["result"] for x in
+            (tmp_path / "out" / "results.jsonl").read_text().splitlines() if x.strip()}
+    ann = {b["name"]: b for b in rows["ann"]["bindings"]}
+    assert ann["Position"]["inferred"] is True and ann["Position"]["role"] == "lightPosition"
+    assert all("inferred" not in b for b in rows["cy"]["bindings"])  # written only where true
+
+    class Table(HTMLParser):  # the rows of <table id="inferred">, cell texts
+        def __init__(self) -> None:
+            super().__init__()
+            self.inside, self.rows, self.cell = False, [], None
+
+        def handle_starttag(self, tag, attrs):
+            if tag == "table":
+                self.inside = dict(attrs).get("id") == "inferred"
+            elif self.inside and tag == "tr":
+                self.rows.append([])
+            elif self.inside and tag == "td":
+                self.cell = ""
+
+        def handle_endtag(self, tag):
+            if tag == "table":
+                self.inside = False
+            elif self.inside and tag == "td" and self.cell is not None:
+                self.rows[-1].append(self.cell.strip())
+                self.cell = None
+
+        def handle_data(self, data):
+            if self.inside and self.cell is not None:
+                self.cell += data
+
+    page = Table()
+    page.feed((tmp_path / "out" / "index.html").read_text())
+    by_name = {r[0]: r for r in page.rows}
+    assert by_name["Position"][1:3] == ["lightPosition", "2"] and "ann" in by_name["Position"][3]
+    assert set(by_name) == {"Position", "Color", "reflectionCoefficient"}

@@ -89,11 +89,19 @@ def overview(rows: list[BatchRow]) -> dict[str, Any]:
             who.setdefault(f.mistake, []).append(row.student)
             titles[f.mistake] = f.title
     mistakes = sorted(who.items(), key=lambda kv: -len(kv[1]))
+    bound: dict[tuple[str, str], list[str]] = {}  # (name, role) -> the students whose render showed it
+    for row in rows:
+        for b in row.result.bindings if row.result else ():
+            if b.inferred:
+                bound.setdefault((b.name, b.role), []).append(row.student)
     return {
         "students": len(rows), "passed": sum(1 for r in results if r.passed),
         "histogram": bins, "histogram_max": max(bins) or 1,
         "pass_rate": pass_rate,
         "mistakes": [{"id": k, "title": titles[k], "students": v} for k, v in mistakes],
+        # names nothing set, bound by the renders: candidates for the assignment's `aliases:`
+        "inferred": [{"name": n, "role": r, "students": v}
+                     for (n, r), v in sorted(bound.items(), key=lambda kv: (-len(kv[1]), kv[0]))],
         "compile_errors": sum(1 for r in results if any(e.kind in ("compile", "link") for e in r.errors)),
         "errors": sum(1 for row in rows if row.result is None),
         "statuses": Counter(r.status.label for r in results),

@@ -65,10 +65,11 @@ def candidates(var: Unbound, taken: set[str], scenes: list[SceneSpec]) -> list[B
     for role in UNIFORMS:
         fits = var.glsl_type == role.glsl_type or var.glsl_type in role.accepts
         if fits and role.name not in taken and all(has_value(s.uniform_values(), role.name) for s in scenes):
-            out.append(Binding(role.name, var.name, var.glsl_type, True, var.glsl_type != role.glsl_type))
+            out.append(Binding(role.name, var.name, var.glsl_type, True, var.glsl_type != role.glsl_type,
+                               inferred=True))
     if var.glsl_type in ("int", "bool"):
         values = FLAG_VALUES if var.glsl_type == "int" else (0.0, 1.0)
-        out += [Binding(var.name, var.name, var.glsl_type, False, False, value=v) for v in values]
+        out += [Binding(var.name, var.name, var.glsl_type, False, False, value=v, inferred=True) for v in values]
     return out
 
 

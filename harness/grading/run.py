@@ -162,7 +162,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
         lossy = next(filter(None, (lossy_int_warning(b, s.uniform_values()) for s in shown)), None)
         if lossy:
             warnings.append(SourceProblem(submission.fragment.file, None, lossy, "contract"))
-    bindings = tuple(BoundName(b.role, b.name, b.glsl_type, b.alias, b.adapted)
+    bindings = tuple(BoundName(b.role, b.name, b.glsl_type, b.alias, b.adapted, b.inferred)
                      for b in (*plan.attributes, *plan.uniforms))
     yield Header(tuple(plan.problems), tuple(warnings), bindings, env, notes)
     if not plan.ok:
