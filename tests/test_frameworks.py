@@ -191,14 +191,16 @@ def test_a_light_left_in_world_space_is_caught_where_the_camera_moves(grade):
 
 
 def test_camera_uniforms_under_other_names_are_not_invented_roles(grade, tmp_path):
+    """The 2015 edition's `eye`, `at`, `up`: `eye` is an alias; `at` and `up` are no names of the
+    table (`up` used to be "projMatrix, wrong type"), and are bound by the render as the camera's
+    target and up vector (grading/infer.py: a two-letter name is like a role's name it ends)."""
     result = grade("course2015_phong_camera_named_eye_at_up", "course2015-phong")
-    assert not any(e.kind == "contract" for e in result.errors)  # `up` used to be "projMatrix, wrong type"
-    bound = {b["name"]: b["role"] for b in result.bindings}
-    assert "up" not in bound and "at" not in bound and bound["eye"] == "cameraPosition"
-    warned = {w.message.split("`")[1] for w in result.warnings if "is not one the harness sets" in w.message}
-    assert warned == {"at", "up"}
-    assert _diagnosed(result) == set()
-    assert all(_cause(c) == ("unset-values", ("at", "up")) for c in result.cases), _cases(result)
+    assert not any(e.kind == "contract" for e in result.errors)
+    bound = {b["name"]: b for b in result.bindings}
+    assert bound["eye"]["role"] == "cameraPosition" and not bound["eye"]["inferred"]
+    assert (bound["at"]["role"], bound["up"]["role"]) == ("cLookAt", "cUp")
+    assert bound["at"]["inferred"] and bound["up"]["inferred"]
+    assert result.score == 1.0 and _diagnosed(result) == set(), _cases(result)
     # an assignment can say what these names mean
     mine = _course2015(tmp_path, **{"rotation_order: zyx": "rotation_order: zyx\naliases: {cLookAt: [at], cUp: [up]}"})
     assert grade(SUBMISSIONS / "course2015_phong_camera_named_eye_at_up", mine).score == 1.0

@@ -161,8 +161,10 @@ def infer(r: Session, assignment: Assignment, bound: Bound) -> tuple[Bound, tupl
                 got = score(trial)
                 if got is None:
                     break
-                if got > best + TIE:
-                    combo, best = trial, got
+                # better, or as good and more like its name: the first probe may not tell (a camera
+                # looking at the origin draws the same with `at` unset as with it cLookAt)
+                if got > best + TIE or (got >= best - TIE and _like(unknown[i], o) > _like(unknown[i], combo[i])):
+                    combo, best = trial, max(best, got)
     unset = Bound(bound.program, _with_all(plan, [None] * len(unknown), unknown))  # as it was: every name 0
     every = list(range(len(scenes)))
 
@@ -202,6 +204,10 @@ def infer(r: Session, assignment: Assignment, bound: Bound) -> tuple[Bound, tupl
     return Bound(bound.program, chosen), found
 
 
+def _like(var: Unbound, b: Binding | None) -> float:
+    return 0.0 if b is None else _likeness(var.name, b)
+
+
 def _by_likeness(name: str) -> Callable[[Binding], float]:
     return lambda b: -_likeness(name, b)
 
@@ -209,14 +215,16 @@ def _by_likeness(name: str) -> Callable[[Binding], float]:
 def _likeness(name: str, b: Binding) -> float:
     """How much a name looks like a role's: the longest run of letters it shares with the role's
     name or an alias, as a share of the name (`Position` is wholly in lightPosition's name,
-    `reflectionCoefficient` in ka's alias ambientReflectionCoefficient); 0 for a flag value."""
+    `reflectionCoefficient` in ka's alias ambientReflectionCoefficient), a name of two letters
+    the end or start of one (`at` of cLookAt); 0 for a flag value."""
     if b.value is not None:
         return 0.0
     role = _BY_NAME[b.role]
     key = name.replace("_", "").lower()
-    best = 0
-    for alias in (role.name, *role.aliases):
-        best = max(best, _common(key, alias.replace("_", "").lower()))
+    names = [a.replace("_", "").lower() for a in (role.name, *role.aliases)]
+    if len(key) < 3:  # `at`, `up`: a short name is like a role whose name ends (or starts) with it (cLookAt, cUp)
+        return 0.9 if key and any(n != key and (n.endswith(key) or n.startswith(key)) for n in names) else 0.0
+    best = max(_common(key, n) for n in names)
     return best / len(key) if best >= 3 else 0.0
 
 
