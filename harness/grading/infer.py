@@ -151,6 +151,7 @@ def infer(r: Session, assignment: Assignment, bound: Bound) -> tuple[Bound, tupl
 
     best = score(combo)
     for _ in range(ROUNDS):
+        start = list(combo)
         for i, choices in enumerate(options):
             for o in choices:
                 if o is combo[i] or best is None:
@@ -165,12 +166,19 @@ def infer(r: Session, assignment: Assignment, bound: Bound) -> tuple[Bound, tupl
                 # looking at the origin draws the same with `at` unset as with it cLookAt)
                 if got > best + TIE or (got >= best - TIE and _like(unknown[i], o) > _like(unknown[i], combo[i])):
                     combo, best = trial, max(best, got)
+        if combo == start:  # a round that changed nothing: another would not either
+            break
     unset = Bound(bound.program, _with_all(plan, [None] * len(unknown), unknown))  # as it was: every name 0
     every = list(range(len(scenes)))
 
+    last: list[tuple[list[Binding | None], list[float]]] = []  # the latest combination measured, and how
+
     def mean(c: list[Binding | None]) -> float | None:
         f = probes.fractions(_with_all(plan, c, unknown), every)
-        return None if f is None else sum(f) / len(f)
+        if f is None:
+            return None
+        last[:] = [(c, f)]
+        return sum(f) / len(f)
 
     if best is None or not any(combo):
         return unset, ()
@@ -184,7 +192,7 @@ def infer(r: Session, assignment: Assignment, bound: Bound) -> tuple[Bound, tupl
     now = probes.fractions(unset.plan, every)
     if now is None or after is None or not any(combo):
         return unset, ()
-    confirmed = probes.fractions(_with_all(plan, combo, unknown), every)
+    confirmed = last[0][1] if last and last[0][0] is combo else probes.fractions(_with_all(plan, combo, unknown), every)
     if confirmed is None:
         return unset, ()
     before = sum(now) / len(now)
