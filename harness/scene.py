@@ -96,8 +96,10 @@ FIELD_ROLES = {
     "material.kd": ("kd",), "material.specular": ("specularColor",), "material.ks": ("ks",),
     "material.shininess": ("shininess",),
 }
+# what `same:` may group: fields of one kind, which one value can stand for
 _COLOURS = {"light.color", "light.specular", "light.ambient", "material.ambient", "material.diffuse",
             "material.specular"}
+_NUMBERS = {"material.ka", "material.kd", "material.ks", "material.shininess"}
 SHAPES = ("sphere", "icosphere", "cube", "cylinder", "cone", "torus", "plane")
 MAX_TRIANGLES = limits.MAX_TRIANGLES
 MAX_POINTS = limits.MAX_SCENE_POINTS
@@ -583,8 +585,9 @@ class AssignmentSpec:
             unknown = [f for f in group if f not in PROBE_FIELDS]
             if unknown:
                 raise ValueError(f"`same`: {', '.join(unknown)} not among {', '.join(PROBE_FIELDS)}")
-            if len({f in _COLOURS for f in group}) > 1:
-                raise ValueError(f"`same`: {', '.join(group)} are not all colours, or not all numbers")
+            if not (set(group) <= _COLOURS or set(group) <= _NUMBERS):
+                raise ValueError(f"`same`: {', '.join(group)}: give colours ({', '.join(sorted(_COLOURS))}) or "
+                                 f"coefficients ({', '.join(sorted(_NUMBERS))}), of one kind a group")
         check_uniforms(self.uniforms)
         check_textures(self.textures)
         for name in self.maps:

@@ -127,6 +127,20 @@ def test_a_mode_flag_is_set_by_the_assignments_constants(fake):
     assert set_.score == 1.0
 
 
+@pytest.mark.parametrize("kind", ["crash", "timeout"])
+def test_a_fault_on_the_inference_probes_grades_the_program_linked_again_as_it_is(fake, kind):
+    """A shader that hangs or crashes on a probe render (grading/infer.py) is linked again on the
+    replaced context and graded without the inference: every case graded, the name still unset."""
+    names = {**ROLES, "lampColour": "vec4"}
+    del names["lightColor"]
+    fake.fail_on = (1, kind)  # the first student render: the first probe
+    result, _ = grade_inline(small_phong(), student("correct", names), session=Session(fake))
+    assert all(c.status is not Status.ERROR for c in result.cases), [c.why for c in result.cases]
+    assert not any("inferred from your render" in w.message for w in result.warnings)
+    assert any("`lampColour` is not one the harness sets" in w.message for w in result.warnings)
+    assert fake.generation == 2  # the context was replaced once, and the grade went on on the new one
+
+
 @pytest.mark.parametrize("kind, words", [("crash", "while running your shader"), ("timeout", "loop")])
 def test_a_fault_keeps_the_cases_before_it_and_the_next_grade_starts_afresh(fake, kind, words):
     a = small_phong()

@@ -262,6 +262,19 @@ def test_a_light_that_cannot_be_is_named_with_its_key(tmp_path, text, words):
     assert "line" in str(err.value)
 
 
+@pytest.mark.parametrize("group", ["[model, view]", "[light.position, material.ka]", "[light.color, material.ka]",
+                                   "[light.attenuation, material.kd]"])
+def test_same_groups_only_fields_one_value_can_stand_for(tmp_path, group):
+    """`same:` ties fields of one kind (colours, or coefficients); anything else is a validation
+    error naming the key, not a crash when the scenes are checked or probed."""
+    folder = edited_phong(tmp_path / "a")
+    yaml = folder / "assignment.yaml"
+    yaml.write_text(yaml.read_text() + f"same: [{group}]\n")
+    with pytest.raises(SceneError) as err:
+        load_assignment(folder)
+    assert "`same`" in str(err.value) and "one kind a group" in str(err.value), str(err.value)
+
+
 def test_an_assignment_gets_its_light_count_from_its_scenes(tmp_path):
     folder = edited_phong(tmp_path / "a")
     assert load_assignment(folder).spec.light_slots == 0

@@ -62,9 +62,10 @@ def candidates(var: Unbound, taken: set[str], scenes: list[SceneSpec]) -> list[B
     """What an unset name might be: each role of its type the program does not bind and every probe
     scene gives a value, or for an int or bool a small flag value."""
     out = []
+    given = [s.uniform_values() for s in scenes]  # once: each call copies the scene's values
     for role in UNIFORMS:
         fits = var.glsl_type == role.glsl_type or var.glsl_type in role.accepts
-        if fits and role.name not in taken and all(has_value(s.uniform_values(), role.name) for s in scenes):
+        if fits and role.name not in taken and all(has_value(v, role.name) for v in given):
             out.append(Binding(role.name, var.name, var.glsl_type, True, var.glsl_type != role.glsl_type,
                                inferred=True))
     if var.glsl_type in ("int", "bool"):
