@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from .errors import MACHINE_ERRNOS, HarnessError, OutputError
-from .resources import DEFAULT_ASSIGNMENT
+from .resources import DEFAULT_ASSIGNMENT, shipped_assignments
 
 if TYPE_CHECKING:
     from .grading.worker import Images
@@ -238,6 +238,55 @@ def validate(*, assignment: str, json_out: bool = False, software: bool = False,
     return EXIT_PASSED if ok else EXIT_BELOW
 
 
+def init(*, solution: Path, out: Path, like: str | None = None, assignment_id: str | None = None,
+         mutants: bool = False, software: bool = False) -> int:
+    """Write an assignment folder from the instructor's solution; validate it. Exit 0 when the
+    solution gets full marks on it and validate finds every known mistake caught."""
+    import time
+
+    from .authoring.init import run_init
+    from .grading.session import Session
+    from .grading.worker import Worker
+    from .limits import Budget
+    from .quality.validate import analyse_mutants, validate_assignment
+    from .report import mutants as mutants_report
+    from .report import validation
+
+    t0 = time.perf_counter()
+    shown = sys.stderr.isatty()
+
+    def progress(step: str) -> None:  # one line, written over on a terminal
+        line = f"init {time.perf_counter() - t0:5.1f} s: {step}"
+        sys.stderr.write(f"\r\033[K{line}" if shown else line + "\n")
+        sys.stderr.flush()
+
+    # the solution may be a student's hand-in: it renders in a render server of its own
+    with Worker(software=software).start() as worker:
+        worker.gl.begin(Budget(total_cpu_s=None, wall_s=None))
+        session = Session(worker.gl)
+        result = run_init(solution, out, like=like, session=session, assignment_id=assignment_id, progress=progress)
+        progress("validate: the known mistakes on the new scenes")
+        checked = validate_assignment(result.assignment, session)
+        analysis = analyse_mutants(result.assignment, session) if mutants else None
+    if shown:
+        sys.stderr.write("\r\033[K")
+    lines = [f"shadergrade init: wrote {result.folder / 'assignment.yaml'} ({len(result.assignment.scenes)} scenes) "
+             f"in {time.perf_counter() - t0:.1f} s, from the set-up of `{result.base}`"]
+    lines += [f"  found: {f.key} = {f.value} ({f.sure}): {f.how}" for f in result.findings
+              if not f.key.startswith(("aliases.", "uniforms."))]  # those are questions too
+    lines += [f"  QUESTION: {q}" for q in result.questions]
+    s = result.solution
+    lines.append(f"  the solution on it: {s.points:g}/{s.max_points:g} ({100 * s.score:.1f} %)" +
+                 ("" if result.ok else " -- NOT full marks: see the cases below, and the QUESTION lines"))
+    if not result.ok:
+        lines += [f"    {c.id}: {c.points:g}/{c.max_points:g}" for c in s.cases if c.points < c.max_points]
+    sys.stdout.write("\n".join(lines) + "\n\n" + validation.render(checked))
+    if analysis is not None:
+        sys.stdout.write("\n" + mutants_report.render(analysis))
+    ok = result.ok and checked.ok and (analysis is None or analysis.ok)
+    return EXIT_PASSED if ok else EXIT_BELOW
+
+
 def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path("report"), jobs: int | None = None,
           resume: bool = False, shard: str | None = None, images: bool = True, software: bool = False,
           feedback: Path | None = None) -> int:
@@ -433,6 +482,16 @@ def _parser() -> argparse.ArgumentParser:
                    help="also grade automatically made wrong versions of the reference (about 30 s)")
     v.add_argument("--software", action="store_true", help=software)
 
+    i = command("init", "write an assignment folder from the instructor's solution (set-up, names, model and "
+                        "constants found from its renders), then validate it")
+    i.add_argument("--solution", type=Path, required=True, help="folder with the solution's vertex and fragment shader")
+    i.add_argument("--out", "-o", type=Path, required=True, help="the assignment folder to write (a new one)")
+    i.add_argument("--like", default=None, choices=shipped_assignments(), metavar="ASSIGNMENT",
+                   help="start from this shipped assignment's set-up (default: the one the solution's renders match)")
+    i.add_argument("--id", dest="assignment_id", default=None, help="the assignment's id (default: the folder's name)")
+    i.add_argument("--mutants", action="store_true", help="also run validate's mutation analysis (about 30 s)")
+    i.add_argument("--software", action="store_true", help=software)
+
     b = command("batch", "grade a whole class: JSONL, CSV and an HTML report")
     b.add_argument("submissions", type=Path, help="folder of student folders, zips, or an LMS bulk download")
     b.add_argument("--assignment", "-a", default=None,
@@ -549,8 +608,8 @@ def _main(command: str, args: dict[str, Any]) -> int:
 def _dispatch(command: str, args: dict[str, Any]) -> tuple[int, str | None]:
     """Run a command: its exit code, and what to tell the user when it could not do its job."""
     commands: dict[str, Callable[..., int]] = {
-        "grade": grade, "validate": validate, "check": check, "batch": batch, "report": report_cmd, "merge": merge,
-        "gradescope": gradescope_build, "doctor": doctor}
+        "grade": grade, "validate": validate, "init": init, "check": check, "batch": batch, "report": report_cmd,
+        "merge": merge, "gradescope": gradescope_build, "doctor": doctor}
     try:
         if args.pop("gradescope_command", None) == "run":
             return gradescope_run(**args), None

@@ -120,28 +120,31 @@ def _probe_scene(scene: SceneSpec) -> SceneSpec:
     return _PROBE_SCENES[key]
 
 
-def infer(r: Session, assignment: Assignment, bound: Bound) -> tuple[Bound, tuple[Inferred, ...]]:
+def infer(r: Session, assignment: Assignment, bound: Bound, *, max_renders: int = MAX_RENDERS,
+          max_names: int = MAX_NAMES, per_name: int = PER_NAME) -> tuple[Bound, tuple[Inferred, ...]]:
     """The program with the names nothing set bound where its renders show what they are.
 
     Names that only show together (a light position while the light has no colour) are tried
     together: every name starts at the role its name is most like, then each name in turn tries
     its other candidates (and being left unset), twice round, keeping what matches the reference
     better on the first probe scene. A binding the picture does not need is dropped again, and the
-    rest is kept only where it matches clearly better on most probe scenes."""
+    rest is kept only where it matches clearly better on most probe scenes. `init` searches wider
+    (an instructor's solution, once) than a grade does (every student)."""
     plan = bound.plan
     attribute_names = {a.name for a in ATTRIBUTES}
     unknown = [u for u in plan.unbound if u.why == "unknown" and not u.is_attribute and u.name not in attribute_names
-               and "[" not in u.name][:MAX_NAMES]
-    visible = [s for s in assignment.scenes if not s.hidden][:PROBE_SCENES]
+               and "[" not in u.name][:max_names]
+    # scenes that give every parameter the program reads (a scene with matrices has no `theta`)
+    visible = [s for s in assignment.scenes if not s.hidden and _gives(s, plan)][:PROBE_SCENES]
     if not unknown or not visible or not plan.ok:
         return bound, ()
     scenes = [_probe_scene(s) for s in visible]
-    probes = _Probes(r, assignment, bound, scenes, assignment.tolerance(visible[0]).abs)
+    probes = _Probes(r, assignment, bound, scenes, assignment.tolerance(visible[0]).abs, max_renders)
     taken = plan.roles() | {b.role for b in plan.uniforms}
     options: list[list[Binding | None]] = []
     for u in unknown:
         ranked = sorted(candidates(u, taken, scenes), key=_by_likeness(u.name))
-        options.append([None, *ranked[:PER_NAME]])
+        options.append([None, *ranked[:per_name]])
     combo: list[Binding | None] = [o[1] if o[1:] and o[1] is not None and _likeness(u.name, o[1]) > 0 else None
                                    for u, o in zip(unknown, options, strict=True)]
     combo = [b if _distinct([*combo[:i], b]) else None for i, b in enumerate(combo)]
@@ -211,6 +214,11 @@ def infer(r: Session, assignment: Assignment, bound: Bound) -> tuple[Bound, tupl
     chosen = replace(chosen, unbound=tuple(u for u in chosen.unbound if u.name not in names),
                      warnings=(*(w for w in chosen.warnings if not any(f"`{n}`" in w.message for n in names)), *told))
     return Bound(bound.program, chosen), found
+
+
+def _gives(scene: SceneSpec, plan: BindingPlan) -> bool:
+    values = scene.uniform_values()
+    return all(has_value(values, b.role) for b in plan.uniforms)
 
 
 def _like(var: Unbound, b: Binding | None) -> float:
