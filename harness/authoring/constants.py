@@ -36,6 +36,7 @@ class Constant:
     field: str  # a FIELD_ROLES key: material.shininess
     value: float | tuple[float, ...]  # a number, or an RGBA colour
     how: str  # said in the assignment's comments: "`const float shininess = 20.0;` in phong.frag"
+    named: bool = True  # read from a name like the field's role; False: the exponent of a pow, or a default
 
 
 def literal_value(text: str) -> tuple[float, ...]:
@@ -101,14 +102,17 @@ def candidates(field: str, sources: dict[str, str]) -> list[Constant]:
             for m in pattern.finditer(clean):
                 name, lit = m.group(1), m.group(2)
                 like = max(_likeness(name, role), 1.0 if name.lower() in SHORT.get(field, ()) else 0.0)
+                if pattern is _DEFINE and field in _COLOUR_FIELDS and re.fullmatch(r"[-+]?\d+", lit):
+                    continue  # `#define GATE_SPECULAR 0`: a switch, not a colour
                 value = _as_field_value(field, literal_value(lit))
-                if like >= 0.5 and value is not None:
+                if like >= 0.6 and value is not None:
                     found.append((like, Constant(field, value, f"{form.format(name, lit)} in {file}")))
         if field == "material.shininess":
             for m in _POW.finditer(clean):
                 value = _as_field_value(field, literal_value(m.group(1)))
                 if value is not None and value != 1.0:
-                    found.append((0.4, Constant(field, value, f"the exponent of `pow(..., {m.group(1)})` in {file}")))
+                    found.append((0.4, Constant(field, value, f"the exponent of `pow(..., {m.group(1)})` in {file}",
+                                                False)))
     found.sort(key=lambda x: -x[0])
     out: list[Constant] = []
     for _, c in found:
@@ -117,5 +121,5 @@ def candidates(field: str, sources: dict[str, str]) -> list[Constant]:
     default = (1.0, 1.0, 1.0, 1.0) if field in _COLOUR_FIELDS else None if field == "material.shininess" else 1.0
     if default is not None and all(o.value != default for o in out):
         what = "white" if field in _COLOUR_FIELDS else "1"
-        out.append(Constant(field, default, f"the shaders read no value for it: {what}, as if left out"))
+        out.append(Constant(field, default, f"the shaders read no value for it: {what}, as if left out", False))
     return out

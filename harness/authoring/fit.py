@@ -28,7 +28,7 @@ from ..grading import infer
 from ..grading.run import no_value
 from ..grading.session import Bound, Session, bind
 from ..reference import Variant, variants
-from ..roles import base_role
+from ..roles import UNIFORMS, base_role
 from ..scene import FIELD_ROLES, SceneSpec, VariantsSpec
 from ..submission import Submission
 from . import constants
@@ -36,6 +36,8 @@ from . import constants
 TIE = 0.002  # a change of the mean match fraction smaller than this is none
 MATCHED = 0.999  # a scene the solution matches: nothing left to fit there
 PROBE_SIZE = (64, 64)
+# the roles that feed one term alone (a light colour feeds two, and tells nothing of the terms)
+_ROLE_TERMS = {r.name: r.term for r in UNIFORMS if r.term and len(r.term.split()) == 1}
 PROBE_SCENES = 4
 INIT_RENDERS = 400  # probe renders inference may spend on the solution, per set-up tried
 ALL_VARIANTS = VariantsSpec(clamp_diffuse=(True, False), gate_specular=(False, True),
@@ -65,6 +67,7 @@ class Fitted:
     constants: dict[str, constants.Constant] = field(default_factory=dict)
     inferred: tuple[infer.Inferred, ...] = ()
     ranking: list[tuple[str, float]] = field(default_factory=list)  # the set-ups tried, by probe match
+    added: list[tuple[str, SceneSpec]] = field(default_factory=list)  # scenes init made (more lights), by their source
 
 
 Progress = Callable[[str], None]
@@ -174,6 +177,7 @@ class _Candidate:
     probe: float
     named: int  # where the solution's file names come in the set-up's lists (0: its own names)
     unknown: int  # names neither it nor inference binds
+    untested: int  # terms the solution computes that the set-up's reference lacks
 
 
 def _file_names(sub: Submission) -> tuple[str, str]:
@@ -182,7 +186,8 @@ def _file_names(sub: Submission) -> tuple[str, str]:
 
 
 def choose_base(m: Measure, names: list[str], progress: Progress = _quiet) -> list[_Candidate]:
-    """The shipped set-ups ranked for the solution: by how much of the probe renders match, then
+    """The shipped set-ups ranked for the solution: those with every term it computes first, then
+    by how much of the probe renders match, then
     by the solution's file names among the set-up's (its own first), then by names left unbound,
     then as listed."""
     out = []
@@ -199,12 +204,16 @@ def choose_base(m: Measure, names: list[str], progress: Progress = _quiet) -> li
         files = a.spec.files
         named = _place(vs_name, files.vertex) + _place(fs_name, files.fragment)
         unknown = sum(u.why == "unknown" for u in bound.plan.unbound)
-        out.append(_Candidate(name, a, bound, found, score, named, unknown))
+        # a term the solution computes that the set-up's reference has not (a highlight on a diffuse
+        # assignment, whose scenes may then show none) is one the set-up would not grade
+        terms = {_ROLE_TERMS[r] for r in bound.plan.roles() if r in _ROLE_TERMS}
+        untested = len(terms - set(a.spec.terms))
+        out.append(_Candidate(name, a, bound, found, score, named, unknown, untested))
     order = {n: i for i, n in enumerate(names)}
     best = max((c.probe for c in out), default=0.0)
     # equals within a few probe pixels are told apart by the names
-    out.sort(key=lambda c: (-(round(c.probe, 2) if c.probe < best - 0.01 else round(best, 2)), c.named, c.unknown,
-                            order[c.name]))
+    out.sort(key=lambda c: (c.untested, -(round(c.probe, 2) if c.probe < best - 0.01 else round(best, 2)), c.named,
+                            c.unknown, order[c.name]))
     return out
 
 
@@ -315,8 +324,10 @@ def _with_first(values: tuple[Any, ...], found: Any) -> tuple[Any, ...]:
 # -- 3. constants in the shader --------------------------------------------------------------------
 
 def fit_constants(m: Measure, fitted: Fitted, progress: Progress = _quiet) -> None:
-    """Each scene field whose role the solution does not read: the value it hard-codes, where
-    the renders then match better."""
+    """The scene fields whose roles the solution does not read, set to the values it hard-codes:
+    all the named ones at once first (a highlight written with three constants shows right only
+    with all three), then each field in turn tries its other candidates and the scenes' own value,
+    twice round, keeping what matches better; a value the picture does not need is left out."""
     sub = m.submission
     assert sub.vertex and sub.fragment
     sources = {sub.vertex.file.rsplit("/", 1)[-1]: sub.vertex.text, sub.fragment.file.rsplit("/", 1)[-1]:
@@ -324,30 +335,124 @@ def fit_constants(m: Measure, fitted: Fitted, progress: Progress = _quiet) -> No
     read = {base_role(r) for r in fitted.bound.plan.roles()}
     a = fitted.assignment
     spec = a.spec
+    options: dict[str, list[constants.Constant | None]] = {}
     for name, (role,) in FIELD_ROLES.items():
-        if role in read or name in spec.fixed or (name.startswith("material.k") and not _uses_k(a)):
+        if role in read or name in spec.fixed or name == "light.specular":  # that one is light.color unless given
             continue
-        if name == "light.specular":  # its own colour only where a scene gives one; else it is light.color
+        if (name.startswith("material.k") and not _uses_k(a)) or (
+                spec.diffuse_only and name in ("material.specular", "material.ks", "material.shininess")):
             continue
-        if spec.diffuse_only and name in ("material.specular", "material.ks", "material.shininess"):
-            continue
-        options = constants.candidates(name, sources)
-        if not options:
-            continue
-        now = m.fractions(fitted.assignment, fitted.bound)
-        best, keep = _mean(now), None
-        for c in options:
-            progress(f"constants: {name} = {c.value}")
-            trial = with_fields(fitted.assignment, {name: c.value})
-            got = m.fractions(trial, fitted.bound)
-            if _mean(got) > best + TIE:
-                best, keep, now = _mean(got), c, got
-        if keep is not None:
-            fitted.assignment = with_fields(fitted.assignment, {name: keep.value})
-            fitted.constants[name] = keep
-            fitted.fractions = now
-            fitted.findings.append(Finding(name, keep.value, f"{keep.how}; the solution reads no {role}",
-                                           "certain" if "`" in keep.how else "likely"))
+        found = constants.candidates(name, sources)
+        if found:
+            options[name] = [None, *found]
+    if not options:
+        return
+    fields = list(options)
+
+    def measure(combo: dict[str, constants.Constant | None]) -> list[float]:
+        progress("constants: " + (", ".join(f"{k} = {c.value}" for k, c in combo.items() if c) or "none"))
+        return m.fractions(with_fields(a, {k: c.value for k, c in combo.items() if c}), fitted.bound)
+
+    combo = {f: next((c for c in options[f][1:] if c and c.named), None) for f in fields}
+    now = measure(combo)
+    for _ in range(2):
+        changed = False
+        for f in fields:
+            for c in options[f]:
+                if c is combo[f] or min(now) >= MATCHED:
+                    continue
+                trial = {**combo, f: c}
+                got = measure(trial)
+                if _mean(got) > _mean(now) + TIE:
+                    combo, now, changed = trial, got, True
+        if not changed:
+            break
+    for f in fields:  # what the picture does not need is no finding
+        if combo[f] is not None:
+            trial = {**combo, f: None}
+            got = measure(trial)
+            if _mean(got) >= _mean(now) - TIE / 2:
+                combo, now = trial, got
+    kept = {k: c for k, c in combo.items() if c is not None}
+    if not kept:
+        return
+    # held: the term checks leave them as they are, as the solution cannot zero a constant, and
+    # validate --mutants keeps them
+    held = {**spec.fixed, **{k: f"the solution hard-codes it ({c.how})" for k, c in kept.items()}}
+    fitted.assignment = with_fields(replace(a, spec=replace(spec, fixed=held)), {k: c.value for k, c in kept.items()})
+    fitted.fractions = now
+    for k, c in kept.items():
+        fitted.constants[k] = c
+        fitted.findings.append(Finding(k, c.value, f"{c.how}; the solution reads no {FIELD_ROLES[k][0]}",
+                                       "certain" if c.named else "likely"))
+
+
+# -- 4. the lights ---------------------------------------------------------------------------------
+
+EXTRA_COLOURS = ((0.3, 0.5, 1.0, 1.0), (0.4, 1.0, 0.4, 1.0), (1.0, 0.4, 0.8, 1.0), (1.0, 1.0, 0.3, 1.0))
+SCENES_WITH_MORE = 2  # scenes added, each the set-up's next visible scene with the solution's lights
+
+
+def lights_read(plan: BindingPlan) -> tuple[int, dict[str, int]]:
+    """How many lights the program reads: by number (`LightPosition2`, `lights[1]`), and by kind
+    (`pointLights[3]`: 4 point lights)."""
+    numbered, kinds = 1, {}
+    for b in plan.uniforms:
+        for key in b.elements or (b.role,):
+            if "@" not in key:
+                continue
+            slot = key.split("@", 1)[1]
+            if slot.isdigit():
+                numbered = max(numbered, int(slot) + 1)
+            else:
+                kind = slot.rstrip("0123456789")
+                kinds[kind] = max(kinds.get(kind, 0), int(slot[len(kind):] or 0) + 1)
+    return numbered, kinds
+
+
+def fit_lights(m: Measure, fitted: Fitted, progress: Progress = _quiet) -> None:
+    """Where the solution reads more point lights than any scene has, scenes with that many: the
+    set-up's first visible scenes with lights of other colours and places added, kept where the
+    solution's renders of them match the reference (then the model lights with them all)."""
+    numbered, kinds = lights_read(fitted.bound.plan)
+    a = fitted.assignment
+    want = max(numbered, kinds.get("point", 0))
+    if set(kinds) - {"point"} or want <= max(len(s.all_lights) for s in a.scenes):
+        if set(kinds) - {"point"} and not all(
+                any(sum(x.resolved_kind == k for x in s.all_lights) >= n for s in a.scenes) for k, n in kinds.items()):
+            fitted.questions.append(f"the solution reads lights of kinds {kinds}, more than the scenes have; add "
+                                    "scenes with `lights:` of those kinds")
+        return
+    progress(f"lights: scenes with {want} point lights")
+    added = []
+    for scene in [s for s in a.scenes if not s.hidden][:SCENES_WITH_MORE]:
+        first = scene.light
+        more = [replace(first, kind=None, position=_placed(first.position, k), color=EXTRA_COLOURS[(k - 1) % 4],
+                        ambient=(0.05, 0.05, 0.05, 1.0), specular=None)
+                for k in range(1, want)]
+        added.append(replace(scene, id=f"{scene.id}-{want}-lights", title=f"{scene.title}, with {want} lights",
+                             notes=f"written by shadergrade init: the solution reads {want} lights",
+                             light=first, lights=(first, *more)))
+    scenes = (*a.scenes, *added)
+    trial = replace(a, spec=replace(a.spec, light_slots=max(s.light_slots for s in scenes)), scenes=scenes)
+    got = m.fractions(trial, fitted.bound, added)
+    if min(got) >= MATCHED:
+        fitted.assignment = trial
+        fitted.added = [(s.id.rsplit(f"-{want}-lights", 1)[0], s) for s in added]
+        fitted.fractions = [*fitted.fractions, *got]
+        fitted.findings.append(Finding("lights", want, f"the solution reads {want} point lights (its names number "
+                                       f"them); {len(added)} scenes with {want} lights added, which it renders right",
+                                       "certain"))
+    else:
+        fitted.questions.append(f"the solution reads {want} lights, but its renders of scenes with {want} lights "
+                                f"match the reference at {100 * min(got):.0f} % only: check the extra lights' names")
+
+
+def _placed(position: tuple[float, ...], k: int) -> tuple[float, ...]:
+    """Light k's place: the first light's mirrored left-right, then up-down, then both."""
+    x, y, z, *w = position
+    sx, sy = ((-1, 1), (1, -1), (-1, -1), (-0.5, 0.5))[(k - 1) % 4]
+    return (x * sx if x else -2.0 * sx, y * sy, z, *(w or [1.0]))
 
 
 def _uses_k(a: Assignment) -> bool:
@@ -391,6 +496,7 @@ def fit(m: Measure, names: list[str], progress: Progress = _quiet) -> Fitted:
         fit_model(m, fitted, progress)
     if min(fitted.fractions) < MATCHED:
         fit_constants(m, fitted, progress)
+    fit_lights(m, fitted, progress)
     others = [n for n in explain if n != top.name]
     if others:
         fitted.questions.append(

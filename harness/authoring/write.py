@@ -19,7 +19,7 @@ import yaml
 from ..assignment import Assignment
 from ..dataio import to_data
 from ..errors import OutputError
-from ..scene import AssignmentSpec
+from ..scene import AssignmentSpec, LightSpec
 from .fit import Finding, Fitted
 
 # the order an instructor reads them in; light_slots is the loader's own
@@ -56,12 +56,13 @@ def write_folder(fitted: Fitted, base: Assignment, out: Path, *, id: str, title:
     out.mkdir(parents=True, exist_ok=True)
     a = fitted.assignment
     files = scene_files(base)
-    if [s.id for s in base.scenes] != [s.id for s in a.scenes] or len(files) != len(a.scenes):
+    own = a.scenes[:len(a.scenes) - len(fitted.added)]  # the set-up's, then those init made
+    if [s.id for s in base.scenes] != [s.id for s in own] or len(files) != len(own):
         raise RuntimeError("the fitted scenes do not follow the set-up's files")  # a bug of ours
     names = _scene_names(files)
     (out / "scenes").mkdir(exist_ok=True)
     changed = {f.key: f for f in fitted.findings if f.key in fitted.constants}
-    for path, name, scene in zip(files, names, a.scenes, strict=True):
+    for path, name, scene in zip(files, names, own, strict=True):
         text = path.read_text(encoding="utf-8")
         data = yaml.safe_load(text) or {}
         if name != path.name and "id" not in data:
@@ -77,6 +78,15 @@ def write_folder(fitted: Fitted, base: Assignment, out: Path, *, id: str, title:
                                   hint="give the scene a mesh path inside its assignment's folder")
             dest.parent.mkdir(parents=True, exist_ok=True)
             shutil.copyfile(path.parent / mesh, dest)
+    for k, (source, scene) in enumerate(fitted.added):
+        i = next(i for i, s in enumerate(base.scenes) if s.id == source)
+        data = yaml.safe_load(files[i].read_text(encoding="utf-8")) or {}
+        data.pop("light", None)
+        data.update(id=scene.id, title=scene.title, notes=scene.notes,
+                    lights=[_light_data(x) for x in scene.all_lights])
+        said = f"# written by `shadergrade init`: {names[i]} with the {len(scene.all_lights)} lights the solution reads"
+        body = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=110, allow_unicode=True)
+        (out / "scenes" / f"99-{k + 1}-{scene.id}.yaml").write_text(f"{said}\n{body}", encoding="utf-8")
     spec = _relative_textures(a.spec, out)
     spec_data = to_data(spec)
     spec_data.update(id=id, title=title, scenes="scenes/*.yaml")
@@ -125,6 +135,12 @@ def _with_constants(text: str, data: dict[str, Any], changed: dict[str, Finding]
     said = [f"# {k}: {flow(_plain(f.value))} by `shadergrade init`: {f.how}" for k, f in changed.items()]
     body = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=110, allow_unicode=True)
     return "\n".join([*comments, *said, body.rstrip("\n")]) + "\n"
+
+
+def _light_data(light: LightSpec) -> dict[str, Any]:
+    """A light as a scene file gives it: the fields that are not the defaults."""
+    default = to_data(LightSpec())
+    return {k: v for k, v in to_data(light).items() if v is not None and v != default[k]}
 
 
 def _plain(value: Any) -> Any:

@@ -9,6 +9,7 @@ tells it what is on its way (`expect`).
 
 from __future__ import annotations
 
+import hashlib
 from collections import OrderedDict
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
@@ -37,24 +38,31 @@ class RefKey:
     base_dir: str = ""  # what the scene's mesh file is relative to
     term: str | None = None  # the term render's term; None for the full render
     overrides: str = ""  # a digest of the uniform values a fitting candidate replaces ("" for none)
+    # a term render's held roles (Assignment.held_roles): term checks leave them on, so two set-ups
+    # holding different values on one scene draw different term renders
+    held: str = ""
 
     @classmethod
     def of(cls, assignment: Assignment, variant: Variant, mistake: Mistake | None = None,
            scene: SceneSpec | None = None, term: str | None = None) -> RefKey:
         spec = assignment.spec
+        held = ",".join(sorted(assignment.held_roles)) if term is not None else ""
         return cls(Model.of(spec), variant, mistake.id if mistake else None,
-                   scene.render_key if scene else "", str(scene.base_dir) if scene else "", term)
+                   scene.render_key if scene else "", str(scene.base_dir) if scene else "", term, held=held)
 
     @property
     def program(self) -> RefKey:
         """The key of the program alone (what the GL side compiles once)."""
-        return replace(self, scene="", base_dir="", term=None, overrides="")
+        return replace(self, scene="", base_dir="", term=None, overrides="", held="")
 
     @property
     def render(self) -> RefKey:
         """The key shared by a program's renders of one scene (full, terms, fitted values): what
         the disk key is made from."""
-        return replace(self, term=None, overrides="")
+        return replace(self, term=None, overrides="", held="")
+
+
+_ONE_LIGHT_COLOUR = "lightSpecular"  # what most set-ups hold: their disk keys stay as they were
 
 
 def footprint(frame: Frame) -> int:
@@ -137,4 +145,6 @@ class ReferenceStore:
         if base is None:
             assert disk_base is not None, "a render is expected only after `missing` described it"
             base = self._disk_bases[key.render] = disk_base()
-        return f"{base}-{key.term or 'full'}" + (f"-{key.overrides}" if key.overrides else "")
+        held = f"-h{hashlib.sha256(key.held.encode()).hexdigest()[:12]}" if key.held not in ("", _ONE_LIGHT_COLOUR) \
+            else ""
+        return f"{base}-{key.term or 'full'}{held}" + (f"-{key.overrides}" if key.overrides else "")
