@@ -396,7 +396,7 @@ SCENES_WITH_MORE = 2  # scenes added, each the set-up's next visible scene with 
 def lights_read(plan: BindingPlan) -> tuple[int, dict[str, int]]:
     """How many lights the program reads: by number (`LightPosition2`, `lights[1]`), and by kind
     (`pointLights[3]`: 4 point lights)."""
-    numbered, kinds = 1, {}
+    numbered, kinds = 1, dict[str, int]()
     for b in plan.uniforms:
         for key in b.elements or (b.role,):
             if "@" not in key:
