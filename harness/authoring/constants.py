@@ -57,6 +57,8 @@ def _as_field_value(field: str, numbers: tuple[float, ...]) -> float | tuple[flo
         if len(numbers) == 3:
             numbers = (*numbers, 1.0)
         return numbers if len(numbers) == 4 and all(0 <= x <= 10 for x in numbers) else None
+    if len(set(numbers)) == 1:  # `vec3 ks = vec3(0.5)`: one coefficient for every channel
+        numbers = numbers[:1]
     if len(numbers) != 1 or numbers[0] < 0 or (field == "material.shininess" and numbers[0] <= 0):
         return None
     return numbers[0]
@@ -87,6 +89,20 @@ def _common(a: str, b: str) -> int:
     return best
 
 
+_TERM_WORDS = {"material.ka": ("ambient", "amb"), "material.kd": ("diffuse", "diff"),
+               "material.ks": ("specular", "spec")}
+_K_WORDS = ("strength", "coef", "coeff", "coefficient", "factor", "k", "reflectivity")
+
+
+def _strength(name: str, field: str) -> float:
+    """`specularStrength`, `ambient_coeff`, `kSpec`: a term's coefficient by its words (LearnOpenGL
+    writes its strengths into the shader)."""
+    if field not in _TERM_WORDS:
+        return 0.0
+    words = [w.lower() for w in re.findall(r"[A-Z]?[a-z]+|[A-Z]+(?![a-z])|\d+", name)]
+    return 1.0 if any(w in _TERM_WORDS[field] for w in words) and any(w in _K_WORDS for w in words) else 0.0
+
+
 SHORT = {"material.shininess": ("n", "ns", "exp", "alpha")}  # one-letter names the lecture's formulas use
 
 
@@ -101,9 +117,10 @@ def candidates(field: str, sources: dict[str, str]) -> list[Constant]:
         for pattern, form in ((_DECLARED, "`{0} = {1}`"), (_DEFINE, "`#define {0} {1}`")):
             for m in pattern.finditer(clean):
                 name, lit = m.group(1), m.group(2)
-                like = max(_likeness(name, role), 1.0 if name.lower() in SHORT.get(field, ()) else 0.0)
-                if pattern is _DEFINE and field in _COLOUR_FIELDS and re.fullmatch(r"[-+]?\d+", lit):
-                    continue  # `#define GATE_SPECULAR 0`: a switch, not a colour
+                like = max(_likeness(name, role), 1.0 if name.lower() in SHORT.get(field, ()) else 0.0,
+                           _strength(name, field))
+                if pattern is _DEFINE and re.fullmatch(r"[-+]?\d+", lit) and like < 1.0:
+                    continue  # `#define GATE_SPECULAR 0`: a switch, unless named as the value exactly
                 value = _as_field_value(field, literal_value(lit))
                 if like >= 0.6 and value is not None:
                     found.append((like, Constant(field, value, f"{form.format(name, lit)} in {file}")))

@@ -19,14 +19,16 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from typing import Any
 
 from ..assignment import Assignment, load_assignment
 from ..contract import BindingPlan
+from ..glsl import SourceProblem
 from ..grading import compare as cmp
 from ..grading import infer
 from ..grading.run import no_value
-from ..grading.session import Bound, Session, bind
+from ..grading.session import Bound, Session, bind, plan_for
 from ..reference import Variant, variants
 from ..roles import UNIFORMS, base_role
 from ..scene import FIELD_ROLES, SceneSpec, VariantsSpec
@@ -111,9 +113,17 @@ class Measure:
 
     problems: list[str] = field(default_factory=list)  # why it did not bind, where it did not
 
+    program: Bound | None = None  # compiled once: each set-up binds its names its own way
+
     def bind(self, a: Assignment) -> Bound | None:
-        assert self.submission.vertex and self.submission.fragment
-        bound = bind(self.session.gl, self.submission.vertex, self.submission.fragment, a)
+        vs, fs = self.submission.vertex, self.submission.fragment
+        assert vs and fs
+        if self.program is not None and self.program.program.generation == self.session.gl.generation:
+            bound: Bound | list[SourceProblem] = Bound(self.program.program, plan_for(self.program.program, vs, fs, a))
+        else:
+            bound = bind(self.session.gl, vs, fs, a)
+            if not isinstance(bound, list):
+                self.program = bound
         if isinstance(bound, list):  # it does not compile or link: the same on every set-up
             self.problems[:] = [f"{p.file} line {p.line}: {p.message}" if p.line else f"{p.file}: {p.message}"
                                 for p in bound]
@@ -132,10 +142,15 @@ class Measure:
             sp = r.scene_plan(a, scene)
             [frame] = r.gl.submit_passes(bound.program, bound.plan, r.mesh(scene), [sp.passes[0]], scene.size,
                                          scene.background, sp.state).result()
-            refs = [r.reference_frames(a, scene, v, (None,))[0] for v in sp.variants]
-            self.renders += 1 + len(refs)
             tol = a.tolerance(scene).abs
-            out.append(max(cmp.match_fractions(frame, refs, tolerance=tol, nan_matches_nan=True)))
+            best = 0.0
+            for v in sp.variants:  # the default first: where it matches, the others need no render
+                ref = r.reference_frames(a, scene, v, (None,))[0]
+                self.renders += 1
+                best = max(best, cmp.match_fractions(frame, [ref], tolerance=tol, nan_matches_nan=True)[0])
+                if best >= MATCHED:
+                    break
+            out.append(best)
         return out
 
     def nearest_variant(self, a: Assignment, bound: Bound) -> Variant:
@@ -160,6 +175,12 @@ class Measure:
 def _probe_scenes(a: Assignment) -> tuple[SceneSpec, ...]:
     visible = [s for s in a.scenes if not s.hidden] or list(a.scenes)
     return tuple(replace(s, id=f"{s.id}.probe", size=PROBE_SIZE) for s in visible[:PROBE_SCENES])
+
+
+@lru_cache(maxsize=None)
+def shipped(name: str) -> Assignment:
+    """A shipped assignment, read once a process (init tries each on every solution)."""
+    return load_assignment(name)
 
 
 def _mean(xs: list[float]) -> float:
@@ -194,7 +215,7 @@ def choose_base(m: Measure, names: list[str], progress: Progress = _quiet) -> li
     vs_name, fs_name = _file_names(m.submission)
     for i, name in enumerate(names):
         progress(f"set-up {i + 1}/{len(names)}: {name}")
-        a = load_assignment(name)
+        a = shipped(name)
         bound = m.bind(a)
         if bound is None or not bound.plan.ok:
             continue

@@ -47,7 +47,7 @@ def solution_files() -> FilesSpec:
     vertex: list[str] = []
     fragment: list[str] = []
     for name in _bases():
-        files = load_assignment(name).spec.files
+        files = fit.shipped(name).spec.files
         vertex += [f for f in files.vertex if f not in vertex]
         fragment += [f for f in files.fragment if f not in fragment]
     return FilesSpec(tuple(vertex), tuple(fragment))
@@ -81,7 +81,7 @@ def run_init(solution: Path, out: Path, *, like: str | None = None, session: Ses
     m = fit.Measure(session, sub)
     names = [like] if like else _bases()
     fitted = fit.fit(m, names, progress)
-    base = load_assignment(fitted.base)
+    base = fit.shipped(fitted.base)
     ident = assignment_id or _identifier(out.resolve().name)
     header = _header(fitted, solution, like)
     title = f"{base.spec.title} (set up by shadergrade init from {solution.name or 'the solution'})"

@@ -227,6 +227,12 @@ def bind(gl: GLBackend, vs: ShaderSource, fs: ShaderSource, assignment: Assignme
     program = gl.compile(vs, fs, whose="student" if assignment is not None else "reference")
     if isinstance(program, list):
         return program
+    return Bound(program, plan_for(program, vs, fs, assignment))
+
+
+def plan_for(program: Program, vs: ShaderSource, fs: ShaderSource, assignment: Assignment | None) -> BindingPlan:
+    """How a linked program's names bind on an assignment (init asks for one program on each
+    shipped set-up)."""
     declared = {n: (t, vs.file, line) for n, (t, line) in declared_uniforms(vs.text).items()}
     declared.update({n: (t, fs.file, line) for n, (t, line) in declared_uniforms(fs.text).items()
                      if n not in declared})
@@ -239,7 +245,7 @@ def bind(gl: GLBackend, vs: ShaderSource, fs: ShaderSource, assignment: Assignme
                          maps=assignment.spec.map_roles if assignment else None)
     if assignment is not None:  # what the linker lets through in GLSL 1.30+, told in both files
         plan = replace(plan, warnings=(*plan.warnings, *unwritten_varyings(vs, fs)))
-    return Bound(program, plan)
+    return plan
 
 
 def _variants_for(assignment: Assignment, scene: SceneSpec) -> list[Variant]:
