@@ -446,8 +446,8 @@ def _parser() -> argparse.ArgumentParser:
     g = command("grade", "grade one submission folder")
     g.add_argument("submission", type=Path, help="folder with the vertex and fragment shader")
     g.add_argument("--assignment", "-a", default=None,
-                   help="shipped assignment name (phong, phong-diffuse, gouraud, gouraud-diffuse, course2013-phong, "
-                        "course2013-gouraud-diffuse, course2015-phong) or a folder; default: " + DEFAULT_ASSIGNMENT)
+                   help="shipped assignment name (" + ", ".join(shipped_assignments()) + ") or a folder; default: "
+                        + DEFAULT_ASSIGNMENT)
     g.add_argument("--json", dest="json_out", action="store_true", help="print the JSON result instead of a table "
                                                                         "(the same as --format json)")
     g.add_argument("--format", dest="fmt", choices=FORMATS, default=None,

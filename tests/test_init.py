@@ -261,3 +261,42 @@ def test_init_never_writes_over_an_assignment_and_says_what_does_not_compile(ses
         run_init(sol, tmp_path / "out", session=session)
     with pytest.raises(SubmissionError, match=r"phong.vert line 48: .*cannot be assigned"):
         run_init(SUBMISSIONS / "lecture_phong_as_printed", tmp_path / "other", session=session)
+
+
+@pytest.mark.subprocess
+def test_the_command_writes_validates_and_shows_its_progress(session, tmp_path):
+    """`shadergrade init` as an instructor runs it: progress on stderr, the folder, the solution's
+    grade and validate's matrix on stdout, exit 0; the folder then grades hand-ins; a second run
+    into the same folder is refused (exit 2), never written over."""
+    import os
+    import subprocess
+    import sys
+
+    def run(*args: str) -> subprocess.CompletedProcess[str]:
+        proc = subprocess.run([sys.executable, "-m", "shadergrade", *args], capture_output=True, text=True,
+                              env={**os.environ, "NO_COLOR": "1"}, timeout=300)
+        assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
+        return proc
+
+    out = tmp_path / "course"
+    proc = run("init", "--solution", str(SUBMISSIONS / "course2015_phong_students_own_names"), "--out", str(out))
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "set-up 1/14: phong" in proc.stderr and "validate: the known mistakes" in proc.stderr
+    assert f"wrote {out / 'assignment.yaml'} (10 scenes)" in proc.stdout
+    assert "the solution on it: 100/100 (100.0 %)" in proc.stdout and "all known mistakes are caught" in proc.stdout
+    assert "QUESTION: `Position` bound as lightPosition" in proc.stdout
+    graded = run("grade", str(SUBMISSIONS / "course2015_phong_rotations_reversed"), "-a", str(out))
+    assert graded.returncode == 1 and "NOT PASSED" in graded.stdout
+    again = run("init", "--solution", str(SUBMISSIONS / "course2015_phong_correct"), "--out", str(out))
+    assert again.returncode == 2 and "already holds an assignment.yaml" in again.stderr
+
+
+def test_grade_help_lists_every_shipped_assignment():
+    from shadergrade.cli import _parser
+    from shadergrade.resources import shipped_assignments
+
+    import re
+
+    text = " ".join(_parser()._subparsers._group_actions[0].choices["grade"].format_help().split())  # type: ignore
+    text = re.sub(r"-\s+", "-", text)  # argparse wraps lines at hyphens too
+    assert all(name in text for name in shipped_assignments())
