@@ -292,10 +292,10 @@ def test_the_command_writes_validates_and_shows_its_progress(session, tmp_path):
 
 
 def test_grade_help_lists_every_shipped_assignment():
+    import re
+
     from shadergrade.cli import _parser
     from shadergrade.resources import shipped_assignments
-
-    import re
 
     text = " ".join(_parser()._subparsers._group_actions[0].choices["grade"].format_help().split())  # type: ignore
     text = re.sub(r"-\s+", "-", text)  # argparse wraps lines at hyphens too
