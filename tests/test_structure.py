@@ -14,7 +14,7 @@ from pathlib import Path
 from conftest import ROOT
 
 PACKAGE = ROOT / "harness"
-WINGS = {"gl", "grading", "diagnosis", "quality", "cache", "report", "batch"}
+WINGS = {"gl", "grading", "diagnosis", "quality", "cache", "report", "batch", "authoring"}
 
 
 def _module(path: Path) -> str:
