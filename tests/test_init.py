@@ -289,6 +289,10 @@ def test_the_command_writes_validates_and_shows_its_progress(session, tmp_path):
     assert graded.returncode == 1 and "NOT PASSED" in graded.stdout
     again = run("init", "--solution", str(SUBMISSIONS / "course2015_phong_correct"), "--out", str(out))
     assert again.returncode == 2 and "already holds an assignment.yaml" in again.stderr
+    # a "solution" that never finishes a frame runs in a render server of its own, and is told
+    hangs = run("init", "--solution", str(SUBMISSIONS / "endless_loop"), "--out", str(tmp_path / "hung"))
+    assert hangs.returncode == 2 and "the solution's render failed (timeout" in hangs.stderr, hangs.stderr
+    assert not (tmp_path / "hung" / "assignment.yaml").exists()
 
 
 def test_grade_help_lists_every_shipped_assignment():

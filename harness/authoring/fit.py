@@ -211,7 +211,8 @@ def choose_base(m: Measure, names: list[str], progress: Progress = _quiet) -> li
     by how much of the probe renders match, then
     by the solution's file names among the set-up's (its own first), then by names left unbound,
     then as listed."""
-    out = []
+    out: list[_Candidate] = []
+    checked = False
     vs_name, fs_name = _file_names(m.submission)
     for i, name in enumerate(names):
         progress(f"set-up {i + 1}/{len(names)}: {name}")
@@ -219,6 +220,9 @@ def choose_base(m: Measure, names: list[str], progress: Progress = _quiet) -> li
         bound = m.bind(a)
         if bound is None or not bound.plan.ok:
             continue
+        if not out and not checked:  # one full render first: a shader that hangs stops init here, not 14 times
+            m.fractions(a, bound, a.scenes[:1])
+            checked = True
         bound, found = infer.infer(m.session, a, bound, max_renders=INIT_RENDERS, max_names=8, per_name=8)
         probe = replace(a, scenes=_probe_scenes(a))
         score = _mean(m.fractions(probe, bound))

@@ -12,12 +12,14 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from ..assignment import Assignment, load_assignment
 from ..errors import SubmissionError
+from ..gl.seam import RenderFault
 from ..grading.session import Session
+from ..reference import variants
 from ..resources import DEFAULT_ASSIGNMENT, shipped_assignments
 from ..results import GradeResult
 from ..scene import FilesSpec
@@ -80,8 +82,22 @@ def run_init(solution: Path, out: Path, *, like: str | None = None, session: Ses
     sub = read_solution(solution)
     m = fit.Measure(session, sub)
     names = [like] if like else _bases()
-    fitted = fit.fit(m, names, progress)
+    try:
+        fitted = fit.fit(m, names, progress)
+    except RenderFault as fault:  # a solution that hangs or takes the driver down is no solution
+        raise SubmissionError(f"{solution}: the solution's render failed ({fault.kind}: {fault.message})",
+                              hint="init needs shaders that render every scene; grade them with `shadergrade "
+                                   "grade` to see where") from None
     base = fit.shipped(fitted.base)
+    progress("grading the solution on the set-up found")
+    first, _ = grade_inline(replace(fitted.assignment, mistakes=()), sub, session=session)
+    drawn = sorted({c.variant for c in first.cases if c.variant})
+    accepted = variants(fitted.assignment.spec)
+    if len(accepted) > 1 and drawn:
+        fitted.questions.append(
+            f"`variants:` accepts {len(accepted)} readings of the open choices, as the set-up `{fitted.base}` does; "
+            f"the solution's renders match {' and '.join(drawn)}. If your course does not leave these choices "
+            "open, keep only the solution's values there")
     ident = assignment_id or _identifier(out.resolve().name)
     header = _header(fitted, solution, like)
     title = f"{base.spec.title} (set up by shadergrade init from {solution.name or 'the solution'})"
