@@ -3,6 +3,7 @@ own solution, for the framework styles courses use, that grades as a hand-writte
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 from pathlib import Path
 
@@ -250,6 +251,20 @@ def test_more_lights_than_the_scenes_have_get_scenes_with_them(session, tmp_path
     result, _ = grade_inline(made.assignment, load_submission(only_first, made.assignment.spec.files), session=session)
     lost = {c.id for c in result.cases if c.points < c.max_points}
     assert {s.id for s in added} <= lost
+
+
+def test_a_name_nothing_explains_is_a_question_and_stays_unset(session, tmp_path):
+    """`wobble` reads 0 in the solution's world (it adds nothing): no role makes the render better,
+    so init binds none and asks."""
+    sol = _solution(tmp_path / "sol", Model("phong"), LECTURE, (
+        ("varying vec3 lPos;", "uniform float wobble;\nvarying vec3 lPos;"),
+        ("gl_FragColor = vec4(illuminate(lPos, vPos, vNorm, eye), 1.0);",
+         "gl_FragColor = vec4(illuminate(lPos, vPos, vNorm, eye) + wobble, 1.0);")))
+    made = run_init(sol, tmp_path / "out", session=session)
+    assert made.ok and made.base == "phong" and made.assignment.spec.aliases == {}
+    [q] = [q for q in made.questions if "`wobble`" in q]
+    assert re.search(r"\(float, phong\.(vert|frag) line \d+\)", q) and "it stays 0" in q
+    assert "# QUESTION: `wobble` (float, phong." in (made.folder / "assignment.yaml").read_text()
 
 
 def test_init_never_writes_over_an_assignment_and_says_what_does_not_compile(session, tmp_path):

@@ -522,6 +522,12 @@ def fit(m: Measure, names: list[str], progress: Progress = _quiet) -> Fitted:
     if min(fitted.fractions) < MATCHED:
         fit_constants(m, fitted, progress)
     fit_lights(m, fitted, progress)
+    for u in fitted.bound.plan.unbound:
+        if u.why == "unknown" and not u.is_attribute:
+            fitted.questions.append(
+                f"`{u.name}` ({u.glsl_type}, {u.file}{f' line {u.line}' if u.line else ''}) is no name the set-up "
+                "sets, and the solution's renders did not show what it is: it stays 0. If the framework sets it, "
+                "add it to `uniforms:` (a value) or `aliases:` (a role)")
     others = [n for n in explain if n != top.name]
     if others:
         fitted.questions.append(
