@@ -7,6 +7,7 @@ import re
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from conftest import ASSIGNMENTS, SUBMISSIONS, write_reference
@@ -190,6 +191,22 @@ def test_constants_in_the_shader_become_the_scenes_values(session, tmp_path):
         ("uniform float ks;", "const float ks = 0.0;"), ("uniform float shininess;", "const float shininess = 20.0;")))
     result, _ = grade_inline(a, load_submission(wrong, a.spec.files), session=session)
     assert not result.passed
+
+
+@pytest.mark.parametrize("space", ["world", "eye"])
+def test_a_light_the_shader_places_itself_is_placed_so_in_every_scene(space, session, tmp_path):
+    """`const vec4 lightPosition = vec4(1, 2, 3, 1);` used in world space (moved by the view) or
+    as it is, in eye space: no scene's light is there, so no set-up explains the solution until the
+    scenes put the light where the shader does."""
+    sol = _solution(tmp_path / "sol", Model("phong", light_space=space), LECTURE, (
+        ("uniform vec4 lightPosition;", "const vec4 lightPosition = vec4(1.0, 2.0, 3.0, 1.0);"),))
+    made = run_init(sol, tmp_path / "out", session=session)
+    assert made.ok, [(c.id, c.points) for c in made.solution.cases]
+    assert all(s.light.position == (1.0, 2.0, 3.0, 1.0) for s in made.assignment.scenes)
+    assert "light.position" in made.assignment.spec.fixed
+    # the space as the shader uses it, unless the set-up's view is the identity (world space is eye space)
+    views = [s.matrices_rowmajor()[1] for s in made.assignment.scenes]
+    assert made.assignment.spec.light_space == space or all(np.allclose(v, np.eye(4)) for v in views)
 
 
 def test_the_lighting_model_is_fitted_where_no_set_up_has_it(session, tmp_path):

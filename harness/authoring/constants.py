@@ -25,6 +25,8 @@ _DECLARED = re.compile(rf"\b(?:const\s+)?(?:(?:lowp|mediump|highp)\s+)?(?:float|
 _DEFINE = re.compile(rf"^\s*#\s*define\s+(\w+)\s+\(?\s*({_LITERAL})\s*\)?\s*$", re.M)
 _POW = re.compile(rf"\bpow\s*\((?:[^()]|\([^()]*(?:\([^()]*\)[^()]*)*\))*,\s*({_NUMBER})\s*\)")
 _BY_ROLE = {r.name: r for r in UNIFORMS}
+# the scene fields a shader may hard-code, and their roles: the lighting values, and the light's place
+FIELDS = {**FIELD_ROLES, "light.position": ("lightPosition",)}
 _COLOUR_FIELDS = {"light.color", "light.specular", "light.ambient", "material.ambient", "material.diffuse",
                   "material.specular"}
 
@@ -33,10 +35,11 @@ _COLOUR_FIELDS = {"light.color", "light.specular", "light.ambient", "material.am
 class Constant:
     """A value the solution writes for a scene field, and where it was read."""
 
-    field: str  # a FIELD_ROLES key: material.shininess
+    field: str  # a FIELDS key: material.shininess
     value: float | tuple[float, ...]  # a number, or an RGBA colour
     how: str  # said in the assignment's comments: "`const float shininess = 20.0;` in phong.frag"
     named: bool = True  # read from a name like the field's role; False: the exponent of a pow, or a default
+    space: str = "world"  # for the light's position: the space the shader uses it in
 
 
 def literal_value(text: str) -> tuple[float, ...]:
@@ -51,6 +54,8 @@ def literal_value(text: str) -> tuple[float, ...]:
 
 
 def _as_field_value(field: str, numbers: tuple[float, ...]) -> float | tuple[float, ...] | None:
+    if field == "light.position":  # a point: w = 1 unless the shader gives one
+        return (*numbers, 1.0) if len(numbers) == 3 else numbers if len(numbers) == 4 else None
     if field in _COLOUR_FIELDS:
         if len(numbers) == 1:
             numbers = numbers * 3
@@ -110,7 +115,7 @@ def candidates(field: str, sources: dict[str, str]) -> list[Constant]:
     """The values `sources` (file name -> text) write for one scene field, the likeliest first:
     named literals like the field's role, the exponent of `pow` for the shininess, then what a
     shader without the value computes with (a coefficient of 1, a white colour)."""
-    [role] = FIELD_ROLES[field]
+    [role] = FIELDS[field]
     found: list[tuple[float, Constant]] = []
     for file, text in sources.items():
         clean = strip_comments(text)
@@ -135,7 +140,8 @@ def candidates(field: str, sources: dict[str, str]) -> list[Constant]:
     for _, c in found:
         if all(c.value != o.value for o in out):
             out.append(c)
-    default = (1.0, 1.0, 1.0, 1.0) if field in _COLOUR_FIELDS else None if field == "material.shininess" else 1.0
+    default = (1.0, 1.0, 1.0, 1.0) if field in _COLOUR_FIELDS else \
+        None if field in ("material.shininess", "light.position") else 1.0
     if default is not None and all(o.value != default for o in out):
         what = "white" if field in _COLOUR_FIELDS else "1"
         out.append(Constant(field, default, f"the shaders read no value for it: {what}, as if left out", False))

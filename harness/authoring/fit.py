@@ -17,7 +17,7 @@ Every render here is the solution's own or the reference's: no student code runs
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from typing import Any
@@ -31,7 +31,7 @@ from ..grading.run import no_value
 from ..grading.session import Bound, Session, bind, plan_for
 from ..reference import Variant, variants
 from ..roles import UNIFORMS, base_role
-from ..scene import FIELD_ROLES, SceneSpec, VariantsSpec
+from ..scene import SceneSpec, VariantsSpec
 from ..submission import Submission
 from . import constants
 
@@ -224,7 +224,8 @@ def choose_base(m: Measure, names: list[str], progress: Progress = _quiet) -> li
             m.fractions(a, bound, a.scenes[:1])
             checked = True
         bound, found = infer.infer(m.session, a, bound, max_renders=INIT_RENDERS, max_names=8, per_name=8)
-        probe = replace(a, scenes=_probe_scenes(a))
+        # the values the shaders write under their names in place: a set-up is ranked as it would grade
+        probe = named_constants(m, replace(a, scenes=_probe_scenes(a)), bound)
         score = _mean(m.fractions(probe, bound))
         files = a.spec.files
         named = _place(vs_name, files.vertex) + _place(fs_name, files.fragment)
@@ -348,35 +349,66 @@ def _with_first(values: tuple[Any, ...], found: Any) -> tuple[Any, ...]:
 
 # -- 3. constants in the shader --------------------------------------------------------------------
 
-def fit_constants(m: Measure, fitted: Fitted, progress: Progress = _quiet) -> None:
-    """The scene fields whose roles the solution does not read, set to the values it hard-codes:
-    all the named ones at once first (a highlight written with three constants shows right only
-    with all three), then each field in turn tries its other candidates and the scenes' own value,
-    twice round, keeping what matches better; a value the picture does not need is left out."""
-    sub = m.submission
+def _sources(sub: Submission) -> dict[str, str]:
     assert sub.vertex and sub.fragment
-    sources = {sub.vertex.file.rsplit("/", 1)[-1]: sub.vertex.text, sub.fragment.file.rsplit("/", 1)[-1]:
-               sub.fragment.text}
-    read = {base_role(r) for r in fitted.bound.plan.roles()}
-    a = fitted.assignment
+    return {sub.vertex.file.rsplit("/", 1)[-1]: sub.vertex.text, sub.fragment.file.rsplit("/", 1)[-1]:
+            sub.fragment.text}
+
+
+def constant_options(m: Measure, a: Assignment, bound: Bound) -> dict[str, list[constants.Constant | None]]:
+    """Per scene field whose role the solution does not read: None (the scenes' own value), then
+    the values the shaders write for it, the likeliest first."""
+    sources = _sources(m.submission)
+    read = {base_role(r) for r in bound.plan.roles()}
     spec = a.spec
     options: dict[str, list[constants.Constant | None]] = {}
-    for name, (role,) in FIELD_ROLES.items():
+    for name, (role,) in constants.FIELDS.items():
         if role in read or name in spec.fixed or name == "light.specular":  # that one is light.color unless given
             continue
         if (name.startswith("material.k") and not _uses_k(a)) or (
                 spec.diffuse_only and name in ("material.specular", "material.ks", "material.shininess")):
             continue
         found = constants.candidates(name, sources)
+        if name == "light.position":  # a place the shader writes in world or in eye space: the set-up's first
+            spaces = sorted(("world", "eye"), key=lambda sp: sp != spec.light_space)
+            found = [replace(c, space=sp) for c in found for sp in spaces
+                     if not (sp == "eye" and spec.lighting_space == "world")]
         if found:
             options[name] = [None, *found]
+    return options
+
+
+def with_constants(a: Assignment, combo: Mapping[str, constants.Constant | None]) -> Assignment:
+    """The scenes with the shader's values (and the light's space, where its place is one)."""
+    light = combo.get("light.position")
+    base = vary(a, light_space=light.space) if light and light.space != a.spec.light_space else a
+    return with_fields(base, {k: c.value for k, c in combo.items() if c})
+
+
+def named_constants(m: Measure, a: Assignment, bound: Bound) -> Assignment:
+    """The set-up with the values the shaders write under a name like the field's (to rank set-ups)."""
+    options = constant_options(m, a, bound)
+    return with_constants(a, {f: next((c for c in o[1:] if c and c.named), None) for f, o in options.items()})
+
+
+def fit_constants(m: Measure, fitted: Fitted, progress: Progress = _quiet) -> None:
+    """The scene fields whose roles the solution does not read, set to the values it hard-codes:
+    all the named ones at once first (a highlight written with three constants shows right only
+    with all three), then each field in turn tries its other candidates and the scenes' own value,
+    twice round, keeping what matches better; a value the picture does not need is left out."""
+    a = fitted.assignment
+    spec = a.spec
+    options = constant_options(m, a, fitted.bound)
     if not options:
         return
     fields = list(options)
 
+    def build(combo: Mapping[str, constants.Constant | None]) -> Assignment:
+        return with_constants(a, combo)
+
     def measure(combo: dict[str, constants.Constant | None]) -> list[float]:
         progress("constants: " + (", ".join(f"{k} = {c.value}" for k, c in combo.items() if c) or "none"))
-        return m.fractions(with_fields(a, {k: c.value for k, c in combo.items() if c}), fitted.bound)
+        return m.fractions(build(combo), fitted.bound)
 
     combo = {f: next((c for c in options[f][1:] if c and c.named), None) for f in fields}
     now = measure(combo)
@@ -404,11 +436,16 @@ def fit_constants(m: Measure, fitted: Fitted, progress: Progress = _quiet) -> No
     # held: the term checks leave them as they are, as the solution cannot zero a constant, and
     # validate --mutants keeps them
     held = {**spec.fixed, **{k: f"the solution hard-codes it ({c.how})" for k, c in kept.items()}}
-    fitted.assignment = with_fields(replace(a, spec=replace(spec, fixed=held)), {k: c.value for k, c in kept.items()})
+    built = build(kept)
+    fitted.assignment = replace(built, spec=replace(built.spec, fixed=held))
+    light = kept.get("light.position")
+    if light is not None and light.space != spec.light_space:
+        fitted.findings.append(Finding("light_space", light.space, f"the light position the solution hard-codes is "
+                                       f"in {light.space} space", "likely"))
     fitted.fractions = now
     for k, c in kept.items():
         fitted.constants[k] = c
-        fitted.findings.append(Finding(k, c.value, f"{c.how}; the solution reads no {FIELD_ROLES[k][0]}",
+        fitted.findings.append(Finding(k, c.value, f"{c.how}; the solution reads no {constants.FIELDS[k][0]}",
                                        "certain" if c.named else "likely"))
 
 
@@ -517,9 +554,13 @@ def fit(m: Measure, names: list[str], progress: Progress = _quiet) -> Fitted:
         fitted.findings.append(Finding(key, i.name if i.role else i.value, how, "likely"))
         fitted.questions.append(f"{how}: is that its meaning?")
     fitted.fractions = m.fractions(a, bound)
+    # the values the shaders write first (a light the scenes place elsewhere leaves no model right),
+    # then the model, then the values again for what the model changed
+    if min(fitted.fractions) < MATCHED:
+        fit_constants(m, fitted, progress)
     if min(fitted.fractions) < MATCHED:
         fit_model(m, fitted, progress)
-    if min(fitted.fractions) < MATCHED:
+    if min(fitted.fractions) < MATCHED and fitted.constants:
         fit_constants(m, fitted, progress)
     fit_lights(m, fitted, progress)
     for u in fitted.bound.plan.unbound:
