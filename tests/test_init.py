@@ -125,7 +125,9 @@ def test_init_on_the_reference_solution_gives_back_the_shipped_assignment(name, 
 
 # the correct hand-ins in each framework's own style, and the shipped assignment they belong to
 CORRECT = {
-    "correct_gl120": "phong", "correct_gles100": "phong", "correct_gl150_out_vec4": "phong",
+    "correct_gl120": "phong", "correct_gles100": "phong", "correct_gl150_out_vec4": "phong", "correct_gl330": "phong",
+    "correct_gles300": "phong", "correct_double_sign_flip": "phong",
+    "correct_gl110_aliases": "phong",  # the early editions' names: course2013-phong's set-up explains it too
     "lecture_gouraud_diffuse": "gouraud-diffuse",  # hard-coded (identity) matrices
     "course2013_phong_correct": "course2013-phong", "course2013_gouraud_diffuse_handout": "course2013-gouraud-diffuse",
     "course2015_phong_correct": "course2015-phong",  # matrices built from parameter uniforms
@@ -134,9 +136,12 @@ CORRECT = {
     "course2015_phong_camera_named_eye_at_up": "course2015-phong",
     "course2015_gouraud_correct": "course2015-gouraud",
     "angel_phong_webgl1": "angel-phong", "angel_gouraud_desktop": "angel-gouraud",  # textbook names
+    "angel_phong_es300": "angel-phong", "angel_gouraud_webgl1": "angel-gouraud",
     "angel_phong_reflect_correct": "angel-phong-reflect",
     "learnopengl_materials": "learnopengl-phong", "learnopengl_multiple_lights": "learnopengl-multiple-lights",
     "learnopengl_basic_lighting": "learnopengl-basic",  # objectColor, strengths in the shader
+    "learnopengl_basic_view_space": "learnopengl-basic", "learnopengl_basic_gouraud": "learnopengl-basic",
+    "learnopengl_point_light_attenuated": "learnopengl-phong",
 }
 
 
@@ -147,6 +152,22 @@ def test_init_on_a_correct_hand_in_gives_back_its_assignment(fixture, session, t
     on_shipped = grade(fixture, name)  # graded once a test session
     assert on_shipped.passed == made.solution.passed
     assert [(c.id, c.points) for c in on_shipped.cases] == [(c.id, c.points) for c in made.solution.cases]
+    if made.assignment.spec.aliases != shipped_aliases(name):  # names of its own: the framework's hand-ins
+        family = sorted(p.name for p in SUBMISSIONS.iterdir() if p.name.startswith(FAMILY.get(name, (fixture,))))
+        assert fixture in family and (name not in FAMILY or len(family) >= 5)
+        for other in family:
+            a, b = grade(other, name), grade_inline(made.assignment, load_submission(
+                SUBMISSIONS / other, made.assignment.spec.files), session=session)[0]
+            assert a.passed == b.passed and [(c.id, round(c.points, 1)) for c in a.cases] == \
+                [(c.id, round(c.points, 1)) for c in b.cases], other
+
+
+# the hand-ins of a framework, graded on an assignment that gained names of its own
+FAMILY = {"course2015-phong": ("course2015_phong", "course2021")}
+
+
+def shipped_aliases(name: str) -> dict[str, list[str]]:
+    return load_assignment(name).spec.aliases
 
 
 # -- worked examples: what init finds where no shipped set-up fits (point 6) --------------------------
