@@ -44,6 +44,20 @@ def _distance(a: str, b: str) -> int:
     return row[-1]
 
 
+def common_run(a: str, b: str) -> int:
+    """The length of the longest run of letters two names share (how much a name looks like a
+    role's: inference and init rank candidates by it)."""
+    best, row = 0, [0] * (len(b) + 1)
+    for ca in a:
+        prev = 0
+        for j, cb in enumerate(b, 1):
+            cur = row[j]
+            row[j] = prev + 1 if ca == cb else 0
+            best = max(best, row[j])
+            prev = cur
+    return best
+
+
 MIN_STRIPPED = 3  # `u`/`a`/`in` prefixes come off only when this many letters remain (`up` is not `P`)
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from ..contract import common_run
 from ..glsl import strip_comments
 from ..roles import UNIFORMS
 from ..scene import FIELD_ROLES
@@ -78,20 +79,8 @@ def _likeness(name: str, role: str) -> float:
         return 1.0
     if len(key) <= 2:  # `n`, `ks`: only exactly (above)
         return 0.0
-    best = max(_common(key, n) for n in names)
+    best = max(common_run(key, n) for n in names)
     return best / len(key) if best >= 3 else 0.0
-
-
-def _common(a: str, b: str) -> int:
-    best, row = 0, [0] * (len(b) + 1)
-    for ca in a:
-        prev = 0
-        for j, cb in enumerate(b, 1):
-            cur = row[j]
-            row[j] = prev + 1 if ca == cb else 0
-            best = max(best, row[j])
-            prev = cur
-    return best
 
 
 _TERM_WORDS = {"material.ka": ("ambient", "amb"), "material.kd": ("diffuse", "diff"),

@@ -19,7 +19,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from ..assignment import Assignment
-from ..contract import Binding, BindingPlan, Unbound
+from ..contract import Binding, BindingPlan, Unbound, common_run
 from ..glsl import SourceProblem
 from ..roles import ATTRIBUTES, UNIFORMS, Role
 from ..scene import SceneSpec, has_value
@@ -241,21 +241,8 @@ def _likeness(name: str, b: Binding) -> float:
     names = [a.replace("_", "").lower() for a in (role.name, *role.aliases)]
     if len(key) < 3:  # `at`, `up`: a short name is like a role whose name ends (or starts) with it (cLookAt, cUp)
         return 0.9 if key and any(n != key and (n.endswith(key) or n.startswith(key)) for n in names) else 0.0
-    best = max(_common(key, n) for n in names)
+    best = max(common_run(key, n) for n in names)
     return best / len(key) if best >= 3 else 0.0
-
-
-def _common(a: str, b: str) -> int:
-    """The length of the longest common substring."""
-    best, row = 0, [0] * (len(b) + 1)
-    for ca in a:
-        prev = 0
-        for j, cb in enumerate(b, 1):
-            cur = row[j]
-            row[j] = prev + 1 if ca == cb else 0
-            best = max(best, row[j])
-            prev = cur
-    return best
 
 
 def _distinct(combo: list[Binding | None]) -> bool:
