@@ -3,7 +3,10 @@ own solution, for the framework styles courses use, that grades as a hand-writte
 
 from __future__ import annotations
 
+import os
 import re
+import subprocess
+import sys
 from dataclasses import replace
 from pathlib import Path
 
@@ -316,21 +319,19 @@ def test_init_never_writes_over_an_assignment_and_says_what_does_not_compile(ses
         run_init(SUBMISSIONS / "lecture_phong_as_printed", tmp_path / "other", session=session)
 
 
+def _run(*args: str) -> subprocess.CompletedProcess[str]:
+    proc = subprocess.run([sys.executable, "-m", "shadergrade", *args], capture_output=True, text=True,
+                          env={**os.environ, "NO_COLOR": "1"}, timeout=300)
+    assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
+    return proc
+
+
 @pytest.mark.subprocess
 def test_the_command_writes_validates_and_shows_its_progress(session, tmp_path):
     """`shadergrade init` as an instructor runs it: progress on stderr, the folder, the solution's
     grade and validate's matrix on stdout, exit 0; the folder then grades hand-ins; a second run
     into the same folder is refused (exit 2), never written over."""
-    import os
-    import subprocess
-    import sys
-
-    def run(*args: str) -> subprocess.CompletedProcess[str]:
-        proc = subprocess.run([sys.executable, "-m", "shadergrade", *args], capture_output=True, text=True,
-                              env={**os.environ, "NO_COLOR": "1"}, timeout=300)
-        assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
-        return proc
-
+    run = _run
     out = tmp_path / "course"
     proc = run("init", "--solution", str(SUBMISSIONS / "course2015_phong_students_own_names"), "--out", str(out))
     assert proc.returncode == 0, proc.stdout + proc.stderr
@@ -342,8 +343,13 @@ def test_the_command_writes_validates_and_shows_its_progress(session, tmp_path):
     assert graded.returncode == 1 and "NOT PASSED" in graded.stdout
     again = run("init", "--solution", str(SUBMISSIONS / "course2015_phong_correct"), "--out", str(out))
     assert again.returncode == 2 and "already holds an assignment.yaml" in again.stderr
-    # a "solution" that never finishes a frame runs in a render server of its own, and is told
-    hangs = run("init", "--solution", str(SUBMISSIONS / "endless_loop"), "--out", str(tmp_path / "hung"))
+
+
+@pytest.mark.subprocess
+def test_a_solution_that_hangs_is_told_and_nothing_is_written(session, tmp_path):
+    """A "solution" that never finishes a frame runs in a render server of its own: init stops at
+    its first full render, says so, and writes nothing."""
+    hangs = _run("init", "--solution", str(SUBMISSIONS / "endless_loop"), "--out", str(tmp_path / "hung"))
     assert hangs.returncode == 2 and "the solution's render failed (timeout" in hangs.stderr, hangs.stderr
     assert not (tmp_path / "hung" / "assignment.yaml").exists()
 
