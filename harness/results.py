@@ -187,6 +187,23 @@ class Finding:
     scenes: tuple[str, ...]  # where it is the case's first diagnosis
     graded: int  # cases graded (not errors), hidden ones left out
     match_fraction: float  # mean over those scenes (4 digits)
+    # the graded scenes where the render differs from the reference (not passed), hidden ones left out
+    differing: int = field(default=0, metadata=shape(optional=True))
+    # whether it explains most of those: only then is it the submission's story; otherwise it is
+    # what some scenes look like, said so ("on scene X it looks like ...")
+    explains: bool = field(default=False, metadata=shape(optional=True))
+
+
+Story = Literal["none", "known", "unknown"]
+
+
+def story(cases: tuple[CaseResult, ...], found: tuple[Finding, ...]) -> Story:
+    """What the diagnosis can say of the submission: "none" where no graded scene differs from the
+    reference, "known" where a known mistake explains most of the scenes that do, "unknown" where
+    none does (every channel then says it is not a mistake shadergrade knows)."""
+    if not any(c.status in (Status.PARTIAL, Status.FAIL) and not c.hidden for c in cases):
+        return "none"
+    return "known" if any(f.explains for f in found) else "unknown"
 
 
 def findings(cases: tuple[CaseResult, ...]) -> tuple[Finding, ...]:
@@ -196,9 +213,10 @@ def findings(cases: tuple[CaseResult, ...]) -> tuple[Finding, ...]:
     for case in cases:
         if case.diagnosis and not case.hidden:
             by_id.setdefault(case.diagnosis[0].mistake, []).append((case, case.diagnosis[0]))
+    differing = sum(1 for c in cases if c.status in (Status.PARTIAL, Status.FAIL) and not c.hidden)
     found = [
         Finding(hits[0][1].mistake, hits[0][1].title, hits[0][1].hint, hits[0][1].fit, tuple(c.id for c, _ in hits),
-                graded, sum(d.match_fraction for _, d in hits) / len(hits))
+                graded, sum(d.match_fraction for _, d in hits) / len(hits), differing, 2 * len(hits) > differing)
         for hits in by_id.values()
     ]
     ranked = sorted(found, key=lambda f: (-len(f.scenes), -f.match_fraction))
@@ -225,6 +243,7 @@ class GradeResult:
     warnings: tuple[SourceProblem, ...]  # likely bugs: unused uniforms, unknown names
     bindings: tuple[BoundName, ...]  # which alias was bound
     findings: tuple[Finding, ...] = field(init=False, metadata=shape(name="diagnosis"))
+    story: Story = field(init=False)  # story(): whether a known mistake explains the scenes that differ
     cases: tuple[CaseResult, ...]
     # how the submission was read (a file used under another name, an encoding fixed up): every
     # channel that shows the result shows these too; the JSON holds them in `environment`
@@ -234,10 +253,11 @@ class GradeResult:
         points = round(sum(c.points for c in self.cases), 4)
         max_points = round(sum(c.max_points for c in self.cases), 4)
         score = points / max_points if max_points else 0.0
+        found = findings(self.cases)
         derived = {"points": points, "max_points": max_points, "score": round(score, 6),
                    "passed": score + 1e-9 >= self.passing_score,
                    "status": max((c.status for c in self.cases), default=Status.ERROR),
-                   "findings": findings(self.cases),
+                   "findings": found, "story": story(self.cases, found),
                    "notes": tuple(n for n in self.environment.get("notes", "").split("; ") if n)}
         for name, value in derived.items():
             object.__setattr__(self, name, value)

@@ -14,7 +14,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from ..report.words import detail_words, hint_words, reason_words
+from ..report.words import detail_words, reason_words, story_words
 from ..results import BatchRow, GradeResult, Status
 from .lines import read_jsonl
 
@@ -121,7 +121,7 @@ def template() -> Any:
     env.filters["points"] = points
     env.filters["reason"] = reason_words
     env.filters["messages"] = detail_words
-    env.filters["hint"] = hint_words
+    env.filters["story"] = story_words
     return env.get_template("report.html")
 
 

@@ -13,7 +13,7 @@ from pathlib import Path
 from ..results import GradeResult, Status
 from ..safefile import shown
 from . import markdown_text, points
-from .words import hint_words, reason_words
+from .words import reason_words, story_words
 
 
 def _data(text: str) -> str:
@@ -73,10 +73,10 @@ def summary(result: GradeResult) -> str:
         match = "—" if c.status is Status.ERROR or c.hidden else f"{100 * c.match_fraction:.1f} %"
         score = f"{points(c.points)}/{points(c.max_points)}"
         out.append(f"| {_md(c.id)} | {icon[c.status]} {c.status.label} | {match} | {score} | {_md(reason_words(c))} |")
-    findings = result.findings
-    if findings:
+    story = story_words(result)
+    if story:
         out += ["", "### What it looks like", ""]
-        out += [f"- **{_md(f.title)}** on {len(f.scenes)} of {f.graded} scenes: {_md(hint_words(f))}" for f in findings]
+        out += [f"- {_md(s)}" for s in story]
     if result.errors:
         out += ["", "### Errors", ""]
         out += [f"- {_code(e.file)}{f' line {e.line}' if e.line else ''}: {_md(e.message)}" for e in result.errors]

@@ -22,7 +22,7 @@ import numpy as np
 from ..results import CaseResult, GradeResult, Status
 from . import markdown_text, points
 from .redact import for_students
-from .words import detail_words, hint_words, reason_words
+from .words import detail_words, reason_words, story_words
 
 THUMB = 160  # px: three of them side by side fit Gradescope's test panel
 
@@ -100,8 +100,7 @@ def results(result: GradeResult, *, execution_time: float | None = None,
                  f"- {md(c.id)}: {c.status.label}, {points(c.points)}/{points(c.max_points)}" for c in student.cases]
     for e in result.errors:
         overview.append(f"- error in {md(e.file)}{f' line {e.line}' if e.line else ''}: {md(e.message)}")
-    for f in student.findings:
-        overview.append(f"- looks like **{md(f.title)}** on {len(f.scenes)} scenes: {md(hint_words(f))}")
+    overview += [f"- {md(s)}" for s in story_words(student)]
     overview += [f"- note: {md(n)}" for n in result.notes]
     return {
         "score": result.points,

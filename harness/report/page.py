@@ -12,7 +12,7 @@ from pathlib import Path
 
 from ..results import Artifacts, BatchRow, GradeResult
 from . import points
-from .words import detail_words, hint_words, reason_words
+from .words import detail_words, reason_words, story_words
 
 
 def render(result: GradeResult) -> str:
@@ -25,8 +25,7 @@ def render(result: GradeResult) -> str:
     env.filters["points"] = points
     env.filters["reason"] = reason_words
     env.filters["messages"] = detail_words
-    env.filters["hint"] = hint_words
-    return env.get_template("submission.html").render(r=result, findings=result.findings,
+    return env.get_template("submission.html").render(r=result, story=story_words(result),
                                                        notes=result.notes, heat_full=HEAT_FULL)
 
 

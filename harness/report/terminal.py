@@ -9,7 +9,7 @@ from typing import TextIO
 from ..results import GradeResult, Status
 from ..safefile import shown
 from . import points
-from .words import detail_words, hint_words, reason_words
+from .words import detail_words, reason_words, story_words
 
 _COLOURS = {Status.HIDDEN: "0", Status.PASS: "32", Status.PARTIAL: "33", Status.FAIL: "31", Status.ERROR: "31;1"}
 
@@ -39,14 +39,9 @@ def render(result: GradeResult, *, colour: bool = False, verbose: bool = False, 
     verdict = "PASSED" if result.passed else "NOT PASSED"
     lines.append(f"total: {points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %), "
                  f"{verdict} (passing score {100 * result.passing_score:.0f} %)")
-    findings = result.findings
-    if findings:
-        lines.append("")
-        lines.append("what it looks like:")
-        for f in findings:
-            lines.append(f"  your render matches the known mistake '{f.title}' on {len(f.scenes)} of {f.graded} "
-                         f"scenes ({100 * f.match_fraction:.0f} % of pixels):")
-            lines.append(f"    {hint_words(f)}")
+    story = story_words(result)
+    if story:
+        lines += ["", "what it looks like:", *(f"  {t(s)}" for s in story)]
     if result.errors:
         lines.append("")
         lines.append("errors:")

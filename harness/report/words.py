@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ..results import CaseResult, Diagnosis, Finding, Phrase
+from ..results import CaseResult, Diagnosis, Finding, GradeResult, Phrase, Status
 from . import points as _points
 
 
@@ -150,6 +150,40 @@ def _title(title: str) -> str:
 def hint_words(d: Diagnosis | Finding) -> str:
     """A diagnosis's advice, after the value fitted when an input is ignored."""
     return f"{words(d.fit)} {d.hint}" if d.fit is not None else d.hint
+
+
+def _scenes(ids: tuple[str, ...]) -> str:
+    return ("scene " if len(ids) == 1 else "scenes ") + (ids[0] if len(ids) == 1 else
+                                                         ", ".join(ids[:-1]) + " and " + ids[-1])
+
+
+def finding_words(f: Finding) -> str:
+    """A known mistake in a submission's summary: its story where it explains most of the scenes
+    that differ (with its advice), else only what those scenes look like."""
+    title = f.title
+    if f.explains or not f.differing:  # (a result written before `differing` was)
+        return (f"your render matches the known mistake '{title}' on {len(f.scenes)} of the "
+                f"{f.differing or f.graded} scenes where it differs ({100 * f.match_fraction:.0f} % of pixels): "
+                f"{hint_words(f)}")
+    return (f"on {_scenes(f.scenes)} it looks like '{title}', but not on the other "
+            f"{f.differing - len(f.scenes)} scenes where your render differs: that is not the whole story")
+
+
+def unknown_words(differing: int, graded: int) -> str:
+    return (f"This is not a mistake shadergrade knows: your render differs from the reference on {differing} of "
+            f"{graded} scenes, and no known mistake explains most of them. The scenes' details say what differs.")
+
+
+def story_words(result: GradeResult) -> list[str]:
+    """The submission's story, a sentence each, for every channel's summary: the known mistakes
+    that explain most of the scenes where the render differs, what only some scenes look like,
+    and, where none explains most, that it is not a mistake shadergrade knows."""
+    out = [finding_words(f) for f in result.findings]
+    if result.story == "unknown":
+        differing = sum(1 for c in result.cases if c.status in (Status.PARTIAL, Status.FAIL) and not c.hidden)
+        graded = sum(1 for c in result.cases if c.status is not Status.ERROR and not c.hidden)
+        out.insert(0, unknown_words(differing, graded))
+    return out
 
 
 def reason_words(case: CaseResult) -> str:
