@@ -19,7 +19,7 @@ from typing import Literal, Protocol
 import numpy as np
 
 from ..contract import BindingPlan
-from ..diagnosis import fitting
+from ..diagnosis import describe, fitting
 from ..diagnosis import rules as diagnose_rules
 from ..diagnosis.catalogue import Mistake
 from ..frame import Frame, Look, flat_look, is_shared
@@ -99,9 +99,20 @@ def judge_case(inputs: CaseInputs, rules: Rules) -> Judged:
     scene = inputs.scene
     why, details = explanation(full, terms, status, inputs.plan, rules, unlit, unlike,
                                places_with_matrices=unlit is not None and not scene.matrices_are_identity())
+    if status is not Status.PASS and unlit is None and unlike is None:  # what differs, in the picture's terms
+        details = (*details, *described(frame, ref_frame, terms, term_frames, ref_terms, scene, rules))
     result = case_result(scene, credit=credit, status=status, full=full, variant=variant, terms=terms, why=why,
                          details=details, found=found)
     return Judged(result, variant, ref_frame, terms, bool(suspected))
+
+
+def described(frame: Frame, reference: Frame, terms: tuple[TermResult, ...], term_frames: Sequence[Frame],
+              ref_terms: Sequence[Frame], scene: SceneSpec, rules: Rules) -> tuple[Phrase, ...]:
+    """What differs in the wrong terms (or, without term checks, in the render), from the pictures."""
+    if terms:
+        return describe.describe(terms, term_frames, ref_terms, shininess=scene.material.shininess,
+                                 tolerance=rules.tolerance)
+    return describe.describe_render(frame, reference, tolerance=rules.tolerance)
 
 
 @dataclass(frozen=True)

@@ -56,7 +56,49 @@ _UNLIKE = {
 _UNLIKE_SHORT = {"nonfinite": "NaN/Inf only there", "coverage": "pixels drawn or discarded only there",
                  "brighter": "they add up to less"}
 
+def _term(p: Phrase) -> str:
+    return "your render" if p.get("term") == "render" else f"the {p.get('term')} term"
+
+
+def _factor_words(p: Phrase) -> str:
+    k = p.get("factor")
+    how = f"about {round(abs(1 - k) * 100)} % too {'dark' if k < 1 else 'bright'} everywhere"
+    return f"{_term(p)} is {how} ({k:.2f} times the reference's): a factor or a coefficient is off."
+
+
+def _size_words(p: Phrase) -> str:
+    ratio = p.get("ratio")
+    size = f"{ratio:.1f} times as large as" if ratio > 1 else f"{1 / ratio:.1f} times smaller than"
+    return (f"the highlight is {size} the reference's: it behaves like an exponent n ≈ {p.get('exponent'):.3g} where "
+            f"the scene uses {p.get('shininess'):g}.")
+
+
+def _moved_words(p: Phrase) -> str:
+    dx, dy = p.get("dx"), p.get("dy")
+    parts = [f"{abs(dx)} pixels {'right' if dx > 0 else 'left'}" if abs(dx) >= 2 else "",
+             f"{abs(dy)} pixels {'lower' if dy > 0 else 'higher'}" if abs(dy) >= 2 else ""]
+    return (f"the highlight sits {' and '.join(x for x in parts if x)} than the reference's: a reflection or view "
+            "vector that points elsewhere.")
+
+
 _WORDS: dict[str, Callable[[Phrase], str]] = {
+    "term-factor": _factor_words,
+    "channels-swapped": lambda p: (f"{_term(p)} has its colour channels in another order ("
+                                   f"{', '.join(p.get('channels'))}): a swizzle such as .bgr, or a colour written in "
+                                   "the wrong order?"),
+    "lit-wrong-side": lambda p: (f"{_term(p)} is lit where the reference's is dark and dark where it is lit ("
+                                 f"{pct(p.get('dark'))} of the dark side lit, {pct(p.get('lit'))} of the lit side): "
+                                 "the light seems to come from the opposite side (the light vector reversed?)."),
+    "lit-dark-side": lambda p: (f"{_term(p)} also lights {pct(p.get('dark'))} of the side the light does not reach, "
+                                "which the reference leaves dark: a negative dot product is taken as positive "
+                                "(abs(), or a sign) or not clamped."),
+    "highlight-size": _size_words,
+    "highlight-moved": _moved_words,
+    "highlight-peak": lambda p: (f"the highlight's peak is {p.get('factor'):.2f} times the reference's "
+                                 f"({'brighter' if p.get('factor') > 1 else 'darker'})."),
+    "highlight-colour": lambda p: (f"the highlight's colour is RGB {tuple(p.get('colour'))} where the reference's is "
+                                   f"RGB {tuple(p.get('reference'))} (8-bit, averaged over it): the specular colour "
+                                   "or the light's is not the one the scene sets."),
     "fixed-value": lambda p: (f"your shader does not read the {p.get('what')} (`{p.get('role')}`): it behaves like a "
                               f"fixed {p.get('value')}; this scene uses {p.get('actual')}."),
     "fixed-direction": lambda p: (f"your shader does not read the light position: it lights as if from the fixed "
@@ -169,9 +211,10 @@ def finding_words(f: Finding) -> str:
             f"{f.differing - len(f.scenes)} scenes where your render differs: that is not the whole story")
 
 
-def unknown_words(differing: int, graded: int) -> str:
+def unknown_words(differing: int, graded: int, described: bool) -> str:
     return (f"This is not a mistake shadergrade knows: your render differs from the reference on {differing} of "
-            f"{graded} scenes, and no known mistake explains most of them. The scenes' details say what differs.")
+            f"{graded} scenes, and no known mistake explains most of them. "
+            + ("What the pictures show:" if described else "The scenes' details say which terms differ."))
 
 
 def story_words(result: GradeResult) -> list[str]:
@@ -180,10 +223,28 @@ def story_words(result: GradeResult) -> list[str]:
     and, where none explains most, that it is not a mistake shadergrade knows."""
     out = [finding_words(f) for f in result.findings]
     if result.story == "unknown":
-        differing = sum(1 for c in result.cases if c.status in (Status.PARTIAL, Status.FAIL) and not c.hidden)
+        differing = [c for c in result.cases if c.status in (Status.PARTIAL, Status.FAIL) and not c.hidden]
         graded = sum(1 for c in result.cases if c.status is not Status.ERROR and not c.hidden)
-        out.insert(0, unknown_words(differing, graded))
+        described = described_words(differing)
+        out[:0] = [unknown_words(len(differing), graded, bool(described)), *described]
     return out
+
+
+DESCRIBED = ("lit-wrong-side", "lit-dark-side", "channels-swapped", "term-factor", "highlight-size", "highlight-moved",
+             "highlight-peak", "highlight-colour")  # what diagnosis/describe.py says of a picture
+MAX_DESCRIBED = 3
+
+
+def described_words(cases: list[CaseResult]) -> list[str]:
+    """What the pictures show across the scenes that differ: each kind of description (of a term)
+    with the number of scenes it holds on, the most common first (the first scene's numbers)."""
+    seen: dict[tuple[str, str], list[Phrase]] = {}
+    for case in cases:
+        for p in dict.fromkeys(p for p in case.details if p.kind in DESCRIBED):
+            seen.setdefault((p.kind, str(p.get("term", "specular"))), []).append(p)
+    ranked = sorted(seen.values(), key=lambda ps: (-len(ps), DESCRIBED.index(ps[0].kind)))
+    return [f"on {len(ps)} of the {len(cases)} scenes that differ, {words(ps[0]).rstrip('.')}."
+            for ps in ranked[:MAX_DESCRIBED]]
 
 
 def reason_words(case: CaseResult) -> str:

@@ -1,0 +1,157 @@
+"""What differs in a failing term, in the picture's terms and with numbers, from the renders
+alone (issue 27, point 2). Pure: numpy over the term renders the judge already has.
+
+A TA looking at a wrong specular term says "your highlight covers half the sphere: it behaves like
+an exponent below 1", not the name of an unrelated mistake. For each term the term checks found
+wrong, these compare the student's term render with the reference's:
+- an overall factor: the student's term is the reference's times k nearly everywhere;
+- channels swapped: it is the reference's with its colour channels in another order;
+- the lit and the dark side: lit where the light cannot reach, or lit and dark the wrong way round;
+- the highlight (specular term): its size as the exponent it behaves like (a Phong lobe's area at
+  half its peak goes as 1/n), where it sits against the reference's, its peak and its colour.
+Nothing here knows the catalogue: it says what the pictures show, for mistakes no one wrote down.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+
+import numpy as np
+
+from ..frame import Frame
+from ..results import Phrase, Status, TermResult, phrase
+
+AGREE = 0.9  # the share of lit pixels a description must explain, to be said
+FACTOR = 0.06  # an overall factor this far from 1 is worth saying
+SIZE = 1.5  # a highlight this many times larger (or smaller) than the reference's
+PEAK = 0.15  # a peak this much brighter or darker
+COLOUR = 0.12  # a highlight colour this far apart (the channels' shares)
+_CHANNELS = ("red", "green", "blue")
+
+
+def describe(terms: tuple[TermResult, ...], student: Sequence[Frame], reference: Sequence[Frame], *,
+             shininess: float, tolerance: float) -> tuple[Phrase, ...]:
+    """The descriptions of each exercised term that is not right, in the order of `terms`."""
+    out: list[Phrase] = []
+    for t, s, r in zip(terms, student, reference, strict=True):
+        if not t.exercised or t.status is Status.PASS or not t.present:
+            continue
+        out += describe_term(t.term, s, r, shininess=shininess, tolerance=tolerance)
+    return tuple(out)
+
+
+def describe_render(student: Frame, reference: Frame, *, tolerance: float) -> tuple[Phrase, ...]:
+    """Without term renders (an assignment without term checks): what the full renders show, an
+    overall factor or channels swapped (the lit side has ambient light on the full render)."""
+    both = student.valid & reference.valid
+    s, r = _rgb(student), _rgb(reference)
+    lit_r, lit_s = both & (r.mean(axis=-1) > tolerance), both & (s.mean(axis=-1) > tolerance)
+    if lit_r.sum() < 20:
+        return ()
+    found = _swapped("render", s, r, lit_r | lit_s, tolerance) or _factor("render", s, r, lit_r, lit_s, tolerance)
+    return (found,) if found is not None else ()
+
+
+def _rgb(frame: Frame) -> np.ndarray:
+    return np.moveaxis(frame.planes, 0, -1).astype(np.float64)
+
+
+def describe_term(term: str, student: Frame, reference: Frame, *, shininess: float, tolerance: float
+                  ) -> list[Phrase]:
+    both = student.valid & reference.valid
+    if not both.any():
+        return []
+    s, r = _rgb(student), _rgb(reference)
+    lum_s, lum_r = s.mean(axis=-1), r.mean(axis=-1)
+    lit_r, lit_s = both & (lum_r > tolerance), both & (lum_s > tolerance)
+    out: list[Phrase] = []
+    side = _sides(term, lit_s, lit_r, both)
+    if side is not None:
+        out.append(side)
+        return out  # a term lit on the wrong side has no factor or highlight to compare
+    if lit_r.sum() < 20:
+        return out
+    swapped = _swapped(term, s, r, lit_r | lit_s, tolerance)
+    if swapped is not None:
+        return [swapped]
+    factor = _factor(term, s, r, lit_r, lit_s, tolerance)
+    if factor is not None:
+        out.append(factor)
+    if term == "specular":
+        out += _highlight(s, r, lum_s, lum_r, both, shininess=shininess, tolerance=tolerance)
+    return out
+
+
+def _sides(term: str, lit_s: np.ndarray, lit_r: np.ndarray, both: np.ndarray) -> Phrase | None:
+    """Lit where the reference is dark: on the wrong side altogether, or on the dark side too."""
+    dark = both & ~lit_r
+    if dark.sum() < 20 or lit_r.sum() < 20:
+        return None
+    on_dark = float((lit_s & dark).sum() / dark.sum())
+    on_lit = float((lit_s & lit_r).sum() / lit_r.sum())
+    if on_dark > 0.5 and on_lit < 0.5:
+        return phrase("lit-wrong-side", term=term, dark=round(on_dark, 3), lit=round(on_lit, 3))
+    if on_dark > 0.25 and on_lit > 0.8:
+        return phrase("lit-dark-side", term=term, dark=round(on_dark, 3))
+    return None
+
+
+def _within(a: np.ndarray, b: np.ndarray, mask: np.ndarray, tolerance: float) -> float:
+    return float((np.abs(a - b).max(axis=-1) <= tolerance)[mask].mean()) if mask.any() else 0.0
+
+
+def _swapped(term: str, s: np.ndarray, r: np.ndarray, lit: np.ndarray, tolerance: float) -> Phrase | None:
+    if _within(s, r, lit, tolerance) >= AGREE:
+        return None
+    for order in itertools.permutations(range(3)):
+        if order != (0, 1, 2) and _within(s, r[..., list(order)], lit, tolerance) >= AGREE:
+            # a channel that is not where it was in the reference: the student's `order[i]`
+            moved = [(_CHANNELS[i], _CHANNELS[o]) for i, o in enumerate(order) if i != o]
+            return phrase("channels-swapped", term=term, channels=tuple(f"{a} <- {b}" for a, b in moved))
+    return None
+
+
+def _factor(term: str, s: np.ndarray, r: np.ndarray, lit_r: np.ndarray, lit_s: np.ndarray, tolerance: float
+            ) -> Phrase | None:
+    """The student's term as the reference's times k, where that explains nearly every lit pixel."""
+    rr = float((r[lit_r] ** 2).sum())
+    if rr <= 0 or (lit_s & ~lit_r).sum() > 0.1 * lit_r.sum():
+        return None
+    k = float((s[lit_r] * r[lit_r]).sum() / rr)
+    if abs(k - 1) < FACTOR or k <= 0:
+        return None
+    # saturated pixels (255) cannot grow: they are left out of the check
+    room = lit_r & (s.max(axis=-1) < 254.5)
+    if _within(s, np.clip(k * r, 0, 255), room, max(tolerance, 2.0)) < AGREE:
+        return None
+    return phrase("term-factor", term=term, factor=round(k, 3))
+
+
+def _highlight(s: np.ndarray, r: np.ndarray, lum_s: np.ndarray, lum_r: np.ndarray, both: np.ndarray, *,
+               shininess: float, tolerance: float) -> list[Phrase]:
+    peak_s, peak_r = float(lum_s[both].max()), float(lum_r[both].max())
+    if peak_r <= 2 * tolerance or peak_s <= 2 * tolerance:
+        return []
+    spot_s, spot_r = both & (lum_s >= peak_s / 2), both & (lum_r >= peak_r / 2)
+    area_s, area_r = int(spot_s.sum()), int(spot_r.sum())
+    out: list[Phrase] = []
+    ratio = area_s / area_r
+    if ratio >= SIZE or ratio <= 1 / SIZE:  # a lobe cos^n: its area at half the peak goes as 1/n
+        out.append(phrase("highlight-size", ratio=round(ratio, 2), exponent=round(shininess / ratio, 2),
+                          shininess=shininess))
+    ys, xs = np.nonzero(spot_s)
+    yr, xr = np.nonzero(spot_r)
+    ws, wr = lum_s[spot_s], lum_r[spot_r]
+    dx = float((xs * ws).sum() / ws.sum() - (xr * wr).sum() / wr.sum())
+    dy = float((ys * ws).sum() / ws.sum() - (yr * wr).sum() / wr.sum())
+    if np.hypot(dx, dy) > max(3.0, 0.5 * np.sqrt(area_r)):
+        out.append(phrase("highlight-moved", dx=round(dx), dy=round(dy)))
+    if abs(peak_s / peak_r - 1) > PEAK and max(peak_s, peak_r) < 254:
+        out.append(phrase("highlight-peak", factor=round(peak_s / peak_r, 2)))
+    col_s, col_r = s[spot_s].mean(axis=0), r[spot_r].mean(axis=0)
+    share_s, share_r = col_s / max(col_s.sum(), 1e-9), col_r / max(col_r.sum(), 1e-9)
+    if float(np.abs(share_s - share_r).max()) > COLOUR:
+        out.append(phrase("highlight-colour", colour=tuple(int(round(c)) for c in col_s),
+                          reference=tuple(int(round(c)) for c in col_r)))
+    return out
