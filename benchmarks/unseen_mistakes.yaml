@@ -8,7 +8,7 @@
   edits: [["float n = shininess;", "float n = 1.0 / shininess;"]]
   name: null
   term: specular
-  describe: [highlight-size, lit-dark-side]
+  describe: [highlight-size]
 - id: exponent-doubled
   assignment: phong
   edits: [["float n = shininess;", "float n = 2.0 * shininess;"]]
@@ -38,7 +38,7 @@
   edits: [["float RdotV = max(dot(R, V), 0.0);             // clamp before pow: pow(negative, n) is undefined", "float RdotV = abs(dot(R, V));"]]
   name: null
   term: specular
-  describe: [lit-dark-side]
+  describe: [highlight-size, highlight-moved]
 - id: abs-of-n-dot-l
   assignment: phong
   edits: [["float NdotL = dot(N, L);", "float NdotL = abs(dot(N, L));"]]
@@ -62,7 +62,7 @@
   edits: [["vec3 specular = ks * specularColor.rgb * pow(RdotV, n);", "vec3 specular = ks * diffuseColor.rgb * pow(RdotV, n);"]]
   name: null
   term: specular
-  describe: [highlight-colour]
+  describe: [term-fed-elsewhere, highlight-colour]
 - id: specular-halved
   assignment: phong
   edits: [["vec3 specular = ks * specularColor.rgb * pow(RdotV, n);", "vec3 specular = 0.5 * ks * specularColor.rgb * pow(RdotV, n);"]]

@@ -41,6 +41,23 @@ def describe(terms: tuple[TermResult, ...], student: Sequence[Frame], reference:
     return tuple(out)
 
 
+def fed_elsewhere(terms: tuple[TermResult, ...], frame: Frame, student: Sequence[Frame], reference: Sequence[Frame],
+                  *, tolerance: float) -> tuple[str, ...]:
+    """The terms whose own render shows nothing while the full render has them: what the full render
+    holds beyond the other terms' renders lights where the reference's term does (a highlight in
+    the diffuse colour vanishes when the diffuse inputs are switched off for the term render)."""
+    out = []
+    full = _rgb(frame)
+    for i, t in enumerate(terms):
+        if not t.exercised or t.present or t.status is Status.PASS:
+            continue
+        rest = full - sum((_rgb(f) for j, f in enumerate(student) if j != i), np.zeros_like(full))
+        lit_r = reference[i].valid & (_rgb(reference[i]).mean(axis=-1) > 2 * tolerance)
+        if lit_r.sum() >= 20 and float((rest.max(axis=-1) > 2 * tolerance)[lit_r].mean()) > 0.5:
+            out.append(t.term)
+    return tuple(out)
+
+
 def describe_render(student: Frame, reference: Frame, *, tolerance: float) -> tuple[Phrase, ...]:
     """Without term renders (an assignment without term checks): what the full renders show, an
     overall factor or channels swapped (the lit side has ambient light on the full render)."""
@@ -66,7 +83,8 @@ def describe_term(term: str, student: Frame, reference: Frame, *, shininess: flo
     lum_s, lum_r = s.mean(axis=-1), r.mean(axis=-1)
     lit_r, lit_s = both & (lum_r > tolerance), both & (lum_s > tolerance)
     out: list[Phrase] = []
-    side = _sides(term, lit_s, lit_r, both)
+    # the dark side is where N.L < 0: the diffuse term's (a highlight's surroundings are dark too)
+    side = _sides(term, lit_s, lit_r, both) if term == "diffuse" else None
     if side is not None:
         out.append(side)
         return out  # a term lit on the wrong side has no factor or highlight to compare
@@ -115,14 +133,15 @@ def _swapped(term: str, s: np.ndarray, r: np.ndarray, lit: np.ndarray, tolerance
 def _factor(term: str, s: np.ndarray, r: np.ndarray, lit_r: np.ndarray, lit_s: np.ndarray, tolerance: float
             ) -> Phrase | None:
     """The student's term as the reference's times k, where that explains nearly every lit pixel."""
-    rr = float((r[lit_r] ** 2).sum())
-    if rr <= 0 or (lit_s & ~lit_r).sum() > 0.1 * lit_r.sum():
+    if (lit_s & ~lit_r).sum() > 0.1 * lit_r.sum():
         return None
-    k = float((s[lit_r] * r[lit_r]).sum() / rr)
+    room = lit_r & (s.max(axis=-1) < 254.5)  # a saturated pixel (255) cannot show the factor
+    rr = float((r[room] ** 2).sum())
+    if rr <= 0 or room.sum() < 0.5 * lit_r.sum():
+        return None
+    k = float((s[room] * r[room]).sum() / rr)
     if abs(k - 1) < FACTOR or k <= 0:
         return None
-    # saturated pixels (255) cannot grow: they are left out of the check
-    room = lit_r & (s.max(axis=-1) < 254.5)
     if _within(s, np.clip(k * r, 0, 255), room, max(tolerance, 2.0)) < AGREE:
         return None
     return phrase("term-factor", term=term, factor=round(k, 3))

@@ -24,7 +24,7 @@ from ..diagnosis import rules as diagnose_rules
 from ..diagnosis.catalogue import Mistake
 from ..frame import Frame, Look, flat_look, is_shared
 from ..reference import Variant
-from ..results import CaseResult, Diagnosis, Phrase, Status, TermResult
+from ..results import CaseResult, Diagnosis, Phrase, Status, TermResult, phrase
 from ..scene import CreditSpec, SceneSpec
 from . import compare as cmp
 from . import phrases, score
@@ -99,8 +99,14 @@ def judge_case(inputs: CaseInputs, rules: Rules) -> Judged:
     scene = inputs.scene
     why, details = explanation(full, terms, status, inputs.plan, rules, unlit, unlike,
                                places_with_matrices=unlit is not None and not scene.matrices_are_identity())
-    if status is not Status.PASS and unlit is None and unlike is None:  # what differs, in the picture's terms
+    # what differs, in the picture's terms (terms that add up to less than the full render: which one)
+    if status is not Status.PASS and unlit is None and (unlike is None or unlike.kind == "brighter"):
         details = (*details, *described(frame, ref_frame, terms, term_frames, ref_terms, scene, rules))
+        fed = describe.fed_elsewhere(terms, frame, term_frames, ref_terms, tolerance=rules.tolerance) if terms else ()
+        if fed:  # in the full render, but fed by another term's input: not missing
+            details = (*details, *(phrase("term-fed-elsewhere", term=t) for t in fed))
+            if why.kind == "terms-wrong" and why.get("missing") and set(why.get("terms")) <= set(fed):
+                why = phrase("terms-wrong", terms=why.get("terms"), missing=False, fraction=why.get("fraction"))
     result = case_result(scene, credit=credit, status=status, full=full, variant=variant, terms=terms, why=why,
                          details=details, found=found)
     return Judged(result, variant, ref_frame, terms, bool(suspected))

@@ -55,9 +55,9 @@ class Trial:
 
     @property
     def top(self) -> str:
-        """The submission's first finding (the mistake on most scenes), or "-"."""
-        findings = self.result.findings
-        return findings[0].mistake if findings else "-"
+        """The submission's story: the first finding that explains most of the scenes where its
+        render differs (what every channel names as its mistake), or "-" (none named)."""
+        return next((f.mistake for f in self.result.findings if f.explains), "-")
 
     @property
     def verdict(self) -> str:

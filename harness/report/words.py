@@ -92,6 +92,9 @@ _WORDS: dict[str, Callable[[Phrase], str]] = {
     "lit-dark-side": lambda p: (f"{_term(p)} also lights {pct(p.get('dark'))} of the side the light does not reach, "
                                 "which the reference leaves dark: a negative dot product is taken as positive "
                                 "(abs(), or a sign) or not clamped."),
+    "term-fed-elsewhere": lambda p: (
+        f"the {p.get('term')} term is in your full render, but it vanishes when only the other terms' inputs are "
+        f"switched off: it reads an input of another term (the diffuse colour or kd in the highlight?)."),
     "highlight-size": _size_words,
     "highlight-moved": _moved_words,
     "highlight-peak": lambda p: (f"the highlight's peak is {p.get('factor'):.2f} times the reference's "
@@ -230,8 +233,9 @@ def story_words(result: GradeResult) -> list[str]:
     return out
 
 
-DESCRIBED = ("lit-wrong-side", "lit-dark-side", "channels-swapped", "term-factor", "highlight-size", "highlight-moved",
-             "highlight-peak", "highlight-colour")  # what diagnosis/describe.py says of a picture
+# what diagnosis/describe.py says of a picture
+DESCRIBED = ("term-fed-elsewhere", "lit-wrong-side", "lit-dark-side", "channels-swapped", "term-factor",
+             "highlight-size", "highlight-moved", "highlight-peak", "highlight-colour")
 MAX_DESCRIBED = 3
 
 
