@@ -1,0 +1,102 @@
+"""A diagnosis that never misleads (issue 27, points 1 and 2): a known mistake is the submission's
+story only where it explains most of the scenes that differ; otherwise every channel says it is
+not a mistake shadergrade knows, and what the pictures show, with numbers."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+import yaml
+
+from conftest import ROOT
+from shadergrade.grading.worker import grade_inline
+from shadergrade.reference import Model, reference_sources, variants
+from shadergrade.report import github, gradescope, page, terminal
+from shadergrade.report.json_report import as_dict
+from shadergrade.report.words import DESCRIBED, story_words
+from shadergrade.results import GradeResult
+from shadergrade.submission import Submission
+
+UNSEEN = yaml.safe_load((ROOT / "benchmarks" / "unseen_mistakes.yaml").read_text(encoding="utf-8"))
+NOT_KNOWN = "This is not a mistake shadergrade knows"
+
+
+def _graded(m: dict, assignments, session) -> GradeResult:
+    a = assignments[m["assignment"]]
+    vs, fs = reference_sources(Model.of(a.spec), variants(a.spec)[0])
+    v, f = vs.text, fs.text
+    for old, new in m["edits"]:
+        assert old in v or old in f, old
+        v, f = v.replace(old, new), f.replace(old, new)
+    result, _ = grade_inline(a, Submission(folder=m["id"], vertex=replace(vs, text=v), fragment=replace(fs, text=f)),
+                             session=session)
+    return result
+
+
+@pytest.mark.parametrize("m", UNSEEN, ids=[m["id"] for m in UNSEEN])
+def test_a_mistake_no_one_wrote_down_is_not_given_a_wrong_name_and_is_described(m, assignments, session):
+    result = _graded(m, assignments, session)
+    assert not result.passed
+    assert result.story == "unknown" and not any(f.explains for f in result.findings), result.findings
+    said = {(p.kind, p.get("term", "specular")) for c in result.cases for p in c.details if p.kind in DESCRIBED}
+    assert any(k in m["describe"] and t == m["term"] for k, t in said), said
+    story = story_words(result)
+    assert story[0].startswith(NOT_KNOWN) and "What the pictures show:" in story[0]
+    assert any(k in " ".join(story) for k in ("too dark", "too bright", "highlight", "lit ", "lights", "channels", "vanishes"))
+
+
+def test_every_channel_says_a_mistake_is_not_known(assignments, session, tmp_path):
+    result = _graded(next(m for m in UNSEEN if m["id"] == "diffuse-scaled"), assignments, session)
+    outputs = {
+        "terminal": terminal.render(result),
+        "actions summary": github.summary(result),
+        "gradescope": gradescope.results(result)["output"],
+        "page": page.render(result),
+    }
+    for where, text in outputs.items():
+        assert NOT_KNOWN in text, where
+        assert "35 % too dark everywhere" in text, where
+    assert as_dict(result)["story"] == "unknown"
+
+
+def test_a_name_from_a_few_scenes_is_what_those_scenes_look_like_not_the_story(assignments, session):
+    """The exponent doubled looks like the view vector's w = 1 on two of eight scenes: said so,
+    without the catalogue's advice, which would point at code that is right."""
+    result = _graded(next(m for m in UNSEEN if m["id"] == "exponent-doubled"), assignments, session)
+    minority = [f for f in result.findings if not f.explains]
+    assert minority and all(2 * len(f.scenes) <= f.differing for f in minority)
+    text = terminal.render(result)
+    for f in minority:
+        line = next(x for x in text.splitlines() if f.title in x)
+        assert line.strip().startswith("on scene") and "not the whole story" in line and f.hint not in text
+    assert "matches the known mistake" not in text
+
+
+def test_a_known_mistake_on_most_scenes_is_still_named_with_its_advice(grade):
+    result = grade(ROOT / "student_template")
+    assert result.story == "known"
+    [f] = [f for f in result.findings if f.explains]
+    assert f.mistake == "specular-dropped" and f.differing == len(f.scenes)
+    text = terminal.render(result)
+    assert "matches the known mistake 'Specular term missing'" in text and f.hint in text
+    assert NOT_KNOWN not in text
+
+
+def test_a_passing_submission_has_no_story(grade):
+    result = grade("correct_gl120")
+    assert result.story == "none" and story_words(result) == []
+
+
+def test_an_older_result_without_the_counts_reads_back():
+    """A results.jsonl line written before `differing` and `explains`: read back as a finding of
+    unknown extent, worded as before (on N of the graded scenes, with its advice)."""
+    from shadergrade.jsonshape import from_json
+    from shadergrade.report.words import finding_words
+    from shadergrade.results import Finding
+
+    old = {"mistake": "specular-dropped", "title": "Specular term missing", "advice": "add it", "fit": None,
+           "scenes": ["01", "02"], "graded": 8, "match_fraction": 0.99}
+    f = from_json(Finding, old)
+    assert (f.differing, f.explains) == (0, False)
+    assert finding_words(f).startswith("your render matches the known mistake 'Specular term missing' on 2 of the 8")
