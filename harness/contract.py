@@ -167,13 +167,17 @@ class AliasTable:
                 return found[0], _kind_of(candidate)
         return None
 
-    def suggest(self, name: str) -> str | None:
-        """A role whose name or alias is a typo away from `name` (none for short names)."""
+    def suggest(self, name: str, glsl_type: str | None = None) -> str | None:
+        """A role of the declared type whose name or alias is a typo away from `name` (none for
+        short names). Not a typo: another first letter (`light` is no `right`), or the name the
+        alias's last word (`Position` is not `cPosition`, the camera's)."""
         key = _norm(name)
         if len(key) < 4:
             return None
         allowed = max(1, len(key) // 5)
         best = min(((d, role.name) for alias, role in self.by_name.items() if len(alias) >= 4
+                    and (glsl_type is None or glsl_type == role.glsl_type or glsl_type in role.accepts)
+                    and alias[0] == key[0] and not (alias != key and alias.endswith(key))
                     for d in (_distance(key, alias),) if d <= allowed), default=None)
         return best[1] if best else None
 
@@ -357,7 +361,7 @@ def plan_bindings(
                 return
             role, slot = located if located else (None, "")
         if role is None:
-            hint = table.suggest(var.name)
+            hint = table.suggest(var.name, var.glsl_type)
             verb = "feeds" if var.is_attribute else "sets"
             leave_unset(var, "unknown", f"{kind} `{var.name}` is not one the harness {verb}, so {unset_words(var)}"
                         + (f"; did you mean `{hint}`?" if hint else " (see docs/contract.md for the names)"))

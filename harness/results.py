@@ -194,6 +194,13 @@ class Finding:
     explains: bool = field(default=False, metadata=shape(optional=True))
 
 
+def _status(cases: tuple[CaseResult, ...], passed: bool) -> Status:
+    """The worst case's status; a submission that passes is "pass" (not "partial") unless a case
+    could not be graded at all."""
+    worst = max((c.status for c in cases), default=Status.ERROR)
+    return Status.PASS if passed and worst in (Status.PARTIAL, Status.FAIL) else worst
+
+
 Story = Literal["none", "known", "unknown"]
 
 
@@ -236,7 +243,7 @@ class GradeResult:
     max_points: float = field(init=False)
     passed: bool = field(init=False)
     passing_score: float
-    status: Status = field(init=False)  # the worst case's
+    status: Status = field(init=False)  # the worst case's; "pass" for a submission that passes (_status)
     environment: dict[str, str] = field(default_factory=dict)  # versions of the GL stack and ours, notes
     elapsed_s: float = 0.0
     errors: tuple[SourceProblem, ...]  # compile, link, contract and input problems
@@ -256,7 +263,7 @@ class GradeResult:
         found = findings(self.cases)
         derived = {"points": points, "max_points": max_points, "score": round(score, 6),
                    "passed": score + 1e-9 >= self.passing_score,
-                   "status": max((c.status for c in self.cases), default=Status.ERROR),
+                   "status": _status(self.cases, score + 1e-9 >= self.passing_score),
                    "findings": found, "story": story(self.cases, found),
                    "notes": tuple(n for n in self.environment.get("notes", "").split("; ") if n)}
         for name, value in derived.items():

@@ -136,7 +136,9 @@ def test_a_generic_framework_name_of_another_type_is_not_a_contract_error():
 
 @pytest.mark.parametrize("name, close", [("lightPositon", "lightPosition"), ("specColr", "specularColor"),
                                          ("diffuseColour2", "diffuseColor"), ("pos", None), ("lampColour", None),
-                                         ("tex", None), ("flag", None)])
+                                         ("tex", None), ("flag", None),
+                                         # another first letter, or a generic word that ends an alias: no typo
+                                         ("light", None), ("Position", None)])
 def test_did_you_mean_is_offered_only_for_close_names(name, close):
     assert UNIS.suggest(name) == close
     message = next(w.message for w in plan((name, "vec4")).warnings if f"`{name}`" in w.message)
@@ -387,3 +389,10 @@ def test_a_shader_reading_an_array_of_a_role_is_graded_not_failed_on_the_upload(
                     .replace("kd * diffuseColor * diff", "kd * (diffuseColor[0] * 0.5 + diffuseColor[1] * 0.5) * diff"))
     result = grade(folder)
     assert result.errors == () and result.score == 1.0, [(c.id, c.why) for c in result.cases]
+
+
+def test_did_you_mean_offers_only_a_role_of_the_declared_type():
+    """`right` is a float (the frustum's), `lightPositon` a vec4: a float named so is no typo of it."""
+    assert UNIS.suggest("lightPositon", "vec4") == "lightPosition"
+    assert UNIS.suggest("lightPositon", "float") is None
+    assert UNIS.suggest("shinines", "float") == "shininess" and UNIS.suggest("shinines", "vec4") is None

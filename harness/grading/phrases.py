@@ -45,7 +45,7 @@ def case_phrases(full: Comparison, terms: tuple[TermResult, ...], status: Status
     wrong = [t for t in terms if t.exercised and t.status is not Status.PASS]
     for t in wrong:
         details.append(phrase("term-alone", term=t.term, fraction=t.match_fraction))
-    if full.worst is not None and full.max_abs_error > tolerance:
+    if status is not Status.PASS and full.worst is not None and full.max_abs_error > tolerance:  # not of a match
         w = full.worst
         details.append(phrase("worst-pixel", x=w.x, y=w.y, expected=w.expected, actual=w.actual))
 
