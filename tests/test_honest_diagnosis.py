@@ -43,7 +43,8 @@ def test_a_mistake_no_one_wrote_down_is_not_given_a_wrong_name_and_is_described(
     assert any(k in m["describe"] and t == m["term"] for k, t in said), said
     story = story_words(result)
     assert story[0].startswith(NOT_KNOWN) and "What the pictures show:" in story[0]
-    assert any(k in " ".join(story) for k in ("too dark", "too bright", "highlight", "lit ", "lights", "channels", "vanishes"))
+    said_words = ("too dark", "too bright", "highlight", "lit ", "lights", "channels", "vanishes")
+    assert any(k in " ".join(story) for k in said_words)
 
 
 def test_every_channel_says_a_mistake_is_not_known(assignments, session, tmp_path):
