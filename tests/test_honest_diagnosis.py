@@ -101,3 +101,17 @@ def test_an_older_result_without_the_counts_reads_back():
     f = from_json(Finding, old)
     assert (f.differing, f.explains) == (0, False)
     assert finding_words(f).startswith("your render matches the known mistake 'Specular term missing' on 2 of the 8")
+
+
+@pytest.mark.parametrize("colour", ["vec4(0.0, 0.0, 0.0, 1.0)", "vec4(0.4, 0.05, 0.05, 1.0)"])
+def test_a_black_or_one_colour_render_earns_no_lighting_points(colour, assignments, session):
+    """On the dark torus (the light behind it) black matches most pixels: still no points, on any
+    scene, and a constant colour neither."""
+    m = {"id": "flat", "assignment": "phong",
+         "edits": [["gl_FragColor = vec4(illuminate(lPos, vPos, vNorm, eye), 1.0);", f"gl_FragColor = {colour};"]]}
+    result = _graded(m, assignments, session)
+    torus = next(c for c in result.cases if c.id == "05-torus-light-behind")
+    assert torus.points == 0.0 and torus.status.label == "fail"
+    if "0.0, 0.0, 0.0" in colour:  # the share it matches would earn points by the credit curve
+        assert torus.match_fraction > 0.85
+    assert result.points == 0.0 and not result.passed

@@ -82,6 +82,8 @@ KINDS = [
      ["50.5 times as large as the reference's", "exponent n ≈ 0.63 where the scene uses 32"]),
     (phrase("highlight-size", ratio=0.5, exponent=200.0, shininess=100.0),
      ["2.0 times smaller than the reference's", "n ≈ 200 where the scene uses 100"]),
+    (phrase("highlight-size", ratio=0.004, exponent=8000.0, shininess=32.0),
+     ["250.0 times smaller than the reference's", "n ≈ 8e+03"]),
     (phrase("highlight-moved", dx=-7, dy=5), ["the highlight sits 7 pixels left and 5 pixels lower"]),
     (phrase("term-fed-elsewhere", term="specular"), ["the specular term is in your full render, but it vanishes",
                                                      "reads an input of another term"]),

@@ -70,6 +70,11 @@ def describe_render(student: Frame, reference: Frame, *, tolerance: float) -> tu
     return (found,) if found is not None else ()
 
 
+def _digits(x: float) -> float:
+    """Three significant digits: a ratio far from 1 keeps its size (0.004, not 0.0)."""
+    return float(f"{x:.3g}")
+
+
 def _rgb(frame: Frame) -> np.ndarray:
     return np.moveaxis(frame.planes, 0, -1).astype(np.float64)
 
@@ -157,7 +162,7 @@ def _highlight(s: np.ndarray, r: np.ndarray, lum_s: np.ndarray, lum_r: np.ndarra
     out: list[Phrase] = []
     ratio = area_s / area_r
     if ratio >= SIZE or ratio <= 1 / SIZE:  # a lobe cos^n: its area at half the peak goes as 1/n
-        out.append(phrase("highlight-size", ratio=round(ratio, 2), exponent=round(shininess / ratio, 2),
+        out.append(phrase("highlight-size", ratio=_digits(ratio), exponent=_digits(shininess / ratio),
                           shininess=shininess))
     ys, xs = np.nonzero(spot_s)
     yr, xr = np.nonzero(spot_r)

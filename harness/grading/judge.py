@@ -92,6 +92,8 @@ def judge_case(inputs: CaseInputs, rules: Rules) -> Judged:
     terms = term_results(inputs.terms, term_frames, ref_terms, rules)
     unlike = unlike_terms(frame, term_frames, ref_frame, ref_terms, rules)
     credit, status = verdict(full, terms, rules, unlike)
+    if status is not Status.PASS and _flat_against_lit(frame, ref_frame, rules):
+        credit, status = 0.0, Status.FAIL  # black or one colour: whatever share of pixels it matches, no lighting
     unlit = no_lighting(frame, ref_frame, status, terms, inputs.plan, rules, unlike)
     suspected = suspects(inputs.mistakes, status, terms, unlit)
     found = diagnosis(frame, ref_frame, suspected, _mistake_frames(frame, refs, variant, inputs.variants, suspected,
@@ -232,6 +234,13 @@ def verdict(full: Comparison, terms: tuple[TermResult, ...], rules: Rules, unlik
     if unlike is not None:
         credit = min(credit, score.curve(full.match_fraction, rules.credit))
     return credit, score.status_for(credit)
+
+
+def _flat_against_lit(frame: Frame, reference: Frame, rules: Rules) -> bool:
+    """The student's render is empty or one colour where the reference's is not: it earns no
+    lighting points, though a dark scene's black may match most of its pixels."""
+    return flat_look(frame, tolerance=rules.tolerance) is not None and flat_look(reference,
+                                                                                tolerance=rules.tolerance) is None
 
 
 def no_lighting(frame: Frame, reference: Frame, status: Status, terms: tuple[TermResult, ...],
