@@ -47,6 +47,9 @@ class Variant:
     gate_specular: bool
     normal_matrix: str  # "inverse_transpose" | "model_view"
     stage: str | None = None  # lit per vertex ("gouraud") or per fragment ("phong"); None: the model's
+    # the normal normalised in the vertex shader before it is interpolated (the course's skeleton
+    # does; per fragment it is renormalised either way, so only uneven scale tells them apart)
+    normalize_vertex: bool = False
 
     @property
     def name(self) -> str:
@@ -56,19 +59,23 @@ class Variant:
             "inverse-transpose normals" if self.normal_matrix == "inverse_transpose" else "model-view normals",
         )
         stage = {"gouraud": ("lit per vertex",), "phong": ("lit per fragment",)}.get(self.stage or "", ())
-        return "+".join((*parts, *stage))
+        normalized = ("normals normalised per vertex",) if self.normalize_vertex else ()
+        return "+".join((*parts, *normalized, *stage))
 
     def defines(self) -> dict[str, int]:
-        return {"CLAMP_DIFFUSE": int(self.clamp_diffuse), "GATE_SPECULAR": int(self.gate_specular),
-                "NORMAL_MODEL_VIEW": int(self.normal_matrix == "model_view")}
+        out = {"CLAMP_DIFFUSE": int(self.clamp_diffuse), "GATE_SPECULAR": int(self.gate_specular),
+               "NORMAL_MODEL_VIEW": int(self.normal_matrix == "model_view")}
+        if self.normalize_vertex:  # only then: the other variants' sources, and cache keys, stay as they were
+            out["NORMALIZE_VERTEX"] = 1
+        return out
 
 
 def variants(spec: AssignmentSpec) -> tuple[Variant, ...]:
     """Every accepted combination; the first is the default the student is compared with first."""
     v = spec.variants
     stages = [None if s == spec.model else s for s in (v.stage or (spec.model,))]
-    combos = itertools.product(stages, v.clamp_diffuse, v.gate_specular, v.normal_matrix)
-    return tuple(Variant(c, g, n, s) for s, c, g, n in combos)
+    combos = itertools.product(stages, v.normalize_vertex, v.clamp_diffuse, v.gate_specular, v.normal_matrix)
+    return tuple(Variant(c, g, n, s, z) for s, z, c, g, n in combos)
 
 
 @lru_cache(maxsize=None)

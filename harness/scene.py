@@ -515,6 +515,8 @@ class VariantsSpec:
     # where it is lit: per fragment (phong) and/or per vertex (gouraud); None: the assignment's model
     # (LearnOpenGL's Basic lighting has students light per vertex as an exercise)
     stage: Annotated[tuple[Literal["phong", "gouraud"], ...], Len(1)] | None = None
+    # the normal normalised per vertex before interpolation (the course's skeleton does), or not
+    normalize_vertex: Annotated[tuple[bool, ...], Len(1)] = (False, True)
 
 
 @dataclass(frozen=True)

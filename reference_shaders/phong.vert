@@ -51,6 +51,9 @@ void main()
     vNorm = normalMatrix * vNormal;
 #endif
 #endif
+#if defined(NORMALIZE_VERTEX)
+    vNorm = normalize(vNorm);   // normalised per vertex, then interpolated (the course's skeleton)
+#endif
 
     // Known mistakes (mistakes.yaml), for diagnosis only
 #if defined(MISTAKE_LIGHT_WORLD)

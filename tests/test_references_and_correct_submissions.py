@@ -13,12 +13,31 @@ from shadergrade.results import Status
 @pytest.mark.parametrize("name", ASSIGNMENTS)
 def test_every_accepted_reference_variant_scores_full_marks(name, assignments, grade, tmp_path):
     a = assignments[name]
-    for i, variant in enumerate(variants(a.spec)):
+    # (the normal normalised per vertex: each accepted reading once, below, not with every other one)
+    for i, variant in enumerate(v for v in variants(a.spec) if not v.normalize_vertex):
         result = grade(write_reference(tmp_path / f"v{i}", a, variant), name)
         assert result.errors == ()
         assert result.score == 1.0, (variant.name, [(c.id, c.match_fraction, reason_words(c)) for c in result.cases])
         assert all(c.status is Status.PASS for c in result.cases)
         assert len(result.cases) >= 6
+
+
+@pytest.mark.parametrize("name", ASSIGNMENTS)
+def test_a_normal_normalised_per_vertex_before_interpolation_is_accepted_everywhere(name, assignments, grade,
+                                                                                    tmp_path):
+    """The course's skeleton normalises the normal in the vertex shader; interpolated, then
+    renormalised, it points a little elsewhere than the interpolated raw normal under uneven scale
+    (the 2015 set-up's three rotations of an ellipsoid: 98.6 % without this variant)."""
+    from dataclasses import replace
+
+    a = assignments[name]
+    assert True in a.spec.variants.normalize_vertex
+    variant = replace(variants(a.spec)[0], normalize_vertex=True)
+    result = grade(write_reference(tmp_path / "normalised", a, variant), name)
+    assert result.score == 1.0, [(c.id, c.match_fraction, reason_words(c)) for c in result.cases]
+    if name == "course2015-phong":
+        [case] = [c for c in result.cases if c.id == "09-ellipsoid-three-rotations"]
+        assert "normals normalised per vertex" in case.variant
 
 
 @pytest.mark.parametrize("fixture", [

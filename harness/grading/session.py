@@ -252,9 +252,12 @@ def _variants_for(assignment: Assignment, scene: SceneSpec) -> list[Variant]:
     """Accepted variants, without those that cannot differ on this scene."""
     out = []
     rigid = scene.normal_matrix_is_rigid()
+    per_vertex = assignment.spec.model == "gouraud"
     for v in reference.variants(assignment.spec):
         if rigid:  # model-view and inverse-transpose normals agree after normalising
             v = replace(v, normal_matrix="inverse_transpose")
+        if rigid or per_vertex or v.stage == "gouraud":  # normals of one length, or lit per vertex: no difference
+            v = replace(v, normalize_vertex=False)
         if assignment.spec.diffuse_only:
             v = replace(v, gate_specular=False)
         if v not in out:
