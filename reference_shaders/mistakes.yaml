@@ -242,17 +242,27 @@
   title: Lighting per vertex in a Phong assignment
   hint: >-
     Phong shading lights every fragment: pass the eye-space position, normal and light position
-    to the fragment shader and evaluate the model there, not in the vertex shader.
+    to the fragment shader and evaluate the model there, not in the vertex shader. If this is a
+    Gouraud-shading hand-in, it belongs to a Gouraud assignment (`gouraud`, `course2015-gouraud`,
+    `angel-gouraud`).
   hints:   # this assignment's own words
+    phong: >-
+      Phong shading lights every fragment: pass the eye-space position, normal and light position
+      to the fragment shader and evaluate the model there, not in the vertex shader. If this is a
+      Gouraud-shading hand-in, grade it on the Gouraud assignment of its framework: `gouraud`
+      (the lecture's), `course2015-gouraud` (the 2015-2021 framework's).
     angel-phong: >-
       Phong shading lights every fragment: pass fN, fL and fE from the vertex shader and compute
-      the colour in the fragment shader.
+      the colour in the fragment shader. If this is a Gouraud-shading hand-in, grade it on the
+      `angel-gouraud` assignment.
     angel-phong-reflect: >-
       Phong shading lights every fragment: pass fN, fL and fE from the vertex shader and compute
-      the colour in the fragment shader.
+      the colour in the fragment shader. If this is a Gouraud-shading hand-in, grade it on the
+      `angel-gouraud` assignment.
     learnopengl-phong: >-
       Phong shading lights every fragment: pass FragPos and Normal from the vertex shader and
-      light in the fragment shader.
+      light in the fragment shader. If this is the Gouraud exercise of Basic lighting, grade it on
+      the `learnopengl-basic` assignment, which accepts either.
   terms: [diffuse, specular]
   assignments: [phong, phong-diffuse, angel-phong, learnopengl-phong, angel-phong-reflect]
   render: {model: gouraud}

@@ -207,10 +207,18 @@ def test_camera_uniforms_under_other_names_are_not_invented_roles(grade, tmp_pat
 
 
 def test_a_framework_shader_on_scenes_that_give_their_matrices_is_told_why_it_cannot_be_graded(grade):
+    """Written for the 2015 framework (matrices built from `theta`, `cLookAt`, ...), graded on the
+    2013 one, which sends whole matrices: told once, in plain words, which assignment it fits; each
+    scene says only that it was not graded, not the scene file's keys."""
     result = grade("course2015_phong_correct", "course2013-phong")  # matrices: and no transform/camera keys
     assert all(c.status is Status.ERROR and c.error_kind == "contract" for c in result.cases)
-    why = result.cases[0].why  # the framework's parameters no scene of the assignment gives
-    assert why is not None and why.kind == "no-parameters" and "cLookAt" in why.get("names")
+    [told] = [e for e in result.errors if "builds its matrices from" in e.message]
+    assert told.kind == "contract" and told.file == "vshader.glsl" and "`cLookAt`" in told.message
+    assert "written for another framework, such as that of `course2015-phong`" in told.message
+    assert "matrices:" not in told.message and "transform:" not in told.message
+    for case in result.cases:
+        assert case.why is not None and case.why.kind == "other-framework" and "cLookAt" in case.why.get("names")
+        assert "`transform:`" not in reason_words(case)
 
 
 # -- constants, textures and mode flags -------------------------------------------------------------

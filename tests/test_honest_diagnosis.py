@@ -115,3 +115,14 @@ def test_a_black_or_one_colour_render_earns_no_lighting_points(colour, assignmen
     if "0.0, 0.0, 0.0" in colour:  # the share it matches would earn points by the credit curve
         assert torus.match_fraction > 0.85
     assert result.points == 0.0 and not result.passed
+
+
+@pytest.mark.parametrize(("fixture", "assignment", "fits"), [
+    ("per_vertex_lighting_in_phong", "phong", "`gouraud`"),
+    ("angel_gouraud_desktop", "angel-phong", "`angel-gouraud`"),
+])
+def test_a_gouraud_hand_in_on_a_phong_assignment_is_told_which_assignment_fits(fixture, assignment, fits, grade):
+    result = grade(fixture, assignment)
+    [f] = [f for f in result.findings if f.explains]
+    assert f.mistake == "per-vertex-lighting-in-phong" and fits in f.hint
+    assert fits in terminal.render(result)

@@ -67,6 +67,8 @@ KINDS = [
     (phrase("hidden", points=20.0, scenes=2), ["hidden: 20 points (2 scenes)"]),
     (phrase("fixed-value", role="shininess", what="exponent", value="10", actual="32"),
      ["your shader does not read the exponent (`shininess`): it behaves like a fixed 10; this scene uses 32."]),
+    (phrase("other-framework", names=["theta", "trans"]),
+     ["not graded: your shader builds its matrices from `theta` and `trans`", "does not send"]),
     # what the pictures show (diagnosis/describe.py)
     (phrase("term-factor", term="diffuse", factor=0.65), ["the diffuse term is about 35 % too dark everywhere",
                                                           "0.65 times the reference's"]),

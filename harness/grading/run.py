@@ -24,7 +24,7 @@ from .. import reference
 from ..assignment import Assignment
 from ..contract import BindingPlan, lossy_int_warning
 from ..diagnosis import fitting
-from ..errors import DriverLimitError
+from ..errors import DriverLimitError, HarnessError
 from ..frame import Frame
 from ..gl.seam import Rendered, RenderFault
 from ..glsl import NEEDS_NEWER, ShaderSource, SourceProblem, declared_uniforms, lowered_version
@@ -33,7 +33,7 @@ from ..results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Statu
 from ..scene import SceneSpec, has_value
 from ..submission import Submission
 from . import infer, judge, phrases
-from .session import Bound, Session, bind, submit_student
+from .session import Bound, Session, bind, plan_for, submit_student
 
 
 @dataclass(frozen=True)
@@ -164,6 +164,17 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
             warnings.append(SourceProblem(submission.fragment.file, None, lossy, "contract"))
     bindings = tuple(BoundName(b.role, b.name, b.glsl_type, b.alias, b.adapted, b.inferred)
                      for b in (*plan.attributes, *plan.uniforms))
+    missing = [no_value(plan, s) for s in scenes] if plan.ok else []
+    if scenes and all(missing):  # written for a framework that sends what this one does not: said once
+        names = sorted({n for m in missing for n in m})
+        roles = sorted({b.role for b in plan.uniforms if b.name in names})
+        problem = SourceProblem(vertex.file, None, other_framework_words(names, roles, assignment, bound, vertex,
+                                                                         fragment), "contract")
+        yield Header((*plan.problems, problem), tuple(warnings), bindings, env, notes)
+        for i, scene in enumerate(scenes):
+            yield CaseDone(i, error_case(scene, "contract", phrase("other-framework", names=names)), None)
+        r.gl.release(bound.program)
+        return
     yield Header(tuple(plan.problems), tuple(warnings), bindings, env, notes)
     if not plan.ok:
         why = phrases.problem_phrase("contract", plan.problems)
@@ -240,6 +251,39 @@ def _declared(model: reference.Model, variant: Variant) -> frozenset[str]:
     """The uniforms the reference program declares (once per model, not per student of a batch)."""
     vs, fs = reference.reference_sources(model, variant)
     return frozenset({*declared_uniforms(vs.text), *declared_uniforms(fs.text)})
+
+
+def other_framework_words(names: list[str], roles: list[str], assignment: Assignment, bound: Bound,
+                          vertex: ShaderSource, fragment: ShaderSource) -> str:
+    """What a shader that builds its matrices from parameters nothing here sends is told, once:
+    the shipped assignments that send them, those that bind the most of its other names (and
+    whose file names it uses) first."""
+    from ..assignment import load_assignment
+    from ..resources import shipped_assignments
+
+    ranked = []
+    for name in shipped_assignments():
+        try:
+            other = load_assignment(name)
+        except HarnessError:
+            continue
+        if not roles or not all(has_value(s.uniform_values(), role) for s in other.scenes for role in roles):
+            continue
+        plan = plan_for(bound.program, vertex, fragment, other)
+        unknown = sum(u.why == "unknown" for u in plan.unbound) + 10 * len(plan.problems)
+        file = vertex.file.rsplit("/", 1)[-1].lower()
+        place = [f.lower() for f in other.spec.files.vertex].index(file) if file in \
+            [f.lower() for f in other.spec.files.vertex] else 50
+        # then a framework that composes its own rotations (it sends their angles), and the same model
+        ranked.append((unknown, place, other.spec.rotation_order == "xyz", other.spec.model != assignment.spec.model,
+                       name))
+    fits = [r[-1] for r in sorted(ranked)[:2]]
+    shown = ", ".join(f"`{n}`" for n in names)
+    where = f" It is written for another framework, such as that of {' or '.join(f'`{f}`' for f in fits)}." \
+        if fits else " It is written for another framework."
+    return (f"your vertex shader builds its matrices from {shown}, which the framework of `{assignment.id}` does not "
+            f"send: it gives whole matrices (or none).{where} Grade it on the assignment it was written for, or write "
+            "the vertex shader this framework's way.")
 
 
 def no_value(plan: BindingPlan, scene: SceneSpec) -> list[str]:

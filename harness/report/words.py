@@ -165,6 +165,8 @@ _WORDS: dict[str, Callable[[Phrase], str]] = {
     "compile": lambda p: f"does not compile: {_where(p)}",
     "link": lambda p: f"does not link: {_where(p)}",
     "contract": lambda p: f"contract error: {_where(p)}",
+    "other-framework": lambda p: (f"not graded: your shader builds its matrices from {_names(p.get('names'))}, "
+                                  "which this assignment's framework does not send (see the errors)"),
     "no-parameters": lambda p: (
         "contract error: this scene gives its matrices directly (`matrices:` or `camera: identity`), so nothing can "
         f"set {_names(p.get('names'))}, which your shader builds them from; such a shader is graded on scenes with "
