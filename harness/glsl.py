@@ -472,8 +472,30 @@ def parse_compile_log(log: str, source: ShaderSource, *, kind: str = "compile") 
                 break
         else:
             problems.append(SourceProblem(source.file, None, raw, kind))
-    problems = list(dict.fromkeys(problems))  # the linker repeats itself
+    problems = _candidates_folded(list(dict.fromkeys(problems)))  # the linker repeats itself
     return problems or [SourceProblem(source.file, None, "the driver rejected this shader without a message", kind)]
+
+
+_NO_MATCH = re.compile(r"no matching function for call to `(\w+)\((.*?)\)'(?:; candidates are:)?")
+_CANDIDATE = re.compile(r"^(?:error:)?\s+\w+\s+\w+\(.*\)$")
+
+
+def _candidates_folded(problems: list[SourceProblem]) -> list[SourceProblem]:
+    """Mesa's "no matching function for call to `max(float, vec2)'; candidates are:" and the
+    overloads it lists (14 lines for max) as one error at the student's line, in plain words."""
+    out: list[SourceProblem] = []
+    for p in problems:
+        m = _NO_MATCH.search(p.message)
+        if m:
+            args = m.group(2)
+            out.append(replace(p, message=f"error: no version of `{m.group(1)}` takes ({args}): give every argument "
+                                          f"a type it accepts (`{m.group(1)}(x, 0.0)` with a float 0.0, or the same "
+                                          "vector types), and check the types of your variables"))
+        elif out and _CANDIDATE.match(p.message) and out[-1].line == p.line and "no version of" in out[-1].message:
+            continue  # one of the overloads listed
+        else:
+            out.append(p)
+    return out
 
 
 # -- varyings across the two stages ------------------------------------------------------------------
@@ -500,7 +522,8 @@ def reads(text: str, name: str) -> bool:
 
 def varying_problem(name: str, vertex: ShaderSource, fragment: ShaderSource, *, kind: str,
                     driver: str = "") -> list[SourceProblem]:
-    """One problem with a varying, told in both files at its declaration in each."""
+    """One problem with a varying, told once, in the file to change: the vertex shader that does
+    not declare or assign it (at its declaration where it has one), else the fragment shader."""
     v = declared_io(vertex.text).get(name)
     f = declared_io(fragment.text).get(name)
     v_line, f_line = (v[2] if v else None), (f[2] if f else None)
@@ -519,7 +542,9 @@ def varying_problem(name: str, vertex: ShaderSource, fragment: ShaderSource, *, 
                        f"(declared at line {v_line}): assign it in main()")
     else:
         message = (f"{driver.rstrip('.')} (the varying `{name}`: {_at(vertex, v_line)}, {_at(fragment, f_line)})")
-    return [SourceProblem(vertex.file, v_line, message, kind), SourceProblem(fragment.file, f_line, message, kind)]
+    fix_in_vertex = v is None or v_line is not None or f is None
+    return [SourceProblem(vertex.file, v_line, message, kind) if fix_in_vertex else
+            SourceProblem(fragment.file, f_line, message, kind)]
 
 
 def link_problems(log: str, vertex: ShaderSource, fragment: ShaderSource) -> list[SourceProblem]:

@@ -57,9 +57,25 @@ def test_varying_mismatch_is_a_link_error_result(grade, tmp_path):
     frag.write_text(frag.read_text().replace("vNorm", "vNormal_eye"))
     result = grade(folder)
     assert result.score == 0.0
-    assert result.errors and result.errors[0].kind == "link"
-    assert "vNormal_eye" in result.errors[0].message
+    [error] = result.errors  # once, in the file to change (the vertex shader does not declare it)
+    assert error.kind == "link" and error.file == "phong.vert" and "vNormal_eye" in error.message
+    assert "add `varying vec3 vNormal_eye;` to phong.vert" in error.message
     assert result.cases[0].why is not None and result.cases[0].why.kind == "link"
+    assert {c.error_kind for c in result.cases} == {"link"}
+
+
+def test_mesas_list_of_candidate_overloads_is_one_error_at_the_students_line(grade, tmp_path):
+    """`max(float, vec2)`: Mesa lists the 14 overloads of max as errors of their own."""
+    folder = copy_submission("correct_gl120", tmp_path / "s")
+    frag = folder / "phong.frag"
+    text = frag.read_text()
+    assert "max(dot(N, L), 0.0)" in text
+    frag.write_text(text.replace("max(dot(N, L), 0.0)", "max(dot(N, L), vec2(0.0))"))
+    line = next(i for i, t in enumerate(frag.read_text().splitlines(), 1) if "vec2(0.0)" in t)
+    result = grade(folder)
+    errors = [e for e in result.errors if e.message.startswith("error")]
+    assert [(e.file, e.line) for e in errors] == [("phong.frag", line)], result.errors
+    assert "no version of `max` takes (float, vec2)" in errors[0].message and "candidates" not in errors[0].message
 
 
 @pytest.mark.parametrize(("char", "says", "hides"), [

@@ -126,3 +126,18 @@ def test_a_gouraud_hand_in_on_a_phong_assignment_is_told_which_assignment_fits(f
     [f] = [f for f in result.findings if f.explains]
     assert f.mistake == "per-vertex-lighting-in-phong" and fits in f.hint
     assert fits in terminal.render(result)
+
+
+def test_a_term_switched_off_by_a_name_nothing_sets_is_blamed_on_that_name(assignments, session):
+    """The highlight is in the code, times `specScale.x`, which nothing sets: not "specular term
+    missing, add ks * Os * ...", but the name that reads 0."""
+    m = {"id": "unset-scale", "assignment": "phong", "edits": [
+        ["uniform float ks;", "uniform float ks;\nuniform vec2 specScale;"],
+        ["vec3 specular = ks * specularColor.rgb * pow(RdotV, n);",
+         "vec3 specular = specScale.x * ks * specularColor.rgb * pow(RdotV, n);"]]}
+    result = _graded(m, assignments, session)
+    shown = [c for c in result.cases if any(t.term == "specular" and t.exercised for t in c.terms)]
+    assert shown and all(c.why is not None and c.why.kind == "missing-unset" for c in shown)
+    assert all(c.why.get("names") == ("specScale",) for c in shown)
+    assert not any(f.mistake == "specular-dropped" for f in result.findings)
+    assert "which nothing sets, reads 0" in terminal.render(result)

@@ -96,6 +96,9 @@ def judge_case(inputs: CaseInputs, rules: Rules) -> Judged:
         credit, status = 0.0, Status.FAIL  # black or one colour: whatever share of pixels it matches, no lighting
     unlit = no_lighting(frame, ref_frame, status, terms, inputs.plan, rules, unlike)
     suspected = suspects(inputs.mistakes, status, terms, unlit)
+    unset = _missing_from_unset(terms, inputs.plan)
+    if unset is not None:  # a term that reads a name nothing sets is 0: no render tells it from one left out
+        suspected = ()
     found = diagnosis(frame, ref_frame, suspected, _mistake_frames(frame, refs, variant, inputs.variants, suspected,
                                                                    rules), terms, rules)
     scene = inputs.scene
@@ -109,6 +112,8 @@ def judge_case(inputs: CaseInputs, rules: Rules) -> Judged:
             details = (*details, *(phrase("term-fed-elsewhere", term=t) for t in fed))
             if why.kind == "terms-wrong" and why.get("missing") and set(why.get("terms")) <= set(fed):
                 why = phrase("terms-wrong", terms=why.get("terms"), missing=False, fraction=why.get("fraction"))
+    if unset is not None and unlit is None and why.kind == "terms-wrong" and why.get("missing"):
+        why = phrase("missing-unset", terms=why.get("terms"), names=unset, fraction=why.get("fraction"))
     result = case_result(scene, credit=credit, status=status, full=full, variant=variant, terms=terms, why=why,
                          details=details, found=found)
     return Judged(result, variant, ref_frame, terms, bool(suspected))
@@ -234,6 +239,14 @@ def verdict(full: Comparison, terms: tuple[TermResult, ...], rules: Rules, unlik
     if unlike is not None:
         credit = min(credit, score.curve(full.match_fraction, rules.credit))
     return credit, score.status_for(credit)
+
+
+def _missing_from_unset(terms: tuple[TermResult, ...], plan: BindingPlan) -> tuple[str, ...] | None:
+    """The names nothing sets (they read 0), where every wrong term is missing altogether: such a
+    term may be in the code, multiplied by one of them."""
+    wrong = [t for t in terms if t.exercised and t.status is not Status.PASS]
+    names = tuple(u.name for u in plan.unbound if u.why == "unknown")
+    return names if names and wrong and all(not t.present for t in wrong) else None
 
 
 def _flat_against_lit(frame: Frame, reference: Frame, rules: Rules) -> bool:

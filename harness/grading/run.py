@@ -141,9 +141,10 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
                 hint="grade it where the driver has the GLSL it asks for (a GPU's driver, a newer Mesa), "
                      "or ask the student for the #version the course uses")
         yield Header(tuple(bound), (), (), env, notes)
-        why = phrases.problem_phrase("link" if all(p.kind == "link" for p in bound) else "compile", bound)
+        failed: ErrorKind = "link" if all(p.kind == "link" for p in bound) else "compile"
+        why = phrases.problem_phrase(failed, bound)
         for i, scene in enumerate(scenes):
-            yield CaseDone(i, error_case(scene, "compile", why), None)
+            yield CaseDone(i, error_case(scene, failed, why), None)
         return
     if bound.plan.ok:
         try:  # names nothing sets, bound by what the render shows (infer.py)

@@ -165,6 +165,10 @@ _WORDS: dict[str, Callable[[Phrase], str]] = {
     "compile": lambda p: f"does not compile: {_where(p)}",
     "link": lambda p: f"does not link: {_where(p)}",
     "contract": lambda p: f"contract error: {_where(p)}",
+    "missing-unset": lambda p: (f"{' and '.join(p.get('terms'))} term{'s' if len(p.get('terms')) > 1 else ''} "
+                                f"missing from your render, and {_names(p.get('names'))}, which nothing sets, reads 0:"
+                                " if the term is in your code, that is what switches it off (see the warnings); "
+                                f"{pct(p.get('fraction'))} of pixels match"),
     "other-framework": lambda p: (f"not graded: your shader builds its matrices from {_names(p.get('names'))}, "
                                   "which this assignment's framework does not send (see the errors)"),
     "no-parameters": lambda p: (
