@@ -163,7 +163,7 @@ def test_a_rigid_scene_renders_one_normal_matrix_variant_and_term_checks_four_pa
     session = Session(fake)
     sphere, ellipsoid, _ = a.scenes
     assert len(session.scene_plan(a, sphere).variants) == 4  # clamp x gate; normals cannot differ here
-    assert len(session.scene_plan(a, ellipsoid).variants) == 8
+    assert len(session.scene_plan(a, ellipsoid).variants) == 16  # x normal matrix x normalised per vertex
     assert len(session.scene_plan(a, sphere).passes) == 4  # the full render and one a term
     off = small_phong(term_checks=False)
     assert len(Session(fake).scene_plan(off, off.scenes[0]).passes) == 1

@@ -103,6 +103,8 @@ def lighting_shader(model: str, defines: dict[str, int]) -> FakeShader:
         p = mesh.positions.astype(np.float64) @ mv.T
         normal = (mesh.normals.astype(np.float64) @ (mv[:3, :3] if d("NORMAL_MODEL_VIEW")
                                                      else _mat(values, "normalMatrix")).T)
+        if d("NORMALIZE_VERTEX"):  # normalised per vertex, then interpolated
+            normal = normal / np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-12)
         l_world = np.asarray(values["lightPosition"], np.float64).reshape(-1)
         if l_world.size == 3:  # declared vec3: a point, w = 1
             l_world = np.append(l_world, 1.0)

@@ -166,7 +166,7 @@ def iter_grade(assignment: Assignment, submission: Submission, *, software: bool
     bindings = tuple(BoundName(b.role, b.name, b.glsl_type, b.alias, b.adapted, b.inferred)
                      for b in (*plan.attributes, *plan.uniforms))
     missing = [no_value(plan, s) for s in scenes] if plan.ok else []
-    if scenes and all(missing):  # written for a framework that sends what this one does not: said once
+    if missing and all(missing):  # written for a framework that sends what this one does not: said once
         names = sorted({n for m in missing for n in m})
         roles = sorted({b.role for b in plan.uniforms if b.name in names})
         problem = SourceProblem(vertex.file, None, other_framework_words(names, roles, assignment, bound, vertex,
