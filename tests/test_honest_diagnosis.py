@@ -141,3 +141,34 @@ def test_a_term_switched_off_by_a_name_nothing_sets_is_blamed_on_that_name(assig
     assert all(c.why.get("names") == ("specScale",) for c in shown)
     assert not any(f.mistake == "specular-dropped" for f in result.findings)
     assert "which nothing sets, reads 0" in terminal.render(result)
+
+
+def test_a_flat_render_that_changes_with_the_light_is_not_said_to_ignore_it(grade, tmp_path):
+    """Black on a scene whose light is on the right, lit when the light is on the left: the output
+    does depend on the lighting, from the wrong side; a truly constant output is told so."""
+    from conftest import copy_submission
+
+    def edited(name: str, new: str) -> GradeResult:
+        folder = copy_submission("correct_gl120", tmp_path / name)
+        frag = folder / "phong.frag"
+        old = "gl_FragColor = vec4((ambient + diffuse + specular).rgb, 1.0);"
+        assert old in frag.read_text()
+        frag.write_text(frag.read_text().replace(old, new))
+        return grade(folder)
+
+    sided = edited("sided", "gl_FragColor = vec4(lPos.x > 0.0 ? vec3(0.0) : (ambient + diffuse + specular).rgb, 1.0);")
+    first = sided.cases[0]
+    assert first.why is not None and first.why.kind == "unlit"
+    assert first.why.get("cause").kind == "light-from-elsewhere"
+    assert "from the wrong side" in terminal.render(sided)
+    constant = edited("constant", "gl_FragColor = vec4(0.0 * (ambient + diffuse + specular).rgb, 1.0);")
+    assert constant.cases[0].why.get("cause").kind == "never-used"  # the compiler removed the lighting's inputs
+
+
+def test_a_wrong_diffuse_colour_flags_the_diffuse_term_only(assignments, session):
+    m = {"id": "blue-diffuse", "assignment": "phong", "edits": [[
+        "vec3 diffuse = kd * diffuseColor.rgb * NdotL;", "vec3 diffuse = kd * vec3(0.2, 0.6, 0.9) * NdotL;"]]}
+    result = _graded(m, assignments, session)
+    for case in result.cases:
+        wrong = {t.term for t in case.terms if t.exercised and t.status.label != "pass"}
+        assert wrong == {"diffuse"}, (case.id, wrong)

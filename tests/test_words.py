@@ -67,6 +67,7 @@ KINDS = [
     (phrase("hidden", points=20.0, scenes=2), ["hidden: 20 points (2 scenes)"]),
     (phrase("fixed-value", role="shininess", what="exponent", value="10", actual="32"),
      ["your shader does not read the exponent (`shininess`): it behaves like a fixed 10; this scene uses 32."]),
+    (phrase("light-from-elsewhere"), ["does change with the light on the other side", "from the wrong side"]),
     (phrase("missing-unset", terms=["specular"], names=["specStrength"], fraction=0.6),
      ["specular term missing from your render, and `specStrength`, which nothing sets, reads 0",
       "if the term is in your code", "60.0 %"]),

@@ -32,6 +32,7 @@ from ..reference import Variant
 from ..results import BoundName, CaseResult, Diagnosis, ErrorKind, Phrase, Status, TermResult, phrase
 from ..scene import SceneSpec, has_value
 from ..submission import Submission
+from . import compare as cmp
 from . import infer, judge, phrases
 from .session import Bound, Session, bind, plan_for, submit_student
 
@@ -75,8 +76,46 @@ def grade_case(r: Session, assignment: Assignment, scene: SceneSpec, student: Bo
     if judged.suspected:  # an input the student never reads? (the second, optional fetch)
         found = fitting.merge(found, _fits(r, assignment, scene, judged.variant, student, inputs.frame,
                                            judged.reference, judged.terms, rules))
-    result = replace(judged.result, diagnosis=found, elapsed_s=round(time.perf_counter() - t0, 6))
+    result = replace(judged.result, diagnosis=found)
+    if _ignores_lighting(result) and _changes_with_light(r, assignment, scene, student, inputs.frame, rules):
+        result = _light_elsewhere(result)
+    result = replace(result, elapsed_s=round(time.perf_counter() - t0, 6))
     return result, judge.pictures(inputs.frame, judged.reference, rules) if images else None
+
+
+_IGNORES = phrase("output-ignores-lighting")
+
+
+def _ignores_lighting(case: CaseResult) -> bool:
+    return case.why is not None and case.why.kind == "unlit" and case.why.get("cause") == _IGNORES
+
+
+def _changes_with_light(r: Session, assignment: Assignment, scene: SceneSpec, student: Bound, frame: Frame,
+                        rules: judge.Rules) -> bool:
+    """Whether the student's render changes with the light on the other side of the object: one
+    more render, only for a render that shows no lighting and has no other cause for it."""
+    sp = r.scene_plan(assignment, scene)
+    values = dict(sp.passes[0])
+    if "lightPosition" not in values:
+        return False
+    moved = np.array(values["lightPosition"], dtype=np.float32)
+    moved[:3] = -moved[:3]
+    values["lightPosition"] = moved
+    try:
+        [other] = r.gl.submit_passes(student.program, student.plan, r.mesh(scene), [values], scene.size,
+                                     scene.background, sp.state).result()
+    except RenderFault:
+        return False
+    return cmp.match_fractions(frame, [other], tolerance=rules.tolerance, nan_matches_nan=True)[0] < 0.999
+
+
+def _light_elsewhere(case: CaseResult) -> CaseResult:
+    """The unlit case told that its render does depend on the light: from the wrong side."""
+    assert case.why is not None
+    cause = phrase("light-from-elsewhere")
+    details = tuple(phrase("unlit-causes", what=p.get("what"), causes=[cause]) if p.kind == "unlit-causes" else p
+                    for p in case.details)
+    return replace(case, why=phrase("unlit", what=case.why.get("what"), cause=cause), details=details)
 
 
 def _fits(r: Session, assignment: Assignment, scene: SceneSpec, variant: Variant, student: Bound, frame: Frame,

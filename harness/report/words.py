@@ -159,6 +159,9 @@ _WORDS: dict[str, Callable[[Phrase], str]] = {
     "no-matrices": lambda p: ("your vertex shader uses none of the matrix uniforms, and this scene places its camera "
                               "and object with them"),
     "outside-view": lambda p: "gl_Position puts the whole object outside the view (or behind the camera)",
+    "light-from-elsewhere": lambda p: ("it does change with the light on the other side of the object, so it reads "
+                                       "the lighting: the light seems to come from the wrong side (check the light "
+                                       "position's space and the sign of the light vector)"),
     "output-ignores-lighting": lambda p: ("the output does not depend on the lighting: check that the computed colour "
                                           "reaches gl_FragColor (or the fragment shader's out vec4)"),
     "input": _where,
