@@ -172,3 +172,37 @@ def test_a_wrong_diffuse_colour_flags_the_diffuse_term_only(assignments, session
     for case in result.cases:
         wrong = {t.term for t in case.terms if t.exercised and t.status.label != "pass"}
         assert wrong == {"diffuse"}, (case.id, wrong)
+
+
+def test_a_passing_submission_is_pass_not_partial_unless_a_scene_could_not_be_graded():
+    from shadergrade.results import CaseResult, Status
+
+    def result(*cases: CaseResult) -> GradeResult:
+        return GradeResult(assignment="phong", submission="s", cases=cases, errors=(), warnings=(), bindings=(),
+                           passing_score=0.8)
+
+    right = CaseResult("a", "", Status.PASS, 10.0, 10.0)
+    nearly = CaseResult("b", "", Status.PARTIAL, 9.0, 10.0)
+    assert result(right, nearly).status is Status.PASS and result(right, nearly).passed
+    assert result(nearly, CaseResult("c", "", Status.PARTIAL, 3.0, 10.0)).status is Status.PARTIAL  # 60 %: not passed
+    assert result(right, right, right, right, CaseResult("e", "", Status.ERROR, 0.0, 1.0)).status is Status.ERROR
+
+
+def test_the_largest_difference_is_told_of_a_scene_that_differs_only():
+    """One pixel of 4096 off by 30/255 matches 99.98 %: a pass, not sent to look at that pixel; a
+    scene that does not pass is."""
+    import numpy as np
+
+    from shadergrade.frame import Frame
+    from shadergrade.grading import compare, phrases
+    from shadergrade.results import Status
+
+    covered = np.ones((64, 64), bool)
+    ref = np.full((64, 64, 3), 0.5, np.float32)
+    student = ref.copy()
+    student[10, 20] += 30 / 255
+    full = compare.compare(Frame.from_rgb(student, covered), Frame.from_rgb(ref, covered), tolerance=4)
+    assert full.match_fraction > 0.999 and full.max_abs_error > 4 and full.worst is not None
+    for status, told in ((Status.PASS, False), (Status.PARTIAL, True)):
+        _, details = phrases.case_phrases(full, (), status, bound_roles=set(), tolerance=4)
+        assert any(p.kind == "worst-pixel" for p in details) == told
