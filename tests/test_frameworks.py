@@ -343,38 +343,41 @@ def _line(folder: Path, file: str, text: str) -> int:
     return next(i for i, line in enumerate((folder / file).read_text().splitlines(), 1) if text in line)
 
 
-def test_a_varying_of_different_types_is_reported_in_both_files(grade, tmp_path):
+# A varying's link error is told once, in the file to change (issue 27: it was told in both files,
+# twice): the vertex shader's declaration, where it has one; its message names the other file's line.
+
+def test_a_varying_of_different_types_is_reported_once_naming_both_declarations(grade, tmp_path):
     folder = _broken(tmp_path, "correct_gl120", vert=("varying vec3 vNorm;", "varying vec4 vNorm;"))
     vert = folder / "phong.vert"
     vert.write_text(vert.read_text().replace("vNorm = normalize(normalMatrix * vNormal);",
                                              "vNorm = vec4(normalize(normalMatrix * vNormal), 0.0);"))
     result = grade(folder)
-    where = {(e.file, e.line) for e in result.errors}
-    assert where == {("phong.vert", _line(folder, "phong.vert", "varying vec4 vNorm")),
-                     ("phong.frag", _line(folder, "phong.frag", "varying vec3 vNorm"))}
-    assert all("`vNorm` has different types" in e.message and e.kind == "link" for e in result.errors)
+    [error] = result.errors
+    assert (error.file, error.line) == ("phong.vert", _line(folder, "phong.vert", "varying vec4 vNorm"))
+    assert "`vNorm` has different types" in error.message and error.kind == "link"
+    assert f"phong.frag line {_line(folder, 'phong.frag', 'varying vec3 vNorm')}" in error.message
     assert result.cases[0].why is not None and result.cases[0].why.kind == "link"
+    assert {c.error_kind for c in result.cases} == {"link"}
 
 
-def test_a_varying_the_vertex_shader_never_writes_is_reported_in_both_files(grade, tmp_path):
+def test_a_varying_the_vertex_shader_never_writes_is_reported_once_where_it_is_declared(grade, tmp_path):
     folder = _broken(tmp_path, "correct_gl120", vert=("    vPos = ", "    // vPos = "))
     result = grade(folder)
-    lines = {e.file: e.line for e in result.errors}
-    assert lines == {"phong.vert": _line(folder, "phong.vert", "varying vec3 vPos"),
-                     "phong.frag": _line(folder, "phong.frag", "varying vec3 vPos")}
+    declared = _line(folder, "phong.vert", "varying vec3 vPos")
+    assert [(e.file, e.line) for e in result.errors] == [("phong.vert", declared)]
     assert "never assigns it" in result.errors[0].message
 
 
-def test_a_missing_output_the_linker_lets_through_is_still_told_in_both_files(grade, tmp_path):
+def test_a_missing_output_the_linker_lets_through_is_still_told_once(grade, tmp_path):
     # GLSL 1.50: Mesa links a fragment input no vertex output feeds (it reads undefined values)
     folder = _broken(tmp_path, "correct_gl150_out_vec4", vert=("out vec3 lPos;", "out vec3 lightPos;"),
                      frag=None)
     vert = folder / "phong.vert"
     vert.write_text(vert.read_text().replace("lPos =", "lightPos ="))
     result = grade(folder)
-    warned = [w for w in result.warnings if w.kind == "link"]
-    assert {(w.file, w.line is None) for w in warned} == {("phong.vert", True), ("phong.frag", False)}
-    assert "does not declare it: add `out vec3 lPos;` to phong.vert" in warned[0].message
+    [warned] = [w for w in result.warnings if w.kind == "link"]
+    assert (warned.file, warned.line) == ("phong.vert", None)
+    assert "does not declare it: add `out vec3 lPos;` to phong.vert" in warned.message
     assert not result.passed
 
 
