@@ -45,6 +45,9 @@ def test_a_mistake_no_one_wrote_down_is_not_given_a_wrong_name_and_is_described(
     assert story[0].startswith(NOT_KNOWN) and "What the pictures show:" in story[0]
     said_words = ("too dark", "too bright", "highlight", "lit ", "lights", "channels", "vanishes")
     assert any(k in " ".join(story) for k in said_words)
+    if m["id"] == "highlight-in-diffuse-colour":  # the highlight is there, in another colour: not "missing"
+        assert not any(c.why is not None and c.why.kind == "terms-wrong" and c.why.get("missing")
+                       for c in result.cases)
 
 
 def test_every_channel_says_a_mistake_is_not_known(assignments, session, tmp_path):
