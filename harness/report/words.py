@@ -56,6 +56,7 @@ _UNLIKE = {
 _UNLIKE_SHORT = {"nonfinite": "NaN/Inf only there", "coverage": "pixels drawn or discarded only there",
                  "brighter": "they add up to less"}
 
+
 def _term(p: Phrase) -> str:
     return "your render" if p.get("term") == "render" else f"the {p.get('term')} term"
 
@@ -76,8 +77,8 @@ def _size_words(p: Phrase) -> str:
 def _moved_words(p: Phrase) -> str:
     dx, dy = p.get("dx"), p.get("dy")
     parts = [f"{abs(dx)} pixels {'right' if dx > 0 else 'left'}" if abs(dx) >= 2 else "",
-             f"{abs(dy)} pixels {'lower' if dy > 0 else 'higher'}" if abs(dy) >= 2 else ""]
-    return (f"the highlight sits {' and '.join(x for x in parts if x)} than the reference's: a reflection or view "
+             f"{abs(dy)} pixels {'down' if dy > 0 else 'up'}" if abs(dy) >= 2 else ""]
+    return (f"the highlight sits {' and '.join(x for x in parts if x)} from the reference's: a reflection or view "
             "vector that points elsewhere.")
 
 
