@@ -151,7 +151,7 @@ def load_submission(folder: Path, files: FilesSpec, _depth: int = 0) -> Submissi
                 note = f"{shown(odd[0])} is {odd[1]}, not a file: the {stage} shader must be a plain file"
             problems.append(SourceProblem(
                 names[0], None, note or f"no {stage} shader found: expected a file named {' or '.join(names)} "
-                f"in {shown(folder.name)}/", "input"))
+                f"in {shown(folder.name or folder.resolve().name or str(folder))}/", "input"))  # `.`: its own name
             continue
         if note:
             notes.append(note)

@@ -270,3 +270,17 @@ def test_a_zip_named_like_an_lms_file_in_a_class_of_zips_is_the_students_zip(tmp
     entries, skipped = discover(root, tmp_path / "work")
     assert skipped == [] and sorted(e.student for e in entries) == ["ann", "ben", "jane_2024_lab3"]
     assert all(e.lms is None for e in entries)
+
+
+def test_the_missing_file_message_names_the_folder_when_grading_dot(tmp_path, monkeypatch):
+    """`shadergrade grade .` in an empty folder said "in /" (Path(".").name is empty)."""
+    from shadergrade.assignment import load_assignment
+    from shadergrade.submission import load_submission
+
+    folder = tmp_path / "my-work"
+    folder.mkdir()
+    monkeypatch.chdir(folder)
+    sub = load_submission(Path("."), load_assignment("phong").spec.files)
+    assert not sub.complete
+    assert all(p.message.endswith("in my-work/") for p in sub.problems), sub.problems
+    assert not any(str(tmp_path) in p.message for p in sub.problems)  # the folder's name, not its path
