@@ -209,3 +209,20 @@ def test_the_largest_difference_is_told_of_a_scene_that_differs_only():
     for status, told in ((Status.PASS, False), (Status.PARTIAL, True)):
         _, details = phrases.case_phrases(full, (), status, bound_roles=set(), tolerance=4)
         assert any(p.kind == "worst-pixel" for p in details) == told
+
+
+def test_the_scenes_a_mistake_is_counted_on_leave_hidden_ones_out():
+    """Six visible scenes and a hidden one, all with the same mistake: "on 6 of the 6 scenes"; the
+    student's view (hidden scenes as one line) says the same."""
+    from shadergrade.report.redact import for_students
+    from shadergrade.results import CaseResult, Diagnosis, Status
+
+    d = (Diagnosis("specular-dropped", "Specular term missing", "add it", 0.9, 0.99),)
+    cases = tuple(CaseResult(f"0{i}", "", Status.PARTIAL, 6.0, 10.0, hidden=i == 7, diagnosis=d)
+                  for i in range(1, 8))
+    result = GradeResult(assignment="phong", submission="s", cases=cases, errors=(), warnings=(), bindings=(),
+                         passing_score=0.8)
+    [f] = result.findings
+    assert (len(f.scenes), f.differing, f.graded) == (6, 6, 6) and f.explains
+    for shown in (result, for_students(result)):
+        assert "on 6 of the 6 scenes where it differs" in story_words(shown)[0]
