@@ -429,3 +429,31 @@ def test_resume_after_a_late_clashing_folder_never_hands_a_student_anothers_resu
     by_source = {row["source"]: row for row in g.values()}
     assert set(by_source) == {"doe_jane/", "Doe_Jane/"} and len(g) == 2  # no stale row of the old id
     assert by_source["Doe_Jane/"]["points"] == "0.0" and by_source["doe_jane/"]["points"] == "80.0"
+
+
+def test_the_batch_summary_names_every_kind_of_error_not_only_compile_errors(tmp_path):
+    """Error students by why: a compile error, a contract error, a missing file, a hang; each once
+    (a compile error before the timeout it also had)."""
+    from shadergrade.batch import report
+    from shadergrade.glsl import SourceProblem
+    from shadergrade.results import BatchRow, CaseResult, GradeResult, Status
+
+    def row(name: str, errors: tuple[SourceProblem, ...] = (), kind: str | None = None) -> BatchRow:
+        case = CaseResult("01", "", Status.ERROR if kind or errors else Status.PASS, 0.0 if kind or errors else 10.0,
+                          10.0, error_kind=kind)  # type: ignore[arg-type]
+        return BatchRow(student=name, result=GradeResult(assignment="phong", submission=name, cases=(case,),
+                                                         errors=errors, warnings=(), bindings=(), passing_score=0.8))
+
+    rows = [row("ok"),
+            row("c", (SourceProblem("phong.frag", 3, "error: x", "compile"),), "timeout"),
+            row("l", (SourceProblem("phong.vert", None, "varying", "link"),), "link"),
+            row("k", (SourceProblem("phong.vert", None, "names", "contract"),), "contract"),
+            row("i", (SourceProblem("phong.vert", None, "no vertex shader found", "input"),), "input"),
+            row("t", (), "timeout"), row("x", (), "crash")]
+    o = report.overview(rows)
+    assert o["error_kinds"] == [(2, "with compile or link errors"), (1, "with contract errors (names, types)"),
+                                (1, "with missing or unreadable files"), (2, "whose shaders hung or crashed")]
+    report.write_html(rows, tmp_path / "index.html")
+    text = (tmp_path / "index.html").read_text()
+    summary = text[text.index('<p id="summary">'):].split("</p>")[0]
+    assert "2 with compile or link errors; 1 with contract errors" in summary and "2 whose shaders hung" in summary

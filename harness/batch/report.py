@@ -35,6 +35,24 @@ def read_rows(jsonl: Path) -> list[BatchRow]:
     return [latest[k] for k in sorted(latest)]
 
 
+_ERROR_GROUPS = (("compile", "with compile or link errors"), ("contract", "with contract errors (names, types)"),
+                 ("input", "with missing or unreadable files"), ("fault", "whose shaders hung or crashed"))
+
+
+def _error_kinds(results: list[GradeResult]) -> list[tuple[int, str]]:
+    """The students whose submission could not be graded on some scene, by why: each once, by its
+    first cause (a compile error before a timeout)."""
+    counts: Counter[str] = Counter()
+    for r in results:
+        kinds = [e.kind for e in r.errors] + [c.error_kind for c in r.cases if c.error_kind]
+        group = next((g for g, _ in _ERROR_GROUPS for k in kinds
+                      if k == g or (g == "compile" and k == "link") or (g == "fault" and k in ("timeout", "crash",
+                                                                                               "memory"))), None)
+        if group is not None:
+            counts[group] += 1
+    return [(counts[g], words) for g, words in _ERROR_GROUPS if counts[g]]
+
+
 def _cell(value: Any) -> Any:
     """A spreadsheet never runs a cell as a formula: text starting with = + - @ (or a tab or a
     carriage return) gets the usual neutralising apostrophe (OWASP, "CSV Injection")."""
@@ -103,6 +121,7 @@ def overview(rows: list[BatchRow]) -> dict[str, Any]:
         "inferred": [{"name": n, "role": r, "students": v}
                      for (n, r), v in sorted(bound.items(), key=lambda kv: (-len(kv[1]), kv[0]))],
         "compile_errors": sum(1 for r in results if any(e.kind in ("compile", "link") for e in r.errors)),
+        "error_kinds": _error_kinds(results),
         "errors": sum(1 for row in rows if row.result is None),
         "statuses": Counter(r.status.label for r in results),
     }
