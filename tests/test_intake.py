@@ -284,3 +284,16 @@ def test_the_missing_file_message_names_the_folder_when_grading_dot(tmp_path, mo
     assert not sub.complete
     assert all(p.message.endswith("in my-work/") for p in sub.problems), sub.problems
     assert not any(str(tmp_path) in p.message for p in sub.problems)  # the folder's name, not its path
+
+
+def test_accented_names_keep_their_letters_in_ids(tmp_path):
+    """`José Núñez` was `Jos__N__ez`: its letters, without their accents (and a hash of its own
+    source, as every id that is not the name itself)."""
+    from shadergrade.batch.intake import _safe_id
+
+    assert _safe_id("José Núñez") == "Jose_Nunez" and _safe_id("Søren Straße") == "Soren_Strasse"
+    assert _safe_id("Zoë-Ann O'Brien") == "Zoe-Ann_O_Brien" and _safe_id("张伟") == "student"
+    root = tmp_path / "class"
+    hand_in(root / "José Núñez", "", "jose")
+    [entry], _ = discover(root, tmp_path / "w")
+    assert re.fullmatch(r"Jose_Nunez-[0-9a-f]{6}", entry.student), entry.student

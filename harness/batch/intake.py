@@ -27,6 +27,7 @@ import re
 import shutil
 import stat
 import struct
+import unicodedata
 import zipfile
 import zlib
 from collections import Counter
@@ -137,8 +138,15 @@ def named_assignment(folder: Path) -> str | None:
     return None
 
 
+_LETTERS = str.maketrans({"ß": "ss", "æ": "ae", "Æ": "AE", "œ": "oe", "Œ": "OE", "ø": "o", "Ø": "O", "ł": "l",
+                          "Ł": "L", "đ": "d", "Đ": "D", "þ": "th", "Þ": "Th", "ı": "i"})
+
+
 def _safe_id(name: str) -> str:
-    return re.sub(r"[^A-Za-z0-9._-]", "_", name)[:100].strip("._") or "student"
+    """A name as an id of plain letters: accented letters as their base letter (`José Núñez` is
+    `Jose_Nunez`, not `Jos__N__ez`), anything else that is no letter, digit, `.`, `_` or `-` as `_`."""
+    plain = "".join(c for c in unicodedata.normalize("NFKD", name.translate(_LETTERS)) if not unicodedata.combining(c))
+    return re.sub(r"[^A-Za-z0-9._-]", "_", plain)[:100].strip("._") or "student"
 
 
 def _hashed(base: str, source: str) -> str:
