@@ -224,7 +224,7 @@ def validate(*, assignment: str, json_out: bool = False, software: bool = False,
     # Only the shipped reference shaders run here (no student code), so no render server.
     session = Session(GLContext.get(software=software))
     result = validate_assignment(spec, session)
-    analysis = analyse_mutants(spec, session) if mutants else None
+    analysis = analyse_mutants(spec, session, progress=_mutant_progress()) if mutants else None
     if json_out:
         data = validation.as_dict(result)
         if analysis is not None:
@@ -267,7 +267,7 @@ def init(*, solution: Path, out: Path, like: str | None = None, assignment_id: s
         result = run_init(solution, out, like=like, session=session, assignment_id=assignment_id, progress=progress)
         progress("validate: the known mistakes on the new scenes")
         checked = validate_assignment(result.assignment, session)
-        analysis = analyse_mutants(result.assignment, session) if mutants else None
+        analysis = analyse_mutants(result.assignment, session, progress=_mutant_progress()) if mutants else None
     if shown:
         sys.stderr.write("\r\033[K")
     lines = [f"shadergrade init: wrote {result.folder / 'assignment.yaml'} ({len(result.assignment.scenes)} scenes) "
@@ -285,6 +285,28 @@ def init(*, solution: Path, out: Path, like: str | None = None, assignment_id: s
         sys.stdout.write("\n" + mutants_report.render(analysis))
     ok = result.ok and checked.ok and (analysis is None or analysis.ok)
     return EXIT_PASSED if ok else EXIT_BELOW
+
+
+def _mutant_progress() -> Callable[[int, int], None]:
+    """`validate --mutants`' progress on stderr: a line written over on a terminal, every 10 % else."""
+    import time
+
+    t0 = time.perf_counter()
+    tty = sys.stderr.isatty()
+    last = [-1]
+
+    def show(done: int, total: int) -> None:
+        tenth = 10 * done // max(total, 1)
+        if not tty and tenth == last[0]:
+            return
+        last[0] = tenth
+        line = f"mutants: {done}/{total} graded in {time.perf_counter() - t0:.0f} s"
+        sys.stderr.write(f"\r\033[K{line}" if tty else line + "\n")
+        if tty and done + 1 == total:
+            sys.stderr.write("\r\033[K")
+        sys.stderr.flush()
+
+    return show
 
 
 def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path("report"), jobs: int | None = None,
@@ -479,7 +501,8 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("assignment", help="shipped assignment name or an assignment folder")
     v.add_argument("--json", dest="json_out", action="store_true", help="print the matrix as JSON")
     v.add_argument("--mutants", action="store_true",
-                   help="also grade automatically made wrong versions of the reference (about 30 s)")
+                   help="also grade automatically made wrong versions of the reference (a minute or two on a "
+                        "2-core machine, progress on stderr)")
     v.add_argument("--software", action="store_true", help=software)
 
     i = command("init", "write an assignment folder from the instructor's solution (set-up, names, model and "
@@ -489,7 +512,7 @@ def _parser() -> argparse.ArgumentParser:
     i.add_argument("--like", default=None, choices=shipped_assignments(), metavar="ASSIGNMENT",
                    help="start from this shipped assignment's set-up (default: the one the solution's renders match)")
     i.add_argument("--id", dest="assignment_id", default=None, help="the assignment's id (default: the folder's name)")
-    i.add_argument("--mutants", action="store_true", help="also run validate's mutation analysis (about 30 s)")
+    i.add_argument("--mutants", action="store_true", help="also run validate's mutation analysis (a minute or two)")
     i.add_argument("--software", action="store_true", help=software)
 
     b = command("batch", "grade a whole class: JSONL, CSV and an HTML report")

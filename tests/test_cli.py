@@ -161,3 +161,21 @@ def test_shaders_nested_in_single_folders_are_found_a_few_levels_down_only(tmp_p
     shutil.copytree(SUBMISSIONS / "correct_gl120", deep)
     sub = load_submission(tmp_path / "b", files)
     assert not sub.complete and "no vertex shader found" in sub.problems[0].message
+
+
+@pytest.mark.subprocess
+def test_the_readmes_sample_output_is_what_its_command_prints(tmp_path):
+    """The README's Quick start shows the first command's table: every line of it (a line ending in
+    `...` up to there; a line of `...` alone skips rows) is in what that command prints."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    block = readme.split("The first prints a table like this", 1)[1].split("```\n", 2)[1]
+    proc = run("grade", "student_template", "--out", str(tmp_path / "grade-out"), cwd=ROOT)
+    assert proc.returncode == 1
+    printed = proc.stdout.splitlines()
+    for line in block.splitlines():
+        if line == "...":
+            continue
+        if line.endswith("..."):
+            assert any(p.startswith(line.removesuffix("...")) for p in printed), line
+        else:
+            assert line in printed, line

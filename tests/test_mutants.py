@@ -120,7 +120,10 @@ def test_a_flattened_reference_renders_the_same_pixels(session, assignments, gra
 
 
 def test_an_assignment_kills_its_mutants_and_names_the_blind_spots_of_its_framework(session, assignments):
-    analysis = analyse_mutants(assignments["course2013-gouraud-diffuse"], session)
+    seen: list[tuple[int, int]] = []
+    analysis = analyse_mutants(assignments["course2013-gouraud-diffuse"], session,
+                               progress=lambda done, total: seen.append((done, total)))
+    assert seen == [(i, len(analysis.rows)) for i in range(len(analysis.rows))]  # each mutant, as it starts
     counts = Counter(r.outcome for r in analysis.rows)
     assert counts["killed"] >= 50 and counts["survived"] == 0 and analysis.ok
     assert sum(counts.values()) == len(analysis.rows)
@@ -180,3 +183,15 @@ def test_validate_mutants_prints_the_table_and_the_json(tmp_path):
     assert data["generated"] == data["equivalent"] + data["killed"] + len(data["survived"]) + data["blind"] \
         + data["stillborn"]
     assert data["kill_rate"] >= KILL_TARGET and data["survived"] == []
+
+
+def test_validate_mutants_shows_its_progress_every_tenth_on_a_log(capsys):
+    """`validate --mutants` said nothing for a minute: a line every 10 % where stderr is no terminal."""
+    from shadergrade.cli import _mutant_progress
+
+    show = _mutant_progress()
+    for i in range(40):
+        show(i, 40)
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) == 10 and lines[0].startswith("mutants: 0/40 graded in")
+    assert lines[-1].startswith("mutants: 36/40")

@@ -156,7 +156,8 @@ def _identical(case: CaseResult, baseline: CaseResult) -> bool:
 
 
 def analyse_mutants(assignment: Assignment, session: Session,
-                    only: Callable[[Mutant], bool] | None = None) -> MutationAnalysis:
+                    only: Callable[[Mutant], bool] | None = None,
+                    progress: Callable[[int, int], None] | None = None) -> MutationAnalysis:
     """Grade every mutant of the assignment's reference on its scenes; probe those that pass.
 
     killed: it scores below the passing score. Of those that pass: survived when a free probe shows
@@ -181,7 +182,11 @@ def analyse_mutants(assignment: Assignment, session: Session,
     finally:
         session.gl.release(ref.program)
     baseline = {p.scene.id: c for p, c in zip(all_probes, cases, strict=True)}
-    rows = [_row(session, assignment, m, free, held_probes, baseline) for m in found]
+    rows = []
+    for i, m in enumerate(found):
+        if progress is not None:
+            progress(i, len(found))  # (mutants graded, all of them): about 90 ms each here
+        rows.append(_row(session, assignment, m, free, held_probes, baseline))
     return MutationAnalysis(assignment, tuple(rows), len(all_probes))
 
 
