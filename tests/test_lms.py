@@ -82,6 +82,8 @@ def test_each_lms_download_is_graded_and_grades_csv_says_who_is_who(tmp_path):
     sources = re.findall(r'<img src="([^"]*)"', page)
     assert len(sources) == 3 * 8 and all(s.startswith("data:image/png;base64,") for s in sources)  # self-contained
     assert "80/80 points" in page
+    # the student's id, never the folder on the instructor's machine it was graded in
+    assert str(tmp_path) not in page and "<code>kwu</code>" in page
     if CHROMIUM:  # it opens on its own, anywhere: copy it alone elsewhere and look (CI has Chromium)
         alone = tmp_path / "elsewhere" / "kwu.html"
         alone.parent.mkdir()

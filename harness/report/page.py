@@ -63,7 +63,8 @@ def write_feedback(rows: list[BatchRow], report: Path, dest: Path) -> int:
     for row in rows:
         if row.result is None:
             continue
-        (dest / f"{row.student}.html").write_text(render(_inline(for_students(row.result), report)),
-                                                  encoding="utf-8")
+        # the student's id, not the folder it was graded in (the instructor's work path)
+        shown = dataclasses.replace(for_students(row.result), submission=row.student)
+        (dest / f"{row.student}.html").write_text(render(_inline(shown, report)), encoding="utf-8")
         written += 1
     return written
