@@ -501,8 +501,8 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("assignment", help="shipped assignment name or an assignment folder")
     v.add_argument("--json", dest="json_out", action="store_true", help="print the matrix as JSON")
     v.add_argument("--mutants", action="store_true",
-                   help="also grade automatically made wrong versions of the reference (a minute or two on a "
-                        "2-core machine, progress on stderr)")
+                   help="also grade automatically made wrong versions of the reference (on a 2-core machine about "
+                        "30 s for phong, 85 s for learnopengl-multiple-lights; progress on stderr)")
     v.add_argument("--software", action="store_true", help=software)
 
     i = command("init", "write an assignment folder from the instructor's solution (set-up, names, model and "
@@ -512,7 +512,7 @@ def _parser() -> argparse.ArgumentParser:
     i.add_argument("--like", default=None, choices=shipped_assignments(), metavar="ASSIGNMENT",
                    help="start from this shipped assignment's set-up (default: the one the solution's renders match)")
     i.add_argument("--id", dest="assignment_id", default=None, help="the assignment's id (default: the folder's name)")
-    i.add_argument("--mutants", action="store_true", help="also run validate's mutation analysis (a minute or two)")
+    i.add_argument("--mutants", action="store_true", help="also run validate's mutation analysis (30 to 90 s)")
     i.add_argument("--software", action="store_true", help=software)
 
     b = command("batch", "grade a whole class: JSONL, CSV and an HTML report")
