@@ -164,8 +164,11 @@ def test_hidden_scenes_show_students_only_hidden_n_points_on_every_channel(tmp_p
     assert ET.parse(junit).getroot().find("testcase[@name='hidden']/skipped") is not None
     runners = {k: json.loads(base64.b64decode(v)) for k, v in
                (x.split("=", 1) for x in (tmp_path / "output.txt").read_text().splitlines())}
-    assert [t["name"] for t in runners["result"]["tests"] if "hidden" in t["name"]] == ["hidden: 20 points"]
-    assert not any("hidden" in t["name"] for t in runners["missed"]["tests"])
+    [earned] = [t for t in runners["result"]["tests"] if "hidden" in t["name"]]
+    [missed] = [t for t in runners["missed"]["tests"] if "hidden" in t["name"]]
+    got = float(re.fullmatch(r"hidden scenes: ([\d.]+) of 20 points", earned["name"]).group(1))
+    lost = float(re.fullmatch(r"hidden scenes: ([\d.]+) of 20 points missed", missed["name"]).group(1))
+    assert abs(got + lost - 20) < 0.011 and abs(earned["score"] - got) < 0.006 and missed["score"] == 0
     assert not any(s in json.dumps(runners) for s in secret) and classroom_json
 
     out = tmp_path / "student-out"

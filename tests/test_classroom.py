@@ -222,7 +222,11 @@ def test_hidden_scenes_show_together_never_one_by_one(tmp_path):
     _, seen = classroom_sees(tmp_path, repo, pin)
     assert (folder / "scenes" / "08-flat-cube.yaml").is_file()
     assert "08-flat-cube" not in seen["console"]
-    assert "✅ hidden: 10 points" in seen["console"] and "hidden" not in seen["console"].split("missed")[-1]
+    # the hidden scene's earned points in the earned runner, its missed ones in the other (issue 28: it read
+    # "hidden: 10 points" among the earned while 3.33 were earned)
+    earned, missed = seen["console"].split("Processing: missed")
+    assert re.search(r"✅ hidden scenes: 3\.33 of 10 points\n", earned), earned
+    assert re.search(r"❌ hidden scenes: 6\.67 of 10 points missed\n", missed), missed
     points, _ = our_points(repo, pin)
     assert seen["notice"] == f"Points {js(round(points, 4))}/80"
 

@@ -8,7 +8,8 @@ as our points:
 - `shadergrade`: what was earned. max_score = the points, every test passes, and a test's score is
   what its scene earned.
 - `missed`: what was not. max_score = the rest, every test fails with score 0 and says why.
-Hidden scenes are one test of the first runner, "hidden: N points", whatever they earned.
+Hidden scenes are one test in each runner: "hidden scenes: 6.67 of 20 points" earned, "hidden
+scenes: 13.33 of 20 points missed" (their points are in the totals anyway; what they test is not shown).
 The workflow template names both (`runners: shadergrade,missed`). The runner's own status is the
 verdict (pass at or above the passing score), so the job's colour agrees with `check`'s exit code.
 The reporter prints names, messages and test code into the job log as they are, so all student
@@ -88,16 +89,19 @@ def results(result: GradeResult) -> dict[str, dict[str, Any]]:
                 missed.append(_test(name, "error", message=f"{c.id}: {reason_words(c)}", seconds=c.elapsed_s))
             else:
                 missed.append(_test(name, "fail", test_code=reason_words(c), seconds=c.elapsed_s))
-    if hidden:  # together, as "hidden: N points" and nothing more (their points are in the totals)
-        earned.append((f"hidden: {points(sum(c.max_points for c in hidden))} points", sum(c.points for c in hidden),
-                       0.0))
+    if hidden:  # together, as their points and nothing more of them: earned in one runner, missed in the other
+        h_max, h_got = sum(c.max_points for c in hidden), sum(c.points for c in hidden)
+        if h_got > 0:
+            earned.append((f"hidden scenes: {points(h_got)} of {points(h_max)} points", h_got, 0.0))
+        if h_max - h_got > 1e-9:
+            missed.append(_test(f"hidden scenes: {points(h_max - h_got)} of {points(h_max)} points missed", "fail",
+                                test_code="what the hidden scenes test is not shown"))
     scores = _exact_sum([s for _, s, _ in earned], result.points)
     earned_tests = [_test(name, "pass", score=s, seconds=t) for (name, _, t), s in zip(earned, scores, strict=True)]
     # a runner needs a test: with none, the reporter's pass share is 0/0 and its table says NaN
     earned_tests = earned_tests or [_test("points earned: none yet", "fail")]
     if not missed:
-        lost = result.max_points - result.points > 1e-9  # on hidden scenes only: not to be said
-        missed = [_test("no points missed in the scenes shown" if lost else "nothing missed", "pass")]
+        missed = [_test("nothing missed", "pass")]
     rest = _completing(result.points, result.max_points)  # the missed runner's max: the sums are the max
     return {RUNNERS[0]: _runner(verdict, result.points, earned_tests),
             RUNNERS[1]: _runner(verdict, rest, missed)}
