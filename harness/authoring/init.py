@@ -101,7 +101,7 @@ def run_init(solution: Path, out: Path, *, like: str | None = None, session: Ses
     ident = assignment_id or _identifier(out.resolve().name)
     header = _header(fitted, solution, like)
     title = f"{base.spec.title} (set up by shadergrade init from {solution.name or 'the solution'})"
-    path = write.write_folder(fitted, base, out, id=ident, title=title, source=str(solution), header=header)
+    path = write.write_folder(fitted, base, out, id=ident, title=title, header=header)
     progress("reading the folder back and grading the solution on it")
     written = load_assignment(path)
     graded, _ = grade_inline(written, load_submission(solution, written.spec.files), session=session)

@@ -47,8 +47,7 @@ def scene_files(a: Assignment) -> list[Path]:
     return out
 
 
-def write_folder(fitted: Fitted, base: Assignment, out: Path, *, id: str, title: str, source: str,
-                 header: list[str]) -> Path:
+def write_folder(fitted: Fitted, base: Assignment, out: Path, *, id: str, title: str, header: list[str]) -> Path:
     """Write the assignment folder; returns its assignment.yaml."""
     if (out / "assignment.yaml").exists():
         raise OutputError(f"{out} already holds an assignment.yaml",
