@@ -98,7 +98,7 @@ def test_a_batch_grades_every_layout_and_writes_csv_html_and_jsonl(tmp_path):
     assert set(g) == {"correct_gl120", "reflect_sign_flipped", "compile_error_vec4_to_vec3", "zipped_student",
                       "doejane_12345", "roesam_22222"}  # Canvas students by their user id
     assert g["correct_gl120"]["percent"] == "100.0" and g["correct_gl120"]["passed"] == "True"
-    assert g["compile_error_vec4_to_vec3"]["status"] == "error" and g["compile_error_vec4_to_vec3"]["points"] == "0.0"
+    assert g["compile_error_vec4_to_vec3"]["status"] == "error" and g["compile_error_vec4_to_vec3"]["points"] == "0"
     assert float(g["zipped_student"]["percent"]) > 0 and float(g["doejane_12345"]["percent"]) > 0
     assert "01-sphere-front" in g["roesam_22222"]
     assert g["zipped_student"]["source"] == "zipped_student.zip" and g["correct_gl120"]["source"] == "correct_gl120/"
@@ -420,7 +420,7 @@ def test_resume_after_a_late_clashing_folder_never_hands_a_student_anothers_resu
     shutil.copytree(SUBMISSIONS / "correct_gl120", root / "doe_jane")
     out = tmp_path / "out"
     assert shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", "--no-images").returncode == 0
-    assert {s: r["points"] for s, r in grades(out).items()} == {"doe_jane": "80.0"}
+    assert {s: r["points"] for s, r in grades(out).items()} == {"doe_jane": "80"}
     # a late hand-in whose id clashes (without case) with the graded one: a broken shader
     shutil.copytree(SUBMISSIONS / "compile_error_vec4_to_vec3", root / "Doe_Jane")
     resumed = shadergrade("batch", str(root), "--out", str(out), "--jobs", "1", "--no-images", "--resume")
@@ -428,7 +428,7 @@ def test_resume_after_a_late_clashing_folder_never_hands_a_student_anothers_resu
     g = grades(out)
     by_source = {row["source"]: row for row in g.values()}
     assert set(by_source) == {"doe_jane/", "Doe_Jane/"} and len(g) == 2  # no stale row of the old id
-    assert by_source["Doe_Jane/"]["points"] == "0.0" and by_source["doe_jane/"]["points"] == "80.0"
+    assert by_source["Doe_Jane/"]["points"] == "0" and by_source["doe_jane/"]["points"] == "80"
 
 
 def test_the_batch_summary_names_every_kind_of_error_not_only_compile_errors(tmp_path):

@@ -37,6 +37,7 @@ import yaml
 from conftest import ROOT, actions_env, edited_phong, student_repo
 from conftest import cli as run
 from shadergrade.report.classroom import _completing, _exact_sum
+from shadergrade.report.classroom import results as classroom_results
 
 pytestmark = pytest.mark.usefixtures("session")
 
@@ -157,9 +158,10 @@ def test_partial_credit_totals_read_as_our_points_everywhere_the_reporter_shows_
     assert_fields(seen)
     assert 0 < points < most == 80
     console = seen["console"]
-    assert f"Total points for shadergrade: {to_fixed(points)}/{js(points)}" in console
-    assert f"Total: {js(points)} {js(most)}" in console
-    assert seen["notice"] == f"Points {js(round(points, 4))}/80"
+    shown = round(points, 2)  # to the hundredth, as the terminal says it: 48, not 48.0028 (issue 28)
+    assert f"Total points for shadergrade: {to_fixed(shown)}/{js(shown)}" in console
+    assert f"Total: {js(shown)} {js(most)}" in console and "48.0028" not in console
+    assert seen["notice"] == f"Points {js(shown)}/80"
     # partial credit as partial credit: earned and missed, with the reason
     assert re.search(r"✅ 01-sphere-front: 7\.\d+/10 points", console)
     assert re.search(r"❌ 01-sphere-front: 2\.\d+ of 10 points missed\nTest code:\nspecular term missing", console)
@@ -180,7 +182,7 @@ def test_passing_but_not_perfect_is_green(tmp_path):
     points, most = our_points(repo)
     assert proc.returncode == (0 if points / most >= 0.8 else 1)
     assert seen["failed"] == (proc.returncode != 0)
-    assert seen["notice"] == f"Points {js(round(points, 4))}/80"
+    assert seen["notice"] == f"Points {js(round(points, 2))}/80"
 
 
 def test_a_compile_error_is_an_error_at_its_file_and_line_and_zero_points(tmp_path):
@@ -228,7 +230,7 @@ def test_hidden_scenes_show_together_never_one_by_one(tmp_path):
     assert re.search(r"✅ hidden scenes: 3\.33 of 10 points\n", earned), earned
     assert re.search(r"❌ hidden scenes: 6\.67 of 10 points missed\n", missed), missed
     points, _ = our_points(repo, pin)
-    assert seen["notice"] == f"Points {js(round(points, 4))}/80"
+    assert seen["notice"] == f"Points {js(round(points, 2))}/80"
 
 
 def test_the_recorded_sum_is_exact_in_doubles():
@@ -245,3 +247,26 @@ def test_the_recorded_sum_is_exact_in_doubles():
     assert naive != total or fixed == scores  # the case this is for, or nothing to mend
     for earned in (0.1, 31.7, 47.8936, 79.99):
         assert earned + _completing(earned, 80.0) == 80.0
+
+
+@pytest.mark.parametrize(("case_points", "shown"), [((7.0712, 7.2501, 15.5388), 29.86),
+                                                    ((15.9999, 15.9999, 15.9999), 48.0)])
+def test_totals_carry_no_float_noise_on_any_platform(case_points, shown, tmp_path):
+    """29.860100000000003 and 47.9997 read as 29.86 and 48: the Classroom runners' totals (and the
+    sum the reporter records), Gradescope's score and grades.csv, as the terminal says them."""
+    from shadergrade.batch import report
+    from shadergrade.report import gradescope
+    from shadergrade.results import BatchRow, CaseResult, GradeResult, Status
+
+    cases = tuple(CaseResult(f"0{i}", "", Status.PARTIAL, p, 20.0) for i, p in enumerate(case_points))
+    result = GradeResult(assignment="phong", submission="s", cases=cases, errors=(), warnings=(), bindings=(),
+                         passing_score=0.8)
+    runners = classroom_results(result)
+    earned, missed = runners["shadergrade"], runners["missed"]
+    total = 0.0
+    for t in earned["tests"]:
+        total += t["score"]  # as the reporter adds them (a reduce from 0)
+    assert earned["max_score"] == total == shown and earned["max_score"] + missed["max_score"] == 60.0
+    assert gradescope.results(result)["score"] == shown
+    report.write_csv([BatchRow(student="s", result=result)], tmp_path / "grades.csv")
+    assert f",{shown:g},60," in (tmp_path / "grades.csv").read_text()

@@ -138,7 +138,7 @@ def test_alike_submissions_and_copies_of_the_reference_or_template_are_flagged_a
     assert (["eve", "and", "the", "reference", "shaders"], 100.0) in said
     assert not any("cam" in who for who, _ in said)
     grades = {r["student"]: r["points"] for r in csv.DictReader(io.StringIO((out / "grades.csv").read_text()))}
-    assert grades["ana"] == grades["ben"] == grades["eve"] == "80.0"  # flags change no grade
+    assert grades["ana"] == grades["ben"] == grades["eve"] == "80"  # flags change no grade
     rebuilt = tmp_path / "rebuilt"  # a rebuild elsewhere keeps them
     assert run("report", str(out / "results.jsonl"), "--out", str(rebuilt), cwd=tmp_path).returncode == 0
     assert (rebuilt / "index.html").read_text().split('id="similarity"')[1].split("</table>")[0] == section

@@ -14,6 +14,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
+from ..report import points as points_text
 from ..report.words import detail_words, reason_words, story_words
 from ..results import BatchRow, GradeResult, Status
 from .lines import read_jsonl
@@ -88,7 +89,8 @@ def write_csv(rows: list[BatchRow], path: Path) -> None:
                 w.writerow([_cell(row.student), *who, "", "", "", "", "not graded"] + [""] * len(case_ids))
                 continue
             points = {c.id: c.points for c in r.cases}
-            w.writerow([_cell(row.student), *who, r.points, r.max_points, round(100 * round(r.score, 6), 2), r.passed,
+            w.writerow([_cell(row.student), *who, points_text(r.points), points_text(r.max_points),
+                        round(100 * round(r.score, 6), 2), r.passed,
                         _cell(r.status.label), *[points.get(c, "") for c in case_ids]])
 
 

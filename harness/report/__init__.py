@@ -6,6 +6,12 @@ def points(x: float) -> str:
     return f"{x:.2f}".rstrip("0").rstrip(".")
 
 
+def hundredths(x: float) -> float:
+    """Points as a number a platform shows as it is: to the hundredth, the same as `points` says
+    (47.9997 is 48, never 47.9997 or 29.860100000000003)."""
+    return round(float(x), 2) + 0.0  # + 0.0: no -0.0
+
+
 _MD_PUNCTUATION = set("\\`*_[]()!|~:@{}$")  # what opens a link, image, code, emphasis, math or autolink inline
 
 

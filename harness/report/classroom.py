@@ -22,7 +22,7 @@ import math
 from typing import Any
 
 from ..results import CaseResult, GradeResult, Status
-from . import points
+from . import hundredths, points
 from .runner import inert
 from .words import reason_words
 
@@ -96,14 +96,15 @@ def results(result: GradeResult) -> dict[str, dict[str, Any]]:
         if h_max - h_got > 1e-9:
             missed.append(_test(f"hidden scenes: {points(h_max - h_got)} of {points(h_max)} points missed", "fail",
                                 test_code="what the hidden scenes test is not shown"))
-    scores = _exact_sum([s for _, s, _ in earned], result.points)
+    total = hundredths(result.points)  # what the reporter records and prints, as the terminal says it
+    scores = _exact_sum([s for _, s, _ in earned], total)
     earned_tests = [_test(name, "pass", score=s, seconds=t) for (name, _, t), s in zip(earned, scores, strict=True)]
     # a runner needs a test: with none, the reporter's pass share is 0/0 and its table says NaN
     earned_tests = earned_tests or [_test("points earned: none yet", "fail")]
     if not missed:
         missed = [_test("nothing missed", "pass")]
-    rest = _completing(result.points, result.max_points)  # the missed runner's max: the sums are the max
-    return {RUNNERS[0]: _runner(verdict, result.points, earned_tests),
+    rest = _completing(total, result.max_points)  # the missed runner's max: the sums are the max
+    return {RUNNERS[0]: _runner(verdict, total, earned_tests),
             RUNNERS[1]: _runner(verdict, rest, missed)}
 
 

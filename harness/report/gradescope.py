@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from ..results import CaseResult, GradeResult, Status
-from . import markdown_text, points
+from . import hundredths, markdown_text, points
 from .redact import for_students
 from .words import detail_words, reason_words, story_words
 
@@ -103,7 +103,7 @@ def results(result: GradeResult, *, execution_time: float | None = None,
     overview += [f"- {md(s)}" for s in story_words(student)]
     overview += [f"- note: {md(n)}" for n in result.notes]
     return {
-        "score": result.points,
+        "score": hundredths(result.points),
         "execution_time": round(execution_time if execution_time is not None else student.elapsed_s, 2),
         "output": "\n".join(overview),
         "output_format": "md",
