@@ -115,6 +115,9 @@ def test_a_black_or_one_colour_render_earns_no_lighting_points(colour, assignmen
     result = _graded(m, assignments, session)
     torus = next(c for c in result.cases if c.id == "05-torus-light-behind")
     assert torus.points == 0.0 and torus.status.label == "fail"
+    # told why: a render with no lighting, as it looks (all black, or the one colour it is)
+    assert torus.why is not None and torus.why.kind == "unlit"
+    assert torus.why.get("what").kind == ("all-black" if "0.0, 0.0, 0.0" in colour else "flat-colour")
     if "0.0, 0.0, 0.0" in colour:  # the share it matches would earn points by the credit curve
         assert torus.match_fraction > 0.85
     assert result.points == 0.0 and not result.passed

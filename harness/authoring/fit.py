@@ -24,6 +24,7 @@ from typing import Any
 
 from ..assignment import Assignment, load_assignment
 from ..contract import BindingPlan
+from ..frame import Frame
 from ..glsl import SourceProblem
 from ..grading import compare as cmp
 from ..grading import infer
@@ -109,7 +110,6 @@ class Measure:
 
     session: Session
     submission: Submission
-    renders: int = 0
 
     problems: list[str] = field(default_factory=list)  # why it did not bind, where it did not
 
@@ -132,6 +132,13 @@ class Measure:
             self.problems.append(f"on `{a.id}`: " + "; ".join(p.message for p in bound.plan.problems))
         return bound
 
+    def frame(self, a: Assignment, bound: Bound, scene: SceneSpec) -> Frame:
+        """The solution's full render of a scene."""
+        r, sp = self.session, self.session.scene_plan(a, scene)
+        [frame] = r.gl.submit_passes(bound.program, bound.plan, r.mesh(scene), [sp.passes[0]], scene.size,
+                                     scene.background, sp.state).result()
+        return frame
+
     def fractions(self, a: Assignment, bound: Bound, scenes: Iterable[SceneSpec] | None = None) -> list[float]:
         """Per scene, the solution's full render against the nearest accepted reference variant."""
         r, out = self.session, []
@@ -139,14 +146,10 @@ class Measure:
             if no_value(bound.plan, scene):  # it reads a framework parameter this set-up's scene lacks
                 out.append(0.0)
                 continue
-            sp = r.scene_plan(a, scene)
-            [frame] = r.gl.submit_passes(bound.program, bound.plan, r.mesh(scene), [sp.passes[0]], scene.size,
-                                         scene.background, sp.state).result()
-            tol = a.tolerance(scene).abs
+            frame, tol = self.frame(a, bound, scene), a.tolerance(scene).abs
             best = 0.0
-            for v in sp.variants:  # the default first: where it matches, the others need no render
+            for v in r.scene_plan(a, scene).variants:  # the default first: where it matches, the rest need no render
                 ref = r.reference_frames(a, scene, v, (None,))[0]
-                self.renders += 1
                 best = max(best, cmp.match_fractions(frame, [ref], tolerance=tol, nan_matches_nan=True)[0])
                 if best >= MATCHED:
                     break
@@ -155,21 +158,18 @@ class Measure:
 
     def nearest_variant(self, a: Assignment, bound: Bound) -> Variant:
         """The accepted variant the solution matches best over all scenes (the first of equals)."""
-        r = self.session
-        totals: dict[Variant, float] = {}
+        every = variants(a.spec)
+        totals = dict.fromkeys(every, 0.0)
         for scene in a.scenes:
             if no_value(bound.plan, scene):
                 continue
-            sp = r.scene_plan(a, scene)
-            [frame] = r.gl.submit_passes(bound.program, bound.plan, r.mesh(scene), [sp.passes[0]], scene.size,
-                                         scene.background, sp.state).result()
-            every = variants(a.spec)
-            refs = [r.reference_frames(a, scene, v, (None,))[0] for v in every]
-            got = cmp.match_fractions(frame, refs, tolerance=a.tolerance(scene).abs, nan_matches_nan=True)
+            refs = [self.session.reference_frames(a, scene, v, (None,))[0] for v in every]
+            got = cmp.match_fractions(self.frame(a, bound, scene), refs, tolerance=a.tolerance(scene).abs,
+                                      nan_matches_nan=True)
             for v, f in zip(every, got, strict=True):
-                totals[v] = totals.get(v, 0.0) + f
+                totals[v] += f
         best = max(totals.values())
-        return next(v for v in variants(a.spec) if totals[v] >= best - 1e-9)
+        return next(v for v in every if totals[v] >= best - 1e-9)
 
 
 def _probe_scenes(a: Assignment) -> tuple[SceneSpec, ...]:
@@ -403,12 +403,9 @@ def fit_constants(m: Measure, fitted: Fitted, progress: Progress = _quiet) -> No
         return
     fields = list(options)
 
-    def build(combo: Mapping[str, constants.Constant | None]) -> Assignment:
-        return with_constants(a, combo)
-
     def measure(combo: dict[str, constants.Constant | None]) -> list[float]:
         progress("constants: " + (", ".join(f"{k} = {c.value}" for k, c in combo.items() if c) or "none"))
-        return m.fractions(build(combo), fitted.bound)
+        return m.fractions(with_constants(a, combo), fitted.bound)
 
     combo = {f: next((c for c in options[f][1:] if c and c.named), None) for f in fields}
     now = measure(combo)
@@ -436,7 +433,7 @@ def fit_constants(m: Measure, fitted: Fitted, progress: Progress = _quiet) -> No
     # held: the term checks leave them as they are, as the solution cannot zero a constant, and
     # validate --mutants keeps them
     held = {**spec.fixed, **{k: f"the solution hard-codes it ({c.how})" for k, c in kept.items()}}
-    built = build(kept)
+    built = with_constants(a, kept)
     fitted.assignment = replace(built, spec=replace(built.spec, fixed=held))
     light = kept.get("light.position")
     if light is not None and light.space != spec.light_space:
