@@ -18,6 +18,7 @@ from .resources import DEFAULT_ASSIGNMENT, shipped_assignments
 
 if TYPE_CHECKING:
     from .grading.worker import Images
+    from .report.gradescope import Visibility
     from .results import GradeResult
 
 EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV, EXIT_INTERNAL = 0, 1, 2, 3, 4
@@ -28,13 +29,16 @@ FORMATS = ("table", "json", "gradescope")
 
 def grade(*, submission: Path, assignment: str | None = None, json_out: bool = False, fmt: str | None = None,
           output: Path | None = None, junit: Path | None = None, out: Path | None = None, student: bool = False,
-          software: bool = False, isolate: bool = True, verbose: bool = False) -> int:
+          software: bool = False, isolate: bool = True, verbose: bool = False,
+          gradescope_hidden: str = "after_due_date", gradescope_total: str | None = None) -> int:
     """Grade one submission folder and report it: table, JSON or Gradescope, JUnit, PNGs in `out`."""
     # Fork the render server early: its EGL start-up overlaps with parsing the YAML here. numpy
     # and the GL module (without moderngl) are imported first, since both sides need them.
     from .gl import context  # noqa: F401
     from .grading.worker import Worker, grade_inline
+    from .report.gradescope import Visibility
 
+    shown = Visibility(gradescope_hidden, gradescope_total)  # a wrong setting fails before anything is graded
     for folder in (out, output and output.parent, junit and junit.parent):
         if folder is not None:
             folder.mkdir(parents=True, exist_ok=True)  # a path that cannot be written fails now, not after grading
@@ -54,14 +58,14 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
         if worker is not None:
             worker.close(wait=not _exits_after)
     return _report(result, images, folder=submission, fmt=fmt or ("json" if json_out else "table"), output=output,
-                   junit=junit, out=out, student=student, verbose=verbose)
+                   junit=junit, out=out, student=student, verbose=verbose, shown=shown)
 
 
 _classroom_written = False  # check on Actions: the Classroom results are out, and stand whatever fails after
 
 
 def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, output: Path | None,
-            junit: Path | None, out: Path | None, student: bool, verbose: bool) -> int:
+            junit: Path | None, out: Path | None, student: bool, verbose: bool, shown: Visibility | None = None) -> int:
     """Every output asked for, each written whatever became of the others (a full disk stops one,
     not the grade's other readers); then, if one could not be written, a MachineError (exit 3):
     the grade is not lost, but it has not reached all its readers."""
@@ -108,7 +112,7 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
         from .report import gradescope
 
         target = output or Path("results.json")
-        writing(str(target), lambda: gradescope.write(full, target, all_images))
+        writing(str(target), lambda: gradescope.write(full, target, all_images, shown or gradescope.DEFAULT))
     if fmt == "json":
         text = json_report.dumps(result) + "\n"
         if output is not None:
@@ -424,11 +428,14 @@ def gradescope_run(*, zip: Path, submission: Path, output: Path) -> int:
     return EXIT_PASSED
 
 
-def gradescope_build(*, assignment: str, output: Path, wheel: Path | None = None) -> int:
+def gradescope_build(*, assignment: str, output: Path, wheel: Path | None = None,
+                     gradescope_hidden: str = "after_due_date", gradescope_total: str | None = None) -> int:
     """Write Gradescope's autograder zip for an assignment."""
     from .gradescope_build import build
+    from .report.gradescope import Visibility
 
-    path = build(assignment=assignment, output=output, wheel=wheel)
+    path = build(assignment=assignment, output=output, wheel=wheel,
+                 visibility=Visibility(gradescope_hidden, gradescope_total))
     sys.stdout.write(f"wrote {path}: upload it as the autograder of a Gradescope programming assignment\n")
     return EXIT_PASSED
 
@@ -451,6 +458,17 @@ class _Version(argparse.Action):
 
 
 OUT_HELP = "write the page (index.html), its PNGs and result.json into this folder"
+
+
+def _gradescope_visibility(parser: argparse.ArgumentParser, hidden: str, total: str) -> None:
+    from .report.gradescope import HIDDEN_TESTS, TOTALS
+
+    parser.add_argument(hidden, dest="gradescope_hidden", choices=HIDDEN_TESTS, default="after_due_date",
+                        help="when Gradescope shows students the hidden scenes' tests (default: after_due_date, "
+                             "which withholds the total until then too; 'hidden' never shows them)")
+    parser.add_argument(total, dest="gradescope_total", choices=TOTALS, default=None,
+                        help="when Gradescope shows the total while hidden points exist (default: with the hidden "
+                             "tests, or after_published where they stay hidden; 'visible' lets anyone subtract)")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -482,6 +500,7 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--software", action="store_true", help=software)
     g.add_argument("--verbose", "-v", action="store_true", help="show details of passing cases and bindings")
     g.add_argument("--no-isolation", dest="isolate", action="store_false", help=argparse.SUPPRESS)
+    _gradescope_visibility(g, "--gradescope-hidden", "--gradescope-total")
 
     c = command("check", "grade this repository against the assignment its workflow pins, or the shipped one its "
                          "shadergrade.yaml names (student view)")
@@ -546,6 +565,7 @@ def _parser() -> argparse.ArgumentParser:
     gb.add_argument("--wheel", type=Path, default=None,
                     help="the shadergrade wheel to ship (default: built from the source tree, or packed from this "
                          "installation)")
+    _gradescope_visibility(gb, "--hidden-tests", "--total")
     gr = gs_sub.add_parser("run", help="run a built autograder zip here, as Gradescope would, on one submission",
                            allow_abbrev=False)
     gr.add_argument("zip", type=Path, help="the autograder zip")

@@ -18,6 +18,7 @@ from typing import Any
 
 from .assignment import load_assignment, resolve
 from .errors import InputError
+from .report.gradescope import DEFAULT, Visibility
 from .resources import data_dir, mesa_packages
 
 SETUP = """#!/usr/bin/env bash
@@ -50,7 +51,7 @@ SG="${{SHADERGRADE:-$ROOT/venv/bin/shadergrade}}"
 cd "$ROOT" || exit 0
 mkdir -p "$ROOT/results"
 rm -f "$ROOT/results/results.json"
-"$SG" grade "$ROOT/submission" --assignment {assignment} --software \\
+"$SG" grade "$ROOT/submission" --assignment {assignment} --software {shown} \\
     --format gradescope --output "$ROOT/results/results.json"
 status=$?
 if [ ! -s "$ROOT/results/results.json" ]; then
@@ -78,7 +79,14 @@ def _wheel(given: Path | None, workdir: Path) -> Path:
     return pack_installed(workdir)
 
 
-def build(*, assignment: str, output: Path, wheel: Path | None = None) -> Path:
+def _flags(visibility: Visibility) -> str:
+    """The grade options that carry the hidden tests' and the total's visibility into results.json."""
+    flags = f"--gradescope-hidden {visibility.hidden_tests}"
+    return flags + (f" --gradescope-total {visibility.total}" if visibility.total else "")
+
+
+def build(*, assignment: str, output: Path, wheel: Path | None = None,
+          visibility: Visibility = DEFAULT) -> Path:
     spec = load_assignment(assignment)  # fails early, with the file and line, if it is invalid
     path = resolve(assignment)
     shipped = path.parent.parent == data_dir("cases")
@@ -87,7 +95,8 @@ def build(*, assignment: str, output: Path, wheel: Path | None = None) -> Path:
         target = shlex.quote(spec.id) if shipped else '"$ROOT/source/assignment"'
         with zipfile.ZipFile(output, "w", zipfile.ZIP_DEFLATED) as z:
             setup = SETUP.replace("{mesa}", mesa_packages())
-            for name, text in (("setup.sh", setup), ("run_autograder", RUN.format(assignment=target))):
+            run = RUN.format(assignment=target, shown=_flags(visibility))
+            for name, text in (("setup.sh", setup), ("run_autograder", run)):
                 info = zipfile.ZipInfo(name)
                 info.external_attr = 0o755 << 16  # executable, as Gradescope expects
                 z.writestr(info, text)

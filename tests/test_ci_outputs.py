@@ -23,6 +23,7 @@ import yaml
 
 from conftest import ROOT, SUBMISSIONS, actions_env, edited_phong, student_repo
 from conftest import cli as run
+from shadergrade.report import points
 
 pytestmark = pytest.mark.usefixtures("session")
 
@@ -107,14 +108,21 @@ def test_gradescope_gives_a_timeout_zero_and_a_message(tmp_path):
 
 def test_gradescope_build_makes_a_zip_whose_run_autograder_grades_a_submission(tmp_path):
     zip_path = tmp_path / "autograder.zip"
-    proc = run("gradescope", "build", "--assignment", "gouraud-diffuse", "--output", str(zip_path), cwd=tmp_path)
+    proc = run("gradescope", "build", "--assignment", "gouraud-diffuse", "--output", str(zip_path),
+               "--hidden-tests", "hidden", "--total", "after_due_date", cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
+    refused = run("gradescope", "build", "--assignment", "gouraud-diffuse", "--output", str(tmp_path / "no.zip"),
+                  "--total", "visible", cwd=tmp_path)
+    assert refused.returncode == 2 and "cannot be visible while the hidden scenes' tests are after_due_date" in \
+        refused.stderr and not (tmp_path / "no.zip").exists()
     root = tmp_path / "autograder"  # laid out like Gradescope's /autograder
     with zipfile.ZipFile(zip_path) as z:
         names = set(z.namelist())
         assert {"setup.sh", "run_autograder"} <= names and any(n.endswith(".whl") for n in names)
         z.extractall(root / "source")
     setup = (root / "source" / "setup.sh").read_text()
+    flags = "--gradescope-hidden hidden --gradescope-total after_due_date"
+    assert flags in (root / "source/run_autograder").read_text()
     assert "libegl-mesa0" in setup and "pip install -q /autograder/source/shadergrade-" in setup
     assert "http" not in setup  # nothing of ours is downloaded
     (root / "submission" / "my-upload").mkdir(parents=True)  # an uploaded folder, as students do
@@ -186,7 +194,9 @@ def test_hidden_scenes_show_students_only_hidden_n_points_on_every_channel(tmp_p
         cwd=tmp_path)
     g = json.loads(gs.read_text())
     hidden_tests = [t for t in g["tests"] if t["name"].startswith(secret) and t["max_score"]]
-    assert len(hidden_tests) == 2 and all(t["visibility"] == "hidden" for t in hidden_tests)  # the instructor's
+    # shown after the due date, which withholds the total until then (test_gradescope_visibility)
+    assert len(hidden_tests) == 2 and all(t["visibility"] == "after_due_date" for t in hidden_tests)
+    assert f"/{points(r['max_points'])} points" not in g["output"] and "shown after the due date" in g["output"]
     assert not any(s in g["output"] for s in secret) and told in re.sub(r"\\(.)", r"\1", g["output"])
 
     instructor = json.loads(run("grade", str(repo), "--assignment", str(folder), "--json", cwd=tmp_path).stdout)

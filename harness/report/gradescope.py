@@ -1,8 +1,18 @@
 """Gradescope's autograder results.json: a test per scene (and per term), hidden scenes hidden.
 
 Gradescope shows students the top-level `output` and the tests whose visibility allows it;
-instructors see everything. A hidden scene's test is `hidden` (its details are for the
-instructor), and the visible output says only "hidden: N points" of the hidden scenes together.
+instructors see everything. The visible output says only "hidden: N points" of the hidden scenes
+together, and never the total while hidden points exist: the total less the visible points would
+be the hidden scenes' points.
+
+When students see the hidden scenes and the total is `Visibility`, read against the spec
+(gradescope-autograders.readthedocs.io/en/latest/specs/, "Controlling Test Case Visibility"): a test is
+`hidden` (never shown), `after_due_date`, `after_published` or `visible`; "if test cases are
+hidden [not yet shown], students will not be able to see their total score", except tests whose
+visibility is `hidden`, which the spec means for tests without points. So hidden scenes' tests
+are `after_due_date` by default, which also withholds the total until then. Where they stay
+`hidden` for good, a test of no points, shown `after_published` by default, carries the total
+and withholds it until the grades are published.
 
 A scene's test carries its pictures when they were rendered: `output_format: html` with the
 student's render, the reference and the difference as PNG data URIs, which Gradescope's HTML
@@ -14,17 +24,50 @@ from __future__ import annotations
 
 import html
 import json
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from ..errors import InputError
 from ..results import CaseResult, GradeResult, Status
 from . import hundredths, markdown_text, points
 from .redact import for_students
 from .words import detail_words, reason_words, story_words
 
 THUMB = 160  # px: three of them side by side fit Gradescope's test panel
+
+HIDDEN_TESTS = ("after_due_date", "after_published", "hidden")  # when the hidden scenes' tests are shown
+TOTALS = ("after_due_date", "after_published", "visible")  # when the total is
+_WHEN = {"after_due_date": "after the due date", "after_published": "when the grades are published"}
+
+
+@dataclass(frozen=True)
+class Visibility:
+    hidden_tests: str = "after_due_date"
+    total: str | None = None  # None: as the hidden tests, or after_published where they stay hidden
+
+    def __post_init__(self) -> None:
+        if self.hidden_tests not in HIDDEN_TESTS:
+            raise InputError(f"hidden tests' visibility {self.hidden_tests!r}: give one of {', '.join(HIDDEN_TESTS)}")
+        if self.total is not None and self.total not in TOTALS:
+            raise InputError(f"the total's visibility {self.total!r}: give one of {', '.join(TOTALS)}")
+        if self.total == "visible" and self.hidden_tests != "hidden":
+            raise InputError(f"the total cannot be visible while the hidden scenes' tests are {self.hidden_tests}: "
+                             "Gradescope withholds the total until every test is shown",
+                             hint="give the hidden tests 'hidden' (the total then shows the hidden scenes' points "
+                                  "to anyone who subtracts), or the total 'after_due_date' or 'after_published'")
+
+    def when_total(self) -> str:
+        """When the total is shown, while hidden points exist: the later of the total's own
+        setting and the hidden tests' (which withhold it too, unless they stay `hidden`)."""
+        withheld = "visible" if self.hidden_tests == "hidden" else self.hidden_tests
+        own = self.total or ("after_published" if self.hidden_tests == "hidden" else self.hidden_tests)
+        return max(own, withheld, key=("visible", "after_due_date", "after_published").index)
+
+
+DEFAULT = Visibility()
 
 
 def _data_uri(image: np.ndarray) -> str:
@@ -70,8 +113,11 @@ def _case_output(case: CaseResult) -> str:
 
 
 def results(result: GradeResult, *, execution_time: float | None = None,
-            images: dict[str, dict[str, np.ndarray]] | None = None) -> dict[str, Any]:
+            images: dict[str, dict[str, np.ndarray]] | None = None,
+            visibility: Visibility = DEFAULT) -> dict[str, Any]:
     tests: list[dict[str, Any]] = []
+    hidden_points = sum(c.max_points for c in result.cases if c.hidden)
+    hidden_vis = visibility.hidden_tests
     for case in result.cases:
         pictures = (images or {}).get(case.id)
         tests.append({
@@ -81,7 +127,7 @@ def results(result: GradeResult, *, execution_time: float | None = None,
             "status": "passed" if case.status is Status.PASS else "failed",
             "output": _case_html(case, pictures) if pictures else _case_output(case),
             "output_format": "html" if pictures else "md",
-            "visibility": "hidden" if case.hidden else "visible",
+            "visibility": hidden_vis if case.hidden else "visible",
         })
         for t in case.terms:
             if t.exercised:
@@ -91,10 +137,22 @@ def results(result: GradeResult, *, execution_time: float | None = None,
                     "status": "passed" if t.status is Status.PASS else "failed",
                     "output": f"the {t.term} term alone matches {100 * t.match_fraction:.1f} % of the pixels it lights",
                     "output_format": "md",
-                    "visibility": "hidden" if case.hidden else "visible",
+                    "visibility": hidden_vis if case.hidden else "visible",
                 })
     student = for_students(result)
-    overview = [f"**{points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %)**", ""]
+    total = visibility.when_total() if hidden_points else "visible"
+    whole = f"{points(result.points)}/{points(result.max_points)} points ({100 * result.score:.1f} %)"
+    if total == "visible":
+        overview = [f"**{whole}**", ""]
+    else:  # the visible scenes' points only: the total would tell the hidden ones
+        shown = [c for c in result.cases if not c.hidden]
+        overview = [f"**Visible scenes: {points(sum(c.points for c in shown))}/"
+                    f"{points(sum(c.max_points for c in shown))} points.** Your total, with the hidden scenes' "
+                    f"{points(hidden_points)} points, is shown {_WHEN[total]}.", ""]
+        if total not in {t["visibility"] for t in tests}:  # nothing else withholds it until then
+            tests.append({"name": "total, with the hidden scenes", "score": 0.0, "max_score": 0.0,
+                          "status": "passed" if result.passed else "failed", "output": whole,
+                          "output_format": "md", "visibility": total})
     md = markdown_text
     overview += [f"- {md(reason_words(c))}" if c.status is Status.HIDDEN else
                  f"- {md(c.id)}: {c.status.label}, {points(c.points)}/{points(c.max_points)}" for c in student.cases]
@@ -113,6 +171,8 @@ def results(result: GradeResult, *, execution_time: float | None = None,
     }
 
 
-def write(result: GradeResult, path: Path, images: dict[str, dict[str, np.ndarray]] | None = None) -> None:
+def write(result: GradeResult, path: Path, images: dict[str, dict[str, np.ndarray]] | None = None,
+          visibility: Visibility = DEFAULT) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(results(result, images=images), indent=2) + "\n", encoding="utf-8")
+    path.write_text(json.dumps(results(result, images=images, visibility=visibility), indent=2) + "\n",
+                    encoding="utf-8")
