@@ -315,12 +315,19 @@ def _mutant_progress() -> Callable[[int, int], None]:
 
 def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path("report"), jobs: int | None = None,
           resume: bool = False, shard: str | None = None, images: bool = True, software: bool = False,
-          feedback: Path | None = None) -> int:
+          feedback: Path | None = None, lms: str | None = None, lms_sheet: Path | None = None,
+          lms_column: str | None = None) -> int:
     """Grade a class: results.jsonl as it goes, then grades.csv and index.html."""
     from .batch import report
     from .batch.run import run_batch
     from .errors import InputError
 
+    if lms_sheet is not None and lms is None:
+        raise InputError("--lms-sheet needs --lms canvas|moodle|blackboard: the LMS that exported it")
+    if lms is not None and lms_sheet is not None:  # a sheet its LMS would not read fails now, not after grading
+        from .batch.lms import read_sheet
+
+        read_sheet(lms, lms_sheet, lms_column or "")
     parts = None
     if shard:
         try:
@@ -340,6 +347,8 @@ def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path(
 
         n = write_feedback(rows, out, feedback)
         sys.stdout.write(f"feedback: {n} pages in {feedback}/, one a student, to hand back\n")
+    if lms is not None:
+        _lms_export(rows, out, lms, lms_sheet, lms_column)
     if run.machine_faults:  # the machine's fault, not the input's: exit 3, as grade and check say it
         from .errors import MachineError
 
@@ -347,8 +356,9 @@ def batch(*, submissions: Path, assignment: str | None = None, out: Path = Path(
     return EXIT_INPUT if run.not_graded else EXIT_PASSED  # a run that lost a student never says "all done"
 
 
-def report_cmd(*, jsonl: Path, out: Path) -> int:
-    """Rebuild index.html and grades.csv from a results.jsonl."""
+def report_cmd(*, jsonl: Path, out: Path, lms: str | None = None, lms_sheet: Path | None = None,
+               lms_column: str | None = None) -> int:
+    """Rebuild index.html and grades.csv from a results.jsonl (and an LMS's import file)."""
     from .batch import report
     from .batch.lock import lock
     from .errors import InputError
@@ -357,18 +367,42 @@ def report_cmd(*, jsonl: Path, out: Path) -> int:
         raise InputError(f"{jsonl}: no such file")
     out.mkdir(parents=True, exist_ok=True)
     with lock(out):
-        html, csv_path = report.build(jsonl, out)
-    sys.stdout.write(f"report: {html}\ngrades: {csv_path}\n")
+        rows = report.read_rows(jsonl)
+        html, csv_path = report.build(jsonl, out, rows)
+        sys.stdout.write(f"report: {html}\ngrades: {csv_path}\n")
+        if lms is not None:
+            _lms_export(rows, out, lms, lms_sheet, lms_column)
     return EXIT_PASSED
 
 
-def merge(*, out: Path, shards: list[Path]) -> int:
-    """Combine shard outputs (each a batch --out folder) into one report."""
+def _lms_export(rows: list[Any], out: Path, kind: str, sheet: Path | None, column: str | None) -> None:
+    """The file the LMS's own grade import reads, beside grades.csv; who is left out, and why."""
+    from .batch import lms
+
+    name = column or next((r.result.assignment for r in rows if r.result is not None), "shadergrade")
+    done = lms.export(rows, kind, out, column=name, sheet=sheet)
+    sys.stdout.write(f"{kind}: {done.path} ({done.written} grades")
+    sys.stdout.write(f", filled into {sheet.name})\n" if sheet else ")\n")
+    for who in done.unmatched:
+        sys.stdout.write(f"  not in the {kind} file: {who}\n")
+    if done.not_graded:
+        sys.stdout.write(f"  {len(done.not_graded)} students of {sheet.name if sheet else 'the sheet'} have no "
+                         f"submission here; their rows are as they came: {', '.join(done.not_graded[:10])}"
+                         f"{' ...' if len(done.not_graded) > 10 else ''}\n")
+
+
+def merge(*, out: Path, shards: list[Path], lms: str | None = None, lms_sheet: Path | None = None,
+          lms_column: str | None = None) -> int:
+    """Combine shard outputs (each a batch --out folder) into one report (and an LMS's import file)."""
+    from .batch import report
     from .batch.lock import lock
 
     out.mkdir(parents=True, exist_ok=True)
     with lock(out):
-        return _merge(out, shards)
+        code = _merge(out, shards)
+        if lms is not None:
+            _lms_export(report.read_rows(out / "results.jsonl"), out, lms, lms_sheet, lms_column)
+    return code
 
 
 def _merge(out: Path, shards: list[Path]) -> int:
@@ -471,6 +505,17 @@ def _gradescope_visibility(parser: argparse.ArgumentParser, hidden: str, total: 
                              "tests, or after_published where they stay hidden; 'visible' lets anyone subtract)")
 
 
+def _lms_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--lms", choices=("canvas", "moodle", "blackboard"), default=None,
+                        help="also write the file this LMS's grade import reads, beside grades.csv (docs/batch.md)")
+    parser.add_argument("--lms-sheet", type=Path, default=None,
+                        help="the gradebook (Canvas), grading worksheet (Moodle) or Grade Center file (Blackboard) "
+                             "the LMS exported: its rows are kept and the grades filled in")
+    parser.add_argument("--lms-column", default=None,
+                        help="the assignment's column, as the LMS names it (default: the assignment's id; a new "
+                             "column where the sheet has none)")
+
+
 def _parser() -> argparse.ArgumentParser:
     """One meaning per option everywhere: --out/-o a folder of outputs, --output the file a
     --format writes; no abbreviations (a typo is an error, not another option)."""
@@ -547,13 +592,17 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--feedback", type=Path, default=None,
                    help="also write one self-contained page a student (their view, pictures inside) into this folder")
 
+    _lms_options(b)
+
     rp = command("report", "rebuild index.html and grades.csv from results.jsonl")
     rp.add_argument("jsonl", type=Path, help="a batch's results.jsonl")
     rp.add_argument("--out", "-o", type=Path, default=Path("report"), help="the report folder (default: report)")
+    _lms_options(rp)
 
     mg = command("merge", "combine the --out folders of sharded batch runs into one report")
     mg.add_argument("shards", type=Path, nargs="+", help="the shards' --out folders")
     mg.add_argument("--out", "-o", type=Path, default=Path("report"), help="the report folder (default: report)")
+    _lms_options(mg)
 
     gs = command("gradescope", "Gradescope: build the autograder zip")
     gs_sub = gs.add_subparsers(dest="gradescope_command", required=True)
