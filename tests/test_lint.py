@@ -35,6 +35,7 @@ def test_the_mesa_packages_are_one_list():
     workflow = yaml.safe_load((ROOT / "student_template/.github/workflows/classroom.yml").read_text())
     runs = " ".join(step.get("run", "") for job in workflow["jobs"].values() for step in job["steps"])
     assert f"apt-get install -y -qq {packages}" in runs
+    assert f"apt-get install -y -qq {packages}" in (ROOT / "docs/scale-out/grade-class.yml").read_text()
     assert "harness/mesa-packages.txt" in (ROOT / ".ci/setup.sh").read_text() and "{mesa}" in SETUP
 
 

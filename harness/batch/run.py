@@ -111,6 +111,11 @@ def _grade_one(entry: Entry, assignment_ref: str, out: str, images: bool, softwa
                              problems=(SourceProblem(entry.student, None, str(exc), "input"),))
     if entry.note:
         sub = replace(sub, notes=(*sub.notes, entry.note))
+    try:  # staged in the report's .work/ (a zip, an LMS's flat files): named in the report folder, so
+        # that a shard's line and a whole batch's are the same wherever --out is
+        sub = replace(sub, folder=str(Path(sub.folder).relative_to(out)))
+    except ValueError:
+        pass
     result, pictures = _worker.grade(assignment, sub, images=images)
     if images and pictures:
         folder = Path(out) / "students" / entry.student
