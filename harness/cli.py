@@ -474,6 +474,20 @@ def gradescope_build(*, assignment: str, output: Path, wheel: Path | None = None
     return EXIT_PASSED
 
 
+def classroom_build(*, assignment: str, out: Path, wheel: Path | None = None) -> int:
+    """Write the assignment's GitHub Classroom template repository, with shadergrade's wheel in it."""
+    from .classroom_build import build
+
+    done = build(assignment=assignment, out=out, wheel=wheel)
+    sys.stdout.write(f"wrote {done.folder}/: the template repository of a GitHub Classroom assignment\n"
+                     f"  shadergrade: {done.wheel.relative_to(done.folder)} (every student graded by this version)\n"
+                     f"  assignment: {done.assignment}, pinned in .github/workflows/classroom.yml\n"
+                     f"  starting shaders: {done.starting}\n"
+                     "Push it as a template repository, list .github/ under the assignment's protected file paths, "
+                     "and create the assignment from it (docs/ci.md).\n")
+    return EXIT_PASSED
+
+
 def doctor(*, software: bool = False) -> int:
     """Say whether GL works here, and what to install when it does not."""
     from . import doctor as doc
@@ -622,6 +636,16 @@ def _parser() -> argparse.ArgumentParser:
     gr.add_argument("--output", type=Path, default=Path("results.json"),
                     help="where to copy its results.json (default: results.json)")
 
+    cr = command("classroom", "GitHub Classroom: build the assignment's template repository")
+    cr_sub = cr.add_subparsers(dest="classroom_command", required=True)
+    cb = cr_sub.add_parser("build", help="write the template repository (shaders, workflow, shadergrade's wheel)",
+                           allow_abbrev=False)
+    cb.add_argument("--assignment", "-a", default=DEFAULT_ASSIGNMENT, help="shipped assignment name or a folder")
+    cb.add_argument("--out", "-o", type=Path, required=True, help="the new folder to write the repository into")
+    cb.add_argument("--wheel", type=Path, default=None,
+                    help="the shadergrade wheel to ship (default: built from the source tree, or packed from this "
+                         "installation)")
+
     d = command("doctor", "check that headless OpenGL works here")
     d.add_argument("--software", action="store_true", help=software)
     return p
@@ -701,10 +725,11 @@ def _dispatch(command: str, args: dict[str, Any]) -> tuple[int, str | None]:
     """Run a command: its exit code, and what to tell the user when it could not do its job."""
     commands: dict[str, Callable[..., int]] = {
         "grade": grade, "validate": validate, "init": init, "check": check, "batch": batch, "report": report_cmd,
-        "merge": merge, "gradescope": gradescope_build, "doctor": doctor}
+        "merge": merge, "gradescope": gradescope_build, "classroom": classroom_build, "doctor": doctor}
     try:
         if args.pop("gradescope_command", None) == "run":
             return gradescope_run(**args), None
+        args.pop("classroom_command", None)
         return commands[command](**args), None
     except HarnessError as exc:
         return exc.exit_code, f"shadergrade: {exc}\n"

@@ -20,6 +20,7 @@ from .assignment import load_assignment, resolve
 from .errors import InputError
 from .report.gradescope import DEFAULT, Visibility
 from .resources import data_dir, mesa_packages
+from .wheel import shipped_wheel
 
 SETUP = """#!/usr/bin/env bash
 # Gradescope runs this once, as root, when the autograder image is built.
@@ -62,23 +63,6 @@ exit 0
 """
 
 
-def _wheel(given: Path | None, workdir: Path) -> Path:
-    """The wheel to ship: the one given; built from the source tree (a checkout); or, for a plain
-    `pip install`, the installed distribution packed again (wheel.py)."""
-    if given is not None:
-        if not given.is_file() or not given.name.endswith(".whl"):
-            raise InputError(f"{given}: not a wheel file")
-        return given
-    source = Path(__file__).resolve().parent.parent
-    if (source / "pyproject.toml").is_file() and (source / "hatch_build.py").is_file():
-        subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(workdir), str(source)],
-                       check=True)
-        return next(workdir.glob("shadergrade-*.whl"))
-    from .wheel import pack_installed
-
-    return pack_installed(workdir)
-
-
 def _flags(visibility: Visibility) -> str:
     """The grade options that carry the hidden tests' and the total's visibility into results.json."""
     flags = f"--gradescope-hidden {visibility.hidden_tests}"
@@ -91,7 +75,7 @@ def build(*, assignment: str, output: Path, wheel: Path | None = None,
     path = resolve(assignment)
     shipped = path.parent.parent == data_dir("cases")
     with tempfile.TemporaryDirectory() as tmp:
-        whl = _wheel(wheel, Path(tmp))
+        whl = shipped_wheel(wheel, Path(tmp))
         target = shlex.quote(spec.id) if shipped else '"$ROOT/source/assignment"'
         with zipfile.ZipFile(output, "w", zipfile.ZIP_DEFLATED) as z:
             setup = SETUP.replace("{mesa}", mesa_packages())

@@ -1,5 +1,5 @@
-"""The installed distribution packed again as a wheel, for `gradescope build` after a plain
-`pip install shadergrade` (no source tree to build from).
+"""The wheel `gradescope build` and `classroom build` ship: built from the source tree, or the
+installed distribution packed again after a plain `pip install shadergrade` (no source tree).
 
 A wheel is a zip of the installed files plus a .dist-info whose RECORD lists every file with its
 sha256 (urlsafe base64, no padding) and size (PEP 376, PEP 427). What pip added at install time
@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import base64
 import hashlib
+import subprocess
+import sys
 import zipfile
 from importlib import metadata
 from pathlib import Path
@@ -58,3 +60,18 @@ def pack_installed(workdir: Path) -> Path:
         record.append(f"{info}/RECORD,,")
         z.writestr(zipfile.ZipInfo(f"{info}/RECORD", date_time=(1980, 1, 1, 0, 0, 0)), "\n".join(record) + "\n")
     return path
+
+
+def shipped_wheel(given: Path | None, workdir: Path) -> Path:
+    """The wheel to ship (`gradescope build`, `classroom build`): the one given; built from the source
+    tree (a checkout); or, for a plain `pip install`, the installed distribution packed again."""
+    if given is not None:
+        if not given.is_file() or not given.name.endswith(".whl"):
+            raise InputError(f"{given}: not a wheel file")
+        return given
+    source = Path(__file__).resolve().parent.parent
+    if (source / "pyproject.toml").is_file() and (source / "hatch_build.py").is_file():
+        subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(workdir), str(source)],
+                       check=True)
+        return next(workdir.glob("shadergrade-*.whl"))
+    return pack_installed(workdir)

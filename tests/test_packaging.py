@@ -136,3 +136,20 @@ def test_gradescope_build_from_a_plain_install_packs_it_and_the_zip_grades_as_sh
     assert [(t["name"], t["score"], t["status"]) for t in via_zip["tests"]] == \
         [(t["name"], t["score"], t["status"]) for t in here["tests"]]
     assert "score 70/70: 7 of 7 scenes passed" in ran.stdout
+
+
+def test_classroom_build_from_a_plain_install_ships_the_installed_wheel_and_the_template(wheel, tmp_path):
+    target, elsewhere, env = installed_elsewhere(wheel, tmp_path)
+    built = subprocess.run([sys.executable, "-m", "shadergrade", "classroom", "build", "--assignment",
+                            "gouraud-diffuse", "--out", str(tmp_path / "repo")], cwd=elsewhere, env=env,
+                           capture_output=True, text=True, timeout=600)
+    assert built.returncode == 0, built.stderr
+    repo = tmp_path / "repo"
+    [packed] = (repo / ".github" / "shadergrade").glob("shadergrade-*.whl")
+    assert {n for n in zipfile.ZipFile(packed).namelist() if not n.endswith("/RECORD")} == \
+        {n for n in zipfile.ZipFile(wheel).namelist() if not n.endswith("/RECORD")}
+    # no template of its own: the lecture's shaders, under the assignment's names, which the README says
+    assert (repo / "gouraud.vert").is_file() and (repo / "gouraud.frag").is_file()
+    assert "`gouraud.vert` and `gouraud.frag`" in (repo / "README.md").read_text()
+    assert "SHADERGRADE_ASSIGNMENT: gouraud-diffuse" in (repo / ".github/workflows/classroom.yml").read_text()
+    assert (repo / "shadergrade.yaml").read_text().endswith("assignment: gouraud-diffuse\n")

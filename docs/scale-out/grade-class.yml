@@ -3,8 +3,9 @@
 #
 # Put this file in .github/workflows/ of the course's private grading repository, with
 #   submissions/   the class, as the LMS's download or a folder per student,
-#   vendor/        the shadergrade wheel every shard grades with (`shadergrade classroom build`
-#                  writes one into its template; or `pip wheel --no-deps -w vendor/ shadergrade`),
+#   vendor/        the shadergrade wheel every shard grades with (the one `shadergrade classroom
+#                  build` puts in a template's .github/shadergrade/, or `pip wheel --no-deps -w
+#                  vendor/ path/to/shadergrade`),
 # and run it from the Actions tab. The report is the `report` artifact of the run.
 name: Grade the class
 on: workflow_dispatch

@@ -2,8 +2,9 @@
 build cost more than a whole warm grade's rendering).
 
 A key hashes the contents of every file the data was read from (an edit that keeps a file's size
-and modification time is still an edit), and the modification times of shadergrade's own
-modules, so an edit anywhere means a fresh validation. Files are signed
+and modification time is still an edit), and shadergrade's own code (an installed wheel's
+RECORD, or in a source tree the modification times of its modules), so an edit anywhere means a
+fresh validation. Files are signed
 by the signed-file store (cache/store.py) and rebuilt by dataio: data only, never code.
 """
 
@@ -63,10 +64,20 @@ def key(files: Iterable[Path], *, known: str | None = None) -> str | None:
     if content is None:
         return None
     try:
-        stamp = [content, *(f"{m.relative_to(code)}:{m.stat().st_mtime_ns}" for m in sorted(code.rglob("*.py")))]
+        stamp = [content, *_code(code)]
     except OSError:
         return None
     return hashlib.sha256("\n".join(stamp).encode()).hexdigest()[:40]
+
+
+def _code(code: Path) -> list[str]:
+    """What this shadergrade's code is: an installed wheel's RECORD (every file's sha256: the same on
+    each install of that wheel, as on a CI runner that installs it every run), else, in a source
+    tree, each module's modification time."""
+    records = list(code.parent.glob("shadergrade-*.dist-info/RECORD"))
+    if len(records) == 1:
+        return [hashlib.sha256(records[0].read_bytes()).hexdigest()]
+    return [f"{m.relative_to(code)}:{m.stat().st_mtime_ns}" for m in sorted(code.rglob("*.py"))]
 
 
 def load(kind: str, k: str, tp: Any) -> Any | None:

@@ -12,8 +12,10 @@ jobs:
     runs-on: ubuntu-latest
     if: github.actor != 'github-classroom[bot]'
     env:
-      # Your course sets where shadergrade comes from: a PyPI name, a wheel URL or a git+https:// URL.
-      SHADERGRADE_PACKAGE: shadergrade
+      # Where shadergrade comes from. Empty: the wheel in .github/shadergrade/, which
+      # `shadergrade classroom build` puts there, so every student is graded by that one version;
+      # or a wheel URL, or a git+https:// URL of a tagged shadergrade.
+      SHADERGRADE_PACKAGE: ""
       # The assignment this repository is graded against, pinned here (docs/ci.md: make .github/ a
       # protected path): a shipped name, or a folder checked out outside the repository.
       SHADERGRADE_ASSIGNMENT: phong
@@ -23,11 +25,29 @@ jobs:
         with:
           python-version: "3.11"
       - name: Install Mesa (headless EGL with llvmpipe) and shadergrade
+        id: install
         run: |
           sudo apt-get update -qq
           sudo apt-get install -y -qq libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1
-          python -m pip install -q "$SHADERGRADE_PACKAGE"
+          echo "mesa=$(dpkg-query -W -f='${Version}' libgl1-mesa-dri)" >> "$GITHUB_OUTPUT"
+          if [ -n "$SHADERGRADE_PACKAGE" ]; then
+            python -m pip install -q "$SHADERGRADE_PACKAGE"
+          elif compgen -G ".github/shadergrade/shadergrade-*.whl" > /dev/null; then
+            python -m pip install -q .github/shadergrade/shadergrade-*.whl
+          else
+            echo "::error title=shadergrade is not set up::This workflow has no shadergrade to grade with: no wheel in .github/shadergrade/ and no SHADERGRADE_PACKAGE. Your instructor makes this template with 'shadergrade classroom build --assignment NAME --out DIR', which puts the wheel there, or sets SHADERGRADE_PACKAGE in this workflow."
+            exit 1
+          fi
           shadergrade doctor
+      - name: Keep shadergrade's reference frames between pushes
+        # keyed by shadergrade (the wheel, or the package asked for), the assignment and Mesa: a
+        # second push grades warm; the frames' signing key goes with them (~/.config/shadergrade)
+        uses: actions/cache@v4
+        with:
+          path: |
+            ~/.cache/shadergrade
+            ~/.config/shadergrade
+          key: shadergrade-${{ hashFiles('.github/shadergrade/**') }}-${{ env.SHADERGRADE_PACKAGE }}-${{ env.SHADERGRADE_ASSIGNMENT }}-mesa-${{ steps.install.outputs.mesa }}
       - name: shadergrade
         id: shadergrade
         run: shadergrade check --junit shadergrade-junit.xml --out shadergrade-pictures
