@@ -50,8 +50,19 @@ if [ ! -x .venv/bin/python ]; then
     fi
 fi
 .venv/bin/python -m pip install -q --upgrade pip >/dev/null
+AXE_VERSION=4.11.1  # axe-core, the accessibility checker the pages' browser tests run in Chromium
 if [ "$WITH_TESTS" = 1 ]; then
     .venv/bin/python -m pip install -q -e ".[test]"
+    if [ ! -f .venv/node/node_modules/axe-core/axe.min.js ] \
+            || ! grep -q "\"version\": \"$AXE_VERSION\"" .venv/node/node_modules/axe-core/package.json; then
+        if ! command -v npm >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then
+            echo "setup: installing npm (for axe-core)"
+            as_root apt-get update -qq
+            as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq npm >/dev/null
+        fi
+        echo "setup: installing axe-core $AXE_VERSION from the npm registry"
+        npm install --silent --no-audit --no-fund --no-save --prefix .venv/node "axe-core@$AXE_VERSION" >/dev/null
+    fi
 else
     .venv/bin/python -m pip install -q -e .
 fi

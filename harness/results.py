@@ -13,6 +13,7 @@ the words.
 from __future__ import annotations
 
 import enum
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import Any, Final, Literal
 
@@ -128,11 +129,33 @@ class Diagnosis:
 
 
 @dataclass(frozen=True)
+class TermPictures:
+    """A term check that cost points: the student's render of that term alone, the reference's, and
+    what differs."""
+
+    term: str
+    student: str
+    reference: str
+    diff: str
+
+
+@dataclass(frozen=True)
 class Artifacts:
     student: str  # paths relative to the output folder
     reference: str
     diff: str
     strip: str
+    terms: tuple[TermPictures, ...] = field(default=(), metadata=shape(keyed_by="term", omit=(), optional=True))
+
+    def paths(self) -> tuple[str, ...]:
+        """Every picture's path."""
+        return (self.student, self.reference, self.diff, self.strip,
+                *(p for t in self.terms for p in (t.student, t.reference, t.diff)))
+
+    def mapped(self, f: Callable[[str], str]) -> Artifacts:
+        """The same pictures, each path put through `f` (a prefix, a data URI)."""
+        return Artifacts(f(self.student), f(self.reference), f(self.diff), f(self.strip),
+                         tuple(TermPictures(t.term, f(t.student), f(t.reference), f(t.diff)) for t in self.terms))
 
 
 @dataclass(frozen=True)

@@ -28,6 +28,7 @@ os.environ.setdefault("XDG_CONFIG_HOME", tempfile.mkdtemp(prefix="shadergrade-co
 
 ROOT = Path(__file__).resolve().parent.parent
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")  # for the pages' tests
+AXE = ROOT / ".venv" / "node" / "node_modules" / "axe-core" / "axe.min.js"  # .ci/setup.sh --test installs it
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 SUBMISSIONS = FIXTURES / "submissions"
 ASSIGNMENTS = ("phong", "gouraud", "phong-diffuse", "gouraud-diffuse", "course2013-phong", "course2013-gouraud-diffuse",
@@ -212,15 +213,38 @@ def chromium() -> str:
     return CHROMIUM
 
 
-def browse(chromium: str, page: Path, tmp_path: Path, script: str) -> dict:
+@pytest.fixture(scope="session")
+def axe() -> str:
+    """axe-core's script, to run in the page (the pages' accessibility tests)."""
+    if not AXE.is_file():
+        if os.environ.get("CI"):
+            pytest.fail("CI is set but axe-core is missing: run `bash .ci/setup.sh --test`", pytrace=False)
+        pytest.skip("no axe-core here (bash .ci/setup.sh --test installs it)")
+    text = AXE.read_text(encoding="utf-8")
+    assert "</script" not in text  # it goes inline into the page
+    return text
+
+
+# axe-core's run (axe.run: https://github.com/dequelabs/axe-core/blob/develop/doc/API.md), its
+# violations of impact serious or critical (the probe's own <pre> is added after it has run)
+AXE_PROBE = """
+  axe.run(document, {resultTypes: ["violations"]}).then(function (r) {
+    report({violations: r.violations.filter(function (v) { return v.impact === "serious" || v.impact === "critical"; })
+      .map(function (v) { return {id: v.id, impact: v.impact, help: v.help,
+                                  nodes: v.nodes.slice(0, 3).map(function (n) { return n.html; })}; })});
+  });
+"""
+
+
+def browse(chromium: str, page: Path, tmp_path: Path, script: str, extra_js: str = "") -> dict:
     import html
     import json
     import re
 
     probe = page.parent / "probe.html"
     probe.write_text(page.read_text().replace(
-        "</body>", f'<script id="probe-script">{IMAGES_JS}window.addEventListener("load", function () {{ {script} }});'
-                   "</script></body>"))
+        "</body>", f'<script id="probe-script">{IMAGES_JS}{extra_js}\nwindow.addEventListener("load", function () '
+                   f'{{ {script} }});</script></body>'))
     dom = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                           "--disable-background-networking", "--disable-component-update", "--disable-sync",
                           f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=10000",

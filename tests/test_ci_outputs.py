@@ -267,5 +267,8 @@ def test_gradescope_tests_carry_the_pictures_inline_and_their_words_escaped(tmp_
     run("grade", str(SUBMISSIONS / "reflect_sign_flipped"), "--format", "gradescope", "--output", str(out),
         cwd=tmp_path)
     scenes = [t for t in json.loads(out.read_text())["tests"] if t["max_score"] > 0]
-    assert all(t["output_format"] == "html" and t["output"].count("data:image/png;base64,") == 3 for t in scenes)
+    # three pictures a scene, and three more for each term check that cost points (that term alone)
+    assert all(t["output_format"] == "html" and t["output"].count("data:image/png;base64,") ==
+               3 * (1 + t["output"].count("term alone, which cost points")) for t in scenes)
+    assert any("The specular term alone, which cost points" in t["output"] for t in scenes)
     assert out.stat().st_size < 1_000_000  # thumbnails: the whole file stays small

@@ -30,9 +30,14 @@ def test_grade_out_writes_one_page_that_shows_every_picture_labelled_with_its_le
     proc = run("grade", str(ROOT / "student_template"), "--out", str(out), cwd=tmp_path)
     assert proc.returncode == 1 and f"open {out}/index.html" in proc.stdout
     seen = browse(chromium, out / "index.html", tmp_path, LOOK)
-    assert seen["images"] == 3 * 8 and seen["broken"] == 0
-    assert seen["captions"] == ["your render", "reference", "difference"] * 8
-    for words in ("matches", "drawn by one render only", "NaN or Inf", "64/255"):
+    # the template has no specular term: on each scene that costs points through the specular term
+    # check, whose pictures (that term alone, the reference's, the difference) follow the scene's
+    costly = [c for c in json.loads((out / "result.json").read_text())["cases"] if c["artifacts"].get("terms")]
+    assert len(costly) == 8 and all(list(c["artifacts"]["terms"]) == ["specular"] for c in costly)
+    assert seen["images"] == 3 * 8 + 3 * len(costly) and seen["broken"] == 0
+    assert seen["captions"] == ["your render", "reference", "difference", "your specular term",
+                                "reference specular term", "difference"] * 8
+    for words in ("costs nothing", "costs points", "drawn by one render only", "NaN or Inf", "64/255"):
         assert words in seen["legend"]
     text = seen["text"]
     assert "48/80 points" in text and "specular term missing" in text
@@ -61,7 +66,9 @@ def test_check_out_shows_students_hidden_scenes_only_as_hidden_n_points(session,
     assert proc.returncode == 1 and (out / "index.html").is_file()
     seen = browse(chromium, out / "index.html", tmp_path, LOOK)
     assert "hidden: 10 points" in seen["text"] and "02-sphere" not in seen["text"]
-    assert seen["images"] == 3 * 7 and seen["broken"] == 0
+    terms = sum(len(c["artifacts"].get("terms") or {}) for c in json.loads((out / "result.json").read_text())["cases"]
+                if c["artifacts"])
+    assert seen["images"] == 3 * 7 + 3 * terms and seen["broken"] == 0
     assert not list(out.glob("02-*"))
 
 

@@ -8,7 +8,6 @@ names, compile logs, comments that end up in messages) reaches the page as text,
 from __future__ import annotations
 
 import csv
-import dataclasses
 import functools
 from collections import Counter
 from pathlib import Path
@@ -148,7 +147,11 @@ def template() -> Any:
 
 def write_html(rows: list[BatchRow], path: Path, flags: list[Any] | None = None) -> None:
     assignment = next((r.result.assignment for r in rows if r.result is not None), "")
-    html = template().render(rows=rows, o=overview(rows), assignment=assignment, flags=flags or [])
+    from ..grading.compare import HEAT_HIGH, HEAT_LOW
+    from ..report.artifacts import legend
+
+    html = template().render(rows=rows, o=overview(rows), assignment=assignment, flags=flags or [], key=legend(),
+                             ramp=(HEAT_LOW, HEAT_HIGH))
     path.write_text(html, encoding="utf-8")
 
 
@@ -163,7 +166,7 @@ def bring_pictures(rows: list[BatchRow], source: Path, out: Path) -> int:
     copied = 0
     for row in rows:
         for case in row.result.cases if row.result else ():
-            for rel in dataclasses.astuple(case.artifacts) if case.artifacts else ():
+            for rel in case.artifacts.paths() if case.artifacts else ():
                 src, dst = source / rel, out / rel
                 if src.is_symlink() or not src.is_file() or dst.exists():
                     continue

@@ -49,9 +49,17 @@ def _problem(row: Any) -> str | None:
     for c in r["cases"]:
         if not (_number(c["points"]) and _number(c["max_points"])):
             return f"`result.cases`: case {c['id']}'s points are not a number a grade can be"
-        if not all(_PICTURE.fullmatch(v) for v in (c["artifacts"] or {}).values()):
+        if not all(isinstance(v, str) and _PICTURE.fullmatch(v) for v in _pictures(c["artifacts"] or {})):
             return f"`result.cases`: case {c['id']}: a picture outside the report's students/ folder"
     return None
+
+
+def _pictures(artifacts: dict[str, Any]) -> list[Any]:
+    """Every picture path of a case's `artifacts`, its term checks' (`terms`: by term) among them."""
+    paths = [v for k, v in artifacts.items() if k != "terms"]
+    for term in (artifacts.get("terms") or {}).values():
+        paths += [v for k, v in term.items() if k != "term"] if isinstance(term, dict) else [term]
+    return paths
 
 
 def _shape(row: dict[str, Any]) -> str | None:

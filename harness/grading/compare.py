@@ -261,29 +261,35 @@ def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float
 
 
 HEAT_FULL = 64  # 8-bit error at which the heat map is fully yellow
-MATCHED = (48, 48, 48)  # covered pixels that match: grey, so the object's shape shows
-COVERAGE = (40, 90, 255)
-NONFINITE = (255, 0, 255)
+# The difference picture's colours: Okabe and Ito's palette ("Color Universal Design", 2002), whose
+# colours stay apart for each kind of colour blindness; the wrong pixels' ramp grows in lightness
+# too, so it reads in grey (tests/test_pictures.py checks them through the Machado 2009 simulation).
+MATCHED = (64, 64, 64)  # covered pixels that cost nothing: grey, so the object's shape shows
+HEAT_LOW = (213, 94, 0)  # vermillion: just over the tolerance
+HEAT_HIGH = (240, 228, 66)  # yellow: HEAT_FULL/255 off and more
+COVERAGE = (0, 114, 178)  # blue: drawn by one render only
+NONFINITE = (204, 121, 167)  # reddish purple: NaN or Inf
 
 
 def heat(error: np.ndarray, tolerance: float) -> np.ndarray:
-    """(..., 3) u8 colours for 8-bit errors above the tolerance: dark red just above it, through
-    red to yellow at HEAT_FULL and beyond."""
+    """(..., 3) u8 colours for 8-bit errors above the tolerance: vermillion just above it, to yellow
+    at HEAT_FULL and beyond."""
     lo = int(tolerance) + 1
-    t = np.clip((error.astype(np.float32) - lo) / max(HEAT_FULL - lo, 1), 0.0, 1.0)
-    out = np.zeros((*error.shape, 3), np.uint8)
-    out[..., 0] = (96 + 159 * np.clip(t * 2, 0, 1)).astype(np.uint8)
-    out[..., 1] = (255 * np.clip(t * 2 - 1, 0, 1)).astype(np.uint8)
-    return out
+    t = np.clip((error.astype(np.float32) - lo) / max(HEAT_FULL - lo, 1), 0.0, 1.0)[..., None]
+    low, high = np.array(HEAT_LOW, np.float32), np.array(HEAT_HIGH, np.float32)
+    return np.rint(low + (high - low) * t).astype(np.uint8)
 
 
-def diff_heatmap(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, silhouette: bool = True
-                 ) -> np.ndarray:
-    """An RGB u8 image of what is scored: black outside both renders, grey where the pixels
+def diff_heatmap(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, silhouette: bool = True,
+                 costs: bool = True) -> np.ndarray:
+    """An RGB u8 image of what costs points: black outside both renders, grey where the pixels
     match (within the tolerance, or by the silhouette allowance), and only the pixels that count
-    as wrong in colour: red to yellow as the error grows, blue where one render alone covers the
-    pixel, magenta for NaN/Inf."""
+    as wrong in colour: vermillion to yellow as the error grows, blue where one render alone
+    covers the pixel, purple for NaN/Inf. `costs` False: the comparison costs no points (it
+    matches well enough for full marks), so no pixel of it is in colour."""
     wrong = mismatches(student, reference, tolerance=tolerance, silhouette=silhouette)
+    if not costs:
+        wrong[:] = False
     out = np.zeros((*wrong.shape, 3), np.uint8)
     out[(student.covered | reference.covered) & ~wrong] = MATCHED
     err = _channel_max_abs(student.planes, reference.planes)

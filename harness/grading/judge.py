@@ -343,8 +343,18 @@ def case_result(scene: SceneSpec, *, credit: float, status: Status, full: Compar
     )
 
 
-def pictures(frame: Frame, reference: Frame, rules: Rules) -> dict[str, np.ndarray]:
+def pictures(inputs: CaseInputs, judged: Judged, rules: Rules) -> dict[str, np.ndarray]:
     """The student's render, the reference's and their difference (u8 RGB), for the report: the
-    difference shows exactly the pixels scored as wrong."""
-    diff = cmp.diff_heatmap(frame, reference, tolerance=rules.tolerance, silhouette=rules.silhouette)
-    return {"student": frame.to_u8(), "reference": reference.to_u8(), "diff": diff}
+    difference shows exactly the pixels that cost points, none where the render matches well
+    enough for full marks. A term check that cost points adds its own three, as `TERM.student`,
+    `TERM.reference` and `TERM.diff`."""
+    costs = score.curve(judged.result.match_fraction, rules.credit) < score.FULL
+    diff = cmp.diff_heatmap(inputs.frame, judged.reference, tolerance=rules.tolerance, silhouette=rules.silhouette,
+                            costs=costs)
+    out = {"student": inputs.frame.to_u8(), "reference": judged.reference.to_u8(), "diff": diff}
+    ref_terms = inputs.references.terms(judged.variant) if judged.terms else ()
+    for t, st, rt in zip(judged.terms, inputs.term_frames, ref_terms, strict=False):
+        if t.exercised and t.credit < score.FULL:
+            out[f"{t.term}.student"], out[f"{t.term}.reference"] = st.to_u8(), rt.to_u8()
+            out[f"{t.term}.diff"] = cmp.diff_heatmap(st, rt, tolerance=rules.tolerance, silhouette=rules.silhouette)
+    return out

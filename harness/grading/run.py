@@ -80,7 +80,7 @@ def grade_case(r: Session, assignment: Assignment, scene: SceneSpec, student: Bo
     if _ignores_lighting(result) and _changes_with_light(r, assignment, scene, student, inputs.frame, rules):
         result = _light_elsewhere(result)
     result = replace(result, elapsed_s=round(time.perf_counter() - t0, 6))
-    return result, judge.pictures(inputs.frame, judged.reference, rules) if images else None
+    return result, judge.pictures(inputs, replace(judged, result=result), rules) if images else None
 
 
 _IGNORES = phrase("output-ignores-lighting")

@@ -1,5 +1,6 @@
 """PNG artifacts per case: student, reference, diff heat map and a labelled side-by-side strip
-with the heat map's legend."""
+with the heat map's legend; and for each term check that cost points, that term's render, the
+reference's and their difference."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from ..results import Artifacts, GradeResult
+from ..results import Artifacts, GradeResult, TermPictures
 
 
 def _safe(name: str) -> str:
@@ -46,11 +47,33 @@ def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]
             paths[kind] = rel
         _save(strip(pics), out / f"{stem}.strip.png")
         paths["strip"] = f"{stem}.strip.png"
-        cases.append(dataclasses.replace(case, artifacts=Artifacts(**{k: prefix + v for k, v in paths.items()})))
+        terms = []
+        for t in case.terms:  # the term checks that cost points, in the case's order
+            if f"{t.term}.student" not in pics:
+                continue
+            shown = {}
+            for kind in ("student", "reference", "diff"):
+                rel = f"{stem}.{t.term}.{kind}.png"
+                _save(Image.fromarray(pics[f"{t.term}.{kind}"], "RGB"), out / rel)
+                shown[kind] = rel
+            terms.append(TermPictures(t.term, **shown))
+        found = Artifacts(**paths, terms=tuple(terms))
+        cases.append(dataclasses.replace(case, artifacts=found.mapped(lambda rel: prefix + rel)))
     return dataclasses.replace(result, cases=tuple(cases))
 
 
 LABELS = ("your render", "reference", "difference")
+
+
+def legend() -> list[tuple[tuple[int, int, int] | None, str]]:
+    """The difference picture's key, the same in the strip, the pages and Gradescope: (colour or
+    None for the ramp of wrong pixels, words)."""
+    from ..grading.compare import COVERAGE, HEAT_FULL, MATCHED, NONFINITE
+
+    return [(MATCHED, "costs nothing (matches, or close enough for full marks)"),
+            (None, f"costs points: from just over the tolerance to {HEAT_FULL}/255 off and more"),
+            (COVERAGE, "drawn by one render only"), (NONFINITE, "NaN or Inf")]
+
 _GAP, _HEAD, _FOOT = 4, 18, 34
 
 
@@ -58,14 +81,12 @@ def strip(pics: dict[str, np.ndarray]) -> Any:
     """The three pictures side by side, each labelled, over the difference picture's legend."""
     from PIL import Image, ImageDraw, ImageFont
 
-    from ..grading.compare import COVERAGE, HEAT_FULL, MATCHED, NONFINITE, heat
+    from ..grading.compare import HEAT_FULL, heat
 
     h, w, _ = pics["student"].shape
     font = ImageFont.load_default()
-    legend: list[tuple[tuple[int, int, int] | None, str]] = [
-        (MATCHED, "matches"), (None, f"wrong: from just over the tolerance to {HEAT_FULL}/255 off and more"),
-        (COVERAGE, "drawn by one render only"), (NONFINITE, "NaN or Inf")]
-    need = 8 + sum(26 + int(font.getlength(text)) for _, text in legend) + (60 if legend[1][0] is None else 0)
+    key = legend()
+    need = 8 + sum(26 + int(font.getlength(text)) for _, text in key) + 60
     width = max(3 * w + 2 * _GAP, need)
     canvas = Image.new("RGB", (width, _HEAD + h + _FOOT), (255, 255, 255))
     draw = ImageDraw.Draw(canvas)
@@ -74,7 +95,7 @@ def strip(pics: dict[str, np.ndarray]) -> Any:
         canvas.paste(Image.fromarray(pics[kind], "RGB"), (x, _HEAD))
         draw.text((x + 2, 3), label, fill=(0, 0, 0), font=font)
     x, y = 4, _HEAD + h + 10
-    for colour, text in legend:
+    for colour, text in key:
         if colour is None:  # the heat scale, from just above the tolerance to full
             ramp = heat(np.linspace(5, HEAT_FULL, 60).astype(np.uint8)[None, :], 4.0)
             canvas.paste(Image.fromarray(np.repeat(ramp, 12, axis=0), "RGB"), (x, y))

@@ -92,13 +92,26 @@ def _case_html(case: CaseResult, pictures: dict[str, np.ndarray]) -> str:
                      f"{case.mean_abs_error:.1f}/255, max {case.max_abs_error}/255.</p>")
     if detail_words(case):
         parts.append("<ul>" + "".join(f"<li>{e(m)}</li>" for m in detail_words(case)) + "</ul>")
-    figures = "".join(
-        f'<figure style="display:inline-block;margin:0 6px 6px 0"><img src="{_data_uri(pictures[kind])}" '
-        f'alt="{label}" width="{THUMB}"><figcaption>{label}</figcaption></figure>'
-        for kind, label in (("student", "your render"), ("reference", "reference"), ("diff", "difference")))
-    parts.append(f"<div>{figures}</div><p><small>In the difference: grey matches, red to yellow is wrong "
-                 "(more than the tolerance, up to 64/255 and beyond), blue is drawn by one render only, magenta "
-                 "is NaN or Inf.</small></p>")
+    from ..grading.compare import COVERAGE, MATCHED, NONFINITE
+    from .artifacts import legend
+
+    names = {MATCHED: "grey", COVERAGE: "blue", NONFINITE: "purple"}
+
+    def figures(prefix: str, labels: tuple[str, str, str]) -> str:
+        return "".join(
+            f'<figure style="display:inline-block;margin:0 6px 6px 0"><img src="{_data_uri(pictures[prefix + kind])}" '
+            f'alt="{e(label)}" width="{THUMB}"><figcaption>{e(label)}</figcaption></figure>'
+            for kind, label in zip(("student", "reference", "diff"), labels, strict=True))
+
+    parts.append(f"<div>{figures('', ('your render', 'reference', 'difference'))}</div>")
+    for t in case.terms:  # the term checks that cost points: that term alone
+        if f"{t.term}.student" in pictures:
+            parts.append(f"<p>The {e(t.term)} term alone, which cost points:</p><div>"
+                         f"{figures(t.term + '.', (f'your {t.term} term', f'reference {t.term} term', 'difference'))}"
+                         "</div>")
+    key = "; ".join(f"{'vermillion to yellow' if c is None else names.get(c, 'grey')}: {words}"
+                    for c, words in legend())
+    parts.append(f"<p><small>In the difference: {e(key)}.</small></p>")
     return "\n".join(parts)
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
-from ..results import Artifacts, BatchRow, GradeResult
+from ..results import BatchRow, GradeResult
 from . import points
 from .words import detail_words, reason_words, story_words
 
@@ -18,7 +18,8 @@ from .words import detail_words, reason_words, story_words
 def render(result: GradeResult) -> str:
     from jinja2 import Environment, PackageLoader, select_autoescape
 
-    from ..grading.compare import HEAT_FULL
+    from ..grading.compare import HEAT_HIGH, HEAT_LOW
+    from .artifacts import legend
 
     package = __name__.rpartition(".")[0]  # shadergrade.report (harness.report by its old name)
     env = Environment(loader=PackageLoader(package, "templates"), autoescape=select_autoescape(["html"]))
@@ -26,7 +27,8 @@ def render(result: GradeResult) -> str:
     env.filters["reason"] = reason_words
     env.filters["messages"] = detail_words
     return env.get_template("submission.html").render(r=result, story=story_words(result),
-                                                       notes=result.notes, heat_full=HEAT_FULL)
+                                                       notes=result.notes, key=legend(),
+                                                       ramp=(HEAT_LOW, HEAT_HIGH))
 
 
 def write(result: GradeResult, out: Path) -> Path:
@@ -44,12 +46,13 @@ def _inline(result: GradeResult, folder: Path) -> GradeResult:
         if case.artifacts is None:
             cases.append(case)
             continue
-        uris = {}
-        for kind, rel in dataclasses.asdict(case.artifacts).items():
+
+        def uri(rel: str) -> str:
             path = folder / rel
-            uris[kind] = ("data:image/png;base64," + base64.b64encode(path.read_bytes()).decode("ascii")
-                          if path.is_file() and not path.is_symlink() else "")
-        cases.append(dataclasses.replace(case, artifacts=Artifacts(**uris)))
+            return ("data:image/png;base64," + base64.b64encode(path.read_bytes()).decode("ascii")
+                    if path.is_file() and not path.is_symlink() else "")
+
+        cases.append(dataclasses.replace(case, artifacts=case.artifacts.mapped(uri)))
     return dataclasses.replace(result, cases=tuple(cases))
 
 
