@@ -56,8 +56,10 @@ def test_out_writes_pngs_with_relative_paths(tmp_path):
 
     for case in r["cases"]:
         arts = case["artifacts"]
-        assert set(arts) == {"student", "reference", "diff", "strip"}
-        for kind, rel in arts.items():
+        # the template has no specular term: its term check costs points, so its pictures are there too
+        assert set(arts) == {"student", "reference", "diff", "strip", "terms"} and list(arts["terms"]) == ["specular"]
+        term = {f"specular.{k}": v for k, v in arts.pop("terms")["specular"].items() if k != "term"}
+        for kind, rel in {**arts, **term}.items():
             assert not Path(rel).is_absolute()
             with Image.open(out / rel) as img:  # the strip has its labels above and the legend below
                 assert img.size[1] == 256 if kind != "strip" else img.size[1] > 256

@@ -22,9 +22,11 @@ SORT_AND_LOAD = """
   // from the keyboard: each header holds a native button, which takes the focus (Tab) and which
   // Enter and Space press (HTML's activation behaviour of a button), as button.click() does here
   var buttons = Array.from(document.querySelectorAll("#students th > button"));
-  var focusable = buttons.every(function (b) { b.focus(); return document.activeElement === b && b.tabIndex >= 0; });
+  var focusable = buttons.every(function (b) {
+    b.focus(); return document.activeElement === b && b.tabIndex >= 0; });
   var student = buttons[0]; student.click(); var byName = names();
-  var sorts = Array.from(document.querySelectorAll("#students th")).map(function (h) { return h.getAttribute("aria-sort"); });
+  var sorts = Array.from(document.querySelectorAll("#students th"))
+      .map(function (h) { return h.getAttribute("aria-sort"); });
   var lazy = Array.from(document.images).filter(function (i) { return i.loading === "lazy"; }).length;
   loadImages(function (n, broken) { report({asc: asc, desc: desc, images: n, lazy: lazy, broken: broken,
     buttons: buttons.length, focusable: focusable, byName: byName, sorts: sorts}); });
