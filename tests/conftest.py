@@ -214,6 +214,16 @@ def chromium() -> str:
 
 
 @pytest.fixture(scope="session")
+def wheel(tmp_path_factory) -> Path:
+    """shadergrade's wheel, built once a session from this source tree (without its dependencies)."""
+    out = tmp_path_factory.mktemp("wheel")
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(out), str(ROOT)],
+                   check=True, timeout=300)
+    [whl] = out.glob("shadergrade-*.whl")
+    return whl
+
+
+@pytest.fixture(scope="session")
 def axe() -> str:
     """axe-core's script, to run in the page (the pages' accessibility tests)."""
     if not AXE.is_file():

@@ -27,15 +27,6 @@ from conftest import ROOT, actions_env, cli, edited_phong
 pytestmark = [pytest.mark.usefixtures("session"), pytest.mark.subprocess]
 
 
-@pytest.fixture(scope="module")
-def wheel(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("wheel")
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(out), str(ROOT)],
-                   check=True, timeout=300)
-    [whl] = out.glob("shadergrade-*.whl")
-    return whl
-
-
 def job(repo: Path) -> dict:
     return yaml.safe_load((repo / ".github/workflows/classroom.yml").read_text())["jobs"]["run-autograding-tests"]
 

@@ -16,15 +16,6 @@ from conftest import ROOT
 pytestmark = pytest.mark.usefixtures("session")
 
 
-@pytest.fixture(scope="module")
-def wheel(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("wheel")
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(out), str(ROOT)],
-                   check=True, timeout=300)
-    [whl] = out.glob("shadergrade-*.whl")
-    return whl
-
-
 def install(wheel: Path, target: Path) -> None:
     """The wheel alone, into a folder of its own (as pip would into site-packages)."""
     subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target), str(wheel)],
