@@ -474,6 +474,16 @@ def gradescope_build(*, assignment: str, output: Path, wheel: Path | None = None
     return EXIT_PASSED
 
 
+def watch(*, folder: Path = Path("."), assignment: str | None = None, out: Path | None = None,
+          software: bool = False, verbose: bool = False) -> int:
+    """Grade the folder again each time a shader in it is saved, until Ctrl-C."""
+    from . import watch as watching
+
+    if assignment is None:  # the student's own: what their shadergrade.yaml names, else the lecture's
+        assignment = checked_assignment(folder) if (folder / "shadergrade.yaml").is_file() else DEFAULT_ASSIGNMENT
+    return watching.run(folder, assignment, out=out, software=software, verbose=verbose)
+
+
 def classroom_build(*, assignment: str, out: Path, wheel: Path | None = None) -> int:
     """Write the assignment's GitHub Classroom template repository, with shadergrade's wheel in it."""
     from .classroom_build import build
@@ -574,6 +584,17 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--out", "-o", type=Path, default=None, help=OUT_HELP)
     c.add_argument("--software", action="store_true", help=software)
     c.add_argument("--verbose", "-v", action="store_true", help="show details of passing cases and bindings")
+
+    w = command("watch", "grade a folder again each time a shader in it is saved (Ctrl-C stops)")
+    w.add_argument("folder", nargs="?", type=Path, default=Path("."), help="the submission (default: here)")
+    w.add_argument("--assignment", "-a", default=None,
+                   help="shipped assignment name or a folder; default: the one shadergrade.yaml names, else "
+                        + DEFAULT_ASSIGNMENT)
+    w.add_argument("--out", "-o", type=Path, default=None,
+                   help="also keep DIR/index.html (the page of grade --out) up to date: open it once, it reloads "
+                        "itself after each grade")
+    w.add_argument("--software", action="store_true", help=software)
+    w.add_argument("--verbose", "-v", action="store_true", help="show details of passing cases and bindings")
 
     v = command("validate", "show which known mistakes an assignment's scenes catch")
     v.add_argument("assignment", help="shipped assignment name or an assignment folder")
@@ -724,8 +745,9 @@ def _main(command: str, args: dict[str, Any]) -> int:
 def _dispatch(command: str, args: dict[str, Any]) -> tuple[int, str | None]:
     """Run a command: its exit code, and what to tell the user when it could not do its job."""
     commands: dict[str, Callable[..., int]] = {
-        "grade": grade, "validate": validate, "init": init, "check": check, "batch": batch, "report": report_cmd,
-        "merge": merge, "gradescope": gradescope_build, "classroom": classroom_build, "doctor": doctor}
+        "grade": grade, "watch": watch, "validate": validate, "init": init, "check": check, "batch": batch,
+        "report": report_cmd, "merge": merge, "gradescope": gradescope_build, "classroom": classroom_build,
+        "doctor": doctor}
     try:
         if args.pop("gradescope_command", None) == "run":
             return gradescope_run(**args), None

@@ -27,12 +27,14 @@ def _save(image: Any, path: Path) -> None:
 
 
 def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]], out: Path,
-                    prefix: str = "") -> GradeResult:
+                    prefix: str = "", *, threads: int = 1) -> GradeResult:
     """Write the PNGs and return the result with artifact paths relative to `out` (after `prefix`,
-    when the paths are to be read from a folder above it)."""
+    when the paths are to be read from a folder above it). `threads` > 1 encodes that many at once
+    (zlib lets go of the GIL): for `watch`, where the machine's other core is idle."""
     from PIL import Image  # only when PNGs are asked for
 
     out.mkdir(parents=True, exist_ok=True)
+    writes: list[tuple[Any, Path]] = []
     cases = []
     for case in result.cases:
         pics = images.get(case.id)
@@ -43,9 +45,9 @@ def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]
         paths = {}
         for kind in ("student", "reference", "diff"):
             rel = f"{stem}.{kind}.png"
-            _save(Image.fromarray(pics[kind], "RGB"), out / rel)
+            writes.append((Image.fromarray(pics[kind], "RGB"), out / rel))
             paths[kind] = rel
-        _save(strip(pics), out / f"{stem}.strip.png")
+        writes.append((strip(pics), out / f"{stem}.strip.png"))
         paths["strip"] = f"{stem}.strip.png"
         terms = []
         for t in case.terms:  # the term checks that cost points, in the case's order
@@ -54,11 +56,20 @@ def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]
             shown = {}
             for kind in ("student", "reference", "diff"):
                 rel = f"{stem}.{t.term}.{kind}.png"
-                _save(Image.fromarray(pics[f"{t.term}.{kind}"], "RGB"), out / rel)
+                writes.append((Image.fromarray(pics[f"{t.term}.{kind}"], "RGB"), out / rel))
                 shown[kind] = rel
             terms.append(TermPictures(t.term, **shown))
         found = Artifacts(**paths, terms=tuple(terms))
         cases.append(dataclasses.replace(case, artifacts=found.mapped(lambda rel: prefix + rel)))
+    if threads > 1:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(threads) as pool:
+            for done in [pool.submit(_save, image, path) for image, path in writes]:
+                done.result()  # a full disk is an OSError here as it is below
+    else:
+        for image, path in writes:
+            _save(image, path)
     return dataclasses.replace(result, cases=tuple(cases))
 
 

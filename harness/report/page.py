@@ -8,6 +8,7 @@ text on the page, never markup.
 from __future__ import annotations
 
 import dataclasses
+import os
 from pathlib import Path
 
 from ..results import BatchRow, GradeResult
@@ -15,7 +16,9 @@ from . import points
 from .words import detail_words, reason_words, story_words
 
 
-def render(result: GradeResult) -> str:
+def render(result: GradeResult, *, reload_stamp: int | None = None) -> str:
+    """The page; `reload_stamp` (watch): the grade it shows, and a script that reloads it when
+    stamp.js beside it names a newer one."""
     from jinja2 import Environment, PackageLoader, select_autoescape
 
     from ..grading.compare import HEAT_HIGH, HEAT_LOW
@@ -28,12 +31,15 @@ def render(result: GradeResult) -> str:
     env.filters["messages"] = detail_words
     return env.get_template("submission.html").render(r=result, story=story_words(result),
                                                        notes=result.notes, key=legend(),
-                                                       ramp=(HEAT_LOW, HEAT_HIGH))
+                                                       ramp=(HEAT_LOW, HEAT_HIGH), reload_stamp=reload_stamp)
 
 
-def write(result: GradeResult, out: Path) -> Path:
+def write(result: GradeResult, out: Path, *, reload_stamp: int | None = None) -> Path:
     path = out / "index.html"
-    path.write_text(render(result), encoding="utf-8")
+    text = render(result, reload_stamp=reload_stamp)
+    tmp = out / ".index.html.tmp"  # whole or not at all: a browser reloading it never reads half a page
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
     return path
 
 
