@@ -18,7 +18,7 @@ from .resources import DEFAULT_ASSIGNMENT, shipped_assignments
 
 if TYPE_CHECKING:
     from .grading.worker import Images
-    from .report.gradescope import Visibility
+    from .report.visibility import Visibility
     from .results import GradeResult
 
 EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV, EXIT_INTERNAL = 0, 1, 2, 3, 4
@@ -36,9 +36,7 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
     # and the GL module (without moderngl) are imported first, since both sides need them.
     from .gl import context  # noqa: F401
     from .grading.worker import Worker, grade_inline
-    from .report.gradescope import Visibility
 
-    shown = Visibility(gradescope_hidden, gradescope_total)  # a wrong setting fails before anything is graded
     for folder in (out, output and output.parent, junit and junit.parent):
         if folder is not None:
             folder.mkdir(parents=True, exist_ok=True)  # a path that cannot be written fails now, not after grading
@@ -46,6 +44,12 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
     try:
         from .assignment import load_assignment
         from .submission import load_submission
+
+        shown = None
+        if fmt == "gradescope":  # a wrong setting fails before anything is graded
+            from .report.visibility import Visibility
+
+            shown = Visibility(gradescope_hidden, gradescope_total)
 
         spec = load_assignment(assignment)
         sub = load_submission(submission, spec.spec.files)
@@ -110,9 +114,10 @@ def _report(result: GradeResult, images: Images, *, folder: Path, fmt: str, outp
         writing(str(junit), lambda: junit_report.write(result, junit))
     if fmt == "gradescope":
         from .report import gradescope
+        from .report.visibility import DEFAULT
 
         target = output or Path("results.json")
-        writing(str(target), lambda: gradescope.write(full, target, all_images, shown or gradescope.DEFAULT))
+        writing(str(target), lambda: gradescope.write(full, target, all_images, shown or DEFAULT))
     if fmt == "json":
         text = json_report.dumps(result) + "\n"
         if output is not None:
@@ -466,7 +471,7 @@ def gradescope_build(*, assignment: str, output: Path, wheel: Path | None = None
                      gradescope_hidden: str = "after_due_date", gradescope_total: str | None = None) -> int:
     """Write Gradescope's autograder zip for an assignment."""
     from .gradescope_build import build
-    from .report.gradescope import Visibility
+    from .report.visibility import Visibility
 
     path = build(assignment=assignment, output=output, wheel=wheel,
                  visibility=Visibility(gradescope_hidden, gradescope_total))
@@ -519,7 +524,7 @@ OUT_HELP = "write the page (index.html), its PNGs and result.json into this fold
 
 
 def _gradescope_visibility(parser: argparse.ArgumentParser, hidden: str, total: str) -> None:
-    from .report.gradescope import HIDDEN_TESTS, TOTALS
+    from .report.visibility import HIDDEN_TESTS, TOTALS
 
     parser.add_argument(hidden, dest="gradescope_hidden", choices=HIDDEN_TESTS, default="after_due_date",
                         help="when Gradescope shows students the hidden scenes' tests (default: after_due_date, "

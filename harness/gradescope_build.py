@@ -18,7 +18,7 @@ from typing import Any
 
 from .assignment import load_assignment, resolve
 from .errors import InputError
-from .report.gradescope import DEFAULT, Visibility
+from .report.visibility import DEFAULT, Visibility
 from .resources import data_dir, mesa_packages
 from .wheel import shipped_wheel
 

@@ -17,7 +17,7 @@ import pytest
 
 from shadergrade.errors import InputError
 from shadergrade.report import gradescope
-from shadergrade.report.gradescope import Visibility
+from shadergrade.report.visibility import Visibility
 from shadergrade.results import CaseResult, GradeResult, Status
 
 PHASES = ("before the due date", "after the due date", "published")  # grades are published after the due date

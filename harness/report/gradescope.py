@@ -24,50 +24,19 @@ from __future__ import annotations
 
 import html
 import json
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ..errors import InputError
 from ..results import CaseResult, GradeResult, Status
 from . import hundredths, markdown_text, points
 from .redact import for_students
+from .visibility import DEFAULT, WHEN, Visibility
 from .words import detail_words, reason_words, story_words
 
 THUMB = 160  # px: three of them side by side fit Gradescope's test panel
 
-HIDDEN_TESTS = ("after_due_date", "after_published", "hidden")  # when the hidden scenes' tests are shown
-TOTALS = ("after_due_date", "after_published", "visible")  # when the total is
-_WHEN = {"after_due_date": "after the due date", "after_published": "when the grades are published"}
-
-
-@dataclass(frozen=True)
-class Visibility:
-    hidden_tests: str = "after_due_date"
-    total: str | None = None  # None: as the hidden tests, or after_published where they stay hidden
-
-    def __post_init__(self) -> None:
-        if self.hidden_tests not in HIDDEN_TESTS:
-            raise InputError(f"hidden tests' visibility {self.hidden_tests!r}: give one of {', '.join(HIDDEN_TESTS)}")
-        if self.total is not None and self.total not in TOTALS:
-            raise InputError(f"the total's visibility {self.total!r}: give one of {', '.join(TOTALS)}")
-        if self.total == "visible" and self.hidden_tests != "hidden":
-            raise InputError(f"the total cannot be visible while the hidden scenes' tests are {self.hidden_tests}: "
-                             "Gradescope withholds the total until every test is shown",
-                             hint="give the hidden tests 'hidden' (the total then shows the hidden scenes' points "
-                                  "to anyone who subtracts), or the total 'after_due_date' or 'after_published'")
-
-    def when_total(self) -> str:
-        """When the total is shown, while hidden points exist: the later of the total's own
-        setting and the hidden tests' (which withhold it too, unless they stay `hidden`)."""
-        withheld = "visible" if self.hidden_tests == "hidden" else self.hidden_tests
-        own = self.total or ("after_published" if self.hidden_tests == "hidden" else self.hidden_tests)
-        return max(own, withheld, key=("visible", "after_due_date", "after_published").index)
-
-
-DEFAULT = Visibility()
 
 
 def _data_uri(image: np.ndarray) -> str:
@@ -161,7 +130,7 @@ def results(result: GradeResult, *, execution_time: float | None = None,
         shown = [c for c in result.cases if not c.hidden]
         overview = [f"**Visible scenes: {points(sum(c.points for c in shown))}/"
                     f"{points(sum(c.max_points for c in shown))} points.** Your total, with the hidden scenes' "
-                    f"{points(hidden_points)} points, is shown {_WHEN[total]}.", ""]
+                    f"{points(hidden_points)} points, is shown {WHEN[total]}.", ""]
         if total not in {t["visibility"] for t in tests}:  # nothing else withholds it until then
             tests.append({"name": "total, with the hidden scenes", "score": 0.0, "max_score": 0.0,
                           "status": "passed" if result.passed else "failed", "output": whole,
