@@ -76,7 +76,9 @@ def _digits(x: float) -> float:
 
 
 def _rgb(frame: Frame) -> np.ndarray:
-    return np.moveaxis(frame.planes, 0, -1).astype(np.float64)
+    # converted plane by plane (a contiguous copy), then seen as (h, w, 3): the same values as
+    # converting the (h, w, 3) view, without its strided copy
+    return np.moveaxis(frame.planes.astype(np.float64), 0, -1)
 
 
 def describe_term(term: str, student: Frame, reference: Frame, *, shininess: float, tolerance: float
@@ -120,15 +122,26 @@ def _sides(term: str, lit_s: np.ndarray, lit_r: np.ndarray, both: np.ndarray) ->
     return None
 
 
-def _within(a: np.ndarray, b: np.ndarray, mask: np.ndarray, tolerance: float) -> float:
-    return float((np.abs(a - b).max(axis=-1) <= tolerance)[mask].mean()) if mask.any() else 0.0
+def _within(a: np.ndarray, b: np.ndarray, tolerance: float) -> float:
+    """The share of the pixels where a and b agree in every channel: (3, n) arrays, the pixels the
+    mask keeps already taken (a channel a row: each comparison runs over contiguous values)."""
+    if not a.shape[1]:
+        return 0.0
+    d = np.abs(a - b)
+    return float(((d[0] <= tolerance) & (d[1] <= tolerance) & (d[2] <= tolerance)).mean())
+
+
+def _pixels(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """The masked pixels of an `_rgb` array, a channel a row (3, n)."""
+    return np.moveaxis(rgb, -1, 0)[:, mask]
 
 
 def _swapped(term: str, s: np.ndarray, r: np.ndarray, lit: np.ndarray, tolerance: float) -> Phrase | None:
-    if _within(s, r, lit, tolerance) >= AGREE:
+    s, r = _pixels(s, lit), _pixels(r, lit)  # the lit pixels alone: six orders are compared on them
+    if _within(s, r, tolerance) >= AGREE:
         return None
     for order in itertools.permutations(range(3)):
-        if order != (0, 1, 2) and _within(s, r[..., list(order)], lit, tolerance) >= AGREE:
+        if order != (0, 1, 2) and _within(s, r[list(order)], tolerance) >= AGREE:
             # a channel that is not where it was in the reference: the student's `order[i]`
             moved = [(_CHANNELS[i], _CHANNELS[o]) for i, o in enumerate(order) if i != o]
             return phrase("channels-swapped", term=term, channels=tuple(f"{a} <- {b}" for a, b in moved))
@@ -147,7 +160,7 @@ def _factor(term: str, s: np.ndarray, r: np.ndarray, lit_r: np.ndarray, lit_s: n
     k = float((s[room] * r[room]).sum() / rr)
     if abs(k - 1) < FACTOR or k <= 0:
         return None
-    if _within(s, np.clip(k * r, 0, 255), room, max(tolerance, 2.0)) < AGREE:
+    if _within(_pixels(s, room), np.clip(k * _pixels(r, room), 0, 255), max(tolerance, 2.0)) < AGREE:
         return None
     return phrase("term-factor", term=term, factor=round(k, 3))
 
