@@ -47,12 +47,15 @@ def fed_elsewhere(terms: tuple[TermResult, ...], frame: Frame, student: Sequence
     holds beyond the other terms' renders lights where the reference's term does (a highlight in
     the diffuse colour vanishes when the diffuse inputs are switched off for the term render)."""
     out = []
-    full = _rgb(frame)
     for i, t in enumerate(terms):
         if not t.exercised or t.present or t.status is Status.PASS:
             continue
-        rest = full - sum((_rgb(f) for j, f in enumerate(student) if j != i), np.zeros_like(full))
-        lit_r = reference[i].valid & (_rgb(reference[i]).mean(axis=-1) > 2 * tolerance)
+        box = _box(reference[i].valid)  # only pixels the reference's term covers are looked at
+        if box is None:
+            continue
+        full = _rgb(frame, box)
+        rest = full - sum((_rgb(f, box) for j, f in enumerate(student) if j != i), np.zeros_like(full))
+        lit_r = reference[i].valid[box] & (_rgb(reference[i], box).mean(axis=-1) > 2 * tolerance)
         if lit_r.sum() >= 20 and float((rest.max(axis=-1) > 2 * tolerance)[lit_r].mean()) > 0.5:
             out.append(t.term)
     return tuple(out)
@@ -61,8 +64,11 @@ def fed_elsewhere(terms: tuple[TermResult, ...], frame: Frame, student: Sequence
 def describe_render(student: Frame, reference: Frame, *, tolerance: float) -> tuple[Phrase, ...]:
     """Without term renders (an assignment without term checks): what the full renders show, an
     overall factor or channels swapped (the lit side has ambient light on the full render)."""
-    both = student.valid & reference.valid
-    s, r = _rgb(student), _rgb(reference)
+    box = _box(student.valid & reference.valid)  # every measure below is over pixels both cover
+    if box is None:
+        return ()
+    both = (student.valid & reference.valid)[box]
+    s, r = _rgb(student, box), _rgb(reference, box)
     lit_r, lit_s = both & (r.mean(axis=-1) > tolerance), both & (s.mean(axis=-1) > tolerance)
     if lit_r.sum() < 20:
         return ()
@@ -75,18 +81,31 @@ def _digits(x: float) -> float:
     return float(f"{x:.3g}")
 
 
-def _rgb(frame: Frame) -> np.ndarray:
-    # converted plane by plane (a contiguous copy), then seen as (h, w, 3): the same values as
-    # converting the (h, w, 3) view, without its strided copy
-    return np.moveaxis(frame.planes.astype(np.float64), 0, -1)
+Box = tuple[slice, slice]
+
+
+def _box(mask: np.ndarray) -> Box | None:
+    """The rows and columns that hold the mask's pixels (None: it has none): a crop that leaves
+    every masked measure as it is, and a centroid's offset too."""
+    rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
+    if not len(rows):
+        return None
+    return slice(int(rows[0]), int(rows[-1]) + 1), slice(int(cols[0]), int(cols[-1]) + 1)
+
+
+def _rgb(frame: Frame, box: Box) -> np.ndarray:
+    # the box of each plane converted (a contiguous copy), then seen as (h, w, 3): the same values
+    # as converting the whole (h, w, 3) view, for a fraction of the work
+    return np.moveaxis(frame.planes[:, box[0], box[1]].astype(np.float64), 0, -1)
 
 
 def describe_term(term: str, student: Frame, reference: Frame, *, shininess: float, tolerance: float
                   ) -> list[Phrase]:
-    both = student.valid & reference.valid
-    if not both.any():
+    box = _box(student.valid & reference.valid)  # every measure below is over pixels both cover
+    if box is None:
         return []
-    s, r = _rgb(student), _rgb(reference)
+    both = (student.valid & reference.valid)[box]
+    s, r = _rgb(student, box), _rgb(reference, box)
     lum_s, lum_r = s.mean(axis=-1), r.mean(axis=-1)
     lit_r, lit_s = both & (lum_r > tolerance), both & (lum_s > tolerance)
     out: list[Phrase] = []
