@@ -40,10 +40,12 @@ class Graded:
     elapsed_s: float  # from the save seen to the result shown
 
 
-def snapshot(folder: Path) -> tuple[tuple[str, int, int, int], ...]:
+def snapshot(folder: Path, ignore: Path | None = None) -> tuple[tuple[str, int, int, int], ...]:
     """What a save changes: each regular file's name, size, mtime and inode (sub-folders one level
-    down too: an upload of the folder itself)."""
+    down too: an upload of the folder itself). `ignore`: a folder left out, the page's own (`--out`
+    inside the watched folder: its writes are no save)."""
     seen: list[tuple[str, int, int, int]] = []
+    skip = ignore.resolve() if ignore is not None else None
 
     def scan(d: Path, prefix: str, depth: int) -> None:
         try:
@@ -57,7 +59,7 @@ def snapshot(folder: Path) -> tuple[tuple[str, int, int, int], ...]:
                         continue
                     if entry.is_file(follow_symlinks=False):
                         seen.append((prefix + entry.name, st.st_size, st.st_mtime_ns, st.st_ino))
-                    elif entry.is_dir(follow_symlinks=False) and depth == 0 and entry.name not in ("out", "results"):
+                    elif entry.is_dir(follow_symlinks=False) and depth == 0 and Path(entry.path).resolve() != skip:
                         scan(Path(entry.path), f"{prefix}{entry.name}/", depth + 1)
         except OSError:
             pass
@@ -66,20 +68,20 @@ def snapshot(folder: Path) -> tuple[tuple[str, int, int, int], ...]:
     return tuple(sorted(seen))
 
 
-def changes(folder: Path, *, poll_s: float = POLL_S, settle_s: float = SETTLE_S,
+def changes(folder: Path, *, poll_s: float = POLL_S, settle_s: float = SETTLE_S, ignore: Path | None = None,
             stop: Callable[[], bool] = lambda: False) -> Iterator[float]:
     """Yields (the time the change was seen) at the start and after each save that has settled."""
-    last = snapshot(folder)
+    last = snapshot(folder, ignore)
     yield time.perf_counter()
     while not stop():
         time.sleep(poll_s)
-        now = snapshot(folder)
+        now = snapshot(folder, ignore)
         if now == last:
             continue
         seen = time.perf_counter()
         while True:  # until the files stand still
             time.sleep(settle_s)
-            again = snapshot(folder)
+            again = snapshot(folder, ignore)
             if again == now:
                 break
             now = again
@@ -95,7 +97,7 @@ def run(folder: Path, assignment: str, *, out: Path | None = None, software: boo
         stream: TextIO | None = None, rounds: int | None = None) -> int:
     """Watch `folder` until Ctrl-C (or `rounds` grades, for tests and the benchmark)."""
     from .assignment import load_assignment
-    from .errors import SubmissionError
+    from .errors import HarnessError, SubmissionError
     from .grading.worker import Worker
     from .report import points, terminal
     from .submission import load_submission
@@ -106,7 +108,7 @@ def run(folder: Path, assignment: str, *, out: Path | None = None, software: boo
     worker = Worker(software=software).start()
     done = [0]  # grades so far (a list: the stop test reads it while the loop counts)
     try:
-        for seen in changes(folder, stop=lambda: rounds is not None and done[0] >= rounds):
+        for seen in changes(folder, ignore=out, stop=lambda: rounds is not None and done[0] >= rounds):
             done[0] += 1
             count = done[0]
             try:
@@ -115,7 +117,12 @@ def run(folder: Path, assignment: str, *, out: Path | None = None, software: boo
                 stream.write(f"watch: {exc}\n")
                 stream.flush()
                 continue
-            result, images = worker.grade(spec, sub, images=out is not None)
+            try:
+                result, images = worker.grade(spec, sub, images=out is not None)
+            except HarnessError as exc:  # the machine's (GL gone, the server killed): said; the next save tries again
+                stream.write(f"watch: could not grade: {exc}\n")
+                stream.flush()
+                continue
             if tty:
                 stream.write("\x1b[2J\x1b[H")  # a fresh screen for each grade
             terminal.print_result(result, stream, verbose=verbose)

@@ -38,12 +38,14 @@ def test_a_save_in_place_or_by_rename_is_one_change_once_the_files_stand_still(t
         got.get(timeout=0.2)  # nothing changed since: no grade
 
 
-def test_the_snapshot_looks_one_folder_down_and_skips_hidden_files(tmp_path):
+def test_the_snapshot_looks_one_folder_down_and_skips_hidden_files_and_the_page(tmp_path):
     (tmp_path / "upload").mkdir()
     (tmp_path / "upload" / "phong.vert").write_text("x")
     (tmp_path / ".git").mkdir()
     (tmp_path / ".git" / "index").write_text("y")
-    assert [name for name, *_ in watch.snapshot(tmp_path)] == ["upload/phong.vert"]
+    (tmp_path / "pictures").mkdir()  # `watch . --out pictures`: its own writes are no save
+    (tmp_path / "pictures" / "index.html").write_text("z")
+    assert [name for name, *_ in watch.snapshot(tmp_path, tmp_path / "pictures")] == ["upload/phong.vert"]
 
 
 class Watcher:
