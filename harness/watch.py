@@ -51,7 +51,9 @@ def snapshot(folder: Path, ignore: Path | None = None) -> tuple[tuple[str, int, 
         try:
             with os.scandir(d) as it:
                 for i, entry in enumerate(it):
-                    if i >= MAX_FILES or entry.name.startswith("."):
+                    if i >= MAX_FILES:
+                        break
+                    if entry.name.startswith("."):
                         continue
                     try:
                         st = entry.stat(follow_symlinks=False)

@@ -195,7 +195,7 @@ def test_moodle_worksheet_from_scratch_grades_the_participant_not_the_user_id(tm
     assert "Someone Else" not in seen
     comment = seen["Ann Lee"][1]
     assert comment.startswith("shadergrade: 46.67/80 points; 01-sphere: pass, 40/40")
-    assert "02-secret" not in comment and "hidden" in comment  # the student's view: hidden scenes as hidden
+    assert "02-secret" not in comment and "; hidden: 40 points" in comment  # the student's view of hidden scenes
     # written now: a grade Moodle holds from an hour ago is replaced, one from tomorrow is not
     now = datetime.now(timezone.utc).timestamp()
     assert set(moodle_import(done.path.read_bytes(), {17: now - 3600, 42: now + 86400})) == {"Ann Lee"}

@@ -35,7 +35,9 @@ from pathlib import Path
 from ..errors import InputError
 from ..report import points
 from ..report.redact import for_students
-from ..results import BatchRow, GradeResult
+from ..report.words import reason_words
+from ..results import BatchRow, GradeResult, Status
+from .report import cell
 
 KINDS = ("canvas", "moodle", "blackboard")
 FILES = {"canvas": "canvas-gradebook-import.csv", "moodle": "moodle-grading-worksheet.csv",
@@ -93,11 +95,6 @@ def _write_sheet(sheet: _Sheet, path: Path, *, quote_all: bool = False) -> None:
     path.write_bytes(buffer.getvalue().encode(sheet.encoding))  # utf-16 and utf-8-sig write their BOM
 
 
-def _safe(value: str) -> str:
-    """A name that a spreadsheet never runs as a formula (the report's CSV rule)."""
-    return "'" + value if value[:1] in ("=", "+", "-", "@", "\t", "\r") else value
-
-
 def _graded(rows: list[BatchRow], kind: str) -> tuple[dict[str, tuple[BatchRow, GradeResult]], list[str]]:
     """The graded students by their id in `kind`, and those without one (why)."""
     ids: dict[str, tuple[BatchRow, GradeResult]] = {}
@@ -113,15 +110,11 @@ def _graded(rows: list[BatchRow], kind: str) -> tuple[dict[str, tuple[BatchRow, 
     return ids, missing
 
 
-def _grade(result: GradeResult) -> str:
-    return points(result.points)
-
-
 def feedback(result: GradeResult) -> str:
     """Moodle's feedback comment: the student's view, one paragraph of escaped HTML."""
     shown = for_students(result)
     parts = [f"shadergrade: {points(result.points)}/{points(result.max_points)} points"]
-    parts += [f"{c.id}: {c.status.label}" if c.hidden else f"{c.id}: {c.status.label}, "
+    parts += [reason_words(c) if c.status is Status.HIDDEN else f"{c.id}: {c.status.label}, "
               f"{points(c.points)}/{points(c.max_points)}" for c in shown.cases]
     return html.escape("; ".join(parts))
 
@@ -159,7 +152,7 @@ def _fill(sheet: _Sheet, key: int, value: int, graded: dict[str, tuple[BatchRow,
             idle.append(row[key].strip() or row[0].strip())
             continue
         result = graded[m.group(1)][1]
-        row[value] = _grade(result)
+        row[value] = points(result.points)
         if comments is not None:
             row[comments] = feedback(result)
         written += 1
@@ -234,20 +227,25 @@ def export(rows: list[BatchRow], kind: str, out: Path, *, column: str, sheet: Pa
     return Export(path, written, tuple(unmatched), tuple(idle))
 
 
+def _name(row: BatchRow) -> str:
+    """The name the LMS wrote, as a cell no spreadsheet runs as a formula (the report's rule)."""
+    return str(cell(row.lms.name if row.lms else ""))
+
+
 def _fresh(kind: str, path: Path, graded: dict[str, tuple[BatchRow, GradeResult]], missing: list[str],
            column: str, maximum: str) -> Export:
     """The import file from what the downloads said of each student, where no exported sheet is given."""
     ordered = sorted(graded.items(), key=lambda kv: kv[1][0].student)
     if kind == "canvas":
         rows = [[*_CANVAS_STUDENT, column], ["Points Possible", "", "", "", "", maximum]]
-        rows += [[_safe(row.lms.name if row.lms else ""), uid, "", "", "", _grade(r)] for uid, (row, r) in ordered]
+        rows += [[_name(row), uid, "", "", "", points(r.points)] for uid, (row, r) in ordered]
     elif kind == "moodle":
         # the time this file was written: Moodle skips a grade it holds from later than this (its stale check)
         now = datetime.now(timezone.utc).replace(microsecond=0).isoformat()
         rows = [["Identifier", "Full name", "Grade", "Maximum Grade", "Last modified (grade)", "Feedback comments"]]
-        rows += [[f"{PARTICIPANT}{uid}", _safe(row.lms.name if row.lms else ""), _grade(r), maximum, now, feedback(r)]
+        rows += [[f"{PARTICIPANT}{uid}", _name(row), points(r.points), maximum, now, feedback(r)]
                  for uid, (row, r) in ordered]
     else:
-        rows = [["Username", column]] + [[uid, _grade(r)] for uid, (_, r) in ordered]
+        rows = [["Username", column]] + [[uid, points(r.points)] for uid, (_, r) in ordered]
     _write_sheet(_Sheet(rows, ",", "utf-8"), path, quote_all=kind == "blackboard")
     return Export(path, len(ordered), tuple(missing), ())

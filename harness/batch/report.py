@@ -53,7 +53,7 @@ def _error_kinds(results: list[GradeResult]) -> list[tuple[int, str]]:
     return [(counts[g], words) for g, words in _ERROR_GROUPS if counts[g]]
 
 
-def _cell(value: Any) -> Any:
+def cell(value: Any) -> Any:
     """A spreadsheet never runs a cell as a formula: text starting with = + - @ (or a tab or a
     carriage return) gets the usual neutralising apostrophe (OWASP, "CSV Injection")."""
     return "'" + value if isinstance(value, str) and value[:1] in ("=", "+", "-", "@", "\t", "\r") else value
@@ -68,7 +68,7 @@ def _lms_cells(row: BatchRow) -> list[Any]:
     who = row.lms
     if who is None:
         return ["", "", "", "", ""]
-    return [who.lms, _cell(who.user_id), _cell(who.submission_id), who.late, _cell(who.name)]
+    return [who.lms, cell(who.user_id), cell(who.submission_id), who.late, cell(who.name)]
 
 
 def write_csv(rows: list[BatchRow], path: Path) -> None:
@@ -79,18 +79,18 @@ def write_csv(rows: list[BatchRow], path: Path) -> None:
                 case_ids.append(case.id)
     with path.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
-        w.writerow([_cell(x) for x in ("student", "source", *LMS_COLUMNS, "points", "max_points", "percent", "passed",
+        w.writerow([cell(x) for x in ("student", "source", *LMS_COLUMNS, "points", "max_points", "percent", "passed",
                                        "status", *case_ids)])
         for row in rows:
             r = row.result
-            who = [_cell(row.source), *_lms_cells(row)]
+            who = [cell(row.source), *_lms_cells(row)]
             if r is None:  # a fault of ours: no grade at all, --resume grades the student again
-                w.writerow([_cell(row.student), *who, "", "", "", "", "not graded"] + [""] * len(case_ids))
+                w.writerow([cell(row.student), *who, "", "", "", "", "not graded"] + [""] * len(case_ids))
                 continue
             points = {c.id: c.points for c in r.cases}
-            w.writerow([_cell(row.student), *who, points_text(r.points), points_text(r.max_points),
+            w.writerow([cell(row.student), *who, points_text(r.points), points_text(r.max_points),
                         round(100 * round(r.score, 6), 2), r.passed,
-                        _cell(r.status.label), *[points.get(c, "") for c in case_ids]])
+                        cell(r.status.label), *[points.get(c, "") for c in case_ids]])
 
 
 def overview(rows: list[BatchRow]) -> dict[str, Any]:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -76,14 +77,24 @@ def write_artifacts(result: GradeResult, images: dict[str, dict[str, np.ndarray]
 LABELS = ("your render", "reference", "difference")
 
 
-def legend() -> list[tuple[tuple[int, int, int] | None, str]]:
-    """The difference picture's key, the same in the strip, the pages and Gradescope: (colour or
-    None for the ramp of wrong pixels, words)."""
+@dataclass(frozen=True)
+class Swatch:
+    """One entry of the difference picture's key."""
+
+    colour: tuple[int, int, int] | None  # None: the ramp of the pixels that cost points
+    name: str  # the colour in words, for a reader that shows no picture of it (Gradescope's text)
+    words: str
+
+
+def legend() -> list[Swatch]:
+    """The difference picture's key, the same in the strip, the pages and Gradescope."""
     from ..grading.compare import COVERAGE, HEAT_FULL, MATCHED, NONFINITE
 
-    return [(MATCHED, "costs nothing (matches, or close enough for full marks)"),
-            (None, f"costs points: from just over the tolerance to {HEAT_FULL}/255 off and more"),
-            (COVERAGE, "drawn by one render only"), (NONFINITE, "NaN or Inf")]
+    return [Swatch(MATCHED, "grey", "costs nothing (matches, or close enough for full marks)"),
+            Swatch(None, "vermillion to yellow",
+                   f"costs points: from just over the tolerance to {HEAT_FULL}/255 off and more"),
+            Swatch(COVERAGE, "blue", "drawn by one render only"), Swatch(NONFINITE, "purple", "NaN or Inf")]
+
 
 _GAP, _HEAD, _FOOT = 4, 18, 34
 
@@ -97,7 +108,7 @@ def strip(pics: dict[str, np.ndarray]) -> Any:
     h, w, _ = pics["student"].shape
     font = ImageFont.load_default()
     key = legend()
-    need = 8 + sum(26 + int(font.getlength(text)) for _, text in key) + 60
+    need = 8 + sum(26 + int(font.getlength(k.words)) for k in key) + 60
     width = max(3 * w + 2 * _GAP, need)
     canvas = Image.new("RGB", (width, _HEAD + h + _FOOT), (255, 255, 255))
     draw = ImageDraw.Draw(canvas)
@@ -106,14 +117,14 @@ def strip(pics: dict[str, np.ndarray]) -> Any:
         canvas.paste(Image.fromarray(pics[kind], "RGB"), (x, _HEAD))
         draw.text((x + 2, 3), label, fill=(0, 0, 0), font=font)
     x, y = 4, _HEAD + h + 10
-    for colour, text in key:
-        if colour is None:  # the heat scale, from just above the tolerance to full
+    for k in key:
+        if k.colour is None:  # the heat scale, from just above the tolerance to full
             ramp = heat(np.linspace(5, HEAT_FULL, 60).astype(np.uint8)[None, :], 4.0)
             canvas.paste(Image.fromarray(np.repeat(ramp, 12, axis=0), "RGB"), (x, y))
             x += 64
         else:
-            draw.rectangle((x, y, x + 11, y + 11), fill=colour, outline=(0, 0, 0))
+            draw.rectangle((x, y, x + 11, y + 11), fill=k.colour, outline=(0, 0, 0))
             x += 16
-        draw.text((x, y), text, fill=(0, 0, 0), font=font)
-        x += int(font.getlength(text)) + 18
+        draw.text((x, y), k.words, fill=(0, 0, 0), font=font)
+        x += int(font.getlength(k.words)) + 18
     return canvas

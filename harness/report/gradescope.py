@@ -61,10 +61,7 @@ def _case_html(case: CaseResult, pictures: dict[str, np.ndarray]) -> str:
                      f"{case.mean_abs_error:.1f}/255, max {case.max_abs_error}/255.</p>")
     if detail_words(case):
         parts.append("<ul>" + "".join(f"<li>{e(m)}</li>" for m in detail_words(case)) + "</ul>")
-    from ..grading.compare import COVERAGE, MATCHED, NONFINITE
     from .artifacts import legend
-
-    names = {MATCHED: "grey", COVERAGE: "blue", NONFINITE: "purple"}
 
     def figures(prefix: str, labels: tuple[str, str, str]) -> str:
         return "".join(
@@ -78,8 +75,7 @@ def _case_html(case: CaseResult, pictures: dict[str, np.ndarray]) -> str:
             parts.append(f"<p>The {e(t.term)} term alone, which cost points:</p><div>"
                          f"{figures(t.term + '.', (f'your {t.term} term', f'reference {t.term} term', 'difference'))}"
                          "</div>")
-    key = "; ".join(f"{'vermillion to yellow' if c is None else names.get(c, 'grey')}: {words}"
-                    for c, words in legend())
+    key = "; ".join(f"{k.name}: {k.words}" for k in legend())
     parts.append(f"<p><small>In the difference: {e(key)}.</small></p>")
     return "\n".join(parts)
 
