@@ -32,9 +32,8 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
           software: bool = False, isolate: bool = True, verbose: bool = False,
           gradescope_hidden: str = "after_due_date", gradescope_total: str | None = None) -> int:
     """Grade one submission folder and report it: table, JSON or Gradescope, JUnit, PNGs in `out`."""
-    # Fork the render server early: its EGL start-up overlaps with parsing the YAML here. numpy
-    # and the GL module (without moderngl) are imported first, since both sides need them.
-    from .gl import context  # noqa: F401
+    # Fork the render server first, before numpy: the child imports numpy and the GL module while
+    # this process imports and parses the assignment, instead of after (a 2-core machine runs both).
     from .grading.worker import Worker, grade_inline
 
     for folder in (out, output and output.parent, junit and junit.parent):

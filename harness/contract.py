@@ -27,7 +27,6 @@ from .roles import (
     base_role,
     slot_key,
 )
-from .scene import value_of
 
 
 def _norm(name: str) -> str:
@@ -206,6 +205,18 @@ def _numbered(name: str) -> list[tuple[str, int]]:
         if rest and len(m.group(1)) <= 2:
             out.append((rest, int(m.group(1))))
     return out
+
+
+def value_of(values: dict[str, np.ndarray], key: str) -> np.ndarray:
+    """A role's value in one render (scene.value_of). The scene module is imported only for a light
+    slot the scene has no light for: the render server binds uniforms, and importing the scene
+    model (with pydantic's annotations) would delay its start by about 25 ms."""
+    v = values.get(key)
+    if v is not None:
+        return v
+    from .scene import value_of as lights_off
+
+    return lights_off(values, key)
 
 
 @dataclass(frozen=True)

@@ -146,6 +146,30 @@ def test_the_command_keeps_openblas_to_one_thread_unless_told_otherwise(preset, 
     assert proc.stdout.split() == [expect, "False"]
 
 
+
+def test_grade_forks_its_render_server_before_the_heavy_imports():
+    """The render server starts before numpy and the assignment's model are imported here, and
+    what it imports leaves out the scene model (pydantic's annotations): each runs on its own core
+    while the other imports, instead of one after the other. Not a timing: the modules each side
+    holds when the fork happens."""
+    probe = ("import sys\nfrom shadergrade.gl import server\nstart = server.RemoteGL.start\n"
+             "def seen(self):\n"
+             "    print('numpy' in sys.modules, 'shadergrade.scene' in sys.modules, flush=True)\n"
+             "    return start(self)\n"
+             "server.RemoteGL.start = seen\n"
+             "from shadergrade.gl import context\n"
+             "print('shadergrade.scene' in sys.modules)\n")
+    proc = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split() == ["False"]  # the GL module (the child's) without the scene model
+    probe = probe.rsplit("from shadergrade.gl import context", 1)[0] + (
+        "from shadergrade import cli\n"
+        "cli.grade(submission=__import__('pathlib').Path(sys.argv[1]))\n")
+    proc = subprocess.run([sys.executable, "-c", probe, str(SUBMISSIONS / "correct_gl120")], capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split()[:2] == ["False", "False"]  # at the fork: neither numpy nor the scene model yet
+
 def test_version_and_module_entry_point():
     proc = run("--version")
     assert proc.returncode == 0 and proc.stdout.startswith("shadergrade ")

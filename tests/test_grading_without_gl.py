@@ -17,6 +17,7 @@ from shadergrade.gl.seam import GLBackend
 from shadergrade.grading.session import Session
 from shadergrade.grading.worker import grade_inline
 from shadergrade.reference import Model, reference_sources, variants
+from shadergrade.report.json_report import to_dict
 from shadergrade.report.words import reason_words
 from shadergrade.results import Status
 from shadergrade.scene import CameraSpec, LightSpec, MaterialSpec, MeshSpec, SceneSpec, TransformSpec
@@ -181,3 +182,30 @@ def test_the_fake_renders_what_llvmpipe_renders(session, fake):
         faked = fake_renderer.reference_frames(a, scene, variant, (None,))[0]
         c = compare(faked, real, tolerance=4)
         assert c.match_fraction > 0.97 and c.coverage_errors < 0.03 * c.pixels, (scene.id, c)
+
+
+def test_a_reference_program_whose_renders_come_from_disk_is_not_compiled(tmp_path, monkeypatch):
+    """Fitting asks how the reference's names bind (an input the student leaves out); the disk cache
+    keeps what the driver made of the reference's sources beside its frames, so a second grade (a
+    fresh process: a new backend and session) compiles no reference at all, and grades the same.
+    A file that fails its signature is not read: the program is compiled again."""
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path))  # this test's own: fake frames reach no other
+    names = dict(ROLES)
+    del names["shininess"]  # left out: the fitting candidates need the reference's roles
+    a = small_phong()
+
+    def grade_fresh() -> tuple[FakeGL, dict[str, object]]:
+        gl = FakeGL(shaders={"correct": CORRECT})
+        result, _ = grade_inline(a, student("correct", names), session=Session(gl))
+        data = to_dict(result)
+        data.pop("elapsed_s")
+        return gl, {**data, "cases": [{**c, "elapsed_s": 0} for c in data["cases"]]}
+
+    first, graded = grade_fresh()
+    assert first.compiles.count("reference/phong.vert") >= 1 and (tmp_path / "programs").is_dir()
+    again, regraded = grade_fresh()
+    assert again.compiles.count("reference/phong.vert") == 0 and regraded == graded
+    for f in (tmp_path / "programs").iterdir():
+        f.write_bytes(f.read_bytes()[:-1] + bytes([f.read_bytes()[-1] ^ 1]))  # its signature no longer holds
+    damaged, _ = grade_fresh()
+    assert damaged.compiles.count("reference/phong.vert") == 1

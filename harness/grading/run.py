@@ -126,7 +126,7 @@ def _fits(r: Session, assignment: Assignment, scene: SceneSpec, variant: Variant
     pixel of a reference render (finite), so a render more than half NaN/Inf gets none."""
     if 2 * int(np.count_nonzero(frame.nonfinite)) > frame.covered_count:
         return ()
-    missing = fitting.ignored(r.reference(assignment, variant).plan.roles(), student.plan.roles(), terms)
+    missing = fitting.ignored(r.reference_plan(assignment, variant).roles(), student.plan.roles(), terms)
     if not missing:
         return ()
     # a visible scene's candidates are drawn from the visible scenes' values: a diagnosis a student
@@ -261,7 +261,7 @@ def grade_scenes(r: Session, assignment: Assignment, bound: Bound, scenes: tuple
             tickets[i] = submit_student(r, assignment, scene, bound)
             sp = r.scene_plan(assignment, scene)
             if sum(t is not None for t in tickets.values()) == 1 and _may_fit(r, assignment, plan):
-                r.reference(assignment, sp.variants[0])  # fitting may need it: compiled after one draw, not all
+                r.reference_plan(assignment, sp.variants[0])  # fitting may need it: after one draw, not all
             r.prefetch(assignment, scene, sp.variants[0], (None, *sp.terms))
         for i in order:
             scene = scenes[i]

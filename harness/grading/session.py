@@ -13,7 +13,8 @@ import numpy as np
 from .. import reference
 from ..assignment import Assignment
 from ..cache import frames as refcache
-from ..contract import BindingPlan, plan_bindings, zero_terms
+from ..cache import validated
+from ..contract import ActiveVar, BindingPlan, plan_bindings, zero_terms
 from ..diagnosis import fitting
 from ..diagnosis.catalogue import Mistake, catalogue
 from ..frame import DrawState, Frame, Mesh, Texture
@@ -56,6 +57,7 @@ class Session:
     programs: dict[RefKey, Bound] = field(default_factory=dict)  # by RefKey.program
     _plans: dict[tuple[int, int], tuple[Assignment, SceneSpec, ScenePlan]] = field(default_factory=dict)
     textures: dict[str, Texture] = field(default_factory=dict)  # by repr of the scene's texture value
+    _ref_plans: dict[RefKey, BindingPlan] = field(default_factory=dict)  # by RefKey.program: reference_plan
 
     def scene_plan(self, assignment: Assignment, scene: SceneSpec) -> ScenePlan:
         key = (id(assignment), id(scene))
@@ -98,7 +100,31 @@ class Session:
             if isinstance(built, list) or not built.plan.ok:
                 raise RuntimeError(f"the reference shader does not build: {built}")  # a bug of ours
             self.programs[key] = bound = built
+            validated.store("programs", self._active_key(vs, fs), tuple(built.program.active))
         return bound
+
+    def reference_plan(self, assignment: Assignment, variant: Variant, mistake: Mistake | None = None) -> BindingPlan:
+        """How the reference program's names bind (what fitting asks of it), without compiling it
+        where the disk cache knows what the driver made of its sources: a grade whose reference
+        frames all come from disk then compiles no reference program, about 10-30 ms of the render
+        server's time each."""
+        key = RefKey.of(assignment, variant, mistake)
+        bound = self.programs.get(key)
+        if bound is not None:
+            return bound.plan
+        plan = self._ref_plans.get(key)
+        if plan is None:
+            vs, fs = _sources(assignment, variant, mistake)
+            active = validated.load("programs", self._active_key(vs, fs), tuple[ActiveVar, ...])
+            if active is None:
+                return self.reference(assignment, variant, mistake).plan  # compiled, and its names stored
+            plan = self._ref_plans[key] = plan_for(Program(None, list(active)), vs, fs, None)
+        return plan
+
+    def _active_key(self, vs: ShaderSource, fs: ShaderSource) -> str:
+        """The disk key of a reference program's active names: its sources on this driver."""
+        env = self.gl.environment()
+        return refcache.key("active", vs.text, fs.text, env["renderer"], env["gl_version"])
 
     def prefetch(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                  terms: tuple[str | None, ...], mistake: Mistake | None = None) -> None:
