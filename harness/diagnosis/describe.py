@@ -55,8 +55,8 @@ def fed_elsewhere(terms: tuple[TermResult, ...], frame: Frame, student: Sequence
             continue
         full = _rgb(frame, box)
         rest = full - sum((_rgb(f, box) for j, f in enumerate(student) if j != i), np.zeros_like(full))
-        lit_r = reference[i].valid[box] & (_rgb(reference[i], box).mean(axis=-1) > 2 * tolerance)
-        if lit_r.sum() >= 20 and float((rest.max(axis=-1) > 2 * tolerance)[lit_r].mean()) > 0.5:
+        lit_r = reference[i].valid[box] & (_lum(_rgb(reference[i], box)) > 2 * tolerance)
+        if lit_r.sum() >= 20 and float((rest.max(axis=0) > 2 * tolerance)[lit_r].mean()) > 0.5:
             out.append(t.term)
     return tuple(out)
 
@@ -69,7 +69,7 @@ def describe_render(student: Frame, reference: Frame, *, tolerance: float) -> tu
         return ()
     both = (student.valid & reference.valid)[box]
     s, r = _rgb(student, box), _rgb(reference, box)
-    lit_r, lit_s = both & (r.mean(axis=-1) > tolerance), both & (s.mean(axis=-1) > tolerance)
+    lit_r, lit_s = both & (_lum(r) > tolerance), both & (_lum(s) > tolerance)
     if lit_r.sum() < 20:
         return ()
     found = _swapped("render", s, r, lit_r | lit_s, tolerance) or _factor("render", s, r, lit_r, lit_s, tolerance)
@@ -94,9 +94,16 @@ def _box(mask: np.ndarray) -> Box | None:
 
 
 def _rgb(frame: Frame, box: Box) -> np.ndarray:
-    # the box of each plane converted (a contiguous copy), then seen as (h, w, 3): the same values
-    # as converting the whole (h, w, 3) view, for a fraction of the work
-    return np.moveaxis(frame.planes[:, box[0], box[1]].astype(np.float64), 0, -1)
+    """The box of the frame's 8-bit planes, a channel a plane (3, h, w), as int16: differences and
+    sums of a few frames stay exact, and every mean or ratio below is the float64 one of those
+    integers, so the descriptions are the same as over float64 copies, for a fraction of the work."""
+    return frame.planes[:, box[0], box[1]].astype(np.int16)
+
+
+def _lum(rgb: np.ndarray) -> np.ndarray:
+    """The mean of the channels, as float64 (the same values as `mean` over them)."""
+    out: np.ndarray = (rgb[0] + rgb[1] + rgb[2]) / 3.0
+    return out
 
 
 def describe_term(term: str, student: Frame, reference: Frame, *, shininess: float, tolerance: float
@@ -106,7 +113,7 @@ def describe_term(term: str, student: Frame, reference: Frame, *, shininess: flo
         return []
     both = (student.valid & reference.valid)[box]
     s, r = _rgb(student, box), _rgb(reference, box)
-    lum_s, lum_r = s.mean(axis=-1), r.mean(axis=-1)
+    lum_s, lum_r = _lum(s), _lum(r)
     lit_r, lit_s = both & (lum_r > tolerance), both & (lum_s > tolerance)
     out: list[Phrase] = []
     # the dark side is where N.L < 0: the diffuse term's (a highlight's surroundings are dark too)
@@ -151,8 +158,9 @@ def _within(a: np.ndarray, b: np.ndarray, tolerance: float) -> float:
 
 
 def _pixels(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
-    """The masked pixels of an `_rgb` array, a channel a row (3, n)."""
-    return np.moveaxis(rgb, -1, 0)[:, mask]
+    """The masked pixels of an `_rgb` array, a channel a row (3, n): `compress` of the flat planes,
+    several times faster than indexing by the 2-d mask."""
+    return rgb.reshape(3, -1).compress(mask.ravel(), axis=1)
 
 
 def _swapped(term: str, s: np.ndarray, r: np.ndarray, lit: np.ndarray, tolerance: float) -> Phrase | None:
@@ -172,14 +180,15 @@ def _factor(term: str, s: np.ndarray, r: np.ndarray, lit_r: np.ndarray, lit_s: n
     """The student's term as the reference's times k, where that explains nearly every lit pixel."""
     if (lit_s & ~lit_r).sum() > 0.1 * lit_r.sum():
         return None
-    room = lit_r & (s.max(axis=-1) < 254.5)  # a saturated pixel (255) cannot show the factor
-    rr = float((r[room] ** 2).sum())
+    room = lit_r & (s.max(axis=0) < 254.5)  # a saturated pixel (255) cannot show the factor
+    s_room, r_room = _pixels(s, room).astype(np.int64), _pixels(r, room).astype(np.int64)
+    rr = float((r_room ** 2).sum())  # sums of integers: exact, as the float64 ones were
     if rr <= 0 or room.sum() < 0.5 * lit_r.sum():
         return None
-    k = float((s[room] * r[room]).sum() / rr)
+    k = float(float((s_room * r_room).sum()) / rr)
     if abs(k - 1) < FACTOR or k <= 0:
         return None
-    if _within(_pixels(s, room), np.clip(k * _pixels(r, room), 0, 255), max(tolerance, 2.0)) < AGREE:
+    if _within(s_room, np.clip(k * r_room, 0, 255), max(tolerance, 2.0)) < AGREE:
         return None
     return phrase("term-factor", term=term, factor=round(k, 3))
 
@@ -205,7 +214,7 @@ def _highlight(s: np.ndarray, r: np.ndarray, lum_s: np.ndarray, lum_r: np.ndarra
         out.append(phrase("highlight-moved", dx=round(dx), dy=round(dy)))
     if abs(peak_s / peak_r - 1) > PEAK and max(peak_s, peak_r) < 254:
         out.append(phrase("highlight-peak", factor=round(peak_s / peak_r, 2)))
-    col_s, col_r = s[spot_s].mean(axis=0), r[spot_r].mean(axis=0)
+    col_s, col_r = _pixels(s, spot_s).sum(axis=1) / area_s, _pixels(r, spot_r).sum(axis=1) / area_r
     share_s, share_r = col_s / max(col_s.sum(), 1e-9), col_r / max(col_r.sum(), 1e-9)
     if float(np.abs(share_s - share_r).max()) > COLOUR:
         out.append(phrase("highlight-colour", colour=tuple(int(round(c)) for c in col_s),
