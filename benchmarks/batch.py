@@ -6,9 +6,15 @@ with a comment of its own, so that none is a byte-identical copy graded once) an
 - --jobs 2: the cores it keeps busy (target >= 1.85 of 2) and its CPU per student against
   --jobs 1 (target within 5 %),
 - the peak memory of the largest process it ran (benchmarks/memory.py has the batch's own),
-- last, the batch's CPU per student against the raster limit, the same passes drawn and read
-  back in a tight moderngl loop (benchmarks/raster_limit.py; target <= 1.25): the median of the
-  rounds' ratios, as for --jobs 2 against --jobs 1.
+- last, the batch's CPU per student against the raster limit plus compiling, the same passes
+  drawn and read back in a tight moderngl loop and the students' programs compiled
+  (benchmarks/raster_limit.py; issue 29's target <= 1.4): the median of the rounds' ratios, as
+  for --jobs 2 against --jobs 1. The raster limit is timed without any start-up (its context,
+  its program and its uploads are made outside the clock), so the batch's CPU per student is
+  taken the same way: what a student adds, the CPU of the class of N less that of a class of
+  N/5 (the same kinds), divided by the students between them. The start-up (a worker's imports,
+  the assignment, every reference and mistake frame once; the report) is printed apart, with
+  the whole batch's CPU divided by N.
 `--save-grades FILE` keeps the --jobs 1 grades.csv, to show that a change leaves every grade as it was.
 All runs share one warm cache folder, so none of them is charged for the first reference renders.
 Before each run, every student's files get a new last comment: Mesa keeps compiled programs in
@@ -44,6 +50,9 @@ FIXTURES = ROOT / "tests" / "fixtures" / "submissions"
 MIX = ["correct_gl120", "correct_gl150_out_vec4", "reflect_sign_flipped", "blinn_instead_of_phong",
        "light_not_in_eye_space", "shininess_ignored", "normal_not_renormalised", "compile_error_vec4_to_vec3",
        "correct_gl110_aliases", "ambient_times_ndotl"]
+
+
+SMALL = 5  # the small class is a fifth of the class: its CPU, less, is the start-up
 
 
 def make_class(n: int, root: Path) -> Path:
@@ -89,6 +98,8 @@ def main() -> None:
     args = ap.parse_args()
     work = Path(tempfile.mkdtemp(prefix="sg-batch-bench-"))
     submissions = make_class(args.n, work / "class")
+    n_small = max(len(MIX), args.n // SMALL)
+    small = make_class(n_small, work / "small")  # the first students of the class: the same kinds
     # bytecode as an install has it (grade_one.py says why); a cache folder of this run's own
     env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
     env.update(SHADERGRADE_CACHE=str(work / "cache"), PYTHONPYCACHEPREFIX=str(work / "pyc"))
@@ -101,11 +112,15 @@ def main() -> None:
         t_loop += timed(sg + ["grade", str(student), "--json"], env)[0]
     batch = sg + ["batch", str(submissions), "--no-images", "--out"]
     runs: dict[int, list[tuple[float, float]]] = {1: [], 2: []}
+    smalls: list[float] = []  # the small class's CPU, --jobs 1
     limits: list[tuple[float, float]] = []
     for r in range(args.rounds):  # in turn, so that the machine's noise falls on all alike
         for jobs in (1, 2):
             restamp(submissions, f"{r} {jobs} {time.time_ns()}")
             runs[jobs].append(timed(batch + [str(work / f"j{jobs}-{r}"), "--jobs", str(jobs)], env))
+        restamp(small, f"{r} small {time.time_ns()}")
+        smalls.append(timed(sg + ["batch", str(small), "--no-images", "--out", str(work / f"s-{r}"), "--jobs", "1"],
+                            env)[1])
         limit = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "raster_limit.py"), "phong",
                                 str(linking(args.n)), "1"], capture_output=True, text=True, cwd=ROOT, env=env,
                                check=True)
@@ -140,10 +155,18 @@ def main() -> None:
           "loop included; benchmarks/memory.py tells a batch's workers and render servers apart)")
     print(f"raster limit per student:    {draws_ms:6.0f} ms (the same passes in a tight moderngl loop), and "
           f"{compile_ms:.0f} ms to compile a program never seen (each student's is one)")
-    per_limit = ratio(lambda r: 1000 * runs[1][r][1] / args.n / limits[r][0])
-    per_both = ratio(lambda r: 1000 * runs[1][r][1] / args.n / (limits[r][0] + limits[r][1]))
-    print(f"cpu per student / (raster limit + compiling) = {per_both:.2f}")
-    print(f"cpu per student / raster limit = {per_limit:.2f} (target <= 1.25)")
+    # what a student adds: the class less the small class (the same mix of kinds, so the same
+    # share that links), over the students between them
+    added = [1000 * (runs[1][r][1] - smalls[r]) / (args.n - n_small) for r in range(args.rounds)]
+    start_up = statistics.median(runs[1][r][1] - added[r] * args.n / 1000 for r in range(args.rounds))
+    print(f"start-up of a batch:         {start_up:6.2f} s of CPU, {1000 * start_up / args.n:.0f} ms a student of "
+          f"{args.n} (a class of {n_small}: {statistics.median(smalls):.2f} s in all)")
+    whole = ratio(lambda r: 1000 * runs[1][r][1] / args.n / (limits[r][0] + limits[r][1]))
+    print(f"cpu per student with the start-up / (raster limit + compiling) = {whole:.2f}")
+    per_limit = ratio(lambda r: added[r] / limits[r][0])
+    print(f"cpu per student / raster limit = {per_limit:.2f} (issue 15's target <= 1.25)")
+    print(f"cpu per student ({statistics.median(added):.0f} ms, what a student adds) / (raster limit + compiling) = "
+          f"{ratio(lambda r: added[r] / (limits[r][0] + limits[r][1])):.2f}")
     shutil.rmtree(work, ignore_errors=True)
 
 
