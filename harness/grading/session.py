@@ -58,6 +58,7 @@ class Session:
     _plans: dict[tuple[int, int], tuple[Assignment, SceneSpec, ScenePlan]] = field(default_factory=dict)
     textures: dict[str, Texture] = field(default_factory=dict)  # by repr of the scene's texture value
     _ref_plans: dict[RefKey, BindingPlan] = field(default_factory=dict)  # by RefKey.program: reference_plan
+    _code: str | None = None  # this shadergrade's code, for reference_plan's disk key
 
     def scene_plan(self, assignment: Assignment, scene: SceneSpec) -> ScenePlan:
         key = (id(assignment), id(scene))
@@ -100,31 +101,39 @@ class Session:
             if isinstance(built, list) or not built.plan.ok:
                 raise RuntimeError(f"the reference shader does not build: {built}")  # a bug of ours
             self.programs[key] = bound = built
-            validated.store("programs", self._active_key(vs, fs), tuple(built.program.active))
         return bound
 
     def reference_plan(self, assignment: Assignment, variant: Variant, mistake: Mistake | None = None) -> BindingPlan:
         """How the reference program's names bind (what fitting asks of it), without compiling it
         where the disk cache knows what the driver made of its sources: a grade whose reference
         frames all come from disk then compiles no reference program, about 10-30 ms of the render
-        server's time each."""
+        server's time each. The active names are kept in the signed store, keyed by the sources,
+        the driver and this shadergrade's code (cache/validated.py), like a validated assignment."""
         key = RefKey.of(assignment, variant, mistake)
-        bound = self.programs.get(key)
-        if bound is not None:
-            return bound.plan
         plan = self._ref_plans.get(key)
         if plan is None:
             vs, fs = _sources(assignment, variant, mistake)
-            active = validated.load("programs", self._active_key(vs, fs), tuple[ActiveVar, ...])
-            if active is None:
-                return self.reference(assignment, variant, mistake).plan  # compiled, and its names stored
-            plan = self._ref_plans[key] = plan_for(Program(None, list(active)), vs, fs, None)
+            disk = self._active_key(vs, fs)
+            bound = self.programs.get(key)
+            active = None if bound is not None or disk is None else \
+                validated.load("programs", disk, tuple[ActiveVar, ...])
+            if active is not None:
+                plan = plan_for(Program(None, list(active)), vs, fs, None)
+            else:
+                bound = bound or self.reference(assignment, variant, mistake)
+                plan = bound.plan
+                if disk is not None:
+                    validated.store("programs", disk, tuple(bound.program.active))
+            self._ref_plans[key] = plan
         return plan
 
-    def _active_key(self, vs: ShaderSource, fs: ShaderSource) -> str:
-        """The disk key of a reference program's active names: its sources on this driver."""
+    def _active_key(self, vs: ShaderSource, fs: ShaderSource) -> str | None:
+        """The disk key of a reference program's active names (None: no key can be made)."""
+        if self._code is None:
+            self._code = validated.key(()) or ""  # once a session: it reads the package's files
         env = self.gl.environment()
-        return refcache.key("active", vs.text, fs.text, env["renderer"], env["gl_version"])
+        return refcache.key("active", self._code, vs.text, fs.text, env["renderer"], env["gl_version"]) \
+            if self._code else None
 
     def prefetch(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                  terms: tuple[str | None, ...], mistake: Mistake | None = None) -> None:
