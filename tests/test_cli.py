@@ -146,7 +146,6 @@ def test_the_command_keeps_openblas_to_one_thread_unless_told_otherwise(preset, 
     assert proc.stdout.split() == [expect, "False"]
 
 
-
 def test_grade_forks_its_render_server_before_the_heavy_imports():
     """The render server starts before numpy and the assignment's model are imported here, and
     what it imports leaves out the scene model (pydantic's annotations): each runs on its own core
@@ -169,6 +168,7 @@ def test_grade_forks_its_render_server_before_the_heavy_imports():
                           text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.split()[:2] == ["False", "False"]  # at the fork: neither numpy nor the scene model yet
+
 
 def test_version_and_module_entry_point():
     proc = run("--version")
