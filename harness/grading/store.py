@@ -41,6 +41,16 @@ class RefKey:
     # a term render's held roles (Assignment.held_roles): term checks leave them on, so two set-ups
     # holding different values on one scene draw different term renders
     held: str = ""
+    _hash: int = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        # worked out once: a grade looks keys up over a thousand times, and each hash of the
+        # fields would hash the model and the variant again
+        object.__setattr__(self, "_hash", hash((self.model, self.variant, self.mistake, self.scene, self.base_dir,
+                                                self.term, self.overrides, self.held)))
+
+    def __hash__(self) -> int:
+        return self._hash
 
     @classmethod
     def of(cls, assignment: Assignment, variant: Variant, mistake: Mistake | None = None,
