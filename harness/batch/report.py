@@ -150,9 +150,13 @@ def write_html(rows: list[BatchRow], path: Path, flags: list[Any] | None = None)
     from ..grading.compare import HEAT_HIGH, HEAT_LOW
     from ..report.artifacts import legend
 
-    html = template().render(rows=rows, o=overview(rows), assignment=assignment, flags=flags or [], key=legend(),
-                             ramp=(HEAT_LOW, HEAT_HIGH))
-    path.write_text(html, encoding="utf-8")
+    # streamed to the file as it is made: the page of a class of 500 is 13 MB of text, and as one
+    # string (with the pieces it is joined from) it was most of a report's memory, growing with the class
+    stream = template().stream(rows=rows, o=overview(rows), assignment=assignment, flags=flags or [], key=legend(),
+                               ramp=(HEAT_LOW, HEAT_HIGH))
+    stream.enable_buffering(256)
+    with path.open("w", encoding="utf-8") as fh:
+        stream.dump(fh)
 
 
 def bring_pictures(rows: list[BatchRow], source: Path, out: Path) -> int:

@@ -97,7 +97,7 @@ class Flag:
     likeness: float
 
 
-def _alike(runs: dict[str, frozenset[tuple[str, ...]]], threshold: float) -> list[tuple[str, str, float]]:
+def _alike(runs: dict[str, frozenset[int]], threshold: float) -> list[tuple[str, str, float]]:
     """Every pair (a, b), a < b, at least `threshold` alike, with its likeness, the most alike first.
 
     Comparing every pair is quadratic: 4.6 s for a class of 500, in every report. Prefix filtering
@@ -136,12 +136,20 @@ def flags(fingerprints: dict[str, str], *, reference: Iterable[str] = (), templa
     """Every pair of students at least SAME alike, and every student at least LIKE_REFERENCE alike
     to one of the reference's fingerprints (its variants) or LIKE_TEMPLATE to the template's; the
     most alike first. Empty fingerprints (nothing readable) are never flagged."""
-    runs = {s: _runs(fp) for s, fp in fingerprints.items() if fp.strip(" |")}
+    # each run as a number, the same for the same run throughout: sets of numbers intersect as the
+    # runs do (the same likeness to the bit), and a class's runs, most of them shared, are held once
+    # rather than once a student (a class of 500 held 35 MB of them)
+    ids: dict[tuple[str, ...], int] = {}
+
+    def numbered(fp: str) -> frozenset[int]:
+        return frozenset(ids.setdefault(r, len(ids)) for r in _runs(fp))
+
+    runs = {s: numbered(fp) for s, fp in fingerprints.items() if fp.strip(" |")}
     out: list[Flag] = []
     for a, b, j in _alike(runs, SAME):
         out.append(Flag((a, b), "alike", round(j, 3)))
-    refs = [_runs(r) for r in reference]
-    tmpl = _runs(template) if template else frozenset()
+    refs = [numbered(r) for r in reference]
+    tmpl = numbered(template) if template else frozenset()
     for s, rs in sorted(runs.items()):
         best = max((len(rs & r) / len(rs | r) for r in refs), default=0.0)
         if best >= LIKE_REFERENCE:
