@@ -7,12 +7,10 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
-from typing import Any
 
-from ..report.json_report import batch_row_from_dict
 from ..results import BatchRow
 from ..safefile import shown
-from .rows import problem
+from .rows import checked
 
 
 def read_jsonl(path: Path, *, warn: bool = True) -> list[BatchRow]:
@@ -26,15 +24,16 @@ def read_jsonl(path: Path, *, warn: bool = True) -> list[BatchRow]:
         if not line.strip():
             continue
         why: str | None
+        model: BatchRow | None = None
         try:
             row = json.loads(line)
         except (json.JSONDecodeError, RecursionError):
             row, why = None, "not complete JSON (cut off?)"
         else:
-            why = problem(row)
-        if why is None:
+            why, model = checked(row)
+        if why is None and model is not None:
             try:
-                rows.append(_read_back(row))
+                rows.append(_read_back(model))
                 continue
             except Exception as exc:  # whatever a forged line makes the model raise: that line's, not the run's
                 why = f"not a result ({type(exc).__name__}: {shown(str(exc))[:200]})"
@@ -43,13 +42,12 @@ def read_jsonl(path: Path, *, warn: bool = True) -> list[BatchRow]:
     return rows
 
 
-def _read_back(row: dict[str, Any]) -> BatchRow:
+def _read_back(model: BatchRow) -> BatchRow:
     """The model of a line, with everything the readers derive from it worked out once here (the
     words of every reason and message; the totals and the summary are the model's own), so that a value no reader can
     use fails on its line rather than in the report."""
     from ..report.json_report import to_dict
 
-    model = batch_row_from_dict(row)
     if model.result is not None:
         r = model.result
         to_dict(r)  # every case's words and status label

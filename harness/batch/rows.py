@@ -13,7 +13,7 @@ from typing import Any
 
 from ..jsonshape import ShapeError
 from ..results import BATCH_SCHEMA as SCHEMA
-from ..results import Status
+from ..results import BatchRow, Status
 
 _ID = re.compile(r"[A-Za-z0-9._-]{1,200}")
 _PICTURE = re.compile(r"students/[A-Za-z0-9._-]+/[A-Za-z0-9._-]+\.png")
@@ -26,32 +26,38 @@ def _number(x: Any) -> bool:
 def problem(row: Any) -> str | None:
     """None for a line the readers can use, else what is wrong with it (never an exception: a
     forged line is that line's problem)."""
+    return checked(row)[0]
+
+
+def checked(row: Any) -> tuple[str | None, BatchRow | None]:
+    """(`problem`, the line read into the model when it has none): the model is made once, for the
+    check and the reader alike."""
     try:
         return _problem(row)
     except (TypeError, ValueError, KeyError, AttributeError, IndexError, RecursionError) as exc:
-        return f"not of the published shape ({type(exc).__name__})"
+        return f"not of the published shape ({type(exc).__name__})", None
 
 
-def _problem(row: Any) -> str | None:
+def _problem(row: Any) -> tuple[str | None, BatchRow | None]:
     if not isinstance(row, dict) or row.get("schema") != SCHEMA:
-        return f"not a line of {SCHEMA}"
+        return f"not a line of {SCHEMA}", None
     if not (isinstance(row.get("student"), str) and _ID.fullmatch(row["student"])):
-        return "no valid `student`"
+        return "no valid `student`", None
     if "result" not in row and not isinstance(row.get("error"), str):
-        return "neither a `result` nor an `error`"
-    why = _shape(row)
+        return "neither a `result` nor an `error`", None
+    why, model = _shape(row)
     if why or "result" not in row:
-        return why
+        return why, model
     r = row["result"]
     for key in ("score", "points", "max_points"):  # what the CSV and the report add up
         if not _number(r[key]):
-            return f"`result.{key}` is not a number a grade can be"
+            return f"`result.{key}` is not a number a grade can be", None
     for c in r["cases"]:
         if not (_number(c["points"]) and _number(c["max_points"])):
-            return f"`result.cases`: case {c['id']}'s points are not a number a grade can be"
+            return f"`result.cases`: case {c['id']}'s points are not a number a grade can be", None
         if not all(isinstance(v, str) and _PICTURE.fullmatch(v) for v in _pictures(c["artifacts"] or {})):
-            return f"`result.cases`: case {c['id']}: a picture outside the report's students/ folder"
-    return None
+            return f"`result.cases`: case {c['id']}: a picture outside the report's students/ folder", None
+    return None, model
 
 
 def _pictures(artifacts: dict[str, Any]) -> list[Any]:
@@ -62,7 +68,7 @@ def _pictures(artifacts: dict[str, Any]) -> list[Any]:
     return paths
 
 
-def _shape(row: dict[str, Any]) -> str | None:
+def _shape(row: dict[str, Any]) -> tuple[str | None, BatchRow | None]:
     """Every field, however deep, of the type the published schema gives it (the result model's
     own description, jsonshape.py): a line edited by hand or forged deep down (a term that is a
     list, a pixel that is text) is skipped where it is read, never a crash of the report built
@@ -72,9 +78,9 @@ def _shape(row: dict[str, Any]) -> str | None:
     try:
         model = batch_row_from_dict(row)
     except ShapeError as exc:
-        return str(exc)
+        return str(exc), None
     except (RecursionError, ValueError, TypeError) as exc:
-        return f"not of the published shape ({type(exc).__name__})"
+        return f"not of the published shape ({type(exc).__name__})", None
     if model.result is not None and any(c.status is Status.HIDDEN for c in model.result.cases):
-        return "`result.cases`: a hidden case in an instructor's results"
-    return None
+        return "`result.cases`: a hidden case in an instructor's results", None
+    return None, model
