@@ -88,3 +88,19 @@ def test_without_term_renders_the_full_render_gets_a_factor():
     ref = _diffuse() + 0.1 * DISC[..., None]
     [p] = describe_render(_frame(1.3 * ref), _frame(ref), tolerance=4)
     assert p.kind == "term-factor" and p.get("term") == "render" and abs(p.get("factor") - 1.3) < 0.02
+
+
+def test_the_factors_lookup_table_answers_as_working_out_each_pixel_does():
+    """`_agrees` finds, for each 8-bit r, the run of s with |s - clip(k r, 0, 255)| <= tolerance from
+    a few s around k r: the whole table must be what the float64 formula gives for every pair,
+    for factors near 1, near whole numbers (where a difference lands on the tolerance) and any."""
+    from shadergrade.diagnosis.describe import _agrees
+
+    rng = np.random.default_rng(29)
+    values = np.arange(256, dtype=np.int64)
+    factors = [*rng.uniform(0, 3, 300), *rng.uniform(0.9, 1.1, 300), *(rng.integers(0, 4, 100) + 1e-12),
+               0.5, 1.0, 2.0, 1 / 3, 255.0, 1e-6]
+    for k in factors:
+        for tolerance in (2.0, 2.5, 3.0, 4.0, float(rng.uniform(2, 12))):
+            direct = np.abs(values[None, :] - np.clip(k * values[:, None], 0, 255)) <= tolerance
+            assert np.array_equal(_agrees(float(k), tolerance), direct), (k, tolerance)

@@ -181,16 +181,37 @@ def _factor(term: str, s: np.ndarray, r: np.ndarray, lit_r: np.ndarray, lit_s: n
     if (lit_s & ~lit_r).sum() > 0.1 * lit_r.sum():
         return None
     room = lit_r & (s.max(axis=0) < 254.5)  # a saturated pixel (255) cannot show the factor
-    s_room, r_room = _pixels(s, room).astype(np.int64), _pixels(r, room).astype(np.int64)
-    rr = float((r_room ** 2).sum())  # sums of integers: exact, as the float64 ones were
+    s_room, r_room = _pixels(s, room), _pixels(r, room)
+    r_flat = r_room.ravel().astype(np.int64)  # integer sums: exact, as the float64 ones were (no BLAS threads)
+    rr = float(np.dot(r_flat, r_flat))
     if rr <= 0 or room.sum() < 0.5 * lit_r.sum():
         return None
-    k = float(float((s_room * r_room).sum()) / rr)
+    k = float(np.dot(s_room.ravel().astype(np.int64), r_flat)) / rr
     if abs(k - 1) < FACTOR or k <= 0:
         return None
-    if _within(s_room, np.clip(k * r_room, 0, 255), max(tolerance, 2.0)) < AGREE:
+    agrees = _agrees(k, max(tolerance, 2.0)).ravel()  # looked up by r * 256 + s
+    at = r_room.astype(np.intp) * 256 + s_room
+    both = agrees.take(at)
+    if float((both[0] & both[1] & both[2]).mean()) < AGREE:
         return None
     return phrase("term-factor", term=term, factor=round(k, 3))
+
+
+def _agrees(k: float, tolerance: float) -> np.ndarray:
+    """(256, 256) bool, [r, s]: whether |s - clip(k r, 0, 255)| <= tolerance, as float64 works it out
+    for a pixel. For each r the s that agree are a run (the rounded difference grows with s), so
+    each run's ends are found among the few s around k r, by the same steps, and the table made
+    from them: the same answers as working out every pixel, for a fraction of the work."""
+    c = np.clip(k * np.arange(256, dtype=np.float64), 0, 255)
+    near = (np.floor(c - tolerance) - 1)[:, None] + np.arange(int(2 * tolerance) + 4)  # every s that may agree
+    ok = (np.abs(near - c[:, None]) <= tolerance) & (near >= 0) & (near <= 255)
+    found = ok.any(axis=1)
+    rows = np.arange(256)
+    first = np.where(found, near[rows, ok.argmax(axis=1)], 1)
+    last = np.where(found, near[rows, ok.shape[1] - 1 - ok[:, ::-1].argmax(axis=1)], 0)
+    s = np.arange(256, dtype=np.float64)[None, :]
+    out: np.ndarray = (s >= first[:, None]) & (s <= last[:, None])
+    return out
 
 
 def _highlight(s: np.ndarray, r: np.ndarray, lum_s: np.ndarray, lum_r: np.ndarray, both: np.ndarray, *,
