@@ -12,6 +12,7 @@ import dataclasses
 import pytest
 
 from shadergrade.assignment import Assignment, load_assignment
+from shadergrade.cache import validated
 from shadergrade.gl.fake import FakeGL, fake_shader_source, lighting_shader
 from shadergrade.gl.seam import GLBackend
 from shadergrade.grading.session import Session
@@ -190,6 +191,9 @@ def test_a_reference_program_whose_renders_come_from_disk_is_not_compiled(tmp_pa
     fresh process: a new backend and session) compiles no reference at all, and grades the same.
     A file that fails its signature is not read: the program is compiled again."""
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path))  # this test's own: fake frames reach no other
+    # this shadergrade's code, part of the key, held fixed: in a source tree it is the modules' times,
+    # and a wheel another test builds meanwhile writes harness/_version.py anew
+    monkeypatch.setattr(validated, "_code", lambda code: ["this shadergrade"])
     names = dict(ROLES)
     del names["shininess"]  # left out: the fitting candidates need the reference's roles
     a = small_phong()
