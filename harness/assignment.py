@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from functools import cached_property
 from pathlib import Path
@@ -14,7 +15,7 @@ from .diagnosis.catalogue import Mistake
 from .errors import SceneError
 from .limits import MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE
 from .resources import DEFAULT_ASSIGNMENT, data_dir, shipped_assignments
-from .scene import FIELD_ROLES, AssignmentSpec, SceneSpec, ToleranceSpec
+from .scene import FIELD_ROLES, AssignmentSpec, FilesSpec, SceneSpec, ToleranceSpec
 
 ONE_LIGHT_COLOUR = ("no scene gives the light a specular colour of its own (light.specular), so the highlight's "
                     "light is the light colour")
@@ -283,8 +284,13 @@ def _texture_files(textures: dict[str, Any] | None, base: Path, folder: Path, pa
     return out
 
 
-def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
-    """Load and validate an assignment, from the cache when none of its files changed."""
+def load_assignment(name_or_path: str | Path | None = None, *,
+                    files_known: Callable[[FilesSpec], None] | None = None) -> Assignment:
+    """Load and validate an assignment, from the cache when none of its files changed.
+
+    `files_known`: told the shader file names as soon as they are validated, before the scenes
+    are (`grade` then sends the student's program to its render server, which compiles it while
+    a first run validates the rest: about half of a cold grade's YAML time)."""
     from .cache import validated
 
     path = resolve(name_or_path)
@@ -293,11 +299,11 @@ def load_assignment(name_or_path: str | Path | None = None) -> Assignment:
     catalogue = validated.digest([data_dir("reference_shaders") / "mistakes.yaml"])
     # keyed on what the files hold (and where the folder is: its scenes' paths are in the data)
     k = validated.key((), known=f"{path.resolve()}\n{content}\n{catalogue}") if content and catalogue else None
-    assignment = validated.through("assignments", k, Assignment, lambda: _validate_assignment(path))
+    assignment = validated.through("assignments", k, Assignment, lambda: _validate_assignment(path, files_known))
     return replace(assignment, digest=content or "")
 
 
-def _validate_assignment(path: Path) -> Assignment:
+def _validate_assignment(path: Path, files_known: Callable[[FilesSpec], None] | None = None) -> Assignment:
     from . import yamlfile
 
     data, lines = yamlfile.read_yaml(path)
@@ -305,6 +311,8 @@ def _validate_assignment(path: Path) -> Assignment:
         raise SceneError(f"{path} line {lines.get(('light_slots',), '?')}: `light_slots` is worked out from the "
                          "scenes' lights; leave it out")
     spec = yamlfile.validate(AssignmentSpec, data, lines, path)
+    if files_known is not None:
+        files_known(spec.files)
     _check_constants(spec.uniforms, spec, path, lines)
     spec = replace(spec, textures=_texture_files(spec.textures, path.parent, path.parent, path, lines) or {})
     folder = path.parent

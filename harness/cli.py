@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from .grading.worker import Images
     from .report.visibility import Visibility
     from .results import GradeResult
+    from .scene import FilesSpec
 
 EXIT_PASSED, EXIT_BELOW, EXIT_INPUT, EXIT_ENV, EXIT_INTERNAL = 0, 1, 2, 3, 4
 
@@ -50,7 +51,18 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
 
             shown = Visibility(gradescope_hidden, gradescope_total)
 
-        spec = load_assignment(assignment)
+        def compile_early(files: FilesSpec) -> None:
+            """The student's program to the render server while the rest of the assignment is
+            validated (a first run's, or an edited one's): Worker.grade takes its answer."""
+            try:
+                early = load_submission(submission, files)
+            except Exception:  # the submission's own load below says what is wrong with it
+                return
+            if worker is not None and early.complete and not early.problems:
+                assert early.vertex and early.fragment
+                worker.gl.compile_ahead(early.vertex, early.fragment)
+
+        spec = load_assignment(assignment, files_known=compile_early if worker is not None else None)
         sub = load_submission(submission, spec.spec.files)
         pictures = out is not None or fmt == "gradescope"  # Gradescope's tests show them inline
         if worker is not None:

@@ -26,6 +26,23 @@ def test_an_edited_scene_is_validated_again(tmp_path, monkeypatch):
     assert load_assignment(folder).scenes[0].points == 12.5
 
 
+def test_the_shader_file_names_are_told_before_the_scenes_are_validated(tmp_path, monkeypatch):
+    """`files_known` (grade sends the student's program ahead with them): told once, with the
+    names the assignment ends up with, before any scene is loaded; not at all when the validated
+    assignment comes from the cache (Worker.grade sends it then)."""
+    import shadergrade.assignment as assignment_module
+
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
+    folder = edited_phong(tmp_path / "phong")
+    told: list[object] = []
+    load_scene = assignment_module.load_scene
+    monkeypatch.setattr(assignment_module, "load_scene", lambda *a, **k: (told.append("scene"), load_scene(*a, **k))[1])
+    a = load_assignment(folder, files_known=told.append)
+    assert told[0] == a.spec.files and told[1:] == ["scene"] * len(a.scenes)
+    told.clear()
+    assert load_assignment(folder, files_known=told.append).spec.files == a.spec.files and told == []
+
+
 def test_reference_frames_are_reused_and_a_damaged_file_is_rendered_again(session, tmp_path, monkeypatch):
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
     a = load_assignment("phong")

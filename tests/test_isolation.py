@@ -238,6 +238,15 @@ def test_the_students_program_is_compiled_once_and_ahead_of_everything_else(assi
         again_result, _ = worker.grade(a, good)
         assert again_result.score == 1.0
 
+        # sent ahead while the assignment is validated (`grade`'s files_known), then by Worker.grade:
+        # one compile, and the grade takes its answer
+        sent.clear()
+        worker.gl.compile_ahead(good.vertex, good.fragment)
+        early, _ = worker.grade(a, good)
+        compiles = [m for m in sent if isinstance(m, Compile) and m.fragment == good.fragment]
+        assert early.score == 1.0 and len(compiles) == 1
+        assert any(isinstance(m, Render) and m.program == compiles[0].rid for m in sent)
+
 
 def test_messages_carry_large_arrays_as_they_lie_and_small_ones_in_the_pickle():
     """protocol.send/receive over a real pipe: frame-sized arrays travel out of band (one

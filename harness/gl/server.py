@@ -462,8 +462,9 @@ class RemoteGL:
         """Send a student's program now, even before the child has made its GL context (the
         request waits in the pipe): `compile` of the same sources takes its answer. The child
         compiles while the grader imports and plans, instead of waiting for them."""
-        if self._conn is None:
-            return
+        ahead = self._ahead.get((vertex, fragment))
+        if self._conn is None or (ahead is not None and ahead.generation == self.generation):
+            return  # sent already (grade sends it while the assignment is validated, then Worker.grade)
         rid = next(self._ids)
         self._send(Compile(rid, vertex, fragment))
         self._ahead[(vertex, fragment)] = Ticket(self, rid, self.generation)
