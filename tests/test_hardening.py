@@ -181,6 +181,36 @@ def test_the_cache_is_off_when_its_signing_key_is_readable_by_others(tmp_path, m
         refcache._secret.cache_clear()
 
 
+
+def _first_key(queue, config, barrier):  # a process of the race below: forked, so a module-level function
+    os.environ["XDG_CONFIG_HOME"] = config
+    from shadergrade.cache import store
+
+    store._secret.cache_clear()
+    barrier.wait()  # every process asks for the key at the same moment
+    queue.put(store._secret())
+
+
+@pytest.mark.subprocess
+def test_processes_that_make_the_signing_key_together_all_get_it(tmp_path):
+    """A batch's workers start together and each asks for the cache's key the first time: one that
+    read the file another had only just created would find it empty, and cache nothing for the
+    whole batch (1 in 15 processes did, 8 at a time). The key appears whole or not at all."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("fork")
+    for r in range(25):
+        queue, barrier = ctx.Queue(), ctx.Barrier(8)
+        config = str(tmp_path / f"config{r}")
+        procs = [ctx.Process(target=_first_key, args=(queue, config, barrier)) for _ in range(8)]
+        for proc in procs:
+            proc.start()
+        keys = [queue.get(timeout=60) for _ in procs]
+        for proc in procs:
+            proc.join(60)
+        assert None not in keys and len(set(keys)) == 1, r
+        assert os.listdir(Path(config) / "shadergrade") == ["cache.key"]  # no half-made file left
+
 # -- 3. special files and hostile names ------------------------------------------------------------
 
 def _fifo(path: Path) -> Path:

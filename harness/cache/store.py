@@ -51,13 +51,19 @@ def _secret() -> bytes | None:
     path = folder / "cache.key"
     try:
         folder.mkdir(parents=True, exist_ok=True, mode=0o700)
-        try:
-            fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
-        except FileExistsError:
-            pass
-        else:
-            with os.fdopen(fd, "wb") as fh:
-                fh.write(secrets.token_bytes(32))
+        if not path.exists():
+            # written whole under another name, then linked into place (which fails if it exists):
+            # the workers of a batch start together, and one that read a key file another had only
+            # created would find it empty and cache nothing for the whole batch
+            fd, tmp = tempfile.mkstemp(dir=folder, prefix=".cache.key.")
+            try:
+                with os.fdopen(fd, "wb") as fh:
+                    fh.write(secrets.token_bytes(32))
+                os.link(tmp, path)
+            except FileExistsError:
+                pass
+            finally:
+                os.unlink(tmp)
         fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)  # a FIFO planted there never blocks
         with os.fdopen(fd, "rb") as fh:
             st = os.fstat(fh.fileno())
