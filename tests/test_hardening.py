@@ -199,7 +199,7 @@ def test_processes_that_make_the_signing_key_together_all_get_it(tmp_path):
     import multiprocessing as mp
 
     ctx = mp.get_context("fork")
-    for r in range(25):
+    for r in range(10):  # before the fix about half the rounds had a process without the key
         queue, barrier = ctx.Queue(), ctx.Barrier(8)
         config = str(tmp_path / f"config{r}")
         procs = [ctx.Process(target=_first_key, args=(queue, config, barrier)) for _ in range(8)]
