@@ -211,6 +211,22 @@ def test_processes_that_make_the_signing_key_together_all_get_it(tmp_path):
         assert None not in keys and len(set(keys)) == 1, r
         assert os.listdir(Path(config) / "shadergrade") == ["cache.key"]  # no half-made file left
 
+
+def test_the_signing_key_is_made_where_the_file_system_has_no_hard_links(tmp_path, monkeypatch):
+    from shadergrade.cache import store
+
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    monkeypatch.setattr(os, "link", lambda *a: (_ for _ in ()).throw(PermissionError(1, "no hard links here")))
+    store._secret.cache_clear()
+    try:
+        key = store._secret()
+        assert key is not None and len(key) == 32
+        assert os.listdir(tmp_path / "config" / "shadergrade") == ["cache.key"]
+        store._secret.cache_clear()
+        assert store._secret() == key  # read back, not made again
+    finally:
+        store._secret.cache_clear()
+
 # -- 3. special files and hostile names ------------------------------------------------------------
 
 def _fifo(path: Path) -> Path:

@@ -59,9 +59,16 @@ def _secret() -> bytes | None:
             try:
                 with os.fdopen(fd, "wb") as fh:
                     fh.write(secrets.token_bytes(32))
-                os.link(tmp, path)
-            except FileExistsError:
-                pass
+                try:
+                    os.link(tmp, path)
+                except FileExistsError:
+                    pass
+                except OSError:  # a file system without hard links: made in place, as it always was
+                    try:
+                        with os.fdopen(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600), "wb") as fh:
+                            fh.write(secrets.token_bytes(32))
+                    except FileExistsError:
+                        pass
             finally:
                 os.unlink(tmp)
         fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)  # a FIFO planted there never blocks
