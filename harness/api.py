@@ -65,4 +65,4 @@ def grade_class(submissions: PathLike, assignment: PathLike | None = None, *, ou
                     images=images, software=software, progress=False)
     rows = report.read_rows(run.jsonl)
     report.build(run.jsonl, Path(out), rows)
-    return rows
+    return list(rows)

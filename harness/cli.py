@@ -391,11 +391,12 @@ def report_cmd(*, jsonl: Path, out: Path, lms: str | None = None, lms_sheet: Pat
     return EXIT_PASSED
 
 
-def _lms_export(rows: list[Any], out: Path, kind: str, sheet: Path | None, column: str | None) -> None:
-    """The file the LMS's own grade import reads, beside grades.csv; who is left out, and why."""
+def _lms_export(rows: Any, out: Path, kind: str, sheet: Path | None, column: str | None) -> None:
+    """The file the LMS's own grade import reads, beside grades.csv; who is left out, and why
+    (`rows`: report.ClassRows)."""
     from .batch import lms
 
-    name = column or next((r.result.assignment for r in rows if r.result is not None), "shadergrade")
+    name = column or next((r.result.assignment for r in rows.summaries if r.result is not None), "shadergrade")
     done = lms.export(rows, kind, out, column=name, sheet=sheet)
     sys.stdout.write(f"{kind}: {done.path} ({done.written} grades")
     sys.stdout.write(f", filled into {sheet.name})\n" if sheet else ")\n")
@@ -422,32 +423,40 @@ def merge(*, out: Path, shards: list[Path], lms: str | None = None, lms_sheet: P
 
 
 def _merge(out: Path, shards: list[Path]) -> int:
+    import heapq
     import json
     import shutil
 
     from .batch import report
     from .errors import InputError
 
-    lines = []
+    classes = []
     where: dict[str, Path] = {}
     for shard in shards:
         jsonl = shard / "results.jsonl"
         if not jsonl.is_file():
             raise InputError(f"{shard}: has no results.jsonl; give the --out folders of the shard runs")
-        for row in report.read_rows(jsonl):  # a shard --resume repaired: its last line for a student, as report
-            if row.student in where:  # the same folder twice, or shards of two different splits
-                raise InputError(f"{row.student} is in both {where[row.student]} and {shard}",
+        rows = report.read_rows(jsonl)  # a shard --resume repaired: its last line for a student, as report
+        for seen in rows.summaries:
+            if seen.student in where:  # the same folder twice, or shards of two different splits
+                raise InputError(f"{seen.student} is in both {where[seen.student]} and {shard}",
                                  hint="give each shard's --out folder once, all from the same --shard K/N split")
-            where[row.student] = shard
-            lines.append(row)
+            where[seen.student] = shard
+        classes.append(rows)
         if (shard / "students").is_dir() and shard.resolve() != out.resolve():
             shutil.copytree(shard / "students", out / "students", dirs_exist_ok=True)
     from .report.json_report import batch_row_to_dict
     from .version import tool_version
 
-    with (out / "results.jsonl").open("w", encoding="utf-8") as fh:
-        for row in sorted(lines, key=lambda r: r.student):
-            fh.write(json.dumps(batch_row_to_dict(row, tool_version=tool_version())) + "\n")
+    merged = out / "results.jsonl"
+    made = merged.with_name(merged.name + ".merging")  # written aside: a shard's own file may be `merged`
+    try:
+        with made.open("w", encoding="utf-8") as fh:
+            for row in heapq.merge(*classes, key=lambda r: r.student):  # each shard's rows come by student
+                fh.write(json.dumps(batch_row_to_dict(row, tool_version=tool_version())) + "\n")
+        os.replace(made, merged)
+    finally:
+        made.unlink(missing_ok=True)
     from .batch import similarity
 
     fingerprints: dict[str, str] = {}
@@ -460,7 +469,7 @@ def _merge(out: Path, shards: list[Path]) -> int:
     if fingerprints:
         similarity.write(out / "similarity.json", fingerprints, reference=reference, template=template)
     html, csv_path = report.build(out / "results.jsonl", out)
-    sys.stdout.write(f"merged {len(lines)} students from {len(shards)} shards\nreport: {html}\ngrades: {csv_path}\n")
+    sys.stdout.write(f"merged {len(where)} students from {len(shards)} shards\nreport: {html}\ngrades: {csv_path}\n")
     return EXIT_PASSED
 
 

@@ -450,10 +450,10 @@ def test_the_batch_summary_names_every_kind_of_error_not_only_compile_errors(tmp
             row("k", (SourceProblem("phong.vert", None, "names", "contract"),), "contract"),
             row("i", (SourceProblem("phong.vert", None, "no vertex shader found", "input"),), "input"),
             row("t", (), "timeout"), row("x", (), "crash")]
-    o = report.overview(rows)
+    o = report.overview([report.summary(r) for r in rows])
     assert o["error_kinds"] == [(2, "with compile or link errors"), (1, "with contract errors (names, types)"),
                                 (1, "with missing or unreadable files"), (2, "whose shaders hung or crashed")]
-    report.write_html(rows, tmp_path / "index.html")
+    report.write_html(report.ClassRows.held(rows), tmp_path / "index.html")
     text = (tmp_path / "index.html").read_text()
     summary = text[text.index('<p id="summary">'):].split("</p>")[0]
     assert "2 with compile or link errors; 1 with contract errors" in summary and "2 whose shaders hung" in summary

@@ -268,5 +268,5 @@ def test_totals_carry_no_float_noise_on_any_platform(case_points, shown, tmp_pat
         total += t["score"]  # as the reporter adds them (a reduce from 0)
     assert earned["max_score"] == total == shown and earned["max_score"] + missed["max_score"] == 60.0
     assert gradescope.results(result)["score"] == shown
-    report.write_csv([BatchRow(student="s", result=result)], tmp_path / "grades.csv")
+    report.write_csv([report.summary(BatchRow(student="s", result=result))], tmp_path / "grades.csv")
     assert f",{shown:g},60," in (tmp_path / "grades.csv").read_text()

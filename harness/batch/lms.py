@@ -28,6 +28,7 @@ import csv
 import html
 import io
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
@@ -95,9 +96,21 @@ def _write_sheet(sheet: _Sheet, path: Path, *, quote_all: bool = False) -> None:
     path.write_bytes(buffer.getvalue().encode(sheet.encoding))  # utf-16 and utf-8-sig write their BOM
 
 
-def _graded(rows: list[BatchRow], kind: str) -> tuple[dict[str, tuple[BatchRow, GradeResult]], list[str]]:
+@dataclass(frozen=True)
+class _Grade:
+    """What the import file takes of a graded student's row: a class's rows are gone through one
+    at a time, and only this of each is kept."""
+
+    student: str
+    name: str  # the name the LMS wrote (`_name`)
+    points: float
+    max_points: float
+    feedback: str  # Moodle's feedback comment ("" for the others)
+
+
+def _graded(rows: Iterable[BatchRow], kind: str) -> tuple[dict[str, _Grade], list[str]]:
     """The graded students by their id in `kind`, and those without one (why)."""
-    ids: dict[str, tuple[BatchRow, GradeResult]] = {}
+    ids: dict[str, _Grade] = {}
     missing: list[str] = []
     for row in rows:
         if row.result is None:
@@ -106,7 +119,9 @@ def _graded(rows: list[BatchRow], kind: str) -> tuple[dict[str, tuple[BatchRow, 
             came = f"a {row.lms.lms} download" if row.lms else (row.source or "a folder")
             missing.append(f"{row.student} (no {kind.capitalize()} id: graded from {came})")
         else:
-            ids[row.lms.user_id] = (row, row.result)
+            r = row.result
+            ids[row.lms.user_id] = _Grade(row.student, _name(row), r.points, r.max_points,
+                                          feedback(r) if kind == "moodle" else "")
     return ids, missing
 
 
@@ -137,7 +152,7 @@ def _canvas_own(row: list[str]) -> bool:
     return "Points Possible" in first or all(re.fullmatch(r"\s*(Muted|Manual Posting.*)?\s*", c, re.I) for c in row)
 
 
-def _fill(sheet: _Sheet, key: int, value: int, graded: dict[str, tuple[BatchRow, GradeResult]],
+def _fill(sheet: _Sheet, key: int, value: int, graded: dict[str, _Grade],
           key_of: re.Pattern[str], comments: int | None, kind: str) -> tuple[int, set[str], list[str]]:
     """Put each graded student's grade in their row (found by column `key`): how many, whose, and
     the rows nobody graded."""
@@ -151,10 +166,10 @@ def _fill(sheet: _Sheet, key: int, value: int, graded: dict[str, tuple[BatchRow,
         if m is None or m.group(1) not in graded:
             idle.append(row[key].strip() or row[0].strip())
             continue
-        result = graded[m.group(1)][1]
-        row[value] = points(result.points)
+        grade = graded[m.group(1)]
+        row[value] = points(grade.points)
         if comments is not None:
-            row[comments] = feedback(result)
+            row[comments] = grade.feedback
         written += 1
         seen.add(m.group(1))
     return written, seen, idle
@@ -201,12 +216,12 @@ def read_sheet(kind: str, sheet: Path, column: str) -> _Layout:
                    _column(header, column, re.compile(r"^(.*?)\s*(?:\[[^\]]*\])?\s*\|\s*(\d+)$")), None)
 
 
-def export(rows: list[BatchRow], kind: str, out: Path, *, column: str, sheet: Path | None = None) -> Export:
+def export(rows: Iterable[BatchRow], kind: str, out: Path, *, column: str, sheet: Path | None = None) -> Export:
     """Write `kind`'s import file into `out` (FILES[kind]): from the exported `sheet` where given."""
     if kind not in KINDS:
         raise InputError(f"--lms {kind}: give one of {', '.join(KINDS)}")
     graded, missing = _graded(rows, kind)
-    maximum = next((points(r.max_points) for _, r in graded.values()), "")
+    maximum = next((points(g.max_points) for g in graded.values()), "")
     path = out / FILES[kind]
     if sheet is None:
         return _fresh(kind, path, graded, missing, column, maximum)
@@ -221,8 +236,8 @@ def export(rows: list[BatchRow], kind: str, out: Path, *, column: str, sheet: Pa
             if kind == "canvas" and r and "Points Possible" in r[0]:
                 r[at] = maximum
     written, seen, idle = _fill(table, layout.key, at, graded, layout.key_of, layout.comments, kind)
-    unmatched = missing + [f"{row.student} ({kind.capitalize()} id {who} is not in {sheet.name})"
-                           for who, (row, _) in sorted(graded.items()) if who not in seen]
+    unmatched = missing + [f"{g.student} ({kind.capitalize()} id {who} is not in {sheet.name})"
+                           for who, g in sorted(graded.items()) if who not in seen]
     _write_sheet(table, path, quote_all=kind == "blackboard" and table.delimiter == ",")
     return Export(path, written, tuple(unmatched), tuple(idle))
 
@@ -232,20 +247,19 @@ def _name(row: BatchRow) -> str:
     return str(cell(row.lms.name if row.lms else ""))
 
 
-def _fresh(kind: str, path: Path, graded: dict[str, tuple[BatchRow, GradeResult]], missing: list[str],
+def _fresh(kind: str, path: Path, graded: dict[str, _Grade], missing: list[str],
            column: str, maximum: str) -> Export:
     """The import file from what the downloads said of each student, where no exported sheet is given."""
-    ordered = sorted(graded.items(), key=lambda kv: kv[1][0].student)
+    ordered = sorted(graded.items(), key=lambda kv: kv[1].student)
     if kind == "canvas":
         rows = [[*_CANVAS_STUDENT, column], ["Points Possible", "", "", "", "", maximum]]
-        rows += [[_name(row), uid, "", "", "", points(r.points)] for uid, (row, r) in ordered]
+        rows += [[g.name, uid, "", "", "", points(g.points)] for uid, g in ordered]
     elif kind == "moodle":
         # the time this file was written: Moodle skips a grade it holds from later than this (its stale check)
         now = datetime.now(timezone.utc).replace(microsecond=0).isoformat()
         rows = [["Identifier", "Full name", "Grade", "Maximum Grade", "Last modified (grade)", "Feedback comments"]]
-        rows += [[f"{PARTICIPANT}{uid}", _name(row), points(r.points), maximum, now, feedback(r)]
-                 for uid, (row, r) in ordered]
+        rows += [[f"{PARTICIPANT}{uid}", g.name, points(g.points), maximum, now, g.feedback] for uid, g in ordered]
     else:
-        rows = [["Username", column]] + [[uid, points(r.points)] for uid, (_, r) in ordered]
+        rows = [["Username", column]] + [[uid, points(g.points)] for uid, g in ordered]
     _write_sheet(_Sheet(rows, ",", "utf-8"), path, quote_all=kind == "blackboard")
     return Export(path, len(ordered), tuple(missing), ())

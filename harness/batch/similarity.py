@@ -20,11 +20,12 @@ from __future__ import annotations
 import json
 import math
 import re
-from collections import Counter
-from collections.abc import Iterable
+from collections.abc import Collection, Hashable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
+
+import numpy as np
 
 from ..glsl import ShaderSource
 
@@ -97,8 +98,36 @@ class Flag:
     likeness: float
 
 
-def _alike(runs: dict[str, frozenset[int]], threshold: float) -> list[tuple[str, str, float]]:
-    """Every pair (a, b), a < b, at least `threshold` alike, with its likeness, the most alike first.
+def _alike(runs: Mapping[str, Collection[Hashable]], threshold: float) -> list[tuple[str, str, float]]:
+    """Every pair (a, b), a < b, at least `threshold` alike, with its likeness, the most alike first."""
+    return _alike_numbered({s: _numbered(rs) for s, rs in runs.items()}, threshold)
+
+
+def _numbered(runs: Iterable[Hashable]) -> np.ndarray:
+    """A set of runs as the sorted numbers of its runs: each run's hash, the same for the same run
+    throughout a process. Sets of numbers intersect as the runs do, so every likeness is the same
+    to the bit unless two of a class's different runs share a 64-bit hash (for 10^6 runs, a chance
+    of about 3 in 10^8); and a class's runs are held as 8 bytes each, never as the runs (a class of
+    500 held 35 MB of them as tuples, 9 MB as sets of numbers)."""
+    return np.unique(np.fromiter((hash(r) for r in runs), np.int64))
+
+
+def _common(a: np.ndarray, b: np.ndarray) -> int:
+    """How many numbers two sorted arrays of distinct numbers share."""
+    if not len(a) or not len(b):
+        return 0
+    at = np.searchsorted(b, a)
+    at[at == len(b)] = len(b) - 1
+    return int(np.count_nonzero(b[at] == a))
+
+
+def _jaccard(a: np.ndarray, b: np.ndarray) -> float:
+    both = _common(a, b)
+    return both / (len(a) + len(b) - both)  # |A u B| = |A| + |B| - |A n B|: the same number as counting it
+
+
+def _alike_numbered(runs: dict[str, np.ndarray], threshold: float) -> list[tuple[str, str, float]]:
+    """`_alike` of sets already numbered (`_numbered`).
 
     Comparing every pair is quadratic: 4.6 s for a class of 500, in every report. Prefix filtering
     (Chaudhuri, Ganti & Kaushik, ICDE 2006; Bayardo, Ma & Srikant, WWW 2007) finds the same
@@ -107,26 +136,29 @@ def _alike(runs: dict[str, frozenset[int]], threshold: float) -> list[tuple[str,
     |R| - ceil(t |R|) + 1 of R's (and of S's, alike): a pair that shares none of those cannot
     be flagged. Students write their own code in the rarest runs, so few pairs are left to count.
     """
-    shared = Counter(r for rs in runs.values() for r in rs)
-    rank = {r: i for i, r in enumerate(sorted(shared, key=lambda r: (shared[r], r)))}
-    ordered = {s: sorted(rank[r] for r in rs) for s, rs in runs.items()}  # small numbers, fast to intersect
-    sets = {s: frozenset(o) for s, o in ordered.items()}
+    students = sorted(runs)
+    if not students:
+        return []
+    values, shared = np.unique(np.concatenate([runs[s] for s in students]), return_counts=True)
+    rank = np.empty(len(values), np.int64)
+    rank[np.lexsort((values, shared))] = np.arange(len(values))  # rarest first; any one order finds the same pairs
+    ordered = {s: np.sort(rank[np.searchsorted(values, runs[s])]) for s in students}
+    del values, shared, rank
     bar = threshold - 1e-9  # a float's t |R| may land a hair above the integer: err on the longer prefix
     seen: dict[int, list[str]] = {}
     pairs: set[tuple[str, str]] = set()
-    for s in sorted(ordered):
+    for s in students:
         o = ordered[s]
-        for r in o[:len(o) - math.ceil(bar * len(o)) + 1]:
+        for r in o[:len(o) - math.ceil(bar * len(o)) + 1].tolist():
             earlier = seen.setdefault(r, [])
             pairs.update((a, s) for a in earlier)
             earlier.append(s)
     out = []
     for a, b in pairs:
-        la, lb = len(sets[a]), len(sets[b])
+        la, lb = len(ordered[a]), len(ordered[b])
         if min(la, lb) < bar * max(la, lb):  # J <= |small| / |large|
             continue
-        both = len(sets[a] & sets[b])
-        j = both / (la + lb - both)  # |A u B| = |A| + |B| - |A n B|: the same number as counting it
+        j = _jaccard(ordered[a], ordered[b])
         if j >= threshold:
             out.append((a, b, j))
     return sorted(out, key=lambda p: (-p[2], p[0], p[1]))
@@ -136,26 +168,18 @@ def flags(fingerprints: dict[str, str], *, reference: Iterable[str] = (), templa
     """Every pair of students at least SAME alike, and every student at least LIKE_REFERENCE alike
     to one of the reference's fingerprints (its variants) or LIKE_TEMPLATE to the template's; the
     most alike first. Empty fingerprints (nothing readable) are never flagged."""
-    # each run as a number, the same for the same run throughout: sets of numbers intersect as the
-    # runs do (the same likeness to the bit), and a class's runs, most of them shared, are held once
-    # rather than once a student (a class of 500 held 35 MB of them)
-    ids: dict[tuple[str, ...], int] = {}
-
-    def numbered(fp: str) -> frozenset[int]:
-        return frozenset(ids.setdefault(r, len(ids)) for r in _runs(fp))
-
-    runs = {s: numbered(fp) for s, fp in fingerprints.items() if fp.strip(" |")}
+    runs = {s: _numbered(_runs(fp)) for s, fp in fingerprints.items() if fp.strip(" |")}
     out: list[Flag] = []
-    for a, b, j in _alike(runs, SAME):
+    for a, b, j in _alike_numbered(runs, SAME):
         out.append(Flag((a, b), "alike", round(j, 3)))
-    refs = [numbered(r) for r in reference]
-    tmpl = numbered(template) if template else frozenset()
+    refs = [_numbered(_runs(r)) for r in reference]
+    tmpl = _numbered(_runs(template)) if template else None
     for s, rs in sorted(runs.items()):
-        best = max((len(rs & r) / len(rs | r) for r in refs), default=0.0)
+        best = max((_jaccard(rs, r) for r in refs), default=0.0)
         if best >= LIKE_REFERENCE:
             out.append(Flag((s,), "reference", round(best, 3)))
-        if tmpl and len(rs & tmpl) / len(rs | tmpl) >= LIKE_TEMPLATE:
-            out.append(Flag((s,), "template", round(len(rs & tmpl) / len(rs | tmpl), 3)))
+        if tmpl is not None and (like := _jaccard(rs, tmpl)) >= LIKE_TEMPLATE:
+            out.append(Flag((s,), "template", round(like, 3)))
     return sorted(out, key=lambda f: (-f.likeness, f.students))
 
 

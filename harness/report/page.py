@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
+from collections.abc import Iterable
 from pathlib import Path
 
 from ..results import BatchRow, GradeResult
@@ -62,7 +63,7 @@ def _inline(result: GradeResult, folder: Path) -> GradeResult:
     return dataclasses.replace(result, cases=tuple(cases))
 
 
-def write_feedback(rows: list[BatchRow], report: Path, dest: Path) -> int:
+def write_feedback(rows: Iterable[BatchRow], report: Path, dest: Path) -> int:
     """One page per graded student, `dest/STUDENT.html`, to hand back: the student's view (hidden
     scenes as "hidden: N points"), the pictures inside the page. Returns how many were written."""
     from .redact import for_students
