@@ -103,3 +103,26 @@ def test_random_sets_of_every_size_agree_with_every_pair():
             runs[f"r{i:03d}"] = frozenset(s)
     for threshold in (0.9, 0.75, 0.5, 0.2):
         assert sim._alike(runs, threshold) == every_pair(runs, threshold)
+
+
+def test_the_likeness_search_holds_each_students_runs_as_numbers():
+    """Memory that grows with the class: each student's runs are held as 8-byte numbers, never as
+    the tuples of tokens they are (those took 182 kB a student of these at the search's peak; 20 kB
+    now). Students of 400 tokens each, none alike: every run is theirs alone, as in a real class."""
+    import tracemalloc
+
+    rng = random.Random(7)
+    words = [f"${i}" for i in range(40)] + ["+", "*", "dot", "max", "(", ")", ";", "=", "1.0", "normalize", "vec3"]
+
+    def peak(n: int) -> int:
+        prints = {f"s{i:04d}": " ".join(rng.choice(words) for _ in range(400)) for i in range(n)}
+        tracemalloc.start()
+        try:
+            assert sim.flags(prints) == []
+            return tracemalloc.get_traced_memory()[1]
+        finally:
+            tracemalloc.stop()
+
+    peak(5)
+    per_student = (peak(220) - peak(20)) / 200
+    assert per_student < 40_000, per_student

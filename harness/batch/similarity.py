@@ -91,7 +91,7 @@ def likeness(a: str, b: str) -> float:
     return len(ra & rb) / len(ra | rb) if ra or rb else 0.0
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)  # slots: a class of copies has tens of thousands of flags
 class Flag:
     students: tuple[str, ...]  # two students, or one and what it copies
     what: str  # "alike", "reference", "template"
@@ -145,23 +145,28 @@ def _alike_numbered(runs: dict[str, np.ndarray], threshold: float) -> list[tuple
     ordered = {s: np.sort(rank[np.searchsorted(values, runs[s])]) for s in students}
     del values, shared, rank
     bar = threshold - 1e-9  # a float's t |R| may land a hair above the integer: err on the longer prefix
-    seen: dict[int, list[str]] = {}
-    pairs: set[tuple[str, str]] = set()
-    for s in students:
+    n = len(students)
+    seen: dict[int, list[int]] = {}
+    pairs: set[int] = set()  # (i, j), i < j, the students' places in `students`, as i n + j
+    for k, s in enumerate(students):
         o = ordered[s]
         for r in o[:len(o) - math.ceil(bar * len(o)) + 1].tolist():
             earlier = seen.setdefault(r, [])
-            pairs.update((a, s) for a in earlier)
-            earlier.append(s)
+            pairs.update(i * n + k for i in earlier)
+            earlier.append(k)
+    del seen
     out = []
-    for a, b in pairs:
+    for p in pairs:
+        a, b = students[p // n], students[p % n]
         la, lb = len(ordered[a]), len(ordered[b])
         if min(la, lb) < bar * max(la, lb):  # J <= |small| / |large|
             continue
         j = _jaccard(ordered[a], ordered[b])
         if j >= threshold:
             out.append((a, b, j))
-    return sorted(out, key=lambda p: (-p[2], p[0], p[1]))
+    del pairs
+    out.sort(key=lambda p: (-p[2], p[0], p[1]))
+    return out
 
 
 def flags(fingerprints: dict[str, str], *, reference: Iterable[str] = (), template: str = "") -> list[Flag]:
@@ -169,8 +174,11 @@ def flags(fingerprints: dict[str, str], *, reference: Iterable[str] = (), templa
     to one of the reference's fingerprints (its variants) or LIKE_TEMPLATE to the template's; the
     most alike first. Empty fingerprints (nothing readable) are never flagged."""
     runs = {s: _numbered(_runs(fp)) for s, fp in fingerprints.items() if fp.strip(" |")}
+    alike = _alike_numbered(runs, SAME)
+    alike.reverse()
     out: list[Flag] = []
-    for a, b, j in _alike_numbered(runs, SAME):
+    while alike:  # each pair let go as its flag is made: a class of copies has tens of thousands
+        a, b, j = alike.pop()
         out.append(Flag((a, b), "alike", round(j, 3)))
     refs = [_numbered(_runs(r)) for r in reference]
     tmpl = _numbered(_runs(template)) if template else None
