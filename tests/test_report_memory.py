@@ -103,3 +103,8 @@ def test_a_file_that_changes_under_the_report_is_told_not_shown_half_old(tmp_pat
         fh.write(json.dumps(batch_row_to_dict(heavy_row("cy"))) + "\n")
     with pytest.raises(InputError, match="changed while the report was made"):
         list(read)
+
+
+def test_a_results_file_that_is_not_there_reads_as_no_rows(tmp_path):
+    read = report.read_rows(tmp_path / "results.jsonl")
+    assert read.summaries == () and list(read) == [] and len(read) == 0

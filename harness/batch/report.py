@@ -100,6 +100,7 @@ def read_rows(jsonl: Path) -> ClassRows:
     """Each student's latest line of a results.jsonl, by student. A source graded later under
     another id (its id changed: a folder that clashes with it arrived) is that id's alone: the
     line of its old id goes."""
+    stamp = _stamp(jsonl)  # before the first read: a line added while it is read is a change too
     latest: dict[str, tuple[At, Summary]] = {}
     owner: dict[str, str] = {}  # source -> the id its latest line has
     for at, row in scan_jsonl(jsonl):
@@ -112,9 +113,10 @@ def read_rows(jsonl: Path) -> ClassRows:
             owner[row.source] = row.student
     order = sorted(latest)
     where = [latest[k][0] for k in order]
-    stamp = _stamp(jsonl)
 
     def again() -> Iterator[BatchRow]:
+        if not where:  # no rows (or no file): nothing to read again
+            return
         with jsonl.open("rb") as fh:
             if _stamp(jsonl) != stamp:
                 raise _changed(jsonl)
@@ -127,8 +129,11 @@ def read_rows(jsonl: Path) -> ClassRows:
     return ClassRows(tuple(latest[k][1] for k in order), again)
 
 
-def _stamp(path: Path) -> tuple[int, int]:
-    st = os.stat(path)
+def _stamp(path: Path) -> tuple[int, int] | None:
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        return None
     return st.st_size, st.st_mtime_ns
 
 
