@@ -345,11 +345,30 @@ def test_the_command_writes_validates_and_shows_its_progress(session, tmp_path):
     assert again.returncode == 2 and "already holds an assignment.yaml" in again.stderr
 
 
+def hanging_solution(folder: Path) -> Path:
+    """The endless_loop fixture, its loop made to outlast any time limit on llvmpipe too. llvmpipe
+    ends every loop of a shader after 65535 iterations in all (LP_MAX_TGSI_LOOP_ITERATIONS, Mesa's
+    gallivm/lp_bld_limits.h), so the fixture's loop, one multiply a turn, ends after 2 to 4 s of
+    CPU a scene: about the limit, so whether it was cut off depended on the machine's speed (init
+    went on with its frames on a busy CI runner). A body of 128 sines written out (no inner loop:
+    its turns would count against the same 65535) makes those turns cost minutes."""
+    import shutil
+
+    shutil.copytree(SUBMISSIONS / "endless_loop", folder)
+    frag = folder / "phong.frag"
+    loop = "        k = k * 1.0000001 + 1.0;\n"
+    text = frag.read_text()
+    assert loop in text
+    frag.write_text(text.replace(loop, "        k = k * 1.0000001 + 1.0 + abs(sin(k)) * 1e-30;\n" * 128))
+    return folder
+
+
 @pytest.mark.subprocess
 def test_a_solution_that_hangs_is_told_and_nothing_is_written(session, tmp_path):
     """A "solution" that never finishes a frame runs in a render server of its own: init stops at
     its first full render, says so, and writes nothing."""
-    hangs = _run("init", "--solution", str(SUBMISSIONS / "endless_loop"), "--out", str(tmp_path / "hung"))
+    solution = hanging_solution(tmp_path / "solution")
+    hangs = _run("init", "--solution", str(solution), "--out", str(tmp_path / "hung"))
     assert hangs.returncode == 2 and "the solution's render failed (timeout" in hangs.stderr, hangs.stderr
     assert not (tmp_path / "hung" / "assignment.yaml").exists()
 
