@@ -118,7 +118,7 @@ def test_the_likeness_search_holds_each_students_runs_as_numbers():
         prints = {f"s{i:04d}": " ".join(rng.choice(words) for _ in range(400)) for i in range(n)}
         tracemalloc.start()
         try:
-            assert sim.flags(prints) == []
+            assert len(sim.flags(prints)) == 0
             return tracemalloc.get_traced_memory()[1]
         finally:
             tracemalloc.stop()
@@ -126,3 +126,29 @@ def test_the_likeness_search_holds_each_students_runs_as_numbers():
     peak(5)
     per_student = (peak(220) - peak(20)) / 200
     assert per_student < 40_000, per_student
+
+
+def test_the_flags_are_the_definitions_pairs_and_copies_most_alike_first(fixture_prints):
+    """sim.flags against its definition worked out set by set: every pair at least SAME alike, every
+    student at least LIKE_REFERENCE alike to a reference fingerprint or LIKE_TEMPLATE to the
+    template's; 3 digits; the most alike first, then by the students (a student alone before a
+    pair it begins), a student's reference flag before its template flag."""
+    rng = random.Random(3)
+    bases = rng.sample(fixture_prints, 4)
+    prints = {f"s{i:03d}": " ".join(perturbed(rng, rng.choice(bases).split(), rng.choice([0, 0, 1, 3, 9])))
+              for i in range(80)}
+    reference, template = [bases[0], bases[1]], bases[0]  # the template and a reference alike: both flags
+    runs = {s: sim._runs(fp) for s, fp in prints.items()}
+    expected = [((a, b), "alike", round(j, 3)) for a, b, j in every_pair(runs, sim.SAME)]
+    for s, rs in sorted(runs.items()):
+        best = max(len(rs & sim._runs(r)) / len(rs | sim._runs(r)) for r in reference)
+        if best >= sim.LIKE_REFERENCE:
+            expected.append(((s,), "reference", round(best, 3)))
+        t = sim._runs(template)
+        if len(rs & t) / len(rs | t) >= sim.LIKE_TEMPLATE:
+            expected.append(((s,), "template", round(len(rs & t) / len(rs | t), 3)))
+    expected.sort(key=lambda f: (-f[2], f[0]))
+    got = sim.flags(prints, reference=reference, template=template)
+    assert [(f.students, f.what, f.likeness) for f in got] == expected
+    assert {"alike", "reference", "template"} <= {f[1] for f in expected}  # every kind is there to be ordered
+    assert len(got) == len(expected) and got[-1] == got[len(got) - 1] and got[:2] == [got[0], got[1]]

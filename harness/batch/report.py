@@ -251,7 +251,7 @@ def template() -> Any:
     return env.get_template("report.html")
 
 
-def write_html(rows: ClassRows, path: Path, flags: list[Any] | None = None) -> None:
+def write_html(rows: ClassRows, path: Path, flags: Sequence[Any] | None = None) -> None:
     """The page: the totals and the table from the rows' summaries, a section a student from the
     whole rows, read one at a time as the page is written."""
     summaries = rows.summaries

@@ -20,10 +20,10 @@ from __future__ import annotations
 import json
 import math
 import re
-from collections.abc import Collection, Hashable, Iterable, Mapping
+from collections.abc import Collection, Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, overload
 
 import numpy as np
 
@@ -91,16 +91,48 @@ def likeness(a: str, b: str) -> float:
     return len(ra & rb) / len(ra | rb) if ra or rb else 0.0
 
 
-@dataclass(frozen=True, slots=True)  # slots: a class of copies has tens of thousands of flags
+@dataclass(frozen=True)
 class Flag:
     students: tuple[str, ...]  # two students, or one and what it copies
     what: str  # "alike", "reference", "template"
     likeness: float
 
 
+_WHAT = ("alike", "reference", "template")
+
+
+@dataclass(frozen=True, eq=False)
+class Flags(Sequence[Flag]):
+    """A class's flags, the most alike first, each made when it is read: a class of copies has
+    tens of thousands (every pair of copies is one), held here as four numbers each."""
+
+    students: tuple[str, ...]  # by name: a flag names them by their place here
+    first: np.ndarray  # (n,) the first student's place
+    second: np.ndarray  # (n,) the second's, -1 for a flag of one student
+    what: np.ndarray  # (n,) its place in _WHAT
+    likeness: np.ndarray  # (n,) 3 digits
+
+    def __len__(self) -> int:
+        return len(self.first)
+
+    @overload
+    def __getitem__(self, k: int) -> Flag: ...
+
+    @overload
+    def __getitem__(self, k: slice) -> list[Flag]: ...
+
+    def __getitem__(self, k: int | slice) -> Flag | list[Flag]:
+        if isinstance(k, slice):
+            return [self[i] for i in range(*k.indices(len(self)))]
+        a, b = int(self.first[k]), int(self.second[k])
+        who = (self.students[a], self.students[b]) if b >= 0 else (self.students[a],)
+        return Flag(who, _WHAT[int(self.what[k])], float(self.likeness[k]))
+
+
 def _alike(runs: Mapping[str, Collection[Hashable]], threshold: float) -> list[tuple[str, str, float]]:
     """Every pair (a, b), a < b, at least `threshold` alike, with its likeness, the most alike first."""
-    return _alike_numbered({s: _numbered(rs) for s, rs in runs.items()}, threshold)
+    students, first, second, j = _alike_numbered({s: _numbered(rs) for s, rs in runs.items()}, threshold)
+    return [(students[a], students[b], x) for a, b, x in zip(first.tolist(), second.tolist(), j.tolist(), strict=True)]
 
 
 def _numbered(runs: Iterable[Hashable]) -> np.ndarray:
@@ -126,8 +158,10 @@ def _jaccard(a: np.ndarray, b: np.ndarray) -> float:
     return both / (len(a) + len(b) - both)  # |A u B| = |A| + |B| - |A n B|: the same number as counting it
 
 
-def _alike_numbered(runs: dict[str, np.ndarray], threshold: float) -> list[tuple[str, str, float]]:
-    """`_alike` of sets already numbered (`_numbered`).
+def _alike_numbered(runs: dict[str, np.ndarray], threshold: float
+                    ) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray]:
+    """`_alike` of sets already numbered (`_numbered`): the students by name, and for each pair the
+    places of its two students among them and its likeness, as arrays.
 
     Comparing every pair is quadratic: 4.6 s for a class of 500, in every report. Prefix filtering
     (Chaudhuri, Ganti & Kaushik, ICDE 2006; Bayardo, Ma & Srikant, WWW 2007) finds the same
@@ -137,58 +171,65 @@ def _alike_numbered(runs: dict[str, np.ndarray], threshold: float) -> list[tuple
     be flagged. Students write their own code in the rarest runs, so few pairs are left to count.
     """
     students = sorted(runs)
-    if not students:
-        return []
+    n = len(students)
+    if not n:
+        return [], np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0)
     values, shared = np.unique(np.concatenate([runs[s] for s in students]), return_counts=True)
     rank = np.empty(len(values), np.int64)
     rank[np.lexsort((values, shared))] = np.arange(len(values))  # rarest first; any one order finds the same pairs
-    ordered = {s: np.sort(rank[np.searchsorted(values, runs[s])]) for s in students}
+    ordered = [np.sort(rank[np.searchsorted(values, runs[s])]) for s in students]
     del values, shared, rank
     bar = threshold - 1e-9  # a float's t |R| may land a hair above the integer: err on the longer prefix
-    n = len(students)
     seen: dict[int, list[int]] = {}
-    pairs: set[int] = set()  # (i, j), i < j, the students' places in `students`, as i n + j
-    for k, s in enumerate(students):
-        o = ordered[s]
+    candidates: set[int] = set()  # (i, k), i < k, the students' places, as i n + k
+    for k, o in enumerate(ordered):
         for r in o[:len(o) - math.ceil(bar * len(o)) + 1].tolist():
             earlier = seen.setdefault(r, [])
-            pairs.update(i * n + k for i in earlier)
+            candidates.update(i * n + k for i in earlier)
             earlier.append(k)
     del seen
-    out = []
-    for p in pairs:
-        a, b = students[p // n], students[p % n]
+    pairs = np.fromiter(candidates, np.int64, len(candidates))
+    del candidates
+    first, second = pairs // n, pairs % n
+    j = np.zeros(len(pairs))
+    for p, (a, b) in enumerate(zip(first.tolist(), second.tolist(), strict=True)):
         la, lb = len(ordered[a]), len(ordered[b])
-        if min(la, lb) < bar * max(la, lb):  # J <= |small| / |large|
-            continue
-        j = _jaccard(ordered[a], ordered[b])
-        if j >= threshold:
-            out.append((a, b, j))
-    del pairs
-    out.sort(key=lambda p: (-p[2], p[0], p[1]))
-    return out
+        if min(la, lb) >= bar * max(la, lb):  # else J <= |small| / |large| < t
+            j[p] = _jaccard(ordered[a], ordered[b])
+    keep = j >= threshold
+    first, second, j = first[keep], second[keep], j[keep]
+    order = np.lexsort((second, first, -j))  # the most alike first, then by the students' names
+    return students, first[order], second[order], j[order]
 
 
-def flags(fingerprints: dict[str, str], *, reference: Iterable[str] = (), template: str = "") -> list[Flag]:
+def flags(fingerprints: dict[str, str], *, reference: Iterable[str] = (), template: str = "") -> Flags:
     """Every pair of students at least SAME alike, and every student at least LIKE_REFERENCE alike
     to one of the reference's fingerprints (its variants) or LIKE_TEMPLATE to the template's; the
     most alike first. Empty fingerprints (nothing readable) are never flagged."""
     runs = {s: _numbered(_runs(fp)) for s, fp in fingerprints.items() if fp.strip(" |")}
-    alike = _alike_numbered(runs, SAME)
-    alike.reverse()
-    out: list[Flag] = []
-    while alike:  # each pair let go as its flag is made: a class of copies has tens of thousands
-        a, b, j = alike.pop()
-        out.append(Flag((a, b), "alike", round(j, 3)))
+    students, first, second, j = _alike_numbered(runs, SAME)
+    # each likeness as the page says it (3 digits, Python's rounding), and sorted by that
+    like = [round(x, 3) for x in j.tolist()]
+    whats = [0] * len(like)
     refs = [_numbered(_runs(r)) for r in reference]
     tmpl = _numbered(_runs(template)) if template else None
-    for s, rs in sorted(runs.items()):
+    ones: list[int] = []
+    for i, s in enumerate(students):
+        rs = runs[s]
         best = max((_jaccard(rs, r) for r in refs), default=0.0)
         if best >= LIKE_REFERENCE:
-            out.append(Flag((s,), "reference", round(best, 3)))
-        if tmpl is not None and (like := _jaccard(rs, tmpl)) >= LIKE_TEMPLATE:
-            out.append(Flag((s,), "template", round(like, 3)))
-    return sorted(out, key=lambda f: (-f.likeness, f.students))
+            ones.append(i)
+            whats.append(1)
+            like.append(round(best, 3))
+        if tmpl is not None and (same := _jaccard(rs, tmpl)) >= LIKE_TEMPLATE:
+            ones.append(i)
+            whats.append(2)
+            like.append(round(same, 3))
+    first = np.concatenate([first, np.array(ones, np.int64)])
+    second = np.concatenate([second, np.full(len(ones), -1, np.int64)])  # (a,) before (a, b), as tuples sort
+    likeness = np.array(like, np.float64)
+    order = np.lexsort((second, first, -likeness))  # stable: a student's reference flag before its template one
+    return Flags(tuple(students), first[order], second[order], np.array(whats, np.int8)[order], likeness[order])
 
 
 def write(path: Path, students: dict[str, str], *, reference: list[str], template: str) -> None:
