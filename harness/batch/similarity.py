@@ -17,9 +17,11 @@ of their sets of 5-token runs: 1.0 for the same code renamed, falling as stateme
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import re
+from array import array
 from collections.abc import Collection, Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -180,24 +182,26 @@ def _alike_numbered(runs: dict[str, np.ndarray], threshold: float
     ordered = [np.sort(rank[np.searchsorted(values, runs[s])]) for s in students]
     del values, shared, rank
     bar = threshold - 1e-9  # a float's t |R| may land a hair above the integer: err on the longer prefix
-    seen: dict[int, list[int]] = {}
-    candidates: set[int] = set()  # (i, k), i < k, the students' places, as i n + k
+    seen: dict[int, list[int]] = {}  # a prefix run -> the students so far whose prefix holds it
+    found_first, found_second, found_j = array("q"), array("q"), array("d")
     for k, o in enumerate(ordered):
+        partners: set[int] = set()  # the earlier students k shares a prefix run with: its candidate pairs
         for r in o[:len(o) - math.ceil(bar * len(o)) + 1].tolist():
             earlier = seen.setdefault(r, [])
-            candidates.update(i * n + k for i in earlier)
+            partners.update(earlier)
             earlier.append(k)
+        for i in partners:
+            la, lb = len(ordered[i]), len(o)
+            if min(la, lb) < bar * max(la, lb):  # J <= |small| / |large| < t
+                continue
+            x = _jaccard(ordered[i], o)
+            if x >= threshold:
+                found_first.append(i)
+                found_second.append(k)
+                found_j.append(x)
     del seen
-    pairs = np.fromiter(candidates, np.int64, len(candidates))
-    del candidates
-    first, second = pairs // n, pairs % n
-    j = np.zeros(len(pairs))
-    for p, (a, b) in enumerate(zip(first.tolist(), second.tolist(), strict=True)):
-        la, lb = len(ordered[a]), len(ordered[b])
-        if min(la, lb) >= bar * max(la, lb):  # else J <= |small| / |large| < t
-            j[p] = _jaccard(ordered[a], ordered[b])
-    keep = j >= threshold
-    first, second, j = first[keep], second[keep], j[keep]
+    first, second = np.frombuffer(found_first, np.int64), np.frombuffer(found_second, np.int64)
+    j = np.frombuffer(found_j, np.float64)
     order = np.lexsort((second, first, -j))  # the most alike first, then by the students' names
     return students, first[order], second[order], j[order]
 
@@ -208,28 +212,25 @@ def flags(fingerprints: dict[str, str], *, reference: Iterable[str] = (), templa
     most alike first. Empty fingerprints (nothing readable) are never flagged."""
     runs = {s: _numbered(_runs(fp)) for s, fp in fingerprints.items() if fp.strip(" |")}
     students, first, second, j = _alike_numbered(runs, SAME)
-    # each likeness as the page says it (3 digits, Python's rounding), and sorted by that
-    like = [round(x, 3) for x in j.tolist()]
-    whats = [0] * len(like)
     refs = [_numbered(_runs(r)) for r in reference]
     tmpl = _numbered(_runs(template)) if template else None
-    ones: list[int] = []
+    ones: list[tuple[int, int, float]] = []  # (the student's place, what, likeness)
     for i, s in enumerate(students):
         rs = runs[s]
         best = max((_jaccard(rs, r) for r in refs), default=0.0)
         if best >= LIKE_REFERENCE:
-            ones.append(i)
-            whats.append(1)
-            like.append(round(best, 3))
+            ones.append((i, 1, best))
         if tmpl is not None and (same := _jaccard(rs, tmpl)) >= LIKE_TEMPLATE:
-            ones.append(i)
-            whats.append(2)
-            like.append(round(same, 3))
-    first = np.concatenate([first, np.array(ones, np.int64)])
+            ones.append((i, 2, same))
+    first = np.concatenate([first, np.array([o[0] for o in ones], np.int64)])
     second = np.concatenate([second, np.full(len(ones), -1, np.int64)])  # (a,) before (a, b), as tuples sort
-    likeness = np.array(like, np.float64)
+    what = np.concatenate([np.zeros(len(j), np.int8), np.array([o[1] for o in ones], np.int8)])
+    # each likeness as the page says it, 3 digits by Python's rounding (numpy's may differ in the
+    # last place), and the flags sorted by that
+    likeness = np.fromiter((round(float(x), 3) for x in itertools.chain(j, (o[2] for o in ones))), np.float64,
+                           len(first))
     order = np.lexsort((second, first, -likeness))  # stable: a student's reference flag before its template one
-    return Flags(tuple(students), first[order], second[order], np.array(whats, np.int8)[order], likeness[order])
+    return Flags(tuple(students), first[order], second[order], what[order], likeness[order])
 
 
 def write(path: Path, students: dict[str, str], *, reference: list[str], template: str) -> None:
