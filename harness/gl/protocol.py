@@ -107,12 +107,13 @@ class Compiled:
 
 @dataclass(frozen=True)
 class Frames:
-    """Per pass, the 8-bit planes, one byte of flags a pixel (1: covered, 2: NaN or Inf) and the
-    covered box (the render worked it out): a fifth of the bytes of the float frame, and cheap to
-    split again."""
+    """Per pass, inside the covered box only (the render worked it out): the 8-bit planes and one
+    byte of flags a pixel (1: covered, 2: NaN or Inf); then the box, the colour around it and the
+    frame's size (server._packed). An eighth of the bytes of the float frame, and cheap to split
+    again."""
 
     rid: int
-    frames: list[tuple[Any, Any, tuple[int, int, int, int] | None]]
+    frames: list[tuple[Any, Any, tuple[int, int, int, int] | None, Any, tuple[int, int]]]
 
 
 @dataclass(frozen=True)

@@ -95,9 +95,7 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
         resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
     except (ValueError, OSError):
         pass
-    import numpy as np
-
-    from ..frame import Mesh, is_shared
+    from ..frame import Mesh
     from .context import GLContext
 
     GLContext._instance = None  # a context inherited through fork would be unusable
@@ -139,9 +137,7 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
             elif isinstance(request, Render):
                 frames = gl.render_passes(programs[request.program], request.plan, meshes[request.mesh_key],
                                           request.passes, request.size, request.background, request.state)
-                send(Frames(rid, [(f.planes, f.covered.view(np.uint8) | (f.nonfinite.view(np.uint8) << 1)
-                                   if not is_shared(f.nonfinite) else f.covered.view(np.uint8),  # no NaN
-                                   f.box) for f in frames]))
+                send(Frames(rid, [_packed(f) for f in frames]))
             elif isinstance(request, Release):
                 program = programs.pop(request.program, None)
                 if program is not None:
@@ -152,6 +148,46 @@ def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
         except BaseException as exc:  # a driver error or a bug of ours: report it and stop
             send(Fault(rid, "crash", f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}"))
             os._exit(1)
+
+
+def _packed(frame: Frame) -> tuple[Any, Any, tuple[int, int, int, int] | None, Any, tuple[int, int]]:
+    """A frame as it travels (protocol.Frames): its planes and flags inside the covered box only,
+    the colour around it and the frame's size. Outside the box every pixel holds the clear colour
+    and covers nothing, so that is all of it, in about 0.6 of the bytes."""
+    import numpy as np
+
+    from ..frame import is_shared
+
+    h, w = frame.covered.shape
+    box = frame.box
+    top, bottom, left, right = box or (0, 0, 0, 0)
+    planes = frame.planes
+    y, x = (0, 0) if top > 0 or left > 0 else (h - 1, w - 1)  # a pixel outside the box, if any is
+    inside = (slice(top, bottom), slice(left, right))
+    flags: np.ndarray = frame.covered[inside].view(np.uint8)
+    if not is_shared(frame.nonfinite):
+        flags = flags | (frame.nonfinite[inside].view(np.uint8) << 1)
+    return (np.ascontiguousarray(planes[(slice(None), *inside)]), np.ascontiguousarray(flags), box,
+            planes[:, y, x].copy(), (h, w))
+
+
+def _unpacked(crop: np.ndarray, flags: np.ndarray, box: tuple[int, int, int, int] | None, fill: np.ndarray,
+              size: tuple[int, int]) -> Frame:
+    """The frame `_packed` sent: its masks made whole, its planes whole when first asked for."""
+    import numpy as np
+
+    from ..frame import Frame
+
+    top, bottom, left, right = box or (0, 0, 0, 0)
+    inside = (slice(top, bottom), slice(left, right))
+    covered_in, nonfinite_in = _split(flags)
+    covered = np.zeros(size, bool)
+    covered[inside] = covered_in
+    nonfinite = None
+    if nonfinite_in is not None:
+        nonfinite = np.zeros(size, bool)
+        nonfinite[inside] = nonfinite_in
+    return Frame.from_window(covered, nonfinite, (top, bottom, left, right), crop, fill, exact=True)
 
 
 def _split(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
@@ -174,11 +210,9 @@ class Ticket:
     def result(self) -> list[Frame]:
         """The frames; the first call waits, later ones return the same frames."""
         if self._frames is None:
-            from ..frame import Frame
-
             reply = self.client._wait(self)
             assert isinstance(reply, Frames)
-            self._frames = [Frame.from_planes(planes, *_split(flags), box=box) for planes, flags, box in reply.frames]
+            self._frames = [_unpacked(*frame) for frame in reply.frames]
         return self._frames
 
 
