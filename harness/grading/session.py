@@ -136,9 +136,14 @@ class Session:
             if self._code else None
 
     def prefetch(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
-                 terms: tuple[str | None, ...], mistake: Mistake | None = None) -> None:
-        """Start the reference renders that the store lacks (one request for all)."""
+                 terms: tuple[str | None, ...], mistake: Mistake | None = None) -> list[RefKey]:
+        """Start the reference renders that the store lacks (one request for all); their keys."""
         keys = [RefKey.of(assignment, variant, mistake, scene, t) for t in terms]
+        self._prefetch(keys, assignment, scene, variant, mistake)
+        return keys
+
+    def _prefetch(self, keys: list[RefKey], assignment: Assignment, scene: SceneSpec, variant: Variant,
+                  mistake: Mistake | None) -> None:
         todo = self.store.missing(keys, generation=self.gl.generation,
                                   disk_base=lambda: self._disk_base(assignment, scene, variant, mistake))
         if todo:
@@ -166,17 +171,18 @@ class Session:
     def reference_frames(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                          terms: tuple[str | None, ...], mistake: Mistake | None = None) -> list[Frame]:
         """The reference's full render (term None) and term renders, or a known mistake's."""
-        self.prefetch(assignment, scene, variant, terms, mistake)
-        out = []
-        for t in terms:
-            key = RefKey.of(assignment, variant, mistake, scene, t)
+        keys = self.prefetch(assignment, scene, variant, terms, mistake)
+        return [self.stored(key, assignment, scene, variant, mistake) for key in keys]
+
+    def stored(self, key: RefKey, assignment: Assignment, scene: SceneSpec, variant: Variant,
+               mistake: Mistake | None = None) -> Frame:
+        """The frame of a key `prefetch` gave."""
+        frame = self.store.get(key)
+        if frame is None:  # dropped from memory since: from disk, or rendered again
+            self._prefetch([key], assignment, scene, variant, mistake)
             frame = self.store.get(key)
-            if frame is None:  # dropped from memory since: from disk, or rendered again
-                self.prefetch(assignment, scene, variant, (t,), mistake)
-                frame = self.store.get(key)
-                assert frame is not None
-            out.append(frame)
-        return out
+            assert frame is not None
+        return frame
 
     def reference_overridden(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                              candidates: list[fitting.Candidate]) -> list[Frame]:
@@ -242,9 +248,10 @@ class _SceneReferences:
         return self.session.reference_frames(self.assignment, self.scene, variant, self.term_names)
 
     def mistakes(self, variant: Variant, mistakes: Sequence[Mistake]) -> list[Frame]:
-        for m in mistakes:  # all asked for first: a render server draws them one after the other
-            self.session.prefetch(self.assignment, self.scene, variant, (None,), m)
-        return [self.session.reference_frames(self.assignment, self.scene, variant, (None,), m)[0] for m in mistakes]
+        # all asked for first: a render server draws them one after the other
+        keys = [self.session.prefetch(self.assignment, self.scene, variant, (None,), m)[0] for m in mistakes]
+        return [self.session.stored(k, self.assignment, self.scene, variant, m) for k, m in zip(keys, mistakes,
+                                                                                               strict=True)]
 
 
 def _sources(assignment: Assignment, variant: Variant,
