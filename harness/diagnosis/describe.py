@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -72,7 +73,8 @@ def describe_render(student: Frame, reference: Frame, *, tolerance: float) -> tu
     lit_r, lit_s = both & (_lum(r) > tolerance), both & (_lum(s) > tolerance)
     if lit_r.sum() < 20:
         return ()
-    found = _swapped("render", s, r, lit_r | lit_s, tolerance) or _factor("render", s, r, lit_r, lit_s, tolerance)
+    lit = _Lit.of(s, r, lit_r, lit_s)
+    found = _swapped("render", lit, tolerance) or _factor("render", lit, tolerance)
     return (found,) if found is not None else ()
 
 
@@ -123,10 +125,11 @@ def describe_term(term: str, student: Frame, reference: Frame, *, shininess: flo
         return out  # a term lit on the wrong side has no factor or highlight to compare
     if lit_r.sum() < 20:
         return out
-    swapped = _swapped(term, s, r, lit_r | lit_s, tolerance)
+    lit = _Lit.of(s, r, lit_r, lit_s)
+    swapped = _swapped(term, lit, tolerance)
     if swapped is not None:
         return [swapped]
-    factor = _factor(term, s, r, lit_r, lit_s, tolerance)
+    factor = _factor(term, lit, tolerance)
     if factor is not None:
         out.append(factor)
     if term == "specular":
@@ -148,13 +151,21 @@ def _sides(term: str, lit_s: np.ndarray, lit_r: np.ndarray, both: np.ndarray) ->
     return None
 
 
-def _within(a: np.ndarray, b: np.ndarray, tolerance: float) -> float:
-    """The share of the pixels where a and b agree in every channel: (3, n) arrays, the pixels the
-    mask keeps already taken (a channel a row: each comparison runs over contiguous values)."""
-    if not a.shape[1]:
-        return 0.0
-    d = np.abs(a - b)
-    return float(((d[0] <= tolerance) & (d[1] <= tolerance) & (d[2] <= tolerance)).mean())
+@dataclass(frozen=True)
+class _Lit:
+    """The pixels either render lights (`_pixels` of them, a channel a row), for the channel and
+    factor checks: taken out once for both."""
+
+    s: np.ndarray  # (3, n) the student's
+    r: np.ndarray  # (3, n) the reference's
+    by_reference: np.ndarray  # (n,) bool: those the reference lights
+    extra: int  # pixels the student lights and the reference does not
+
+    @classmethod
+    def of(cls, s: np.ndarray, r: np.ndarray, lit_r: np.ndarray, lit_s: np.ndarray) -> _Lit:
+        lit = (lit_r | lit_s).ravel()
+        return cls(_pixels(s, lit), _pixels(r, lit), lit_r.ravel().compress(lit),
+                   int(np.count_nonzero(lit_s & ~lit_r)))
 
 
 def _pixels(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -163,28 +174,42 @@ def _pixels(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
     return rgb.reshape(3, -1).compress(mask.ravel(), axis=1)
 
 
-def _swapped(term: str, s: np.ndarray, r: np.ndarray, lit: np.ndarray, tolerance: float) -> Phrase | None:
-    s, r = _pixels(s, lit), _pixels(r, lit)  # the lit pixels alone: six orders are compared on them
-    if _within(s, r, tolerance) >= AGREE:
+def _swapped(term: str, lit: _Lit, tolerance: float) -> Phrase | None:
+    """The student's term as the reference's with its colour channels in another order, where that
+    explains nearly every lit pixel (and the order they have does not)."""
+    s, r = lit.s, lit.r
+    n = s.shape[1]
+    if not n:
+        return None
+    near: dict[tuple[int, int], np.ndarray] = {}
+
+    def share(order: tuple[int, ...]) -> float:
+        """The share of the pixels whose channel i is within the tolerance of the reference's order[i]."""
+        for i, o in enumerate(order):
+            if (i, o) not in near:  # each pair of channels worked out once, for the orders that ask
+                near[i, o] = np.abs(s[i] - r[o]) <= tolerance
+        return float(np.count_nonzero(near[0, order[0]] & near[1, order[1]] & near[2, order[2]]) / n)
+
+    if share((0, 1, 2)) >= AGREE:
         return None
     for order in itertools.permutations(range(3)):
-        if order != (0, 1, 2) and _within(s, r[list(order)], tolerance) >= AGREE:
+        if order != (0, 1, 2) and share(order) >= AGREE:
             # a channel that is not where it was in the reference: the student's `order[i]`
             moved = [(_CHANNELS[i], _CHANNELS[o]) for i, o in enumerate(order) if i != o]
             return phrase("channels-swapped", term=term, channels=tuple(f"{a} <- {b}" for a, b in moved))
     return None
 
 
-def _factor(term: str, s: np.ndarray, r: np.ndarray, lit_r: np.ndarray, lit_s: np.ndarray, tolerance: float
-            ) -> Phrase | None:
+def _factor(term: str, lit: _Lit, tolerance: float) -> Phrase | None:
     """The student's term as the reference's times k, where that explains nearly every lit pixel."""
-    if (lit_s & ~lit_r).sum() > 0.1 * lit_r.sum():
+    lit_r = int(np.count_nonzero(lit.by_reference))
+    if lit.extra > 0.1 * lit_r:
         return None
-    room = lit_r & (s.max(axis=0) < 254.5)  # a saturated pixel (255) cannot show the factor
-    s_room, r_room = _pixels(s, room), _pixels(r, room)
+    room = lit.by_reference & (lit.s.max(axis=0) < 254.5)  # a saturated pixel (255) cannot show the factor
+    s_room, r_room = lit.s.compress(room, axis=1), lit.r.compress(room, axis=1)
     r_flat = r_room.ravel().astype(np.int64)  # integer sums: exact, as the float64 ones were (no BLAS threads)
     rr = float(np.dot(r_flat, r_flat))
-    if rr <= 0 or room.sum() < 0.5 * lit_r.sum():
+    if rr <= 0 or s_room.shape[1] < 0.5 * lit_r:
         return None
     k = float(np.dot(s_room.ravel().astype(np.int64), r_flat)) / rr
     if abs(k - 1) < FACTOR or k <= 0:
