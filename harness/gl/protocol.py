@@ -109,8 +109,8 @@ class Compiled:
 class Frames:
     """Per pass, inside the covered box only (the render worked it out): the 8-bit planes and one
     byte of flags a pixel (1: covered, 2: NaN or Inf); then the box, the colour around it and the
-    frame's size (server._packed). An eighth of the bytes of the float frame, and cheap to split
-    again."""
+    frame's size (server._packed). A quarter of the float frame's bytes a pixel, in the box alone
+    (about a seventh of them on the lecture's scenes), and cheap to split again."""
 
     rid: int
     frames: list[tuple[Any, Any, tuple[int, int, int, int] | None, Any, tuple[int, int]]]
