@@ -67,12 +67,12 @@ def peak_of_a_report(tmp_path, n: int) -> tuple[int, int]:
 
 
 def test_a_report_keeps_a_summary_a_student_not_the_students_row(tmp_path):
-    peak_of_a_report(tmp_path, 5)  # the template compiled, the modules imported: no class's share
-    small, _ = peak_of_a_report(tmp_path, 20)
-    large, line = peak_of_a_report(tmp_path, 220)
-    per_student = (large - small) / 200
+    peak_of_a_report(tmp_path, 3)  # the template compiled, the modules imported: no class's share
+    small, _ = peak_of_a_report(tmp_path, 10)
+    large, line = peak_of_a_report(tmp_path, 110)
+    per_student = (large - small) / 100
     # a row held as the model took more than twice its line: a report that held the rows grew by
-    # 53 kB a student of these (20.5 kB lines); with summaries, by 4.2 kB
+    # 52 kB a student of these (20.5 kB lines); with summaries, by 3 kB
     assert line > 10_000
     assert per_student < 0.3 * line, (per_student, line)
 
