@@ -6,8 +6,8 @@ names, compile logs, comments that end up in messages) reaches the page as text,
 
 A class's rows are not all held at once (`ClassRows`): what the totals, grades.csv and the page's
 table read of a row is kept as its `Summary`, a few kilobytes; the whole rows, for the page's
-sections and the hand-back pages, are read again from results.jsonl one at a time. A report of
-500 students takes the memory of one of 50.
+sections and the hand-back pages, are read again from results.jsonl one at a time. Without
+likeness flags, a report of 500 students peaks at 38.9 MB, one of 50 at 36.8 MB.
 """
 
 from __future__ import annotations

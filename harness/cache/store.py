@@ -55,10 +55,11 @@ def _secret() -> bytes | None:
             # written whole under another name, then linked into place (which fails if it exists):
             # the workers of a batch start together, and one that read a key file another had only
             # created would find it empty and cache nothing for the whole batch
+            key = secrets.token_bytes(32)
             fd, tmp = tempfile.mkstemp(dir=folder, prefix=".cache.key.")
             try:
                 with os.fdopen(fd, "wb") as fh:
-                    fh.write(secrets.token_bytes(32))
+                    fh.write(key)
                 try:
                     os.link(tmp, path)
                 except FileExistsError:
@@ -66,7 +67,7 @@ def _secret() -> bytes | None:
                 except OSError:  # a file system without hard links: made in place, as it always was
                     try:
                         with os.fdopen(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600), "wb") as fh:
-                            fh.write(secrets.token_bytes(32))
+                            fh.write(key)
                     except FileExistsError:
                         pass
             finally:

@@ -192,7 +192,7 @@ def _unpacked(crop: np.ndarray, flags: np.ndarray, box: tuple[int, int, int, int
 
 def _split(flags: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
     """(covered, nonfinite) from the flags byte: each bit taken out is 0 or 1, a valid bool.
-    nonfinite None: no NaN anywhere (Frame.from_planes shares one mask for those)."""
+    nonfinite None: no NaN anywhere (frames without NaN share one mask: Frame._made)."""
     covered = (flags & 1).view(bool)
     return covered, (flags >> 1).view(bool) if flags.max(initial=0) > 1 else None
 
