@@ -178,6 +178,57 @@ def test_match_fractions_is_compare_without_the_silhouette_allowance(tolerance):
     assert len(set(got)) > 3  # the cases differ: a test that can fail
 
 
+def _ranked_frames(seed: int) -> tuple[Frame, list[Frame]]:
+    """A student and frames that match it from not at all to every pixel, some with NaN."""
+    rng = np.random.default_rng(seed)
+    cov = rng.uniform(size=(30, 30)) > 0.15
+    base = rng.integers(0, 256, (30, 30, 3)) / 255.0
+    base[rng.uniform(size=(30, 30)) < 0.03] = np.nan
+    student = Frame.from_rgb(base.astype(np.float32), cov)
+    others = []
+    for share in (0.0, 0.2, 0.5, 0.85, 0.89, 0.9, 0.91, 0.95, 0.99, 1.0):
+        off = np.where(rng.uniform(size=(30, 30, 1)) < share, base, rng.integers(0, 256, (30, 30, 3)) / 255.0)
+        others.append(Frame.from_rgb(off.astype(np.float32), cov | (rng.uniform(size=(30, 30)) > 0.97)))
+    return student, others
+
+
+@pytest.mark.parametrize("nan_matches_nan", [False, True])
+@pytest.mark.parametrize("floor", [0.5, 0.9, 0.95])
+def test_a_floor_only_cuts_short_the_fractions_below_it(floor, nan_matches_nan):
+    """With a floor, a fraction at or above it is exact and one below it comes back as an upper
+    bound still below it: whether a frame reaches the floor, and which frame is best, come out
+    as without it (diagnosis's bar, MIN_MATCH; the variant search's best so far)."""
+    from shadergrade.grading.compare import Matching, match_fractions
+
+    student, others = _ranked_frames(int(floor * 100) + nan_matches_nan)
+    exact = match_fractions(student, others, nan_matches_nan=nan_matches_nan)
+    cut = match_fractions(student, others, nan_matches_nan=nan_matches_nan, floor=floor)
+    for e, c in zip(exact, cut, strict=True):
+        assert c == e if e >= floor else e <= c < floor
+    assert any(c != e for e, c in zip(exact, cut, strict=True))  # the floor cut some short: a test that can fail
+    assert sum(e >= floor for e in exact) >= 2
+    m = Matching.of(student, others, nan_matches_nan=nan_matches_nan)
+    assert [m.fraction(o) for o in others] == exact  # one Matching, asked again and again, is the function
+
+
+def test_the_variant_search_with_its_floor_picks_as_the_plain_maximum_does():
+    """best_variant asks each frame with the best so far as its floor; the frame it picks is the
+    first of the best, as `max` over the exact fractions picks it, ties included."""
+    from shadergrade.grading import judge
+    from shadergrade.grading.compare import compare, match_fractions
+
+    rules = judge.Rules(tolerance=4.0, silhouette=False, credit=CreditSpec())
+    student, others = _ranked_frames(3)
+    for order in ([0, 3, 9, 5, 9], [9, 1, 2], [4, 4, 2, 6], [8, 0, 9, 9, 1], [2, 1, 0]):
+        refs = [others[i] for i in order]
+        exact = match_fractions(student, refs)
+        want = max(range(len(refs)), key=lambda i: exact[i])
+        first = compare(student, refs[0], tolerance=4.0, silhouette=False)
+        k, full = judge.best_variant(student, first, refs, rules)
+        better = compare(student, refs[want], tolerance=4.0, silhouette=False)
+        assert (k, full) == ((want, better) if want and better.matched > first.matched else (0, first)), order
+
+
 def test_planes_round_clamp_and_zero_nans_as_a_unorm8_window_shows_them():
     """The 8-bit planes are round(clamp(255 x, 0, 255)) channel by channel, NaN as 0: written
     out here the slow way, on the values where a shortcut could differ."""

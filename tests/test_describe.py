@@ -92,7 +92,7 @@ def test_without_term_renders_the_full_render_gets_a_factor():
 
 def test_the_factors_lookup_table_answers_as_working_out_each_pixel_does():
     """`_agrees` finds, for each 8-bit r, the run of s with |s - clip(k r, 0, 255)| <= tolerance from
-    a few s around k r: the whole table must be what the float64 formula gives for every pair,
+    a few s around k r: the runs must hold what the float64 formula gives for every pair,
     for factors near 1, near whole numbers (where a difference lands on the tolerance) and any."""
     from shadergrade.diagnosis.describe import _agrees
 
@@ -103,4 +103,23 @@ def test_the_factors_lookup_table_answers_as_working_out_each_pixel_does():
     for k in factors:
         for tolerance in (2.0, 2.5, 3.0, 4.0, float(rng.uniform(2, 12))):
             direct = np.abs(values[None, :] - np.clip(k * values[:, None], 0, 255)) <= tolerance
-            assert np.array_equal(_agrees(float(k), tolerance), direct), (k, tolerance)
+            first, last = _agrees(float(k), tolerance)
+            table = (values[None, :] >= first[:, None]) & (values[None, :] <= last[:, None])  # [r, s]
+            assert np.array_equal(table, direct), (k, tolerance)
+
+
+def test_brightness_thresholds_in_integer_sums_are_the_float_means_ones():
+    """describe compares the channels' integer sums with `_sum_over(x)` where it compared their
+    float64 means (sum / 3.0) with x: every sum 0..765 must fall on the same side, for x on the
+    thirds (where a mean lands on x), just beside them, and anywhere."""
+    from shadergrade.diagnosis.describe import _sum_over
+
+    sums = np.arange(766)
+    means = sums / 3.0
+    rng = np.random.default_rng(3)
+    xs = [*(k / 3.0 for k in range(0, 766, 7)), *(np.nextafter(k / 3.0, 300) for k in range(0, 766, 11)),
+          *(np.nextafter(k / 3.0, -1) for k in range(1, 766, 13)), *rng.uniform(0, 255, 200), 0.0, 4.0, 4.5, 127.5]
+    for x in xs:
+        x = float(x)
+        assert np.array_equal(sums >= _sum_over(x), means > x), x
+        assert np.array_equal(sums >= _sum_over(x, strict=False), means >= x), x

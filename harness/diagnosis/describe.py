@@ -15,6 +15,7 @@ Nothing here knows the catalogue: it says what the pictures show, for mistakes n
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -65,12 +66,14 @@ def fed_elsewhere(terms: tuple[TermResult, ...], frame: Frame, student: Sequence
 def describe_render(student: Frame, reference: Frame, *, tolerance: float) -> tuple[Phrase, ...]:
     """Without term renders (an assignment without term checks): what the full renders show, an
     overall factor or channels swapped (the lit side has ambient light on the full render)."""
-    box = _box(student.valid & reference.valid)  # every measure below is over pixels both cover
+    valid = student.valid & reference.valid
+    box = _box(valid)  # every measure below is over pixels both cover
     if box is None:
         return ()
-    both = (student.valid & reference.valid)[box]
-    s, r = _rgb(student, box), _rgb(reference, box)
-    lit_r, lit_s = both & (_lum(r) > tolerance), both & (_lum(s) > tolerance)
+    both = valid[box]
+    s, r = _planes(student, box), _planes(reference, box)
+    over = _sum_over(tolerance)
+    lit_r, lit_s = both & (_sums(r) >= over), both & (_sums(s) >= over)
     if lit_r.sum() < 20:
         return ()
     lit = _Lit.of(s, r, lit_r, lit_s)
@@ -108,15 +111,40 @@ def _lum(rgb: np.ndarray) -> np.ndarray:
     return out
 
 
+def _planes(frame: Frame, box: Box) -> np.ndarray:
+    """The box of the frame's 8-bit planes (3, h, w), as they are: what is taken out of them is
+    made int16 when it is differenced (`_Lit`)."""
+    return frame.planes[:, box[0], box[1]]
+
+
+def _sums(planes: np.ndarray) -> np.ndarray:
+    """The sum of the channels (h, w) u16: three times `_lum`, in integers. A brightness compared
+    with a value goes through `_sum_over`, and a mean is its sum / 3.0: the same float64 values."""
+    out: np.ndarray = np.add(planes[0], planes[1], dtype=np.uint16)
+    out += planes[2]
+    return out
+
+
+def _sum_over(x: float, *, strict: bool = True) -> int:
+    """The least sum of channels whose mean (sum / 3.0, as `_lum` works it out) is over `x` (or at
+    least `x`): the mean grows with the sum, so `lum > x` is `sum >= _sum_over(x)` exactly."""
+    n = max(0, math.floor(3 * x) - 2)
+    while not (n / 3.0 > x if strict else n / 3.0 >= x):
+        n += 1
+    return n
+
+
 def describe_term(term: str, student: Frame, reference: Frame, *, shininess: float, tolerance: float
                   ) -> list[Phrase]:
-    box = _box(student.valid & reference.valid)  # every measure below is over pixels both cover
+    valid = student.valid & reference.valid
+    box = _box(valid)  # every measure below is over pixels both cover
     if box is None:
         return []
-    both = (student.valid & reference.valid)[box]
-    s, r = _rgb(student, box), _rgb(reference, box)
-    lum_s, lum_r = _lum(s), _lum(r)
-    lit_r, lit_s = both & (lum_r > tolerance), both & (lum_s > tolerance)
+    both = valid[box]
+    s, r = _planes(student, box), _planes(reference, box)
+    sum_s, sum_r = _sums(s), _sums(r)
+    over = _sum_over(tolerance)
+    lit_r, lit_s = both & (sum_r >= over), both & (sum_s >= over)
     out: list[Phrase] = []
     # the dark side is where N.L < 0: the diffuse term's (a highlight's surroundings are dark too)
     side = _sides(term, lit_s, lit_r, both) if term == "diffuse" else None
@@ -133,7 +161,7 @@ def describe_term(term: str, student: Frame, reference: Frame, *, shininess: flo
     if factor is not None:
         out.append(factor)
     if term == "specular":
-        out += _highlight(s, r, lum_s, lum_r, both, shininess=shininess, tolerance=tolerance)
+        out += _highlight(s, r, sum_s, sum_r, both, shininess=shininess, tolerance=tolerance)
     return out
 
 
@@ -156,21 +184,21 @@ class _Lit:
     """The pixels either render lights (`_pixels` of them, a channel a row), for the channel and
     factor checks: taken out once for both."""
 
-    s: np.ndarray  # (3, n) the student's
-    r: np.ndarray  # (3, n) the reference's
+    s: np.ndarray  # (3, n) int16: the student's
+    r: np.ndarray  # (3, n) int16: the reference's
     by_reference: np.ndarray  # (n,) bool: those the reference lights
     extra: int  # pixels the student lights and the reference does not
 
     @classmethod
     def of(cls, s: np.ndarray, r: np.ndarray, lit_r: np.ndarray, lit_s: np.ndarray) -> _Lit:
         lit = (lit_r | lit_s).ravel()
-        return cls(_pixels(s, lit), _pixels(r, lit), lit_r.ravel().compress(lit),
+        return cls(_pixels(s, lit).astype(np.int16), _pixels(r, lit).astype(np.int16), lit_r.ravel().compress(lit),
                    int(np.count_nonzero(lit_s & ~lit_r)))
 
 
 def _pixels(rgb: np.ndarray, mask: np.ndarray) -> np.ndarray:
-    """The masked pixels of an `_rgb` array, a channel a row (3, n): `compress` of the flat planes,
-    several times faster than indexing by the 2-d mask."""
+    """The masked pixels of a (3, h, w) array, a channel a row (3, n): `compress` of the flat
+    planes, several times faster than indexing by the 2-d mask."""
     return rgb.reshape(3, -1).compress(mask.ravel(), axis=1)
 
 
@@ -214,37 +242,40 @@ def _factor(term: str, lit: _Lit, tolerance: float) -> Phrase | None:
     k = float(np.dot(s_room.ravel().astype(np.int64), r_flat)) / rr
     if abs(k - 1) < FACTOR or k <= 0:
         return None
-    agrees = _agrees(k, max(tolerance, 2.0)).ravel()  # looked up by r * 256 + s
-    at = r_room.astype(np.intp) * 256 + s_room
-    both = agrees.take(at)
+    first, last = _agrees(k, max(tolerance, 2.0))  # looked up by r
+    both = (s_room >= first.take(r_room)) & (s_room <= last.take(r_room))
     if float((both[0] & both[1] & both[2]).mean()) < AGREE:
         return None
     return phrase("term-factor", term=term, factor=round(k, 3))
 
 
-def _agrees(k: float, tolerance: float) -> np.ndarray:
-    """(256, 256) bool, [r, s]: whether |s - clip(k r, 0, 255)| <= tolerance, as float64 works it out
-    for a pixel. For each r the s that agree are a run (the rounded difference grows with s), so
-    each run's ends are found among the few s around k r, by the same steps, and the table made
-    from them: the same answers as working out every pixel, for a fraction of the work."""
+def _agrees(k: float, tolerance: float) -> tuple[np.ndarray, np.ndarray]:
+    """(first, last), (256,) int16 each: for each r, the s with |s - clip(k r, 0, 255)| <= tolerance
+    as float64 works it out for a pixel are those from first[r] to last[r] (none where first >
+    last). For each r they are a run (the rounded difference grows with s), so each run's ends are
+    found among the few s around k r, by the same steps: the same answers as working out every
+    pixel, for a fraction of the work."""
     c = np.clip(k * np.arange(256, dtype=np.float64), 0, 255)
     near = (np.floor(c - tolerance) - 1)[:, None] + np.arange(int(2 * tolerance) + 4)  # every s that may agree
     ok = (np.abs(near - c[:, None]) <= tolerance) & (near >= 0) & (near <= 255)
     found = ok.any(axis=1)
     rows = np.arange(256)
-    first = np.where(found, near[rows, ok.argmax(axis=1)], 1)
-    last = np.where(found, near[rows, ok.shape[1] - 1 - ok[:, ::-1].argmax(axis=1)], 0)
-    s = np.arange(256, dtype=np.float64)[None, :]
-    out: np.ndarray = (s >= first[:, None]) & (s <= last[:, None])
-    return out
+    first = np.where(found, near[rows, ok.argmax(axis=1)], 1).astype(np.int16)  # whole numbers, 0 to 255
+    last = np.where(found, near[rows, ok.shape[1] - 1 - ok[:, ::-1].argmax(axis=1)], 0).astype(np.int16)
+    return first, last
 
 
-def _highlight(s: np.ndarray, r: np.ndarray, lum_s: np.ndarray, lum_r: np.ndarray, both: np.ndarray, *,
+def _highlight(s: np.ndarray, r: np.ndarray, sum_s: np.ndarray, sum_r: np.ndarray, both: np.ndarray, *,
                shininess: float, tolerance: float) -> list[Phrase]:
-    peak_s, peak_r = float(lum_s[both].max()), float(lum_r[both].max())
+    """The highlight's size, place, peak and colour against the reference's; `sum_s` and `sum_r`
+    the channels' sums (`_sums`): the lit pixels' means are those over 3.0."""
+    # sums are >= 0, so the largest over `both` (which holds pixels) is that of the sums kept there
+    top_s, top_r = int(np.where(both, sum_s, 0).max()), int(np.where(both, sum_r, 0).max())
+    peak_s, peak_r = top_s / 3.0, top_r / 3.0
     if peak_r <= 2 * tolerance or peak_s <= 2 * tolerance:
         return []
-    spot_s, spot_r = both & (lum_s >= peak_s / 2), both & (lum_r >= peak_r / 2)
+    spot_s = both & (sum_s >= _sum_over(peak_s / 2, strict=False))
+    spot_r = both & (sum_r >= _sum_over(peak_r / 2, strict=False))
     area_s, area_r = int(spot_s.sum()), int(spot_r.sum())
     out: list[Phrase] = []
     ratio = area_s / area_r
@@ -253,7 +284,7 @@ def _highlight(s: np.ndarray, r: np.ndarray, lum_s: np.ndarray, lum_r: np.ndarra
                           shininess=shininess))
     ys, xs = np.nonzero(spot_s)
     yr, xr = np.nonzero(spot_r)
-    ws, wr = lum_s[spot_s], lum_r[spot_r]
+    ws, wr = sum_s[spot_s] / 3.0, sum_r[spot_r] / 3.0
     dx = float((xs * ws).sum() / ws.sum() - (xr * wr).sum() / wr.sum())
     dy = float((ys * ws).sum() / ws.sum() - (yr * wr).sum() / wr.sum())
     if np.hypot(dx, dy) > max(3.0, 0.5 * np.sqrt(area_r)):

@@ -219,45 +219,76 @@ def _silhouette_matches(s: np.ndarray, r: np.ndarray, todo: np.ndarray, s_ok: np
 
 
 def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float = TOLERANCE,
-                    nan_matches_nan: bool = False) -> list[float]:
-    """The exact match fraction (no silhouette allowance) of `student` against each of `others`.
+                    nan_matches_nan: bool = False, floor: float = 0.0) -> list[float]:
+    """The exact match fraction (no silhouette allowance) of `student` against each of `others`
+    (`Matching.fraction` each, with `floor`)."""
+    m = Matching.of(student, others, tolerance=tolerance, nan_matches_nan=nan_matches_nan)
+    return [m.fraction(o, floor) for o in others]
 
-    What the variant search and diagnosis need to rank candidates, at a fraction of the cost of
-    a full `compare` each: the student's side (its box, the tolerance band of its pixels) is
-    worked out once for all of them, and each other is only read inside its own covered box
-    (no pixel outside it can match, or be covered by both), from the cache's crop when it was
-    loaded (Frame.planes_in): never copied, never made whole.
-    """
-    if not others:
-        return []
-    box = _box([student, *others], pad=0)
-    if box is None:  # nothing covered anywhere: nothing compared, nothing matches
-        return [0.0] * len(others)
-    t = int(tolerance)  # integer differences: d <= tolerance is d <= floor(tolerance)
-    wide = student.planes[(slice(None), *box)].astype(np.int16)
-    lo, hi = np.clip(wide - t, 0, 255).astype(np.uint8), np.clip(wide + t, 0, 255).astype(np.uint8)
-    # lo <= p <= hi as one test: (p - lo) mod 256 <= hi - lo, since a p below lo wraps past hi - lo
-    span = hi - lo
-    s_valid, s_cov, s_nan = student.valid[box], student.covered[box], student.nonfinite[box]
-    s_count = int(np.count_nonzero(s_cov))
-    out = []
-    scratch = np.empty(span.shape[1:], np.uint8)
-    for other in others:
-        if other.box is None:  # nothing covered: nothing matches
-            out.append(0.0)
-            continue
+
+@dataclass(frozen=True)
+class Matching:
+    """The student's side of exact match fractions against many frames: what the variant search
+    and diagnosis need to rank candidates, at a fraction of the cost of a full `compare` each.
+
+    The student's box and the tolerance band of its pixels are worked out once for all of them,
+    and each other is only read inside its own covered box (no pixel outside it can match, or be
+    covered by both), from the cache's crop when it was loaded (Frame.planes_in): never copied,
+    never made whole."""
+
+    student: Frame
+    box: Box | None  # around the student and every frame it is matched with
+    lo: np.ndarray  # (3, h, w) u8: the band's low end, in `box`
+    span: np.ndarray  # (3, h, w) u8: its width (hi - lo)
+    covered: np.ndarray  # (h, w) the student's, in `box`
+    valid: np.ndarray
+    nonfinite: np.ndarray | None  # None: no NaN to match, or none asked for (`nan_matches_nan`)
+    scratch: np.ndarray  # (h, w) u8: each channel's differences, written over
+
+    @classmethod
+    def of(cls, student: Frame, others: Sequence[Frame], *, tolerance: float = TOLERANCE,
+           nan_matches_nan: bool = False) -> Matching:
+        box = _box([student, *others], pad=0)
+        if box is None:  # nothing covered anywhere: nothing compared, nothing matches
+            nothing = np.zeros((3, 0, 0), np.uint8)
+            return cls(student, None, nothing, nothing, nothing[0], nothing[0], None, nothing[0])
+        t = int(tolerance)  # integer differences: d <= tolerance is d <= floor(tolerance)
+        wide = student.planes[(slice(None), *box)].astype(np.int16)
+        lo, hi = np.clip(wide - t, 0, 255).astype(np.uint8), np.clip(wide + t, 0, 255).astype(np.uint8)
+        nan = student.nonfinite[box] if nan_matches_nan and not is_shared(student.nonfinite) else None
+        return cls(student, box, lo, hi - lo, student.covered[box], student.valid[box], nan,
+                   np.empty(lo.shape[1:], np.uint8))
+
+    def fraction(self, other: Frame, floor: float = 0.0) -> float:
+        """The share of the pixels either frame covers where they match (0 over no pixels).
+
+        A fraction below `floor` is only told to be below it: the count stops once the pixels still
+        matching cannot reach `floor`, and what comes back is that share, an upper bound of the
+        fraction and below `floor`. A caller that only asks whether a frame reaches `floor`, or
+        which frame matches best (with the best so far as `floor`), gets the same answer."""
+        box = self.box
+        if box is None or other.box is None:  # nothing covered: nothing matches
+            return 0.0
         top, bottom, left, right = other.box
         own = (slice(top, bottom), slice(left, right))  # in the frame
         mine = (slice(top - box[0].start, bottom - box[0].start), slice(left - box[1].start, right - box[1].start))
-        planes, d = other.planes_in(top, bottom, left, right), scratch[mine]
-        ok = other.valid[own] & s_valid[mine]
+        pixels = (self.student.covered_count + other.covered_count
+                  - int(np.count_nonzero(other.covered[own] & self.covered[mine])))
+        if not pixels:
+            return 0.0
+        # NaN against NaN: pixels no channel's test holds (a NaN pixel is not valid)
+        both_nan = 0 if self.nonfinite is None or is_shared(other.nonfinite) else \
+            int(np.count_nonzero(other.nonfinite[own] & self.nonfinite[mine]))
+        # lo <= p <= hi as one test: (p - lo) mod 256 <= hi - lo, since a p below lo wraps past hi - lo
+        planes, d = other.planes_in(top, bottom, left, right), self.scratch[mine]
+        ok = other.valid[own] & self.valid[mine]
         for c in range(3):
-            ok &= np.subtract(planes[c], lo[c][mine], out=d) <= span[c][mine]
-        if nan_matches_nan:
-            ok |= other.nonfinite[own] & s_nan[mine]
-        pixels = s_count + other.covered_count - int(np.count_nonzero(other.covered[own] & s_cov[mine]))
-        out.append(np.count_nonzero(ok) / pixels if pixels else 0.0)
-    return out
+            ok &= np.subtract(planes[c], self.lo[c][mine], out=d) <= self.span[c][mine]
+            if floor > 0 and c < 2:
+                bound = (int(np.count_nonzero(ok)) + both_nan) / pixels
+                if bound < floor:
+                    return bound
+        return (int(np.count_nonzero(ok)) + both_nan) / pixels
 
 
 HEAT_FULL = 64  # 8-bit error at which the heat map is fully yellow

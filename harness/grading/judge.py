@@ -144,8 +144,11 @@ def best_variant(frame: Frame, first: Comparison, references: Sequence[Frame], r
     """The index of the accepted variant's render the student's matches best, and that comparison.
     `references[0]` is the default's, already compared as `first`; the others are ranked by exact
     matches and only the best is compared fully. Ties go to the default."""
-    fractions = cmp.match_fractions(frame, references, tolerance=rules.tolerance)
-    k = max(range(len(references)), key=lambda i: fractions[i])
+    matching, k, best = cmp.Matching.of(frame, references, tolerance=rules.tolerance), 0, 0.0
+    for i, r in enumerate(references):  # a frame below the best so far is only told to be below it
+        f = matching.fraction(r, floor=best)
+        if f > best or i == 0:
+            k, best = i, f
     if k > 0:
         candidate = compare_full(frame, references[k], rules)
         if candidate.matched > first.matched:
@@ -287,7 +290,9 @@ def _mistake_frames(frame: Frame, refs: References, variant: Variant, variants: 
     frames = list(refs.mistakes(variant, suspected))
     for stage in dict.fromkeys(v.stage for v in variants if v.stage != variant.stage):
         other = refs.mistakes(replace(variant, stage=stage), suspected)
-        near = cmp.match_fractions(frame, [*frames, *other], tolerance=rules.tolerance, nan_matches_nan=True)
+        # below the bar, neither is ever named: which of them is kept is of no consequence
+        near = cmp.match_fractions(frame, [*frames, *other], tolerance=rules.tolerance, nan_matches_nan=True,
+                                   floor=diagnose_rules.MIN_MATCH)
         n = len(frames)
         frames = [b if near[n + i] > near[i] else a for i, (a, b) in enumerate(zip(frames, other, strict=True))]
     return frames
@@ -299,8 +304,10 @@ def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mi
     if not suspected:
         return ()
     # like against like: exact matches for the reference and the mistakes alike
-    m_ref, *m_mistakes = cmp.match_fractions(frame, [reference, *mistake_frames], tolerance=rules.tolerance,
-                                             nan_matches_nan=True)
+    matching = cmp.Matching.of(frame, [reference, *mistake_frames], tolerance=rules.tolerance, nan_matches_nan=True)
+    m_ref = matching.fraction(reference)
+    # a mistake's render that matches less than MIN_MATCH is never named: only told to be below it
+    m_mistakes = [matching.fraction(f, floor=diagnose_rules.MIN_MATCH) for f in mistake_frames]
     return diagnose_rules.diagnose_case(m_ref, zip(suspected, m_mistakes, strict=True), terms)
 
 
@@ -308,8 +315,9 @@ def fitted(frame: Frame, reference: Frame, candidates: Sequence[fitting.Candidat
            scene: SceneSpec, mistakes: tuple[Mistake, ...], terms: tuple[TermResult, ...], rules: Rules
            ) -> tuple[Diagnosis, ...]:
     """The inputs the student's render behaves as if fixed, with the value (diagnosis/fitting.py)."""
-    m_ref, *ms = cmp.match_fractions(frame, [reference, *candidate_frames], tolerance=rules.tolerance,
-                                     nan_matches_nan=True)
+    matching = cmp.Matching.of(frame, [reference, *candidate_frames], tolerance=rules.tolerance, nan_matches_nan=True)
+    m_ref = matching.fraction(reference)
+    ms = [matching.fraction(f, floor=diagnose_rules.MIN_MATCH) for f in candidate_frames]  # as in `diagnosis`
     return fitting.diagnose_fits(m_ref, list(zip(candidates, ms, strict=True)), scene, mistakes, terms)
 
 
