@@ -207,8 +207,9 @@ def test_a_floor_only_cuts_short_the_fractions_below_it(floor, nan_matches_nan):
         assert c == e if e >= floor else e <= c < floor
     assert any(c != e for e, c in zip(exact, cut, strict=True))  # the floor cut some short: a test that can fail
     assert sum(e >= floor for e in exact) >= 2
-    m = Matching.of(student, others, nan_matches_nan=nan_matches_nan)
-    assert [m.fraction(o) for o in others] == exact  # one Matching, asked again and again, is the function
+    m = Matching.of(student)
+    assert Matching.of(student) is m  # one band a frame and tolerance, asked again and again
+    assert [m.fraction(o, nan_matches_nan=nan_matches_nan) for o in others] == exact
 
 
 def test_the_variant_search_with_its_floor_picks_as_the_plain_maximum_does():
@@ -227,6 +228,60 @@ def test_the_variant_search_with_its_floor_picks_as_the_plain_maximum_does():
         k, full = judge.best_variant(student, first, refs, rules)
         better = compare(student, refs[want], tolerance=4.0, silhouette=False)
         assert (k, full) == ((want, better) if want and better.matched > first.matched else (0, first)), order
+
+
+def _silhouette_by_definition(student: Frame, reference: Frame, tolerance: int) -> np.ndarray:
+    """compare's pixels that do not match, worked out pixel by pixel from its docstring: in either
+    coverage and off by more than the tolerance in a channel (NaN never matches), unless the pixel
+    is on the reference's outline and matches the other render one pixel away (a pixel only the
+    reference covers: the reference's against the student's neighbour)."""
+    h, w = student.covered.shape
+    s, r = student.planes.astype(int), reference.planes.astype(int)
+    s_ok, r_ok, s_cov = student.valid, reference.valid, student.covered
+    wrong = np.zeros((h, w), bool)
+    for y in range(h):
+        for x in range(w):
+            if not (s_cov[y, x] or reference.covered[y, x]):
+                continue
+            if s_ok[y, x] and r_ok[y, x] and np.abs(s[:, y, x] - r[:, y, x]).max() <= tolerance:
+                continue
+            near = [(y + dy, x + dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1) if (dy, dx) != (0, 0)
+                    and 0 <= y + dy < h and 0 <= x + dx < w]
+            if reference.edge[y, x] and (
+                    (s_ok[y, x] and any(r_ok[q] and np.abs(s[:, y, x] - r[:, q[0], q[1]]).max() <= tolerance
+                                        for q in near))
+                    or (r_ok[y, x] and not s_cov[y, x]
+                        and any(s_ok[q] and np.abs(r[:, y, x] - s[:, q[0], q[1]]).max() <= tolerance
+                                for q in near))):
+                continue
+            wrong[y, x] = True
+    return wrong
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_silhouette_allowance_is_its_definition_also_at_the_image_border(seed):
+    """Shifted discs, some cut by the image's border, with noise and NaN: the pixels compare counts
+    as wrong are those its definition gives, pixel by pixel."""
+    from shadergrade.grading.compare import mismatches
+
+    rng = np.random.default_rng(seed)
+    h, w = 20, 24
+    yy, xx = np.mgrid[:h, :w]
+    cy, cx = rng.uniform(-2, h + 2), rng.uniform(-2, w + 2)  # the disc may reach past any border
+    radius = rng.uniform(5, 11)
+    ref_cov = (yy - cy) ** 2 + (xx - cx) ** 2 < radius ** 2
+    dy, dx = rng.integers(-1, 2, 2)
+    stu_cov = (yy - cy - dy) ** 2 + (xx - cx - dx) ** 2 < radius ** 2
+    shade = np.clip(0.2 + 0.05 * xx + 0.03 * yy, 0, 1)[..., None] * np.array([1.0, 0.8, 0.6])
+    ref = Frame.from_rgb(np.where(ref_cov[..., None], shade, 0).astype(np.float32), ref_cov)
+    stu_rgb = np.where(stu_cov[..., None], shade + rng.integers(-6, 7, shade.shape) / 255.0, 0).astype(np.float32)
+    stu_rgb[rng.uniform(size=(h, w)) < 0.02] = np.nan
+    stu = Frame.from_rgb(stu_rgb, stu_cov)
+    want = _silhouette_by_definition(stu, ref, 4)
+    got = mismatches(stu, ref, tolerance=4)
+    assert np.array_equal(got, want)
+    # the allowance was at work: without it, more pixels are wrong
+    assert np.count_nonzero(mismatches(stu, ref, tolerance=4, silhouette=False)) > np.count_nonzero(want)
 
 
 def test_planes_round_clamp_and_zero_nans_as_a_unorm8_window_shows_them():

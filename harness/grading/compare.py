@@ -8,6 +8,7 @@ depends on a frame alone (its box, edge and valid pixels) is cached on the frame
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -80,7 +81,7 @@ def _judged(student: Frame, reference: Frame, box: Box, *, tolerance: float, sil
         if todo.any():  # usually a few pixels: look at their neighbourhoods only
             # only the reference's silhouette (the pixels within one pixel of its outline) gets the
             # allowance: the student's own outline would excuse every pixel beside a hole it cut
-            ok |= _silhouette_matches(s, r, todo & reference.edge[box], s_ok, r_ok, s_cov, t)
+            ok |= _silhouette_matches(student, reference, todo & reference.edge[box], box, t)
     if nan_matches_nan:
         ok |= s_nan & reference.nonfinite[box]
     return union, ok & union, diff
@@ -200,21 +201,33 @@ def mismatches(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE
     return out
 
 
-def _silhouette_matches(s: np.ndarray, r: np.ndarray, todo: np.ndarray, s_ok: np.ndarray, r_ok: np.ndarray,
-                        s_cov: np.ndarray, t: int) -> np.ndarray:
-    """Edge pixels that match the other render one pixel away (sparse: only the `todo` pixels)."""
-    h, w = todo.shape
+def _silhouette_matches(student: Frame, reference: Frame, todo: np.ndarray, box: Box, t: int) -> np.ndarray:
+    """The `todo` pixels (in `box`, on the reference's outline) that match the other render one
+    pixel away. Sparse: each pixel and its eight neighbours are read from the whole frames by their
+    flat index (one `take` each, where a box's rows would be read one at a time)."""
+    h, w = student.covered.shape
     ys, xs = np.nonzero(todo)
-    ny, nx = ys + _DY, xs + _DX  # (8, n): the eight neighbours of every pixel
-    inside = (ny >= 0) & (ny < h) & (nx >= 0) & (nx < w)
-    ny, nx = np.clip(ny, 0, h - 1), np.clip(nx, 0, w - 1)
+    ys += box[0].start
+    xs += box[1].start
+    at = ys * w + xs  # (n,) in the frame
+    near = at + (_DY * w + _DX)  # (8, n): the eight neighbours of every pixel
+    inside = None  # every neighbour is in the image, unless a pixel is on its border
+    if len(ys) and (ys[0] == 0 or ys[-1] == h - 1 or int(xs.min()) == 0 or int(xs.max()) == w - 1):
+        ny, nx = ys + _DY, xs + _DX
+        inside = (ny >= 0) & (ny < h) & (nx >= 0) & (nx < w)
+        near = np.where(inside, near, at)  # a pixel in the image, which `inside` leaves out
+    sp, rp = student.planes.reshape(3, -1), reference.planes.reshape(3, -1)
+    s_ok, r_ok = student.valid.ravel(), reference.valid.ravel()
     # the student's pixel against the reference one step away, and the reverse for pixels only
     # the reference covers
-    s_hit = inside & r_ok[ny, nx] & (_channel_max_abs(s[:, ys, xs][:, None], r[:, ny, nx]) <= t)
-    r_hit = inside & s_ok[ny, nx] & (_channel_max_abs(r[:, ys, xs][:, None], s[:, ny, nx]) <= t)
-    hit = (s_ok[ys, xs] & s_hit.any(axis=0)) | (r_ok[ys, xs] & ~s_cov[ys, xs] & r_hit.any(axis=0))
+    s_hit = r_ok.take(near) & (_channel_max_abs(sp.take(at, axis=1)[:, None], rp.take(near, axis=1)) <= t)
+    r_hit = s_ok.take(near) & (_channel_max_abs(rp.take(at, axis=1)[:, None], sp.take(near, axis=1)) <= t)
+    if inside is not None:
+        s_hit &= inside
+        r_hit &= inside
+    hit = (s_ok.take(at) & s_hit.any(axis=0)) | (r_ok.take(at) & ~student.covered.ravel().take(at) & r_hit.any(axis=0))
     out = np.zeros_like(todo)
-    out[ys[hit], xs[hit]] = True
+    out[ys[hit] - box[0].start, xs[hit] - box[1].start] = True
     return out
 
 
@@ -222,66 +235,63 @@ def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float
                     nan_matches_nan: bool = False, floor: float = 0.0) -> list[float]:
     """The exact match fraction (no silhouette allowance) of `student` against each of `others`
     (`Matching.fraction` each, with `floor`)."""
-    m = Matching.of(student, others, tolerance=tolerance, nan_matches_nan=nan_matches_nan)
-    return [m.fraction(o, floor) for o in others]
+    m = Matching.of(student, tolerance=tolerance)
+    return [m.fraction(o, floor=floor, nan_matches_nan=nan_matches_nan) for o in others]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Matching:
-    """The student's side of exact match fractions against many frames: what the variant search
-    and diagnosis need to rank candidates, at a fraction of the cost of a full `compare` each.
+    """The student's side of exact match fractions: what the variant search and diagnosis need to
+    rank candidates, at a fraction of the cost of a full `compare` each.
 
-    The student's box and the tolerance band of its pixels are worked out once for all of them,
-    and each other is only read inside its own covered box (no pixel outside it can match, or be
-    covered by both), from the cache's crop when it was loaded (Frame.planes_in): never copied,
-    never made whole."""
+    The tolerance band of the student's pixels is worked out once, in the student's box, and kept
+    while the frame lives (a case ranks the variants, the mistakes and the fitted values against
+    the same frame). Each other frame is only read where its box meets the student's (no pixel
+    outside both can match, or be covered by both), from the cache's crop when it was loaded
+    (Frame.planes_in): never copied, never made whole."""
 
     student: Frame
-    box: Box | None  # around the student and every frame it is matched with
-    lo: np.ndarray  # (3, h, w) u8: the band's low end, in `box`
+    lo: np.ndarray  # (3, h, w) u8: the band's low end, in the student's box
     span: np.ndarray  # (3, h, w) u8: its width (hi - lo)
-    covered: np.ndarray  # (h, w) the student's, in `box`
-    valid: np.ndarray
-    nonfinite: np.ndarray | None  # None: no NaN to match, or none asked for (`nan_matches_nan`)
-    scratch: np.ndarray  # (h, w) u8: each channel's differences, written over
 
     @classmethod
-    def of(cls, student: Frame, others: Sequence[Frame], *, tolerance: float = TOLERANCE,
-           nan_matches_nan: bool = False) -> Matching:
-        box = _box([student, *others], pad=0)
-        if box is None:  # nothing covered anywhere: nothing compared, nothing matches
-            nothing = np.zeros((3, 0, 0), np.uint8)
-            return cls(student, None, nothing, nothing, nothing[0], nothing[0], None, nothing[0])
+    def of(cls, student: Frame, *, tolerance: float = TOLERANCE) -> Matching:
+        made = _matchings.setdefault(student, {})
         t = int(tolerance)  # integer differences: d <= tolerance is d <= floor(tolerance)
-        wide = student.planes[(slice(None), *box)].astype(np.int16)
-        lo, hi = np.clip(wide - t, 0, 255).astype(np.uint8), np.clip(wide + t, 0, 255).astype(np.uint8)
-        nan = student.nonfinite[box] if nan_matches_nan and not is_shared(student.nonfinite) else None
-        return cls(student, box, lo, hi - lo, student.covered[box], student.valid[box], nan,
-                   np.empty(lo.shape[1:], np.uint8))
+        if t not in made:
+            top, bottom, left, right = student.box or (0, 0, 0, 0)
+            wide = student.planes[:, top:bottom, left:right].astype(np.int16)
+            lo, hi = np.clip(wide - t, 0, 255).astype(np.uint8), np.clip(wide + t, 0, 255).astype(np.uint8)
+            made[t] = cls(student, lo, hi - lo)
+        return made[t]
 
-    def fraction(self, other: Frame, floor: float = 0.0) -> float:
-        """The share of the pixels either frame covers where they match (0 over no pixels).
+    def fraction(self, other: Frame, *, floor: float = 0.0, nan_matches_nan: bool = False) -> float:
+        """The share of the pixels either frame covers where they match (0 over no pixels);
+        `nan_matches_nan` (a mistake's render): NaN in both counts as a match.
 
         A fraction below `floor` is only told to be below it: the count stops once the pixels still
         matching cannot reach `floor`, and what comes back is that share, an upper bound of the
         fraction and below `floor`. A caller that only asks whether a frame reaches `floor`, or
         which frame matches best (with the best so far as `floor`), gets the same answer."""
-        box = self.box
-        if box is None or other.box is None:  # nothing covered: nothing matches
+        s = self.student
+        if other.box is None or s.box is None:  # nothing covered by one: nothing matches
             return 0.0
-        top, bottom, left, right = other.box
+        (top, bottom, left, right), (s_top, _, s_left, _) = other.box, s.box
+        top, bottom = max(top, s.box[0]), min(bottom, s.box[1])
+        left, right = max(left, s.box[2]), min(right, s.box[3])
+        if top >= bottom or left >= right:  # the boxes do not meet: no pixel both cover
+            return 0.0
         own = (slice(top, bottom), slice(left, right))  # in the frame
-        mine = (slice(top - box[0].start, bottom - box[0].start), slice(left - box[1].start, right - box[1].start))
-        pixels = (self.student.covered_count + other.covered_count
-                  - int(np.count_nonzero(other.covered[own] & self.covered[mine])))
-        if not pixels:
-            return 0.0
+        mine = (slice(top - s_top, bottom - s_top), slice(left - s_left, right - s_left))  # in the student's box
+        both = other.covered[own] & s.covered[own]
+        pixels = s.covered_count + other.covered_count - int(np.count_nonzero(both))
         # NaN against NaN: pixels no channel's test holds (a NaN pixel is not valid)
-        both_nan = 0 if self.nonfinite is None or is_shared(other.nonfinite) else \
-            int(np.count_nonzero(other.nonfinite[own] & self.nonfinite[mine]))
+        both_nan = 0 if not nan_matches_nan or is_shared(s.nonfinite) or is_shared(other.nonfinite) else \
+            int(np.count_nonzero(other.nonfinite[own] & s.nonfinite[own]))
+        # frames without NaN: valid is covered, so the pixels both cover are those both hold valid
+        ok = both if other.valid is other.covered and s.valid is s.covered else other.valid[own] & s.valid[own]
         # lo <= p <= hi as one test: (p - lo) mod 256 <= hi - lo, since a p below lo wraps past hi - lo
-        planes, d = other.planes_in(top, bottom, left, right), self.scratch[mine]
-        ok = other.valid[own] & self.valid[mine]
+        planes, d = other.planes_in(top, bottom, left, right), np.empty(ok.shape, np.uint8)
         for c in range(3):
             ok &= np.subtract(planes[c], self.lo[c][mine], out=d) <= self.span[c][mine]
             if floor > 0 and c < 2:
@@ -289,6 +299,10 @@ class Matching:
                 if bound < floor:
                     return bound
         return (int(np.count_nonzero(ok)) + both_nan) / pixels
+
+
+# the bands of the frames being ranked, by tolerance, let go with the frame
+_matchings: weakref.WeakKeyDictionary[Frame, dict[int, Matching]] = weakref.WeakKeyDictionary()
 
 
 HEAT_FULL = 64  # 8-bit error at which the heat map is fully yellow

@@ -144,7 +144,7 @@ def best_variant(frame: Frame, first: Comparison, references: Sequence[Frame], r
     """The index of the accepted variant's render the student's matches best, and that comparison.
     `references[0]` is the default's, already compared as `first`; the others are ranked by exact
     matches and only the best is compared fully. Ties go to the default."""
-    matching, k, best = cmp.Matching.of(frame, references, tolerance=rules.tolerance), 0, 0.0
+    matching, k, best = cmp.Matching.of(frame, tolerance=rules.tolerance), 0, 0.0
     for i, r in enumerate(references):  # a frame below the best so far is only told to be below it
         f = matching.fraction(r, floor=best)
         if f > best or i == 0:
@@ -304,10 +304,11 @@ def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mi
     if not suspected:
         return ()
     # like against like: exact matches for the reference and the mistakes alike
-    matching = cmp.Matching.of(frame, [reference, *mistake_frames], tolerance=rules.tolerance, nan_matches_nan=True)
-    m_ref = matching.fraction(reference)
+    matching = cmp.Matching.of(frame, tolerance=rules.tolerance)
+    m_ref = matching.fraction(reference, nan_matches_nan=True)
     # a mistake's render that matches less than MIN_MATCH is never named: only told to be below it
-    m_mistakes = [matching.fraction(f, floor=diagnose_rules.MIN_MATCH) for f in mistake_frames]
+    m_mistakes = [matching.fraction(f, floor=diagnose_rules.MIN_MATCH, nan_matches_nan=True)
+                  for f in mistake_frames]
     return diagnose_rules.diagnose_case(m_ref, zip(suspected, m_mistakes, strict=True), terms)
 
 
@@ -315,9 +316,10 @@ def fitted(frame: Frame, reference: Frame, candidates: Sequence[fitting.Candidat
            scene: SceneSpec, mistakes: tuple[Mistake, ...], terms: tuple[TermResult, ...], rules: Rules
            ) -> tuple[Diagnosis, ...]:
     """The inputs the student's render behaves as if fixed, with the value (diagnosis/fitting.py)."""
-    matching = cmp.Matching.of(frame, [reference, *candidate_frames], tolerance=rules.tolerance, nan_matches_nan=True)
-    m_ref = matching.fraction(reference)
-    ms = [matching.fraction(f, floor=diagnose_rules.MIN_MATCH) for f in candidate_frames]  # as in `diagnosis`
+    matching = cmp.Matching.of(frame, tolerance=rules.tolerance)
+    m_ref = matching.fraction(reference, nan_matches_nan=True)
+    ms = [matching.fraction(f, floor=diagnose_rules.MIN_MATCH, nan_matches_nan=True)  # as in `diagnosis`
+          for f in candidate_frames]
     return fitting.diagnose_fits(m_ref, list(zip(candidates, ms, strict=True)), scene, mistakes, terms)
 
 
