@@ -212,6 +212,25 @@ def test_a_floor_only_cuts_short_the_fractions_below_it(floor, nan_matches_nan):
     assert [m.fraction(o, nan_matches_nan=nan_matches_nan) for o in others] == exact
 
 
+def test_a_frames_band_is_let_go_with_the_frame():
+    """The band kept for a frame ranked against many must not keep the frame: a batch worker ranks
+    some 30 frames a student, and each held on would grow it by megabytes a student."""
+    import gc
+    import weakref
+
+    from shadergrade.grading import compare as cmp
+
+    student, others = _ranked_frames(5)
+    before = len(cmp._matchings)
+    m = cmp.Matching.of(student)
+    assert [m.fraction(o) for o in others] == cmp.match_fractions(student, others)
+    alive = weakref.ref(student)
+    del student, m
+    assert alive() is None  # gone at once, without waiting for the cycle collector
+    gc.collect()
+    assert len(cmp._matchings) == before
+
+
 def test_the_variant_search_with_its_floor_picks_as_the_plain_maximum_does():
     """best_variant asks each frame with the best so far as its floor; the frame it picks is the
     first of the best, as `max` over the exact fractions picks it, ties included."""

@@ -248,9 +248,14 @@ class Matching:
     while the frame lives (a case ranks the variants, the mistakes and the fitted values against
     the same frame). Each other frame is only read where its box meets the student's (no pixel
     outside both can match, or be covered by both), from the cache's crop when it was loaded
-    (Frame.planes_in): never copied, never made whole."""
+    (Frame.planes_in): never copied, never made whole. It holds the student's arrays, never the
+    frame: the cache that keeps it lets it go with the frame."""
 
-    student: Frame
+    box: tuple[int, int, int, int] | None  # the student's covered box
+    covered_count: int
+    covered: np.ndarray  # (H, W) the student's masks, whole
+    valid: np.ndarray  # `covered` itself when the student has no NaN
+    nonfinite: np.ndarray | None  # None: the student has no NaN
     lo: np.ndarray  # (3, h, w) u8: the band's low end, in the student's box
     span: np.ndarray  # (3, h, w) u8: its width (hi - lo)
 
@@ -262,7 +267,8 @@ class Matching:
             top, bottom, left, right = student.box or (0, 0, 0, 0)
             wide = student.planes[:, top:bottom, left:right].astype(np.int16)
             lo, hi = np.clip(wide - t, 0, 255).astype(np.uint8), np.clip(wide + t, 0, 255).astype(np.uint8)
-            made[t] = cls(student, lo, hi - lo)
+            made[t] = cls(student.box, student.covered_count, student.covered, student.valid,
+                          None if is_shared(student.nonfinite) else student.nonfinite, lo, hi - lo)
         return made[t]
 
     def fraction(self, other: Frame, *, floor: float = 0.0, nan_matches_nan: bool = False) -> float:
@@ -273,23 +279,21 @@ class Matching:
         matching cannot reach `floor`, and what comes back is that share, an upper bound of the
         fraction and below `floor`. A caller that only asks whether a frame reaches `floor`, or
         which frame matches best (with the best so far as `floor`), gets the same answer."""
-        s = self.student
-        if other.box is None or s.box is None:  # nothing covered by one: nothing matches
+        if other.box is None or self.box is None:  # nothing covered by one: nothing matches
             return 0.0
-        (top, bottom, left, right), (s_top, _, s_left, _) = other.box, s.box
-        top, bottom = max(top, s.box[0]), min(bottom, s.box[1])
-        left, right = max(left, s.box[2]), min(right, s.box[3])
+        (top, bottom, left, right), (s_top, s_bottom, s_left, s_right) = other.box, self.box
+        top, bottom, left, right = max(top, s_top), min(bottom, s_bottom), max(left, s_left), min(right, s_right)
         if top >= bottom or left >= right:  # the boxes do not meet: no pixel both cover
             return 0.0
         own = (slice(top, bottom), slice(left, right))  # in the frame
         mine = (slice(top - s_top, bottom - s_top), slice(left - s_left, right - s_left))  # in the student's box
-        both = other.covered[own] & s.covered[own]
-        pixels = s.covered_count + other.covered_count - int(np.count_nonzero(both))
+        both = other.covered[own] & self.covered[own]
+        pixels = self.covered_count + other.covered_count - int(np.count_nonzero(both))
         # NaN against NaN: pixels no channel's test holds (a NaN pixel is not valid)
-        both_nan = 0 if not nan_matches_nan or is_shared(s.nonfinite) or is_shared(other.nonfinite) else \
-            int(np.count_nonzero(other.nonfinite[own] & s.nonfinite[own]))
+        both_nan = 0 if not nan_matches_nan or self.nonfinite is None or is_shared(other.nonfinite) else \
+            int(np.count_nonzero(other.nonfinite[own] & self.nonfinite[own]))
         # frames without NaN: valid is covered, so the pixels both cover are those both hold valid
-        ok = both if other.valid is other.covered and s.valid is s.covered else other.valid[own] & s.valid[own]
+        ok = both if other.valid is other.covered and self.valid is self.covered else other.valid[own] & self.valid[own]
         # lo <= p <= hi as one test: (p - lo) mod 256 <= hi - lo, since a p below lo wraps past hi - lo
         planes, d = other.planes_in(top, bottom, left, right), np.empty(ok.shape, np.uint8)
         for c in range(3):
