@@ -138,3 +138,22 @@ def test_fitting_leaves_out_only_the_inputs_of_absent_terms():
     assert ignored(reference, student, unlit) == ()
     not_exercised = (term("specular", False, exercised=False),)  # a scene without a highlight says nothing
     assert set(ignored(reference, student, not_exercised)) == set(every)
+
+
+def test_below_the_bar_no_story_is_named_and_just_above_it_one_is():
+    """Diagnosis and fitting rank mistakes' renders against `bar(m_ref)` and let a render below it
+    stop counting early: every fraction below the bar must fail `confidence` by its own
+    arithmetic (so the early stop changes nothing), and the bar must be the real one, not a
+    loose bound (a story a hair above it is named)."""
+    import numpy as np
+
+    from shadergrade.diagnosis.rules import bar, confidence
+
+    rng = np.random.default_rng(18)
+    refs = [0.0, 0.5, 0.8, 0.85, 0.89, 0.9, 0.91, 0.95, 0.98, 0.99, 0.999, 1.0, *rng.uniform(0, 1, 300)]
+    for m_ref in map(float, refs):
+        b = bar(m_ref)
+        below = [np.nextafter(b, 0.0), b - 1e-12, b - 1e-6, *rng.uniform(0, b, 20)]
+        assert all(confidence(m_ref, float(m), ("specular",), set()) is None for m in below), m_ref
+        if b + 1e-8 <= 1.0:
+            assert confidence(m_ref, b + 1e-8, ("specular",), set()) is not None, m_ref

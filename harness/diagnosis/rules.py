@@ -60,6 +60,15 @@ def confidence(m_ref: float, m: float, changes: Iterable[str], wrong: set[str]) 
     return min(c, 1.0) if c >= MIN_CONFIDENCE else None
 
 
+def bar(m_ref: float) -> float:
+    """A fraction below which no story is named against a reference that matches `m_ref`: MIN_MATCH,
+    MARGIN above `m_ref`, and the confidence's MIN_CONFIDENCE, which asks for (1 + m_ref) / 2 at
+    MIN_CONFIDENCE = 0.5. Held a little low (1e-9, far beyond float64's rounding), so a fraction
+    below it fails `confidence` by its own arithmetic: what ranks candidates against it need
+    only tell those below it that they are."""
+    return max(MIN_MATCH, m_ref + MARGIN, m_ref + MIN_CONFIDENCE * (1.0 - m_ref)) - 1e-9
+
+
 def candidates(mistakes: tuple[Mistake, ...], terms: tuple[TermResult, ...]) -> tuple[Mistake, ...]:
     """The mistakes worth rendering for a case: those that change a term found wrong (if any was)."""
     wrong = wrong_terms(terms)

@@ -306,9 +306,9 @@ def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mi
     # like against like: exact matches for the reference and the mistakes alike
     matching = cmp.Matching.of(frame, tolerance=rules.tolerance)
     m_ref = matching.fraction(reference, nan_matches_nan=True)
-    # a mistake's render that matches less than MIN_MATCH is never named: only told to be below it
-    m_mistakes = [matching.fraction(f, floor=diagnose_rules.MIN_MATCH, nan_matches_nan=True)
-                  for f in mistake_frames]
+    # a mistake's render below the bar is never named: it is only told to be below it
+    bar = diagnose_rules.bar(m_ref)
+    m_mistakes = [matching.fraction(f, floor=bar, nan_matches_nan=True) for f in mistake_frames]
     return diagnose_rules.diagnose_case(m_ref, zip(suspected, m_mistakes, strict=True), terms)
 
 
@@ -318,8 +318,8 @@ def fitted(frame: Frame, reference: Frame, candidates: Sequence[fitting.Candidat
     """The inputs the student's render behaves as if fixed, with the value (diagnosis/fitting.py)."""
     matching = cmp.Matching.of(frame, tolerance=rules.tolerance)
     m_ref = matching.fraction(reference, nan_matches_nan=True)
-    ms = [matching.fraction(f, floor=diagnose_rules.MIN_MATCH, nan_matches_nan=True)  # as in `diagnosis`
-          for f in candidate_frames]
+    bar = diagnose_rules.bar(m_ref)  # as in `diagnosis`
+    ms = [matching.fraction(f, floor=bar, nan_matches_nan=True) for f in candidate_frames]
     return fitting.diagnose_fits(m_ref, list(zip(candidates, ms, strict=True)), scene, mistakes, terms)
 
 
