@@ -103,19 +103,24 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
     box = _box((student, reference), pad=1)
     if box is None:
         return Comparison(0, 0, 0, 0, 0, 0, 0.0, 0, 0.0, None)
-    if tolerance >= 0 and _same_pixels(student, reference, box):
+    s_cov, r_cov = student.covered[box], reference.covered[box]
+    finite = is_shared(student.nonfinite) and is_shared(reference.nonfinite)
+    same_cover = np.array_equal(s_cov, r_cov)  # most renders: the same outline, other colours
+    if tolerance >= 0 and finite and same_cover and _same_planes(student, reference, box):
         return _agreement(student, reference, box, tolerance=tolerance, active_only=active_only, stats=stats)
     union, ok, diff = _judged(student, reference, box, tolerance=tolerance, silhouette=silhouette,
                               active_only=active_only, nan_matches_nan=nan_matches_nan)
     s, r = student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]
-    s_cov, r_cov = student.covered[box], reference.covered[box]
-    both = student.valid[box] & reference.valid[box]
-    only_s = union & s_cov & ~r_cov
-    only_r = union & r_cov & ~s_cov
-    holes = 0
-    missing = only_r & ~ok
-    if stats and missing.any():
-        holes = int(np.count_nonzero(missing & ~reference.edge[box] & _enclosed(s_cov)))
+    both = s_cov if finite and same_cover else student.valid[box] & reference.valid[box]
+    holes = student_only = reference_only = coverage_errors = 0
+    if not same_cover:  # else no pixel is covered by one render only
+        only_s = union & s_cov & ~r_cov
+        only_r = union & r_cov & ~s_cov
+        missing = only_r & ~ok
+        if stats and missing.any():
+            holes = int(np.count_nonzero(missing & ~reference.edge[box] & _enclosed(s_cov)))
+        student_only, reference_only = int(np.count_nonzero(only_s)), int(np.count_nonzero(only_r))
+        coverage_errors = int(np.count_nonzero((only_s | only_r) & ~ok))
     worst = None
     if stats and both.any():
         d = np.where(both, diff.astype(np.int16), -1)  # the worst pixel is one both renders cover
@@ -129,10 +134,9 @@ def compare(student: Frame, reference: Frame, *, tolerance: float = TOLERANCE, s
     else:
         mean, mx, rmse = 0.0, 0, 0.0
     return Comparison(
-        pixels=int(np.count_nonzero(union)), matched=int(np.count_nonzero(ok)),
-        coverage_errors=int(np.count_nonzero((only_s | only_r) & ~ok)),
-        student_only=int(np.count_nonzero(only_s)), reference_only=int(np.count_nonzero(only_r)),
-        nonfinite=int(np.count_nonzero(student.nonfinite[box] & union)),
+        pixels=int(np.count_nonzero(union)), matched=int(np.count_nonzero(ok)), coverage_errors=coverage_errors,
+        student_only=student_only, reference_only=reference_only,
+        nonfinite=0 if is_shared(student.nonfinite) else int(np.count_nonzero(student.nonfinite[box] & union)),
         mean_abs_error=mean, max_abs_error=mx, rmse=rmse, worst=worst, holes=holes,
     )
 
@@ -164,18 +168,16 @@ def _between(covered: np.ndarray, axis: int) -> np.ndarray:
     return out
 
 
-def _same_pixels(student: Frame, reference: Frame, box: Box) -> bool:
-    """Whether two frames without NaN cover the same pixels with the same colours in `box`: most
-    term renders of a batch are the reference's to the bit (a correct term, or one a mistake
+def _same_planes(student: Frame, reference: Frame, box: Box) -> bool:
+    """Whether two frames without NaN that cover the same pixels have the same colours in `box`:
+    most term renders of a batch are the reference's to the bit (a correct term, or one a mistake
     leaves alone), and then there is nothing to search."""
-    return (is_shared(student.nonfinite) and is_shared(reference.nonfinite)
-            and np.array_equal(student.covered[box], reference.covered[box])
-            and np.array_equal(student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)]))
+    return np.array_equal(student.planes[(slice(None), *box)], reference.planes[(slice(None), *box)])
 
 
 def _agreement(student: Frame, reference: Frame, box: Box, *, tolerance: float, active_only: bool, stats: bool
                ) -> Comparison:
-    """What `compare` finds for frames `_same_pixels` says are alike: every pixel of the set
+    """What `compare` finds for frames `_same_planes` says are alike: every pixel of the set
     matches, with no error; the worst pixel (an error of 0) is the first one covered."""
     covered = reference.covered[box]
     union = covered & (reference.brightest[box] > int(tolerance)) if active_only else covered
