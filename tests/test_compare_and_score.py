@@ -206,6 +206,9 @@ def test_a_floor_only_cuts_short_the_fractions_below_it(floor, nan_matches_nan):
     for e, c in zip(exact, cut, strict=True):
         assert c == e if e >= floor else e <= c < floor
     assert any(c != e for e, c in zip(exact, cut, strict=True))  # the floor cut some short: a test that can fail
+    # float64, as they always were: round(m, 4) of a diagnosis rounds numpy's way (a finding's
+    # mean of 0.96375 is 0.9638 so, 0.9637 as a Python float)
+    assert all(type(e) is np.float64 for e in exact if e)
     assert sum(e >= floor for e in exact) >= 2
     m = Matching.of(student)
     assert Matching.of(student) is m  # one band a frame and tolerance, asked again and again

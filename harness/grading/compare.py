@@ -301,10 +301,12 @@ class Matching:
         for c in range(3):
             ok &= np.subtract(planes[c], self.lo[c][mine], out=d) <= self.span[c][mine]
             if floor > 0 and c < 2:
-                bound = (int(np.count_nonzero(ok)) + both_nan) / pixels
+                bound = np.float64(int(np.count_nonzero(ok)) + both_nan) / pixels
                 if bound < floor:
                     return bound
-        return (int(np.count_nonzero(ok)) + both_nan) / pixels
+        # a float64, as match fractions always were: what rounds them (round(m, 4) in diagnosis, the
+        # findings' means) rounds numpy's way, and the results stay as they were
+        return np.float64(int(np.count_nonzero(ok)) + both_nan) / pixels
 
 
 # the bands of the frames being ranked, by tolerance, let go with the frame
