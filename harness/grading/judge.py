@@ -290,7 +290,7 @@ def _mistake_frames(frame: Frame, refs: References, variant: Variant, variants: 
     frames = list(refs.mistakes(variant, suspected))
     for stage in dict.fromkeys(v.stage for v in variants if v.stage != variant.stage):
         other = refs.mistakes(replace(variant, stage=stage), suspected)
-        # below the bar, neither is ever named: which of them is kept is of no consequence
+        # below MIN_MATCH, neither is ever named: which of them is kept is of no consequence
         near = cmp.match_fractions(frame, [*frames, *other], tolerance=rules.tolerance, nan_matches_nan=True,
                                    floor=diagnose_rules.MIN_MATCH)
         n = len(frames)
