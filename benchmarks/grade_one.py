@@ -14,7 +14,10 @@ from the cache); targets:
 the template at most 2.0x, a passing submission 1.8x, a cold run (empty cache: validate the
 YAML, render the references) 3.5x. Both sides run with bytecode compiled, as installed.
 Run it as
-    .venv/bin/python benchmarks/grade_one.py [--rounds 10]
+    .venv/bin/python benchmarks/grade_one.py [--rounds 10] [--assignment phong [--passing DIR] [--failing DIR]]
+
+On another shipped assignment, the passing and the failing submission are fixtures of its
+framework (batch.mix_for): the first that passes and the first that fails, found by grading them.
 """
 
 from __future__ import annotations
@@ -29,7 +32,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-SUBMISSION = ROOT / "tests" / "fixtures" / "submissions" / "correct_gl120"
+FIXTURES = ROOT / "tests" / "fixtures" / "submissions"
+SUBMISSION = FIXTURES / "correct_gl120"
 TEMPLATE = ROOT / "student_template"
 
 FLOOR = """
@@ -61,32 +65,63 @@ draw_all(ctx, vs, fs, scenes)()
 """
 
 
-def timed(cmd: list[str], env: dict[str, str] | None = None) -> float:
+def timed(cmd: list[str], env: dict[str, str] | None = None, expect: tuple[int, ...] = (0, 1)) -> float:
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, capture_output=True, cwd=ROOT, env=env)
     elapsed = time.perf_counter() - t0
-    if proc.returncode not in (0, 1):  # 1: graded, below the passing score (the template)
-        sys.exit(f"command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stderr.decode()}")
+    if proc.returncode not in expect:  # 0: passed, 1: graded, below the passing score (the template)
+        sys.exit(f"command exited {proc.returncode}, not {' or '.join(map(str, expect))}: {' '.join(cmd)}\n"
+                 f"{proc.stderr.decode()}")
     return elapsed
+
+
+def submissions(assignment: str) -> tuple[Path, Path]:
+    """(passing, failing) for a shipped assignment: the lecture's correct hand-in and template,
+    or the first of its framework's fixtures (batch.mix_for) that passes and the first that is
+    graded and fails, found by grading them."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from batch import BROKEN, MIX, mix_for
+
+    mix = mix_for(assignment)
+    if mix == MIX:
+        return SUBMISSION, TEMPLATE
+    found: dict[int, Path] = {}
+    for name in mix:
+        if name != BROKEN:
+            rc = subprocess.run([sys.executable, "-m", "shadergrade", "grade", "--assignment", assignment,
+                                 str(FIXTURES / name)], capture_output=True, cwd=ROOT).returncode
+            found.setdefault(rc, FIXTURES / name)
+    if 0 not in found or 1 not in found:
+        sys.exit(f"{assignment}: no fixture of {', '.join(mix)} {'passes' if 0 not in found else 'fails'}; "
+                 "name them with --passing and --failing")
+    return found[0], found[1]
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--rounds", type=int, default=10)
+    ap.add_argument("--assignment", default="phong")
+    ap.add_argument("--passing", type=Path, help="a submission that passes the assignment")
+    ap.add_argument("--failing", type=Path, help="one that fails it (diagnosis runs)")
     args = ap.parse_args()
+    passing, failing = args.passing, args.failing
+    if passing is None or failing is None:
+        found = submissions(args.assignment)
+        passing, failing = passing or found[0], failing or found[1]
     # Bytecode as an install has it (pip compiles it; an editable install writes it on first use):
     # a shell with PYTHONDONTWRITEBYTECODE would otherwise compile every module on every run.
     os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
     os.environ["PYTHONPYCACHEPREFIX"] = tempfile.mkdtemp(prefix="sg-pyc-")
     floor_cmd = [sys.executable, "-c", FLOOR]
-    dumped = Path(tempfile.mkdtemp(prefix="sg-passes-")) / "phong.pickle"
+    dumped = Path(tempfile.mkdtemp(prefix="sg-passes-")) / "passes.pickle"
     subprocess.run([sys.executable, "-c", "import pickle, sys; sys.path.insert(0, sys.argv[2]); "
-                    "import raster_limit; pickle.dump(raster_limit.passes('phong'), open(sys.argv[1], 'wb'))",
-                    str(dumped), str(ROOT / "benchmarks")], check=True, cwd=ROOT)
+                    "import raster_limit; pickle.dump(raster_limit.passes(sys.argv[3]), open(sys.argv[1], 'wb'))",
+                    str(dumped), str(ROOT / "benchmarks"), args.assignment], check=True, cwd=ROOT)
     draws_cmd = [sys.executable, "-c", FLOOR_DRAWS, str(dumped), str(ROOT / "benchmarks")]
-    grade_cmd = [sys.executable, "-m", "shadergrade", "grade", str(SUBMISSION), "--json"]
-    template_cmd = [sys.executable, "-m", "shadergrade", "grade", str(TEMPLATE), "--json"]
-    timed(floor_cmd), timed(draws_cmd), timed(grade_cmd), timed(template_cmd)  # warm the OS and Mesa's caches
+    grade = [sys.executable, "-m", "shadergrade", "grade", "--assignment", args.assignment, "--json"]
+    grade_cmd, template_cmd = grade + [str(passing)], grade + [str(failing)]
+    # warm the OS and Mesa's caches, and see that the one passes and the other does not
+    timed(floor_cmd), timed(draws_cmd), timed(grade_cmd, expect=(0,)), timed(template_cmd, expect=(1,))
     floors, draws, grades, templates, colds = [], [], [], [], []
     warm_env = {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-bench-")}
     timed(grade_cmd, warm_env), timed(template_cmd, warm_env)  # fills this run's cache
@@ -98,9 +133,10 @@ def main() -> None:
         colds.append(timed(grade_cmd, {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-cold-")}))
     f, d, g, t, c = (statistics.median(x) for x in (floors, draws, grades, templates, colds))
     print(f"floor (python + moderngl + EGL context + one draw): median {f * 1000:.0f} ms over {args.rounds}")
-    print(f"floor with the grade's draws (all 32 passes, read back): median {d * 1000:.0f} ms")
-    print(f"template (failing: diagnosis runs), isolated:      median {t * 1000:.0f} ms")
-    print(f"passing submission (phong, 8 scenes, term checks): median {g * 1000:.0f} ms")
+    print(f"{args.assignment}: passing {passing.name}, failing {failing.name}")
+    print(f"floor with the grade's draws (every pass, read back): median {d * 1000:.0f} ms")
+    print(f"failing (the template for phong: diagnosis runs):   median {t * 1000:.0f} ms")
+    print(f"passing submission (every scene, term checks):     median {g * 1000:.0f} ms")
     print(f"passing, cold cache (validate YAML, references):   median {c * 1000:.0f} ms")
 
     # Each ratio is taken within its round (the floor and the grade a second apart), then the

@@ -7,74 +7,111 @@ shader on the same meshes at the same sizes, with nothing around them: no bindin
 comparing, no queueing. benchmarks/batch.py divides a batch's CPU per student by it.
 
     .venv/bin/python benchmarks/raster_limit.py ASSIGNMENT STUDENTS_THAT_LINK [REPEAT]
+    .venv/bin/python benchmarks/raster_limit.py ASSIGNMENT --own SUBMISSION...
 
 prints the CPU milliseconds for that many students (the mean of REPEAT runs); then, on its last
 line, what compiling that many distinct programs costs on top (the reference's sources with a
 comment of each student's, compiled, linked and drawn once: llvmpipe compiles a program's code
 at its first draw), since every student's program is a new one to the driver.
+
+With --own, it prints for each submission the CPU milliseconds of its own program drawing
+those passes (- where it does not bind), the raster limit of a class of such programs.
 """
 
 from __future__ import annotations
 
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
-Scene = tuple[bytes, bytes, list[list[tuple[str, bytes]]], tuple[int, int], tuple[float, float, float]]
+# a scene as plain data: its vertex buffers (each attribute's bytes and format, by name), every
+# pass's uniform bytes by name, its size, background, culling and winding
+STRIDE = {"4f": 16, "3f 4x": 16, "3f": 12}  # bytes a vertex, by buffer format
+Scene = tuple[list[tuple[str, bytes, str]], list[list[tuple[str, bytes]]], tuple[int, int],
+              tuple[float, float, float], tuple[str, str]]
 
 
-def passes(assignment_name: str) -> tuple[str, str, list[Scene]]:
-    """The reference's driver sources and, per scene, its mesh (positions, normals) and every
-    pass's uniform bytes, size and background: what a grade draws, as plain data."""
-    import moderngl
-
+def passes(assignment_name: str, submission: Path | None = None) -> tuple[str, str, list[Scene]] | None:
+    """The reference's driver sources (or a submission's: None when it does not bind) and, per
+    scene, what a grade draws as plain data: the program bound as a grade binds it (session.bind:
+    the framework's arrays of lights with their lengths, a submission's constants), its mesh's
+    buffers as the render server fills them (a vec4 normal with the framework's w), every pass's
+    uniform bytes, the size, background and culling."""
     from shadergrade.assignment import load_assignment
-    from shadergrade.contract import ActiveVar, adapt, plan_bindings
-    from shadergrade.gl.context import _GL_TYPES, GLContext
-    from shadergrade.glsl import driver_text
-    from shadergrade.grading.session import Session
-    from shadergrade.mesh import build_mesh
+    from shadergrade.contract import adapt, constant_of
+    from shadergrade.gl.context import GLContext
+    from shadergrade.glsl import driver_text, implied_es100
+    from shadergrade.grading.session import Session, bind
     from shadergrade.reference import Model, reference_sources, variants
+    from shadergrade.submission import load_submission
 
     a = load_assignment(assignment_name)
-    ctx = GLContext.get().ctx  # the product's context, with its driver settings
-    vs, fs = (driver_text(x) for x in reference_sources(Model.of(a.spec), variants(a.spec)[0]))
-    prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
-    plan_source = Session(GLContext.get())  # for its scene plans
-    active = [n for n in prog if isinstance(prog[n], moderngl.Uniform)]
-    plan = plan_bindings([ActiveVar(n, _GL_TYPES[prog[n].gl_type], False) for n in active]
-                         + [ActiveVar("vPosition", "vec4", True), ActiveVar("vNormal", "vec3", True)], {})
+    gl = GLContext.get()  # the product's context, with its driver settings
+    if submission is None:
+        sources = reference_sources(Model.of(a.spec), variants(a.spec)[0])
+        bound = bind(gl, *sources)
+        assert not isinstance(bound, list) and bound.plan.ok, bound
+    else:
+        sub = load_submission(submission, a.spec.files)
+        sources = (sub.vertex, sub.fragment)
+        bound = bind(gl, *sources, a)
+        if isinstance(bound, list) or not bound.plan.ok:
+            return None
+    plan = bound.plan
+    plan_source = Session(gl)  # for its scene plans
     scenes: list[Scene] = []
     for scene in a.scenes:
-        mesh = build_mesh(scene.mesh, scene.base_dir)
+        mesh = plan_source.mesh(scene)
         sp = plan_source.scene_plan(a, scene)
-        scenes.append((mesh.positions.tobytes(), mesh.normals.tobytes(),
-                       [[(b.name, adapt(b, values).tobytes()) for b in plan.uniforms] for values in sp.passes],
-                       scene.size, scene.background))
-    prog.release()
-    return vs, fs, scenes
+        normals = mesh.normals.astype("f4")
+        buffers = []
+        for b in plan.attributes:
+            if b.role == "vPosition":
+                buffers.append((b.name, mesh.positions.astype("f4").tobytes(),
+                                "4f" if b.glsl_type == "vec4" else "3f 4x"))
+            elif b.glsl_type == "vec4" and sp.state.normal_w != 1.0:
+                w = np.full((len(normals), 1), sp.state.normal_w, "f4")
+                buffers.append((b.name, np.hstack([normals, w]).tobytes(), "4f"))
+            else:
+                buffers.append((b.name, normals.tobytes(), "3f"))
+        scenes.append((buffers, [[(b.name, adapt(b, values).tobytes()) for b in plan.uniforms]
+                                 + [(b.name, constant_of(b, values).tobytes()) for b in plan.constants]
+                                 for values in sp.passes],
+                       scene.size, scene.background, (sp.state.cull, sp.state.front_face)))
+    gl.release(bound.program)
+    vs, fs, _ = implied_es100(*sources)  # the text the driver is given, as GLContext.compile gives it
+    return driver_text(vs), driver_text(fs), scenes
 
 
-def draw_all(ctx, vs: str, fs: str, scenes: list[Scene]):  # type: ignore[no-untyped-def]
+def draw_all(ctx, vs: str, fs: str, scenes: list[Scene], fbos: dict | None = None):  # type: ignore[no-untyped-def]
     """Compile the program and set up each scene's buffers; the returned function draws every
-    scene's passes side by side in one framebuffer and reads the colour and depth back."""
+    scene's passes side by side in one framebuffer and reads the colour and depth back. `fbos`
+    (by size) lets several programs share their framebuffers, as a grade's do."""
     import moderngl
 
     prog = ctx.program(vertex_shader=vs, fragment_shader=fs)
+    fbos = {} if fbos is None else fbos
     draws = []
-    for positions, normals, uniforms, (w, h), bg in scenes:
-        vao = ctx.vertex_array(prog, [(ctx.buffer(positions), "4f", "vPosition"),
-                                      (ctx.buffer(normals), "3f", "vNormal")])
-        fbo = ctx.framebuffer([ctx.renderbuffer((w * len(uniforms), h), 4, dtype="f4")],
-                              ctx.depth_renderbuffer((w * len(uniforms), h)))
-        draws.append((vao, fbo, uniforms, (w, h), bg))
+    for buffers, uniforms, (w, h), bg, faces in scenes:
+        vao = ctx.vertex_array(prog, [(ctx.buffer(data), fmt, name) for name, data, fmt in buffers])
+        size = (w * len(uniforms), h)
+        if size not in fbos:
+            fbos[size] = ctx.framebuffer([ctx.renderbuffer(size, 4, dtype="f4")], ctx.depth_renderbuffer(size))
+        draws.append((vao, fbos[size], uniforms, (w, h), bg, faces))
 
     def one_student() -> None:
-        for vao, fbo, uniforms, (w, h), bg in draws:
+        for vao, fbo, uniforms, (w, h), bg, (cull, front_face) in draws:
             fbo.use()
             fbo.clear(*bg, 1.0, depth=1.0)
             ctx.enable(moderngl.DEPTH_TEST)
+            ctx.front_face = front_face
+            if cull == "none":
+                ctx.disable(moderngl.CULL_FACE)
+            else:
+                ctx.cull_face = cull
+                ctx.enable(moderngl.CULL_FACE)
             for i, values in enumerate(uniforms):
                 for name, data in values:
                     prog[name].write(data)
@@ -92,7 +129,9 @@ def main(assignment_name: str, students: int, repeat: int = 3) -> tuple[float, f
 
     from shadergrade.gl.context import GLContext
 
-    vs, fs, scenes = passes(assignment_name)
+    made = passes(assignment_name)
+    assert made is not None
+    vs, fs, scenes = made
     ctx = GLContext.get().ctx
     one_student = draw_all(ctx, vs, fs, scenes)
     one_student()  # compile and upload outside the clock
@@ -101,14 +140,14 @@ def main(assignment_name: str, students: int, repeat: int = 3) -> tuple[float, f
         one_student()
     draws_ms = 1000 * (time.process_time() - t0) / repeat
 
-    positions, normals, _, (w, h), _ = scenes[0]
+    buffers, _, (w, h), _, _ = scenes[0]
     fbo = ctx.simple_framebuffer((w, h))
     t0 = time.process_time()
     for i in range(students):
         own = f"\n// student {i} of {time.time_ns()}\n"  # a program the driver's cache has never seen
         p = ctx.program(vertex_shader=vs + own, fragment_shader=fs + own)
-        v = ctx.vertex_array(p, [(ctx.buffer(positions[:48]), "4f", "vPosition"),  # one triangle
-                                 (ctx.buffer(normals[:36]), "3f", "vNormal")])
+        v = ctx.vertex_array(p, [(ctx.buffer(data[:3 * STRIDE[fmt]]), fmt, name)  # one triangle
+                                 for name, data, fmt in buffers])
         fbo.use()
         v.render(moderngl.TRIANGLES)
         fbo.read(components=3, dtype="f4")
@@ -118,7 +157,35 @@ def main(assignment_name: str, students: int, repeat: int = 3) -> tuple[float, f
     return draws_ms, compile_ms
 
 
+def own(assignment_name: str, folders: list[Path], repeat: int = 3) -> list[float | None]:
+    """The CPU milliseconds of each submission's own program drawing every pass of a grade (the
+    mean of `repeat`), None for one that does not bind: a class's raster limit is its students'
+    programs', which cost more or less than the reference's (a framework's specialised
+    functions against the reference's general loop over lights)."""
+    from shadergrade.gl.context import GLContext
+
+    ctx = GLContext.get().ctx
+    out: list[float | None] = []
+    fbos: dict = {}  # type: ignore[type-arg]
+    for folder in folders:
+        made = passes(assignment_name, folder)
+        if made is None:
+            out.append(None)
+            continue
+        one_student = draw_all(ctx, *made, fbos)
+        one_student()  # compile and upload outside the clock
+        t0 = time.process_time()
+        for _ in range(repeat):
+            one_student()
+        out.append(1000 * (time.process_time() - t0) / repeat)
+    return out
+
+
 if __name__ == "__main__":
+    if len(sys.argv) > 2 and sys.argv[2] == "--own":
+        for folder, ms in zip(sys.argv[3:], own(sys.argv[1], [Path(x) for x in sys.argv[3:]]), strict=True):
+            print(f"{'-' if ms is None else f'{ms:.1f}'} {folder}")
+        sys.exit()
     draws_ms, compile_ms = main(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]) if len(sys.argv) > 3 else 3)
     print(f"{draws_ms:.1f}")
     print(f"{compile_ms:.1f}")
