@@ -97,6 +97,34 @@ def test_the_render_server_runs_under_the_memory_cap():
         assert line.split()[3] == str(1536 * 1024 * 1024), line
 
 
+def test_a_process_holding_much_memory_still_starts_its_render_server_under_the_cap(tmp_path):
+    # A notebook that loaded its data before grading: 1.9 GB of address space reserved (never
+    # touched, so it costs no memory). A render server forked from it would inherit that, and the
+    # driver could not start under the 2 GB cap; one from a clean interpreter can, and grades.
+    script = textwrap.dedent(f"""
+        import json, mmap, pathlib
+        from shadergrade.gl.server import address_space_mb
+        from shadergrade.assignment import load_assignment
+        from shadergrade.submission import load_submission
+        from shadergrade.grading.worker import Worker
+        held = mmap.mmap(-1, 1900 * 2**20)
+        a = load_assignment("phong")
+        s = load_submission(pathlib.Path({str(SUBMISSIONS / 'correct_gl120')!r}), a.spec.files)
+        with Worker().start() as worker:
+            result, _ = worker.grade(a, s)
+            limit = next(row for row in open(f"/proc/{{worker.gl._proc.pid}}/limits")
+                         if row.startswith("Max address space")).split()[3]
+        print(json.dumps([address_space_mb(), result.passed, [c.status.label for c in result.cases], limit]))
+    """)
+    env = {**os.environ, "SHADERGRADE_CACHE": str(tmp_path / "cache")}
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=180, cwd=ROOT,
+                          env=env)
+    assert proc.returncode == 0, proc.stderr
+    held, passed, statuses, limit = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert held > 1900 and passed and statuses == ["pass"] * 8, (held, statuses, proc.stderr[-2000:])
+    assert limit == str(2048 * 1024 * 1024)  # the cap is the same
+
+
 def test_a_render_server_stuck_in_a_shader_dies_with_the_process_that_started_it(tmp_path):
     # the server never reads again while the endless loop runs, so only the kernel can tell it that
     # its parent (a batch worker, a `grade` run) was killed

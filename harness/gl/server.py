@@ -75,13 +75,29 @@ def cpu_seconds(pid: int) -> float | None:
         return None
 
 
-def process_context() -> Any:
+def address_space_mb() -> float | None:
+    """This process's address space now (Linux /proc), None if unknown."""
+    try:
+        fd = os.open("/proc/self/statm", os.O_RDONLY)
+        try:
+            return int(os.read(fd, 256).split()[0]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+        finally:
+            os.close(fd)
+    except (OSError, IndexError, ValueError):
+        return None
+
+
+def process_context(memory_mb: int = limits.MEMORY_MB) -> Any:
     """How to start a helper process (a render server, a batch worker) from this one: fork is
-    cheap, but a child forked from a process with a live EGL context hangs in the driver, so then
-    pay for a clean interpreter (forkserver)."""
+    cheap, but then pay for a clean interpreter (forkserver) where a forked child could not start
+    GL: forked from a process with a live EGL context, it hangs in the driver; forked from one
+    that holds more than half the render server's address space cap `memory_mb` (a notebook with
+    its data loaded), it inherits that address space, and the driver, which takes some 500 MB
+    more to start, fails under the cap (EGL_NOT_INITIALIZED)."""
     context = sys.modules.get(__name__.rpartition(".")[0] + ".context")  # gl/context.py, by either package name
     has_gl = context is not None and context.GLContext._instance is not None
-    return mp.get_context("forkserver" if has_gl else "fork")
+    large = (address_space_mb() or 0.0) > memory_mb / 2
+    return mp.get_context("forkserver" if has_gl or large else "fork")
 
 
 def serve(conn: Any, parent_end: Any, software: bool, memory_mb: int) -> None:
@@ -265,7 +281,7 @@ class RemoteGL:
     def start(self) -> RemoteGL:
         if self._proc is not None:
             return self
-        ctx = process_context()
+        ctx = process_context(self.memory_mb)
         self._conn, child = ctx.Pipe()
         process = ctx.Process
         self._proc = process(target=serve, args=(child, self._conn, self.software, self.memory_mb), daemon=True)
