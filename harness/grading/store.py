@@ -91,6 +91,7 @@ class ReferenceStore:
     nbytes: int = 0  # of the frames, as counted when each was kept (or since recounted)
     _sizes: dict[RefKey, tuple[int, int]] = field(default_factory=dict)  # footprint, at Frame.derived_version
     _disk_bases: dict[RefKey, str] = field(default_factory=dict)  # by RefKey.render
+    _uncounted: int = 0  # frames kept since the sizes were last counted again
 
     def missing(self, keys: Iterable[RefKey], *, generation: int, disk_base: Callable[[], str]) -> list[RefKey]:
         """The keys that neither memory, disk nor a render on its way holds. What disk holds is
@@ -140,7 +141,12 @@ class ReferenceStore:
         size = footprint(frame)
         self._sizes[key] = (size, frame.derived_version)
         self.nbytes += size
-        if self.nbytes > self.max_bytes:  # frames grow as their masks are worked out: count those again
+        self._uncounted += 1
+        # frames grow as their masks are worked out: count those again, but only once every
+        # sixteenth of the frames held, or a store at its budget would look at every frame for
+        # each one it keeps (a failing grade loads hundreds of mistake frames from disk)
+        if self.nbytes > self.max_bytes and self._uncounted > len(self.frames) // 16:
+            self._uncounted = 0
             for k, f in self.frames.items():
                 counted, version = self._sizes[k]
                 if version != f.derived_version:
