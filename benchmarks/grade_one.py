@@ -16,8 +16,8 @@ YAML, render the references) 3.5x. Both sides run with bytecode compiled, as ins
 Run it as
     .venv/bin/python benchmarks/grade_one.py [--rounds 10] [--assignment phong [--passing DIR] [--failing DIR]]
 
-On another shipped assignment, the passing and the failing submission are fixtures of its
-framework (batch.mix_for): the first that passes and the first that fails, found by grading them.
+On another shipped assignment, the passing and the failing submission are fixtures: the first
+that passes and the first that fails, its framework's (batch.mix_for) tried first.
 """
 
 from __future__ import annotations
@@ -76,23 +76,25 @@ def timed(cmd: list[str], env: dict[str, str] | None = None, expect: tuple[int, 
 
 
 def submissions(assignment: str) -> tuple[Path, Path]:
-    """(passing, failing) for a shipped assignment: the lecture's correct hand-in and template,
-    or the first of its framework's fixtures (batch.mix_for) that passes and the first that is
-    graded and fails, found by grading them."""
+    """(passing, failing): for phong, the lecture's correct hand-in and the template; for another
+    assignment, the first fixture that passes and the first that is graded and fails, its
+    framework's (batch.mix_for) tried first, found by grading them."""
     sys.path.insert(0, str(ROOT / "benchmarks"))
-    from batch import BROKEN, MIX, mix_for
+    from batch import BROKEN, mix_for
 
-    mix = mix_for(assignment)
-    if mix == MIX:
+    if assignment == "phong":
         return SUBMISSION, TEMPLATE
+    family = mix_for(assignment)
     found: dict[int, Path] = {}
-    for name in mix:
-        if name != BROKEN:
+    for name in [*family, *sorted(p.name for p in FIXTURES.iterdir() if p.name not in family)]:
+        if 0 in found and 1 in found:
+            break
+        if name != BROKEN and (FIXTURES / name).is_dir():
             rc = subprocess.run([sys.executable, "-m", "shadergrade", "grade", "--assignment", assignment,
                                  str(FIXTURES / name)], capture_output=True, cwd=ROOT).returncode
             found.setdefault(rc, FIXTURES / name)
     if 0 not in found or 1 not in found:
-        sys.exit(f"{assignment}: no fixture of {', '.join(mix)} {'passes' if 0 not in found else 'fails'}; "
+        sys.exit(f"{assignment}: no fixture {'passes' if 0 not in found else 'fails'}; "
                  "name them with --passing and --failing")
     return found[0], found[1]
 
