@@ -185,15 +185,35 @@ def averaged_normals(verts: np.ndarray, faces: np.ndarray) -> np.ndarray:
 
 
 def load_obj(path: Path) -> Indexed:
+    """An OBJ file's vertices, faces, normals (None when it has none) and uvs: parsed by trimesh
+    once per file content, then read from the disk cache (cache/meshes.py)."""
     if not path.is_file():
         raise SceneError(f"mesh file {path} does not exist")
     if path.stat().st_size > MAX_OBJ_BYTES:
         raise SceneError(f"mesh file {path} is larger than {MAX_OBJ_BYTES // 2**20} MB")
-    from trimesh.exchange.obj import load_obj as trimesh_load_obj  # only OBJ scenes pay for the import
+    from .cache import meshes
 
     try:
-        with path.open("rb") as fh:
-            parsed = trimesh_load_obj(fh, maintain_order=True)
+        data = path.read_bytes()
+    except OSError as exc:
+        raise SceneError(f"mesh file {path} cannot be read: {exc.strerror}") from None
+    k = meshes.key(data)
+    cached = meshes.load(k) if k is not None else None
+    if cached is not None:
+        return cached
+    indexed = _parsed_obj(path, data)
+    if k is not None:
+        meshes.store(k, indexed)
+    return indexed
+
+
+def _parsed_obj(path: Path, data: bytes) -> Indexed:
+    import io
+
+    from trimesh.exchange.obj import load_obj as trimesh_load_obj  # only a mesh new to the cache pays for it
+
+    try:
+        parsed = trimesh_load_obj(io.BytesIO(data), maintain_order=True)
     except Exception as exc:  # trimesh raises many types for malformed files
         raise SceneError(f"mesh file {path} cannot be read as OBJ: {exc}") from None
     parts = list(parsed.get("geometry", {}).values()) if "geometry" in parsed else [parsed]

@@ -1,10 +1,14 @@
-"""Meshes: unit normals, outward winding, flat vs smooth, OBJ with and without normals (no GL)."""
+"""Meshes: unit normals, outward winding, flat vs smooth, OBJ with and without normals, parsed
+OBJ files from the disk cache (no GL)."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from conftest import ROOT
 from shadergrade.errors import SceneError
 from shadergrade.mesh import build_mesh
 from shadergrade.scene import MeshSpec
@@ -63,3 +67,74 @@ def test_missing_or_broken_obj_is_a_scene_error(tmp_path):
     (tmp_path / "bad.obj").write_text("this is not an obj file\n")
     with pytest.raises(SceneError):
         build_mesh(MeshSpec(file="bad.obj"), tmp_path)
+
+
+# -- the parsed-OBJ cache (cache/meshes.py): trimesh's import costs a grade 0.25-0.33 s ------------
+
+CUBE = (ROOT / "cases" / "gouraud-diffuse" / "meshes" / "tilted-cube.obj").read_text()
+
+
+@pytest.fixture
+def parses(tmp_path, monkeypatch):
+    """The calls of trimesh's parse, with a disk cache of this test's own."""
+    from shadergrade import mesh
+
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
+    calls: list[Path] = []
+    real = mesh._parsed_obj
+    monkeypatch.setattr(mesh, "_parsed_obj", lambda path, data: calls.append(path) or real(path, data))
+    return calls
+
+
+def _same(a, b) -> bool:
+    return a.key == b.key and all(np.array_equal(x, y) for x, y in
+                                  ((a.positions, b.positions), (a.normals, b.normals), (a.uvs, b.uvs)))
+
+
+@pytest.mark.parametrize("smooth", [False, True])
+def test_an_obj_is_parsed_once_then_read_back_from_the_cache_as_it_was(tmp_path, parses, smooth):
+    (tmp_path / "m.obj").write_text(CUBE)
+    spec = MeshSpec(file="m.obj", smooth=smooth)
+    first, again = build_mesh(spec, tmp_path), build_mesh(spec, tmp_path)
+    assert len(parses) == 1 and _same(first, again)
+    (tmp_path / "n.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0.6 0.8\nvn 0 0.6 0.8\nvn 0 0.6 0.8\n"
+                                    "vt 0 0\nvt 1 0\nvt 0 1\nf 1/1/1 2/2/2 3/3/3\n")  # its own normals and uvs
+    first, again = build_mesh(MeshSpec(file="n.obj"), tmp_path), build_mesh(MeshSpec(file="n.obj"), tmp_path)
+    assert len(parses) == 2 and _same(first, again) and np.allclose(again.normals, [0, 0.6, 0.8], atol=1e-5)
+    assert again.uvs.any()
+
+
+def test_an_edited_obj_is_parsed_again(tmp_path, parses):
+    (tmp_path / "m.obj").write_text(CUBE)
+    before = build_mesh(MeshSpec(file="m.obj"), tmp_path)
+    (tmp_path / "m.obj").write_text(CUBE.replace("v -0.021041", "v -0.521041", 1))  # one vertex moved
+    after = build_mesh(MeshSpec(file="m.obj"), tmp_path)
+    assert len(parses) == 2 and before.key != after.key
+
+
+def test_a_forged_or_inconsistent_cache_file_is_never_read(tmp_path, parses):
+    from shadergrade.cache import meshes
+    from shadergrade.cache.store import seal
+
+    (tmp_path / "m.obj").write_text(CUBE)
+    spec = MeshSpec(file="m.obj")
+    good = build_mesh(spec, tmp_path)
+    [stored] = (tmp_path / "cache" / "meshes").iterdir()
+    data = bytearray(stored.read_bytes())
+    data[100] ^= 1  # unsigned: somebody else's file
+    stored.write_bytes(bytes(data))
+    assert _same(build_mesh(spec, tmp_path), good) and len(parses) == 2
+    k = stored.stem
+    verts, faces, normals, uvs = meshes.load(k)  # stored again by the parse
+    body = np.array([len(verts), len(faces), 0, 0], "<u4").tobytes() + verts.tobytes() + \
+        (faces + len(verts)).tobytes() + uvs.tobytes()  # signed, but faces past the vertices
+    stored.write_bytes(seal(k, body))
+    assert meshes.load(k) is None
+    assert _same(build_mesh(spec, tmp_path), good) and len(parses) == 3
+
+
+def test_with_the_cache_off_every_obj_is_parsed(tmp_path, parses, monkeypatch):
+    monkeypatch.setenv("SHADERGRADE_CACHE", "off")
+    (tmp_path / "m.obj").write_text(CUBE)
+    assert _same(build_mesh(MeshSpec(file="m.obj"), tmp_path), build_mesh(MeshSpec(file="m.obj"), tmp_path))
+    assert len(parses) == 2
