@@ -12,7 +12,8 @@ from shadergrade.assignment import load_assignment
 from shadergrade.contract import BindingPlan
 from shadergrade.frame import Frame
 from shadergrade.grading import judge
-from shadergrade.grading.store import ReferenceStore, RefKey, footprint
+from shadergrade.grading import store as store_module
+from shadergrade.grading.store import LIVE, MAX_ASIDE, ReferenceStore, RefKey, footprint
 from shadergrade.reference import Variant, variants
 from shadergrade.report.words import reason_words
 from shadergrade.results import Status
@@ -94,17 +95,57 @@ def test_a_frame_is_rendered_once_kept_in_memory_and_read_from_disk_by_the_next_
     assert fresh.get(dataclasses.replace(full, term="specular")) is None  # nothing asked, nothing held
 
 
-def test_memory_holds_at_most_its_budget_least_recently_used_dropped_first(cache):
+def test_memory_holds_at_most_its_budget_the_least_recently_used_dropped_once_unused_for_long(cache):
     frame = disc((100, 100, 100))
     store = ReferenceStore(max_bytes=3 * footprint(frame))
-    k = keys(5)
+    k = keys(80)
     for key in k[:3]:
         store.keep(key, frame)
     assert store.get(k[0]) is frame  # used again: now the most recent
-    store.keep(k[3], frame)
+    store.keep(k[3], frame)  # all three used lately: k[3] is only held aside, for the gets that follow
+    assert list(store.frames) == [k[1], k[2], k[0]] and store.get(k[3]) is frame and k[3] not in store.frames
+    assert store.missing([k[3]], generation=0, disk_base=lambda: "b") == []  # nor read from disk again
+    for _ in range(LIVE * 3):
+        store.get(k[0])  # k[1] and k[2]: unused for long
     store.keep(k[4], frame)
-    assert list(store.frames) == [k[0], k[3], k[4]] and store.nbytes == 3 * footprint(frame)
+    store.keep(k[5], frame)
+    assert list(store.frames) == [k[0], k[4], k[5]] and store.nbytes == 3 * footprint(frame)
     assert store.get(k[1]) is None  # dropped: the Session asks `missing` again, which reads the disk
+    for key in k[6:6 + MAX_ASIDE + 1]:
+        for held in (k[0], k[4], k[5]):
+            store.get(held)  # still used
+        store.keep(key, frame)  # aside, each in its turn: only the last MAX_ASIDE stay there
+    assert list(store.frames) == [k[0], k[4], k[5]]
+    assert store.get(k[6]) is None and store.get(k[7]) is frame and store.get(k[6 + MAX_ASIDE]) is frame
+
+
+def test_a_grade_that_reads_more_frames_than_memory_holds_reads_only_the_rest_from_disk_again(cache, monkeypatch):
+    # a failing student's mistake and fitting frames, more than the budget holds, read in the same
+    # order by each failing student: dropping the least recently used for each frame read would
+    # drop the one the next student reads first, so that every frame came from disk each time
+    held = 40
+    n = held + MAX_ASIDE + 26  # more than memory holds and the frames held aside besides
+    frames = [disc((100, 100, 100), seed=i) for i in range(n)]
+    k = keys(n)
+    writer = ReferenceStore()
+    for key, frame in zip(k, frames, strict=True):
+        writer.expect(writer.missing([key], generation=0, disk_base=lambda: "b"), Ticket([frame]))
+        writer.get(key)  # and on disk
+    reads = []
+    real = store_module.refcache.load
+    monkeypatch.setattr(store_module.refcache, "load", lambda key: reads.append(key) or real(key))
+    loaded = store_module.refcache.load(writer._disk_key(k[0]))
+    store = ReferenceStore(max_bytes=held * footprint(loaded))  # frames as loaded: the crop they were stored as
+    per_student = []
+    for _ in range(4):  # four failing students
+        before = len(reads)
+        for key in k:
+            assert store.missing([key], generation=0, disk_base=lambda: "b") == []  # from disk or memory
+            got = store.get(key)  # (its planes are not asked for: made whole, they would count more)
+            assert got is not None and got.box == frames[k.index(key)].box
+        per_student.append(len(reads) - before)
+    assert store.nbytes <= store.max_bytes and list(store.frames) == k[:held]  # the first ones stay held
+    assert per_student == [n, n - held, n - held, n - held]  # the old store's: n each time
 
 
 def test_memory_counts_the_masks_a_frame_works_out_after_it_was_kept(cache):
@@ -120,7 +161,9 @@ def test_memory_counts_the_masks_a_frame_works_out_after_it_was_kept(cache):
         assert frame.edge.any() and frame.brightest.any() and frame.valid.any()
     store.keep(k[3], frames[3])
     assert store.nbytes == sum(footprint(f) for f in store.frames.values()) <= store.max_bytes
-    assert list(store.frames) == k[2:]  # the two least recently used made room
+    # the least recently used made room for the masks; the others, used lately, stay, and the new
+    # frame is held aside for its use
+    assert list(store.frames) == k[1:3] and store.get(k[3]) is frames[3]
 
 
 def test_a_render_asked_of_a_replaced_server_is_asked_again(cache):

@@ -1,8 +1,9 @@
 """Reference frames by one key: in memory, on disk (cache/frames.py), or still being rendered.
 
 A batch worker's store lives for the whole class, so each scene, variant, term and known
-mistake is rendered once. Memory holds up to `max_bytes` of frames (the least recently used are
-dropped and come back from disk when needed again); every frame rendered is written to disk.
+mistake is rendered once. Memory holds up to `max_bytes` of frames (the least recently used of
+those not used lately are dropped, and come back from disk when needed again: `keep`); every
+frame rendered is written to disk.
 The store renders nothing: the Session asks it which keys are `missing`, renders those, and
 tells it what is on its way (`expect`).
 """
@@ -72,6 +73,8 @@ class RefKey:
         return replace(self, term=None, overrides="", held="")
 
 
+LIVE = 8  # a frame held is used lately when used in the last LIVE x (frames held) keeps and uses
+MAX_ASIDE = 64  # frames held aside (keep): more than one scene's mistake or fitting frames at once
 _ONE_LIGHT_COLOUR = "lightSpecular"  # what most set-ups hold: their disk keys stay as they were
 
 
@@ -92,6 +95,9 @@ class ReferenceStore:
     _sizes: dict[RefKey, tuple[int, int]] = field(default_factory=dict)  # footprint, at Frame.derived_version
     _disk_bases: dict[RefKey, str] = field(default_factory=dict)  # by RefKey.render
     _uncounted: int = 0  # frames kept since the sizes were last counted again
+    _tick: int = 0  # counts the frames kept and the uses of frames held
+    _used: dict[RefKey, int] = field(default_factory=dict)  # the tick of each held frame's last use
+    _aside: OrderedDict[RefKey, Frame] = field(default_factory=OrderedDict)  # keep's: the last, not held
 
     def missing(self, keys: Iterable[RefKey], *, generation: int, disk_base: Callable[[], str]) -> list[RefKey]:
         """The keys that neither memory, disk nor a render on its way holds. What disk holds is
@@ -103,7 +109,7 @@ class ReferenceStore:
             waiting = self.pending.get(key)
             if waiting is not None and getattr(waiting[0], "generation", generation) != generation:
                 del self.pending[key]
-            if key in self.frames or key in self.pending:
+            if key in self.frames or key in self.pending or key in self._aside:
                 continue
             cached = refcache.load(self._disk_key(key, disk_base))
             if cached is not None:
@@ -123,6 +129,11 @@ class ReferenceStore:
         frame = self.frames.get(key)
         if frame is not None:
             self.frames.move_to_end(key)  # recently used: the last to be dropped
+            self._tick += 1
+            self._used[key] = self._tick
+            return frame
+        frame = self._aside.get(key)
+        if frame is not None:
             return frame
         waiting = self.pending.pop(key, None)
         if waiting is None:
@@ -134,27 +145,49 @@ class ReferenceStore:
         return frame
 
     def keep(self, key: RefKey, frame: Frame) -> None:
-        """Remember a frame, dropping the least recently used beyond max_bytes."""
-        if key in self.frames:
+        """Remember a frame within max_bytes. Room is made by dropping the least recently used of
+        the frames no grade has used lately (in the last LIVE x as many uses as frames held). When
+        every frame held was used lately, the new one is only held aside, among the last MAX_ASIDE
+        such, for the `get`s that follow: the store is smaller than what each grade reads (a
+        failing student's mistake and fitting frames), and dropping the least recently used would
+        drop, for each frame read, one that the next such grade reads first, so that every
+        failing student would read every frame from disk again (learnopengl-basic: 918 frames, 0.18
+        s of CPU a failing student). This way the frames held stay held and only the rest is read
+        again."""
+        if key in self.frames or key in self._aside:
             return
-        self.frames[key] = frame
+        self._tick += 1
         size = footprint(frame)
-        self._sizes[key] = (size, frame.derived_version)
-        self.nbytes += size
         self._uncounted += 1
         # frames grow as their masks are worked out: count those again, but only once every
         # sixteenth of the frames held, or a store at its budget would look at every frame for
-        # each one it keeps (a failing grade loads hundreds of mistake frames from disk)
-        if self.nbytes > self.max_bytes and self._uncounted > len(self.frames) // 16:
+        # each one it keeps
+        if self.nbytes + size > self.max_bytes and self._uncounted > len(self.frames) // 16:
             self._uncounted = 0
             for k, f in self.frames.items():
                 counted, version = self._sizes[k]
                 if version != f.derived_version:
                     self._sizes[k] = (now := footprint(f), f.derived_version)
                     self.nbytes += now - counted
-        while self.nbytes > self.max_bytes and len(self.frames) > 1:
-            dropped, _ = self.frames.popitem(last=False)
-            self.nbytes -= self._sizes.pop(dropped)[0]
+        while self.nbytes > self.max_bytes and self.frames:  # grown past the budget: used lately or not
+            self._drop_oldest()
+        while self.nbytes + size > self.max_bytes and self.frames and \
+                self._tick - self._used[next(iter(self.frames))] > LIVE * len(self.frames):
+            self._drop_oldest()
+        if self.nbytes + size > self.max_bytes and self.frames:
+            self._aside[key] = frame
+            if len(self._aside) > MAX_ASIDE:
+                self._aside.popitem(last=False)
+            return
+        self.frames[key] = frame
+        self._sizes[key] = (size, frame.derived_version)
+        self._used[key] = self._tick
+        self.nbytes += size
+
+    def _drop_oldest(self) -> None:
+        dropped, _ = self.frames.popitem(last=False)
+        self.nbytes -= self._sizes.pop(dropped)[0]
+        del self._used[dropped]
 
     def _disk_key(self, key: RefKey, disk_base: Callable[[], str] | None = None) -> str:
         base = self._disk_bases.get(key.render)
