@@ -9,6 +9,8 @@ import numpy as np
 import pytest
 
 from shadergrade.assignment import load_assignment
+from shadergrade.cache import frames as refcache
+from shadergrade.cache import store as refcache_store
 from shadergrade.contract import BindingPlan
 from shadergrade.frame import Frame
 from shadergrade.grading import judge
@@ -182,6 +184,52 @@ def test_a_damaged_disk_frame_is_rendered_again(cache):
     assert store.get(key) is not None
     (cache / "b-full.frame").write_bytes(b"not a frame")
     assert ReferenceStore().missing([key], generation=0, disk_base=lambda: "b") == [key]
+
+
+def _colour_around_by_definition(frame: Frame) -> tuple[tuple[int, int, int, int], np.ndarray]:
+    """What cache/frames.store keeps of a frame, as its docstring defines it: the covered box, or
+    the whole frame when the pixels outside the box are not all one colour; and the colour of the
+    first pixel outside the box, row by row (0 when there is none)."""
+    h, w = frame.covered.shape
+    top, bottom, left, right = frame.box or (0, 0, 0, 0)
+    outside = np.ones((h, w), bool)
+    outside[top:bottom, left:right] = False
+    fill = np.zeros(3, np.uint8)
+    if outside.any():
+        fill = frame.planes[:, outside][:, 0]
+        if not (frame.planes[:, outside] == fill[:, None]).all():
+            return (0, h, 0, w), fill
+    return (top, bottom, left, right), fill
+
+
+@pytest.mark.parametrize("seed", range(48))
+def test_a_stored_frame_keeps_its_box_and_the_colour_around_it_as_defined(cache, seed):
+    # boxes at every border, the whole frame, nothing covered, a stray colour outside the box
+    rng = np.random.default_rng(seed)
+    h, w = int(rng.integers(4, 24)), int(rng.integers(4, 24))
+    covered = np.zeros((h, w), bool)
+    kind = seed % 8
+    if kind == 1:
+        covered[:] = True
+    elif kind in (2, 3, 4):
+        top, left = int(rng.integers(0, h)), int(rng.integers(0, w))
+        covered[top:int(rng.integers(top + 1, h + 1)), left:int(rng.integers(left + 1, w + 1))] = True
+    else:  # the box at the top: full width, at the top left corner, or down the right side
+        covered[{5: np.s_[:h // 2], 6: np.s_[:h // 2, :w // 2], 7: np.s_[:, w // 2:]}.get(kind, np.s_[:0])] = True
+    planes = rng.integers(0, 256, (3, h, w)).astype(np.uint8)
+    planes[:, ~covered] = rng.integers(0, 256, (3, 1))
+    if kind == 4 and (~covered).sum() > 1:
+        ys, xs = np.nonzero(~covered)
+        planes[:, ys[-1], xs[-1]] ^= 1  # one pixel of another colour
+    frame = Frame.from_planes(planes, covered, np.zeros_like(covered))
+    refcache.store("k", frame)
+    body = np.frombuffer((cache / "k.frame").read_bytes(), np.uint8)
+    header = np.frombuffer(body[len(refcache_store.MAGIC) + 64:][:28].tobytes(), "<u4")
+    box, fill = _colour_around_by_definition(frame)
+    assert tuple(int(x) for x in header[2:6]) == box
+    assert bytes(body[len(refcache_store.MAGIC) + 64 + 28:][:3]) == fill.tobytes()
+    back = refcache.load("k")
+    assert back is not None and np.array_equal(back.planes, planes) and np.array_equal(back.covered, covered)
 
 
 # -- the pure steps --------------------------------------------------------------------------------

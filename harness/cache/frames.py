@@ -92,11 +92,14 @@ def store(k: str, frame: Frame) -> None:
     top, bottom, left, right = frame.box or (0, 0, 0, 0)
     flags = _EXACT_BOX
     fill = np.zeros(3, np.uint8)
-    outside = np.ones((h, w), bool)
-    outside[top:bottom, left:right] = False
-    if outside.any():
-        fill = planes[:, outside][:, 0]
-        if not (planes[:, outside] == fill[:, None]).all():  # not one colour around it: keep it all
+    # around the box: the rows above and below it, and its rows' columns left and right of it
+    around = [planes[:, :top], planes[:, bottom:], planes[:, top:bottom, :left], planes[:, top:bottom, right:]]
+    around = [a for a in around if a.size]
+    if around:
+        # the first pixel outside the box, row by row
+        y, x = (0, 0) if top > 0 or left > 0 else (0, right) if right < w else (bottom, 0)
+        fill = planes[:, y, x].copy()
+        if not all((a == fill[:, None, None]).all() for a in around):  # not one colour around it: keep it all
             top, bottom, left, right, flags = 0, h, 0, w, 0
     crop = (slice(top, bottom), slice(left, right))
     nonfinite = frame.nonfinite[crop]
