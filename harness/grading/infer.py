@@ -97,12 +97,17 @@ class _Probes:
         if self.left < len(scenes):
             return None
         self.left -= len(scenes)
-        r, out = self.session, []
-        for i in scenes:
+        r, asked = self.session, []
+        for i in scenes:  # every render asked for first: the render server draws while these are compared
             scene = self.scenes[i]
             sp = r.scene_plan(self.assignment, scene)
-            [frame] = r.gl.submit_passes(self.bound.program, plan, r.mesh(scene), [sp.passes[0]], scene.size,
-                                         scene.background, sp.state).result()
+            asked.append((scene, sp, r.gl.submit_passes(self.bound.program, plan, r.mesh(scene), [sp.passes[0]],
+                                                        scene.size, scene.background, sp.state)))
+            for v in sp.variants:
+                r.prefetch(self.assignment, scene, v, (None,))
+        out = []
+        for scene, sp, rendered in asked:
+            [frame] = rendered.result()
             accepted = [r.reference_frames(self.assignment, scene, v, (None,))[0] for v in sp.variants]
             out.append(max(cmp.match_fractions(frame, accepted, tolerance=self.tolerance, nan_matches_nan=True)))
         return out
