@@ -148,12 +148,12 @@ class ReferenceStore:
         """Remember a frame within max_bytes. Room is made by dropping the least recently used of
         the frames no grade has used lately (in the last LIVE x as many uses as frames held). When
         every frame held was used lately, the new one is only held aside, among the last MAX_ASIDE
-        such, for the `get`s that follow: the store is smaller than what each grade reads (a
-        failing student's mistake and fitting frames), and dropping the least recently used would
-        drop, for each frame read, one that the next such grade reads first, so that every
-        failing student would read every frame from disk again (learnopengl-basic: 918 frames, 0.18
-        s of CPU a failing student). This way the frames held stay held and only the rest is read
-        again."""
+        such, for the `get`s that follow. The store may be smaller than what each grade reads (a
+        failing student's mistake and fitting frames); dropping the least recently used would
+        then drop, for each frame read, one that the next such grade reads first, and every
+        failing student would read every frame from disk again (learnopengl-basic: 918 frames,
+        0.18 s of CPU a failing student). This way the frames held stay held and only the rest
+        is read again."""
         if key in self.frames or key in self._aside:
             return
         self._tick += 1
