@@ -9,12 +9,14 @@ from __future__ import annotations
 
 import dataclasses
 
+import numpy as np
 import pytest
 
 from shadergrade.assignment import Assignment, load_assignment
 from shadergrade.cache import validated
 from shadergrade.gl.fake import FakeGL, fake_shader_source, lighting_shader
 from shadergrade.gl.seam import GLBackend
+from shadergrade.grading.infer import PROBE_SIZE
 from shadergrade.grading.session import Session
 from shadergrade.grading.worker import grade_inline
 from shadergrade.reference import Model, reference_sources, variants
@@ -115,6 +117,33 @@ def test_a_light_colour_nothing_sets_is_bound_by_the_render_or_named(fake):
     assert not result.passed and not any(c.diagnosis for c in result.cases)
     causes = [c.why.get("cause") if c.why else None for c in result.cases]
     assert all(c is not None and c.kind == "unset-values" and "lampColour" in c.get("names") for c in causes), causes
+
+
+def test_the_probe_search_draws_each_combination_once(fake, monkeypatch):
+    """`lampSpecular` is most like the specular light and starts there; the search moves it to the
+    light's colour, so it goes round again: a combination it scored before is not drawn again (the
+    render server's time), and the answer is the one it was."""
+    own = {"lampSpecular": "vec4", "ambientLevel": "float"}
+    names = {**ROLES, **own}
+    del names["lightColor"], names["ka"]
+    drawn: list[tuple[int, tuple[tuple[str, str], ...]]] = []  # each probe render: its scene's values, the bindings
+    submit = fake.submit_passes
+
+    def counted(program, plan, mesh, passes, size, *args, **kwargs):
+        if size == PROBE_SIZE and kwargs.get("whose", "student") == "student":
+            scene = hash(tuple(sorted((k, np.asarray(v).tobytes()) for k, v in passes[0].items())))
+            drawn.append((scene, tuple(sorted((b.name, b.role) for b in plan.uniforms if b.name in own))))
+        return submit(program, plan, mesh, passes, size, *args, **kwargs)
+
+    monkeypatch.setattr(fake, "submit_passes", counted)
+    result, _ = grade_inline(small_phong(), student("correct", names), session=Session(fake))
+    assert result.score == 1.0, [(c.id, c.match_fraction) for c in result.cases]
+    bound = {b.name: b.role for b in result.bindings if b.inferred}
+    assert bound == {"lampSpecular": "lightColor", "ambientLevel": "ka"}
+    # the search draws the first probe scene only; then each combination is checked on every scene
+    first = next(i for i, (scene, _) in enumerate(drawn) if scene != drawn[0][0]) - 1
+    search = [c for _, c in drawn[:first]]
+    assert len(search) >= 10 and len(set(search)) == len(search), search
 
 
 def test_a_mode_flag_is_set_by_the_assignments_constants(fake):

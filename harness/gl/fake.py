@@ -108,6 +108,7 @@ def lighting_shader(model: str, defines: dict[str, int]) -> FakeShader:
         l_world = np.asarray(values["lightPosition"], np.float64).reshape(-1)
         if l_world.size == 3:  # declared vec3: a point, w = 1
             l_world = np.append(l_world, 1.0)
+        l_world = l_world[:4]  # unset, it reads 0 (a probe render may leave it so)
         l_eye = (l_world if d("MISTAKE_LIGHT_WORLD") or d("LIGHT_IN_EYE") else view @ l_world)[:3]
         clip = p @ _mat(values, "projMatrix").T
         return clip, {"p": p[:, :3], "n": normal, "l": np.broadcast_to(l_eye, (len(p), 3)).copy()}

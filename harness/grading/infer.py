@@ -20,11 +20,12 @@ from dataclasses import dataclass, replace
 
 from ..assignment import Assignment
 from ..contract import Binding, BindingPlan, Unbound, common_run
+from ..gl.seam import Rendered
 from ..glsl import SourceProblem
 from ..roles import ATTRIBUTES, UNIFORMS, Role
 from ..scene import SceneSpec, has_value
 from . import compare as cmp
-from .session import Bound, Session
+from .session import Bound, ScenePlan, Session
 
 MAX_RENDERS = 96  # probe renders a submission may spend (64 x 64 each: about 0.2 s on llvmpipe)
 PROBE_SIZE = (64, 64)
@@ -91,28 +92,35 @@ class _Probes:
     tolerance: float
     left: int = MAX_RENDERS
 
-    def fractions(self, plan: BindingPlan, scenes: list[int]) -> list[float] | None:
-        """The match fractions of the program bound by `plan` on some probe scenes, each against the
-        accepted variant it is nearest; None when the budget is spent."""
-        if self.left < len(scenes):
-            return None
-        self.left -= len(scenes)
+    def ask(self, plan: BindingPlan, scenes: list[int]) -> Asked:
+        """The renders of the program bound by `plan` on some probe scenes, asked for now and charged
+        to the budget when `fractions` takes them: the render server draws while others are compared."""
         r, asked = self.session, []
-        for i in scenes:  # every render asked for first: the render server draws while these are compared
+        for i in scenes:
             scene = self.scenes[i]
             sp = r.scene_plan(self.assignment, scene)
             asked.append((scene, sp, r.gl.submit_passes(self.bound.program, plan, r.mesh(scene), [sp.passes[0]],
                                                         scene.size, scene.background, sp.state)))
             for v in sp.variants:
                 r.prefetch(self.assignment, scene, v, (None,))
-        out = []
-        for scene, sp, rendered in asked:
+        return asked
+
+    def fractions(self, plan: BindingPlan, scenes: list[int], asked: Asked | None = None) -> list[float] | None:
+        """The match fractions of the program bound by `plan` on some probe scenes, each against the
+        accepted variant it is nearest; None when the budget is spent. `asked`: its renders, asked
+        for before (`ask`)."""
+        if self.left < len(scenes):
+            return None
+        self.left -= len(scenes)
+        r, out = self.session, []
+        for scene, sp, rendered in asked if asked is not None else self.ask(plan, scenes):
             [frame] = rendered.result()
             accepted = [r.reference_frames(self.assignment, scene, v, (None,))[0] for v in sp.variants]
             out.append(max(cmp.match_fractions(frame, accepted, tolerance=self.tolerance, nan_matches_nan=True)))
         return out
 
 
+Asked = list[tuple[SceneSpec, ScenePlan, Rendered]]  # a probe's scene, its plan and its render in flight
 _PROBE_SCENES: dict[tuple[int, str], SceneSpec] = {}
 
 
@@ -154,14 +162,42 @@ def infer(r: Session, assignment: Assignment, bound: Bound, *, max_renders: int 
                                    for u, o in zip(unknown, options, strict=True)]
     combo = [b if _distinct([*combo[:i], b]) else None for i, b in enumerate(combo)]
 
+    measured: dict[tuple[int, ...], float] = {}  # each combination's first probe, by its bindings' ids
+    asked: dict[tuple[int, ...], Asked] = {}
+
+    def key(c: list[Binding | None]) -> tuple[int, ...]:
+        return tuple(map(id, c))
+
     def score(c: list[Binding | None]) -> float | None:
-        f = probes.fractions(_with_all(plan, c, unknown), [0])
+        k = key(c)
+        if k in measured:  # drawn before, it draws the same: charged as a render, the budget as it was
+            if probes.left < 1:
+                return None
+            probes.left -= 1
+            return measured[k]
+        f = probes.fractions(_with_all(plan, c, unknown), [0], asked.pop(k, None))
+        if f is not None:
+            measured[k] = f[0]
         return None if f is None else f[0]
+
+    def ask_ahead(i: int, choices: list[Binding | None]) -> None:
+        """Every render name i's step may draw, asked for at once: none depends on another's answer
+        (the step changes only combo[i]). Only where the budget pays for all of them, so that the
+        step draws just what it would one at a time."""
+        if probes.left < len(choices):
+            return
+        for o in choices:
+            trial = [*combo[:i], o, *combo[i + 1:]]
+            k = key(trial)
+            if o is not combo[i] and _distinct(trial) and k not in measured and k not in asked:
+                asked[k] = probes.ask(_with_all(plan, trial, unknown), [0])
 
     best = score(combo)
     for _ in range(ROUNDS):
         start = list(combo)
         for i, choices in enumerate(options):
+            if best is not None:
+                ask_ahead(i, choices)
             for o in choices:
                 if o is combo[i] or best is None:
                     continue
