@@ -23,16 +23,22 @@ import numpy as np
 from ..contract import ActiveVar, BindingPlan, adapt, constant_of
 from ..frame import DrawState, Frame, Mesh
 from ..glsl import ShaderSource, SourceProblem, declared_io, declared_uniforms, reads, resolve_conditionals
+from ..roles import COMPONENTS, UNIFORMS
 from .seam import Done, FaultKind, Program
 
 Values = dict[str, np.ndarray]  # uniform values by the program's own names, as GL would hold them
 
 
 class _Uniforms(dict[str, np.ndarray]):
-    """A uniform nothing set reads 0, as in GL."""
+    """A uniform nothing set reads 0, as in GL: as many zeros as its role's type has (16 for a
+    name no role has)."""
 
     def __missing__(self, name: str) -> np.ndarray:
-        return np.zeros(16)
+        return np.zeros(_UNSET_SIZES.get(name, 16))
+
+
+_UNSET_SIZES = {r.name: COMPONENTS[r.glsl_type] for r in UNIFORMS}
+
 Varyings = dict[str, np.ndarray]  # name -> (n, k) per vertex, or (m, k) per pixel
 
 
@@ -108,7 +114,6 @@ def lighting_shader(model: str, defines: dict[str, int]) -> FakeShader:
         l_world = np.asarray(values["lightPosition"], np.float64).reshape(-1)
         if l_world.size == 3:  # declared vec3: a point, w = 1
             l_world = np.append(l_world, 1.0)
-        l_world = l_world[:4]  # unset, it reads 0 (a probe render may leave it so)
         l_eye = (l_world if d("MISTAKE_LIGHT_WORLD") or d("LIGHT_IN_EYE") else view @ l_world)[:3]
         clip = p @ _mat(values, "projMatrix").T
         return clip, {"p": p[:, :3], "n": normal, "l": np.broadcast_to(l_eye, (len(p), 3)).copy()}

@@ -81,6 +81,9 @@ def _with(plan: BindingPlan, b: Binding) -> BindingPlan:
     return replace(plan, uniforms=(*plan.uniforms, b))
 
 
+Asked = list[tuple[SceneSpec, ScenePlan, Rendered]]  # a probe's scene, its plan and its render in flight
+
+
 @dataclass
 class _Probes:
     """The probe scenes, and a budget of student renders against their references."""
@@ -105,13 +108,19 @@ class _Probes:
                 r.prefetch(self.assignment, scene, v, (None,))
         return asked
 
+    def charge(self, renders: int) -> bool:
+        """Take `renders` from the budget; False, taking nothing, when it has fewer left."""
+        if self.left < renders:
+            return False
+        self.left -= renders
+        return True
+
     def fractions(self, plan: BindingPlan, scenes: list[int], asked: Asked | None = None) -> list[float] | None:
         """The match fractions of the program bound by `plan` on some probe scenes, each against the
         accepted variant it is nearest; None when the budget is spent. `asked`: its renders, asked
         for before (`ask`)."""
-        if self.left < len(scenes):
+        if not self.charge(len(scenes)):
             return None
-        self.left -= len(scenes)
         r, out = self.session, []
         for scene, sp, rendered in asked if asked is not None else self.ask(plan, scenes):
             [frame] = rendered.result()
@@ -120,7 +129,6 @@ class _Probes:
         return out
 
 
-Asked = list[tuple[SceneSpec, ScenePlan, Rendered]]  # a probe's scene, its plan and its render in flight
 _PROBE_SCENES: dict[tuple[int, str], SceneSpec] = {}
 
 
@@ -171,10 +179,7 @@ def infer(r: Session, assignment: Assignment, bound: Bound, *, max_renders: int 
     def score(c: list[Binding | None]) -> float | None:
         k = key(c)
         if k in measured:  # drawn before, it draws the same: charged as a render, the budget as it was
-            if probes.left < 1:
-                return None
-            probes.left -= 1
-            return measured[k]
+            return measured[k] if probes.charge(1) else None
         f = probes.fractions(_with_all(plan, c, unknown), [0], asked.pop(k, None))
         if f is not None:
             measured[k] = f[0]
