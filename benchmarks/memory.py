@@ -4,7 +4,9 @@ Runs `shadergrade batch --jobs 2` on N synthetic students (benchmarks/batch.py's
 comment of its own) and watches every process the batch starts, through /proc: the parent, its
 workers and their render servers. Prints each kind's peak resident memory (VmHWM).
 
-    .venv/bin/python benchmarks/memory.py [-n 50 500]
+    .venv/bin/python benchmarks/memory.py [-n 50 500] [--assignment phong]
+
+--assignment grades a class of that shipped assignment's framework (batch.mix_for).
 
 Target: under 200 MB a worker and a render server, the same for 500 students as for 50.
 """
@@ -20,7 +22,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from batch import ROOT, make_class  # noqa: E402
+from batch import ROOT, make_class, mix_for  # noqa: E402
 
 
 def _status(pid: int) -> dict[str, str]:
@@ -47,12 +49,12 @@ def descendants(root: int) -> list[int]:
     return out
 
 
-def watch(n: int, work: Path) -> dict[str, float]:
+def watch(n: int, work: Path, assignment: str) -> dict[str, float]:
     """Peak MB by kind of process: batch (the parent), worker, render server."""
-    classroom = make_class(n, work / f"class{n}")
+    classroom = make_class(n, work / f"class{n}", mix_for(assignment))
     env = {**os.environ, "SHADERGRADE_CACHE": str(work / "cache")}
-    proc = subprocess.Popen([sys.executable, "-m", "shadergrade", "batch", str(classroom), "--out",
-                             str(work / f"out{n}"), "--jobs", "2", "--no-images"], cwd=ROOT, env=env,
+    proc = subprocess.Popen([sys.executable, "-m", "shadergrade", "batch", str(classroom), "--assignment", assignment,
+                             "--out", str(work / f"out{n}"), "--jobs", "2", "--no-images"], cwd=ROOT, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     peak: dict[int, float] = {}
     depth: dict[int, int] = {proc.pid: 0}
@@ -74,11 +76,12 @@ def watch(n: int, work: Path) -> dict[str, float]:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("-n", type=int, nargs="+", default=[50, 500])
+    ap.add_argument("--assignment", default="phong")
     args = ap.parse_args()
     work = Path(tempfile.mkdtemp(prefix="sg-mem-bench-"))
-    watch(10, work)  # the cache
+    watch(10, work, args.assignment)  # the cache
     for n in args.n:
-        kinds = watch(n, work)
+        kinds = watch(n, work, args.assignment)
         print(f"{n:4d} students: " + ", ".join(f"{k} {mb:.0f} MB" for k, mb in sorted(kinds.items())))
     print("target: worker and render server under 200 MB, flat in N")
 
