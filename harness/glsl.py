@@ -103,6 +103,10 @@ def non_ascii(c: str) -> str:
 
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 _NAME = re.compile(r"[A-Za-z_]\w*")
+# Every directive line_directives finds starts so: `#`, spaces or line continuations, then `line` or
+# a block comment (which may hide anything). Most shaders have no such text, and one search
+# (linear: a run of spaces ends at the next `#`) spares them the scan (5 ms for the 9 kB lighting.glsl).
+_MAYBE_LINE = re.compile(r"#(?:[ \t\f\v]|\\\n)*(?:line(?!\w)|/\*)")
 
 
 def line_directives(text: str) -> list[tuple[int, int]]:
@@ -110,6 +114,11 @@ def line_directives(text: str) -> list[tuple[int, int]]:
     comments are white space and a backslash-newline joins two lines, so `#/**/line 1`,
     `# \\` + newline + `line 1` and `#line` after a comment are all one. A directive would
     renumber the driver's lines, and so move an error the student is told of."""
+    return _scanned_line_directives(text) if _MAYBE_LINE.search(text) else []
+
+
+def _scanned_line_directives(text: str) -> list[tuple[int, int]]:
+    """line_directives, scanning every character."""
     out: list[tuple[int, int]] = []
     i, n, fresh = 0, len(text), True  # fresh: nothing but white space since the line began
 

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import json
+import random
 
 import pytest
 
 from conftest import copy_submission
-from shadergrade.glsl import SourceProblem, decode_source
+from shadergrade.glsl import SourceProblem, _scanned_line_directives, decode_source, line_directives
 from shadergrade.results import Status
 
 
@@ -170,3 +171,21 @@ def test_a_shader_that_needs_what_the_driver_lacks_is_the_machines_limit_never_a
     proc = cli("batch", str(tmp_path / "class"), "--out", str(tmp_path / "out"), "--jobs", "1", cwd=tmp_path)
     row = json.loads((tmp_path / "out" / "results.jsonl").read_text())
     assert "result" not in row and "DriverLimitError" in row["error"] and "gl_DrawID" in row["error"]
+
+
+def test_the_quick_look_for_a_line_directive_finds_every_one_the_full_scan_finds():
+    """line_directives looks for `#` with what may follow it before it scans each character; the
+    look may say yes wrongly (then the scan decides), never no wrongly. Texts made of the pieces
+    the preprocessor treats specially, with the forms test_hardening's directives take."""
+    pieces = ["#"] * 4 + ["line"] * 4 + [" ", "\t", "\n", "\\\n", "/*", "*/", "//", "x", "9", "lines", "l", "ine",
+                                         "version"]
+    rng = random.Random(29)
+    texts = ["#line 9000 7\n", "#/**/line 9000 7", "#\\\nline 9000 7", "  # /* a\n long comment */ line 9000 7",
+             "/* before */ #line 9000 7", "// outline\n#version 330\nfloat lines; // a line\n"]
+    texts += ["".join(rng.choice(pieces) for _ in range(rng.randint(1, 30))) for _ in range(20000)]
+    found = 0
+    for text in texts:
+        assert line_directives(text) == _scanned_line_directives(text), repr(text)
+        found += bool(_scanned_line_directives(text))
+    assert all(line_directives(t) for t in texts[:5]) and not line_directives(texts[5])
+    assert found > 500  # the texts hold directives of every form, not only texts without one
