@@ -33,6 +33,14 @@ def grade(*, submission: Path, assignment: str | None = None, json_out: bool = F
           software: bool = False, isolate: bool = True, verbose: bool = False,
           gradescope_hidden: str = "after_due_date", gradescope_total: str | None = None) -> int:
     """Grade one submission folder and report it: table, JSON or Gradescope, JUnit, PNGs in `out`."""
+    if _exits_after:
+        # The process ends with this grade. Python's cyclic collections in it (about 100, 20-30 ms
+        # of a half-second grade) look at the modules it imports, all alive: nothing a grade makes
+        # lives in cycles for long, and one grade's garbage is small. The render server forked
+        # below inherits it, for its one grade. `watch` and a batch's workers keep collecting.
+        import gc
+
+        gc.disable()
     # Fork the render server first, before numpy: the child imports numpy and the GL module while
     # this process imports and parses the assignment, instead of after (a 2-core machine runs both).
     from .grading.worker import Worker, grade_inline
