@@ -8,6 +8,7 @@ gets a `BindingPlan` back.
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -43,9 +44,11 @@ def _distance(a: str, b: str) -> int:
     return row[-1]
 
 
+@functools.lru_cache(maxsize=8192)
 def common_run(a: str, b: str) -> int:
     """The length of the longest run of letters two names share (how much a name looks like a
-    role's: inference and init rank candidates by it)."""
+    role's: inference and init rank candidates by it). Kept: init asks for the same few hundred
+    pairs tens of thousands of times (every constant's candidates against every role's aliases)."""
     best, row = 0, [0] * (len(b) + 1)
     for ca in a:
         prev = 0
