@@ -177,8 +177,8 @@ def test_the_quick_look_for_a_line_directive_finds_every_one_the_full_scan_finds
     """line_directives looks for `#` with what may follow it before it scans each character; the
     look may say yes wrongly (then the scan decides), never no wrongly. Texts made of the pieces
     the preprocessor treats specially, with the forms test_hardening's directives take."""
-    pieces = ["#"] * 4 + ["line"] * 4 + [" ", "\t", "\n", "\\\n", "/*", "*/", "//", "x", "9", "lines", "l", "ine",
-                                         "version"]
+    pieces = ["#"] * 4 + ["line"] * 4 + [" ", "\t", "\f", "\n", "\\\n", "/*", "*/", "//", "x", "9", "\u00e9", "lines",
+                                         "l", "ine", "version"]
     rng = random.Random(29)
     texts = ["#line 9000 7\n", "#/**/line 9000 7", "#\\\nline 9000 7", "  # /* a\n long comment */ line 9000 7",
              "/* before */ #line 9000 7", "// outline\n#version 330\nfloat lines; // a line\n"]
