@@ -9,6 +9,10 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
+from . import dataclass_code
+
+dataclass_code.install()  # before any of our data classes is made: their methods come compiled
+
 if TYPE_CHECKING:
     from .api import grade, grade_class
     from .results import BatchRow, CaseResult, GradeResult

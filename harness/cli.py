@@ -739,6 +739,9 @@ def run(argv: list[str] | None = None) -> int:
     code = main(argv)
     sys.stdout.flush()
     sys.stderr.flush()
+    from . import dataclass_code
+
+    dataclass_code.save()  # os._exit skips atexit: the methods compiled on a first run are kept now
     os._exit(code)
 
 
