@@ -3,14 +3,14 @@
 On Python 3.11 and 3.12, `@dataclass` compiles each method it writes (`__init__`, `__repr__`,
 `__eq__`, `__hash__`, a frozen class's `__setattr__` and `__delattr__`) from source text, every
 time a process starts: a grade defines about 100 classes, some 660 methods, and compiling them
-took 50-80 ms of its half second (and again in every batch worker). The text of a method depends
-only on its class's fields, so the compiled code is kept, by the SHA-256 of its text, in one
-marshal file beside this package's bytecode: importlib's own place for it, which the interpreter
-already trusts with the code it runs (whoever can write there can replace the .pyc files).
-`dataclasses` is given an `exec` that takes the code from there before compiling the text; the
-code it runs is what compiling that text gives, and a missing, stale, foreign or unreadable file
-only means compiling as before. Nothing is written where Python writes no bytecode
-(PYTHONDONTWRITEBYTECODE, -B).
+took 50-80 ms of its half second (and again in every batch worker). A method's text depends only
+on its class's fields, the same in every process, so the compiled code is kept, by its text, in
+one marshal file beside this package's bytecode: importlib's own place for it, which the
+interpreter already trusts with the code it runs (whoever can write there can replace the .pyc
+files). `dataclasses` is given an `exec` that takes the code from there before compiling the
+text; the code it runs is what compiling that text gives, and a missing, stale, foreign or
+unreadable file only means compiling as before. Nothing is written where Python writes no
+bytecode (PYTHONDONTWRITEBYTECODE, -B).
 """
 
 from __future__ import annotations
@@ -18,7 +18,6 @@ from __future__ import annotations
 import atexit
 import builtins
 import dataclasses
-import hashlib
 import marshal
 import os
 import sys
@@ -27,8 +26,8 @@ from typing import Any
 
 MAX_ENTRIES = 4096  # a file that grew past this (edited classes' old methods) keeps only what is used
 
-_known: dict[bytes, Any] = {}  # text digest -> code object, as loaded
-_used: dict[bytes, Any] = {}  # the methods this process made, compiled here or taken from the file
+_known: dict[str, Any] = {}  # a method's text -> its code object, as loaded
+_used: dict[str, Any] = {}  # the methods this process made, compiled here or taken from the file
 _fresh = False  # compiled here: the file lacks some
 _registered = False
 
@@ -43,12 +42,11 @@ def _exec(source: Any, globals: dict[str, Any] | None = None, locals: dict[str, 
     """`exec`, with the code for a text compiled before taken from the file."""
     global _fresh
     if isinstance(source, str):
-        digest = hashlib.sha256(source.encode()).digest()
-        code = _known.get(digest)
+        code = _known.get(source)
         if code is None:
             code = compile(source, "<string>", "exec")  # what exec(str) compiles
             _fresh = True
-        _used[digest] = code
+        _used[source] = code
         source = code
     builtins.exec(source, vars(dataclasses) if globals is None else globals, locals)  # as if called there
 
@@ -61,7 +59,7 @@ def install() -> None:
         return
     try:
         with open(path(), "rb") as f:
-            magic, table = marshal.load(f)
+            magic, table = marshal.loads(f.read())  # marshal.load(f) reads in small pieces: 6x slower
         if magic == MAGIC_NUMBER and isinstance(table, dict):
             _known.update(table)
     except Exception:  # absent, truncated, another Python's: compile as before
@@ -88,7 +86,7 @@ def save() -> None:
     try:
         os.makedirs(os.path.dirname(target), exist_ok=True)
         with open(temporary, "wb") as f:
-            marshal.dump((MAGIC_NUMBER, table), f)
+            f.write(marshal.dumps((MAGIC_NUMBER, table)))
         os.replace(temporary, target)
         _known.update(table)
         _fresh = False

@@ -6,7 +6,6 @@ texts are the same in every process, so a second start compiles none of them."""
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import marshal
 import os
 import subprocess
@@ -92,7 +91,7 @@ def test_classes_made_with_kept_methods_behave_as_classes_compiled_anew(kept):
 
 
 def test_each_kept_method_is_the_code_its_text_compiles_to(kept, monkeypatch):
-    """What the file holds under a text's digest is what compiling that text gives (and what
+    """What the file holds under a method's text is what compiling that text gives (and what
     exec(text) would have run: the same file name)."""
     texts: list[str] = []
 
@@ -107,7 +106,7 @@ def test_each_kept_method_is_the_code_its_text_compiles_to(kept, monkeypatch):
     restart()
     assert len(texts) == len(dataclass_code._known) >= 8
     for text in texts:
-        code = dataclass_code._known[hashlib.sha256(text.encode()).digest()]
+        code = dataclass_code._known[text]
         assert code == compile(text, "<string>", "exec")
         assert code.co_filename == "<string>"
 
@@ -147,7 +146,7 @@ def test_a_place_that_cannot_be_written_is_no_error(kept):
 
 def test_a_file_past_its_size_keeps_only_what_is_used(kept, monkeypatch):
     monkeypatch.setattr(dataclass_code, "MAX_ENTRIES", 4)
-    dataclass_code._known.update({bytes([i]) * 32: compile("pass", "<string>", "exec") for i in range(10)})
+    dataclass_code._known.update({f"x = {i}": compile(f"x = {i}", "<string>", "exec") for i in range(10)})
     make_classes()
     dataclass_code.save()
     table = marshal.loads(kept.read_bytes())[1]
