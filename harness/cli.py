@@ -11,7 +11,7 @@ import os
 import sys
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 from .errors import MACHINE_ERRNOS, HarnessError, OutputError
 from .resources import DEFAULT_ASSIGNMENT, shipped_assignments
@@ -573,16 +573,39 @@ def _lms_options(parser: argparse.ArgumentParser) -> None:
                              "column where the sheet has none)")
 
 
-def _parser() -> argparse.ArgumentParser:
+class _Unbuilt:
+    """The options of a command the arguments do not name (`_parser(only=...)`): told to nobody."""
+
+    def __getattr__(self, name: str) -> Callable[..., _Unbuilt]:
+        return lambda *_, **__: self
+
+
+def _named_command(argv: list[str]) -> str | None:
+    """The command the arguments name (the first that is no option: the top level has no option
+    that takes a value), None when it names none of ours (argparse then says which there are)."""
+    first = next((a for a in argv if not a.startswith("-")), None)
+    return first if first in _COMMANDS else None
+
+
+_COMMANDS = ("grade", "check", "watch", "validate", "init", "batch", "report", "merge", "gradescope", "classroom",
+             "doctor")
+
+
+def _parser(only: str | None = None) -> argparse.ArgumentParser:
     """One meaning per option everywhere: --out/-o a folder of outputs, --output the file a
-    --format writes; no abbreviations (a typo is an error, not another option)."""
+    --format writes; no abbreviations (a typo is an error, not another option).
+
+    `only`: the command whose options are added; the others are only listed (the help, an
+    unknown command's error). Every command's options took 10-13 ms, before a grade can start
+    its render server."""
     p = argparse.ArgumentParser(prog="shadergrade", description="Grade GLSL lighting shaders per pixel.",
                                 allow_abbrev=False)
     p.add_argument("--version", action=_Version, nargs=0, default=argparse.SUPPRESS, help="print the version and exit")
     sub = p.add_subparsers(dest="command", required=True)
 
     def command(name: str, text: str) -> argparse.ArgumentParser:
-        return sub.add_parser(name, help=text, description=text, allow_abbrev=False)
+        parser = sub.add_parser(name, help=text, description=text, allow_abbrev=False)
+        return parser if only in (None, name) else cast(argparse.ArgumentParser, _Unbuilt())
 
     software = "force Mesa's llvmpipe (the same grade on every machine)"
     g = command("grade", "grade one submission folder")
@@ -746,7 +769,7 @@ def run(argv: list[str] | None = None) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = _parser()
+    parser = _parser(_named_command(sys.argv[1:] if argv is None else argv))
     args = vars(parser.parse_args(argv))
     _check_options(parser, args)
     command = args.pop("command")

@@ -94,6 +94,10 @@ def test_a_misnamed_file_is_noted_on_every_channel(session, tmp_path):
 def subcommands() -> dict[str, argparse.ArgumentParser]:
     from shadergrade.cli import _parser
 
+    return subcommands_of(_parser())
+
+
+def subcommands_of(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
     def walk(parser: argparse.ArgumentParser, prefix: str = "") -> dict[str, argparse.ArgumentParser]:
         found = {prefix.strip(): parser}
         for action in parser._actions:
@@ -102,7 +106,7 @@ def subcommands() -> dict[str, argparse.ArgumentParser]:
                     found.update(walk(child, f"{prefix} {name}"))
         return found
 
-    return walk(_parser())
+    return walk(parser)
 
 
 def test_every_option_has_help_no_abbreviations_and_one_meaning_per_name():
@@ -115,6 +119,36 @@ def test_every_option_has_help_no_abbreviations_and_one_meaning_per_name():
                 assert "--out" in action.option_strings, (name, "-o is --out, a folder, everywhere")
             if "--output" in action.option_strings:
                 assert "-o" not in action.option_strings, name
+
+
+def test_the_parser_built_for_one_command_reads_its_arguments_as_the_whole_parser_does(capsys):
+    """main() builds only the options of the command it is given (cli._parser(only=...)): that
+    command's help, every option's reading and every error are the whole parser's; the top level
+    still lists every command."""
+    from shadergrade.cli import _COMMANDS, _named_command, _parser
+
+    whole = subcommands()
+    assert set(_COMMANDS) == {name for name in whole if name and " " not in name}
+    for name in _COMMANDS:
+        mine = {k: v for k, v in subcommands_of(_parser(only=name)).items() if k == name or k.startswith(name + " ")}
+        for key, parser in mine.items():
+            assert parser.format_help() == whole[key].format_help(), key
+        assert _parser(only=name).format_help() == whole[""].format_help()
+    samples = [["grade", "s", "--json", "-a", "gouraud-diffuse", "--junit", "j.xml"], ["check"], ["watch", "d", "-o", "o"],
+               ["batch", "c", "--jobs", "2", "--no-images", "--lms", "canvas"], ["gradescope", "build", "--total", "visible"],
+               ["classroom", "build", "--out", "o"], ["validate", "phong", "--mutants"], ["doctor", "--software"],
+               ["grade", "s", "--jso"], ["grade"], ["nosuch"], ["batch", "c", "--lms", "webct"], ["--version"], []]
+    for argv in samples:
+        outcomes = []
+        for parser in (_parser(), _parser(only=_named_command(argv))):
+            try:
+                outcomes.append(vars(parser.parse_args(argv)))
+            except SystemExit as exc:
+                outcomes.append(exc.code)
+            outcomes.append(capsys.readouterr())
+        assert outcomes[:2] == outcomes[2:], argv
+    assert _named_command(["--version"]) is None and _named_command(["nosuch", "grade"]) is None
+    assert _named_command(["grade", "batch"]) == "grade"
 
 
 @pytest.mark.parametrize("argv, says", [
