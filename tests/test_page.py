@@ -134,10 +134,11 @@ def test_the_parser_built_for_one_command_reads_its_arguments_as_the_whole_parse
         for key, parser in mine.items():
             assert parser.format_help() == whole[key].format_help(), key
         assert _parser(only=name).format_help() == whole[""].format_help()
-    samples = [["grade", "s", "--json", "-a", "gouraud-diffuse", "--junit", "j.xml"], ["check"], ["watch", "d", "-o", "o"],
-               ["batch", "c", "--jobs", "2", "--no-images", "--lms", "canvas"], ["gradescope", "build", "--total", "visible"],
-               ["classroom", "build", "--out", "o"], ["validate", "phong", "--mutants"], ["doctor", "--software"],
-               ["grade", "s", "--jso"], ["grade"], ["nosuch"], ["batch", "c", "--lms", "webct"], ["--version"], []]
+    samples = [["grade", "s", "--json", "-a", "gouraud-diffuse", "--junit", "j.xml"], ["check"],
+               ["watch", "d", "-o", "o"], ["batch", "c", "--jobs", "2", "--no-images", "--lms", "canvas"],
+               ["gradescope", "build", "--total", "visible"], ["classroom", "build", "--out", "o"],
+               ["validate", "phong", "--mutants"], ["doctor", "--software"], ["grade", "s", "--jso"], ["grade"],
+               ["nosuch"], ["batch", "c", "--lms", "webct"], ["--version"], []]
     for argv in samples:
         outcomes = []
         for parser in (_parser(), _parser(only=_named_command(argv))):
