@@ -22,6 +22,7 @@ import marshal
 import os
 import sys
 from importlib.util import MAGIC_NUMBER, cache_from_source
+from types import CodeType
 from typing import Any
 
 MAX_ENTRIES = 4096  # a file that grew past this (edited classes' old methods) keeps only what is used
@@ -61,7 +62,7 @@ def install() -> None:
         with open(path(), "rb") as f:
             magic, table = marshal.loads(f.read())  # marshal.load(f) reads in small pieces: 6x slower
         if magic == MAGIC_NUMBER and isinstance(table, dict):
-            _known.update(table)
+            _known.update((k, v) for k, v in table.items() if isinstance(k, str) and isinstance(v, CodeType))
     except Exception:  # absent, truncated, another Python's: compile as before
         pass
     dataclasses.exec = _exec  # type: ignore[attr-defined]  # a module global shadows the builtin

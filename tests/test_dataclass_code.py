@@ -111,14 +111,16 @@ def test_each_kept_method_is_the_code_its_text_compiles_to(kept, monkeypatch):
         assert code.co_filename == "<string>"
 
 
-@pytest.mark.parametrize("damage", ["truncated", "garbage", "other magic", "not a table", "empty"])
+@pytest.mark.parametrize("damage", ["truncated", "garbage", "other magic", "not a table", "not code", "empty"])
 def test_a_damaged_or_foreign_file_means_compiling_as_before(kept, damage):
     first = behaviour(*make_classes())
     dataclass_code.save()
     data = kept.read_bytes()
     kept.write_bytes({"truncated": data[: len(data) // 2], "garbage": os.urandom(4096),
                       "other magic": marshal.dumps((b"\0\0\r\n", marshal.loads(data)[1])),
-                      "not a table": marshal.dumps((MAGIC_NUMBER, [1, 2])), "empty": b""}[damage])
+                      "not a table": marshal.dumps((MAGIC_NUMBER, [1, 2])),
+                      "not code": marshal.dumps((MAGIC_NUMBER, {text: 5 for text in dataclass_code._used})),
+                      "empty": b""}[damage])
     restart()
     assert dataclass_code._known == {}
     assert behaviour(*make_classes()) == first
