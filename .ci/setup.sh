@@ -66,4 +66,9 @@ if [ "$WITH_TESTS" = 1 ]; then
 else
     .venv/bin/python -m pip install -q -e .
 fi
+# The bytecode, and the methods of the data classes (harness/dataclass_code.py), compiled now as an
+# install from a wheel has them: an editable install has none, and a process that may not write
+# bytecode (PYTHONDONTWRITEBYTECODE) would compile all of it again at every start.
+.venv/bin/python -m compileall -q harness >/dev/null
+.venv/bin/python -c "from shadergrade import dataclass_code; dataclass_code.main()"
 echo "setup: ready ($(.venv/bin/shadergrade --version))"

@@ -72,11 +72,12 @@ def install() -> None:
         _registered = True
 
 
-def save() -> None:
+def save(*, force: bool = False) -> None:
     """Write the file anew when this process compiled methods it lacked (atomically: processes that
-    start together each write a whole file, and the last one stays)."""
+    start together each write a whole file, and the last one stays). `force`: even where Python
+    writes no bytecode, as compileall writes it (`main`)."""
     global _fresh
-    if not _fresh or sys.dont_write_bytecode:
+    if not _fresh or (sys.dont_write_bytecode and not force):
         return
     table = {**_known, **_used} if len(_known) + len(_used) <= MAX_ENTRIES else dict(_used)
     try:
@@ -96,3 +97,18 @@ def save() -> None:
             os.unlink(temporary)
         except OSError:
             pass
+
+
+def main() -> None:
+    """What a set-up runs once after compileall (.ci/setup.sh, the Gradescope image's): make every
+    data class of the package and keep their methods, even where Python writes no bytecode
+    (PYTHONDONTWRITEBYTECODE), so that every later process starts with them compiled."""
+    import importlib
+    import pkgutil
+
+    package = __name__.rpartition(".")[0]
+    for module in pkgutil.walk_packages(sys.modules[package].__path__, package + "."):
+        if not module.name.endswith(".__main__"):
+            importlib.import_module(module.name)
+    save(force=True)
+

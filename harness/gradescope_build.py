@@ -41,6 +41,8 @@ if [ -z "$PY" ]; then
 fi
 "$PY" -m venv /autograder/venv
 /autograder/venv/bin/pip install -q /autograder/source/shadergrade-*.whl
+# the data classes' compiled methods into the image: every submission's grade starts with them
+/autograder/venv/bin/python -c "from shadergrade import dataclass_code; dataclass_code.main()"
 /autograder/venv/bin/shadergrade doctor
 """
 

@@ -155,27 +155,47 @@ def test_a_file_past_its_size_keeps_only_what_is_used(kept, monkeypatch):
     assert set(table) == set(dataclass_code._used)
 
 
+GRADES_MODULES = textwrap.dedent("""
+    from shadergrade import dataclass_code
+    import shadergrade.assignment, shadergrade.grading.run, shadergrade.grading.worker, shadergrade.cli
+    import shadergrade.report.json_report, shadergrade.gl.context, shadergrade.batch.run
+    fresh = sum(d not in dataclass_code._known for d in dataclass_code._used)
+    print(len(dataclass_code._used), fresh)
+    dataclass_code.save()
+""")
+
+
+def started(tmp_path: Path, script: str, **env: str) -> tuple[int, ...]:
+    """A fresh interpreter running `script` with its bytecode in tmp_path/pyc: the numbers it prints."""
+    base = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    out = subprocess.run([sys.executable, "-c", script], env={**base, "PYTHONPYCACHEPREFIX": str(tmp_path / "pyc"),
+                                                              **env},
+                         cwd=ROOT, capture_output=True, text=True, check=True, timeout=120)
+    return tuple(int(x) for x in out.stdout.split())
+
+
 @pytest.mark.subprocess
 def test_a_second_start_compiles_none_of_a_grades_methods(tmp_path):
     """The methods' texts are the same in every process (whatever its hash seed), so the file one
     start writes holds everything the next one makes: the package's data classes come compiled."""
-    script = textwrap.dedent("""
-        import sys
-        from shadergrade import dataclass_code
-        import shadergrade.assignment, shadergrade.grading.run, shadergrade.grading.worker, shadergrade.cli
-        import shadergrade.report.json_report, shadergrade.gl.context, shadergrade.batch.run
-        fresh = sum(d not in dataclass_code._known for d in dataclass_code._used)
-        print(len(dataclass_code._used), fresh)
-        dataclass_code.save()
-    """)
-    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
-    env["PYTHONPYCACHEPREFIX"] = str(tmp_path / "pyc")
-    runs = []
-    for seed in ("1", "2"):
-        out = subprocess.run([sys.executable, "-c", script], env={**env, "PYTHONHASHSEED": seed}, cwd=ROOT,
-                             capture_output=True, text=True, check=True, timeout=120)
-        runs.append(tuple(int(x) for x in out.stdout.split()))
-    (used, fresh), (used_again, fresh_again) = runs
+    used, fresh = started(tmp_path, GRADES_MODULES, PYTHONHASHSEED="1")
     assert used > 300 and fresh == used  # the first start compiled every method it made
-    assert used_again == used and fresh_again == 0
+    assert started(tmp_path, GRADES_MODULES, PYTHONHASHSEED="2") == (used, 0)
     assert len(list((tmp_path / "pyc").rglob("dataclass-methods.*.marshal"))) == 1
+
+
+@pytest.mark.subprocess
+def test_the_set_up_keeps_every_method_even_where_no_bytecode_is_written(tmp_path):
+    """.ci/setup.sh and the Gradescope image run main() once: afterwards a process that may not
+    write bytecode (PYTHONDONTWRITEBYTECODE) compiles none of a grade's methods, and writes nothing."""
+    no_bytecode = {"PYTHONDONTWRITEBYTECODE": "1"}
+    used, fresh = started(tmp_path, GRADES_MODULES, **no_bytecode)
+    assert fresh == used > 300 and not list((tmp_path / "pyc").rglob("dataclass-methods.*"))  # nothing kept
+    started(tmp_path, "from shadergrade import dataclass_code; dataclass_code.main()", **no_bytecode)
+    assert started(tmp_path, GRADES_MODULES, **no_bytecode) == (used, 0)
+    setup = (ROOT / ".ci" / "setup.sh").read_text()
+    from shadergrade.gradescope_build import SETUP
+
+    for script in (setup, SETUP):
+        assert "dataclass_code.main()" in script
+    assert "compileall -q harness" in setup
