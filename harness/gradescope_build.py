@@ -44,6 +44,12 @@ fi
 # the data classes' compiled methods into the image: every submission's grade starts with them
 /autograder/venv/bin/python -c "from shadergrade import dataclass_code; dataclass_code.main()"
 /autograder/venv/bin/shadergrade doctor
+# WARM-UP: one grade of the bundled template, here in the image (its verdict does not matter). Each
+# submission is graded in a fresh copy of the image, so it then finds the validated assignment and
+# the reference renders in the cache instead of making them again (a cold grade, 0.2-0.4 s more).
+TEMPLATE=$(/autograder/venv/bin/python -c \\
+    'from shadergrade.resources import data_dir; print(data_dir("student_template"))')
+/autograder/venv/bin/shadergrade grade "$TEMPLATE" --assignment {assignment} --software --json >/dev/null || true
 """
 
 RUN = """#!/usr/bin/env bash
@@ -80,7 +86,8 @@ def build(*, assignment: str, output: Path, wheel: Path | None = None,
         whl = shipped_wheel(wheel, Path(tmp))
         target = shlex.quote(spec.id) if shipped else '"$ROOT/source/assignment"'
         with zipfile.ZipFile(output, "w", zipfile.ZIP_DEFLATED) as z:
-            setup = SETUP.replace("{mesa}", mesa_packages())
+            setup = SETUP.replace("{mesa}", mesa_packages()).replace(
+                "{assignment}", shlex.quote(spec.id) if shipped else "/autograder/source/assignment")
             run = RUN.format(assignment=target, shown=_flags(visibility))
             for name, text in (("setup.sh", setup), ("run_autograder", run)):
                 info = zipfile.ZipInfo(name)

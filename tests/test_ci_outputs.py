@@ -149,6 +149,44 @@ def test_gradescope_build_makes_a_zip_whose_run_autograder_grades_a_submission(t
     assert fallback["score"] == 0 and "could not grade" in fallback["output"]
 
 
+def test_the_gradescope_image_grades_the_template_once_so_a_submission_renders_no_reference(tmp_path):
+    """setup.sh's warm-up (the lines from WARM-UP on, as the zip holds them, with this machine's
+    shadergrade for the image's) fills the image's cache: run_autograder then grades a correct
+    submission from it, rendering no reference frame, with the result a cold grade gives."""
+    zip_path = tmp_path / "autograder.zip"
+    assert run("gradescope", "build", "--assignment", "phong", "--output", str(zip_path), cwd=tmp_path).returncode == 0
+    root = tmp_path / "autograder"
+    with zipfile.ZipFile(zip_path) as z:
+        z.extractall(root / "source")
+    setup = (root / "source" / "setup.sh").read_text()
+    warm_up = setup[setup.index("# WARM-UP"):]
+    assert "--assignment phong --software" in warm_up
+    shim = tmp_path / "shadergrade"
+    shim.write_text(f"#!/bin/sh\nexec {sys.executable} -m shadergrade \"$@\"\n")
+    shim.chmod(0o755)
+    warm_up = warm_up.replace("/autograder/venv/bin/shadergrade", str(shim)).replace(
+        "/autograder/venv/bin/python", sys.executable)
+    image_cache, cold_cache = tmp_path / "image-cache", tmp_path / "cold-cache"
+    done = subprocess.run(["bash", "-euo", "pipefail", "-c", warm_up], env={**os.environ,
+                          "SHADERGRADE_CACHE": str(image_cache)}, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    frames = sorted(image_cache.rglob("*.frame"))
+    assert len(frames) > 30  # the references' full and term renders, and the template's mistakes
+    shutil.copytree(SUBMISSIONS / "correct_gl120", root / "submission")
+    script = root / "source" / "run_autograder"
+    script.chmod(0o755)
+    results = []
+    for cache in (image_cache, cold_cache):
+        graded = subprocess.run([str(script)], env={**os.environ, "AUTOGRADER_ROOT": str(root),
+                                                     "SHADERGRADE": str(shim), "SHADERGRADE_CACHE": str(cache)},
+                                capture_output=True, text=True, timeout=300)
+        assert graded.returncode == 0, graded.stderr
+        r = json.loads((root / "results" / "results.json").read_text())
+        results.append([(t["name"], t["score"], t["status"]) for t in r["tests"]] + [r["score"]])
+    assert sorted(image_cache.rglob("*.frame")) == frames  # nothing rendered: all of it was in the image
+    assert results[0] == results[1] and results[0][-1] == 80  # as graded from a cold cache
+
+
 def test_hidden_scenes_show_students_only_hidden_n_points_on_every_channel(tmp_path):
     folder = edited_phong(tmp_path / "assignment", "02-sphere-offaxis-camera.yaml", "points: 10",
                           "points: 10\nhidden: true")
