@@ -9,8 +9,9 @@ one marshal file beside this package's bytecode: importlib's own place for it, w
 interpreter already trusts with the code it runs (whoever can write there can replace the .pyc
 files). `dataclasses` is given an `exec` that takes the code from there before compiling the
 text; the code it runs is what compiling that text gives, and a missing, stale, foreign or
-unreadable file only means compiling as before. Nothing is written where Python writes no
-bytecode (PYTHONDONTWRITEBYTECODE, -B).
+unreadable file only means compiling as before. A process writes nothing where Python writes
+no bytecode (PYTHONDONTWRITEBYTECODE, -B); the set-up writes it there too (`main`, as compileall
+writes bytecode).
 """
 
 from __future__ import annotations
@@ -54,6 +55,7 @@ def _exec(source: Any, globals: dict[str, Any] | None = None, locals: dict[str, 
 
 def install() -> None:
     """Load the kept methods and let `dataclasses` use them (once per process)."""
+    global _registered
     if getattr(dataclasses, "exec", None) is _exec:
         return
     if "exec" in vars(dataclasses):  # someone else's: leave it be
@@ -66,7 +68,6 @@ def install() -> None:
     except Exception:  # absent, truncated, another Python's: compile as before
         pass
     dataclasses.exec = _exec  # type: ignore[attr-defined]  # a module global shadows the builtin
-    global _registered
     if not _registered:
         atexit.register(save)  # cli.run, which ends with os._exit, saves itself
         _registered = True
