@@ -1,4 +1,5 @@
-"""What goes into a render (a Mesh, Textures, the DrawState) and what comes out (a Frame): plain data, no GL."""
+"""What goes into a render (a Mesh, Textures, the DrawState) and what comes out (a Frame, and the
+Sketch that bounds how well another frame can match it): plain data, no GL."""
 
 from __future__ import annotations
 
@@ -304,6 +305,67 @@ class Frame:
         out = np.ascontiguousarray(np.moveaxis(self.planes, 0, -1))
         out[self.nonfinite] = (255, 0, 255)
         return out
+
+
+SKETCH_BLOCK = 16  # pixels a side: a 256 x 256 frame's sketch is 16 x 16 blocks, about 2 KB
+
+
+@dataclass(frozen=True, eq=False)
+class Sketch:
+    """What bounds a frame's exact match fraction from above without its pixels: for each block of
+    SKETCH_BLOCK x SKETCH_BLOCK pixels on the image's grid, how many pixels it covers and each
+    channel's lowest and highest value among them. Made only for a frame without NaN (a reference
+    render): a student's pixel can match the frame's only where the frame covers its block and the
+    student's tolerance band meets the block's range in every channel."""
+
+    box: Box | None  # the frame's covered box
+    covered_count: int
+    origin: tuple[int, int]  # the first block's row and column, in blocks
+    counts: np.ndarray  # (nby, nbx) uint16: covered pixels per block
+    lo: np.ndarray  # (3, nby, nbx) uint8: per channel the lowest covered value (255 where none is covered)
+    hi: np.ndarray  # (3, nby, nbx) uint8: the highest (0 where none is covered)
+
+    @classmethod
+    def of_nothing(cls) -> Sketch:
+        """The sketch of a frame that covers nothing (no pixel of it matches)."""
+        return cls(None, 0, (0, 0), np.zeros((0, 0), np.uint16), *(np.zeros((3, 0, 0), np.uint8),) * 2)
+
+    @classmethod
+    def of(cls, frame: Frame) -> Sketch | None:
+        """The frame's sketch; None for a frame with NaN or Inf (always read whole)."""
+        if not is_shared(frame.nonfinite):
+            return None
+        if frame.box is None:
+            return cls.of_nothing()
+        b, (top, bottom, left, right) = SKETCH_BLOCK, frame.box
+        (by, bx), (ey, ex) = (top // b, left // b), (-(-bottom // b), -(-right // b))
+        ny, nx = ey - by, ex - bx
+        covered = np.zeros((ny * b, nx * b), bool)
+        planes = np.zeros((3, ny * b, nx * b), np.uint8)
+        inside = (slice(top - by * b, bottom - by * b), slice(left - bx * b, right - bx * b))
+        covered[inside] = frame.covered[top:bottom, left:right]
+        planes[(slice(None), *inside)] = frame.planes_in(top, bottom, left, right)
+        return cls(frame.box, frame.covered_count, (by, bx), block_counts(covered).astype(np.uint16),
+                   *block_range(planes, planes, covered))
+
+
+def block_range(lo: np.ndarray, hi: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per block of SKETCH_BLOCK pixels a side and per channel, the lowest of `lo` and the highest
+    of `hi` over the `mask` pixels (255 and 0 in a block with none): (3, h, w) u8 and (h, w) bool
+    in, sides multiples of the block, (3, h / block, w / block) out. Rows first, then columns:
+    each step reduces along contiguous memory, six times faster than both axes at once."""
+    b, (_, h, w) = SKETCH_BLOCK, lo.shape
+    off = (~mask).view(np.uint8) * np.uint8(255)
+    low = np.maximum(lo, off).reshape(3, h // b, b, w).min(axis=2).reshape(3, h // b, w // b, b).min(axis=3)
+    high = (hi * mask).reshape(3, h // b, b, w).max(axis=2).reshape(3, h // b, w // b, b).max(axis=3)
+    return low, high
+
+
+def block_counts(mask: np.ndarray) -> np.ndarray:
+    """(h / block, w / block) int32: the `mask` pixels of each block."""
+    b, (h, w) = SKETCH_BLOCK, mask.shape
+    out: np.ndarray = mask.reshape(h // b, b, w).sum(axis=1, dtype=np.int32).reshape(h // b, w // b, b).sum(axis=2)
+    return out
 
 
 def _nonfinite(rgb: np.ndarray, covered: np.ndarray) -> np.ndarray | None:

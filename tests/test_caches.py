@@ -117,6 +117,38 @@ def test_the_fitted_values_renders_are_stored_and_a_student_running_again_gets_t
     assert second.score == first.score and len(stored) == before  # nothing rendered again
 
 
+def test_a_failing_student_running_again_reads_only_the_frames_their_sketches_cannot_tell_apart(
+        session, tmp_path, monkeypatch):
+    """The mistakes' and fitting values' frames of a failing case are asked for together; the next
+    grade reads their sketches first, and only the frames that might clear diagnosis's bar. The
+    result is the same as when every frame is read (the sketches deleted) and as the first grade's."""
+    from shadergrade.grading.worker import Worker
+
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path / "cache"))
+    loaded: list[str] = []
+    real_load = refcache.load
+    monkeypatch.setattr(refcache, "load", lambda key: (loaded.append(key), real_load(key))[1])
+    a = load_assignment("phong")
+    fixed = load_submission(SUBMISSIONS / "shininess_ignored", a.spec.files)  # mistakes and fitting values
+    runs = []
+    for sketches in ("made", "read", "deleted"):
+        if sketches == "deleted":
+            for p in (tmp_path / "cache" / "references").glob("*.sketches"):
+                p.unlink()
+        loaded.clear()
+        with Worker().start() as worker:  # a new process each time: nothing held in memory
+            runs.append((worker.grade(a, fixed)[0], len(loaded)))
+        if sketches == "made":
+            assert len(list((tmp_path / "cache" / "references").glob("*.sketches"))) >= len(a.scenes)
+    (first, _), (second, with_sketches), (third, without) = runs
+    assert any(c.diagnosis for c in first.cases)
+    for r in (second, third):
+        assert [(c.points, c.why, c.details, c.diagnosis) for c in r.cases] == \
+            [(c.points, c.why, c.details, c.diagnosis) for c in first.cases]
+    # the exponents near the scene's light the same pixels as the student's: those are read
+    assert 0 < with_sketches < 0.85 * without, (with_sketches, without)
+
+
 @pytest.mark.parametrize("case", ["empty", "partly", "all", "a-column", "stray-pixel", "nan"])
 def test_a_frame_comes_back_from_disk_exactly_though_stored_cropped_to_its_box(case, tmp_path, monkeypatch):
     monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path))
@@ -196,6 +228,54 @@ def test_the_disk_cache_is_pruned_least_recently_used_first(tmp_path, monkeypatc
     assert sorted(p.name for p in folder.iterdir()) == ["k0.frame", "k7.frame", "k8.frame", "k9.frame"]
     refcache.prune(folder, 6 * size, ".frame")  # below the limit: nothing more goes
     assert len(list(folder.iterdir())) == 4
+    refcache.store_sketches("s", [None] * 3)  # the sketches files count, and go, as frames do
+    os.utime(folder / "s.sketches", (900, 900))
+    refcache.prune(folder, 4 * size, (".frame", ".sketches"))
+    assert sorted(p.name for p in folder.iterdir()) == ["k0.frame", "k8.frame", "k9.frame"]
+
+
+def _sketched_frames() -> list[Frame]:
+    rng = np.random.default_rng(2)
+    covered = np.zeros((70, 90), bool)
+    covered[12:61, 7:83] = rng.uniform(size=(49, 76)) > 0.1
+    rgb = rng.uniform(0, 1, (70, 90, 3)).astype(np.float32)
+    nan = rgb.copy()
+    nan[20, 20] = np.nan
+    return [Frame.from_rgb(rgb, covered), Frame.from_rgb(nan, covered), Frame.from_rgb(rgb, np.zeros((70, 90), bool))]
+
+
+def test_sketches_come_back_from_disk_and_a_damaged_or_foreign_file_is_never_read(tmp_path, monkeypatch):
+    """The sketches of a request, in its order: a frame with NaN has none, one covering nothing an
+    empty one. A file for another number of frames, a flipped byte, a cut file, or a signed body
+    that is no set of sketches (its counts do not add up, a box beyond the frame's side) reads as
+    none: the frames are then read whole, as before there were sketches."""
+    from shadergrade.cache.store import MAGIC, seal
+    from shadergrade.frame import Sketch
+
+    monkeypatch.setenv("SHADERGRADE_CACHE", str(tmp_path))
+    sketches = [Sketch.of(f) for f in _sketched_frames()]
+    assert sketches[1] is None and sketches[2] is not None and sketches[2].box is None
+    refcache.store_sketches("s", sketches)
+    back = refcache.load_sketches("s", 3)
+    assert back is not None and back[1] is None and back[2].box is None and back[2].covered_count == 0
+    a, b = sketches[0], back[0]
+    assert (a.box, a.covered_count, a.origin) == (b.box, b.covered_count, b.origin)
+    assert all(np.array_equal(x, y) for x, y in ((a.counts, b.counts), (a.lo, b.lo), (a.hi, b.hi)))
+    assert refcache.load_sketches("s", 2) is None and refcache.load_sketches("other", 3) is None
+    path = refcache.cache_dir() / "s.sketches"
+    good = path.read_bytes()
+    for bad in (good[:-40] + bytes([good[-40] ^ 1]) + good[-39:], good[: len(good) // 2], b""):
+        path.write_bytes(bad)
+        assert refcache.load_sketches("s", 3) is None
+    body = good[len(MAGIC) + 64:-32]
+    head = np.frombuffer(body, "<u4", 11).copy()
+    for field, value in ((6, head[6] + 1), (3, 5000), (2, head[2] + 16)):  # count, bottom, top
+        forged = head.copy()
+        forged[field] = value
+        path.write_bytes(seal("s", forged.tobytes() + body[44:]))
+        assert refcache.load_sketches("s", 3) is None, field
+    path.write_bytes(seal("s", body))
+    assert refcache.load_sketches("s", 3) is not None  # signed by this user's key and whole: read
 
 
 @pytest.mark.parametrize("disk", ["cache", "off"])
@@ -217,5 +297,5 @@ def test_a_renderer_keeps_at_most_its_budget_of_frames_and_grades_the_same(sessi
     assert small.store.nbytes <= 6 * frame_bytes and len(small.store.frames) <= 6 * 5
     assert len(big.store.frames) > 3 * len(small.store.frames)
     for x, y in zip(unbounded, bounded, strict=True):
-        assert [(c.points, c.match_fraction, c.why, c.details) for c in x.cases] == \
-            [(c.points, c.match_fraction, c.why, c.details) for c in y.cases]
+        assert [(c.points, c.match_fraction, c.why, c.details, c.diagnosis) for c in x.cases] == \
+            [(c.points, c.match_fraction, c.why, c.details, c.diagnosis) for c in y.cases]

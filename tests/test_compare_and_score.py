@@ -215,6 +215,75 @@ def test_a_floor_only_cuts_short_the_fractions_below_it(floor, nan_matches_nan):
     assert [m.fraction(o, nan_matches_nan=nan_matches_nan) for o in others] == exact
 
 
+def _shaded_frames(seed: int, shape: tuple[int, int]) -> tuple[Frame, list[Frame]]:
+    """A smoothly shaded student (a block's values lie close together, as a lit surface's do) and
+    frames that match it nowhere, in part or everywhere: shifted colours, a moved outline, a box of
+    their own, one covering nothing."""
+    rng = np.random.default_rng(seed)
+    h, w = shape
+    y, x = np.mgrid[:h, :w] / max(h, w)
+    cov = (y - 0.5) ** 2 + (x - 0.5) ** 2 < 0.16
+    shade = np.stack([0.2 + 0.6 * x, 0.1 + 0.8 * y, 0.5 + 0.3 * x * y], axis=-1)
+    student = shade.copy()
+    student[rng.uniform(size=shape) < 0.02] = np.nan
+    others = []
+    for i, (shift, share) in enumerate(((0, 1.0), (3, 1.0), (5, 1.0), (12, 1.0), (40, 0.5), (0, 0.93), (0, 0.6),
+                                        (90, 0.95))):
+        off = np.where(rng.uniform(size=(h, w, 1)) < share, shade + shift / 255.0, 1.0 - shade)
+        moved = np.roll(cov, int(rng.integers(-2, 3)) if i > 1 else 0, axis=int(rng.integers(0, 2)))
+        others.append(Frame.from_rgb(off.astype(np.float32), moved))
+    corner = np.zeros(shape, bool)
+    corner[-5:, -7:] = True
+    others += [Frame.from_rgb(shade.astype(np.float32), corner), Frame.from_rgb(shade.astype(np.float32),
+                                                                              np.zeros(shape, bool))]
+    return Frame.from_rgb(student.astype(np.float32), cov), others
+
+
+@pytest.mark.parametrize("tolerance", [0, 4, 8.5, 130])
+@pytest.mark.parametrize("shape", [(64, 64), (37, 53), (200, 90)])
+def test_a_sketch_bounds_the_fraction_from_above(tolerance, shape):
+    """A frame's sketch (per block of the image's grid: its covered count and each channel's range)
+    bounds its exact match fraction from above, for any student and tolerance, on images whose
+    sides are no multiple of the block. A Deferred frame is then read only when the bound does not
+    put it below the floor, and the fraction that comes back is as for the frame itself: exact at
+    or above the floor, below it otherwise."""
+    from shadergrade.frame import Sketch
+    from shadergrade.grading.compare import Deferred, Matching, match_fractions
+
+    student, others = _shaded_frames(int(tolerance) + shape[1], shape)
+    m = Matching.of(student, tolerance=tolerance)
+    exact = match_fractions(student, others, tolerance=tolerance, nan_matches_nan=True)
+    sketches = [Sketch.of(o) for o in others]
+    bounds = [m.bound(s) for s in sketches if s is not None]
+    assert all(b >= e for b, e in zip(bounds, exact, strict=True)), (bounds, exact)
+    read = []
+    for floor in (0.5, 0.9, 0.99):
+        deferred = [Deferred(s, lambda o=o: read.append(o) or o) for s, o in zip(sketches, others, strict=True)]
+        got = [m.fraction(d, floor=floor, nan_matches_nan=True) for d in deferred]
+        for e, g in zip(exact, got, strict=True):
+            assert g == e if e >= floor else g < floor
+    assert 0 < len(read) < 3 * len(others)  # some read, some told apart by their sketch alone: a test that can fail
+    assert sum(e >= 0.9 for e in exact) >= 1 and sum(0 < e < 0.9 for e in exact) >= 1
+
+
+def test_a_frame_with_nan_has_no_sketch_and_a_cached_frame_the_same_one():
+    """A frame with NaN is always read whole (a sketch knows no NaN); a frame back from the cache's
+    crop (Frame.from_window) has the sketch of the frame it was made from."""
+    from shadergrade.frame import Sketch
+
+    student, others = _shaded_frames(1, (40, 40))
+    assert Sketch.of(student) is None
+    frame = others[1]
+    top, bottom, left, right = frame.box
+    back = Frame.from_window(frame.covered, None, frame.box, frame.planes[:, top:bottom, left:right].copy(),
+                             frame.planes[:, 0, 0].copy(), exact=True)
+    a, b = Sketch.of(frame), Sketch.of(back)
+    assert (a.box, a.covered_count, a.origin) == (b.box, b.covered_count, b.origin)
+    for x, y in ((a.counts, b.counts), (a.lo, b.lo), (a.hi, b.hi)):
+        assert np.array_equal(x, y)
+    assert int(a.counts.sum()) == frame.covered_count and a.lo.shape[1:] == a.counts.shape
+
+
 def test_a_frames_band_is_let_go_with_the_frame():
     """The band kept for a frame ranked against many must not keep the frame: a batch worker ranks
     some 30 frames a student, and each held on would grow it by megabytes a student."""

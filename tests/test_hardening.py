@@ -122,6 +122,8 @@ def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
     assert _grades_json(str(cache)) == uncached
     frames = sorted((cache / "references").glob("*.frame"))
     assert len(frames) > 20
+    sketches = sorted((cache / "references").glob("*.sketches"))  # a failing case's requests' sketches
+    assert len(sketches) > 2
     other_key = bytes(32)  # an attacker's own signing key: the user's is not in the cache folder
     for i, f in enumerate(frames):
         data = bytearray(f.read_bytes())
@@ -154,6 +156,16 @@ def test_corrupt_and_forged_cache_files_never_change_a_grade(tmp_path):
         else:  # a pickle that would run code
             data = bytearray(b"\x80\x04cos\nsystem\n(S'touch " + str(tmp_path / "pwned").encode() + b"'\ntR.")
         f.write_bytes(bytes(data))
+    for i, f in enumerate(sketches):  # every other one left whole: it sends the grade to the damaged frames
+        if i % 2:
+            import hashlib
+            import hmac
+
+            data = f.read_bytes()
+            head = data[:len(cache_store.MAGIC) + 64]  # "nothing of any frame matches", signed with another key
+            body = bytes(data[len(head):len(head) + 4]) + bytes(len(data) - len(head) - 36)
+            f.write_bytes(head + body + hmac.new(other_key, head + body, hashlib.sha256).digest() if i % 4 == 1
+                          else data[:-1])
     for f in (cache / "assignments").glob("*.json"):
         text = f.read_bytes().replace(b'"points": 10.0', b'"points": 99.0')  # a forged assignment
         f.write_bytes(text)

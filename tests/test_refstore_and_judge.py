@@ -136,7 +136,7 @@ def test_a_grade_that_reads_more_frames_than_memory_holds_reads_only_the_rest_fr
     reads = []
     real = store_module.refcache.load
     monkeypatch.setattr(store_module.refcache, "load", lambda key: reads.append(key) or real(key))
-    loaded = store_module.refcache.load(writer._disk_key(k[0]))
+    loaded = store_module.refcache.load(writer.disk_key(k[0]))
     store = ReferenceStore(max_bytes=held * footprint(loaded))  # frames as loaded: the crop they were stored as
     per_student = []
     for _ in range(4):  # four failing students

@@ -6,6 +6,10 @@ term) and the renderer; the key hashes all of them, so a changed shader, scene, 
 version never reads a stale frame. Frames are stored as 8-bit planes plus coverage, which is all
 that comparing needs; a file that is signed but no frame is never trusted.
 
+Beside the frames, the sketches of frames asked for together (a scene's known mistakes, its
+fitting candidates), in one file per request: what tells most of them from the student's render
+without reading them (frame.py `Sketch`).
+
 Keys change whenever shadergrade, an assignment or Mesa does, so old frames are never read again:
 the folder is pruned back below MAX_BYTES, least recently used first (a hit refreshes a file's
 time over ten minutes old), now and then as frames are stored.
@@ -16,11 +20,12 @@ from __future__ import annotations
 import hashlib
 import os
 import time
+from collections.abc import Sequence
 
 import numpy as np
 
 from .. import limits
-from ..frame import Frame
+from ..frame import SKETCH_BLOCK, Frame, Sketch
 from .store import cache_dir, prune, read, seal, unseal, write
 
 _VERSION = "6"  # the file format or what a key leaves out changed (6: masks as bits)
@@ -114,6 +119,63 @@ def store(k: str, frame: Frame) -> None:
     global _stored
     _stored += 1
     if _stored % _PRUNE_EVERY == 1:
-        prune(d, MAX_BYTES, ".frame")
+        prune(d, MAX_BYTES, (".frame", ".sketches"))
+
+
+_SKETCH_HEAD = 10 * 4  # kind, the box (top, bottom, left, right), covered pixels, origin (2), blocks (2)
+_NO_SKETCH, _EMPTY, _SKETCHED = 0, 1, 2  # a frame with NaN (read whole), one covering nothing, a sketch
+_MAX_BLOCKS = -(-MAX_SIDE // SKETCH_BLOCK)
+
+
+def load_sketches(k: str, n: int) -> tuple[Sketch | None, ...] | None:
+    """The `n` sketches `store_sketches` kept under `k` (None for a frame that has none), or None."""
+    d = cache_dir()
+    got = None if d is None else read(d / f"{k}.sketches", 4 + n * (_SKETCH_HEAD + 8 * _MAX_BLOCKS ** 2))
+    body = None if got is None else unseal(k, got[0])
+    if body is None or len(body) < 4 or int(np.frombuffer(body, "<u4", count=1)[0]) != n:
+        return None
+    out: list[Sketch | None] = []
+    at = 4
+    for _ in range(n):
+        if len(body) < at + _SKETCH_HEAD:
+            return None
+        kind, top, bottom, left, right, count, oy, ox, ny, nx = (int(x) for x in np.frombuffer(body, "<u4", 10, at))
+        at += _SKETCH_HEAD
+        blocks = ny * nx
+        if kind == _NO_SKETCH or kind == _EMPTY:
+            if (top, bottom, left, right, count, oy, ox, ny, nx) != (0,) * 9:
+                return None
+            out.append(None if kind == _NO_SKETCH else Sketch.of_nothing())
+            continue
+        # signed, but a sketch only if it is one of the box it names: never trusted otherwise
+        if kind != _SKETCHED or not (0 <= top < bottom <= MAX_SIDE and 0 <= left < right <= MAX_SIDE) \
+                or (oy, ox, oy + ny, ox + nx) != (top // SKETCH_BLOCK, left // SKETCH_BLOCK,
+                                                  -(-bottom // SKETCH_BLOCK), -(-right // SKETCH_BLOCK)) \
+                or len(body) < at + 8 * blocks:
+            return None
+        counts = np.frombuffer(body, "<u2", blocks, at).reshape(ny, nx)
+        lo = np.frombuffer(body, np.uint8, 3 * blocks, at + 2 * blocks).reshape(3, ny, nx)
+        hi = np.frombuffer(body, np.uint8, 3 * blocks, at + 5 * blocks).reshape(3, ny, nx)
+        at += 8 * blocks
+        if int(counts.sum(dtype=np.int64)) != count or int(counts.max()) > SKETCH_BLOCK ** 2:
+            return None
+        out.append(Sketch((top, bottom, left, right), count, (oy, ox), counts, lo, hi))
+    return tuple(out) if at == len(body) else None
+
+
+def store_sketches(k: str, sketches: Sequence[Sketch | None]) -> None:
+    """Keep the sketches of frames asked for together, in their order, under `k`."""
+    d = cache_dir()
+    if d is None:
+        return
+    parts = [np.array([len(sketches)], "<u4").tobytes()]
+    for s in sketches:
+        if s is None or s.box is None:
+            parts.append(np.array([_NO_SKETCH if s is None else _EMPTY] + [0] * 9, "<u4").tobytes())
+            continue
+        ny, nx = s.counts.shape
+        parts += [np.array([_SKETCHED, *s.box, s.covered_count, *s.origin, ny, nx], "<u4").tobytes(),
+                  s.counts.astype("<u2").tobytes(), s.lo.tobytes(), s.hi.tobytes()]
+    write(d / f"{k}.sketches", seal(k, b"".join(parts)))
 
 

@@ -135,8 +135,8 @@ def write(path: Path, data: bytes | None) -> bool:
     return True
 
 
-def prune(d: Path, limit: int, suffix: str) -> None:
-    """Delete the least recently used files of `suffix` until the folder holds at most 80 % of `limit`, and
+def prune(d: Path, limit: int, suffix: str | tuple[str, ...]) -> None:
+    """Delete the least recently used files of `suffix` (or of each) until the folder holds at most 80 % of `limit`, and
     the leftovers of writes that were interrupted an hour or more ago. Never raises: another
     worker may be pruning the same folder."""
     frames = []

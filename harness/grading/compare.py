@@ -9,12 +9,13 @@ depends on a frame alone (its box, edge and valid pixels) is cached on the frame
 from __future__ import annotations
 
 import weakref
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
-from ..frame import TOLERANCE, Frame, is_shared
+from ..frame import SKETCH_BLOCK, TOLERANCE, Frame, Sketch, block_counts, block_range, is_shared
 from ..results import WorstPixel
 
 _DY, _DX = (np.array(d)[:, None] for d in zip(*[(dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1)
@@ -233,7 +234,16 @@ def _silhouette_matches(student: Frame, reference: Frame, todo: np.ndarray, box:
     return out
 
 
-def match_fractions(student: Frame, others: Sequence[Frame], *, tolerance: float = TOLERANCE,
+@dataclass(frozen=True, eq=False)
+class Deferred:
+    """A frame not read yet, with its sketch: `Matching.fraction` tells it to be below a floor from
+    the sketch alone where it can, and calls `frame` (which reads it) only where it cannot."""
+
+    sketch: Sketch
+    frame: Callable[[], Frame]
+
+
+def match_fractions(student: Frame, others: Sequence[Frame | Deferred], *, tolerance: float = TOLERANCE,
                     nan_matches_nan: bool = False, floor: float = 0.0) -> list[float]:
     """The exact match fraction (no silhouette allowance) of `student` against each of `others`
     (`Matching.fraction` each, with `floor`)."""
@@ -273,14 +283,19 @@ class Matching:
                           None if is_shared(student.nonfinite) else student.nonfinite, lo, hi - lo)
         return made[t]
 
-    def fraction(self, other: Frame, *, floor: float = 0.0, nan_matches_nan: bool = False) -> float:
+    def fraction(self, other: Frame | Deferred, *, floor: float = 0.0, nan_matches_nan: bool = False) -> float:
         """The share of the pixels either frame covers where they match (0 over no pixels);
         `nan_matches_nan` (a mistake's render): NaN in both counts as a match.
 
         A fraction below `floor` is only told to be below it: the count stops once the pixels still
         matching cannot reach `floor`, and what comes back is that share, an upper bound of the
         fraction and below `floor`. A caller that only asks whether a frame reaches `floor`, or
-        which frame matches best (with the best so far as `floor`), gets the same answer."""
+        which frame matches best (with the best so far as `floor`), gets the same answer. A
+        `Deferred` frame whose sketch bounds it below `floor` is never read: that bound comes back."""
+        if isinstance(other, Deferred):
+            if floor > 0 and (bound := self.bound(other.sketch)) < floor:
+                return bound
+            other = other.frame()
         if other.box is None or self.box is None:  # nothing covered by one: nothing matches
             return 0.0
         (top, bottom, left, right), (s_top, s_bottom, s_left, s_right) = other.box, self.box
@@ -307,6 +322,49 @@ class Matching:
         # a float64, as match fractions always were: what rounds them (round(m, 4) in diagnosis, the
         # findings' means) rounds numpy's way, and the results stay as they were
         return np.float64(int(np.count_nonzero(ok)) + both_nan) / pixels
+
+    def bound(self, sketch: Sketch) -> float:
+        """An upper bound of `fraction` against the frame `sketch` is of, from the sketch alone.
+        In a block where, in some channel, no value of the student's tolerance bands meets the
+        block's range, no pixel matches; in any other, at most as many as both hold valid. The
+        pixels both cover are at most the smaller of their counts in each block, so the pixels
+        either covers are at least what that leaves. A frame with a sketch has no NaN: no NaN pair
+        adds a match. Block against block, not pixel against block: a case's bounds then cost
+        less than reading the few frames they leave."""
+        if sketch.box is None or self.box is None:
+            return 0.0
+        (sy, sx), (low, high, valid, covered) = self._blocks
+        (oy, ox), (ny, nx) = sketch.origin, sketch.counts.shape
+        top, bottom = max(sy, oy), min(sy + valid.shape[0], oy + ny)
+        left, right = max(sx, ox), min(sx + valid.shape[1], ox + nx)
+        if top >= bottom or left >= right:  # no block in common: no pixel both cover
+            return 0.0
+        mine = (slice(top - sy, bottom - sy), slice(left - sx, right - sx))
+        theirs = (slice(top - oy, bottom - oy), slice(left - ox, right - ox))
+        counts = sketch.counts[theirs].astype(np.int64)
+        meets = (low[(slice(None), *mine)] <= sketch.hi[(slice(None), *theirs)]) & \
+            (high[(slice(None), *mine)] >= sketch.lo[(slice(None), *theirs)])
+        matched = int(np.minimum(np.where(meets.all(axis=0), valid[mine], 0), counts).sum())
+        both = int(np.minimum(covered[mine], counts).sum())
+        pixels = self.covered_count + sketch.covered_count - both
+        return np.float64(matched) / pixels if pixels > 0 else 0.0
+
+    @cached_property
+    def _blocks(self) -> tuple[tuple[int, int], tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
+        """The student's side of `bound`, per block of the image's grid over its box (made when a
+        sketch is first bounded): the first block, then per channel the lowest and the highest end
+        of the valid pixels' bands (255 and 0 in a block with none), and the valid and the covered
+        pixels."""
+        assert self.box is not None
+        b, (top, bottom, left, right) = SKETCH_BLOCK, self.box
+        (by, bx), (ey, ex) = (top // b, left // b), (-(-bottom // b), -(-right // b))
+        ny, nx = ey - by, ex - bx
+        inside = (slice(top - by * b, bottom - by * b), slice(left - bx * b, right - bx * b))
+        valid, covered = np.zeros((ny * b, nx * b), bool), np.zeros((ny * b, nx * b), bool)
+        valid[inside], covered[inside] = self.valid[top:bottom, left:right], self.covered[top:bottom, left:right]
+        lo, hi = np.zeros((3, ny * b, nx * b), np.uint8), np.zeros((3, ny * b, nx * b), np.uint8)
+        lo[(slice(None), *inside)], hi[(slice(None), *inside)] = self.lo, self.lo + self.span
+        return (by, bx), (*block_range(lo, hi, valid), block_counts(valid), block_counts(covered))
 
 
 # the bands of the frames being ranked, by tolerance, let go with the frame

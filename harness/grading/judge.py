@@ -28,7 +28,7 @@ from ..results import CaseResult, Diagnosis, Phrase, Status, TermResult, phrase
 from ..scene import CreditSpec, SceneSpec
 from . import compare as cmp
 from . import phrases, score
-from .compare import Comparison
+from .compare import Comparison, Deferred
 
 
 @dataclass(frozen=True)
@@ -49,8 +49,9 @@ class References(Protocol):
     def terms(self, variant: Variant) -> Sequence[Frame]:
         """The variant's term renders, in the order of `CaseInputs.terms`."""
 
-    def mistakes(self, variant: Variant, mistakes: Sequence[Mistake]) -> Sequence[Frame]:
-        """The known mistakes' full renders (all asked for at once)."""
+    def mistakes(self, variant: Variant, mistakes: Sequence[Mistake]) -> Sequence[Frame | Deferred]:
+        """The known mistakes' full renders (all asked for at once), each maybe still unread: only
+        ever matched against the student's with diagnosis's floor (compare.py `Deferred`)."""
 
 
 @dataclass(frozen=True)
@@ -281,7 +282,7 @@ def suspects(mistakes: tuple[Mistake, ...], status: Status, terms: tuple[TermRes
 
 
 def _mistake_frames(frame: Frame, refs: References, variant: Variant, variants: Sequence[Variant],
-                    suspected: tuple[Mistake, ...], rules: Rules) -> Sequence[Frame]:
+                    suspected: tuple[Mistake, ...], rules: Rules) -> Sequence[Frame | Deferred]:
     """The suspected mistakes' renders with the variant's open choices. Where the assignment accepts
     both stages (LearnOpenGL's Gouraud exercise), each mistake as lit in either, the one nearer the
     student's render: a wrong render is no evidence of where it was lit."""
@@ -298,7 +299,8 @@ def _mistake_frames(frame: Frame, refs: References, variant: Variant, variants: 
     return frames
 
 
-def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mistake_frames: Sequence[Frame],
+def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...],
+              mistake_frames: Sequence[Frame | Deferred],
               terms: tuple[TermResult, ...], rules: Rules) -> tuple[Diagnosis, ...]:
     """The known mistakes the student's render looks like more than it looks like the reference."""
     if not suspected:
@@ -312,7 +314,8 @@ def diagnosis(frame: Frame, reference: Frame, suspected: tuple[Mistake, ...], mi
     return diagnose_rules.diagnose_case(m_ref, zip(suspected, m_mistakes, strict=True), terms)
 
 
-def fitted(frame: Frame, reference: Frame, candidates: Sequence[fitting.Candidate], candidate_frames: Sequence[Frame],
+def fitted(frame: Frame, reference: Frame, candidates: Sequence[fitting.Candidate],
+           candidate_frames: Sequence[Frame | Deferred],
            scene: SceneSpec, mistakes: tuple[Mistake, ...], terms: tuple[TermResult, ...], rules: Rules
            ) -> tuple[Diagnosis, ...]:
     """The inputs the student's render behaves as if fixed, with the value (diagnosis/fitting.py)."""

@@ -133,7 +133,7 @@ def _fits(r: Session, assignment: Assignment, scene: SceneSpec, variant: Variant
     # reads never names a value only a hidden scene uses
     pool = assignment.scenes if scene.hidden else tuple(s for s in assignment.scenes if not s.hidden)
     cands = [c for role in missing for c in fitting.candidates(role, scene, pool)]
-    return judge.fitted(frame, ref_frame, cands, r.reference_overridden(assignment, scene, variant, cands), scene,
+    return judge.fitted(frame, ref_frame, cands, r.overridden_sketched(assignment, scene, variant, cands), scene,
                         assignment.mistakes, terms, rules)
 
 

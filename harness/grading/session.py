@@ -5,8 +5,10 @@ the renders the store lacks, and binds a program's names to the roles the framew
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections import OrderedDict
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
+from functools import partial
 
 import numpy as np
 
@@ -17,14 +19,17 @@ from ..cache import validated
 from ..contract import ActiveVar, BindingPlan, plan_bindings, zero_terms
 from ..diagnosis import fitting
 from ..diagnosis.catalogue import Mistake, catalogue
-from ..frame import DrawState, Frame, Mesh, Texture
+from ..frame import DrawState, Frame, Mesh, Sketch, Texture
 from ..gl.seam import GLBackend, Program, Rendered
 from ..glsl import Reads, ShaderSource, SourceProblem, declared_io, declared_uniforms, unwritten_varyings
 from ..mesh import build_mesh
 from ..reference import Variant
 from ..scene import SceneSpec
 from . import judge
+from .compare import Deferred
 from .store import ReferenceStore, RefKey
+
+MAX_SKETCHED = 256  # requests whose sketches a session keeps (a batch's scenes' mistakes and fitting values)
 
 
 @dataclass
@@ -59,6 +64,7 @@ class Session:
     textures: dict[str, Texture] = field(default_factory=dict)  # by repr of the scene's texture value
     _ref_plans: dict[RefKey, BindingPlan] = field(default_factory=dict)  # by RefKey.program: reference_plan
     _code: str | None = None  # this shadergrade's code, for reference_plan's disk key
+    _sketches: OrderedDict[str, tuple[Sketch | None, ...]] = field(default_factory=OrderedDict)  # `sketched`'s
 
     def scene_plan(self, assignment: Assignment, scene: SceneSpec) -> ScenePlan:
         key = (id(assignment), id(scene))
@@ -217,6 +223,50 @@ class Session:
                 out.append(frame)
         return out
 
+    def overridden_sketched(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
+                            candidates: list[fitting.Candidate]) -> list[Frame | Deferred]:
+        """`reference_overridden`'s frames, or their sketches where the disk keeps them (`sketched`)."""
+        direction = next(m for m in catalogue() if m.id == "light-position-as-direction")
+        keys = [replace(RefKey.of(assignment, variant, direction if c.as_direction else None, scene),
+                        overrides=c.digest) for c in candidates]
+        by_key = dict(zip(keys, candidates, strict=True))
+
+        def base(k: RefKey) -> Callable[[], str]:
+            return partial(self._disk_base, assignment, scene, variant, direction if by_key[k].as_direction else None)
+
+        return self.sketched(keys, base, lambda ks: self.reference_overridden(assignment, scene, variant,
+                                                                              [by_key[k] for k in ks]))
+
+    def sketched(self, keys: list[RefKey], base: Callable[[RefKey], Callable[[], str]],
+                 fetch: Callable[[list[RefKey]], list[Frame]]) -> list[Frame | Deferred]:
+        """The frames of `keys`, asked for together (`fetch` gets them, rendering what it must).
+        Where the disk keeps the request's sketches, each frame that neither memory nor a render on
+        its way holds comes as a `Deferred`, read only if its sketch cannot tell it apart from the
+        student's render: a failing case ranks its mistakes' and fitting values' frames against
+        diagnosis's bar, most of them far below it, and a frame read costs a read and a signature
+        check of all its bytes (learnopengl-basic: some 900 frames a failing student). Without
+        sketches on disk, every frame is fetched and their sketches are kept for the next time."""
+        if all(self.store.holds(k) for k in keys):
+            return list(fetch(keys))
+        index = refcache.key("sketches", *(self.store.disk_key(k, base(k)) for k in keys))
+        sketches = self._sketches.pop(index, None)
+        if sketches is None:
+            sketches = refcache.load_sketches(index, len(keys))
+        frames: list[Frame | Deferred]
+        if sketches is None:
+            fetched = fetch(keys)
+            sketches, frames = tuple(Sketch.of(f) for f in fetched), list(fetched)
+            refcache.store_sketches(index, sketches)
+        else:
+            now = [k for k, s in zip(keys, sketches, strict=True) if s is None or self.store.holds(k)]
+            got = dict(zip(now, fetch(now), strict=True)) if now else {}
+            frames = [got[k] if s is None or k in got else Deferred(s, partial(_first, fetch, k))
+                      for k, s in zip(keys, sketches, strict=True)]
+        self._sketches[index] = sketches
+        if len(self._sketches) > MAX_SKETCHED:
+            self._sketches.popitem(last=False)
+        return frames
+
     def _disk_base(self, assignment: Assignment, scene: SceneSpec, variant: Variant, mistake: Mistake | None) -> str:
         """What a reference render's frames depend on, for the disk cache's key."""
         vs, fs = _sources(assignment, variant, mistake)
@@ -247,11 +297,21 @@ class _SceneReferences:
     def terms(self, variant: Variant) -> list[Frame]:
         return self.session.reference_frames(self.assignment, self.scene, variant, self.term_names)
 
-    def mistakes(self, variant: Variant, mistakes: Sequence[Mistake]) -> list[Frame]:
-        # all asked for first: a render server draws them one after the other
-        keys = [self.session.prefetch(self.assignment, self.scene, variant, (None,), m)[0] for m in mistakes]
-        return [self.session.stored(k, self.assignment, self.scene, variant, m) for k, m in zip(keys, mistakes,
-                                                                                               strict=True)]
+    def mistakes(self, variant: Variant, mistakes: Sequence[Mistake]) -> list[Frame | Deferred]:
+        r, a, scene = self.session, self.assignment, self.scene
+        keys = [RefKey.of(a, variant, m, scene) for m in mistakes]
+        by_key = dict(zip(keys, mistakes, strict=True))
+
+        def fetch(keys: list[RefKey]) -> list[Frame]:
+            # all asked for first: a render server draws them one after the other
+            asked = [r.prefetch(a, scene, variant, (None,), by_key[k])[0] for k in keys]
+            return [r.stored(k, a, scene, variant, by_key[k]) for k in asked]
+
+        return r.sketched(keys, lambda k: partial(r._disk_base, a, scene, variant, by_key[k]), fetch)
+
+
+def _first(fetch: Callable[[list[RefKey]], list[Frame]], key: RefKey) -> Frame:
+    return fetch([key])[0]
 
 
 def _sources(assignment: Assignment, variant: Variant,

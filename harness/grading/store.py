@@ -111,12 +111,16 @@ class ReferenceStore:
                 del self.pending[key]
             if key in self.frames or key in self.pending or key in self._aside:
                 continue
-            cached = refcache.load(self._disk_key(key, disk_base))
+            cached = refcache.load(self.disk_key(key, disk_base))
             if cached is not None:
                 self.keep(key, cached)
             else:
                 todo.append(key)
         return todo
+
+    def holds(self, key: RefKey) -> bool:
+        """Whether memory holds the key's frame, or a render of it is on its way."""
+        return key in self.frames or key in self._aside or key in self.pending
 
     def expect(self, keys: list[RefKey], ticket: Rendered, places: list[int] | None = None) -> None:
         """`ticket` renders `keys`' frames, in this order (or at these `places` of its passes)."""
@@ -140,7 +144,7 @@ class ReferenceStore:
             return None
         ticket, i = waiting
         frame = ticket.result()[i]
-        refcache.store(self._disk_key(key), frame)
+        refcache.store(self.disk_key(key), frame)
         self.keep(key, frame)
         return frame
 
@@ -189,7 +193,8 @@ class ReferenceStore:
         self.nbytes -= self._sizes.pop(dropped)[0]
         del self._used[dropped]
 
-    def _disk_key(self, key: RefKey, disk_base: Callable[[], str] | None = None) -> str:
+    def disk_key(self, key: RefKey, disk_base: Callable[[], str] | None = None) -> str:
+        """The key's frame file in the disk cache (`disk_base` as for `missing`)."""
         base = self._disk_bases.get(key.render)
         if base is None:
             assert disk_base is not None, "a render is expected only after `missing` described it"
