@@ -65,6 +65,7 @@ class Session:
     _ref_plans: dict[RefKey, BindingPlan] = field(default_factory=dict)  # by RefKey.program: reference_plan
     _code: str | None = None  # this shadergrade's code, for reference_plan's disk key
     _sketches: OrderedDict[str, tuple[Sketch | None, ...]] = field(default_factory=OrderedDict)  # `sketched`'s
+    _source_keys: dict[RefKey, str] = field(default_factory=dict)  # by RefKey.program: _disk_base's
 
     def scene_plan(self, assignment: Assignment, scene: SceneSpec) -> ScenePlan:
         key = (id(assignment), id(scene))
@@ -268,15 +269,21 @@ class Session:
         return frames
 
     def _disk_base(self, assignment: Assignment, scene: SceneSpec, variant: Variant, mistake: Mistake | None) -> str:
-        """What a reference render's frames depend on, for the disk cache's key."""
-        vs, fs = _sources(assignment, variant, mistake)
+        """What a reference render's frames depend on, for the disk cache's key: the program's
+        sources by their digest, worked out once a program (a failing case asks for some forty
+        renders of each of a scene's mistakes' programs, the same programs on every scene)."""
+        program = RefKey.of(assignment, variant, mistake)
+        sources = self._source_keys.get(program)
+        if sources is None:
+            vs, fs = _sources(assignment, variant, mistake)
+            sources = self._source_keys[program] = refcache.key("sources", vs.text, fs.text)
         mesh_file = ""
         if scene.mesh.file:
             p = (scene.base_dir / scene.mesh.file).resolve()
             st = p.stat() if p.exists() else None
             mesh_file = f"{p}:{st.st_size}:{st.st_mtime_ns}" if st else str(p)
         env = self.gl.environment()
-        return refcache.key(vs.text, fs.text, scene.render_key, mesh_file, env["renderer"], env["gl_version"])
+        return refcache.key(sources, scene.render_key, mesh_file, env["renderer"], env["gl_version"])
 
 
 @dataclass(frozen=True)
