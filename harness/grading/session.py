@@ -197,9 +197,7 @@ class Session:
         like any reference render (a student who runs the grader again asks for the same ones),
         and the missing ones rendered one request each, where the full render is drawn."""
         sp = self.scene_plan(assignment, scene)
-        direction = next(m for m in catalogue() if m.id == "light-position-as-direction")  # the light as a direction
-        keys = [replace(RefKey.of(assignment, variant, direction if c.as_direction else None, scene),
-                        overrides=c.digest) for c in candidates]
+        direction, keys = _overridden_keys(assignment, scene, variant, candidates)
         by_key = dict(zip(keys, candidates, strict=True))
         for as_dir in (False, True):
             mistake = direction if as_dir else None
@@ -227,9 +225,7 @@ class Session:
     def overridden_sketched(self, assignment: Assignment, scene: SceneSpec, variant: Variant,
                             candidates: list[fitting.Candidate]) -> list[Frame | Deferred]:
         """`reference_overridden`'s frames, or their sketches where the disk keeps them (`sketched`)."""
-        direction = next(m for m in catalogue() if m.id == "light-position-as-direction")
-        keys = [replace(RefKey.of(assignment, variant, direction if c.as_direction else None, scene),
-                        overrides=c.digest) for c in candidates]
+        direction, keys = _overridden_keys(assignment, scene, variant, candidates)
         by_key = dict(zip(keys, candidates, strict=True))
 
         def base(k: RefKey) -> Callable[[], str]:
@@ -309,9 +305,9 @@ class _SceneReferences:
         keys = [RefKey.of(a, variant, m, scene) for m in mistakes]
         by_key = dict(zip(keys, mistakes, strict=True))
 
-        def fetch(keys: list[RefKey]) -> list[Frame]:
+        def fetch(some: list[RefKey]) -> list[Frame]:
             # all asked for first: a render server draws them one after the other
-            asked = [r.prefetch(a, scene, variant, (None,), by_key[k])[0] for k in keys]
+            asked = [r.prefetch(a, scene, variant, (None,), by_key[k])[0] for k in some]
             return [r.stored(k, a, scene, variant, by_key[k]) for k in asked]
 
         return r.sketched(keys, lambda k: partial(r._disk_base, a, scene, variant, by_key[k]), fetch)
@@ -319,6 +315,14 @@ class _SceneReferences:
 
 def _first(fetch: Callable[[list[RefKey]], list[Frame]], key: RefKey) -> Frame:
     return fetch([key])[0]
+
+
+def _overridden_keys(assignment: Assignment, scene: SceneSpec, variant: Variant,
+                     candidates: list[fitting.Candidate]) -> tuple[Mistake, list[RefKey]]:
+    """The mistake that renders the light as a direction, and the keys of the candidates' renders."""
+    direction = next(m for m in catalogue() if m.id == "light-position-as-direction")
+    return direction, [replace(RefKey.of(assignment, variant, direction if c.as_direction else None, scene),
+                               overrides=c.digest) for c in candidates]
 
 
 def _sources(assignment: Assignment, variant: Variant,
