@@ -52,9 +52,13 @@ class Watcher:
     """`shadergrade watch` as a student runs it, its output read line by line."""
 
     def __init__(self, folder: Path, *args: str) -> None:
+        # Ctrl-C as a student's terminal delivers it: a suite started as a background job of a
+        # script has SIGINT ignored, which every child inherits and Python then leaves ignored
+        # (POSIX shells ignore it for `cmd &` without job control), and the watch would never stop
         self.proc = subprocess.Popen([sys.executable, "-m", "shadergrade", "watch", str(folder), *args],
                                      cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                     env={**os.environ, "NO_COLOR": "1"})
+                                     env={**os.environ, "NO_COLOR": "1"},
+                                     preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
         self.lines: queue.Queue[str] = queue.Queue()
         self.text = ""
         threading.Thread(target=self._read, daemon=True).start()
