@@ -122,6 +122,7 @@ def store(k: str, frame: Frame) -> None:
         prune(d, MAX_BYTES, (".frame", ".sketches"))
 
 
+# a sketches file: the count, then per frame this head and its blocks (a change of the layout changes _VERSION)
 _SKETCH_HEAD = 10 * 4  # kind, the box (top, bottom, left, right), covered pixels, origin (2), blocks (2)
 _NO_SKETCH, _EMPTY, _SKETCHED = 0, 1, 2  # a frame with NaN (read whole), one covering nothing, a sketch
 _MAX_BLOCKS = -(-MAX_SIDE // SKETCH_BLOCK)
