@@ -581,14 +581,10 @@ class _Unbuilt:
 
 
 def _named_command(argv: list[str]) -> str | None:
-    """The command the arguments name (the first that is no option: the top level has no option
-    that takes a value), None when it names none of ours (argparse then says which there are)."""
-    first = next((a for a in argv if not a.startswith("-")), None)
-    return first if first in _COMMANDS else None
-
-
-_COMMANDS = ("grade", "check", "watch", "validate", "init", "batch", "report", "merge", "gradescope", "classroom",
-             "doctor")
+    """The command the arguments name: the first that is no option (the top level has no option
+    that takes a value). A name that is none of ours builds no command's options, and argparse
+    says which there are, as the whole parser does."""
+    return next((a for a in argv if not a.startswith("-")), None)
 
 
 def _parser(only: str | None = None) -> argparse.ArgumentParser:

@@ -125,11 +125,12 @@ def test_the_parser_built_for_one_command_reads_its_arguments_as_the_whole_parse
     """main() builds only the options of the command it is given (cli._parser(only=...)): that
     command's help, every option's reading and every error are the whole parser's; the top level
     still lists every command."""
-    from shadergrade.cli import _COMMANDS, _named_command, _parser
+    from shadergrade.cli import _named_command, _parser
 
     whole = subcommands()
-    assert set(_COMMANDS) == {name for name in whole if name and " " not in name}
-    for name in _COMMANDS:
+    commands = [name for name in whole if name and " " not in name]
+    assert len(commands) == 11
+    for name in commands:
         mine = {k: v for k, v in subcommands_of(_parser(only=name)).items() if k == name or k.startswith(name + " ")}
         for key, parser in mine.items():
             assert parser.format_help() == whole[key].format_help(), key
@@ -148,7 +149,7 @@ def test_the_parser_built_for_one_command_reads_its_arguments_as_the_whole_parse
                 outcomes.append(exc.code)
             outcomes.append(capsys.readouterr())
         assert outcomes[:2] == outcomes[2:], argv
-    assert _named_command(["--version"]) is None and _named_command(["nosuch", "grade"]) is None
+    assert _named_command(["--version"]) is None and _named_command(["nosuch", "grade"]) == "nosuch"
     assert _named_command(["grade", "batch"]) == "grade"
 
 
