@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -110,32 +111,39 @@ def main() -> None:
     if passing is None or failing is None:
         found = submissions(args.assignment)
         passing, failing = passing or found[0], failing or found[1]
+    # every folder this run makes lies in one, removed at the end (a cold cache is ~130 MB)
+    with tempfile.TemporaryDirectory(prefix="sg-grade-one-") as work:
+        measure(args.assignment, args.rounds, passing, failing, Path(work))
+
+
+def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Path) -> None:
     # Bytecode as an install has it (pip compiles it; an editable install writes it on first use):
     # a shell with PYTHONDONTWRITEBYTECODE would otherwise compile every module on every run.
     os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
-    os.environ["PYTHONPYCACHEPREFIX"] = tempfile.mkdtemp(prefix="sg-pyc-")
+    os.environ["PYTHONPYCACHEPREFIX"] = str(work / "pyc")
     floor_cmd = [sys.executable, "-c", FLOOR]
-    dumped = Path(tempfile.mkdtemp(prefix="sg-passes-")) / "passes.pickle"
+    dumped = work / "passes.pickle"
     subprocess.run([sys.executable, "-c", "import pickle, sys; sys.path.insert(0, sys.argv[2]); "
                     "import raster_limit; pickle.dump(raster_limit.passes(sys.argv[3]), open(sys.argv[1], 'wb'))",
-                    str(dumped), str(ROOT / "benchmarks"), args.assignment], check=True, cwd=ROOT)
+                    str(dumped), str(ROOT / "benchmarks"), assignment], check=True, cwd=ROOT)
     draws_cmd = [sys.executable, "-c", FLOOR_DRAWS, str(dumped), str(ROOT / "benchmarks")]
-    grade = [sys.executable, "-m", "shadergrade", "grade", "--assignment", args.assignment, "--json"]
+    grade = [sys.executable, "-m", "shadergrade", "grade", "--assignment", assignment, "--json"]
     grade_cmd, template_cmd = grade + [str(passing)], grade + [str(failing)]
     # warm the OS and Mesa's caches, and see that the one passes and the other does not
     timed(floor_cmd), timed(draws_cmd), timed(grade_cmd, expect=(0,)), timed(template_cmd, expect=(1,))
     floors, draws, grades, templates, colds = [], [], [], [], []
-    warm_env = {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-bench-")}
+    warm_env = {**os.environ, "SHADERGRADE_CACHE": str(work / "warm")}
     timed(grade_cmd, warm_env), timed(template_cmd, warm_env)  # fills this run's cache
-    for _ in range(args.rounds):
+    for _ in range(rounds):
         floors.append(timed(floor_cmd))
         draws.append(timed(draws_cmd))
         grades.append(timed(grade_cmd, warm_env))
         templates.append(timed(template_cmd, warm_env))
-        colds.append(timed(grade_cmd, {**os.environ, "SHADERGRADE_CACHE": tempfile.mkdtemp(prefix="sg-cold-")}))
+        colds.append(timed(grade_cmd, {**os.environ, "SHADERGRADE_CACHE": str(work / "cold")}))
+        shutil.rmtree(work / "cold")
     f, d, g, t, c = (statistics.median(x) for x in (floors, draws, grades, templates, colds))
-    print(f"floor (python + moderngl + EGL context + one draw): median {f * 1000:.0f} ms over {args.rounds}")
-    print(f"{args.assignment}: passing {passing.name}, failing {failing.name}")
+    print(f"floor (python + moderngl + EGL context + one draw): median {f * 1000:.0f} ms over {rounds}")
+    print(f"{assignment}: passing {passing.name}, failing {failing.name}")
     print(f"floor with the grade's draws (every pass, read back): median {d * 1000:.0f} ms")
     print(f"failing (the template for phong: diagnosis runs):   median {t * 1000:.0f} ms")
     print(f"passing submission (every scene, term checks):     median {g * 1000:.0f} ms")

@@ -78,11 +78,12 @@ def main() -> None:
     ap.add_argument("-n", type=int, nargs="+", default=[50, 500])
     ap.add_argument("--assignment", default="phong")
     args = ap.parse_args()
-    work = Path(tempfile.mkdtemp(prefix="sg-mem-bench-"))
-    watch(10, work, args.assignment)  # the cache
-    for n in args.n:
-        kinds = watch(n, work, args.assignment)
-        print(f"{n:4d} students: " + ", ".join(f"{k} {mb:.0f} MB" for k, mb in sorted(kinds.items())))
+    with tempfile.TemporaryDirectory(prefix="sg-mem-bench-") as tmp:
+        work = Path(tmp)
+        watch(10, work, args.assignment)  # the cache
+        for n in args.n:
+            kinds = watch(n, work, args.assignment)
+            print(f"{n:4d} students: " + ", ".join(f"{k} {mb:.0f} MB" for k, mb in sorted(kinds.items())))
     print("target: worker and render server under 200 MB, flat in N")
 
 

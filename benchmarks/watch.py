@@ -29,7 +29,11 @@ TARGET_S = 0.5
 
 
 def save_to_result(folder: Path, rounds: int, *, page: bool = False) -> list[float]:
-    work = Path(tempfile.mkdtemp(prefix="sg-watch-")) / "repo"
+    with tempfile.TemporaryDirectory(prefix="sg-watch-") as tmp:
+        return _save_to_result(folder, rounds, Path(tmp) / "repo", page=page)
+
+
+def _save_to_result(folder: Path, rounds: int, work: Path, *, page: bool) -> list[float]:
     shutil.copytree(folder, work)
     out = ["--out", str(work.parent / "page")] if page else []
     proc = subprocess.Popen([sys.executable, "-m", "shadergrade", "watch", str(work), "--assignment", "phong", *out],

@@ -5,6 +5,7 @@ GL tests never skip silently in CI: with CI set and no EGL, they fail loudly.
 
 from __future__ import annotations
 
+import atexit
 import os
 import shutil
 import subprocess
@@ -21,10 +22,20 @@ from shadergrade.reference import Model, Variant, reference_sources, variants
 from shadergrade.results import CaseResult, GradeResult, Phrase
 from shadergrade.submission import load_submission
 
-# Caches live in a fresh folder per test run, so no test depends on what an earlier run left.
-os.environ.setdefault("SHADERGRADE_CACHE", tempfile.mkdtemp(prefix="shadergrade-cache-"))
+
+def _fresh_folder(variable: str, prefix: str) -> None:
+    """Point `variable` at a new folder unless the caller chose one; the process that made it
+    removes it when it ends (xdist's workers inherit the variable, so only the controller makes
+    one): a run of the suite fills about 1 GB of caches, which must not pile up in /tmp."""
+    if variable not in os.environ:
+        os.environ[variable] = folder = tempfile.mkdtemp(prefix=prefix)
+        atexit.register(shutil.rmtree, folder, ignore_errors=True)
+
+
+# Caches live in a fresh folder per test run, so no test depends on what an earlier run left ...
+_fresh_folder("SHADERGRADE_CACHE", "shadergrade-cache-")
 # ... and the key that signs them (cache/store.py's _secret) too, not the user's own
-os.environ.setdefault("XDG_CONFIG_HOME", tempfile.mkdtemp(prefix="shadergrade-config-"))
+_fresh_folder("XDG_CONFIG_HOME", "shadergrade-config-")
 
 ROOT = Path(__file__).resolve().parent.parent
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")  # for the pages' tests
