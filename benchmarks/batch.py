@@ -28,7 +28,10 @@ while it compares the last), so on N cores --jobs 2 can be at most N x (--jobs 1
 (--jobs 2 CPU time) faster, and the CPU time per student shows whether two workers get in each
 other's way (it would grow).
 
-    .venv/bin/python benchmarks/batch.py [-n 50] [--rounds 3] [--assignment phong]
+    .venv/bin/python benchmarks/batch.py [-n 50] [--rounds 3] [--assignment phong] [--no-loop]
+
+Issue 29 asks for the cores --jobs 2 keeps busy in a class of 500: `-n 500 --no-loop` (without the
+loop of 500 single grades, which takes longer than the rest of it).
 
 --assignment grades a class of that shipped assignment's framework (mix_for says which fixtures).
 """
@@ -36,6 +39,7 @@ other's way (it would grow).
 from __future__ import annotations
 
 import argparse
+import atexit
 import os
 import resource
 import shutil
@@ -124,13 +128,19 @@ def main() -> None:
     ap.add_argument("-n", type=int, default=50)
     ap.add_argument("--rounds", type=int, default=3, help="--jobs 1 and --jobs 2 taken in turn; medians")
     ap.add_argument("--save-grades", type=Path)
+    ap.add_argument("--no-loop", action="store_true",
+                    help="leave out the loop of `shadergrade grade` (a class of 500: the cores --jobs 2 keeps busy)")
     ap.add_argument("--assignment", default="phong",
                     help="a shipped assignment; its framework's fixtures make the class")
     args = ap.parse_args()
     mix = mix_for(args.assignment)
-    work = Path(tempfile.mkdtemp(prefix="sg-batch-bench-"))
-    submissions = make_class(args.n, work / "class", mix)
     n_small = max(len(mix), args.n // SMALL)
+    if args.n <= n_small:
+        ap.error(f"-n {args.n}: give more students than the small class's {n_small} (what a student adds is "
+                 "the difference over the students between them)")
+    work = Path(tempfile.mkdtemp(prefix="sg-batch-bench-"))
+    atexit.register(shutil.rmtree, work, ignore_errors=True)  # its classes and caches: several hundred MB
+    submissions = make_class(args.n, work / "class", mix)
     small = make_class(n_small, work / "small", mix)  # the first students of the class: the same kinds
     # bytecode as an install has it (grade_one.py says why); a cache folder of this run's own
     env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
@@ -141,9 +151,10 @@ def main() -> None:
           env)  # the cache
 
     t_loop = 0.0
-    restamp(submissions, f"loop {time.time_ns()}")
-    for student in sorted(submissions.iterdir()):
-        t_loop += timed(sg + ["grade", str(student), *on, "--json"], env)[0]
+    if not args.no_loop:
+        restamp(submissions, f"loop {time.time_ns()}")
+        for student in sorted(submissions.iterdir()):
+            t_loop += timed(sg + ["grade", str(student), *on, "--json"], env)[0]
     batch = sg + ["batch", str(submissions), *on, "--no-images", "--out"]
     runs: dict[int, list[tuple[float, float]]] = {1: [], 2: []}
     smalls: list[float] = []  # the small class's CPU, --jobs 1
@@ -172,8 +183,11 @@ def main() -> None:
 
     print(f"{args.assignment}: {args.n} submissions ({len(mix)} kinds: correct, buggy, broken), warm cache, "
           f"programs new to the driver, {cores} CPUs, medians of {args.rounds} batches each")
-    print(f"loop of `shadergrade grade`: {t_loop:6.1f} s")
-    print(f"batch --jobs 1:              {t_1:6.1f} s   -> {t_loop / t_1:.2f}x faster than the loop (target >= 3)")
+    if args.no_loop:
+        print(f"batch --jobs 1:              {t_1:6.1f} s   (the loop of `shadergrade grade` left out: --no-loop)")
+    else:
+        print(f"loop of `shadergrade grade`: {t_loop:6.1f} s")
+        print(f"batch --jobs 1:              {t_1:6.1f} s   -> {t_loop / t_1:.2f}x faster than the loop (target >= 3)")
     print(f"batch --jobs 2:              {t_2:6.1f} s   -> {t_1 / t_2:.2f}x faster than --jobs 1")
     print(f"  cores kept busy:           --jobs 1 {cpu_1 / t_1:.2f}, --jobs 2 {cpu_2 / t_2:.2f} of {cores} "
           "(target >= 1.85 of 2)")
@@ -188,7 +202,7 @@ def main() -> None:
     print(f"  CPU time per student:      --jobs 1 {per_1:.0f} ms, --jobs 2 {per_2:.0f} ms "
           f"({100 * (jobs_2 - 1):+.0f} %; target within 5 %)")
     print(f"peak memory of one process:  {peak_mb:6.0f} MB (the largest this script waited for, a `grade` of the "
-          "loop included; benchmarks/memory.py tells a batch's workers and render servers apart)")
+          "loop, if run, included; benchmarks/memory.py tells a batch's workers and render servers apart)")
     print(f"raster limit per student:    {draws_ms:6.0f} ms (the same passes in a tight moderngl loop), and "
           f"{compile_ms:.0f} ms to compile a program never seen (each student's is one)")
     # what a student adds: the class less the small class (the same mix of kinds, so the same
@@ -208,7 +222,6 @@ def main() -> None:
           f"{ratio(lambda r: added[r] / (owns[r] + limits[r][1])):.2f}")
     print(f"cpu per student ({statistics.median(added):.0f} ms, what a student adds) / (raster limit + compiling) = "
           f"{ratio(lambda r: added[r] / (limits[r][0] + limits[r][1])):.2f}")
-    shutil.rmtree(work, ignore_errors=True)
 
 
 if __name__ == "__main__":
