@@ -62,30 +62,35 @@ def phrase(kind: str, **params: Any) -> Phrase:
     return Phrase(kind, tuple((k, tuple(v) if isinstance(v, list) else v) for k, v in params.items()))
 
 
+# The codec's helpers are module functions, not closures: a nested function that calls itself
+# is a reference cycle (it holds the cell that holds it), garbage only the cyclic collector
+# frees, made for every phrase of every row a batch writes and a report reads.
 def _phrase_json(p: Phrase) -> dict[str, Any]:
-    def value(v: Any) -> Any:
-        if isinstance(v, Phrase):
-            return _phrase_json(v)
-        if isinstance(v, tuple):
-            return [value(x) for x in v]
-        return v
+    return {"kind": p.kind, "params": {k: _param_json(v) for k, v in p.params}}
 
-    return {"kind": p.kind, "params": {k: value(v) for k, v in p.params}}
+
+def _param_json(v: Any) -> Any:
+    if isinstance(v, Phrase):
+        return _phrase_json(v)
+    if isinstance(v, tuple):
+        return [_param_json(x) for x in v]
+    return v
 
 
 def _phrase_read(d: Any) -> Phrase:
-    def value(v: Any) -> Any:
-        if isinstance(v, dict) and set(v) == {"kind", "params"}:
-            return _phrase_read(v)
-        if isinstance(v, list):
-            return tuple(value(x) for x in v)
-        if isinstance(v, dict):
-            raise ValueError("a phrase's parameter is an object but no phrase")
-        return v
-
     if not (isinstance(d, dict) and isinstance(d.get("kind"), str) and isinstance(d.get("params"), dict)):
         raise ValueError("not a phrase (kind and params)")
-    return Phrase(d["kind"], tuple((str(k), value(v)) for k, v in d["params"].items()))
+    return Phrase(d["kind"], tuple((str(k), _param_read(v)) for k, v in d["params"].items()))
+
+
+def _param_read(v: Any) -> Any:
+    if isinstance(v, dict) and set(v) == {"kind", "params"}:
+        return _phrase_read(v)
+    if isinstance(v, list):
+        return tuple(_param_read(x) for x in v)
+    if isinstance(v, dict):
+        raise ValueError("a phrase's parameter is an object but no phrase")
+    return v
 
 
 # a phrase's parameters are open (numbers, text, lists of them, phrases): its own codec

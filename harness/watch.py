@@ -45,29 +45,30 @@ def snapshot(folder: Path, ignore: Path | None = None) -> tuple[tuple[str, int, 
     down too: an upload of the folder itself). `ignore`: a folder left out, the page's own (`--out`
     inside the watched folder: its writes are no save)."""
     seen: list[tuple[str, int, int, int]] = []
-    skip = ignore.resolve() if ignore is not None else None
-
-    def scan(d: Path, prefix: str, depth: int) -> None:
-        try:
-            with os.scandir(d) as it:
-                for i, entry in enumerate(it):
-                    if i >= MAX_FILES:
-                        break
-                    if entry.name.startswith("."):
-                        continue
-                    try:
-                        st = entry.stat(follow_symlinks=False)
-                    except OSError:
-                        continue
-                    if entry.is_file(follow_symlinks=False):
-                        seen.append((prefix + entry.name, st.st_size, st.st_mtime_ns, st.st_ino))
-                    elif entry.is_dir(follow_symlinks=False) and depth == 0 and Path(entry.path).resolve() != skip:
-                        scan(Path(entry.path), f"{prefix}{entry.name}/", depth + 1)
-        except OSError:
-            pass
-
-    scan(folder, "", 0)
+    _scan(folder, "", 0, ignore.resolve() if ignore is not None else None, seen)
     return tuple(sorted(seen))
+
+
+def _scan(d: Path, prefix: str, depth: int, skip: Path | None, seen: list[tuple[str, int, int, int]]) -> None:
+    """`snapshot`'s walk, a module function: a nested one that calls itself is a reference cycle,
+    garbage for the cyclic collector on every poll."""
+    try:
+        with os.scandir(d) as it:
+            for i, entry in enumerate(it):
+                if i >= MAX_FILES:
+                    break
+                if entry.name.startswith("."):
+                    continue
+                try:
+                    st = entry.stat(follow_symlinks=False)
+                except OSError:
+                    continue
+                if entry.is_file(follow_symlinks=False):
+                    seen.append((prefix + entry.name, st.st_size, st.st_mtime_ns, st.st_ino))
+                elif entry.is_dir(follow_symlinks=False) and depth == 0 and Path(entry.path).resolve() != skip:
+                    _scan(Path(entry.path), f"{prefix}{entry.name}/", depth + 1, skip, seen)
+    except OSError:
+        pass
 
 
 def changes(folder: Path, *, poll_s: float = POLL_S, settle_s: float = SETTLE_S, ignore: Path | None = None,

@@ -4,6 +4,7 @@ does not grow with the rows. No GL, no subprocesses: rows made here, of the size
 
 from __future__ import annotations
 
+import gc
 import json
 import tracemalloc
 
@@ -57,6 +58,10 @@ def peak_of_a_report(tmp_path, n: int) -> tuple[int, int]:
     jsonl = tmp_path / f"class{n}" / "results.jsonl"
     jsonl.parent.mkdir()
     write(jsonl, [heavy_row(f"s{i:04d}", points=i % 11) for i in range(n)])
+    # A collection first: it empties the interpreter's free lists, which would otherwise hand out
+    # a varying share of the report's tuples, floats and dicts without an allocation tracemalloc
+    # sees (the peaks then moved by 2x between runs of one process)
+    gc.collect()
     tracemalloc.start()
     try:
         report.build(jsonl, tmp_path / f"out{n}")
@@ -72,7 +77,9 @@ def test_a_report_keeps_a_summary_a_student_not_the_students_row(tmp_path):
     large, line = peak_of_a_report(tmp_path, 110)
     per_student = (large - small) / 100
     # a row held as the model took more than twice its line: a report that held the rows grew by
-    # 52 kB a student of these (20.5 kB lines); with summaries, by 3 kB
+    # 52 kB a student of these (20.5 kB lines); with summaries, by 5.2 kB as measured here (5.95
+    # before their repeated text was interned, and about 22 kB with the cyclic garbage the phrase
+    # codec's closures made before: results._phrase_read)
     assert line > 10_000
     assert per_student < 0.3 * line, (per_student, line)
 
@@ -108,3 +115,27 @@ def test_a_file_that_changes_under_the_report_is_told_not_shown_half_old(tmp_pat
 def test_a_results_file_that_is_not_there_reads_as_no_rows(tmp_path):
     read = report.read_rows(tmp_path / "results.jsonl")
     assert read.summaries == () and list(read) == [] and len(read) == 0
+
+
+def test_writing_and_reading_rows_leaves_no_garbage_for_the_cyclic_collector(tmp_path):
+    """A batch writes a line per student and a report reads each line twice: garbage in cycles
+    there (the phrase codec's recursive closures made one per phrase, about 17 kB a row) is freed
+    only when the cyclic collector runs, so the report's peak grew with the class between runs."""
+    jsonl = tmp_path / "results.jsonl"
+    rows = [heavy_row("al"), heavy_row("bea", points=2.0)]
+    write(jsonl, rows)  # the codec's readers and writers made once, outside the count
+    list(report.read_rows(jsonl))
+    gc.collect()
+    gc.set_debug(gc.DEBUG_SAVEALL)
+    try:
+        write(jsonl, rows)
+        read = report.read_rows(jsonl)
+        assert [batch_row_to_dict(r) for r in read] == [batch_row_to_dict(r) for r in rows]
+        assert [batch_row_to_dict(r) for r in read_jsonl(jsonl)] == [batch_row_to_dict(r) for r in rows]
+        del read
+        gc.collect()
+        kinds = sorted({type(o).__name__ for o in gc.garbage})
+        assert not gc.garbage, f"{len(gc.garbage)} objects in cycles: {kinds}"
+    finally:
+        gc.set_debug(0)
+        gc.garbage.clear()

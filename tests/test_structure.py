@@ -110,3 +110,26 @@ def test_the_result_model_imports_nothing_above_the_ground():
 
 def test_the_circle_finder_finds_a_circle():
     assert _circles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [{"a", "b", "c"}]
+
+
+def _self_calling_nested(tree: ast.AST) -> list[str]:
+    """The functions defined inside another function that name themselves: each call of the outer
+    one makes a reference cycle (the function holds the cell that holds it)."""
+    out = []
+    for outer in ast.walk(tree):
+        if isinstance(outer, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
+            for inner in ast.walk(outer):
+                if inner is not outer and isinstance(inner, (ast.FunctionDef, ast.AsyncFunctionDef)) and any(
+                        isinstance(n, ast.Name) and n.id == inner.name for n in ast.walk(inner)):
+                    out.append(f"{inner.name} (line {inner.lineno})")
+    return out
+
+
+def test_no_nested_function_calls_itself():
+    """Such a closure is garbage only the cyclic collector frees; the phrase codec's made one per
+    phrase of every row a batch wrote and a report read (tests/test_report_memory.py). Recursion
+    lives in module functions."""
+    found = {str(p.relative_to(PACKAGE)): f for p in sorted(PACKAGE.rglob("*.py"))
+             if (f := _self_calling_nested(ast.parse(p.read_text(encoding="utf-8"))))}
+    assert found == {}, found
+    assert _self_calling_nested(ast.parse("def f():\n    def g(n):\n        return g(n - 1)\n    return g"))

@@ -19,6 +19,7 @@ from collections import Counter
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from sys import intern
 from typing import Any
 
 from ..errors import InputError
@@ -65,14 +66,18 @@ class Summary:
 
 
 def summary(row: BatchRow) -> Summary:
+    """The row's summary. The text every student's row repeats (scene ids, the assignment, error
+    kinds, findings, names) is interned, held once for the class: each line read makes its own
+    copies of it."""
     r = row.result
     if r is None:
         return Summary(row.student, row.source, row.lms, None)
-    cases = tuple(CaseSummary(c.id, c.status, c.points, c.error_kind, c.artifacts.paths() if c.artifacts else ())
-                  for c in r.cases)
+    cases = tuple(CaseSummary(intern(c.id), c.status, c.points, None if c.error_kind is None else intern(c.error_kind),
+                              c.artifacts.paths() if c.artifacts else ()) for c in r.cases)
     return Summary(row.student, row.source, row.lms, GradeSummary(
-        r.assignment, r.score, r.points, r.max_points, r.passed, r.status, cases, tuple(e.kind for e in r.errors),
-        tuple((f.mistake, f.title) for f in r.findings), tuple((b.name, b.role) for b in r.bindings if b.inferred)))
+        intern(r.assignment), r.score, r.points, r.max_points, r.passed, r.status, cases,
+        tuple(intern(e.kind) for e in r.errors), tuple((intern(f.mistake), intern(f.title)) for f in r.findings),
+        tuple((intern(b.name), intern(b.role)) for b in r.bindings if b.inferred)))
 
 
 @dataclass(frozen=True)
