@@ -109,7 +109,7 @@ class ReferenceStore:
             waiting = self.pending.get(key)
             if waiting is not None and getattr(waiting[0], "generation", generation) != generation:
                 del self.pending[key]
-            if key in self.frames or key in self.pending or key in self._aside:
+            if self.holds(key):
                 continue
             cached = refcache.load(self.disk_key(key, disk_base))
             if cached is not None:
