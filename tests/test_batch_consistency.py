@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import copy
 import csv
 import io
 import json
@@ -80,16 +79,17 @@ def test_report_skips_lines_with_a_wrong_type_anywhere_and_never_crashes(tmp_pat
     root = two_students(tmp_path / "class")
     out = tmp_path / "out"
     assert cli("batch", str(root), "--out", str(out), "--jobs", "1", "--no-images", cwd=tmp_path).returncode == 0
-    lines = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
+    raw = (out / "results.jsonl").read_text().splitlines()
+    lines = [json.loads(x) for x in raw]
     wrong = [None, "text", -1, 1e300, True, [], {}, [1, "a"], {"kind": 1, "params": []}]
     mutated = []
     rng = random.Random(23)
-    for line in lines:
+    for text, line in zip(raw, lines, strict=True):
         for path in _leaves(line):
             if path[0] in ("schema", "student"):
                 continue
             for value in rng.sample(wrong, 3):
-                bad = copy.deepcopy(line)
+                bad = json.loads(text)  # a fresh copy: ten times quicker than copy.deepcopy of the parsed line
                 _set(bad, path, value)
                 bad["student"] = f"m{len(mutated)}"
                 if path != ("source",):  # a source of its own: a later line of a source replaces its earlier id's
