@@ -7,23 +7,30 @@ grade: `python -m shadergrade grade <submission> --json` on the default `phong` 
 
 floor with the draws: the same, drawing every pass a grade of the phong assignment draws (its
        eight scenes, full and term renders) with the reference shader and reading them back.
+floor with the cold grade's draws: the same again, compiling every program a cold grade of the
+       passing submission links and drawing every request it draws (recorded in one cold grade,
+       raster_limit.recorded): the reference's variants, an inference's probes, the student's
+       passes. A cold grade cannot draw less; an assignment that accepts 16 variants draws many
+       more frames than the student's.
 
-Prints the medians, and the median of each round's ratios to both floors, the ordinary case
+Prints the medians, and the median of each round's ratios to the floors, the ordinary case
 being a student re-running the grader (the validated assignment and the reference renders come
-from the cache); targets:
-the template at most 2.0x, a passing submission 1.8x, a cold run (empty cache: validate the
-YAML, render the references) 3.5x. Both sides run with bytecode compiled, as installed.
-Run it as
-    .venv/bin/python benchmarks/grade_one.py [--rounds 10] [--assignment phong [--passing DIR] [--failing DIR]]
+from the cache); targets (issue 29) against the floor with the draws: the template at most
+1.5x, a passing submission 1.3x, a cold run (empty cache: validate the YAML, render the
+references) 2.0x; issue 15's against the bare floor: 2.0x, 1.8x and 3.5x. Both sides run with
+bytecode compiled, as installed. Run it as
+    .venv/bin/python benchmarks/grade_one.py [--rounds 11] [--assignment phong [--passing DIR] [--failing DIR]]
 
-On another shipped assignment, the passing and the failing submission are fixtures: the first
-that passes and the first that fails, its framework's (batch.mix_for) tried first.
+On another shipped assignment, the failing submission is the template it ships (cases/NAME/
+template), else a fixture, and the passing one a fixture: the first that passes and the first
+that fails, its framework's (batch.mix_for) tried first.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import pickle
 import shutil
 import statistics
 import subprocess
@@ -65,6 +72,20 @@ with open(sys.argv[1], "rb") as fh:
 draw_all(ctx, vs, fs, scenes)()
 """
 
+FLOOR_COLD = """
+import os, pickle, sys
+os.environ.setdefault("GALLIVM_PERF", "nopt")
+import moderngl, numpy as np
+sys.path.insert(0, sys.argv[2])
+from raster_limit import draw_all
+ctx = moderngl.create_standalone_context(backend="egl")
+with open(sys.argv[1], "rb") as fh:
+    programs = pickle.load(fh)
+fbos = {}
+for vs, fs, scenes in programs:
+    draw_all(ctx, vs, fs, scenes, fbos)()
+"""
+
 
 def timed(cmd: list[str], env: dict[str, str] | None = None, expect: tuple[int, ...] = (0, 1)) -> float:
     t0 = time.perf_counter()
@@ -87,6 +108,10 @@ def submissions(assignment: str) -> tuple[Path, Path]:
         return SUBMISSION, TEMPLATE
     family = mix_for(assignment)
     found: dict[int, Path] = {}
+    shipped = ROOT / "cases" / assignment / "template"
+    if shipped.is_dir() and subprocess.run([sys.executable, "-m", "shadergrade", "grade", "--assignment", assignment,
+                                            str(shipped)], capture_output=True, cwd=ROOT).returncode == 1:
+        found[1] = shipped  # what every student grades first
     for name in [*family, *sorted(p.name for p in FIXTURES.iterdir() if p.name not in family)]:
         if 0 in found and 1 in found:
             break
@@ -127,25 +152,39 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
                     "import raster_limit; pickle.dump(raster_limit.passes(sys.argv[3]), open(sys.argv[1], 'wb'))",
                     str(dumped), str(ROOT / "benchmarks"), assignment], check=True, cwd=ROOT)
     draws_cmd = [sys.executable, "-c", FLOOR_DRAWS, str(dumped), str(ROOT / "benchmarks")]
+    cold_draws = work / "cold-draws.pickle"
+    subprocess.run([sys.executable, "-c", "import pickle, sys; from pathlib import Path; "
+                    "sys.path.insert(0, sys.argv[2]); import raster_limit; "
+                    "pickle.dump(raster_limit.recorded(sys.argv[3], Path(sys.argv[4])), open(sys.argv[1], 'wb'))",
+                    str(cold_draws), str(ROOT / "benchmarks"), assignment, str(passing)],
+                   check=True, cwd=ROOT, env={**os.environ, "SHADERGRADE_CACHE": str(work / "recording")})
+    cold_floor_cmd = [sys.executable, "-c", FLOOR_COLD, str(cold_draws), str(ROOT / "benchmarks")]
     grade = [sys.executable, "-m", "shadergrade", "grade", "--assignment", assignment, "--json"]
     grade_cmd, template_cmd = grade + [str(passing)], grade + [str(failing)]
     # warm the OS and Mesa's caches, and see that the one passes and the other does not
-    timed(floor_cmd), timed(draws_cmd), timed(grade_cmd, expect=(0,)), timed(template_cmd, expect=(1,))
-    floors, draws, grades, templates, colds = [], [], [], [], []
+    timed(floor_cmd), timed(draws_cmd), timed(cold_floor_cmd)
+    timed(grade_cmd, expect=(0,)), timed(template_cmd, expect=(1,))
+    floors, draws, cold_floors, grades, templates, colds = [], [], [], [], [], []
     warm_env = {**os.environ, "SHADERGRADE_CACHE": str(work / "warm")}
     timed(grade_cmd, warm_env), timed(template_cmd, warm_env)  # fills this run's cache
     for _ in range(rounds):
         floors.append(timed(floor_cmd))
         draws.append(timed(draws_cmd))
+        cold_floors.append(timed(cold_floor_cmd))
         grades.append(timed(grade_cmd, warm_env))
         templates.append(timed(template_cmd, warm_env))
         colds.append(timed(grade_cmd, {**os.environ, "SHADERGRADE_CACHE": str(work / "cold")}))
         shutil.rmtree(work / "cold")
-    f, d, g, t, c = (statistics.median(x) for x in (floors, draws, grades, templates, colds))
+    f, d, cf, g, t, c = (statistics.median(x) for x in (floors, draws, cold_floors, grades, templates, colds))
+    with open(cold_draws, "rb") as fh:
+        programs = pickle.load(fh)
     print(f"floor (python + moderngl + EGL context + one draw): median {f * 1000:.0f} ms over {rounds}")
     print(f"{assignment}: passing {passing.name}, failing {failing.name}")
     print(f"floor with the grade's draws (every pass, read back): median {d * 1000:.0f} ms")
-    print(f"failing (the template for phong: diagnosis runs):   median {t * 1000:.0f} ms")
+    print(f"floor with the cold grade's draws ({len(programs)} programs, "
+          f"{sum(len(values) for _, _, requests in programs for _, values, *_ in requests)} passes): "
+          f"median {cf * 1000:.0f} ms")
+    print(f"failing (the shipped template, or a fixture):      median {t * 1000:.0f} ms")
     print(f"passing submission (every scene, term checks):     median {g * 1000:.0f} ms")
     print(f"passing, cold cache (validate YAML, references):   median {c * 1000:.0f} ms")
 
@@ -157,8 +196,9 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
 
     print(f"ratios to the floor: template {ratio(templates, floors):.2f} (target <= 2.0), "
           f"passing {ratio(grades, floors):.2f} (target <= 1.8), cold {ratio(colds, floors):.2f} (target <= 3.5)")
-    print(f"ratios to the floor with the draws: template {ratio(templates, draws):.2f}, "
-          f"passing {ratio(grades, draws):.2f}, cold {ratio(colds, draws):.2f}")
+    print(f"ratios to the floor with the draws: template {ratio(templates, draws):.2f} (target <= 1.5), "
+          f"passing {ratio(grades, draws):.2f} (target <= 1.3), cold {ratio(colds, draws):.2f} (target <= 2.0)")
+    print(f"ratio to the floor with the cold grade's draws: cold {ratio(colds, cold_floors):.2f} (proposed <= 2.0)")
 
 
 if __name__ == "__main__":

@@ -35,12 +35,9 @@ Scene = tuple[list[tuple[str, bytes, str]], list[list[tuple[str, bytes]]], tuple
 
 def passes(assignment_name: str, submission: Path | None = None) -> tuple[str, str, list[Scene]] | None:
     """The reference's driver sources (or a submission's: None when it does not bind) and, per
-    scene, what a grade draws as plain data: the program bound as a grade binds it (session.bind:
-    the framework's arrays of lights with their lengths, a submission's constants), its mesh's
-    buffers as the render server fills them (a vec4 normal with the framework's w), every pass's
-    uniform bytes, the size, background and culling."""
+    scene, what a grade draws as plain data (`scene_data`), the program bound as a grade binds it
+    (session.bind: the framework's arrays of lights with their lengths, a submission's constants)."""
     from shadergrade.assignment import load_assignment
-    from shadergrade.contract import adapt, constant_of
     from shadergrade.gl.context import GLContext
     from shadergrade.glsl import driver_text, implied_es100
     from shadergrade.grading.session import Session, bind
@@ -63,26 +60,65 @@ def passes(assignment_name: str, submission: Path | None = None) -> tuple[str, s
     plan_source = Session(gl)  # for its scene plans
     scenes: list[Scene] = []
     for scene in a.scenes:
-        mesh = plan_source.mesh(scene)
         sp = plan_source.scene_plan(a, scene)
-        normals = mesh.normals.astype("f4")
-        buffers = []
-        for b in plan.attributes:
-            if b.role == "vPosition":
-                buffers.append((b.name, mesh.positions.astype("f4").tobytes(),
-                                "4f" if b.glsl_type == "vec4" else "3f 4x"))
-            elif b.glsl_type == "vec4" and sp.state.normal_w != 1.0:
-                w = np.full((len(normals), 1), sp.state.normal_w, "f4")
-                buffers.append((b.name, np.hstack([normals, w]).tobytes(), "4f"))
-            else:
-                buffers.append((b.name, normals.tobytes(), "3f"))
-        scenes.append((buffers, [[(b.name, adapt(b, values).tobytes()) for b in plan.uniforms]
-                                 + [(b.name, constant_of(b, values).tobytes()) for b in plan.constants]
-                                 for values in sp.passes],
-                       scene.size, scene.background, (sp.state.cull, sp.state.front_face)))
+        scenes.append(scene_data(plan, plan_source.mesh(scene), list(sp.passes), scene.size, scene.background,
+                                 sp.state))
     gl.release(bound.program)
     vs, fs, _ = implied_es100(*sources)  # the text the driver is given, as GLContext.compile gives it
     return driver_text(vs), driver_text(fs), scenes
+
+
+
+def recorded(assignment_name: str, submission: Path) -> list[tuple[str, str, list[Scene]]]:
+    """What one grade of `submission` compiles and draws, as plain data: each program the grade
+    links (the driver's sources), with every request it draws (`scene_data`), in the order they
+    were first linked. Run with an empty cache (SHADERGRADE_CACHE), it is what a cold grade
+    draws: the reference's variants, the probes of an inference, the student's passes."""
+    from shadergrade.assignment import load_assignment
+    from shadergrade.gl.context import NO_STATE, GLContext
+    from shadergrade.grading.worker import grade_inline
+    from shadergrade.submission import load_submission
+
+    programs: dict[int, tuple[str, str, list[Scene]]] = {}
+    link, render = GLContext._link, GLContext.render_passes
+
+    def linked(self, vs, fs):  # type: ignore[no-untyped-def]
+        prog = link(self, vs, fs)
+        programs.setdefault(id(prog), (vs, fs, []))
+        return prog
+
+    def drawn(self, program, plan, mesh, values, size, background, state=NO_STATE):  # type: ignore[no-untyped-def]
+        programs[id(program.gl)][2].append(scene_data(plan, mesh, list(values), size, background, state))
+        return render(self, program, plan, mesh, values, size, background, state)
+
+    GLContext._link, GLContext.render_passes = linked, drawn  # type: ignore[method-assign]
+    try:
+        a = load_assignment(assignment_name)
+        grade_inline(a, load_submission(submission, a.spec.files))
+    finally:
+        GLContext._link, GLContext.render_passes = link, render  # type: ignore[method-assign]
+    return list(programs.values())
+
+def scene_data(plan, mesh, values: list, size: tuple[int, int], background: tuple[float, float, float],  # type: ignore[no-untyped-def]
+               state) -> Scene:
+    """One request of a grade (GLContext.render_passes' arguments) as plain data: the mesh's
+    buffers as the render server fills them (a vec4 normal with the framework's w), every
+    pass's uniform bytes, the size, background and culling."""
+    from shadergrade.contract import adapt, constant_of
+
+    normals = mesh.normals.astype("f4")
+    buffers = []
+    for b in plan.attributes:
+        if b.role == "vPosition":
+            buffers.append((b.name, mesh.positions.astype("f4").tobytes(), "4f" if b.glsl_type == "vec4" else "3f 4x"))
+        elif b.glsl_type == "vec4" and state.normal_w != 1.0:
+            w = np.full((len(normals), 1), state.normal_w, "f4")
+            buffers.append((b.name, np.hstack([normals, w]).tobytes(), "4f"))
+        else:
+            buffers.append((b.name, normals.tobytes(), "3f"))
+    uniforms = [[(b.name, adapt(b, v).tobytes()) for b in plan.uniforms]
+                + [(b.name, constant_of(b, v).tobytes()) for b in plan.constants] for v in values]
+    return buffers, uniforms, size, background, (state.cull, state.front_face)
 
 
 def draw_all(ctx, vs: str, fs: str, scenes: list[Scene], fbos: dict | None = None):  # type: ignore[no-untyped-def]
