@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, replace
+from functools import lru_cache
 
 from .limits import MAX_SOURCE_BYTES
 
@@ -378,6 +379,13 @@ _STORAGE = re.compile(
 
 def declared_io(text: str) -> dict[str, tuple[str, str, int]]:
     """name -> (qualifier, type, line) for the global `attribute`/`varying`/`in`/`out` declarations."""
+    return dict(_declared_io(text))  # a copy: the parse is shared
+
+
+@lru_cache(maxsize=16)
+def _declared_io(text: str) -> tuple[tuple[str, tuple[str, str, int]], ...]:
+    # once a text: binding a program reads it three times, and `init` binds its solution's program
+    # once per candidate set-up it measures (authoring/fit.py)
     clean = strip_comments(text)
     out: dict[str, tuple[str, str, int]] = {}
     for m in _STORAGE.finditer(clean):
@@ -386,7 +394,7 @@ def declared_io(text: str) -> dict[str, tuple[str, str, int]]:
             name = part.split("[")[0].strip()
             if re.fullmatch(r"[A-Za-z_]\w*", name) and name not in out:
                 out[name] = (m.group(1), m.group(2), line)
-    return out
+    return tuple(out.items())
 
 
 _DESKTOP_VERSION = re.compile(r"^(\s*#\s*version\s+)(\d+)\b(?!\s+es\b)", re.M)
