@@ -68,7 +68,6 @@ def passes(assignment_name: str, submission: Path | None = None) -> tuple[str, s
     return driver_text(vs), driver_text(fs), scenes
 
 
-
 def recorded(assignment_name: str, submission: Path) -> list[tuple[str, str, list[Scene]]]:
     """What one grade of `submission` compiles and draws, as plain data: each program the grade
     links (the driver's sources), with every request it draws (`scene_data`), in the order they
@@ -98,6 +97,7 @@ def recorded(assignment_name: str, submission: Path) -> list[tuple[str, str, lis
     finally:
         GLContext._link, GLContext.render_passes = link, render  # type: ignore[method-assign]
     return list(programs.values())
+
 
 def scene_data(plan, mesh, values: list, size: tuple[int, int], background: tuple[float, float, float],  # type: ignore[no-untyped-def]
                state) -> Scene:

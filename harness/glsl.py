@@ -384,8 +384,8 @@ def declared_io(text: str) -> dict[str, tuple[str, str, int]]:
 
 @lru_cache(maxsize=16)
 def _declared_io(text: str) -> tuple[tuple[str, tuple[str, str, int]], ...]:
-    # once a text: binding a program reads it three times, and `init` binds its solution's program
-    # once per candidate set-up it measures (authoring/fit.py)
+    # once a text: binding a program reads each of its texts more than once, and `init` binds its
+    # solution's program once per candidate set-up it measures (authoring/fit.py)
     clean = strip_comments(text)
     out: dict[str, tuple[str, str, int]] = {}
     for m in _STORAGE.finditer(clean):

@@ -89,7 +89,7 @@ def test_report_skips_lines_with_a_wrong_type_anywhere_and_never_crashes(tmp_pat
             if path[0] in ("schema", "student"):
                 continue
             for value in rng.sample(wrong, 3):
-                bad = json.loads(text)  # a fresh copy: ten times quicker than copy.deepcopy of the parsed line
+                bad = json.loads(text)  # a fresh copy, in a third of copy.deepcopy's time
                 _set(bad, path, value)
                 bad["student"] = f"m{len(mutated)}"
                 if path != ("source",):  # a source of its own: a later line of a source replaces its earlier id's
