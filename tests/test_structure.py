@@ -9,6 +9,8 @@ one under TYPE_CHECKING.
 from __future__ import annotations
 
 import ast
+from collections.abc import Iterator
+from functools import cache
 from pathlib import Path
 
 from conftest import ROOT
@@ -23,11 +25,17 @@ def _module(path: Path) -> str:
     return ".".join(parts)
 
 
+@cache
+def _tree(path: Path) -> ast.Module:
+    """A module's syntax tree, parsed once for all the tests here (about 0.3 s for the package)."""
+    return ast.parse(path.read_text(encoding="utf-8"))
+
+
 def _imports(path: Path) -> set[str]:
     here = _module(path).split(".") if _module(path) else []
     package = here if path.name == "__init__.py" else here[:-1]
     out = set()
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+    for node in ast.walk(_tree(path)):
         if isinstance(node, ast.ImportFrom) and node.level:
             base = package[:len(package) - node.level + 1] if node.level > 1 else package
             target = ".".join([*base, *(node.module.split(".") if node.module else [])])
@@ -77,7 +85,9 @@ def _circles(graph: dict[str, set[str]]) -> list[set[str]]:
     return out
 
 
+@cache
 def _graph() -> dict[str, set[str]]:
+    """module -> the modules it imports; one for the tests here, which only read it."""
     return {_module(p): _imports(p) - {_module(p)} for p in PACKAGE.rglob("*.py")}
 
 
@@ -115,14 +125,16 @@ def test_the_circle_finder_finds_a_circle():
 def _self_calling_nested(tree: ast.AST) -> list[str]:
     """The functions defined inside another function that name themselves: each call of the outer
     one makes a reference cycle (the function holds the cell that holds it)."""
-    out = []
-    for outer in ast.walk(tree):
-        if isinstance(outer, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
-            for inner in ast.walk(outer):
-                if inner is not outer and isinstance(inner, (ast.FunctionDef, ast.AsyncFunctionDef)) and any(
-                        isinstance(n, ast.Name) and n.id == inner.name for n in ast.walk(inner)):
-                    out.append(f"{inner.name} (line {inner.lineno})")
-    return out
+    return [f"{inner.name} (line {inner.lineno})" for inner in _nested_defs(tree)
+            if any(isinstance(n, ast.Name) and n.id == inner.name for n in ast.walk(inner))]
+
+
+def _nested_defs(node: ast.AST, inside: bool = False) -> Iterator[ast.FunctionDef | ast.AsyncFunctionDef]:
+    """The function definitions under `node` that lie inside a function or a lambda, each once."""
+    for child in ast.iter_child_nodes(node):
+        if inside and isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            yield child
+        yield from _nested_defs(child, inside or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)))
 
 
 def test_no_nested_function_calls_itself():
@@ -130,6 +142,6 @@ def test_no_nested_function_calls_itself():
     phrase of every row a batch wrote and a report read (tests/test_report_memory.py). Recursion
     lives in module functions."""
     found = {str(p.relative_to(PACKAGE)): f for p in sorted(PACKAGE.rglob("*.py"))
-             if (f := _self_calling_nested(ast.parse(p.read_text(encoding="utf-8"))))}
+             if (f := _self_calling_nested(_tree(p)))}
     assert found == {}, found
     assert _self_calling_nested(ast.parse("def f():\n    def g(n):\n        return g(n - 1)\n    return g"))
