@@ -1,11 +1,14 @@
 """`shadergrade watch`: from a save to the new result on the terminal (issue 29, target < 0.5 s).
 
 For the template (failing: diagnosis runs) and a passing submission, the real CLI watches a copy
-of the folder. Each round saves phong.frag with a new last comment, as an editor saves (a new
-file renamed over the old: a program new to the driver, so it is compiled, as after a real
-edit), and times from the save to the line `watch: grade N` that reports that grade. Prints the
-median over the rounds and its ratio to 0.5 s. Run it as
-    .venv/bin/python benchmarks/watch.py [--rounds 11]
+of the folder. Each round saves the fragment shader with a new last comment, as an editor saves
+(a new file renamed over the old: a program new to the driver, so it is compiled, as after a
+real edit), and times from the save to the line `watch: grade N` that reports that grade. Prints
+the median over the rounds and its ratio to 0.5 s. Run it as
+    .venv/bin/python benchmarks/watch.py [--rounds 11] [--assignment phong]
+
+On another shipped assignment, the template is the one it ships and the passing submission a
+fixture, as benchmarks/grade_one.py finds them.
 """
 
 from __future__ import annotations
@@ -28,15 +31,23 @@ FOLDERS = {"template": ROOT / "student_template", "passing": ROOT / "tests" / "f
 TARGET_S = 0.5
 
 
-def save_to_result(folder: Path, rounds: int, *, page: bool = False) -> list[float]:
+def save_to_result(folder: Path, rounds: int, *, page: bool = False, assignment: str = "phong") -> list[float]:
     with tempfile.TemporaryDirectory(prefix="sg-watch-") as tmp:
-        return _save_to_result(folder, rounds, Path(tmp) / "repo", page=page)
+        return _save_to_result(folder, rounds, Path(tmp) / "repo", page=page, assignment=assignment)
 
 
-def _save_to_result(folder: Path, rounds: int, work: Path, *, page: bool) -> list[float]:
+def _fragment(folder: Path, assignment: str) -> str:
+    """The name of the fragment shader the assignment finds in the folder."""
+    from shadergrade.assignment import load_assignment
+    from shadergrade.submission import load_submission
+
+    return load_submission(folder, load_assignment(assignment).spec.files).fragment.file
+
+
+def _save_to_result(folder: Path, rounds: int, work: Path, *, page: bool, assignment: str) -> list[float]:
     shutil.copytree(folder, work)
     out = ["--out", str(work.parent / "page")] if page else []
-    proc = subprocess.Popen([sys.executable, "-m", "shadergrade", "watch", str(work), "--assignment", "phong", *out],
+    proc = subprocess.Popen([sys.executable, "-m", "shadergrade", "watch", str(work), "--assignment", assignment, *out],
                             cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             env={**os.environ, "NO_COLOR": "1"})
     lines: queue.Queue[tuple[float, str]] = queue.Queue()
@@ -66,12 +77,12 @@ def _save_to_result(folder: Path, rounds: int, work: Path, *, page: bool) -> lis
 
     try:
         until(1)  # the first grade: start-up, cold references
-        frag = work / "phong.frag"
+        frag = work / _fragment(work, assignment)
         text = frag.read_text()
         times = []
         for n in range(2, rounds + 3):  # one more than measured: the first edit warms what only edits use
             time.sleep(0.3)  # a student's pause between saves
-            tmp = work / ".phong.frag.tmp"
+            tmp = work / f".{frag.name}.tmp"
             tmp.write_text(f"{text}// edit {n}\n")
             t0 = time.perf_counter()
             os.replace(tmp, frag)
@@ -85,10 +96,19 @@ def _save_to_result(folder: Path, rounds: int, work: Path, *, page: bool) -> lis
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--rounds", type=int, default=11)
+    ap.add_argument("--assignment", default="phong")
     args = ap.parse_args()
-    for name, folder, page in (*((n, f, False) for n, f in FOLDERS.items()), ("template, --out page", FOLDERS[
+    folders = FOLDERS
+    if args.assignment != "phong":
+        sys.path.insert(0, str(ROOT / "benchmarks"))
+        from grade_one import submissions
+
+        passing, failing = submissions(args.assignment)
+        folders = {"template": failing, "passing": passing}
+        print(f"{args.assignment}: template {failing.relative_to(ROOT)}, passing {passing.relative_to(ROOT)}")
+    for name, folder, page in (*((n, f, False) for n, f in folders.items()), ("template, --out page", folders[
             "template"], True)):
-        times = save_to_result(folder, args.rounds, page=page)
+        times = save_to_result(folder, args.rounds, page=page, assignment=args.assignment)
         median = statistics.median(times)
         # with --out: until stamp.js names the grade (the page and its pictures are written before it);
         # the open page then reloads at its next look at stamp.js, every 0.2 s (0.1 s later on average)
