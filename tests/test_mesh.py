@@ -3,6 +3,8 @@ OBJ files from the disk cache (no GL)."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -138,3 +140,45 @@ def test_with_the_cache_off_every_obj_is_parsed(tmp_path, parses, monkeypatch):
     (tmp_path / "m.obj").write_text(CUBE)
     assert _same(build_mesh(MeshSpec(file="m.obj"), tmp_path), build_mesh(MeshSpec(file="m.obj"), tmp_path))
     assert len(parses) == 2
+
+
+def test_the_cache_key_names_trimeshs_version_as_its_metadata_does(tmp_path, monkeypatch):
+    """Read from the dist-info beside the package, without importing importlib.metadata (8-26 ms
+    a grade with an OBJ mesh); where there is none, or more than one, importlib.metadata answers."""
+    import importlib.util
+    from importlib import metadata
+    from importlib.machinery import ModuleSpec
+
+    from shadergrade.cache import meshes
+
+    installed = metadata.version("trimesh")
+    meshes.trimesh_version.cache_clear()
+    assert meshes.trimesh_version() == installed
+    package = tmp_path / "site" / "trimesh"
+    package.mkdir(parents=True)
+    spec = ModuleSpec("trimesh", None, is_package=True)
+    spec.submodule_search_locations = [str(package)]
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name: spec if name == "trimesh" else None)
+    try:
+        meshes.trimesh_version.cache_clear()
+        assert meshes.trimesh_version() == installed  # no dist-info beside it: an editable install
+        info = tmp_path / "site" / "trimesh-9.9.9.dist-info"
+        info.mkdir()
+        (info / "METADATA").write_text("Metadata-Version: 2.1\nName: trimesh\nVersion: 9.9.9\n\nVersion: 1\n")
+        meshes.trimesh_version.cache_clear()
+        assert meshes.trimesh_version() == "9.9.9"
+        (tmp_path / "site" / "trimesh-1.0.dist-info").mkdir()  # two: which one is imported is not told
+        meshes.trimesh_version.cache_clear()
+        assert meshes.trimesh_version() == installed
+    finally:
+        meshes.trimesh_version.cache_clear()
+
+
+@pytest.mark.subprocess
+def test_an_obj_meshs_cache_key_imports_no_package_metadata():
+    """A fresh process, as a grade is: making an OBJ's key leaves importlib.metadata unimported."""
+    code = ("import sys; from shadergrade.cache import meshes; assert meshes.key(b'v 0 0 0') is not None; "
+            "print('importlib.metadata' in sys.modules)")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert proc.returncode == 0 and proc.stdout.strip() == "False", proc.stdout + proc.stderr
+

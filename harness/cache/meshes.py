@@ -10,7 +10,9 @@ file that is signed but does not hold consistent arrays is never trusted.
 from __future__ import annotations
 
 import hashlib
-from importlib import metadata
+import importlib.util
+from functools import cache
+from pathlib import Path
 
 import numpy as np
 
@@ -29,11 +31,36 @@ Indexed = tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray]  # as mes
 def key(data: bytes) -> str | None:
     """The key of an OBJ file's bytes as this shadergrade and this trimesh parse them (mesh.py's
     own code is part of validated.key's stamp); None when either cannot be told (no caching)."""
-    try:
-        version = metadata.version("trimesh")
-    except metadata.PackageNotFoundError:
+    version = trimesh_version()
+    if version is None:
         return None
     return validated.key((), known=f"mesh {_VERSION}\n{version}\n{hashlib.sha256(data).hexdigest()}")
+
+
+@cache
+def trimesh_version() -> str | None:
+    """The installed trimesh's version, as importlib.metadata tells it, without importing either
+    (importlib.metadata costs a grade 8-26 ms): the `Version:` of the one `trimesh-*.dist-info`
+    beside the package, as pip installs it; else importlib.metadata's answer. None: no trimesh."""
+    spec = importlib.util.find_spec("trimesh")
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    found = list(Path(next(iter(spec.submodule_search_locations))).parent.glob("trimesh-*.dist-info"))
+    if len(found) == 1:
+        try:
+            head = (found[0] / "METADATA").read_text(encoding="utf-8", errors="replace")[:4096]
+        except OSError:
+            head = ""
+        version = next((line[len("Version:"):].strip() for line in head.splitlines() if line.startswith("Version:")),
+                       None)
+        if version:
+            return version
+    from importlib import metadata  # an editable or unusual install
+
+    try:
+        return metadata.version("trimesh")
+    except metadata.PackageNotFoundError:
+        return None
 
 
 def load(k: str) -> Indexed | None:
