@@ -200,6 +200,14 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
           f"passing {ratio(grades, draws):.2f} (target <= 1.3), cold {ratio(colds, draws):.2f} (target <= 2.0)")
     print(f"ratio to the floor with the cold grade's draws: cold {ratio(colds, cold_floors):.2f} (proposed <= 2.0)")
 
+    # the proposed restatement of the single-grade targets: what a grade adds to its floor, in ms
+    # (the per-grade constants weigh more in a ratio to an assignment that draws little)
+    def added(xs: list[float], base: list[float]) -> float:
+        return 1000 * statistics.median(x - b for x, b in zip(xs, base, strict=True))
+
+    print(f"ms added to the floor with the draws: template {added(templates, draws):.0f}, "
+          f"passing {added(grades, draws):.0f}; to the cold grade's draws: cold {added(colds, cold_floors):.0f}")
+
 
 if __name__ == "__main__":
     main()
