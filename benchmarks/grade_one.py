@@ -59,20 +59,10 @@ fbo.read()
 
 # The floor with what a grade cannot skip: the same process, drawing every pass of the
 # assignment's scenes with the reference shader and reading them back (benchmarks/raster_limit.py),
-# with the product's driver setting. A grade is that, plus reading its input and comparing.
+# with the product's driver setting. A grade is that, plus reading its input and comparing. The
+# pickle holds (vertex, fragment, scenes) per program: the reference's alone, or every program a
+# cold grade linked (the floor with the cold grade's draws), their framebuffers shared.
 FLOOR_DRAWS = """
-import os, pickle, sys
-os.environ.setdefault("GALLIVM_PERF", "nopt")
-import moderngl, numpy as np
-sys.path.insert(0, sys.argv[2])
-from raster_limit import draw_all
-ctx = moderngl.create_standalone_context(backend="egl")
-with open(sys.argv[1], "rb") as fh:
-    vs, fs, scenes = pickle.load(fh)
-draw_all(ctx, vs, fs, scenes)()
-"""
-
-FLOOR_COLD = """
 import os, pickle, sys
 os.environ.setdefault("GALLIVM_PERF", "nopt")
 import moderngl, numpy as np
@@ -85,7 +75,6 @@ fbos = {}
 for vs, fs, scenes in programs:
     draw_all(ctx, vs, fs, scenes, fbos)()
 """
-
 
 def timed(cmd: list[str], env: dict[str, str] | None = None, expect: tuple[int, ...] = (0, 1)) -> float:
     t0 = time.perf_counter()
@@ -149,7 +138,7 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
     floor_cmd = [sys.executable, "-c", FLOOR]
     dumped = work / "passes.pickle"
     subprocess.run([sys.executable, "-c", "import pickle, sys; sys.path.insert(0, sys.argv[2]); "
-                    "import raster_limit; pickle.dump(raster_limit.passes(sys.argv[3]), open(sys.argv[1], 'wb'))",
+                    "import raster_limit; pickle.dump([raster_limit.passes(sys.argv[3])], open(sys.argv[1], 'wb'))",
                     str(dumped), str(ROOT / "benchmarks"), assignment], check=True, cwd=ROOT)
     draws_cmd = [sys.executable, "-c", FLOOR_DRAWS, str(dumped), str(ROOT / "benchmarks")]
     cold_draws = work / "cold-draws.pickle"
@@ -158,7 +147,7 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
                     "pickle.dump(raster_limit.recorded(sys.argv[3], Path(sys.argv[4])), open(sys.argv[1], 'wb'))",
                     str(cold_draws), str(ROOT / "benchmarks"), assignment, str(passing)],
                    check=True, cwd=ROOT, env={**os.environ, "SHADERGRADE_CACHE": str(work / "recording")})
-    cold_floor_cmd = [sys.executable, "-c", FLOOR_COLD, str(cold_draws), str(ROOT / "benchmarks")]
+    cold_floor_cmd = [sys.executable, "-c", FLOOR_DRAWS, str(cold_draws), str(ROOT / "benchmarks")]
     grade = [sys.executable, "-m", "shadergrade", "grade", "--assignment", assignment, "--json"]
     grade_cmd, template_cmd = grade + [str(passing)], grade + [str(failing)]
     # warm the OS and Mesa's caches, and see that the one passes and the other does not

@@ -78,16 +78,17 @@ def recorded(assignment_name: str, submission: Path) -> list[tuple[str, str, lis
     from shadergrade.grading.worker import grade_inline
     from shadergrade.submission import load_submission
 
-    programs: dict[int, tuple[str, str, list[Scene]]] = {}
+    # by the id of the driver's program, which each entry holds, so that no id is used again
+    programs: dict[int, tuple[object, str, str, list[Scene]]] = {}
     link, render = GLContext._link, GLContext.render_passes
 
     def linked(self, vs, fs):  # type: ignore[no-untyped-def]
         prog = link(self, vs, fs)
-        programs.setdefault(id(prog), (vs, fs, []))
+        programs[id(prog)] = (prog, vs, fs, [])
         return prog
 
     def drawn(self, program, plan, mesh, values, size, background, state=NO_STATE):  # type: ignore[no-untyped-def]
-        programs[id(program.gl)][2].append(scene_data(plan, mesh, list(values), size, background, state))
+        programs[id(program.gl)][3].append(scene_data(plan, mesh, list(values), size, background, state))
         return render(self, program, plan, mesh, values, size, background, state)
 
     GLContext._link, GLContext.render_passes = linked, drawn  # type: ignore[method-assign]
@@ -96,7 +97,7 @@ def recorded(assignment_name: str, submission: Path) -> list[tuple[str, str, lis
         grade_inline(a, load_submission(submission, a.spec.files))
     finally:
         GLContext._link, GLContext.render_passes = link, render  # type: ignore[method-assign]
-    return list(programs.values())
+    return [(vs, fs, requests) for _, vs, fs, requests in programs.values()]
 
 
 def scene_data(plan, mesh, values: list, size: tuple[int, int], background: tuple[float, float, float],  # type: ignore[no-untyped-def]
