@@ -12,6 +12,11 @@ floor with the cold grade's draws: the same again, compiling every program a col
        raster_limit.recorded): the reference's variants, an inference's probes, the student's
        passes. A cold grade cannot draw less; an assignment that accepts 16 variants draws many
        more frames than the student's.
+floor with a warm grade's own draws: the same, recorded in one grade of each submission with the
+       cache the rounds use already filled: the student's program (not the reference's) drawing
+       its passes, and whatever a grade cannot take from the cache (an inference's probes of the
+       student's own names). This is issue 29's "floor with the grade's own draws" taken as its
+       words say; the floor with the reference's draws above is kept, since earlier rounds used it.
 
 Prints the medians, and the median of each round's ratios to the floors, the ordinary case
 being a student re-running the grader (the validated assignment and the reference renders come
@@ -141,13 +146,18 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
                     "import raster_limit; pickle.dump([raster_limit.passes(sys.argv[3])], open(sys.argv[1], 'wb'))",
                     str(dumped), str(ROOT / "benchmarks"), assignment], check=True, cwd=ROOT)
     draws_cmd = [sys.executable, "-c", FLOOR_DRAWS, str(dumped), str(ROOT / "benchmarks")]
-    cold_draws = work / "cold-draws.pickle"
-    subprocess.run([sys.executable, "-c", "import pickle, sys; from pathlib import Path; "
-                    "sys.path.insert(0, sys.argv[2]); import raster_limit; "
-                    "pickle.dump(raster_limit.recorded(sys.argv[3], Path(sys.argv[4])), open(sys.argv[1], 'wb'))",
-                    str(cold_draws), str(ROOT / "benchmarks"), assignment, str(passing)],
-                   check=True, cwd=ROOT, env={**os.environ, "SHADERGRADE_CACHE": str(work / "recording")})
-    cold_floor_cmd = [sys.executable, "-c", FLOOR_DRAWS, str(cold_draws), str(ROOT / "benchmarks")]
+
+    def record(submission: Path, into: Path, cache: Path) -> list[str]:
+        """Record what one in-process grade of `submission` links and draws with `cache` (empty:
+        a cold grade), into `into`; the command that draws it again."""
+        subprocess.run([sys.executable, "-c", "import pickle, sys; from pathlib import Path; "
+                        "sys.path.insert(0, sys.argv[2]); import raster_limit; "
+                        "pickle.dump(raster_limit.recorded(sys.argv[3], Path(sys.argv[4])), open(sys.argv[1], 'wb'))",
+                        str(into), str(ROOT / "benchmarks"), assignment, str(submission)],
+                       check=True, cwd=ROOT, env={**os.environ, "SHADERGRADE_CACHE": str(cache)})
+        return [sys.executable, "-c", FLOOR_DRAWS, str(into), str(ROOT / "benchmarks")]
+
+    cold_floor_cmd = record(passing, work / "cold-draws.pickle", work / "recording")
     grade = [sys.executable, "-m", "shadergrade", "grade", "--assignment", assignment, "--json"]
     grade_cmd, template_cmd = grade + [str(passing)], grade + [str(failing)]
     # warm the OS and Mesa's caches, and see that the one passes and the other does not
@@ -156,23 +166,35 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
     floors, draws, cold_floors, grades, templates, colds = [], [], [], [], [], []
     warm_env = {**os.environ, "SHADERGRADE_CACHE": str(work / "warm")}
     timed(grade_cmd, warm_env), timed(template_cmd, warm_env)  # fills this run's cache
+    own_cmd = record(passing, work / "own-draws.pickle", work / "warm")
+    own_template_cmd = record(failing, work / "own-template-draws.pickle", work / "warm")
+    timed(own_cmd), timed(own_template_cmd)
+    owns, own_templates = [], []
     for _ in range(rounds):
         floors.append(timed(floor_cmd))
         draws.append(timed(draws_cmd))
         cold_floors.append(timed(cold_floor_cmd))
+        owns.append(timed(own_cmd))
+        own_templates.append(timed(own_template_cmd))
         grades.append(timed(grade_cmd, warm_env))
         templates.append(timed(template_cmd, warm_env))
         colds.append(timed(grade_cmd, {**os.environ, "SHADERGRADE_CACHE": str(work / "cold")}))
         shutil.rmtree(work / "cold")
-    f, d, cf, g, t, c = (statistics.median(x) for x in (floors, draws, cold_floors, grades, templates, colds))
-    with open(cold_draws, "rb") as fh:
-        programs = pickle.load(fh)
+    f, d, cf, g, t, c, o, ot = (statistics.median(x) for x in
+                                (floors, draws, cold_floors, grades, templates, colds, owns, own_templates))
+
+    def drawn(cmd: list[str]) -> str:
+        with open(cmd[3], "rb") as fh:
+            programs = pickle.load(fh)
+        passes = sum(len(values) for _, _, requests in programs for _, values, *_ in requests)
+        return f"{len(programs)} programs, {passes} passes"
+
     print(f"floor (python + moderngl + EGL context + one draw): median {f * 1000:.0f} ms over {rounds}")
     print(f"{assignment}: passing {passing.name}, failing {failing.name}")
     print(f"floor with the grade's draws (every pass, read back): median {d * 1000:.0f} ms")
-    print(f"floor with the cold grade's draws ({len(programs)} programs, "
-          f"{sum(len(values) for _, _, requests in programs for _, values, *_ in requests)} passes): "
-          f"median {cf * 1000:.0f} ms")
+    print(f"floor with the cold grade's draws ({drawn(cold_floor_cmd)}): median {cf * 1000:.0f} ms")
+    print(f"floor with a warm grade's own draws: passing ({drawn(own_cmd)}) median {o * 1000:.0f} ms, "
+          f"failing ({drawn(own_template_cmd)}) median {ot * 1000:.0f} ms")
     print(f"failing (the shipped template, or a fixture):      median {t * 1000:.0f} ms")
     print(f"passing submission (every scene, term checks):     median {g * 1000:.0f} ms")
     print(f"passing, cold cache (validate YAML, references):   median {c * 1000:.0f} ms")
@@ -188,6 +210,8 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
     print(f"ratios to the floor with the draws: template {ratio(templates, draws):.2f} (target <= 1.5), "
           f"passing {ratio(grades, draws):.2f} (target <= 1.3), cold {ratio(colds, draws):.2f} (target <= 2.0)")
     print(f"ratio to the floor with the cold grade's draws: cold {ratio(colds, cold_floors):.2f} (proposed <= 2.0)")
+    print(f"ratios to the floor with a warm grade's own draws: template {ratio(templates, own_templates):.2f} "
+          f"(target <= 1.5), passing {ratio(grades, owns):.2f} (target <= 1.3)")
 
     # the proposed restatement of the single-grade targets: what a grade adds to its floor, in ms
     # (the per-grade constants weigh more in a ratio to an assignment that draws little)
@@ -195,7 +219,9 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
         return 1000 * statistics.median(x - b for x, b in zip(xs, base, strict=True))
 
     print(f"ms added to the floor with the draws: template {added(templates, draws):.0f}, "
-          f"passing {added(grades, draws):.0f}; to the cold grade's draws: cold {added(colds, cold_floors):.0f}")
+          f"passing {added(grades, draws):.0f}; to the cold grade's draws: cold {added(colds, cold_floors):.0f}; "
+          f"to a warm grade's own draws: template {added(templates, own_templates):.0f}, "
+          f"passing {added(grades, owns):.0f}")
 
 
 if __name__ == "__main__":
