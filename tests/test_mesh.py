@@ -26,6 +26,31 @@ def test_every_shape_has_unit_normals_and_outward_counter_clockwise_faces(shape)
     assert np.all(np.sum(face * m.normals.reshape(-1, 3, 3).mean(1), axis=1) > 0)
 
 
+def _quads(rows, cols, wrap, wrap_rows=False):
+    """The grid's faces by their definition, quad by quad: the order the frames' bytes and the
+    meshes' cache keys were made with."""
+    width = cols if wrap else cols + 1
+    faces = []
+    for i in range(rows):
+        below = (i + 1) % rows if wrap_rows else i + 1
+        for j in range(cols):
+            a, b, c, d = i * width + j, i * width + (j + 1) % width, below * width + j, below * width + (j + 1) % width
+            faces += [(a, c, b), (b, c, d)]
+    return np.array(faces, dtype=np.int64)
+
+
+@pytest.mark.parametrize("rows, cols", [(2, 3), (24, 48), (5, 17), (1, 4)])
+def test_grid_faces_are_the_quads_in_their_order(rows, cols):
+    from shadergrade.mesh import _grid_faces, plane, torus, uv_sphere
+
+    for wrap, wrap_rows in [(True, False), (False, False), (True, True)]:
+        got = _grid_faces(rows, cols, wrap, wrap_rows)
+        assert got.dtype == np.int64 and np.array_equal(got, _quads(rows, cols, wrap, wrap_rows))
+    assert np.array_equal(uv_sphere(1.0, cols, rows)[1], _quads(rows, cols, True))
+    assert np.array_equal(torus(0.8, 0.3, rows, cols)[1], _quads(rows, cols, True, wrap_rows=True))
+    assert np.array_equal(plane(2.0, 2)[1], _quads(4, 4, False))
+
+
 def test_resolution_is_chosen_by_the_scene():
     assert build_mesh(MeshSpec(shape="sphere", segments=8, rings=4)).triangles < \
         build_mesh(MeshSpec(shape="sphere", segments=32, rings=16)).triangles
