@@ -192,6 +192,8 @@ def _wide_encoding(data: bytes) -> str | None:
         return "UTF-16"
     head = data[:400]
     head = head[:len(head) // 4 * 4]
+    if b"\x00" not in head:  # ASCII in a wide encoding has zero bytes; what every UTF-8 file ends at
+        return None
 
     def text(chars: bytes) -> bool:
         return bool(chars) and sum(32 <= c < 127 or c in (9, 10, 13) for c in chars) >= 0.9 * len(chars)

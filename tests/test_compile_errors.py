@@ -96,6 +96,21 @@ def test_a_character_glsl_cannot_read_is_a_compile_error_at_its_line_named(char,
     assert (char not in problem.message) == hides
 
 
+@pytest.mark.parametrize("encoding, name", [("utf-16-le", "UTF-16"), ("utf-16-be", "UTF-16"),
+                                            ("utf-32-le", "UTF-32"), ("utf-32-be", "UTF-32"),
+                                            ("utf-16", "UTF-16"), ("utf-32", "UTF-32"), ("utf-8", None),
+                                            ("utf-8-sig", None), ("latin-1", None)])
+def test_a_wide_encoding_is_told_by_its_zero_bytes_or_its_bom(encoding, name):
+    """Without GL, each encoding an editor offers, with and without a BOM: only UTF-16 and UTF-32
+    are named (a file whose head has no zero byte is neither, whatever else it holds)."""
+    text = "// caf\u00e9\nuniform vec3 lightPosition;\nvoid main() { gl_FragColor = vec4(1.0); }\n"
+    problem = decode_source(text.encode(encoding), file="phong.frag", stage="fragment")
+    if name is None:
+        assert not isinstance(problem, SourceProblem) or "saved as" not in problem.message
+    else:
+        assert isinstance(problem, SourceProblem) and f"saved as {name}" in problem.message
+
+
 @pytest.mark.gl  # the CLI renders, in its own process
 @pytest.mark.subprocess
 def test_a_unicode_minus_grades_as_the_students_compile_error_exit_1(tmp_path):
