@@ -17,6 +17,7 @@ import argparse
 import os
 import queue
 import shutil
+import signal
 import statistics
 import subprocess
 import sys
@@ -94,6 +95,11 @@ def _save_to_result(folder: Path, rounds: int, work: Path, *, page: bool, assign
 
 
 def main() -> None:
+    # Run in the background of a script (`cmd &`, nohup), this process has SIGINT ignored, which its
+    # children inherit and Python then leaves ignored: the watcher would never see the Ctrl-C sent
+    # below and would outlive the run. A handler of our own is reset to the default in a child.
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
     ap = argparse.ArgumentParser()
     ap.add_argument("--rounds", type=int, default=11)
     ap.add_argument("--assignment", default="phong")
