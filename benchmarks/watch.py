@@ -91,7 +91,11 @@ def _save_to_result(folder: Path, rounds: int, work: Path, *, page: bool, assign
         return times[1:]
     finally:
         proc.send_signal(2)  # Ctrl-C
-        proc.wait(timeout=30)
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:  # said, and none left behind (its render server goes with it)
+            proc.kill()
+            raise
 
 
 def main() -> None:
