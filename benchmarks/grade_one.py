@@ -157,7 +157,8 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
                        check=True, cwd=ROOT, env={**os.environ, "SHADERGRADE_CACHE": str(cache)})
         return [sys.executable, "-c", FLOOR_DRAWS, str(into), str(ROOT / "benchmarks")]
 
-    cold_floor_cmd = record(passing, work / "cold-draws.pickle", work / "recording")
+    cold_draws, own_draws, own_template_draws = (work / f"{name}.pickle" for name in ("cold", "own", "own-template"))
+    cold_floor_cmd = record(passing, cold_draws, work / "recording")
     grade = [sys.executable, "-m", "shadergrade", "grade", "--assignment", assignment, "--json"]
     grade_cmd, template_cmd = grade + [str(passing)], grade + [str(failing)]
     # warm the OS and Mesa's caches, and see that the one passes and the other does not
@@ -166,8 +167,8 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
     floors, draws, cold_floors, grades, templates, colds = [], [], [], [], [], []
     warm_env = {**os.environ, "SHADERGRADE_CACHE": str(work / "warm")}
     timed(grade_cmd, warm_env), timed(template_cmd, warm_env)  # fills this run's cache
-    own_cmd = record(passing, work / "own-draws.pickle", work / "warm")
-    own_template_cmd = record(failing, work / "own-template-draws.pickle", work / "warm")
+    own_cmd = record(passing, own_draws, work / "warm")
+    own_template_cmd = record(failing, own_template_draws, work / "warm")
     timed(own_cmd), timed(own_template_cmd)
     owns, own_templates = [], []
     for _ in range(rounds):
@@ -183,8 +184,8 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
     f, d, cf, g, t, c, o, ot = (statistics.median(x) for x in
                                 (floors, draws, cold_floors, grades, templates, colds, owns, own_templates))
 
-    def drawn(cmd: list[str]) -> str:
-        with open(cmd[3], "rb") as fh:
+    def drawn(recording: Path) -> str:
+        with open(recording, "rb") as fh:
             programs = pickle.load(fh)
         passes = sum(len(values) for _, _, requests in programs for _, values, *_ in requests)
         return f"{len(programs)} programs, {passes} passes"
@@ -192,9 +193,9 @@ def measure(assignment: str, rounds: int, passing: Path, failing: Path, work: Pa
     print(f"floor (python + moderngl + EGL context + one draw): median {f * 1000:.0f} ms over {rounds}")
     print(f"{assignment}: passing {passing.name}, failing {failing.name}")
     print(f"floor with the grade's draws (every pass, read back): median {d * 1000:.0f} ms")
-    print(f"floor with the cold grade's draws ({drawn(cold_floor_cmd)}): median {cf * 1000:.0f} ms")
-    print(f"floor with a warm grade's own draws: passing ({drawn(own_cmd)}) median {o * 1000:.0f} ms, "
-          f"failing ({drawn(own_template_cmd)}) median {ot * 1000:.0f} ms")
+    print(f"floor with the cold grade's draws ({drawn(cold_draws)}): median {cf * 1000:.0f} ms")
+    print(f"floor with a warm grade's own draws: passing ({drawn(own_draws)}) median {o * 1000:.0f} ms, "
+          f"failing ({drawn(own_template_draws)}) median {ot * 1000:.0f} ms")
     print(f"failing (the shipped template, or a fixture):      median {t * 1000:.0f} ms")
     print(f"passing submission (every scene, term checks):     median {g * 1000:.0f} ms")
     print(f"passing, cold cache (validate YAML, references):   median {c * 1000:.0f} ms")

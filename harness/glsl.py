@@ -192,7 +192,7 @@ def _wide_encoding(data: bytes) -> str | None:
         return "UTF-16"
     head = data[:400]
     head = head[:len(head) // 4 * 4]
-    if b"\x00" not in head:  # ASCII in a wide encoding has zero bytes; what every UTF-8 file ends at
+    if b"\x00" not in head:  # ASCII in a wide encoding puts zero bytes here: a file without (UTF-8) is neither
         return None
 
     def text(chars: bytes) -> bool:
