@@ -14,7 +14,8 @@ import pytest
 
 from shadergrade.assignment import Assignment, load_assignment
 from shadergrade.cache import validated
-from shadergrade.gl.fake import FakeGL, fake_shader_source, lighting_shader
+from shadergrade.frame import DrawState
+from shadergrade.gl.fake import FakeGL, fake_shader_source, lighting_shader, rasterise
 from shadergrade.gl.seam import GLBackend
 from shadergrade.grading.infer import PROBE_SIZE
 from shadergrade.grading.session import Session
@@ -72,6 +73,37 @@ def fake(monkeypatch) -> FakeGL:
 
 def test_fakegl_is_a_gl_backend():
     assert isinstance(FakeGL(), GLBackend)
+
+
+def drawn(*triangles: tuple[tuple[float, float, float, float], ...], size=(8, 8), state: DrawState = DrawState()):  # noqa: B008 (frozen)
+    """Which triangle (its index, carried as a varying) each pixel of a draw shows; -1 where none."""
+    clip = np.array([v for t in triangles for v in t], np.float64)
+    ids = np.repeat(np.arange(len(triangles), dtype=np.float64), 3)[:, None]
+    covered, (ys, xs), at = rasterise(clip, {"id": ids}, size, state)
+    shown = np.full(size[::-1], -1.0)
+    shown[ys, xs] = at["id"][:, 0]
+    assert np.array_equal(shown >= 0, covered)
+    return shown
+
+
+def test_the_fake_rasteriser_keeps_gl_s_depth_test_culling_and_drawing_order():
+    """What GL leaves with a `<` depth test, culling and one draw in order, pixel by pixel."""
+    whole = ((-1, -1, 0, 1), (3, -1, 0, 1), (-1, 3, 0, 1))  # counter-clockwise, covers the frame
+    half = ((-1, -1, 0, 1), (1, -1, 0, 1), (-1, 1, 0, 1))  # the lower left half, counter-clockwise
+    nearer = tuple((x, y, -0.5, w) for x, y, _, w in half)
+    assert (drawn(whole) == 0).all()
+    # the nearer fragment wins whichever is drawn first; on a tie, the one drawn first
+    for first, second, lower_left in ((whole, nearer, 1), (nearer, whole, 0), (whole, half, 0), (half, whole, 0)):
+        shown = drawn(first, second)
+        assert shown[7, 0] == lower_left and shown[0, 7] == (0 if first is whole else 1), (first, second)
+    clockwise = tuple(reversed(whole))
+    assert (drawn(clockwise, state=DrawState(cull="back")) == -1).all()
+    assert (drawn(clockwise, state=DrawState(cull="front")) == 0).all()
+    assert (drawn(whole, state=DrawState(cull="back", front_face="cw")) == -1).all()
+    behind = ((-1, -1, 0, 1), (1, -1, 0, 1), (1, -1, 0, -1))  # its last vertex projects to (-1, 1): half's
+    assert (drawn(behind) == -1).all()  # a vertex behind the eye: dropped, not drawn where it projects
+    assert (drawn(((-1, -1, 2, 1), (3, -1, 2, 1), (-1, 3, 2, 1))) == -1).all()  # beyond the far plane
+    assert (drawn(((-1, -1, 0, 1), (1, 1, 0, 1), (3, 3, 0, 1))) == -1).all()  # no area
 
 
 def test_the_reference_graded_against_itself_scores_full_marks(fake):

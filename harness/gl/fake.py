@@ -134,51 +134,56 @@ def _defines(text: str) -> dict[str, int]:
 def rasterise(clip: np.ndarray, varyings: Varyings, size: tuple[int, int], state: DrawState
               ) -> tuple[np.ndarray, np.ndarray, Varyings]:
     """Triangles (three vertices each) to pixels: (covered (h, w), pixel indices of the covered
-    pixels, varyings interpolated there, perspective-correct), with GL's depth test and culling."""
+    pixels, varyings interpolated there, perspective-correct), with GL's depth test and culling.
+
+    Every triangle at once, as arrays (a loop over triangles cost the fast tests about 15 s): each
+    triangle's box of pixels is tested, then each pixel keeps its nearest fragment, the earliest
+    triangle's on a tie, which is what drawing them in order with a `<` depth test leaves."""
     w, h = size
-    depth = np.full((h, w), np.inf)
-    owner = np.full((h, w), -1, np.int64)
-    bary = np.zeros((h, w, 3))
-    ndc = clip[:, :3] / clip[:, 3:4]
-    sx, sy = (ndc[:, 0] + 1) * w / 2, (1 - ndc[:, 1]) * h / 2  # row 0 at the top, as frames are
-    for t in range(len(clip) // 3):
-        i = slice(3 * t, 3 * t + 3)
-        if np.any(clip[i, 3] <= 1e-9):
-            continue  # behind the eye: GL would clip it; the fake only drops it
-        x, y, z = sx[i], sy[i], ndc[i, 2]
-        area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0])
-        if abs(area) < 1e-12:
-            continue
-        ccw = area < 0  # y points down on screen: counter-clockwise in GL is negative here
-        front = ccw == (state.front_face == "ccw")
-        if (state.cull == "back" and not front) or (state.cull == "front" and front):
-            continue
-        x0, x1 = max(0, int(np.floor(x.min()))), min(w, int(np.ceil(x.max())) + 1)
-        y0, y1 = max(0, int(np.floor(y.min()))), min(h, int(np.ceil(y.max())) + 1)
-        if x0 >= x1 or y0 >= y1:
-            continue
-        px, py = np.meshgrid(np.arange(x0, x1) + 0.5, np.arange(y0, y1) + 0.5)
-        b0 = ((x[1] - px) * (y[2] - py) - (x[2] - px) * (y[1] - py)) / area
-        b1 = ((x[2] - px) * (y[0] - py) - (x[0] - px) * (y[2] - py)) / area
-        b2 = 1 - b0 - b1
-        inside = (b0 >= 0) & (b1 >= 0) & (b2 >= 0)
-        zz = b0 * z[0] + b1 * z[1] + b2 * z[2]
-        inside &= (zz >= -1) & (zz <= 1) & (zz < depth[y0:y1, x0:x1])
-        if not inside.any():
-            continue
-        depth[y0:y1, x0:x1] = np.where(inside, zz, depth[y0:y1, x0:x1])
-        owner[y0:y1, x0:x1] = np.where(inside, t, owner[y0:y1, x0:x1])
-        # perspective-correct weights: barycentrics over w, renormalised
-        pw = np.stack([b0 / clip[3 * t, 3], b1 / clip[3 * t + 1, 3], b2 / clip[3 * t + 2, 3]], -1)
-        pw /= pw.sum(-1, keepdims=True)
-        bary[y0:y1, x0:x1] = np.where(inside[..., None], pw, bary[y0:y1, x0:x1])
-    covered = owner >= 0
-    ys, xs = np.nonzero(covered)
-    tri = owner[ys, xs]
-    weights = bary[ys, xs]
-    interpolated = {name: np.einsum("mk,mkc->mc", weights, v.reshape(-1, 3, v.shape[-1])[tri])
+    tris = clip.reshape(-1, 3, 4)
+    with np.errstate(divide="ignore", invalid="ignore"):  # a vertex at w = 0 is dropped below
+        ndc = tris[..., :3] / tris[..., 3:4]
+    x, y, z = (ndc[..., 0] + 1) * w / 2, (1 - ndc[..., 1]) * h / 2, ndc[..., 2]  # row 0 at the top
+    with np.errstate(invalid="ignore"):
+        area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
+    ccw = area < 0  # y points down on screen: counter-clockwise in GL is negative here
+    front = ccw == (state.front_face == "ccw")
+    # behind the eye: GL would clip it; the fake only drops it
+    keep = ~np.any(tris[..., 3] <= 1e-9, axis=1) & (np.abs(area) >= 1e-12) & np.isfinite(area)
+    keep &= ~((state.cull == "back") & ~front) & ~((state.cull == "front") & front)
+    t = np.flatnonzero(keep)
+    # each box clamped to the frame while still float: a vertex far off screen is no int64
+    x0, x1 = (np.clip(e, 0, w).astype(np.int64) for e in (np.floor(x[t].min(1)), np.ceil(x[t].max(1)) + 1))
+    y0, y1 = (np.clip(e, 0, h).astype(np.int64) for e in (np.floor(y[t].min(1)), np.ceil(y[t].max(1)) + 1))
+    bw, bh = x1 - x0, y1 - y0
+    counts = bw * bh
+    # one row a pixel of a triangle's box: the triangle (as an index into t) and the pixel
+    k = np.repeat(np.arange(len(t)), counts)
+    local = np.arange(len(k)) - np.repeat(np.cumsum(counts) - counts, counts)
+    ix, iy = x0[k] + local % bw[k], y0[k] + local // bw[k]
+    px, py = ix + 0.5, iy + 0.5
+    tx, ty, tz, ta = x[t][k], y[t][k], z[t][k], area[t][k]
+    b0 = ((tx[:, 1] - px) * (ty[:, 2] - py) - (tx[:, 2] - px) * (ty[:, 1] - py)) / ta
+    b1 = ((tx[:, 2] - px) * (ty[:, 0] - py) - (tx[:, 0] - px) * (ty[:, 2] - py)) / ta
+    b2 = 1 - b0 - b1
+    zz = b0 * tz[:, 0] + b1 * tz[:, 1] + b2 * tz[:, 2]
+    inside = (b0 >= 0) & (b1 >= 0) & (b2 >= 0) & (zz >= -1) & (zz <= 1)
+    k, b0, b1, b2, zz = k[inside], b0[inside], b1[inside], b2[inside], zz[inside]
+    pixel = iy[inside] * w + ix[inside]
+    first = np.lexsort((k, zz, pixel))  # by pixel, then depth, then drawing order
+    first = first[np.r_[True, pixel[first][1:] != pixel[first][:-1]]] if len(first) else first
+    k, pixel = k[first], pixel[first]
+    tw = tris[t[k], :, 3]
+    # perspective-correct weights: barycentrics over w, renormalised
+    pw = np.stack([b0[first] / tw[:, 0], b1[first] / tw[:, 1], b2[first] / tw[:, 2]], -1)
+    pw /= pw.sum(-1, keepdims=True)
+    lit = np.zeros(h * w, bool)
+    lit[pixel] = True
+    ys, xs = np.divmod(pixel, w)  # lexsort left the pixels in row-major order, as np.nonzero gives them
+    tri = t[k]
+    interpolated = {name: np.einsum("mk,mkc->mc", pw, v.reshape(-1, 3, v.shape[-1])[tri])
                     for name, v in varyings.items()}
-    return covered, np.stack([ys, xs]), interpolated
+    return lit.reshape(h, w), np.stack([ys, xs]), interpolated
 
 
 @dataclass
