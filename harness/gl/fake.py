@@ -136,7 +136,7 @@ def rasterise(clip: np.ndarray, varyings: Varyings, size: tuple[int, int], state
     """Triangles (three vertices each) to pixels: (covered (h, w), pixel indices of the covered
     pixels, varyings interpolated there, perspective-correct), with GL's depth test and culling.
 
-    Every triangle at once, as arrays (a loop over triangles cost the fast tests about 15 s): each
+    Every triangle at once, as arrays (a loop over them made the fast loop 7 s longer): each
     triangle's box of pixels is tested, then each pixel keeps its nearest fragment, the earliest
     triangle's on a tie, which is what drawing them in order with a `<` depth test leaves."""
     w, h = size
