@@ -172,15 +172,14 @@ def rasterise(clip: np.ndarray, varyings: Varyings, size: tuple[int, int], state
     pixel = iy[inside] * w + ix[inside]
     first = np.lexsort((k, zz, pixel))  # by pixel, then depth, then drawing order
     first = first[np.r_[True, pixel[first][1:] != pixel[first][:-1]]] if len(first) else first
-    k, pixel = k[first], pixel[first]
-    tw = tris[t[k], :, 3]
+    tri, pixel = t[k[first]], pixel[first]  # each covered pixel's triangle, in the whole draw
+    tw = tris[tri, :, 3]
     # perspective-correct weights: barycentrics over w, renormalised
     pw = np.stack([b0[first] / tw[:, 0], b1[first] / tw[:, 1], b2[first] / tw[:, 2]], -1)
     pw /= pw.sum(-1, keepdims=True)
     lit = np.zeros(h * w, bool)
     lit[pixel] = True
     ys, xs = np.divmod(pixel, w)  # lexsort left the pixels in row-major order, as np.nonzero gives them
-    tri = t[k]
     interpolated = {name: np.einsum("mk,mkc->mc", pw, v.reshape(-1, 3, v.shape[-1])[tri])
                     for name, v in varyings.items()}
     return lit.reshape(h, w), np.stack([ys, xs]), interpolated
